@@ -1,0 +1,133 @@
+//! `packaging`: builds the release cdylib and assembles `dist/<Id>.fmu` for every FMU,
+//! regenerates the reviewed `modelDescription/*.xml`, and lists what the binary provides.
+
+mod documentation;
+mod icon;
+
+use clap::{Parser, Subcommand};
+use robofmu::fmi2::description_files::{regenerated, reviewed};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+#[derive(Parser)]
+#[command(name = "packaging", about = "Build and package the robofmu FMUs")]
+struct Cli {
+    #[command(subcommand)]
+    command: Cmd,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Build the release library and write dist/<Id>.fmu for every FMU.
+    Build {
+        /// Output folder.
+        #[arg(long, default_value = "dist")]
+        out: PathBuf,
+        /// Use this shared library instead of building one.
+        #[arg(long)]
+        lib: Option<PathBuf>,
+        /// Only these model identifiers (default: all).
+        #[arg(long)]
+        only: Vec<String>,
+    },
+    /// Write modelDescription/<Id>.xml from the Rust interfaces (keeps files whose content is
+    /// unchanged, dates the changed ones now).
+    Regen,
+    /// List the FMUs with their GUIDs and variable counts.
+    List,
+}
+
+fn build_library() -> Result<PathBuf, String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let status = Command::new(cargo)
+        .args(["build", "--release", "--lib"])
+        .status()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
+    if !status.success() {
+        return Err("cargo build --release --lib failed".into());
+    }
+    let target = std::env::var("CARGO_TARGET_DIR").unwrap_or_else(|_| "target".into());
+    let lib = Path::new(&target).join("release").join("librobofmu.so");
+    if !lib.exists() {
+        return Err(format!("{} was not built", lib.display()));
+    }
+    Ok(lib)
+}
+
+fn write_fmu(out: &Path, e: &robofmu::fmi2::catalog::FmuEntry, lib: &[u8]) -> Result<PathBuf, String> {
+    let id = &e.interface.model_identifier;
+    let xml = reviewed(e)?;
+    let html = documentation::page(e, xml);
+    let png = icon::draw(e)?;
+    let path = out.join(format!("{id}.fmu"));
+    let file = std::fs::File::create(&path).map_err(|err| format!("{}: {err}", path.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .unix_permissions(0o644);
+    let mut add = |name: &str, data: &[u8], mode: u32| -> Result<(), String> {
+        zip.start_file(name, opts.unix_permissions(mode))
+            .map_err(|err| format!("{name}: {err}"))?;
+        zip.write_all(data).map_err(|err| format!("{name}: {err}"))
+    };
+    add("modelDescription.xml", xml.as_bytes(), 0o644)?;
+    add(&format!("binaries/linux64/{id}.so"), lib, 0o755)?;
+    add("documentation/index.html", html.as_bytes(), 0o644)?;
+    add("model.png", &png, 0o644)?;
+    zip.finish().map_err(|err| format!("{}: {err}", path.display()))?;
+    Ok(path)
+}
+
+fn run(cli: Cli) -> Result<(), String> {
+    let catalog = robofmu::catalog();
+    match cli.command {
+        Cmd::Build { out, lib, only } => {
+            let lib = match lib {
+                Some(l) => l,
+                None => build_library()?,
+            };
+            let bytes = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+            std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+            for e in catalog {
+                if !only.is_empty() && !only.contains(&e.interface.model_identifier) {
+                    continue;
+                }
+                let p = write_fmu(&out, e, &bytes)?;
+                println!("wrote {}", p.display());
+            }
+        }
+        Cmd::Regen => {
+            std::fs::create_dir_all("modelDescription").map_err(|e| e.to_string())?;
+            for e in catalog {
+                let path = format!("modelDescription/{}.xml", e.interface.model_identifier);
+                let old = std::fs::read_to_string(&path).ok();
+                let new = regenerated(e, old.as_deref())?;
+                if old.as_deref() != Some(new.as_str()) {
+                    std::fs::write(&path, &new).map_err(|err| format!("{path}: {err}"))?;
+                    println!("wrote {path}");
+                } else {
+                    println!("unchanged {path}");
+                }
+            }
+        }
+        Cmd::List => {
+            for e in catalog {
+                println!(
+                    "{:<20} {} {} variables",
+                    e.interface.model_identifier,
+                    e.guid,
+                    e.interface.variables.len()
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+fn main() {
+    if let Err(e) = run(Cli::parse()) {
+        eprintln!("packaging: {e}");
+        std::process::exit(1);
+    }
+}

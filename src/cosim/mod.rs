@@ -1,0 +1,11 @@
+//! Co-simulation: the variables of a unit, the model contract, ODE solvers, and the generic
+//! driver that advances a model over communication steps. Knows nothing of the C ABI.
+
+pub mod interface;
+pub mod model;
+pub mod solver;
+pub mod unit;
+
+pub use interface::{Interface, InterfaceBuilder, Parameters};
+pub use model::{Model, Sketch};
+pub use unit::{Described, Driven, StepOutcome, Unit, UnitState};

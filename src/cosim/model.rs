@@ -1,0 +1,58 @@
+//! The contract between a robot model and the co-simulation driver:
+//! `x' = f(t, x, u)`, `y = g(t, x, u)`, with parameters fixed at initialisation.
+
+use super::interface::{InterfaceBuilder, Parameters};
+
+/// A continuous-time model, as the co-simulation driver sees it. It knows nothing of FMI: it
+/// declares named variables, builds itself from parameter values and evaluates its equations.
+pub trait Model: Send + Sized + 'static {
+    /// Structural choices fixed when the FMU is generated (joint count, mode counts, …).
+    type Config: Send + Sync + 'static;
+    /// Handles to the declared variables, kept by the driver and passed to `build`.
+    type Layout: Send + Sync + 'static;
+
+    /// Declares parameters, inputs, outputs and calculated parameters, in value-reference order.
+    fn declare(config: &Self::Config, b: &mut InterfaceBuilder) -> Self::Layout;
+
+    /// Builds the immutable model and its workspace from parameter values. Every physically
+    /// illegal value is refused with a message that names the variable, the value and the rule.
+    fn build(
+        config: &'static Self::Config,
+        layout: &'static Self::Layout,
+        p: &Parameters,
+    ) -> Result<Self, String>;
+
+    /// Number of continuous states.
+    fn state_len(&self) -> usize;
+
+    /// Initial state from the parameters (e.g. `q0`, `qd0`), or why it is not admissible.
+    fn initial_state(&mut self, x: &mut [f64]) -> Result<(), String>;
+
+    /// `dx = f(t, x, u)`. An error (singularity, leaving the workspace) rejects the trial step.
+    fn derivatives(&mut self, t: f64, x: &[f64], u: &[f64], dx: &mut [f64]) -> Result<(), String>;
+
+    /// `y = g(t, x, u)`, every output in declaration order.
+    fn outputs(&mut self, t: f64, x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String>;
+
+    /// Calculated parameters, in declaration order, after `build`.
+    fn calculated(&self, _c: &mut [f64]) {}
+
+    /// Called on every accepted solver step: project the state back onto its manifold (unit
+    /// quaternions) and refuse states outside the model's domain (leg stroke, singularity).
+    /// Returns whether `x` was changed.
+    fn accept_state(&mut self, _x: &mut [f64]) -> Result<bool, String> {
+        Ok(false)
+    }
+
+    /// Geometry for the FMU's `model.png`: polylines in the world frame at state `x`.
+    fn sketch(&mut self, _x: &[f64]) -> Sketch {
+        Sketch::default()
+    }
+}
+
+/// Line drawing of a model: polylines (links) and dots (masses), world frame, metres.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Sketch {
+    pub polylines: Vec<Vec<[f64; 3]>>,
+    pub dots: Vec<[f64; 3]>,
+}

@@ -1,0 +1,274 @@
+//! Dynamics: each leg by Kane's method with vector generalized speeds (seed 002,
+//! eqs. 18–26), gathered on the platform by Khalil's balance (eq. 1), arranged as
+//! `A(X) [v̇; ω̇] + b(X, τ) = J_invᵀ f`.
+//!
+//! # Leg model
+//! Lower body: mass m_b, centre `A + l_b u` (eq. 2); upper body: mass m_h, centre
+//! `A + (q − l_h) u` (eq. 3); both turn with `ω_i = u × u̇` (eqs. 8–9) and have transverse
+//! inertias I_b, I_h and no spin inertia. With the attachment point `B = A + q u` as the
+//! leg's vector generalized speed (`Ḃ = q̇ u + q u̇`, equivalent to the seed's `{q̇, u̇}`),
+//! the partial velocities (21) become `∂Ṡ_b/∂Ḃ = (l_b/q) P`,
+//! `∂Ṡ_h/∂Ḃ = u uᵀ + ((q − l_h)/q) P`, `∂ω_i/∂Ḃ = [u]× / q` with `P = I − u uᵀ`.
+//! Projecting the forces (23)–(26) on them (eqs. 19–20) gives the force that leg i
+//! applies to the platform at B_i:
+//!
+//! `F_i = f_i u_i + Q_g,i − M_i B̈_i − c_i`, where
+//! - `M_i = (I_eq/q²) P + m_h u uᵀ`, `I_eq = m_b l_b² + I_b + I_h + m_h (q − l_h)²`
+//!   (leg inertia about A_i),
+//! - `c_i = 2 q̇ (m_h (q − l_h)/q − I_eq/q²) u̇ + m_h l_h |u̇|² u` (Coriolis, centripetal),
+//! - `Q_g,i = ((m_b l_b + m_h (q − l_h))/q) P g + m_h (uᵀ g) u` (weights),
+//!
+//! using `q̈ = uᵀB̈ + q|u̇|²` and `P ü = (P B̈ − 2 q̇ u̇)/q` from differentiating eq. (13).
+//! The passive universal joint carries no torque (`γ⊥ = 0`) and the actuator's reaction on
+//! the lower body is workless.
+//!
+//! # Platform (Khalil, eq. 1)
+//! `m v̇ = m g + Σ F_i`, `I_w ω̇ + ω × I_w ω = Σ R B_i × F_i` (centre of mass at the frame
+//! origin), `B̈_i = J_Bi τ̇ + ω × (ω × R B_i)`. Hence
+//! `A = diag(m I₃, I_w) + Σ J_Biᵀ M_i J_Bi` and
+//! `b = (−m g, ω × I_w ω) + Σ J_Biᵀ (M_i ω × (ω × R B_i) + c_i − Q_g,i)`.
+//! `A` is the Hessian of the kinetic energy w.r.t. the twist, hence symmetric positive
+//! definite for a platform with positive mass and inertia.
+
+use super::kinematics::{pose_derivative, unpack_state};
+use super::{
+    check_finite_slice, check_twist, GoughStewart, GsError, GsWorkspace, Pose, Twist, LEGS,
+    STATE_LEN,
+};
+use nalgebra::{Matrix3, Vector3, Vector6};
+
+/// Kinetic and potential energy, body by body (J). Potential: gravity, zero at z = 0.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Energies {
+    pub platform_kinetic: f64,
+    pub platform_potential: f64,
+    pub lower_kinetic: [f64; LEGS],
+    pub lower_potential: [f64; LEGS],
+    pub upper_kinetic: [f64; LEGS],
+    pub upper_potential: [f64; LEGS],
+}
+
+impl Energies {
+    pub fn kinetic(&self) -> f64 {
+        self.platform_kinetic
+            + self.lower_kinetic.iter().sum::<f64>()
+            + self.upper_kinetic.iter().sum::<f64>()
+    }
+    pub fn potential(&self) -> f64 {
+        self.platform_potential
+            + self.lower_potential.iter().sum::<f64>()
+            + self.upper_potential.iter().sum::<f64>()
+    }
+    pub fn total(&self) -> f64 {
+        self.kinetic() + self.potential()
+    }
+}
+
+fn skew(r: &Vector3<f64>) -> Matrix3<f64> {
+    r.cross_matrix()
+}
+
+impl GoughStewart {
+    /// Fills `ws.mass` = A(X) and `ws.bias` = b(X, τ) from the kinematics already in `ws`.
+    fn assemble(&self, ws: &mut GsWorkspace, twist: &Twist) {
+        let p = &self.params;
+        let (mb, lb, mh, lh) = (p.lower_mass, p.lower_com, p.upper_mass, p.upper_com);
+        let g = self.gravity;
+        let w = twist.w;
+        let inertia_world = ws.rot * self.platform_inertia * ws.rot.transpose();
+
+        // Platform Newton–Euler (centre of mass at the frame origin).
+        ws.mass.fill(0.0);
+        ws.bias.fill(0.0);
+        for k in 0..3 {
+            ws.mass[(k, k)] = p.platform_mass;
+        }
+        ws.mass
+            .fixed_view_mut::<3, 3>(3, 3)
+            .copy_from(&inertia_world);
+        let gyro = w.cross(&(inertia_world * w));
+        for k in 0..3 {
+            ws.bias[k] = -p.platform_mass * g[k];
+            ws.bias[k + 3] = gyro[k];
+        }
+
+        for leg in &ws.legs {
+            let (q, u, ud, qd, r) = (leg.q, leg.u, leg.ud, leg.qd, leg.r);
+            let arm_h = q - lh; // distance A → upper centre
+            let i_eq = self.leg_inertia_about_base + mh * arm_h * arm_h;
+            let uut = u * u.transpose();
+            let proj = Matrix3::identity() - uut;
+            // Effective mass of the leg at B_i (Kane, eqs. 21–26).
+            let m_leg = proj * (i_eq / (q * q)) + uut * mh;
+            // Coriolis and centripetal terms.
+            let c = ud * (2.0 * qd * (mh * arm_h / q - i_eq / (q * q)))
+                + u * (mh * lh * ud.norm_squared());
+            // Weights projected on the partial velocities, eq. (20).
+            let q_g = proj * g * ((mb * lb + mh * arm_h) / q) + u * (mh * u.dot(&g));
+            let a_centripetal = w.cross(&w.cross(&r));
+            let f_leg = m_leg * a_centripetal + c - q_g;
+
+            // J_Biᵀ M J_Bi with J_Bi = (I, −[r]×): Khalil's J_vᵀ (eq. 1).
+            let rx = skew(&r);
+            let m_rx = m_leg * rx;
+            let rx_m = rx * m_leg;
+            let mut blk = ws.mass.fixed_view_mut::<3, 3>(0, 0);
+            blk += m_leg;
+            let mut blk = ws.mass.fixed_view_mut::<3, 3>(0, 3);
+            blk -= m_rx;
+            let mut blk = ws.mass.fixed_view_mut::<3, 3>(3, 0);
+            blk += rx_m;
+            let mut blk = ws.mass.fixed_view_mut::<3, 3>(3, 3);
+            blk -= rx * m_rx;
+            let moment = r.cross(&f_leg);
+            for k in 0..3 {
+                ws.bias[k] += f_leg[k];
+                ws.bias[k + 3] += moment[k];
+            }
+        }
+        // Remove rounding asymmetry so that A is exactly symmetric.
+        for i in 0..6 {
+            for j in 0..i {
+                let s = 0.5 * (ws.mass[(i, j)] + ws.mass[(j, i)]);
+                ws.mass[(i, j)] = s;
+                ws.mass[(j, i)] = s;
+            }
+        }
+    }
+
+    /// Inverse kinematics then A(X) and b(X, τ) (read them with `ws.mass_matrix()`,
+    /// `ws.bias()`).
+    pub fn mass_matrix_and_bias(
+        &self,
+        ws: &mut GsWorkspace,
+        pose: &Pose,
+        twist: &Twist,
+    ) -> Result<(), GsError> {
+        self.inverse_kinematics(ws, pose, twist)?;
+        self.assemble(ws, twist);
+        Ok(())
+    }
+
+    /// Forward dynamics: `(v̇, ω̇)` from leg forces `f` (N, positive extends), solving
+    /// `A(X) τ̇ = J_invᵀ f − b` by Cholesky.
+    pub fn forward_dynamics(
+        &self,
+        ws: &mut GsWorkspace,
+        pose: &Pose,
+        twist: &Twist,
+        f: &[f64; LEGS],
+    ) -> Result<Twist, GsError> {
+        check_finite_slice(f, "f")?;
+        self.mass_matrix_and_bias(ws, pose, twist)?;
+        let rhs = ws.j_inv.tr_mul(&Vector6::from(*f)) - ws.bias;
+        let chol = ws.mass.cholesky().ok_or(GsError::SingularMassMatrix)?;
+        let acc = chol.solve(&rhs);
+        Ok(Twist::from_vector(&acc))
+    }
+
+    /// Inverse dynamics: leg forces `f` (N) that produce the twist rate `twist_dot`
+    /// (`(v̇, ω̇)`, world frame), solving `J_invᵀ f = A(X) τ̇ + b` by LU.
+    pub fn inverse_dynamics(
+        &self,
+        ws: &mut GsWorkspace,
+        pose: &Pose,
+        twist: &Twist,
+        twist_dot: &Twist,
+    ) -> Result<[f64; LEGS], GsError> {
+        check_twist(twist_dot, "twist_dot.v", "twist_dot.w")?;
+        self.mass_matrix_and_bias(ws, pose, twist)?;
+        let wrench = ws.mass * twist_dot.to_vector() + ws.bias;
+        self.forces_for_wrench(ws, &wrench)
+    }
+
+    /// Solves `J_invᵀ f = wrench` with the Jacobian in `ws`.
+    fn forces_for_wrench(
+        &self,
+        ws: &GsWorkspace,
+        wrench: &Vector6<f64>,
+    ) -> Result<[f64; LEGS], GsError> {
+        let f = ws
+            .j_inv
+            .transpose()
+            .lu()
+            .solve(wrench)
+            .ok_or(GsError::SingularJacobian)?;
+        if f.iter().any(|x| !x.is_finite()) {
+            return Err(GsError::SingularJacobian);
+        }
+        Ok([f[0], f[1], f[2], f[3], f[4], f[5]])
+    }
+
+    /// Static leg forces holding `pose` at rest: `J_invᵀ f = b(X, 0)`, the weight wrench
+    /// of platform and legs reduced to the platform.
+    pub fn static_forces(&self, ws: &mut GsWorkspace, pose: &Pose) -> Result<[f64; LEGS], GsError> {
+        let rest = Twist::zero();
+        self.mass_matrix_and_bias(ws, pose, &rest)?;
+        let wrench = ws.bias;
+        self.forces_for_wrench(ws, &wrench)
+    }
+
+    /// Flat-state ODE right-hand side, `x = [t(3), quat(4: w,x,y,z), v(3), ω(3)]`:
+    /// `ṫ = v`, `q̇uat = ½ (0, ω) ⊗ quat`, `(v̇, ω̇)` = forward dynamics with leg forces `f`.
+    /// The quaternion is normalised for the dynamics (see [`unpack_state`]).
+    pub fn derivatives(
+        &self,
+        ws: &mut GsWorkspace,
+        x: &[f64; STATE_LEN],
+        f: &[f64; LEGS],
+        dx: &mut [f64; STATE_LEN],
+    ) -> Result<(), GsError> {
+        let (pose, twist) = unpack_state(x)?;
+        let acc = self.forward_dynamics(ws, &pose, &twist, f)?;
+        pose_derivative(x, dx);
+        for k in 0..3 {
+            dx[7 + k] = acc.v[k];
+            dx[10 + k] = acc.w[k];
+        }
+        Ok(())
+    }
+
+    /// Actuator power `Σ f_i q̇_i` (W) at the kinematics in `ws`.
+    pub fn actuator_power(ws: &GsWorkspace, f: &[f64; LEGS]) -> f64 {
+        ws.legs.iter().zip(f).map(|(l, fi)| fi * l.qd).sum()
+    }
+
+    /// Kinetic and potential energy body by body (platform, each lower and upper leg body).
+    /// Runs inverse kinematics (same errors).
+    pub fn energies(
+        &self,
+        ws: &mut GsWorkspace,
+        pose: &Pose,
+        twist: &Twist,
+    ) -> Result<Energies, GsError> {
+        self.inverse_kinematics(ws, pose, twist)?;
+        let p = &self.params;
+        let g = self.gravity;
+        let inertia_world = ws.rot * self.platform_inertia * ws.rot.transpose();
+        let mut e = Energies {
+            platform_kinetic: 0.5 * p.platform_mass * twist.v.norm_squared()
+                + 0.5 * twist.w.dot(&(inertia_world * twist.w)),
+            platform_potential: -p.platform_mass * g.dot(&pose.position),
+            ..Energies::default()
+        };
+        for (i, leg) in ws.legs.iter().enumerate() {
+            let a = self.base_points[i];
+            let omega_leg = leg.u.cross(&leg.ud); // eq. (9)
+            let w2 = omega_leg.norm_squared();
+            // Lower body, eqs. (2), (6).
+            let s_b = a + leg.u * p.lower_com;
+            let v_b = leg.ud * p.lower_com;
+            e.lower_kinetic[i] =
+                0.5 * p.lower_mass * v_b.norm_squared() + 0.5 * p.lower_inertia * w2;
+            e.lower_potential[i] = -p.lower_mass * g.dot(&s_b);
+            // Upper body, eqs. (3), (7).
+            let arm = leg.q - p.upper_com;
+            let s_h = a + leg.u * arm;
+            let v_h = leg.u * leg.qd + leg.ud * arm;
+            e.upper_kinetic[i] =
+                0.5 * p.upper_mass * v_h.norm_squared() + 0.5 * p.upper_inertia * w2;
+            e.upper_potential[i] = -p.upper_mass * g.dot(&s_h);
+        }
+        Ok(e)
+    }
+}

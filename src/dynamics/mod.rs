@@ -1,0 +1,8 @@
+//! Robotics, knowing nothing of FMI: rigid bodies and frames, serial chains from DH tables,
+//! the parallel robots of seed 002, and the robots of the seeds built from them.
+
+pub mod arms;
+pub mod gough_stewart;
+pub mod quattro;
+pub mod rigid_body;
+pub mod serial_chain;

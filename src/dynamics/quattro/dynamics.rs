@@ -1,0 +1,293 @@
+//! Quattro dynamics (seed 002, eqs. 41–49) in the Cartesian coordinates of the nacelle.
+//!
+//! Bodies and how they are modelled:
+//! - arm i: rigid body turning about the fixed actuator axis `z_pi` (`ω_p = q̇ z_p`,
+//!   seed eq. 32), mass `m_p` at ℓ/2 (eq. 27), inertia `I_p` about its centre along
+//!   `z_p`, plus rotor armature; together the inertia `I_ax = I_p + m_p ℓ²/4 + J_rot`
+//!   about the actuator axis.
+//! - forearm i (the parallelogram): its two bars keep the direction `x_a` and are
+//!   offset by a constant vector along `z_p`, so they share one velocity field and act
+//!   as one slender body: mass `m_a` at `P + ℓ x_p + (L/2) x_a` (eq. 28) and
+//!   transverse inertia `I_a`, `Ī_a = I_a (I₃ − x_a x_aᵀ)`, with `ω_a = x_a × ẋ_a`
+//!   (eq. 32). The bars' spin about their own axis (free at the ball joints) carries
+//!   no inertia, so it is not a degree of freedom of the model.
+//! - nacelle: the seed's eqs. (29)–(30), (49) carry four nacelle bodies `S_ni`, two
+//!   translating (δ = 0) and two rotating parts offset by `δ (h/2) x_e`, δ = ∓1. For
+//!   equal rotating parts the cross terms in δ cancel pairwise and what remains is a
+//!   translating mass at `t_e` plus a rotating inertia about z; MODELS.md §4 gives that
+//!   lumped equivalent directly: `m_n + m_payload` at `t_e`, `I_n` about z.
+//!
+//! Assembly (Khalil's scheme, seed eq. 1, with Kane's partial velocities, eqs. 41–43,
+//! written as Jacobians of each body with respect to `Ẋ = (v, ω_z)`): each leg's body
+//! velocities are linear in Ẋ through `q̇ = J_i Ẋ` and `ẋ_a = K_ai Ẋ` (eqs. 38–40), so
+//! the legs' inertia and weight forces map onto the nacelle through the transposed
+//! Jacobians and the nacelle equation reads
+//!     `A(X) Ẍ + b(X, Ẋ) = Jᵀ (τ − τ_f(q̇))`,
+//!     `A = diag(M, M, M, I_n) + Σ_i [I_ax J_iᵀJ_i + m_a J_Saᵀ J_Sa + I_a K_aᵀ K_a]`,
+//!     `b = (0, 0, M g, 0) + Σ_i [J_iᵀ (I_ax q̈_i⁰ + m_p g (ℓ/2) y_p,z)
+//!          + m_a J_Saᵀ (S̈_a⁰ + g e_z) + I_a K_aᵀ ẍ_a⁰]`,
+//! where `⁰` marks the velocity-product part of an acceleration (its value at Ẍ = 0)
+//! and `Jᵀ τ = Σ_i J_iᵀ τ_i` is the actuators' generalized force (eq. 44, `T_p = γ z_p`).
+//! `A` is symmetric positive definite for every regular pose (M, I_n > 0), so forward
+//! dynamics needs no invertible J; inverse dynamics solves with Jᵀ and fails at a
+//! parallel singularity.
+
+use super::kinematics::{check_pose, check_twist, twist_vec, vec_twist, QuattroWorkspace};
+use super::{Pose, Quattro, QuattroError, Twist, EPSILON};
+use nalgebra::{Matrix4, Vector3, Vector4};
+
+/// Energies (J) body by body; potential energies relative to z = 0 (base plane).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Energies {
+    /// Arm i (with its rotor): `½ m_p |Ṡ_p|² + ½ (I_p + J_rot) q̇²`.
+    pub arm_kinetic: [f64; 4],
+    /// Forearm i: `½ m_a |Ṡ_a|² + ½ I_a |ẋ_a|²`.
+    pub forearm_kinetic: [f64; 4],
+    /// Nacelle + payload: `½ M |v|² + ½ I_n ω_z²`.
+    pub nacelle_kinetic: f64,
+    pub arm_potential: [f64; 4],
+    pub forearm_potential: [f64; 4],
+    pub nacelle_potential: f64,
+}
+
+impl Energies {
+    pub fn kinetic(&self) -> f64 {
+        self.arm_kinetic.iter().sum::<f64>()
+            + self.forearm_kinetic.iter().sum::<f64>()
+            + self.nacelle_kinetic
+    }
+    pub fn potential(&self) -> f64 {
+        self.arm_potential.iter().sum::<f64>()
+            + self.forearm_potential.iter().sum::<f64>()
+            + self.nacelle_potential
+    }
+    pub fn total(&self) -> f64 {
+        self.kinetic() + self.potential()
+    }
+}
+
+fn sign0(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+impl Quattro {
+    /// Fills the workspace with the kinematics at `(pose, twist)` and the dynamic
+    /// terms `A(X)`, `b(X, Ẋ)`, the gravity part of b and the friction torques.
+    pub fn dynamics_terms(
+        &self,
+        ws: &mut QuattroWorkspace,
+        pose: &Pose,
+        tw: &Twist,
+    ) -> Result<(), QuattroError> {
+        self.velocity_kinematics(ws, pose, tw)?;
+        let l = self.p.arm_length;
+        let big_l = self.p.forearm_length;
+        let hh = 0.5 * self.p.nacelle_h;
+        let g = self.p.g;
+        let m_p = self.p.arm_mass;
+        let m_a = self.p.forearm_mass;
+        let i_a = self.p.forearm_inertia;
+        let m = self.nacelle_total_mass;
+
+        let mut a = Matrix4::from_diagonal(&Vector4::new(m, m, m, self.p.nacelle_inertia));
+        let mut grav = Vector4::new(0.0, 0.0, m * g, 0.0);
+        let mut vel = Vector4::zeros();
+        let x_e = ws.x_e;
+        for i in 0..4 {
+            let leg = &ws.legs[i];
+            let j = leg.jac_row;
+            let ka = &leg.forearm_rate_jac;
+            let (x_p, y_p, x_a) = (leg.arm_dir, leg.arm_dir_dq, leg.forearm_dir);
+            let qd = leg.qd;
+            // Centripetal part of B̈_i: B̈ = v̇ − ε(h/2)(ω̇ y_e − ω_z² x_e).
+            let b_dd0 = EPSILON[i] * hh * tw.wz * tw.wz * x_e;
+            // Velocity-product part of q̈ from x_a·(ℓ ẍ_p + L ẍ_a) = x_a·B̈ with
+            // ẍ_p = q̈ y_p − q̇² x_p and x_a·ẍ_a = −|ẋ_a|² (second derivative of eq. 35).
+            let qdd0 = (x_a.dot(&b_dd0)
+                + l * qd * qd * x_p.dot(&x_a)
+                + big_l * leg.forearm_dir_rate.norm_squared())
+                / (l * leg.singularity_measure);
+            let xpdd0 = qdd0 * y_p - qd * qd * x_p;
+            let xadd0 = (b_dd0 - l * xpdd0) / big_l;
+            // Forearm centre S_a = P + ℓ x_p + (L/2) x_a (eq. 28): Jacobian and bias.
+            let j_sa = l * y_p * j.transpose() + 0.5 * big_l * ka;
+            let sadd0 = l * xpdd0 + 0.5 * big_l * xadd0;
+
+            let i_ax = self.arm_axis_inertia[i];
+            // Arm (eqs. 41, 44–45): rotation about z_p, mass centre at ℓ/2.
+            a += i_ax * j * j.transpose();
+            vel += i_ax * qdd0 * j;
+            grav += (m_p * g * 0.5 * l * y_p.z) * j;
+            // Forearm (eqs. 42, 46–47): translation of S_a and rotation x_a × ẋ_a.
+            a += m_a * j_sa.transpose() * j_sa + i_a * ka.transpose() * ka;
+            vel += m_a * j_sa.transpose() * sadd0 + i_a * ka.transpose() * xadd0;
+            grav += (m_a * g) * j_sa.transpose() * Vector3::z();
+        }
+        ws.mass = a;
+        ws.gravity = grav;
+        ws.bias = vel + grav;
+        for i in 0..4 {
+            let qd = ws.legs[i].qd;
+            ws.friction[i] = self.p.viscous[i] * qd + self.p.coulomb[i] * sign0(qd);
+        }
+        Ok(())
+    }
+
+    /// Cartesian mass matrix A(X) (kinetic energy `T = ½ Ẋᵀ A Ẋ`).
+    pub fn mass_matrix(
+        &self,
+        ws: &mut QuattroWorkspace,
+        pose: &Pose,
+    ) -> Result<Matrix4<f64>, QuattroError> {
+        self.dynamics_terms(ws, pose, &Twist::ZERO)?;
+        Ok(ws.mass)
+    }
+
+    /// Inverse dynamics: actuator torques τ (N·m) that produce the twist derivative
+    /// `accel = (v̇, ω̇_z)` at `(pose, twist)`: `τ = J⁻ᵀ (A Ẍ + b) + τ_f`.
+    pub fn inverse_dynamics(
+        &self,
+        ws: &mut QuattroWorkspace,
+        pose: &Pose,
+        tw: &Twist,
+        accel: &Twist,
+    ) -> Result<[f64; 4], QuattroError> {
+        check_twist(accel, "twist derivative")?;
+        self.dynamics_terms(ws, pose, tw)?;
+        let wrench = ws.mass * twist_vec(accel) + ws.bias;
+        self.actuator_torques_for(ws, &wrench)
+    }
+
+    /// τ with `Jᵀ (τ − τ_f) = wrench`, using the workspace's current terms.
+    pub(super) fn actuator_torques_for(
+        &self,
+        ws: &QuattroWorkspace,
+        wrench: &Vector4<f64>,
+    ) -> Result<[f64; 4], QuattroError> {
+        self.check_parallel(ws)?;
+        let t = ws
+            .jac
+            .transpose()
+            .lu()
+            .solve(wrench)
+            .ok_or(QuattroError::ParallelSingularity {
+                measure: ws.parallel_measure,
+                tol: self.p.parallel_singularity_tol,
+            })?;
+        let tau = t + ws.friction;
+        Ok([tau[0], tau[1], tau[2], tau[3]])
+    }
+
+    /// Forward dynamics: twist derivative `(v̇, ω̇_z)` under actuator torques τ (N·m):
+    /// `Ẍ = A⁻¹ (Jᵀ (τ − τ_f) − b)` (Cholesky of the SPD A).
+    pub fn forward_dynamics(
+        &self,
+        ws: &mut QuattroWorkspace,
+        pose: &Pose,
+        tw: &Twist,
+        tau: &[f64; 4],
+    ) -> Result<Twist, QuattroError> {
+        for &t in tau {
+            super::check_finite(t, "tau")?;
+        }
+        self.dynamics_terms(ws, pose, tw)?;
+        let tau_net = Vector4::from_column_slice(tau) - ws.friction;
+        let rhs = ws.jac.transpose() * tau_net - ws.bias;
+        let chol = ws.mass.cholesky().ok_or(QuattroError::IllPosed {
+            what: "Cartesian mass matrix is not positive definite",
+        })?;
+        Ok(vec_twist(&chol.solve(&rhs)))
+    }
+
+    /// State derivative for `x = [t(3), θ, v(3), ω_z]`: `dx = [v, ω_z, v̇, ω̇_z]`.
+    pub fn derivatives(
+        &self,
+        ws: &mut QuattroWorkspace,
+        x: &[f64; 8],
+        tau: &[f64; 4],
+        dx: &mut [f64; 8],
+    ) -> Result<(), QuattroError> {
+        let (pose, tw) = state_to_pose_twist(x);
+        let acc = self.forward_dynamics(ws, &pose, &tw, tau)?;
+        dx[..3].copy_from_slice(tw.v.as_slice());
+        dx[3] = tw.wz;
+        dx[4..7].copy_from_slice(acc.v.as_slice());
+        dx[7] = acc.wz;
+        Ok(())
+    }
+
+    /// Energies body by body at `(pose, twist)`.
+    pub fn energies(
+        &self,
+        ws: &mut QuattroWorkspace,
+        pose: &Pose,
+        tw: &Twist,
+    ) -> Result<Energies, QuattroError> {
+        self.velocity_kinematics(ws, pose, tw)?;
+        let l = self.p.arm_length;
+        let big_l = self.p.forearm_length;
+        let g = self.p.g;
+        let mut e = Energies::default();
+        for i in 0..4 {
+            let leg = &ws.legs[i];
+            let s_p = self.pivot[i] + 0.5 * l * leg.arm_dir;
+            let s_a = self.pivot[i] + l * leg.arm_dir + 0.5 * big_l * leg.forearm_dir;
+            let v_p = 0.5 * l * leg.arm_dir_rate;
+            let v_a = l * leg.arm_dir_rate + 0.5 * big_l * leg.forearm_dir_rate;
+            e.arm_kinetic[i] = 0.5 * self.p.arm_mass * v_p.norm_squared()
+                + 0.5 * (self.p.arm_inertia + self.p.armature[i]) * leg.qd * leg.qd;
+            e.forearm_kinetic[i] = 0.5 * self.p.forearm_mass * v_a.norm_squared()
+                + 0.5 * self.p.forearm_inertia * leg.forearm_dir_rate.norm_squared();
+            e.arm_potential[i] = self.p.arm_mass * g * s_p.z;
+            e.forearm_potential[i] = self.p.forearm_mass * g * s_a.z;
+        }
+        e.nacelle_kinetic = 0.5 * self.nacelle_total_mass * tw.v.norm_squared()
+            + 0.5 * self.p.nacelle_inertia * tw.wz * tw.wz;
+        e.nacelle_potential = self.nacelle_total_mass * g * pose.t.z;
+        Ok(e)
+    }
+
+    /// Actuator torques that hold `pose` at rest: `Jᵀ τ = ∂V/∂X` (weight wrench).
+    pub fn static_torques(
+        &self,
+        ws: &mut QuattroWorkspace,
+        pose: &Pose,
+    ) -> Result<[f64; 4], QuattroError> {
+        check_pose(pose)?;
+        self.dynamics_terms(ws, pose, &Twist::ZERO)?;
+        let grav = ws.gravity;
+        self.actuator_torques_for(ws, &grav)
+    }
+
+    /// Mechanical power of the actuators `Σ τ_i q̇_i` (W) at the workspace's rates.
+    pub fn actuator_power(&self, ws: &QuattroWorkspace, tau: &[f64; 4]) -> f64 {
+        (0..4).map(|i| tau[i] * ws.legs[i].qd).sum()
+    }
+}
+
+/// Splits the flat state `[t(3), θ, v(3), ω_z]`.
+pub fn state_to_pose_twist(x: &[f64; 8]) -> (Pose, Twist) {
+    (
+        Pose {
+            t: Vector3::new(x[0], x[1], x[2]),
+            theta: x[3],
+        },
+        Twist {
+            v: Vector3::new(x[4], x[5], x[6]),
+            wz: x[7],
+        },
+    )
+}
+
+/// Builds the flat state `[t(3), θ, v(3), ω_z]`.
+pub fn pose_twist_to_state(pose: &Pose, tw: &Twist) -> [f64; 8] {
+    [
+        pose.t.x, pose.t.y, pose.t.z, pose.theta, tw.v.x, tw.v.y, tw.v.z, tw.wz,
+    ]
+}

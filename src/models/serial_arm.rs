@@ -1,0 +1,362 @@
+//! Every serial arm FMU: joint torques in, joint states, end-effector pose and twist,
+//! manipulability and energies out. What differs between arms (how the chain is built from
+//! which parameters) is an [`ArmKind`]; everything else is written once here.
+//!
+//! State: `[q(N), qd(N), E_dissipated, W_input]`. The two energy integrals make the energy
+//! balance `T + V + E_dissipated − W_input = const` observable from outside the FMU.
+
+use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters};
+use crate::cosim::{Model, Sketch};
+use crate::dynamics::serial_chain::{ChainData, JointDrive, SerialChain};
+use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, UnitQuaternion};
+use std::marker::PhantomData;
+
+/// What makes one serial arm different from another: its own parameters and how they
+/// build the chain.
+pub trait ArmKind<const N: usize>: Send + Sync + Sized + 'static {
+    type Handles: Send + Sync + 'static;
+    fn declare(b: &mut InterfaceBuilder) -> Self::Handles;
+    fn chain(
+        h: &Self::Handles,
+        p: &Parameters,
+        drives: [JointDrive; N],
+    ) -> Result<SerialChain<N>, String>;
+}
+
+/// Handles of every variable of a serial arm FMU.
+pub struct ArmLayout<H, const N: usize> {
+    pub arm: H,
+    viscous: [ParamRef; N],
+    coulomb: [ParamRef; N],
+    armature: [ParamRef; N],
+    q0: [ParamRef; N],
+    qd0: [ParamRef; N],
+    tau: [InputRef; N],
+    q: [OutputRef; N],
+    qd: [OutputRef; N],
+    qdd: [OutputRef; N],
+    ee_p: [OutputRef; 3],
+    ee_quat: [OutputRef; 4],
+    ee_r: [OutputRef; 9],
+    ee_rpy: [OutputRef; 3],
+    ee_v: [OutputRef; 3],
+    ee_w: [OutputRef; 3],
+    manipulability: OutputRef,
+    kinetic: OutputRef,
+    potential: OutputRef,
+    dissipated: OutputRef,
+    input_work: OutputRef,
+    power: OutputRef,
+}
+
+/// The serial-arm model: chain (immutable), workspace, initial state.
+pub struct SerialArm<A: ArmKind<N>, const N: usize> {
+    chain: SerialChain<N>,
+    data: ChainData<N>,
+    l: &'static ArmLayout<A::Handles, N>,
+    q0: SVector<f64, N>,
+    qd0: SVector<f64, N>,
+    _arm: PhantomData<A>,
+}
+
+/// Determinant by Gaussian elimination with partial pivoting (nalgebra's needs bounds a
+/// const-generic N cannot name).
+fn determinant<const N: usize>(mut m: SMatrix<f64, N, N>) -> f64 {
+    let mut det = 1.0;
+    for c in 0..N {
+        let p = (c..N)
+            .max_by(|&a, &b| m[(a, c)].abs().total_cmp(&m[(b, c)].abs()))
+            .unwrap_or(c);
+        if m[(p, c)] == 0.0 {
+            return 0.0;
+        }
+        if p != c {
+            m.swap_rows(p, c);
+            det = -det;
+        }
+        det *= m[(c, c)];
+        for r in c + 1..N {
+            let f = m[(r, c)] / m[(c, c)];
+            for k in c..N {
+                m[(r, k)] -= f * m[(c, k)];
+            }
+        }
+    }
+    det
+}
+
+fn split<const N: usize>(x: &[f64]) -> (SVector<f64, N>, SVector<f64, N>) {
+    (
+        SVector::from_fn(|i, _| x[i]),
+        SVector::from_fn(|i, _| x[N + i]),
+    )
+}
+
+impl<A: ArmKind<N>, const N: usize> SerialArm<A, N> {
+    fn torques(&self, u: &[f64]) -> SVector<f64, N> {
+        SVector::from_fn(|i, _| u[self.l.tau[i].0])
+    }
+
+    /// Inverse dynamics at the current chain parameters (for controllers and tests).
+    pub fn chain(&self) -> &SerialChain<N> {
+        &self.chain
+    }
+}
+
+impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
+    type Config = ();
+    type Layout = ArmLayout<A::Handles, N>;
+
+    fn declare(_: &(), b: &mut InterfaceBuilder) -> Self::Layout {
+        let arm = A::declare(b);
+        let joint = |b: &mut InterfaceBuilder, field: &str, unit: &'static str, what: &str| {
+            let refs: [ParamRef; N] = std::array::from_fn(|i| {
+                b.real(format!("joint[{}].{field}", i + 1), format!("{what} of joint {}", i + 1))
+                    .unit(unit)
+                    .start(0.0)
+                    .min(0.0)
+                    .parameter()
+            });
+            refs
+        };
+        let viscous = joint(b, "viscous", "N.m.s/rad", "viscous friction coefficient");
+        let coulomb = joint(b, "coulomb", "N.m", "Coulomb friction torque (tanh-regularised)");
+        let armature = joint(b, "armature", "kg.m2", "rotor inertia reflected to the joint");
+        let q0 = std::array::from_fn(|i| {
+            b.real(format!("q0[{}]", i + 1), format!("initial angle of joint {}", i + 1))
+                .angle()
+                .start(0.0)
+                .parameter()
+        });
+        let qd0 = std::array::from_fn(|i| {
+            b.real(format!("qd0[{}]", i + 1), format!("initial rate of joint {}", i + 1))
+                .unit("rad/s")
+                .display("deg/s")
+                .start(0.0)
+                .parameter()
+        });
+        let tau: [InputRef; N] = std::array::from_fn(|i| {
+            b.real(format!("tau[{}]", i + 1), format!("motor torque at joint {}", i + 1))
+                .unit("N.m")
+                .input()
+        });
+        let q = std::array::from_fn(|i| {
+            b.real(format!("q[{}]", i + 1), format!("angle of joint {}", i + 1))
+                .angle()
+                .output()
+        });
+        let qd = std::array::from_fn(|i| {
+            b.real(format!("qd[{}]", i + 1), format!("rate of joint {}", i + 1))
+                .unit("rad/s")
+                .display("deg/s")
+                .output()
+        });
+        let qdd = std::array::from_fn(|i| {
+            b.real(format!("qdd[{}]", i + 1), format!("acceleration of joint {}", i + 1))
+                .unit("rad/s2")
+                .display("deg/s2")
+                .output_fed_by(&tau)
+        });
+        let xyz = ["x", "y", "z"];
+        let ee_p = std::array::from_fn(|i| {
+            b.real(format!("ee.p[{}]", i + 1), format!("end-effector position {} (world)", xyz[i]))
+                .unit("m")
+                .output()
+        });
+        let wxyz = ["w", "x", "y", "z"];
+        let ee_quat = std::array::from_fn(|i| {
+            b.real(
+                format!("ee.quat[{}]", i + 1),
+                format!("end-effector orientation quaternion {} (w >= 0)", wxyz[i]),
+            )
+            .unit("1")
+            .output()
+        });
+        let ee_r = std::array::from_fn(|k| {
+            let (r, c) = (k / 3 + 1, k % 3 + 1);
+            b.real(
+                format!("ee.R[{r},{c}]"),
+                format!("end-effector rotation matrix, row {r} column {c} (world from tool)"),
+            )
+            .unit("1")
+            .output()
+        });
+        let rpy = ["roll (about x)", "pitch (about y)", "yaw (about z)"];
+        let ee_rpy = std::array::from_fn(|i| {
+            b.real(
+                format!("ee.rpy[{}]", i + 1),
+                format!("end-effector {}, R = Rz(yaw) Ry(pitch) Rx(roll)", rpy[i]),
+            )
+            .angle()
+            .output()
+        });
+        let ee_v = std::array::from_fn(|i| {
+            b.real(format!("ee.v[{}]", i + 1), format!("end-effector linear velocity {} (world)", xyz[i]))
+                .unit("m/s")
+                .output()
+        });
+        let ee_w = std::array::from_fn(|i| {
+            b.real(format!("ee.w[{}]", i + 1), format!("end-effector angular velocity {} (world)", xyz[i]))
+                .unit("rad/s")
+                .output()
+        });
+        let manipulability = b
+            .real(
+                "manipulability",
+                "Yoshikawa measure sqrt(det(J^T J)) of the geometric Jacobian: 0 at a singularity",
+            )
+            .output();
+        let kinetic = b
+            .real("energy.kinetic", "kinetic energy, rotors included")
+            .unit("J")
+            .output();
+        let potential = b
+            .real("energy.potential", "gravitational potential energy")
+            .unit("J")
+            .output();
+        let dissipated = b
+            .real("energy.dissipated", "energy dissipated by joint friction since the start")
+            .unit("J")
+            .output();
+        let input_work = b
+            .real("energy.input", "work done by the joint torques since the start")
+            .unit("J")
+            .output();
+        let power = b
+            .real("power.input", "power of the joint torques, sum tau_i qd_i")
+            .unit("W")
+            .output_fed_by(&tau);
+        ArmLayout {
+            arm,
+            viscous,
+            coulomb,
+            armature,
+            q0,
+            qd0,
+            tau,
+            q,
+            qd,
+            qdd,
+            ee_p,
+            ee_quat,
+            ee_r,
+            ee_rpy,
+            ee_v,
+            ee_w,
+            manipulability,
+            kinetic,
+            potential,
+            dissipated,
+            input_work,
+            power,
+        }
+    }
+
+    fn build(_: &'static (), l: &'static Self::Layout, p: &Parameters) -> Result<Self, String> {
+        let drives = std::array::from_fn(|i| JointDrive {
+            viscous: p.real(l.viscous[i]),
+            coulomb: p.real(l.coulomb[i]),
+            armature: p.real(l.armature[i]),
+        });
+        let chain = A::chain(&l.arm, p, drives)?;
+        Ok(SerialArm {
+            chain,
+            data: ChainData::new(),
+            l,
+            q0: SVector::from_fn(|i, _| p.real(l.q0[i])),
+            qd0: SVector::from_fn(|i, _| p.real(l.qd0[i])),
+            _arm: PhantomData,
+        })
+    }
+
+    fn state_len(&self) -> usize {
+        2 * N + 2
+    }
+
+    fn initial_state(&mut self, x: &mut [f64]) -> Result<(), String> {
+        x[..N].copy_from_slice(self.q0.as_slice());
+        x[N..2 * N].copy_from_slice(self.qd0.as_slice());
+        x[2 * N] = 0.0;
+        x[2 * N + 1] = 0.0;
+        Ok(())
+    }
+
+    #[inline]
+    fn derivatives(&mut self, _t: f64, x: &[f64], u: &[f64], dx: &mut [f64]) -> Result<(), String> {
+        let (q, qd) = split::<N>(x);
+        let tau = self.torques(u);
+        let qdd = self
+            .chain
+            .aba(&q, &qd, &tau, &mut self.data)
+            .map_err(|e| e.to_string())?;
+        dx[..N].copy_from_slice(qd.as_slice());
+        dx[N..2 * N].copy_from_slice(qdd.as_slice());
+        dx[2 * N] = self.chain.friction_torques(&qd).dot(&qd);
+        dx[2 * N + 1] = tau.dot(&qd);
+        Ok(())
+    }
+
+    fn outputs(&mut self, _t: f64, x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
+        let l = self.l;
+        let (q, qd) = split::<N>(x);
+        let tau = self.torques(u);
+        let qdd = self
+            .chain
+            .aba(&q, &qd, &tau, &mut self.data)
+            .map_err(|e| e.to_string())?;
+        let jac: SMatrix<f64, 6, N> = self.chain.jacobian(&q, &mut self.data);
+        let tool = *self.data.tool();
+        let (v, w) = self.chain.tool_twist(&q, &qd, &mut self.data);
+        for i in 0..N {
+            y[l.q[i].0] = q[i];
+            y[l.qd[i].0] = qd[i];
+            y[l.qdd[i].0] = qdd[i];
+        }
+        let rot: Matrix3<f64> = tool.rot;
+        for i in 0..3 {
+            y[l.ee_p[i].0] = tool.pos[i];
+            y[l.ee_v[i].0] = v[i];
+            y[l.ee_w[i].0] = w[i];
+            for c in 0..3 {
+                y[l.ee_r[3 * i + c].0] = rot[(i, c)];
+            }
+        }
+        let r3 = Rotation3::from_matrix_unchecked(rot);
+        let mut quat = UnitQuaternion::from_rotation_matrix(&r3);
+        if quat.w < 0.0 {
+            quat = UnitQuaternion::new_unchecked(-quat.into_inner());
+        }
+        let qc = quat.into_inner();
+        for (k, val) in [qc.w, qc.i, qc.j, qc.k].into_iter().enumerate() {
+            y[l.ee_quat[k].0] = val;
+        }
+        let (roll, pitch, yaw) = r3.euler_angles();
+        y[l.ee_rpy[0].0] = roll;
+        y[l.ee_rpy[1].0] = pitch;
+        y[l.ee_rpy[2].0] = yaw;
+        let jtj = jac.transpose() * jac;
+        y[l.manipulability.0] = determinant(jtj).max(0.0).sqrt();
+        y[l.kinetic.0] = self.chain.kinetic_energy(&q, &qd, &mut self.data);
+        y[l.potential.0] = self.chain.potential_energy(&q, &mut self.data);
+        y[l.dissipated.0] = x[2 * N];
+        y[l.input_work.0] = x[2 * N + 1];
+        y[l.power.0] = tau.dot(&qd);
+        Ok(())
+    }
+
+    fn sketch(&mut self, x: &[f64]) -> Sketch {
+        let (q, _) = split::<N>(x);
+        self.chain.forward_kinematics(&q, &mut self.data);
+        let mut line = vec![[0.0; 3]];
+        for i in 1..=N {
+            if let Some(f) = self.data.frame(i) {
+                line.push(f.pos.into());
+            }
+        }
+        line.push(self.data.tool().pos.into());
+        Sketch {
+            dots: line[1..].to_vec(),
+            polylines: vec![line],
+        }
+    }
+}
