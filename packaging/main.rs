@@ -30,6 +30,9 @@ enum Cmd {
         /// Only these model identifiers (default: all).
         #[arg(long)]
         only: Vec<String>,
+        /// Cargo profile of the library (`release` ships; `fmu-dev` builds faster).
+        #[arg(long, default_value = "release")]
+        profile: String,
     },
     /// Write modelDescription/<Id>.xml from the Rust interfaces (keeps files whose content is
     /// unchanged, dates the changed ones now).
@@ -38,17 +41,18 @@ enum Cmd {
     List,
 }
 
-fn build_library() -> Result<PathBuf, String> {
+fn build_library(profile: &str) -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let status = Command::new(cargo)
-        .args(["build", "--release", "--lib"])
+        .args(["build", "--profile", profile, "--lib"])
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
-        return Err("cargo build --release --lib failed".into());
+        return Err(format!("cargo build --profile {profile} --lib failed"));
     }
     let target = std::env::var("CARGO_TARGET_DIR").unwrap_or_else(|_| "target".into());
-    let lib = Path::new(&target).join("release").join("librobofmu.so");
+    let dir = if profile == "dev" { "debug" } else { profile };
+    let lib = Path::new(&target).join(dir).join("librobofmu.so");
     if !lib.exists() {
         return Err(format!("{} was not built", lib.display()));
     }
@@ -82,10 +86,15 @@ fn write_fmu(out: &Path, e: &robofmu::fmi2::catalog::FmuEntry, lib: &[u8]) -> Re
 fn run(cli: Cli) -> Result<(), String> {
     let catalog = robofmu::catalog();
     match cli.command {
-        Cmd::Build { out, lib, only } => {
+        Cmd::Build {
+            out,
+            lib,
+            only,
+            profile,
+        } => {
             let lib = match lib {
                 Some(l) => l,
-                None => build_library()?,
+                None => build_library(&profile)?,
             };
             let bytes = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
             std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;

@@ -309,10 +309,17 @@ fn inertia_to_parent(rot: &Matrix3<f64>, pos: &Vector3<f64>, i: &Inertia6) -> In
 /// coordinate axis touches two rows/columns only, a translation along one is a sparse
 /// cross product, so carrying a spatial inertia to the parent costs ~60 multiplications
 /// per step instead of ~290 for the general 3×3 congruence and shift.
+///
+/// Rotations by ±90° (the usual DH twists) are `QuarterX`/`QuarterZ` with `s` = ±1: pure
+/// index swaps and sign changes. An angle within 1e-15 rad of ±90° is taken as exact
+/// (cos(π/2) evaluates to 6e-17, not 0); the difference is below double precision of
+/// any result.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Step {
     RotX { s: f64, c: f64 },
     RotZ { s: f64, c: f64 },
+    QuarterX { s: f64 },
+    QuarterZ { s: f64 },
     TransX(f64),
     TransZ(f64),
 }
@@ -349,6 +356,52 @@ fn rot_mat<const I: usize, const J: usize>(m: &mut Matrix3<f64>, s: f64, c: f64)
         m[(k, I)] = c * mi - s * mj;
         m[(k, J)] = s * mi + c * mj;
     }
+}
+
+/// x ← Rᵀ x for a quarter turn (c = 0, s = ±1).
+#[inline(always)]
+fn quarter_vec_t<const I: usize, const J: usize>(x: &mut Vector3<f64>, s: f64) {
+    let (xi, xj) = (x[I], x[J]);
+    x[I] = s * xj;
+    x[J] = -s * xi;
+}
+
+/// x ← R x for a quarter turn.
+#[inline(always)]
+fn quarter_vec<const I: usize, const J: usize>(x: &mut Vector3<f64>, s: f64) {
+    let (xi, xj) = (x[I], x[J]);
+    x[I] = -s * xj;
+    x[J] = s * xi;
+}
+
+/// m ← R m Rᵀ for a quarter turn: rows I, J then columns I, J swap with signs.
+#[inline(always)]
+fn quarter_mat<const I: usize, const J: usize>(m: &mut Matrix3<f64>, s: f64) {
+    m.swap_rows(I, J);
+    for k in 0..3 {
+        m[(I, k)] *= -s;
+        m[(J, k)] *= s;
+    }
+    m.swap_columns(I, J);
+    for k in 0..3 {
+        m[(k, I)] *= -s;
+        m[(k, J)] *= s;
+    }
+}
+
+/// m ← R m Rᵀ for a symmetric m and a quarter turn: m_II ↔ m_JJ, m_IJ → −m_IJ,
+/// m_IK → −s m_JK, m_JK → s m_IK.
+#[inline(always)]
+fn quarter_sym<const I: usize, const J: usize, const K: usize>(m: &mut Matrix3<f64>, s: f64) {
+    let (aii, aij, ajj, aik, ajk) = (m[(I, I)], m[(I, J)], m[(J, J)], m[(I, K)], m[(J, K)]);
+    m[(I, I)] = ajj;
+    m[(J, J)] = aii;
+    m[(I, J)] = -aij;
+    m[(J, I)] = -aij;
+    m[(I, K)] = -s * ajk;
+    m[(K, I)] = -s * ajk;
+    m[(J, K)] = s * aik;
+    m[(K, J)] = s * aik;
 }
 
 /// m ← R m Rᵀ for a symmetric m, keeping it exactly symmetric (14 multiplications).
@@ -410,6 +463,14 @@ impl Step {
                 rot_vec_t::<0, 1>(w, s, c);
                 rot_vec_t::<0, 1>(v, s, c);
             }
+            Step::QuarterX { s } => {
+                quarter_vec_t::<1, 2>(w, s);
+                quarter_vec_t::<1, 2>(v, s);
+            }
+            Step::QuarterZ { s } => {
+                quarter_vec_t::<0, 1>(w, s);
+                quarter_vec_t::<0, 1>(v, s);
+            }
             // v + ω × t e_K: component I gets +t ω_J, J gets −t ω_I.
             Step::TransX(t) => {
                 v[1] += t * w[2];
@@ -433,6 +494,14 @@ impl Step {
             Step::RotZ { s, c } => {
                 rot_vec::<0, 1>(n, s, c);
                 rot_vec::<0, 1>(f, s, c);
+            }
+            Step::QuarterX { s } => {
+                quarter_vec::<1, 2>(n, s);
+                quarter_vec::<1, 2>(f, s);
+            }
+            Step::QuarterZ { s } => {
+                quarter_vec::<0, 1>(n, s);
+                quarter_vec::<0, 1>(f, s);
             }
             // n + t e_K × f: component I gets −t f_J, J gets +t f_I.
             Step::TransX(t) => {
@@ -460,6 +529,16 @@ impl Step {
                 rot_mat::<0, 1>(&mut ia.b, s, c);
                 rot_sym::<0, 1, 2>(&mut ia.c, s, c);
             }
+            Step::QuarterX { s } => {
+                quarter_sym::<1, 2, 0>(&mut ia.a, s);
+                quarter_mat::<1, 2>(&mut ia.b, s);
+                quarter_sym::<1, 2, 0>(&mut ia.c, s);
+            }
+            Step::QuarterZ { s } => {
+                quarter_sym::<0, 1, 2>(&mut ia.a, s);
+                quarter_mat::<0, 1>(&mut ia.b, s);
+                quarter_sym::<0, 1, 2>(&mut ia.c, s);
+            }
             Step::TransX(t) => shift_inertia::<1, 2>(ia, t),
             Step::TransZ(t) => shift_inertia::<0, 1>(ia, t),
         }
@@ -470,6 +549,8 @@ impl Step {
         match *self {
             Step::RotX { s, c } => Frame::rotation(rot_x(s.atan2(c))),
             Step::RotZ { s, c } => Frame::rotation(rot_z(s.atan2(c))),
+            Step::QuarterX { s } => Frame::rotation(rot_x(s * std::f64::consts::FRAC_PI_2)),
+            Step::QuarterZ { s } => Frame::rotation(rot_z(s * std::f64::consts::FRAC_PI_2)),
             Step::TransX(t) => Frame::translation(Vector3::new(t, 0.0, 0.0)),
             Step::TransZ(t) => Frame::translation(Vector3::new(0.0, 0.0, t)),
         }
@@ -492,8 +573,9 @@ impl JointSteps {
         let mut n_fixed = 0;
         for s in steps {
             let identity = match *s {
-                Step::RotX { s, .. } | Step::RotZ { s, .. } => s == 0.0,
+                Step::RotX { s, c } | Step::RotZ { s, c } => s == 0.0 && c > 0.0,
                 Step::TransX(t) | Step::TransZ(t) => t == 0.0,
+                Step::QuarterX { .. } | Step::QuarterZ { .. } => false,
             };
             if !identity {
                 fixed[n_fixed] = *s;
@@ -509,13 +591,22 @@ impl JointSteps {
 
     /// Steps of one DH row (the transform whose last factor is the joint motion).
     fn of_row(convention: DhConvention, joint: &DhJoint, previous: Option<&DhJoint>) -> Self {
-        let rot_x = |a: f64| {
+        // Angles within 1e-15 rad of a multiple of 90° are snapped to it.
+        let snapped = |a: f64| {
             let (s, c) = a.sin_cos();
-            Step::RotX { s, c }
+            match (s.abs() < 1e-15, c.abs() < 1e-15) {
+                (true, _) => (0.0, c.signum()),
+                (_, true) => (s.signum(), 0.0),
+                _ => (s, c),
+            }
         };
-        let rot_z = |a: f64| {
-            let (s, c) = a.sin_cos();
-            Step::RotZ { s, c }
+        let rot_x = |a: f64| match snapped(a) {
+            (s, c) if c == 0.0 => Step::QuarterX { s },
+            (s, c) => Step::RotX { s, c },
+        };
+        let rot_z = |a: f64| match snapped(a) {
+            (s, c) if c == 0.0 => Step::QuarterZ { s },
+            (s, c) => Step::RotZ { s, c },
         };
         let revolute = joint.kind == JointType::Revolute;
         match convention {
@@ -1048,7 +1139,7 @@ impl<const N: usize> SerialChain<N> {
         tau: &SVector<f64, N>,
         data: &mut ChainData<N>,
     ) -> Result<SVector<f64, N>, ChainError> {
-        // Pass 1 (outward): joint steps, velocities, c_i, rigid inertias and bias forces.
+        // Pass 1 (outward): joint steps, velocities and c_i.
         for i in 0..N {
             let steps = &self.steps[i];
             let kind = self.joints[i].kind;
@@ -1076,34 +1167,41 @@ impl<const N: usize> SerialChain<N> {
                     data.cv[i] = Vector3::new(w.y * s, -w.x * s, 0.0);
                 }
             }
-            let (n, f) = self.inertia[i].apply(&w, &v);
-            // p = v ×* I v.
-            data.fn_[i] = w.cross(&n) + v.cross(&f);
-            data.ff[i] = w.cross(&f);
-            data.inertia[i] = self.blocks[i];
             data.motion[i] = motion;
             data.w[i] = w;
             data.v[i] = v;
         }
-        // Pass 2 (inward): articulated inertias I^A and bias forces p^A.
+        // Pass 2 (inward): articulated inertia I^A_i = I_i + (carried child part) and bias
+        // force p^A_i = v_i ×* I_i v_i + (carried child part). A serial chain passes one
+        // contribution to one parent, so it is carried in locals, not stored per body.
+        let mut carry = Inertia6::ZERO;
+        let mut carry_n = Vector3::zeros();
+        let mut carry_f = Vector3::zeros();
         for i in (0..N).rev() {
-            let ia = data.inertia[i];
-            let (pn, pf) = (data.fn_[i], data.ff[i]);
+            let body = &self.inertia[i];
+            let blocks = &self.blocks[i];
+            let (w, v) = (&data.w[i], &data.v[i]);
+            let (n, f) = body.apply(w, v);
+            let pn = w.cross(&n) + v.cross(&f) + carry_n;
+            let pf = w.cross(&f) + carry_f;
+            let a = blocks.a + carry.a;
+            let b = blocks.b + carry.b;
+            let c = blocks.c + carry.c;
             let drive = &self.drives[i];
             let (uw, uv, d, scale, u): (Vector3<f64>, Vector3<f64>, f64, f64, f64) =
                 match self.joints[i].kind {
                     JointType::Revolute => (
-                        ia.a.column(2).into_owned(),
-                        ia.b.row(2).transpose(),
-                        ia.a[(2, 2)] + drive.armature,
-                        ia.a.trace() + drive.armature,
+                        a.column(2).into_owned(),
+                        b.row(2).transpose(),
+                        a[(2, 2)] + drive.armature,
+                        a.trace() + drive.armature,
                         tau[i] - drive.friction(qd[i], self.friction_velocity) - pn.z,
                     ),
                     JointType::Prismatic => (
-                        ia.b.column(2).into_owned(),
-                        ia.c.column(2).into_owned(),
-                        ia.c[(2, 2)] + drive.armature,
-                        ia.c.trace() + drive.armature,
+                        b.column(2).into_owned(),
+                        c.column(2).into_owned(),
+                        c[(2, 2)] + drive.armature,
+                        c.trace() + drive.armature,
                         tau[i] - drive.friction(qd[i], self.friction_velocity) - pf.z,
                     ),
                 };
@@ -1121,29 +1219,23 @@ impl<const N: usize> SerialChain<N> {
             if i > 0 {
                 // I^a = I^A − U Uᵀ / D,  p^a = p^A + I^a c + U u / D.
                 let (sw, sv) = (uw * d_inv, uv * d_inv);
-                let mut ip = Inertia6 {
-                    a: ia.a - uw * sw.transpose(),
-                    b: ia.b - uw * sv.transpose(),
-                    c: ia.c - uv * sv.transpose(),
+                carry = Inertia6 {
+                    a: a - uw * sw.transpose(),
+                    b: b - uw * sv.transpose(),
+                    c: c - uv * sv.transpose(),
                 };
                 let (cw, cv) = (&data.cw[i], &data.cv[i]);
-                let mut pan = pn + ip.a * cw + ip.b * cv + sw * u;
-                let mut paf = pf + ip.b.tr_mul(cw) + ip.c * cv + sv * u;
+                carry_n = pn + carry.a * cw + carry.b * cv + sw * u;
+                carry_f = pf + carry.b.tr_mul(cw) + carry.c * cv + sv * u;
                 // Carry to the parent: joint motion first, then the fixed steps backwards.
                 let motion = &data.motion[i];
-                motion.inertia_to_parent(&mut ip);
-                motion.force_to_parent(&mut pan, &mut paf);
+                motion.inertia_to_parent(&mut carry);
+                motion.force_to_parent(&mut carry_n, &mut carry_f);
                 let steps = &self.steps[i];
                 for step in steps.fixed[..steps.n_fixed].iter().rev() {
-                    step.inertia_to_parent(&mut ip);
-                    step.force_to_parent(&mut pan, &mut paf);
+                    step.inertia_to_parent(&mut carry);
+                    step.force_to_parent(&mut carry_n, &mut carry_f);
                 }
-                let parent = &mut data.inertia[i - 1];
-                parent.a += ip.a;
-                parent.b += ip.b;
-                parent.c += ip.c;
-                data.fn_[i - 1] += pan;
-                data.ff[i - 1] += paf;
             }
         }
         // Pass 3 (outward): accelerations, gravity as base acceleration −g.

@@ -893,3 +893,33 @@ fn rejects_bad_inputs_without_panicking() {
         .derivatives(&mut ws, &x[..5], &[0.0, 0.0], 0.0, 0.0, &mut dx)
         .is_err());
 }
+
+#[test]
+fn evaluation_time_per_derivative_call() {
+    for (name, params) in [
+        ("MobileFlex2", MobileManipulatorParams::mobile_flex2()),
+        ("MobileFlex3", MobileManipulatorParams::mobile_flex3()),
+    ] {
+        let model = MobileManipulator::new(params).unwrap();
+        let mut ws = model.workspace();
+        let l = model.layout();
+        let mut rng = Lcg(5);
+        let x: Vec<f64> = (0..l.len).map(|_| 0.1 * rng.next()).collect();
+        let mut dx = vec![0.0; l.len];
+        let tau = vec![0.1; l.links];
+        let reps = 20_000;
+        let start = std::time::Instant::now();
+        for _ in 0..reps {
+            model
+                .derivatives(&mut ws, &x, &tau, 0.1, 0.2, &mut dx)
+                .unwrap();
+        }
+        let us = start.elapsed().as_secs_f64() * 1e6 / reps as f64;
+        eprintln!(
+            "{name}: {} states, {} quasi-velocities, {us:.2} µs per derivatives() call",
+            l.len, l.quasi
+        );
+        // Generous bound (shared 2-core machine, debug-free release build).
+        assert!(us < 2000.0);
+    }
+}

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The main job: build every FMU into dist/ and run a demo co-simulation (RRRArm in fmpy under
+# a torque profile), writing out/demo_rrr_arm.png.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash packaging/setup-env.sh
+cargo run --release --bin packaging -- build --out dist
+.venv/bin/python packaging/demo.py --out out

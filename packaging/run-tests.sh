@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Every test: formatting and lints, the Rust unit and integration tests (dynamics oracles,
+# the C ABI loaded as an importer would), then the Python tests with fmpy and the other
+# masters on the FMUs freshly built into dist/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash packaging/setup-env.sh
+export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}"
+cargo fmt --check
+cargo clippy --release --all-targets -- -D warnings
+cargo run --release --bin packaging -- build --out dist
+ROBOFMU_LIB="$PWD/target/release/librobofmu.so" cargo test --release
+.venv/bin/python -m pytest -q tests/python

@@ -1,0 +1,61 @@
+"""Shared fixtures for the Python tests: where the FMUs are, and a thin low-level driver."""
+import os
+import pathlib
+
+import fmpy
+import pytest
+from fmpy.fmi2 import FMU2Slave
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+DIST = pathlib.Path(os.environ.get("ROBOFMU_DIST", ROOT / "dist"))
+
+
+def fmu_path(model_identifier):
+    p = DIST / f"{model_identifier}.fmu"
+    if not p.exists():
+        pytest.fail(f"{p} is missing: run `cargo run --release --bin packaging -- build`")
+    return str(p)
+
+
+class Slave:
+    """An FMU instance driven step by step, with variables addressed by name."""
+
+    def __init__(self, model_identifier, instance_name="inst", logs=None):
+        self.path = fmu_path(model_identifier)
+        self.md = fmpy.read_model_description(self.path)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.unzipped = fmpy.extract(self.path)
+        self.logs = logs if logs is not None else []
+
+        def logger(env, name, status, category, message):
+            self.logs.append((status, category.decode(), message.decode()))
+
+        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipped,
+                             modelIdentifier=self.md.coSimulation.modelIdentifier,
+                             instanceName=instance_name)
+        self.fmu.instantiate(loggingOn=False, callbacks=None)
+        self._logger = logger
+
+    def init(self, params=None, tolerance=1e-8, start=0.0):
+        self.fmu.setupExperiment(tolerance=tolerance, startTime=start)
+        self.fmu.enterInitializationMode()
+        if params:
+            self.set(params)
+        self.fmu.exitInitializationMode()
+        self.t = start
+        return self
+
+    def set(self, values):
+        names = list(values)
+        self.fmu.setReal([self.vr[n] for n in names], [float(values[n]) for n in names])
+
+    def get(self, names):
+        return self.fmu.getReal([self.vr[n] for n in names])
+
+    def step(self, h):
+        self.fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
+        self.t += h
+
+    def free(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
