@@ -37,6 +37,8 @@
 // Numeric kernels index several parallel arrays with the same mode index.
 #![allow(clippy::needless_range_loop)]
 
+pub use super::gibbs_appell::Workspace;
+use super::gibbs_appell::{Kernel, KernelLink};
 pub use super::link_modes::ModeCounts;
 use super::link_modes::{link_modes, LinkMode};
 use super::mode_integrals::{LinkIntegralInput, LinkIntegrals};
@@ -227,51 +229,6 @@ pub struct StateLayout {
     pub len: usize,
 }
 
-/// Scratch of one link.
-#[derive(Clone, Debug)]
-struct LinkWork {
-    // Configuration (Θ only).
-    e_tip: Vec<Vector3<f64>>, // Jac·θ_f(L): ∂(tip-frame ang. vel.)/∂δ̇_f in frame i
-    theta_tip: Vector3<f64>,
-    jac: Matrix3<f64>,
-    r_next: Matrix3<f64>, // frame i+1 (or the tip frame for the last link) in frame i
-    p: Vector3<f64>,      // O_{i+1} − O_i in frame i
-    s: Vector3<f64>,      // ∫μρ
-    b9: Matrix3<f64>,     // ∫μ ρ̃ᵀρ̃ + J0
-    alpha: Vec<Vector3<f64>>,
-    beta: Vec<Matrix3<f64>>,
-    // Velocity stage.
-    omega: Vector3<f64>,
-    // Backward accumulators: force Φ and moment χ (about O_i) of links i..n, frame i.
-    phi: Vector3<f64>,
-    chi: Vector3<f64>,
-    // Per-mode generalised inertial force of the link's own field.
-    q: Vec<f64>,
-    // Forward kinematics (absolute, paper frame) for outputs.
-    r_abs: Matrix3<f64>,
-    o_abs: Vector3<f64>,
-}
-
-/// Mutable scratch of one evaluation; build it with [`MobileManipulator::workspace`].
-#[derive(Clone, Debug)]
-pub struct Workspace {
-    links: Vec<LinkWork>,
-    r01: Matrix3<f64>,
-    inertia: DMatrix<f64>,
-    factor: DMatrix<f64>,
-    bias: DVector<f64>,
-    column: DVector<f64>,
-    unit: DVector<f64>,
-    rhs: DVector<f64>,
-}
-
-impl Workspace {
-    /// The inertia matrix I(Θ) of the last evaluation that built it.
-    pub fn inertia(&self) -> &DMatrix<f64> {
-        &self.inertia
-    }
-}
-
 /// End-effector pose in the world frame (z up).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pose {
@@ -285,6 +242,7 @@ pub struct MobileManipulator {
     params: MobileManipulatorParams,
     links: Vec<LinkModel>,
     layout: StateLayout,
+    kernel: Kernel<f64>,
 }
 
 const X: Vector3<f64> = Vector3::new(1.0, 0.0, 0.0);
@@ -301,11 +259,6 @@ fn rot_y(a: f64) -> Matrix3<f64> {
     Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
 }
 
-fn rot_z(a: f64) -> Matrix3<f64> {
-    let (s, c) = a.sin_cos();
-    Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
-}
-
 /// Paper frame → z-up world frame.
 pub fn paper_to_world() -> Matrix3<f64> {
     Matrix3::new(1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0)
@@ -318,35 +271,6 @@ pub fn joint_twist(k: usize) -> f64 {
         2 => FRAC_PI_2,
         _ => 0.0,
     }
-}
-
-/// E′ of eq. (65) and the rate matrix Jac (ω_E = Jac θ̇, frame i) of the ZYX angles.
-fn tip_rotation(th: &Vector3<f64>) -> (Matrix3<f64>, Matrix3<f64>) {
-    let (sx, cx) = th.x.sin_cos();
-    let (sy, cy) = th.y.sin_cos();
-    let (sz, cz) = th.z.sin_cos();
-    let e = Matrix3::new(
-        cz * cy,
-        cz * sy * sx - sz * cx,
-        cz * sy * cx + sz * sx,
-        sz * cy,
-        sz * sy * sx + cz * cx,
-        sz * sy * cx - cz * sx,
-        -sy,
-        cy * sx,
-        cy * cx,
-    );
-    // Columns: Rz Ry e_x, Rz e_y, e_z.
-    let jac = Matrix3::new(cz * cy, -sz, 0.0, sz * cy, cz, 0.0, -sy, 0.0, 1.0);
-    (e, jac)
-}
-
-/// d(Jac)/dt · θ̇ for the ZYX rate matrix.
-fn tip_rate_derivative(jac: &Matrix3<f64>, thd: &Vector3<f64>) -> Vector3<f64> {
-    let cx = jac.column(0).into_owned();
-    let cy = jac.column(1).into_owned();
-    let w_zy = Z * thd.z + cy * thd.y;
-    w_zy.cross(&cx) * thd.x + Z.cross(&cy) * (thd.y * thd.z)
 }
 
 fn check_finite(name: &str, v: &[f64]) -> Result<(), FlexError> {
@@ -478,10 +402,47 @@ impl MobileManipulator {
             velocities: theta + 5,
             len: 2 * theta + 7,
         };
+        let kernel = Kernel {
+            links: links
+                .iter()
+                .map(|l| {
+                    let li = &l.integrals;
+                    KernelLink {
+                        m: li.m,
+                        offset: l.offset,
+                        length: l.length,
+                        mass: li.mass,
+                        first_moment: li.first_moment,
+                        c1: li.c1.clone(),
+                        modal_mass: &li.c3 + &li.c7,
+                        c4: li.c4.clone(),
+                        c5j0: li.c5 + li.j0,
+                        c6: li.c6.clone(),
+                        c8j: li.c8.iter().zip(&li.j_theta).map(|(a, b)| a + b).collect(),
+                        c9: li.c9.clone(),
+                        j_theta: li.j_theta.clone(),
+                        stiffness: li.stiffness.clone(),
+                        damping: li.damping.clone(),
+                        tip_r: li.tip_r.clone(),
+                        tip_theta: li.tip_theta.clone(),
+                        twist: l.twist,
+                    }
+                })
+                .collect(),
+            theta_len: theta,
+            platform_mass: pf.mass,
+            com_offset: pf.com_offset,
+            translational_inertia: pf.mass + 2.0 * pf.wheel_inertia / pf.wheel_radius.powi(2),
+            yaw_inertia_total: pf.mass * pf.com_offset.powi(2)
+                + pf.yaw_inertia
+                + 2.0 * pf.wheel_inertia * pf.half_track.powi(2) / pf.wheel_radius.powi(2),
+            gravity: params.gravity,
+        };
         Ok(Self {
             params,
             links,
             layout,
+            kernel,
         })
     }
 
@@ -499,291 +460,12 @@ impl MobileManipulator {
 
     /// A workspace sized for this model (allocates; do it once).
     pub fn workspace(&self) -> Workspace {
-        let links = self
-            .links
-            .iter()
-            .map(|l| {
-                let m = l.modes.len();
-                LinkWork {
-                    e_tip: vec![Vector3::zeros(); m],
-                    theta_tip: Vector3::zeros(),
-                    jac: Matrix3::identity(),
-                    r_next: Matrix3::identity(),
-                    p: Vector3::zeros(),
-                    s: Vector3::zeros(),
-                    b9: Matrix3::zeros(),
-                    alpha: vec![Vector3::zeros(); m],
-                    beta: vec![Matrix3::zeros(); m],
-                    omega: Vector3::zeros(),
-                    phi: Vector3::zeros(),
-                    chi: Vector3::zeros(),
-                    q: vec![0.0; m],
-                    r_abs: Matrix3::identity(),
-                    o_abs: Vector3::zeros(),
-                }
-            })
-            .collect();
-        let nq = self.layout.quasi;
-        Workspace {
-            links,
-            r01: Matrix3::identity(),
-            inertia: DMatrix::zeros(nq, nq),
-            factor: DMatrix::zeros(nq, nq),
-            bias: DVector::zeros(nq),
-            column: DVector::zeros(nq),
-            unit: DVector::zeros(nq),
-            rhs: DVector::zeros(nq),
-        }
+        self.kernel.workspace()
     }
 
-    /// Configuration-dependent quantities (B3 via s, B9, α, β, tip kinematics, rotations).
-    fn configure(&self, ws: &mut Workspace, theta: &[f64]) {
-        let n = self.links.len();
-        ws.r01 = self.links[0].twist * rot_z(theta[0]);
-        for i in 0..n {
-            let lm = &self.links[i];
-            let li = &lm.integrals;
-            let m = li.m;
-            let d = &theta[lm.offset + 1..lm.offset + 1 + m];
-            let w = &mut ws.links[i];
-            // s = ∫μρ (B3 = s̃, eq. 15), B9 (eq. 21) + J0, p, θ(L).
-            let mut s = Vector3::new(li.first_moment, 0.0, 0.0);
-            let mut b9 = li.c5 + li.j0;
-            let mut p = Vector3::new(lm.length, 0.0, 0.0);
-            let mut th = Vector3::zeros();
-            for j in 0..m {
-                s += li.c1[j] * d[j];
-                b9 += (li.c6[j] + li.c6[j].transpose()) * d[j];
-                p += li.tip_r[j] * d[j];
-                th += li.tip_theta[j] * d[j];
-            }
-            for f in 0..m {
-                // β_f = C6_f + Σ_k δ_k C9_kf (eq. 33); α_f = C8_f + Σ_k δ_k C4_kf (eq. 32) + Jθ_f.
-                let mut beta = li.c6[f];
-                let mut alpha = li.c8[f] + li.j_theta[f];
-                for k in 0..m {
-                    beta += li.c9[k * m + f] * d[k];
-                    alpha += li.c4[k * m + f] * d[k];
-                }
-                b9 += li.c9[f * m + f] * (d[f] * d[f]);
-                for k in 0..f {
-                    let c = li.c9[f * m + k];
-                    b9 += (c + c.transpose()) * (d[f] * d[k]);
-                }
-                w.beta[f] = beta;
-                w.alpha[f] = alpha;
-            }
-            let (e, jac) = tip_rotation(&th);
-            for f in 0..m {
-                w.e_tip[f] = jac * li.tip_theta[f];
-            }
-            w.s = s;
-            w.b9 = b9;
-            w.p = p;
-            w.theta_tip = th;
-            w.jac = jac;
-            w.r_next = if i + 1 < n {
-                let nx = &self.links[i + 1];
-                e * nx.twist * rot_z(theta[nx.offset])
-            } else {
-                e
-            };
-        }
-    }
-
-    /// Velocity-dependent and gravity terms of ∂S/∂u̇ (u̇ = 0), plus K δ + D δ̇ (eqs. 57–62
-    /// velocity parts, 90–102 recursion). Result in `out` (length `quasi`).
-    fn bias_terms(&self, ws: &mut Workspace, theta: &[f64], u: &[f64], out: &mut DVector<f64>) {
-        let n = self.links.len();
-        let pf = &self.params.platform;
-        let nt = self.layout.theta;
-        let (va, phid) = (u[nt], u[nt + 1]);
-        let d = pf.com_offset;
-        // Base: ω0 = φ̇ y0, velocity part of a_O1 (eq. 60) with gravity g y0.
-        let omega0 = Y * phid;
-        let a0 = X * (-d * phid * phid) + Y * self.params.gravity - Z * (va * phid);
-        let rt = ws.r01.transpose();
-        let mut qd = u[0];
-        let mut omega_in = rt * omega0;
-        let mut omega = omega_in + Z * qd;
-        let mut wdot = omega_in.cross(&Z) * qd;
-        let mut acc = rt * a0;
-        for i in 0..n {
-            let lm = &self.links[i];
-            let li = &lm.integrals;
-            let m = li.m;
-            let dd = &u[lm.offset + 1..lm.offset + 1 + m];
-            let w = &mut ws.links[i];
-            w.omega = omega;
-            let mut s_dot = Vector3::zeros();
-            let mut b8w = Vector3::zeros();
-            let mut jthd = Vector3::zeros();
-            let mut p_dot = Vector3::zeros();
-            let mut thd = Vector3::zeros();
-            let mut omega_e = Vector3::zeros();
-            for k in 0..m {
-                s_dot += li.c1[k] * dd[k];
-                b8w += w.beta[k] * omega * dd[k];
-                jthd += li.j_theta[k] * dd[k];
-                p_dot += li.tip_r[k] * dd[k];
-                thd += li.tip_theta[k] * dd[k];
-                omega_e += w.e_tip[k] * dd[k];
-            }
-            // S_i (eq. 91) and T_i (eq. 92) with the rotary-inertia gyroscopic term.
-            let f_v = acc * li.mass
-                + wdot.cross(&w.s)
-                + omega.cross(&omega.cross(&w.s))
-                + omega.cross(&s_dot) * 2.0;
-            let n_v = w.s.cross(&acc)
-                + w.b9 * wdot
-                + omega.cross(&(w.b9 * omega))
-                + b8w * 2.0
-                + omega.cross(&jthd);
-            // Q_jf velocity part (eq. 97 without K and D).
-            for f in 0..m {
-                let mut c4sum = Vector3::zeros();
-                for k in 0..m {
-                    c4sum += li.c4[k * m + f] * dd[k];
-                }
-                w.q[f] = li.c1[f].dot(&acc) + w.alpha[f].dot(&wdot)
-                    - omega.dot(&(w.beta[f] * omega))
-                    + 2.0 * omega.dot(&c4sum);
-            }
-            w.phi = f_v;
-            w.chi = n_v;
-            // Propagate to the next joint (eqs. 59–62, velocity parts).
-            if i + 1 < n {
-                let p = w.p;
-                let acc_tip = acc
-                    + wdot.cross(&p)
-                    + omega.cross(&omega.cross(&p))
-                    + omega.cross(&p_dot) * 2.0;
-                let omega_hat = omega + omega_e;
-                let wdot_hat = wdot + tip_rate_derivative(&w.jac, &thd) + omega.cross(&omega_e);
-                let r = w.r_next.transpose();
-                qd = u[self.links[i + 1].offset];
-                omega_in = r * omega_hat;
-                omega = omega_in + Z * qd;
-                wdot = r * wdot_hat + omega_in.cross(&Z) * qd;
-                acc = r * acc_tip;
-            }
-        }
-        self.backward(ws, out);
-        // Platform's own terms (eqs. 37–38 velocity parts), K δ + D δ̇ (eqs. 43, 48).
-        out[nt] -= pf.mass * d * phid * phid;
-        out[nt + 1] += pf.mass * d * va * phid;
-        for lm in &self.links {
-            let li = &lm.integrals;
-            let o = lm.offset + 1;
-            for f in 0..li.m {
-                let mut kd = 0.0;
-                for k in 0..li.m {
-                    kd += li.stiffness[(f, k)] * theta[o + k] + li.damping[(f, k)] * u[o + k];
-                }
-                out[o + f] += kd;
-            }
-        }
-    }
-
-    /// Quasi-acceleration part of ∂S/∂u̇ at zero velocity, no gravity: I(Θ) u̇. Coordinates
-    /// of links before `first_link` must have zero u̇ (they are skipped in the forward pass).
-    fn acceleration_terms(
-        &self,
-        ws: &mut Workspace,
-        theta: &[f64],
-        udot: &DVector<f64>,
-        first_link: usize,
-        out: &mut DVector<f64>,
-    ) {
-        let n = self.links.len();
-        let pf = &self.params.platform;
-        let nt = self.layout.theta;
-        let (vad, phidd) = (udot[nt], udot[nt + 1]);
-        let d = pf.com_offset;
-        let mut wdot;
-        let mut acc;
-        if first_link == 0 {
-            let rt = ws.r01.transpose();
-            wdot = rt * (Y * phidd) + Z * udot[0];
-            acc = rt * (X * vad - Z * (d * phidd));
-        } else {
-            wdot = Z * udot[self.links[first_link].offset];
-            acc = Vector3::zeros();
-        }
-        for i in 0..n {
-            let w = &mut ws.links[i];
-            if i < first_link {
-                w.phi = Vector3::zeros();
-                w.chi = Vector3::zeros();
-                w.q.iter_mut().for_each(|q| *q = 0.0);
-                continue;
-            }
-            let lm = &self.links[i];
-            let li = &lm.integrals;
-            let m = li.m;
-            let dd = &udot.as_slice()[lm.offset + 1..lm.offset + 1 + m];
-            let mut s_dd = Vector3::zeros();
-            let mut alpha_dd = Vector3::zeros();
-            let mut p_dd = Vector3::zeros();
-            let mut wdot_e = Vector3::zeros();
-            for k in 0..m {
-                s_dd += li.c1[k] * dd[k];
-                alpha_dd += w.alpha[k] * dd[k];
-                p_dd += li.tip_r[k] * dd[k];
-                wdot_e += w.e_tip[k] * dd[k];
-            }
-            w.phi = acc * li.mass + wdot.cross(&w.s) + s_dd;
-            w.chi = w.s.cross(&acc) + w.b9 * wdot + alpha_dd;
-            for f in 0..m {
-                let mut mq = 0.0;
-                for k in 0..m {
-                    mq += (li.c3[(f, k)] + li.c7[(f, k)]) * dd[k];
-                }
-                w.q[f] = li.c1[f].dot(&acc) + w.alpha[f].dot(&wdot) + mq;
-            }
-            if i + 1 < n {
-                let r = w.r_next.transpose();
-                let acc_tip = acc + wdot.cross(&w.p) + p_dd;
-                wdot = r * (wdot + wdot_e) + Z * udot[self.links[i + 1].offset];
-                acc = r * acc_tip;
-            }
-        }
-        let _ = theta;
-        self.backward(ws, out);
-        let (mw, iw, ra, b) = (pf.mass, pf.wheel_inertia, pf.wheel_radius, pf.half_track);
-        out[nt] += (mw + 2.0 * iw / (ra * ra)) * vad;
-        out[nt + 1] += (mw * d * d + pf.yaw_inertia + 2.0 * iw * b * b / (ra * ra)) * phidd;
-    }
-
-    /// Backward recursion (eqs. 93–95, 98, 100, 102): accumulates Φ and χ from the tip and
-    /// projects on every quasi-velocity. Expects each link's own F in `phi`, N in `chi`, and
-    /// own-mode forces in `q`.
-    fn backward(&self, ws: &mut Workspace, out: &mut DVector<f64>) {
-        let n = self.links.len();
-        let nt = self.layout.theta;
-        let mut phi_next = Vector3::zeros(); // R Φ_{i+1} in frame i
-        let mut chi_next = Vector3::zeros(); // R χ_{i+1} in frame i (about O_{i+1})
-        for i in (0..n).rev() {
-            let lm = &self.links[i];
-            let w = &mut ws.links[i];
-            for f in 0..lm.integrals.m {
-                out[lm.offset + 1 + f] =
-                    w.q[f] + lm.integrals.tip_r[f].dot(&phi_next) + w.e_tip[f].dot(&chi_next);
-            }
-            w.phi += phi_next;
-            w.chi += chi_next + w.p.cross(&phi_next);
-            out[lm.offset] = w.chi.z;
-            if i > 0 {
-                let r = ws.links[i - 1].r_next;
-                phi_next = r * ws.links[i].phi;
-                chi_next = r * ws.links[i].chi;
-            }
-        }
-        let phi0 = ws.r01 * ws.links[0].phi;
-        let chi0 = ws.r01 * ws.links[0].chi;
-        let d = self.params.platform.com_offset;
-        out[nt] = X.dot(&phi0);
-        out[nt + 1] = Y.dot(&chi0) - d * Z.dot(&phi0);
+    /// The recursion's constants (f64), e.g. to convert to another scalar type.
+    pub fn kernel(&self) -> &Kernel<f64> {
+        &self.kernel
     }
 
     fn check_theta_u(&self, theta: &[f64], u: &[f64]) -> Result<(), FlexError> {
@@ -791,39 +473,6 @@ impl MobileManipulator {
         check_len("u", u, self.layout.quasi)?;
         check_finite("theta", theta)?;
         check_finite("u", u)
-    }
-
-    /// Builds I(Θ) into the workspace column by column (unit quasi-accelerations through
-    /// the acceleration recursion; symmetric by construction up to round-off).
-    fn build_inertia(&self, ws: &mut Workspace, theta: &[f64]) {
-        let nq = self.layout.quasi;
-        let nt = self.layout.theta;
-        let mut unit = std::mem::replace(&mut ws.unit, DVector::zeros(0));
-        let mut col = std::mem::replace(&mut ws.column, DVector::zeros(0));
-        unit.fill(0.0);
-        let mut link_of = 0;
-        for k in 0..nq {
-            if k < nt {
-                while link_of + 1 < self.links.len() && self.links[link_of + 1].offset <= k {
-                    link_of += 1;
-                }
-            }
-            let first = if k < nt { link_of } else { 0 };
-            unit[k] = 1.0;
-            self.acceleration_terms(ws, theta, &unit, first, &mut col);
-            unit[k] = 0.0;
-            ws.inertia.set_column(k, &col);
-        }
-        // Average the two triangles: the exact matrix is symmetric.
-        for r in 0..nq {
-            for c in 0..r {
-                let a = 0.5 * (ws.inertia[(r, c)] + ws.inertia[(c, r)]);
-                ws.inertia[(r, c)] = a;
-                ws.inertia[(c, r)] = a;
-            }
-        }
-        ws.unit = unit;
-        ws.column = col;
     }
 
     /// Inertia matrix I(Θ) of eq. (54) (quasi-velocity order of eq. 55).
@@ -834,8 +483,8 @@ impl MobileManipulator {
     ) -> Result<&'w DMatrix<f64>, FlexError> {
         check_len("theta", theta, self.layout.theta)?;
         check_finite("theta", theta)?;
-        self.configure(ws, theta);
-        self.build_inertia(ws, theta);
+        self.kernel.configure(ws, theta);
+        self.kernel.build_inertia(ws);
         Ok(&ws.inertia)
     }
 
@@ -878,20 +527,8 @@ impl MobileManipulator {
         check_len("udot", udot, self.layout.quasi)?;
         check_len("out", out, self.layout.quasi)?;
         check_finite("udot", udot)?;
-        self.configure(ws, theta);
-        let mut bias = std::mem::replace(&mut ws.bias, DVector::zeros(0));
-        let mut col = std::mem::replace(&mut ws.column, DVector::zeros(0));
-        let mut unit = std::mem::replace(&mut ws.unit, DVector::zeros(0));
-        self.bias_terms(ws, theta, u, &mut bias);
-        unit.copy_from_slice(udot);
-        self.acceleration_terms(ws, theta, &unit, 0, &mut col);
-        for (k, o) in out.iter_mut().enumerate() {
-            *o = bias[k] + col[k];
-        }
-        ws.bias = bias;
-        ws.column = col;
-        ws.unit = unit;
-        Ok(())
+        self.kernel.inverse_dynamics(ws, theta, u, udot, out);
+        check_finite("inverse dynamics", out)
     }
 
     /// Forward dynamics: solves I(Θ) u̇ = Re (eqs. 54–56, 90–102) for the quasi-accelerations.
@@ -908,22 +545,14 @@ impl MobileManipulator {
     ) -> Result<(), FlexError> {
         self.check_theta_u(theta, u)?;
         check_len("udot", udot, self.layout.quasi)?;
-        let mut rhs = std::mem::replace(&mut ws.rhs, DVector::zeros(0));
-        let res = self.input_forces(tau_joints, tau_r, tau_l, rhs.as_mut_slice());
-        if let Err(e) = res {
-            ws.rhs = rhs;
-            return Err(e);
-        }
-        self.configure(ws, theta);
-        let mut bias = std::mem::replace(&mut ws.bias, DVector::zeros(0));
-        self.bias_terms(ws, theta, u, &mut bias);
-        rhs -= &bias;
-        ws.bias = bias;
-        self.build_inertia(ws, theta);
-        ws.factor.copy_from(&ws.inertia);
-        let res = cholesky_solve_in_place(&mut ws.factor, &mut rhs);
-        udot.copy_from_slice(rhs.as_slice());
-        ws.rhs = rhs;
+        // The generalised input forces go through udot, then the kernel overwrites it.
+        self.input_forces(tau_joints, tau_r, tau_l, udot)?;
+        let mut q_in = std::mem::replace(&mut ws.input, DVector::zeros(0));
+        q_in.copy_from_slice(udot);
+        let res = self
+            .kernel
+            .forward_dynamics(ws, theta, u, q_in.as_slice(), udot);
+        ws.input = q_in;
         res?;
         check_finite("quasi-accelerations", udot)
     }
@@ -964,7 +593,7 @@ impl MobileManipulator {
         u: &[f64],
     ) -> Result<f64, FlexError> {
         self.check_theta_u(theta, u)?;
-        self.configure(ws, theta);
+        self.kernel.configure(ws, theta);
         let pf = &self.params.platform;
         let nt = self.layout.theta;
         let (va, phid) = (u[nt], u[nt + 1]);
@@ -1022,7 +651,7 @@ impl MobileManipulator {
     pub fn potential_energy(&self, ws: &mut Workspace, theta: &[f64]) -> Result<f64, FlexError> {
         check_len("theta", theta, self.layout.theta)?;
         check_finite("theta", theta)?;
-        self.configure(ws, theta);
+        self.kernel.configure(ws, theta);
         self.forward_positions(ws, 0.0, 0.0, 0.0, theta);
         let g = self.params.gravity;
         let mut v = 0.0;
@@ -1079,7 +708,7 @@ impl MobileManipulator {
         check_len("x", x, l.len)?;
         check_finite("x", x)?;
         let theta = &x[..l.theta];
-        self.configure(ws, theta);
+        self.kernel.configure(ws, theta);
         self.forward_positions(ws, x[l.pose], x[l.pose + 1], x[l.pose + 2], theta);
         let last = &ws.links[self.links.len() - 1];
         let p = paper_to_world();
@@ -1104,7 +733,7 @@ impl MobileManipulator {
             buf[lm.offset] = x[lm.offset];
         }
         check_finite("x", x)?;
-        self.configure(ws, &buf.as_slice()[..l.theta]);
+        self.kernel.configure(ws, &buf.as_slice()[..l.theta]);
         self.forward_positions(ws, x[l.pose], x[l.pose + 1], x[l.pose + 2], &[]);
         ws.rhs = buf;
         let last = &ws.links[self.links.len() - 1];
@@ -1118,46 +747,4 @@ impl MobileManipulator {
         let (va, phi) = (x[l.velocities + l.theta], x[l.pose + 2]);
         Ok(Vector3::new(va * phi.cos(), va * phi.sin(), 0.0))
     }
-}
-
-/// In-place Cholesky factorisation A = LLᵀ (lower triangle) and solve A x = b (x in b).
-fn cholesky_solve_in_place(a: &mut DMatrix<f64>, b: &mut DVector<f64>) -> Result<(), FlexError> {
-    let n = a.nrows();
-    let scale = (0..n).map(|i| a[(i, i)].abs()).fold(0.0, f64::max);
-    for j in 0..n {
-        let mut d = a[(j, j)];
-        for k in 0..j {
-            d -= a[(j, k)] * a[(j, k)];
-        }
-        // Also rejects NaN pivots.
-        if d.is_nan() || d <= 1e-14 * scale {
-            return Err(FlexError::SingularInertia(format!(
-                "pivot {j} = {d:e} (scale {scale:e}) is not positive"
-            )));
-        }
-        let ljj = d.sqrt();
-        a[(j, j)] = ljj;
-        for i in (j + 1)..n {
-            let mut s = a[(i, j)];
-            for k in 0..j {
-                s -= a[(i, k)] * a[(j, k)];
-            }
-            a[(i, j)] = s / ljj;
-        }
-    }
-    for i in 0..n {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= a[(i, k)] * b[k];
-        }
-        b[i] = s / a[(i, i)];
-    }
-    for i in (0..n).rev() {
-        let mut s = b[i];
-        for k in (i + 1)..n {
-            s -= a[(k, i)] * b[k];
-        }
-        b[i] = s / a[(i, i)];
-    }
-    Ok(())
 }

@@ -6,6 +6,7 @@
 //! (geometry, mode integrals computed once), [`Workspace`] is the mutable scratch reused at
 //! every evaluation.
 
+pub mod gibbs_appell;
 pub mod link_modes;
 pub mod mobile_manipulator;
 pub mod mode_integrals;
@@ -16,6 +17,8 @@ pub mod timoshenko;
 
 #[cfg(test)]
 mod mobile_manipulator_tests;
+#[cfg(test)]
+mod op_count_tests;
 
 pub use mobile_manipulator::{
     LinkParams, MobileManipulator, MobileManipulatorParams, ModeCounts, PlatformParams, Pose,
