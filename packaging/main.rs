@@ -3,6 +3,7 @@
 
 mod documentation;
 mod icon;
+mod simulate;
 
 use clap::{Parser, Subcommand};
 use robofmu::fmi2::description_files::{regenerated, reviewed};
@@ -39,6 +40,30 @@ enum Cmd {
     Regen,
     /// List the FMUs with their GUIDs and variable counts.
     List,
+    /// Simulate one model in-process (no C ABI, no FMI master): inputs from a CSV table held
+    /// constant over each communication step, outputs to a CSV file.
+    Simulate {
+        /// Model identifier, e.g. RRRArm.
+        model: String,
+        /// Input table: header `time,<input names>`, values applied at each step start.
+        #[arg(long)]
+        input: Option<PathBuf>,
+        /// Parameter settings `name=value`.
+        #[arg(long = "set")]
+        set: Vec<String>,
+        #[arg(long, default_value_t = 1.0)]
+        stop: f64,
+        #[arg(long, default_value_t = 1e-3)]
+        step: f64,
+        /// Relative tolerance (as fmi2SetupExperiment would give it).
+        #[arg(long)]
+        tolerance: Option<f64>,
+        /// Output variables (default: all outputs).
+        #[arg(long = "output")]
+        outputs: Vec<String>,
+        #[arg(long, default_value = "simulation.csv")]
+        out: PathBuf,
+    },
 }
 
 fn build_library(profile: &str) -> Result<PathBuf, String> {
@@ -84,6 +109,26 @@ fn write_fmu(out: &Path, e: &robofmu::fmi2::catalog::FmuEntry, lib: &[u8]) -> Re
 }
 
 fn run(cli: Cli) -> Result<(), String> {
+    if let Cmd::Simulate {
+        model,
+        input,
+        set,
+        stop,
+        step,
+        tolerance,
+        outputs,
+        out,
+    } = &cli.command
+    {
+        let table = match input {
+            Some(p) => Some(simulate::read_table(p)?),
+            None => None,
+        };
+        let csv = simulate::simulate(model, table.as_ref(), set, *stop, *step, *tolerance, outputs)?;
+        std::fs::write(out, csv).map_err(|e| format!("{}: {e}", out.display()))?;
+        println!("wrote {}", out.display());
+        return Ok(());
+    }
     let catalog = robofmu::catalog();
     match cli.command {
         Cmd::Build {
@@ -120,6 +165,7 @@ fn run(cli: Cli) -> Result<(), String> {
                 }
             }
         }
+        Cmd::Simulate { .. } => unreachable!("handled above"),
         Cmd::List => {
             for e in catalog {
                 println!(

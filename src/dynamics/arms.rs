@@ -475,8 +475,10 @@ mod tests {
             rrr_arm(&p).unwrap_err().to_string(),
             "L[2] = -0.1 must be finite and >= 0"
         );
-        let mut p = RrrParams::default();
-        p.payload_mass = f64::NAN;
+        let p = RrrParams {
+            payload_mass: f64::NAN,
+            ..RrrParams::default()
+        };
         assert_eq!(
             rrr_arm(&p).unwrap_err().to_string(),
             "payload.mass = NaN must be finite and >= 0"

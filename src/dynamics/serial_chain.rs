@@ -610,11 +610,11 @@ impl JointSteps {
             }
         };
         let rot_x = |a: f64| match snapped(a) {
-            (s, c) if c == 0.0 => Step::QuarterX { s },
+            (s, 0.0) => Step::QuarterX { s },
             (s, c) => Step::RotX { s, c },
         };
         let rot_z = |a: f64| match snapped(a) {
-            (s, c) if c == 0.0 => Step::QuarterZ { s },
+            (s, 0.0) => Step::QuarterZ { s },
             (s, c) => Step::RotZ { s, c },
         };
         let revolute = joint.kind == JointType::Revolute;
@@ -863,7 +863,7 @@ impl<const N: usize> SerialChain<N> {
             }
         }
         let rot_err = tool.rotation_error();
-        if !(rot_err <= 1e-9) {
+        if rot_err.is_nan() || rot_err > 1e-9 {
             return Err(invalid(
                 "tool.rot".into(),
                 rot_err,
@@ -894,7 +894,7 @@ impl<const N: usize> SerialChain<N> {
                 std::array::from_fn(row),
             ),
         };
-        let tool_in_joint = &joint_to_dh[N - 1] * &tool;
+        let tool_in_joint = joint_to_dh[N - 1] * tool;
         let inertia: [BodyInertia; N] = std::array::from_fn(|i| {
             BodyInertia::from_body(&bodies[i].transformed(&joint_to_dh[i]))
         });
@@ -1025,12 +1025,12 @@ impl<const N: usize> SerialChain<N> {
     fn update_world(&self, data: &mut ChainData<N>) {
         let mut parent = Frame::identity();
         for i in 0..N {
-            let jw = &parent * &Frame::new(data.rot[i], data.pos[i]);
+            let jw = parent * Frame::new(data.rot[i], data.pos[i]);
             data.joint_world[i] = jw;
-            data.dh_world[i] = &jw * &self.joint_to_dh[i];
+            data.dh_world[i] = jw * self.joint_to_dh[i];
             parent = jw;
         }
-        data.tool_world = &parent * &self.tool_in_joint;
+        data.tool_world = parent * self.tool_in_joint;
     }
 
     /// Geometric Jacobian of the tool in the world frame: `(v_tool, ω) = J qd`, rows 0..3
@@ -1281,7 +1281,8 @@ impl<const N: usize> SerialChain<N> {
                         tau[i] - drive.friction(qd[i], self.friction_velocity) - pf.z,
                     ),
                 };
-            if !(d > SINGULAR_PIVOT * scale) {
+            // Written so that a NaN pivot also fails.
+            if d.is_nan() || d <= SINGULAR_PIVOT * scale {
                 return Err(ChainError::SingularInertia {
                     joint: i + 1,
                     pivot: d,
@@ -1613,8 +1614,8 @@ mod tests {
                 let mut data = ChainData::new();
                 chain.forward_kinematics(&q, &mut data);
                 let t = explicit_fk(&chain, &q);
-                for i in 0..6 {
-                    worst = worst.max((data.frame(i + 1).unwrap().to_homogeneous() - t[i]).amax());
+                for (i, ti) in t.iter().enumerate() {
+                    worst = worst.max((data.frame(i + 1).unwrap().to_homogeneous() - ti).amax());
                 }
                 let tool = t[5] * chain.tool().to_homogeneous();
                 worst = worst.max((data.tool().to_homogeneous() - tool).amax());
@@ -1680,8 +1681,10 @@ mod tests {
         }
         let mut zp = zoro1_default();
         zp.drives = std::array::from_fn(|_| rng.drive());
-        let mut rp = RrrParams::default();
-        rp.drives = std::array::from_fn(|_| rng.drive());
+        let rp = RrrParams {
+            drives: std::array::from_fn(|_| rng.drive()),
+            ..RrrParams::default()
+        };
         let (zoro, rrr) = (zoro1(&zp).unwrap(), rrr_arm(&rp).unwrap());
         for _ in 0..10 {
             worst = worst.max(round_trip_error(
