@@ -402,13 +402,14 @@ mod tests {
         assert!(worst < 1e-14, "{worst:e}");
     }
 
-    /// Free motion (tau = 0, no friction) for 10 s with classical RK4; returns
+    /// Free motion (tau = 0, no friction) for `duration` s with classical RK4; returns
     /// max_t |E(t) − E(0)| / max_t T(t).
     fn energy_drift<const N: usize>(
         chain: &SerialChain<N>,
         q0: SVector<f64, N>,
         qd0: SVector<f64, N>,
         h: f64,
+        duration: f64,
     ) -> f64 {
         let mut data = ChainData::new();
         let energy = |q: &SVector<f64, N>, qd: &SVector<f64, N>, d: &mut ChainData<N>| {
@@ -418,7 +419,7 @@ mod tests {
         let (e0, mut t_max) = energy(&q0, &qd0, &mut data);
         let (mut q, mut qd) = (q0, qd0);
         let mut drift: f64 = 0.0;
-        let steps = (10.0 / h).round() as usize;
+        let steps = (duration / h).round() as usize;
         for _ in 0..steps {
             rk4_step(chain, &mut data, &mut q, &mut qd, h);
             let (e, t) = energy(&q, &qd, &mut data);
@@ -434,7 +435,13 @@ mod tests {
     // h = 1 ms the drift is ~1e-5 (ZORO-1) and ~1e-6 (R-R-R). Bound at h = 0.25 ms:
     // |ΔE| <= 1e-7 of the largest kinetic energy; halving h must cut the drift by >= 8
     // (16 asymptotically) — a drift from a modelling error would not shrink.
+    // ~0.4 s in release, minutes in a debug build: ignored there (the 1 s variant below
+    // runs in every build).
     #[test]
+    #[cfg_attr(
+        debug_assertions,
+        ignore = "10 s of RK4 at 0.25 ms: run with --release"
+    )]
     fn free_motion_conserves_energy() {
         let mut rng = Rng(34);
         let zoro = zoro1(&zoro1_default()).unwrap();
@@ -445,14 +452,14 @@ mod tests {
             (
                 "ZORO-1",
                 2.5e-4,
-                energy_drift(&zoro, zq, zqd, 5e-4),
-                energy_drift(&zoro, zq, zqd, 2.5e-4),
+                energy_drift(&zoro, zq, zqd, 5e-4, 10.0),
+                energy_drift(&zoro, zq, zqd, 2.5e-4, 10.0),
             ),
             (
                 "R-R-R",
                 2.5e-4,
-                energy_drift(&rrr, rq, rqd, 5e-4),
-                energy_drift(&rrr, rq, rqd, 2.5e-4),
+                energy_drift(&rrr, rq, rqd, 5e-4, 10.0),
+                energy_drift(&rrr, rq, rqd, 2.5e-4, 10.0),
             ),
         ];
         for (name, h, coarse, fine) in results {
@@ -465,6 +472,18 @@ mod tests {
                 "{name}: drift does not converge at 4th order"
             );
         }
+    }
+
+    /// 1 s of free motion at h = 0.5 ms, cheap enough for debug builds; same bound shape.
+    #[test]
+    fn free_motion_conserves_energy_short() {
+        let mut rng = Rng(35);
+        let zoro = zoro1(&zoro1_default()).unwrap();
+        let rrr = rrr_arm(&RrrParams::default()).unwrap();
+        let z = energy_drift(&zoro, rng.svec::<6>(1.5), rng.svec::<6>(1.0), 5e-4, 1.0);
+        let r = energy_drift(&rrr, rng.svec::<3>(1.5), rng.svec::<3>(1.0), 5e-4, 1.0);
+        eprintln!("relative energy drift over 1 s at h = 0.5 ms: ZORO-1 {z:e}, R-R-R {r:e}");
+        assert!(z < 1e-7 && r < 1e-7, "{z:e} {r:e}");
     }
 
     #[test]
