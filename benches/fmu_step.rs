@@ -49,7 +49,11 @@ fn dynamics_row<const N: usize>(name: &str, chain: &SerialChain<N>) {
     let aba = time_ns(31, 20_000, || {
         let [q, qd, tau] = &states[k % 64];
         k += 1;
-        black_box(chain.aba(black_box(q), black_box(qd), black_box(tau), &mut data).ok());
+        black_box(
+            chain
+                .aba(black_box(q), black_box(qd), black_box(tau), &mut data)
+                .ok(),
+        );
     });
     let crba = time_ns(31, 20_000, || {
         let [q, qd, tau] = &states[k % 64];
@@ -81,21 +85,33 @@ fn do_step_row(lib: &Library, id: &str, n_joints: usize) {
         .find(|e| e.interface.model_identifier == id)
         .expect("model in catalog");
     unsafe {
-        type Inst = unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const Callbacks, c_int, c_int) -> *mut c_void;
+        type Inst = unsafe extern "C" fn(
+            *const c_char,
+            c_int,
+            *const c_char,
+            *const c_char,
+            *const Callbacks,
+            c_int,
+            c_int,
+        ) -> *mut c_void;
         let inst: libloading::Symbol<Inst> = lib.get(b"fmi2Instantiate").unwrap();
-        let setup: libloading::Symbol<unsafe extern "C" fn(*mut c_void, c_int, f64, f64, c_int, f64) -> Status> =
-            lib.get(b"fmi2SetupExperiment").unwrap();
+        let setup: libloading::Symbol<
+            unsafe extern "C" fn(*mut c_void, c_int, f64, f64, c_int, f64) -> Status,
+        > = lib.get(b"fmi2SetupExperiment").unwrap();
         let enter: libloading::Symbol<unsafe extern "C" fn(*mut c_void) -> Status> =
             lib.get(b"fmi2EnterInitializationMode").unwrap();
         let exit: libloading::Symbol<unsafe extern "C" fn(*mut c_void) -> Status> =
             lib.get(b"fmi2ExitInitializationMode").unwrap();
-        let set: libloading::Symbol<unsafe extern "C" fn(*mut c_void, *const u32, usize, *const f64) -> Status> =
-            lib.get(b"fmi2SetReal").unwrap();
-        let get: libloading::Symbol<unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut f64) -> Status> =
-            lib.get(b"fmi2GetReal").unwrap();
+        let set: libloading::Symbol<
+            unsafe extern "C" fn(*mut c_void, *const u32, usize, *const f64) -> Status,
+        > = lib.get(b"fmi2SetReal").unwrap();
+        let get: libloading::Symbol<
+            unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut f64) -> Status,
+        > = lib.get(b"fmi2GetReal").unwrap();
         let step: libloading::Symbol<unsafe extern "C" fn(*mut c_void, f64, f64, c_int) -> Status> =
             lib.get(b"fmi2DoStep").unwrap();
-        let free: libloading::Symbol<unsafe extern "C" fn(*mut c_void)> = lib.get(b"fmi2FreeInstance").unwrap();
+        let free: libloading::Symbol<unsafe extern "C" fn(*mut c_void)> =
+            lib.get(b"fmi2FreeInstance").unwrap();
         let cb = Callbacks {
             logger: std::ptr::null(),
             allocate: std::ptr::null(),
@@ -140,8 +156,10 @@ fn main() {
     let z = zoro1(&zoro1_default()).unwrap();
     dynamics_row("RRRArm", &rrr);
     dynamics_row("Zoro1", &z);
-    let path = std::env::var("ROBOFMU_LIB").unwrap_or_else(|_| "target/release/librobofmu.so".into());
-    let lib = unsafe { Library::new(&path) }.unwrap_or_else(|e| panic!("{path}: {e} (cargo build --release --lib)"));
+    let path =
+        std::env::var("ROBOFMU_LIB").unwrap_or_else(|_| "target/release/librobofmu.so".into());
+    let lib = unsafe { Library::new(&path) }
+        .unwrap_or_else(|e| panic!("{path}: {e} (cargo build --release --lib)"));
     do_step_row(&lib, "RRRArm", 3);
     do_step_row(&lib, "Zoro1", 6);
 }

@@ -24,7 +24,12 @@ pub fn read_table(p: &std::path::Path) -> Result<Table, String> {
         let r: Result<Vec<f64>, _> = l.split(',').map(|s| s.trim().parse::<f64>()).collect();
         let r = r.map_err(|e| format!("input row {}: {e}", k + 2))?;
         if r.len() != header.len() {
-            return Err(format!("input row {} has {} columns, header {}", k + 2, r.len(), header.len()));
+            return Err(format!(
+                "input row {} has {} columns, header {}",
+                k + 2,
+                r.len(),
+                header.len()
+            ));
         }
         rows.push(r);
     }
@@ -61,16 +66,30 @@ pub fn simulate(
         .find(|e| e.interface.model_identifier == model)
         .ok_or_else(|| format!("no model {model}"))?;
     let iface = e.interface;
-    let vr = |n: &str| iface.value_reference(n).map(|v| v as usize).ok_or_else(|| format!("no variable {n}"));
+    let vr = |n: &str| {
+        iface
+            .value_reference(n)
+            .map(|v| v as usize)
+            .ok_or_else(|| format!("no variable {n}"))
+    };
     let mut u: Box<dyn Unit> = e.instantiate();
     u.setup_experiment(tolerance, 0.0, Some(stop));
     for s in set {
-        let (n, v) = s.split_once('=').ok_or_else(|| format!("--set {s}: expected name=value"))?;
+        let (n, v) = s
+            .split_once('=')
+            .ok_or_else(|| format!("--set {s}: expected name=value"))?;
         let r = vr(n)?;
         match iface.variables[r].kind {
-            Kind::Real { .. } => u.set_real(r, v.parse().map_err(|_| format!("--set {s}: not a number"))?)?,
+            Kind::Real { .. } => u.set_real(
+                r,
+                v.parse().map_err(|_| format!("--set {s}: not a number"))?,
+            )?,
             Kind::Boolean { .. } => u.set_boolean(r, v == "true" || v == "1")?,
-            _ => u.set_integer(r, v.parse().map_err(|_| format!("--set {s}: not an integer"))?)?,
+            _ => u.set_integer(
+                r,
+                v.parse()
+                    .map_err(|_| format!("--set {s}: not an integer"))?,
+            )?,
         }
     }
     let in_cols: Vec<(usize, usize)> = match input {

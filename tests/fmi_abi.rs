@@ -53,7 +53,8 @@ impl Arm {
     fn expect_logged(&self, words: &[&str]) {
         let log = self.log();
         assert!(
-            log.iter().any(|l| words.iter().all(|w| l.message.contains(w))),
+            log.iter()
+                .any(|l| words.iter().all(|w| l.message.contains(w))),
             "no log line with {words:?} in {log:#?}"
         );
     }
@@ -65,7 +66,15 @@ impl Arm {
     }
 
     fn state_outputs(&self) -> Vec<f64> {
-        self.get(&["q[1]", "q[2]", "q[3]", "qd[1]", "qd[2]", "qd[3]", "energy.input"])
+        self.get(&[
+            "q[1]",
+            "q[2]",
+            "q[3]",
+            "qd[1]",
+            "qd[2]",
+            "qd[3]",
+            "energy.input",
+        ])
     }
 }
 
@@ -196,7 +205,10 @@ fn call_order_is_enforced() {
     assert_eq!(a.fmi.exit_init(a.c), ERROR);
     a.expect_logged(&["fmi2ExitInitializationMode", "not allowed"]);
     let (s, _) = a.fmi.get_real(a.c, &[a.m.vr("q[1]")]);
-    assert_eq!(s, ERROR, "outputs are not available before initialisation mode");
+    assert_eq!(
+        s, ERROR,
+        "outputs are not available before initialisation mode"
+    );
     a.log();
     assert_eq!(a.fmi.enter_init(a.c), OK);
     assert_eq!(a.fmi.setup(a.c, None, 0.0), ERROR);
@@ -240,8 +252,14 @@ fn negative_mass_or_length_fails_initialisation_with_a_message() {
     // and moves the instance into the error state.
     let a = Arm::new();
     assert_eq!(a.fmi.enter_init(a.c), OK);
-    assert_eq!(a.fmi.set_real(a.c, &[a.m.vr("solver.fixed_step")], &[1e-3]), OK);
-    assert_eq!(a.fmi.set_integer(a.c, &[a.m.vr("solver.method")], &[7]), ERROR);
+    assert_eq!(
+        a.fmi.set_real(a.c, &[a.m.vr("solver.fixed_step")], &[1e-3]),
+        OK
+    );
+    assert_eq!(
+        a.fmi.set_integer(a.c, &[a.m.vr("solver.method")], &[7]),
+        ERROR
+    );
     a.expect_logged(&["solver.method = 7"]);
     let a = Arm::new();
     assert_eq!(a.fmi.enter_init(a.c), OK);
@@ -259,24 +277,45 @@ fn negative_mass_or_length_fails_initialisation_with_a_message() {
 fn null_pointers_are_errors_not_crashes() {
     let a = Arm::initialised(&[]);
     let mut out = [0.0f64; 2];
-    assert_eq!(a.fmi.get_real_raw(a.c, std::ptr::null(), 2, out.as_mut_ptr()), ERROR);
+    assert_eq!(
+        a.fmi
+            .get_real_raw(a.c, std::ptr::null(), 2, out.as_mut_ptr()),
+        ERROR
+    );
     a.expect_logged(&["vr is a null pointer"]);
     let vr = [a.m.vr("q[1]")];
-    assert_eq!(a.fmi.get_real_raw(a.c, vr.as_ptr(), 1, std::ptr::null_mut()), ERROR);
+    assert_eq!(
+        a.fmi
+            .get_real_raw(a.c, vr.as_ptr(), 1, std::ptr::null_mut()),
+        ERROR
+    );
     a.expect_logged(&["value is a null pointer"]);
-    assert_eq!(a.fmi.get_real_raw(a.c, std::ptr::null(), 0, std::ptr::null_mut()), OK, "n = 0");
+    assert_eq!(
+        a.fmi
+            .get_real_raw(a.c, std::ptr::null(), 0, std::ptr::null_mut()),
+        OK,
+        "n = 0"
+    );
     assert_eq!(a.fmi.set_state(a.c, std::ptr::null_mut()), ERROR);
     a.expect_logged(&["FMUstate is a null pointer"]);
     assert_eq!(a.fmi.do_step(std::ptr::null_mut(), 0.0, 1e-3), ERROR);
     assert_eq!(a.fmi.call0("fmi2Terminate", std::ptr::null_mut()), ERROR);
     let bogus = [0u64; 16];
-    assert_eq!(a.fmi.call0("fmi2Reset", bogus.as_ptr() as *mut c_void), ERROR, "foreign pointer");
+    assert_eq!(
+        a.fmi.call0("fmi2Reset", bogus.as_ptr() as *mut c_void),
+        ERROR,
+        "foreign pointer"
+    );
 }
 
 #[test]
 fn log_categories_are_checked_and_percent_signs_survive() {
     let a = Arm::new();
-    assert_eq!(a.fmi.set_debug_logging(a.c, true, &["logStatusError", "logAll"]), OK);
+    assert_eq!(
+        a.fmi
+            .set_debug_logging(a.c, true, &["logStatusError", "logAll"]),
+        OK
+    );
     assert_eq!(a.fmi.set_debug_logging(a.c, true, &["log%s%d%n"]), ERROR);
     let log = a.log();
     let line = log
@@ -287,7 +326,11 @@ fn log_categories_are_checked_and_percent_signs_survive() {
     assert_eq!(line.category, "logStatusError");
     assert_eq!(line.instance, "arm");
     // Switching the error category off silences errors.
-    assert_eq!(a.fmi.set_debug_logging(a.c, false, &["logStatusError", "logAll"]), OK);
+    assert_eq!(
+        a.fmi
+            .set_debug_logging(a.c, false, &["logStatusError", "logAll"]),
+        OK
+    );
     let calls = a.log();
     assert!(calls.iter().all(|l| l.category == "logCalls"), "{calls:?}");
     assert_eq!(a.fmi.do_step(a.c, 0.0, 1e-3), ERROR);
@@ -300,9 +343,27 @@ fn unsupported_optional_functions_return_error_with_a_message() {
     assert_eq!(a.fmi.call0("fmi2CancelStep", a.c), ERROR);
     a.expect_logged(&["no step to cancel"]);
     let f: libloading::Symbol<
-        unsafe extern "C" fn(Component, *const Vr, usize, *const Vr, usize, *const f64, *mut f64) -> Status,
+        unsafe extern "C" fn(
+            Component,
+            *const Vr,
+            usize,
+            *const Vr,
+            usize,
+            *const f64,
+            *mut f64,
+        ) -> Status,
     > = unsafe { a.fmi.lib.get(b"fmi2GetDirectionalDerivative") }.unwrap();
-    let s = unsafe { f(a.c, std::ptr::null(), 0, std::ptr::null(), 0, std::ptr::null(), std::ptr::null_mut()) };
+    let s = unsafe {
+        f(
+            a.c,
+            std::ptr::null(),
+            0,
+            std::ptr::null(),
+            0,
+            std::ptr::null(),
+            std::ptr::null_mut(),
+        )
+    };
     assert_eq!(s, ERROR);
     a.expect_logged(&["providesDirectionalDerivative = false"]);
 }
@@ -317,9 +378,16 @@ fn reset_restores_time_states_and_parameters() {
     assert_eq!(a.fmi.reset(a.c), OK);
     // After reset the parameters are the XML start values again ...
     assert_eq!(a.fmi.enter_init(a.c), OK);
-    assert_eq!(a.get(&["q0[2]", "payload.mass", "time"]), vec![0.0, 0.5, 0.0]);
+    assert_eq!(
+        a.get(&["q0[2]", "payload.mass", "time"]),
+        vec![0.0, 0.5, 0.0]
+    );
     // ... and the same settings reproduce the same run from the start.
-    assert_eq!(a.fmi.set_real(a.c, &a.m.vrs(&["q0[2]", "payload.mass"]), &[0.7, 2.0]), OK);
+    assert_eq!(
+        a.fmi
+            .set_real(a.c, &a.m.vrs(&["q0[2]", "payload.mass"]), &[0.7, 2.0]),
+        OK
+    );
     assert_eq!(a.fmi.exit_init(a.c), OK);
     assert_eq!(a.state_outputs(), first);
 }
@@ -337,7 +405,11 @@ fn a_step_that_cannot_be_finite_is_discarded_at_the_last_good_point() {
     assert!((0.01..0.02).contains(&t), "last good time {t}");
     let kept = a.state_outputs();
     assert!(kept.iter().all(|v| v.is_finite()), "{kept:?}");
-    assert_eq!(a.fmi.do_step(a.c, t, 0.01), ERROR, "stepFailed allows no further step");
+    assert_eq!(
+        a.fmi.do_step(a.c, t, 0.01),
+        ERROR,
+        "stepFailed allows no further step"
+    );
     a.log();
     let _ = good;
 }
@@ -371,16 +443,26 @@ fn fmu_state_rollback_and_serialisation_continue_bit_for_bit() {
     let mut s2: *mut c_void = std::ptr::null_mut();
     assert_eq!(b.fmi.deserialize(b.c, &bytes, &mut s2), OK);
     assert_eq!(b.fmi.set_state(b.c, s2), OK);
-    assert_eq!(run(&b), reference, "serialise, deserialise in another instance");
+    assert_eq!(
+        run(&b),
+        reference,
+        "serialise, deserialise in another instance"
+    );
     // Corrupt and foreign states are refused with a reason.
     let mut s3: *mut c_void = std::ptr::null_mut();
     let mut flipped = bytes.clone();
     flipped[bytes.len() / 2] ^= 0x10;
     assert_eq!(b.fmi.deserialize(b.c, &flipped, &mut s3), ERROR);
     b.expect_logged(&["corrupt"]);
-    assert_eq!(b.fmi.deserialize(b.c, &bytes[..bytes.len() - 9], &mut s3), ERROR);
+    assert_eq!(
+        b.fmi.deserialize(b.c, &bytes[..bytes.len() - 9], &mut s3),
+        ERROR
+    );
     b.expect_logged(&["serialized FMU state"]);
-    assert_eq!(b.fmi.deserialize(b.c, b"not a state at all", &mut s3), ERROR);
+    assert_eq!(
+        b.fmi.deserialize(b.c, b"not a state at all", &mut s3),
+        ERROR
+    );
     b.expect_logged(&["not a robofmu FMU state"]);
     assert!(s3.is_null());
     let z = Model::get("Zoro1");

@@ -23,8 +23,15 @@ fn every_interface_follows_fmi_rules() {
         for v in &e.interface.variables {
             if matches!(v.causality, Causality::Input | Causality::Output) {
                 match &v.kind {
-                    robofmu::cosim::interface::Kind::Real { unit, .. } if v.name != "manipulability" => {
-                        assert!(unit.is_some(), "{}: {} has no unit", e.interface.model_identifier, v.name)
+                    robofmu::cosim::interface::Kind::Real { unit, .. }
+                        if v.name != "manipulability" =>
+                    {
+                        assert!(
+                            unit.is_some(),
+                            "{}: {} has no unit",
+                            e.interface.model_identifier,
+                            v.name
+                        )
                     }
                     _ => {}
                 }

@@ -47,7 +47,11 @@ unsafe extern "C" fn logger(
         }
     };
     let fmt = s(format);
-    let message = if fmt == "%s" { s(arg) } else { format!("<format was not %s: {fmt}>") };
+    let message = if fmt == "%s" {
+        s(arg)
+    } else {
+        format!("<format was not %s: {fmt}>")
+    };
     LOG.lock().unwrap().push(LogLine {
         env: env as usize,
         instance: s(instance),
