@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 bash packaging/setup-env.sh
 export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}"
 cargo fmt --check
-cargo clippy --release --all-targets -- -D warnings
+cargo clippy --all-targets -- -D warnings
 cargo run --release --bin packaging -- build --out dist
-ROBOFMU_LIB="$PWD/target/release/librobofmu.so" cargo test --release
+# The C-ABI tests load the shipped release binary, not a test build.
+ROBOFMU_LIB="$PWD/target/release/librobofmu.so" cargo test
 .venv/bin/python -m pytest -q tests/python
