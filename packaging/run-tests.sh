@@ -9,6 +9,7 @@ export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}"
 cargo fmt --check
 cargo clippy --all-targets -- -D warnings
 cargo run --release --bin packaging -- build --out dist
-# The C-ABI tests load the shipped release binary, not a test build.
-ROBOFMU_LIB="$PWD/target/release/librobofmu.so" cargo test
+# Tests run optimised (profile fmu-dev: release without LTO) because the dynamics oracles
+# integrate for seconds; the C-ABI tests load the shipped release binary, not a test build.
+ROBOFMU_LIB="$PWD/target/release/librobofmu.so" cargo test --profile fmu-dev
 .venv/bin/python -m pytest -q tests/python

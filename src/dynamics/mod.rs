@@ -1,7 +1,9 @@
 //! Robotics, knowing nothing of FMI: rigid bodies and frames, serial chains from DH tables,
-//! the parallel robots of seed 002, and the robots of the seeds built from them.
+//! the parallel robots of seed 002, flexible Timoshenko links on a mobile base (seed 001), and
+//! the robots of the seeds built from them.
 
 pub mod arms;
+pub mod flexible;
 pub mod gough_stewart;
 pub mod quattro;
 pub mod rigid_body;

@@ -592,3 +592,70 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
         ))
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::ffi::CString;
+    use std::sync::Mutex;
+
+    static MESSAGES: Mutex<Vec<(fmi2Status, String)>> = Mutex::new(Vec::new());
+
+    // Non-variadic stand-in for the printf-like logger; see tests/common/mod.rs.
+    unsafe extern "C" fn logger(
+        _env: fmi2ComponentEnvironment,
+        _name: fmi2String,
+        status: fmi2Status,
+        _category: fmi2String,
+        _format: fmi2String,
+        message: fmi2String,
+    ) {
+        let m = CStr::from_ptr(message).to_string_lossy().into_owned();
+        MESSAGES.lock().unwrap().push((status, m));
+    }
+
+    #[test]
+    fn a_panic_becomes_fatal_with_a_log_line_and_locks_the_instance() {
+        let cb = fmi2CallbackFunctions {
+            logger: Some(unsafe {
+                std::mem::transmute::<
+                    unsafe extern "C" fn(
+                        fmi2ComponentEnvironment,
+                        fmi2String,
+                        fmi2Status,
+                        fmi2String,
+                        fmi2String,
+                        fmi2String,
+                    ),
+                    unsafe extern "C" fn(
+                        fmi2ComponentEnvironment,
+                        fmi2String,
+                        fmi2Status,
+                        fmi2String,
+                        fmi2String,
+                        ...
+                    ),
+                >(logger)
+            }),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: ptr::null_mut(),
+        };
+        let guid = CString::new(crate::catalog()[0].guid).unwrap();
+        let c = unsafe {
+            fmi2Instantiate(c"p".as_ptr(), fmi2CoSimulation, guid.as_ptr(), ptr::null(), &cb, 0, 0)
+        };
+        assert!(!c.is_null());
+        let s = guard(c, "fmi2Test", |_| panic!("deliberate 100% failure"));
+        assert_eq!(s, fmi2Fatal);
+        let log = MESSAGES.lock().unwrap().clone();
+        assert!(
+            log.iter().any(|(st, m)| *st == fmi2Fatal && m.contains("deliberate 100% failure")),
+            "{log:?}"
+        );
+        // Nothing but fmi2FreeInstance is accepted afterwards.
+        assert_eq!(unsafe { fmi2Reset(c) }, fmi2Error);
+        unsafe { fmi2FreeInstance(c) };
+    }
+}

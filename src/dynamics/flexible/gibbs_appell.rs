@@ -184,9 +184,10 @@ impl<T: KernelScalar> Workspace<T> {
     }
 }
 
+#[cfg(test)]
 impl Kernel<f64> {
-    /// The same constants in another scalar type.
-    pub fn convert<U: KernelScalar>(&self) -> Kernel<U> {
+    /// The same constants in another scalar type (the operation-count test).
+    pub(crate) fn convert<U: KernelScalar>(&self) -> Kernel<U> {
         let v = |x: &Vector3<f64>| x.map(U::from_f64);
         let m3 = |x: &Matrix3<f64>| x.map(U::from_f64);
         let dm = |x: &DMatrix<f64>| x.map(U::from_f64);
@@ -232,7 +233,7 @@ impl<T: KernelScalar> Kernel<T> {
     }
 
     /// A workspace sized for this kernel (allocates; do it once).
-    pub fn workspace(&self) -> Workspace<T> {
+    pub(crate) fn workspace(&self) -> Workspace<T> {
         let z3 = Vector3::zeros();
         let links = self
             .links
@@ -546,7 +547,8 @@ impl<T: KernelScalar> Kernel<T> {
     }
 
     /// Inverse dynamics ∂S/∂u̇ + ∂D/∂u + ∂V/∂Θ (gravity through the base acceleration).
-    pub fn inverse_dynamics(
+    /// Slice lengths are the caller's duty (checked by `MobileManipulator`).
+    pub(crate) fn inverse_dynamics(
         &self,
         ws: &mut Workspace<T>,
         theta: &[T],
@@ -570,7 +572,8 @@ impl<T: KernelScalar> Kernel<T> {
     }
 
     /// Forward dynamics: builds Re = Q − bias and I(Θ), solves I u̇ = Re by Cholesky.
-    pub fn forward_dynamics(
+    /// Slice lengths are the caller's duty (checked by `MobileManipulator`).
+    pub(crate) fn forward_dynamics(
         &self,
         ws: &mut Workspace<T>,
         theta: &[T],

@@ -919,7 +919,10 @@ fn evaluation_time_per_derivative_call() {
             "{name}: {} states, {} quasi-velocities, {us:.2} µs per derivatives() call",
             l.len, l.quasi
         );
-        // Generous bound (shared 2-core machine, debug-free release build).
-        assert!(us < 2000.0);
+        // Generous bound for an optimised build on the shared 2-core machine; an
+        // unoptimised build is ~100x slower and is not timed.
+        if !cfg!(debug_assertions) {
+            assert!(us < 500.0, "{name}: {us} µs");
+        }
     }
 }
