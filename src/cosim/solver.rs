@@ -222,6 +222,13 @@ impl DormandPrince {
             } else {
                 *h
             };
+            if hs < h_min && remaining > h_min {
+                // t + h would round to t: the solution is not resolvable in floating point.
+                return Err(fail(
+                    t,
+                    format!("step size underflow (h = {hs:e}) at t = {t}: the solution varies faster than the solver can resolve"),
+                ));
+            }
             let err = self.attempt(f, t, hs, x, o, &mut st);
             let err = match err {
                 Ok(e) => e,
@@ -484,9 +491,10 @@ mod tests {
         let e = s
             .integrate(&mut Blowup, 0.0, 2.0, &mut x, &mut h, &opts(1e-8))
             .unwrap_err();
-        assert!(e.t_reached < 1.0 && e.t_reached > 0.9, "{e:?}");
-        assert!(x[0].is_finite());
-        assert!((x[0] - 1.0 / (1.0 - e.t_reached)).abs() < 1e-4 * x[0]);
+        // The numerical solution reaches the singularity within the tolerance, not exactly.
+        assert!((e.t_reached - 1.0).abs() < 1e-6, "{e:?}");
+        assert!(x[0].is_finite() && x[0] > 1e6, "{}", x[0]);
+        assert!(e.reason.contains("underflow"), "{}", e.reason);
     }
 
     #[test]
