@@ -1,8 +1,8 @@
 """Demo co-simulation: the RRRArm FMU in fmpy under a torque profile.
 
-Joint 1 gets a slow sinusoidal torque, joint 2 holds against gravity with a PD law evaluated by
-the master (so the FMU runs inside a real feedback loop at 1 ms communication steps), joint 3
-gets a chirp. Writes a PNG with the joint angles and the end-effector path.
+Joint 1 gets a slow sinusoidal torque; joints 2 and 3 follow a PD law evaluated by the master
+(so the FMU runs inside a real feedback loop at 1 ms communication steps), joint 2 holding a
+fixed angle against gravity, joint 3 tracking a chirp. Writes a PNG with the joint angles and the end-effector path.
 """
 import argparse
 import os
@@ -33,10 +33,11 @@ def run(fmu_path, stop=4.0, h=1e-3):
     q2_ref = 0.3
     while t < stop - 1e-12:
         q = fmu.getReal([vr[n] for n in outs[:3]])
-        qd2 = fmu.getReal([vr["qd[2]"]])[0]
+        qd2, qd3 = fmu.getReal([vr["qd[2]"], vr["qd[3]"]])
+        q3_ref = 0.6 * np.sin(2 * np.pi * (0.25 + 0.25 * t) * t)
         tau = [1.5 * np.sin(np.pi * t),
                -40.0 * (q[1] - q2_ref) - 4.0 * qd2 + 6.0,
-               0.4 * np.sin(2 * np.pi * (0.5 + 0.5 * t) * t)]
+               -6.0 * (q[2] - q3_ref) - 0.4 * qd3]
         fmu.setReal([vr["tau[1]"], vr["tau[2]"], vr["tau[3]"]], tau)
         rows.append([t] + fmu.getReal([vr[n] for n in outs]))
         fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
