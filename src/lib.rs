@@ -4,6 +4,7 @@
 //! [`cosim`] (driver, solvers, variables) → [`models`] (one module per FMU) →
 //! [`dynamics`] (robotics).
 
+pub mod control;
 pub mod cosim;
 pub mod dynamics;
 pub mod fmi2;

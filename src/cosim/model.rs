@@ -28,6 +28,20 @@ pub trait Model: Send + Sized + 'static {
     /// Initial state from the parameters (e.g. `q0`, `qd0`), or why it is not admissible.
     fn initial_state(&mut self, x: &mut [f64]) -> Result<(), String>;
 
+    /// The initial state adjusted to the inputs present at the end of initialisation, for a
+    /// model whose initial state depends on them (a controller's integrator started
+    /// bumplessly). Called after `initial_state` whenever outputs are evaluated before
+    /// fmi2ExitInitializationMode, and at it; it must set `x` from the parameters and `u`
+    /// alone, so that calling it again with the same inputs changes nothing.
+    fn initial_state_from_inputs(
+        &mut self,
+        _t: f64,
+        _u: &[f64],
+        _x: &mut [f64],
+    ) -> Result<(), String> {
+        Ok(())
+    }
+
     /// `dx = f(t, x, u)`. An error (singularity, leaving the workspace) rejects the trial step.
     fn derivatives(&mut self, t: f64, x: &[f64], u: &[f64], dx: &mut [f64]) -> Result<(), String>;
 

@@ -294,6 +294,9 @@ impl<M: Model> Driven<M> {
         self.ensure_model()?;
         if !self.outputs_valid {
             let m = self.model.as_mut().expect("built");
+            if !self.initialized {
+                m.initial_state_from_inputs(self.time, &self.values.inputs, &mut self.x)?;
+            }
             m.outputs(self.time, &self.x, &self.values.inputs, &mut self.y)?;
             if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
                 let name = self.output_name(i);

@@ -10,6 +10,17 @@ use std::f64::consts::FRAC_PI_2;
 /// Standard gravity (m/s²); seed 003 prints 9.0892, a typo (MODELS.md).
 pub const STANDARD_GRAVITY: f64 = 9.80665;
 
+/// ZORO-1 motor torque limits (N·m), joints 1..6: seed 004 §3.2 ("limitations in motor
+/// torques"), values of MODELS.md §2. The controller FMUs default to them.
+pub const ZORO1_TORQUE_LIMITS: [f64; 6] = [40.0, 40.0, 20.0, 5.0, 5.0, 2.0];
+
+/// R-R-R motor torque limits (N·m), joints 1..3. Seed 003 sizes no motors; these are ours:
+/// twice the larger of the peak inverse-dynamics torque of the reference move (every joint
+/// 0 → 60° in 1.5 s, quintic, default parameters: 1.2, 11.8, 1.2 N·m) and the worst static
+/// gravity torque over the workspace (0, 11.8, 2.2 N·m), rounded up to one significant digit
+/// (`packaging/motor_sizing.py` recomputes both).
+pub const RRR_TORQUE_LIMITS: [f64; 3] = [3.0, 30.0, 5.0];
+
 /// Parameters of the R-R-R arm (seed 003, MODELS.md §1). FMI names in brackets.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RrrParams {

@@ -2,7 +2,7 @@
 
 use super::serial_arm::{ArmKind, SerialArm};
 use crate::cosim::interface::{InterfaceBuilder, ParamRef, Parameters};
-use crate::dynamics::arms::{rrr_arm, RrrParams};
+use crate::dynamics::arms::{rrr_arm, RrrParams, RRR_TORQUE_LIMITS};
 use crate::dynamics::serial_chain::{JointDrive, SerialChain};
 
 pub struct Rrr;
@@ -23,6 +23,7 @@ const LENGTH_ROLE: [&str; 4] = [
 
 impl ArmKind<3> for Rrr {
     type Handles = RrrHandles;
+    const TORQUE_LIMITS: [f64; 3] = RRR_TORQUE_LIMITS;
 
     fn declare(b: &mut InterfaceBuilder) -> RrrHandles {
         let def = RrrParams::default();

@@ -11,10 +11,12 @@ use crate::dynamics::serial_chain::{ChainData, JointDrive, SerialChain};
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, UnitQuaternion};
 use std::marker::PhantomData;
 
-/// What makes one serial arm different from another: its own parameters and how they
-/// build the chain.
+/// What makes one serial arm different from another: its own parameters, how they build the
+/// chain, and the motor torque limits its controllers default to.
 pub trait ArmKind<const N: usize>: Send + Sync + Sized + 'static {
     type Handles: Send + Sync + 'static;
+    /// Motor torque limits (N·m) that the controller FMUs of this arm take as defaults.
+    const TORQUE_LIMITS: [f64; N];
     fn declare(b: &mut InterfaceBuilder) -> Self::Handles;
     fn chain(
         h: &Self::Handles,
@@ -23,12 +25,56 @@ pub trait ArmKind<const N: usize>: Send + Sync + Sized + 'static {
     ) -> Result<SerialChain<N>, String>;
 }
 
-/// Handles of every variable of a serial arm FMU.
-pub struct ArmLayout<H, const N: usize> {
-    pub arm: H,
+/// Every parameter that defines an arm's dynamics: the arm's own ([`ArmKind`]) and the joint
+/// drives `joint[i].viscous`, `.coulomb`, `.armature`. The robot FMU, its computed-torque
+/// controller and its inverse-dynamics FMU declare them through this one type, so the three
+/// share names, defaults and rules, and a controller's model can be set apart from the robot
+/// it drives (a wrong `payload.mass`, say).
+pub struct ArmParameters<A: ArmKind<N>, const N: usize> {
+    pub arm: A::Handles,
     viscous: [ParamRef; N],
     coulomb: [ParamRef; N],
     armature: [ParamRef; N],
+}
+
+impl<A: ArmKind<N>, const N: usize> ArmParameters<A, N> {
+    pub fn declare(b: &mut InterfaceBuilder) -> Self {
+        let arm = A::declare(b);
+        let joint = |b: &mut InterfaceBuilder, field: &str, unit: &'static str, what: &str| {
+            let refs: [ParamRef; N] = std::array::from_fn(|i| {
+                b.real(format!("joint[{}].{field}", i + 1), format!("{what} of joint {}", i + 1))
+                    .unit(unit)
+                    .start(0.0)
+                    .min(0.0)
+                    .parameter()
+            });
+            refs
+        };
+        let viscous = joint(b, "viscous", "N.m.s/rad", "viscous friction coefficient");
+        let coulomb = joint(b, "coulomb", "N.m", "Coulomb friction torque (tanh-regularised)");
+        let armature = joint(b, "armature", "kg.m2", "rotor inertia reflected to the joint");
+        ArmParameters {
+            arm,
+            viscous,
+            coulomb,
+            armature,
+        }
+    }
+
+    /// The chain these parameters describe, or why they are not physical.
+    pub fn chain(&self, p: &Parameters) -> Result<SerialChain<N>, String> {
+        let drives = std::array::from_fn(|i| JointDrive {
+            viscous: p.real(self.viscous[i]),
+            coulomb: p.real(self.coulomb[i]),
+            armature: p.real(self.armature[i]),
+        });
+        A::chain(&self.arm, p, drives)
+    }
+}
+
+/// Handles of every variable of a serial arm FMU.
+pub struct ArmLayout<A: ArmKind<N>, const N: usize> {
+    pub params: ArmParameters<A, N>,
     q0: [ParamRef; N],
     qd0: [ParamRef; N],
     tau: [InputRef; N],
@@ -53,7 +99,7 @@ pub struct ArmLayout<H, const N: usize> {
 pub struct SerialArm<A: ArmKind<N>, const N: usize> {
     chain: SerialChain<N>,
     data: ChainData<N>,
-    l: &'static ArmLayout<A::Handles, N>,
+    l: &'static ArmLayout<A, N>,
     q0: SVector<f64, N>,
     qd0: SVector<f64, N>,
     _arm: PhantomData<A>,
@@ -105,23 +151,10 @@ impl<A: ArmKind<N>, const N: usize> SerialArm<A, N> {
 
 impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
     type Config = ();
-    type Layout = ArmLayout<A::Handles, N>;
+    type Layout = ArmLayout<A, N>;
 
     fn declare(_: &(), b: &mut InterfaceBuilder) -> Self::Layout {
-        let arm = A::declare(b);
-        let joint = |b: &mut InterfaceBuilder, field: &str, unit: &'static str, what: &str| {
-            let refs: [ParamRef; N] = std::array::from_fn(|i| {
-                b.real(format!("joint[{}].{field}", i + 1), format!("{what} of joint {}", i + 1))
-                    .unit(unit)
-                    .start(0.0)
-                    .min(0.0)
-                    .parameter()
-            });
-            refs
-        };
-        let viscous = joint(b, "viscous", "N.m.s/rad", "viscous friction coefficient");
-        let coulomb = joint(b, "coulomb", "N.m", "Coulomb friction torque (tanh-regularised)");
-        let armature = joint(b, "armature", "kg.m2", "rotor inertia reflected to the joint");
+        let params = ArmParameters::declare(b);
         let q0 = std::array::from_fn(|i| {
             b.real(format!("q0[{}]", i + 1), format!("initial angle of joint {}", i + 1))
                 .angle()
@@ -227,10 +260,7 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
             .unit("W")
             .output_fed_by(&tau);
         ArmLayout {
-            arm,
-            viscous,
-            coulomb,
-            armature,
+            params,
             q0,
             qd0,
             tau,
@@ -253,12 +283,7 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
     }
 
     fn build(_: &'static (), l: &'static Self::Layout, p: &Parameters) -> Result<Self, String> {
-        let drives = std::array::from_fn(|i| JointDrive {
-            viscous: p.real(l.viscous[i]),
-            coulomb: p.real(l.coulomb[i]),
-            armature: p.real(l.armature[i]),
-        });
-        let chain = A::chain(&l.arm, p, drives)?;
+        let chain = l.params.chain(p)?;
         Ok(SerialArm {
             chain,
             data: ChainData::new(),

@@ -2,7 +2,7 @@
 
 use super::serial_arm::{ArmKind, SerialArm};
 use crate::cosim::interface::{InterfaceBuilder, ParamRef, Parameters};
-use crate::dynamics::arms::{zoro1, zoro1_default, DhArmParams};
+use crate::dynamics::arms::{zoro1, zoro1_default, DhArmParams, ZORO1_TORQUE_LIMITS};
 use crate::dynamics::serial_chain::{JointDrive, SerialChain};
 
 pub struct Zoro;
@@ -109,6 +109,7 @@ pub fn dh_params<const N: usize>(h: &DhHandles<N>, p: &Parameters, drives: [Join
 
 impl ArmKind<6> for Zoro {
     type Handles = DhHandles<6>;
+    const TORQUE_LIMITS: [f64; 6] = ZORO1_TORQUE_LIMITS;
 
     fn declare(b: &mut InterfaceBuilder) -> DhHandles<6> {
         declare_dh_arm(b, &zoro1_default())

@@ -1,0 +1,272 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="QuinticTrajectory6" guid="{734cd648-977a-5996-8a89-8dac94dd3a76}" description="quintic point-to-point reference for 6 channels (seed 004 section 2.4)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:33:26Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="QuinticTrajectory6" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="SolverMethod">
+      <Enumeration>
+        <Item name="dopri45" value="1" description="adaptive explicit Dormand-Prince 5(4), relative tolerance from fmi2SetupExperiment or solver.rel_tol"/>
+        <Item name="rk4" value="2" description="fixed-step classical Runge-Kutta 4 with step solver.fixed_step"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="warnings: something was adjusted or may be inaccurate"/>
+    <Category name="logStatusDiscard" description="a step that could not be completed and why"/>
+    <Category name="logStatusError" description="errors: bad arguments, illegal call order, invalid parameters"/>
+    <Category name="logStatusFatal" description="fatal errors: the instance cannot be used any more"/>
+    <Category name="logCalls" description="every FMI function call with its arguments (verbose)"/>
+    <Category name="logAll" description="every message of every category"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="2" tolerance="1e-6" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="time" valueReference="0" description="simulation time" causality="independent" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method" valueReference="1" description="ODE solver used inside fmi2DoStep" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SolverMethod" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.rel_tol" valueReference="2" description="relative tolerance of the adaptive solver when fmi2SetupExperiment gives none" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-14" max="0.1" start="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.abs_tol" valueReference="3" description="absolute tolerance of the adaptive solver" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-16" max="1" start="1e-9"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.fixed_step" valueReference="4" description="largest step of the fixed-step solver" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-9" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.max_step" valueReference="5" description="largest internal step of the adaptive solver, 0 = none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.max_steps" valueReference="6" description="most internal steps in one fmi2DoStep; more is fmi2Discard" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" start="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_start[1]" valueReference="7" description="position of channel 1 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_start[2]" valueReference="8" description="position of channel 2 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_start[3]" valueReference="9" description="position of channel 3 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_start[4]" valueReference="10" description="position of channel 4 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_start[5]" valueReference="11" description="position of channel 5 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_start[6]" valueReference="12" description="position of channel 6 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_end[1]" valueReference="13" description="position of channel 1 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_end[2]" valueReference="14" description="position of channel 2 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_end[3]" valueReference="15" description="position of channel 3 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_end[4]" valueReference="16" description="position of channel 4 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_end[5]" valueReference="17" description="position of channel 5 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_end[6]" valueReference="18" description="position of channel 6 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_start[1]" valueReference="19" description="rate of channel 1 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_start[2]" valueReference="20" description="rate of channel 2 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_start[3]" valueReference="21" description="rate of channel 3 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_start[4]" valueReference="22" description="rate of channel 4 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_start[5]" valueReference="23" description="rate of channel 5 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_start[6]" valueReference="24" description="rate of channel 6 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_end[1]" valueReference="25" description="rate of channel 1 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_end[2]" valueReference="26" description="rate of channel 2 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_end[3]" valueReference="27" description="rate of channel 3 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_end[4]" valueReference="28" description="rate of channel 4 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_end[5]" valueReference="29" description="rate of channel 5 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_end[6]" valueReference="30" description="rate of channel 6 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_start[1]" valueReference="31" description="acceleration of channel 1 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_start[2]" valueReference="32" description="acceleration of channel 2 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_start[3]" valueReference="33" description="acceleration of channel 3 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_start[4]" valueReference="34" description="acceleration of channel 4 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_start[5]" valueReference="35" description="acceleration of channel 5 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_start[6]" valueReference="36" description="acceleration of channel 6 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_end[1]" valueReference="37" description="acceleration of channel 1 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_end[2]" valueReference="38" description="acceleration of channel 2 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_end[3]" valueReference="39" description="acceleration of channel 3 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_end[4]" valueReference="40" description="acceleration of channel 4 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_end[5]" valueReference="41" description="acceleration of channel 5 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_end[6]" valueReference="42" description="acceleration of channel 6 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_start" valueReference="43" description="time at which the move starts; the start state is held before it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="move_time" valueReference="44" description="duration of the move; the end state is held after t_start + move_time" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_ref[1]" valueReference="45" description="reference position of channel 1 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_ref[2]" valueReference="46" description="reference position of channel 2 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_ref[3]" valueReference="47" description="reference position of channel 3 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_ref[4]" valueReference="48" description="reference position of channel 4 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_ref[5]" valueReference="49" description="reference position of channel 5 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_ref[6]" valueReference="50" description="reference position of channel 6 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_ref[1]" valueReference="51" description="reference rate of channel 1 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_ref[2]" valueReference="52" description="reference rate of channel 2 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_ref[3]" valueReference="53" description="reference rate of channel 3 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_ref[4]" valueReference="54" description="reference rate of channel 4 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_ref[5]" valueReference="55" description="reference rate of channel 5 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_ref[6]" valueReference="56" description="reference rate of channel 6 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_ref[1]" valueReference="57" description="reference acceleration of channel 1 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_ref[2]" valueReference="58" description="reference acceleration of channel 2 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_ref[3]" valueReference="59" description="reference acceleration of channel 3 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_ref[4]" valueReference="60" description="reference acceleration of channel 4 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_ref[5]" valueReference="61" description="reference acceleration of channel 5 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_ref[6]" valueReference="62" description="reference acceleration of channel 6 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

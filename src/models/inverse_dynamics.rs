@@ -1,0 +1,103 @@
+//! `InverseDynamicsRRR`, `InverseDynamicsZoro1`: the joint torques that produce a given
+//! motion, τ = M(q) q̈ + h(q, q̇) by recursive Newton–Euler (friction and armature included),
+//! and the gravity part g(q) — seed 004 §3.1 uses this for motor sizing, seed 003 for
+//! feed-forward. The arm parameters are declared by the same [`ArmParameters`] as the robot
+//! FMU. No continuous state.
+
+use super::joint_io::{joint_inputs, vector};
+use super::serial_arm::{ArmKind, ArmParameters};
+use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, Parameters};
+use crate::cosim::Model;
+use crate::dynamics::serial_chain::{ChainData, SerialChain};
+
+/// Handles of the inverse-dynamics FMU's variables.
+pub struct InverseDynamicsLayout<A: ArmKind<N>, const N: usize> {
+    arm: ArmParameters<A, N>,
+    q: [InputRef; N],
+    qd: [InputRef; N],
+    qdd: [InputRef; N],
+    tau: [OutputRef; N],
+    tau_gravity: [OutputRef; N],
+}
+
+pub struct InverseDynamics<A: ArmKind<N>, const N: usize> {
+    chain: SerialChain<N>,
+    data: ChainData<N>,
+    l: &'static InverseDynamicsLayout<A, N>,
+}
+
+impl<A: ArmKind<N>, const N: usize> Model for InverseDynamics<A, N> {
+    type Config = ();
+    type Layout = InverseDynamicsLayout<A, N>;
+
+    fn declare(_: &(), b: &mut InterfaceBuilder) -> Self::Layout {
+        let arm = ArmParameters::declare(b);
+        let q = joint_inputs(b, "q", 0, "angle");
+        let qd = joint_inputs(b, "qd", 1, "rate");
+        let qdd = joint_inputs(b, "qdd", 2, "acceleration");
+        let all: Vec<InputRef> = [q, qd, qdd].concat();
+        let tau = std::array::from_fn(|i| {
+            b.real(
+                format!("tau[{}]", i + 1),
+                format!("torque of joint {} that produces qdd at (q, qd): M(q) qdd + h(q, qd), friction included", i + 1),
+            )
+            .unit("N.m")
+            .output_fed_by(&all)
+        });
+        let tau_gravity = std::array::from_fn(|i| {
+            b.real(
+                format!("tau_gravity[{}]", i + 1),
+                format!("gravity part g(q) of the torque of joint {}", i + 1),
+            )
+            .unit("N.m")
+            .output_fed_by(&q)
+        });
+        b.default_experiment(2.0, 1e-3);
+        InverseDynamicsLayout {
+            arm,
+            q,
+            qd,
+            qdd,
+            tau,
+            tau_gravity,
+        }
+    }
+
+    fn build(_: &'static (), l: &'static Self::Layout, p: &Parameters) -> Result<Self, String> {
+        Ok(InverseDynamics {
+            chain: l.arm.chain(p)?,
+            data: ChainData::new(),
+            l,
+        })
+    }
+
+    fn state_len(&self) -> usize {
+        0
+    }
+
+    fn initial_state(&mut self, _x: &mut [f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn derivatives(
+        &mut self,
+        _t: f64,
+        _x: &[f64],
+        _u: &[f64],
+        _dx: &mut [f64],
+    ) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn outputs(&mut self, _t: f64, _x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
+        let l = self.l;
+        let (q, qd, qdd) = (vector(u, &l.q), vector(u, &l.qd), vector(u, &l.qdd));
+        let tau = self.chain.rnea(&q, &qd, &qdd, &mut self.data);
+        let g = self.chain.gravity_torques(&q, &mut self.data);
+        for i in 0..N {
+            y[l.tau[i].0] = tau[i];
+            y[l.tau_gravity[i].0] = g[i];
+        }
+        Ok(())
+    }
+}

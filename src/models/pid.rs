@@ -1,0 +1,232 @@
+//! `PID3`, `PID6`: independent-joint PID controllers under motor torque limits, with
+//! back-calculation anti-windup and a bumpless start (the law: [`crate::control::pid`]).
+//! The continuous state is the integral term of every joint, in N·m.
+
+use super::joint_io::joint_inputs;
+use crate::control::pid::{design_inertias, JointPid, PidGains};
+use crate::control::DEFAULT_BANDWIDTH;
+use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters};
+use crate::cosim::Model;
+use crate::dynamics::serial_chain::SerialChain;
+
+/// Handles of the PID FMU's variables.
+pub struct PidLayout<const N: usize> {
+    kp: [ParamRef; N],
+    ki: [ParamRef; N],
+    kd: [ParamRef; N],
+    tau_max: [ParamRef; N],
+    tracking_time: [ParamRef; N],
+    tau0: [ParamRef; N],
+    q_ref: [InputRef; N],
+    qd_ref: [InputRef; N],
+    q: [InputRef; N],
+    qd: [InputRef; N],
+    tau_ff: [InputRef; N],
+    tau: [OutputRef; N],
+    e: [OutputRef; N],
+}
+
+/// N joint PIDs; state: the integral terms I[1..N] (N·m).
+pub struct Pid<const N: usize> {
+    joints: [JointPid; N],
+    tau0: [f64; N],
+    l: &'static PidLayout<N>,
+}
+
+/// Default gains for the joints of `chain` (an arm with its default parameters): the triple
+/// pole at −[`DEFAULT_BANDWIDTH`] of [`PidGains::triple_pole`] for the inertias of
+/// [`design_inertias`], rounded to two significant digits; limits `tau_max`.
+pub fn default_gains<const N: usize>(chain: &SerialChain<N>, tau_max: [f64; N]) -> [PidGains; N] {
+    let j = design_inertias(chain);
+    std::array::from_fn(|i| PidGains::triple_pole(j[i], DEFAULT_BANDWIDTH, tau_max[i]).rounded(2))
+}
+
+impl<const N: usize> Pid<N> {
+    fn errors(&self, u: &[f64], i: usize) -> (f64, f64) {
+        let l = self.l;
+        (
+            u[l.q_ref[i].0] - u[l.q[i].0],
+            u[l.qd_ref[i].0] - u[l.qd[i].0],
+        )
+    }
+
+    /// Unsaturated command of joint i.
+    fn command(&self, u: &[f64], integral: f64, i: usize) -> (f64, f64) {
+        let (e, ed) = self.errors(u, i);
+        (
+            e,
+            self.joints[i].command(e, ed, integral, u[self.l.tau_ff[i].0]),
+        )
+    }
+}
+
+impl<const N: usize> Model for Pid<N> {
+    type Config = [PidGains; N];
+    type Layout = PidLayout<N>;
+
+    fn declare(defaults: &[PidGains; N], b: &mut InterfaceBuilder) -> PidLayout<N> {
+        let mut param = |name: &str,
+                         unit: &'static str,
+                         what: &str,
+                         value: fn(&PidGains) -> f64|
+         -> [ParamRef; N] {
+            std::array::from_fn(|i| {
+                b.real(
+                    format!("{name}[{}]", i + 1),
+                    format!("joint {}: {what}", i + 1),
+                )
+                .unit(unit)
+                .min(0.0)
+                .start(value(&defaults[i]))
+                .parameter()
+            })
+        };
+        let kp = param("kp", "N.m/rad", "proportional gain", |g| g.kp);
+        let ki = param("ki", "N.m/(rad.s)", "integral gain", |g| g.ki);
+        let kd = param(
+            "kd",
+            "N.m.s/rad",
+            "derivative gain (on the measured rate error)",
+            |g| g.kd,
+        );
+        let tau_max = param(
+            "tau_max",
+            "N.m",
+            "motor torque limit, > 0; tau is clamped to +-tau_max",
+            |g| g.tau_max,
+        );
+        let tracking_time = param(
+            "tracking_time",
+            "s",
+            "back-calculation anti-windup time constant, > 0: dI/dt = ki e + (tau - v)/tracking_time",
+            |g| g.tracking_time,
+        );
+        let tau0 = std::array::from_fn(|i| {
+            b.real(
+                format!("tau0[{}]", i + 1),
+                format!(
+                    "torque of joint {} before the controller starts: the integrator starts at \
+                     tau0 - kp e0 - kd ed0 so that the first feedback torque is tau0 (bumpless start)",
+                    i + 1
+                ),
+            )
+            .unit("N.m")
+            .start(0.0)
+            .parameter()
+        });
+        let q_ref = joint_inputs(b, "q_ref", 0, "reference angle");
+        let qd_ref = joint_inputs(b, "qd_ref", 1, "reference rate");
+        let q = joint_inputs(b, "q", 0, "measured angle");
+        let qd = joint_inputs(b, "qd", 1, "measured rate");
+        let tau_ff: [InputRef; N] = std::array::from_fn(|i| {
+            b.real(
+                format!("tau_ff[{}]", i + 1),
+                format!(
+                    "feed-forward torque of joint {} (e.g. gravity), added before the limit",
+                    i + 1
+                ),
+            )
+            .unit("N.m")
+            .input()
+        });
+        // Joint i's torque depends on joint i's inputs only: no false algebraic loops
+        // between joints.
+        let tau = std::array::from_fn(|i| {
+            b.real(
+                format!("tau[{}]", i + 1),
+                format!(
+                    "motor torque of joint {}, clamp(kp e + kd ed + I + tau_ff, +-tau_max)",
+                    i + 1
+                ),
+            )
+            .unit("N.m")
+            .output_fed_by(&[q_ref[i], qd_ref[i], q[i], qd[i], tau_ff[i]])
+        });
+        let e = std::array::from_fn(|i| {
+            b.real(
+                format!("e[{}]", i + 1),
+                format!("tracking error q_ref - q of joint {}", i + 1),
+            )
+            .angle()
+            .output_fed_by(&[q_ref[i], q[i]])
+        });
+        b.default_experiment(2.0, 1e-3);
+        PidLayout {
+            kp,
+            ki,
+            kd,
+            tau_max,
+            tracking_time,
+            tau0,
+            q_ref,
+            qd_ref,
+            q,
+            qd,
+            tau_ff,
+            tau,
+            e,
+        }
+    }
+
+    fn build(
+        _: &'static [PidGains; N],
+        l: &'static PidLayout<N>,
+        p: &Parameters,
+    ) -> Result<Self, String> {
+        let mut joints = Vec::with_capacity(N);
+        for i in 0..N {
+            let g = PidGains {
+                kp: p.real(l.kp[i]),
+                ki: p.real(l.ki[i]),
+                kd: p.real(l.kd[i]),
+                tau_max: p.real(l.tau_max[i]),
+                tracking_time: p.real(l.tracking_time[i]),
+            };
+            joints.push(JointPid::new(i + 1, g).map_err(|e| e.to_string())?);
+        }
+        Ok(Pid {
+            joints: joints.try_into().map_err(|_| "joint count".to_string())?,
+            tau0: p.reals(&l.tau0),
+            l,
+        })
+    }
+
+    fn state_len(&self) -> usize {
+        N
+    }
+
+    fn initial_state(&mut self, x: &mut [f64]) -> Result<(), String> {
+        x.copy_from_slice(&self.tau0);
+        Ok(())
+    }
+
+    fn initial_state_from_inputs(
+        &mut self,
+        _t: f64,
+        u: &[f64],
+        x: &mut [f64],
+    ) -> Result<(), String> {
+        for i in 0..N {
+            let (e, ed) = self.errors(u, i);
+            x[i] = self.joints[i].bumpless_integral(e, ed, self.tau0[i]);
+        }
+        Ok(())
+    }
+
+    fn derivatives(&mut self, _t: f64, x: &[f64], u: &[f64], dx: &mut [f64]) -> Result<(), String> {
+        for i in 0..N {
+            let (e, v) = self.command(u, x[i], i);
+            dx[i] = self.joints[i].integral_rate(e, v);
+        }
+        Ok(())
+    }
+
+    fn outputs(&mut self, _t: f64, x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
+        for i in 0..N {
+            let (e, v) = self.command(u, x[i], i);
+            y[self.l.tau[i].0] = self.joints[i].saturate(v);
+            y[self.l.e[i].0] = e;
+        }
+        Ok(())
+    }
+}

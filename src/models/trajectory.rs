@@ -1,0 +1,172 @@
+//! `QuinticTrajectory3`, `QuinticTrajectory4`, `QuinticTrajectory6`: quintic point-to-point
+//! references for N channels (seed 004 §2.4), a function of time only, so the FMU has no
+//! continuous state. Channels are joint angles (rad) for serial arms; Cartesian users (the
+//! parallel robots' platform poses) feed metres into the same variables.
+
+use crate::control::quintic::{PathPoint, Quintic};
+use crate::cosim::interface::{InterfaceBuilder, OutputRef, ParamRef, Parameters};
+use crate::cosim::Model;
+
+/// Handles of the trajectory FMU's variables.
+pub struct TrajectoryLayout<const N: usize> {
+    start: [[ParamRef; 3]; N],
+    end: [[ParamRef; 3]; N],
+    t_start: ParamRef,
+    move_time: ParamRef,
+    q_ref: [OutputRef; N],
+    qd_ref: [OutputRef; N],
+    qdd_ref: [OutputRef; N],
+}
+
+/// N independent quintic segments sharing start time and duration.
+pub struct QuinticTrajectory<const N: usize> {
+    segments: [Quintic; N],
+    l: &'static TrajectoryLayout<N>,
+}
+
+/// (name suffix, unit, display unit, what) of position, rate and acceleration.
+const DERIVATIVES: [(&str, &str, &str, &str); 3] = [
+    ("q", "rad", "deg", "position"),
+    ("qd", "rad/s", "deg/s", "rate"),
+    ("qdd", "rad/s2", "deg/s2", "acceleration"),
+];
+
+const CARTESIAN: &str = "(rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)";
+
+/// The boundary parameters in the order q_start[1..N], q_end[1..N], qd_start, qd_end,
+/// qdd_start, qdd_end; returned as (start, end) per channel, each [q, qd, qdd].
+fn boundaries<const N: usize>(
+    b: &mut InterfaceBuilder,
+) -> ([[ParamRef; 3]; N], [[ParamRef; 3]; N]) {
+    let mut refs = [[[ParamRef(0); 3]; N]; 2];
+    for (k, (q, unit, display, what)) in DERIVATIVES.into_iter().enumerate() {
+        for (side, end) in ["start", "end"].into_iter().enumerate() {
+            for (i, r) in refs[side].iter_mut().enumerate() {
+                r[k] = b
+                    .real(
+                        format!("{q}_{end}[{}]", i + 1),
+                        format!(
+                            "{what} of channel {} at the {end} of the move {CARTESIAN}",
+                            i + 1
+                        ),
+                    )
+                    .unit(unit)
+                    .display(display)
+                    .start(0.0)
+                    .parameter();
+            }
+        }
+    }
+    (refs[0], refs[1])
+}
+
+fn point(p: &Parameters, r: &[ParamRef; 3]) -> PathPoint {
+    PathPoint {
+        q: p.real(r[0]),
+        qd: p.real(r[1]),
+        qdd: p.real(r[2]),
+    }
+}
+
+impl<const N: usize> Model for QuinticTrajectory<N> {
+    type Config = ();
+    type Layout = TrajectoryLayout<N>;
+
+    fn declare(_: &(), b: &mut InterfaceBuilder) -> TrajectoryLayout<N> {
+        let (start, end) = boundaries(b);
+        let t_start = b
+            .real(
+                "t_start",
+                "time at which the move starts; the start state is held before it",
+            )
+            .unit("s")
+            .start(0.0)
+            .parameter();
+        let move_time = b
+            .real(
+                "move_time",
+                "duration of the move; the end state is held after t_start + move_time",
+            )
+            .unit("s")
+            .min(0.0)
+            .start(1.0)
+            .parameter();
+        let out = |b: &mut InterfaceBuilder, k: usize| -> [OutputRef; N] {
+            let (q, unit, display, what) = DERIVATIVES[k];
+            std::array::from_fn(|i| {
+                b.real(
+                    format!("{q}_ref[{}]", i + 1),
+                    format!("reference {what} of channel {} {CARTESIAN}", i + 1),
+                )
+                .unit(unit)
+                .display(display)
+                .output()
+            })
+        };
+        let q_ref = out(b, 0);
+        let qd_ref = out(b, 1);
+        let qdd_ref = out(b, 2);
+        b.default_experiment(2.0, 1e-3);
+        TrajectoryLayout {
+            start,
+            end,
+            t_start,
+            move_time,
+            q_ref,
+            qd_ref,
+            qdd_ref,
+        }
+    }
+
+    fn build(
+        _: &'static (),
+        l: &'static TrajectoryLayout<N>,
+        p: &Parameters,
+    ) -> Result<Self, String> {
+        let (t0, duration) = (p.real(l.t_start), p.real(l.move_time));
+        let mut segments = Vec::with_capacity(N);
+        for i in 0..N {
+            let seg = Quintic::new(
+                i + 1,
+                t0,
+                duration,
+                point(p, &l.start[i]),
+                point(p, &l.end[i]),
+            );
+            segments.push(seg.map_err(|e| e.to_string())?);
+        }
+        let segments = segments
+            .try_into()
+            .map_err(|_| "channel count".to_string())?;
+        Ok(QuinticTrajectory { segments, l })
+    }
+
+    fn state_len(&self) -> usize {
+        0
+    }
+
+    fn initial_state(&mut self, _x: &mut [f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn derivatives(
+        &mut self,
+        _t: f64,
+        _x: &[f64],
+        _u: &[f64],
+        _dx: &mut [f64],
+    ) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn outputs(&mut self, t: f64, _x: &[f64], _u: &[f64], y: &mut [f64]) -> Result<(), String> {
+        let l = self.l;
+        for (i, seg) in self.segments.iter().enumerate() {
+            let p = seg.eval(t);
+            y[l.q_ref[i].0] = p.q;
+            y[l.qd_ref[i].0] = p.qd;
+            y[l.qdd_ref[i].0] = p.qdd;
+        }
+        Ok(())
+    }
+}
