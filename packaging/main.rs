@@ -3,6 +3,7 @@
 
 mod documentation;
 mod icon;
+mod systems;
 
 use clap::{Parser, Subcommand};
 use robofmu::fmi2::description_files::{regenerated, reviewed};
@@ -39,6 +40,16 @@ enum Cmd {
     Regen,
     /// List the FMUs with their GUIDs and variable counts.
     List,
+    /// Write the SSP co-simulation systems of the control FMUs (packaging/systems/*.ssp)
+    /// from the FMUs in dist/.
+    Systems {
+        /// Folder holding the FMUs.
+        #[arg(long, default_value = "dist")]
+        dist: PathBuf,
+        /// Output folder.
+        #[arg(long, default_value = "packaging/systems")]
+        out: PathBuf,
+    },
 }
 
 fn build_library(profile: &str) -> Result<PathBuf, String> {
@@ -118,6 +129,11 @@ fn run(cli: Cli) -> Result<(), String> {
                 } else {
                     println!("unchanged {path}");
                 }
+            }
+        }
+        Cmd::Systems { dist, out } => {
+            for p in systems::write_all(&dist, &out, catalog)? {
+                println!("wrote {}", p.display());
             }
         }
         Cmd::List => {

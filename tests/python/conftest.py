@@ -4,7 +4,10 @@ import pathlib
 
 import fmpy
 import pytest
-from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi2 import (FMU2Slave, calloc, fmi2CallbackFreeMemoryTYPE,
+                       fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFunctions,
+                       fmi2CallbackLoggerTYPE, free)
+from fmpy.logging import addLoggerProxy
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 DIST = pathlib.Path(os.environ.get("ROBOFMU_DIST", ROOT / "dist"))
@@ -30,11 +33,18 @@ class Slave:
         def logger(env, name, status, category, message):
             self.logs.append((status, category.decode(), message.decode()))
 
+        # fmpy's C proxy formats the printf-like message (vsnprintf) before it reaches Python,
+        # exactly as a C importer would.
+        cb = fmi2CallbackFunctions()
+        cb.logger = fmi2CallbackLoggerTYPE(logger)
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        addLoggerProxy(fmpy.fmi2.byref(cb))
+        self._callbacks = cb
         self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipped,
                              modelIdentifier=self.md.coSimulation.modelIdentifier,
                              instanceName=instance_name)
-        self.fmu.instantiate(loggingOn=False, callbacks=None)
-        self._logger = logger
+        self.fmu.instantiate(loggingOn=False, callbacks=cb)
 
     def init(self, params=None, tolerance=1e-8, start=0.0):
         self.fmu.setupExperiment(tolerance=tolerance, startTime=start)

@@ -1,0 +1,217 @@
+//! `packaging systems`: the co-simulation systems of the control FMUs as SSP 1.0 archives
+//! (System Structure and Parameterization; `.ssp` = zip of `SystemStructure.ssd` and
+//! `resources/<Id>.fmu`), assembled from `dist/*.fmu`:
+//!
+//! - `Zoro1_PID.ssp`: QuinticTrajectory6 → PID6 → Zoro1 → PID6 (q, q̇ fed back);
+//! - `Zoro1_ComputedTorque.ssp`: QuinticTrajectory6 → ComputedTorqueZoro1 → Zoro1 → back;
+//! - `RRR_PID.ssp`, `RRR_ComputedTorque.ssp`: the same with the 3-joint FMUs.
+//!
+//! The reference move is every joint 0 → 60° in 1.5 s from t = 0 (the motor-sizing move of
+//! `packaging/motor_sizing.py`), then 1 s of hold. Parameter values that differ from the FMU
+//! defaults are bound inline (`ssd:ParameterBindings` with an `ssv:ParameterSet` named
+//! `initial`, which libcosim applies by default and ecos by name). The default experiment
+//! (0 → 2.5 s, OSP fixed-step annotation with 1 ms base step) is what the tests run.
+
+use robofmu::fmi2::catalog::FmuEntry;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// The reference move of every system: joint angle (rad) at the end, duration (s).
+pub const MOVE_END: f64 = std::f64::consts::FRAC_PI_3;
+pub const MOVE_TIME: f64 = 1.5;
+pub const STOP_TIME: f64 = 2.5;
+pub const STEP: f64 = 1e-3;
+
+struct Component {
+    name: &'static str,
+    fmu: &'static str,
+    parameters: Vec<(String, f64)>,
+}
+
+struct System {
+    name: &'static str,
+    description: &'static str,
+    components: Vec<Component>,
+    /// (from component, from variable, to component, to variable)
+    connections: Vec<(&'static str, String, &'static str, String)>,
+}
+
+/// Connections of `n` joint signals `from.var[i] → to.var2[i]`.
+fn joints(n: usize, from: &'static str, var: &str, to: &'static str, var2: &str) -> Vec<(&'static str, String, &'static str, String)> {
+    (1..=n).map(|i| (from, format!("{var}[{i}]"), to, format!("{var2}[{i}]"))).collect()
+}
+
+fn trajectory(n: usize) -> Component {
+    let mut parameters: Vec<(String, f64)> = (1..=n).map(|i| (format!("q_end[{i}]"), MOVE_END)).collect();
+    parameters.push(("move_time".into(), MOVE_TIME));
+    Component {
+        name: "trajectory",
+        fmu: if n == 3 { "QuinticTrajectory3" } else { "QuinticTrajectory6" },
+        parameters,
+    }
+}
+
+fn closed_loop(name: &'static str, description: &'static str, n: usize, controller: &'static str, robot: &'static str, feedforward_acceleration: bool) -> System {
+    let mut connections = joints(n, "trajectory", "q_ref", "controller", "q_ref");
+    connections.extend(joints(n, "trajectory", "qd_ref", "controller", "qd_ref"));
+    if feedforward_acceleration {
+        connections.extend(joints(n, "trajectory", "qdd_ref", "controller", "qdd_ref"));
+    }
+    connections.extend(joints(n, "robot", "q", "controller", "q"));
+    connections.extend(joints(n, "robot", "qd", "controller", "qd"));
+    connections.extend(joints(n, "controller", "tau", "robot", "tau"));
+    System {
+        name,
+        description,
+        components: vec![
+            trajectory(n),
+            Component { name: "controller", fmu: controller, parameters: vec![] },
+            Component { name: "robot", fmu: robot, parameters: vec![] },
+        ],
+        connections,
+    }
+}
+
+fn systems() -> Vec<System> {
+    vec![
+        closed_loop(
+            "Zoro1_PID",
+            "ZORO-1 tracking a quintic move of every joint (0 to 60 deg in 1.5 s) under independent-joint PID with the seed-004 torque limits",
+            6,
+            "PID6",
+            "Zoro1",
+            false,
+        ),
+        closed_loop(
+            "Zoro1_ComputedTorque",
+            "ZORO-1 tracking a quintic move of every joint (0 to 60 deg in 1.5 s) under joint-space computed torque (seed 002, eqs. 50-52)",
+            6,
+            "ComputedTorqueZoro1",
+            "Zoro1",
+            true,
+        ),
+        closed_loop(
+            "RRR_PID",
+            "R-R-R arm tracking a quintic move of every joint (0 to 60 deg in 1.5 s) under independent-joint PID",
+            3,
+            "PID3",
+            "RRRArm",
+            false,
+        ),
+        closed_loop(
+            "RRR_ComputedTorque",
+            "R-R-R arm tracking a quintic move of every joint (0 to 60 deg in 1.5 s) under joint-space computed torque (seed 002, eqs. 50-52)",
+            3,
+            "ComputedTorqueRRR",
+            "RRRArm",
+            true,
+        ),
+    ]
+}
+
+/// A real number as xs:double: shortest text that round-trips.
+fn num(v: f64) -> String {
+    format!("{v:?}")
+}
+
+fn ssd(sys: &System, catalog: &[FmuEntry]) -> Result<String, String> {
+    let mut x = String::new();
+    x.push_str(&format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations" version="1.0" name="{name}" generationTool="robofmu packaging systems">
+  <ssd:System name="{name}" description="{desc}">
+    <ssd:Elements>
+"#,
+        name = sys.name,
+        desc = sys.description
+    ));
+    for c in &sys.components {
+        let entry = catalog
+            .iter()
+            .find(|e| e.interface.model_identifier == c.fmu)
+            .ok_or_else(|| format!("{}: no FMU {} in the catalog", sys.name, c.fmu))?;
+        let iface = entry.interface;
+        x.push_str(&format!(
+            "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{}.fmu\">\n        <ssd:Connectors>\n",
+            c.name, c.fmu
+        ));
+        // Every connected variable of this component, in the order of the FMU's variables.
+        for v in &iface.variables {
+            let used = sys.connections.iter().any(|(fc, fv, tc, tv)| (*fc == c.name && *fv == v.name) || (*tc == c.name && *tv == v.name));
+            if !used {
+                continue;
+            }
+            let kind = match v.causality {
+                robofmu::cosim::interface::Causality::Input => "input",
+                robofmu::cosim::interface::Causality::Output => "output",
+                other => return Err(format!("{}.{} has causality {other:?} and cannot be connected", c.name, v.name)),
+            };
+            x.push_str(&format!("          <ssd:Connector name=\"{}\" kind=\"{kind}\"><ssc:Real/></ssd:Connector>\n", v.name));
+        }
+        x.push_str("        </ssd:Connectors>\n");
+        if !c.parameters.is_empty() {
+            x.push_str("        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n              <ssv:ParameterSet version=\"1.0\" name=\"initial\">\n                <ssv:Parameters>\n");
+            for (p, value) in &c.parameters {
+                if iface.value_reference(p).is_none() {
+                    return Err(format!("{}: {} has no parameter {p}", sys.name, c.fmu));
+                }
+                x.push_str(&format!("                  <ssv:Parameter name=\"{p}\"><ssv:Real value=\"{}\"/></ssv:Parameter>\n", num(*value)));
+            }
+            x.push_str("                </ssv:Parameters>\n              </ssv:ParameterSet>\n            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n");
+        }
+        x.push_str("      </ssd:Component>\n");
+    }
+    x.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
+    for (fc, fv, tc, tv) in &sys.connections {
+        x.push_str(&format!(
+            "      <ssd:Connection startElement=\"{fc}\" startConnector=\"{fv}\" endElement=\"{tc}\" endConnector=\"{tv}\"/>\n"
+        ));
+    }
+    x.push_str(&format!(
+        r#"    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="{stop}">
+    <ssd:Annotations>
+      <ssc:Annotation type="com.opensimulationplatform">
+        <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="{step}"/></osp:Algorithm>
+      </ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:DefaultExperiment>
+</ssd:SystemStructureDescription>
+"#,
+        stop = num(STOP_TIME),
+        step = num(STEP)
+    ));
+    Ok(x)
+}
+
+/// Writes `<out>/<name>.ssp` for every system, taking the FMUs from `dist`.
+pub fn write_all(dist: &Path, out: &Path, catalog: &[FmuEntry]) -> Result<Vec<PathBuf>, String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut written = Vec::new();
+    for sys in systems() {
+        let xml = ssd(&sys, catalog)?;
+        let path = out.join(format!("{}.ssp", sys.name));
+        let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let mut zip = zip::ZipWriter::new(file);
+        let opts = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated)
+            .unix_permissions(0o644);
+        let mut add = |name: &str, data: &[u8], method: zip::CompressionMethod| -> Result<(), String> {
+            zip.start_file(name, opts.compression_method(method)).map_err(|e| format!("{name}: {e}"))?;
+            zip.write_all(data).map_err(|e| format!("{name}: {e}"))
+        };
+        add("SystemStructure.ssd", xml.as_bytes(), zip::CompressionMethod::Deflated)?;
+        let mut fmus: Vec<&str> = sys.components.iter().map(|c| c.fmu).collect();
+        fmus.dedup();
+        for fmu in fmus {
+            let src = dist.join(format!("{fmu}.fmu"));
+            let bytes = std::fs::read(&src).map_err(|e| format!("{}: {e} (run `packaging build` first)", src.display()))?;
+            // Already compressed: store.
+            add(&format!("resources/{fmu}.fmu"), &bytes, zip::CompressionMethod::Stored)?;
+        }
+        zip.finish().map_err(|e| format!("{}: {e}", path.display()))?;
+        written.push(path);
+    }
+    Ok(written)
+}
