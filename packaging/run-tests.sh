@@ -9,5 +9,6 @@ export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}"
 cargo fmt --check
 cargo clippy --release --all-targets -- -D warnings
 cargo run --release --bin packaging -- build --out dist
+cargo run --release --bin packaging -- systems
 ROBOFMU_LIB="$PWD/target/release/librobofmu.so" cargo test --release
 .venv/bin/python -m pytest -q tests/python

@@ -37,21 +37,41 @@ struct System {
 }
 
 /// Connections of `n` joint signals `from.var[i] → to.var2[i]`.
-fn joints(n: usize, from: &'static str, var: &str, to: &'static str, var2: &str) -> Vec<(&'static str, String, &'static str, String)> {
-    (1..=n).map(|i| (from, format!("{var}[{i}]"), to, format!("{var2}[{i}]"))).collect()
+fn joints(
+    n: usize,
+    from: &'static str,
+    var: &str,
+    to: &'static str,
+    var2: &str,
+) -> Vec<(&'static str, String, &'static str, String)> {
+    (1..=n)
+        .map(|i| (from, format!("{var}[{i}]"), to, format!("{var2}[{i}]")))
+        .collect()
 }
 
 fn trajectory(n: usize) -> Component {
-    let mut parameters: Vec<(String, f64)> = (1..=n).map(|i| (format!("q_end[{i}]"), MOVE_END)).collect();
+    let mut parameters: Vec<(String, f64)> =
+        (1..=n).map(|i| (format!("q_end[{i}]"), MOVE_END)).collect();
     parameters.push(("move_time".into(), MOVE_TIME));
     Component {
         name: "trajectory",
-        fmu: if n == 3 { "QuinticTrajectory3" } else { "QuinticTrajectory6" },
+        fmu: if n == 3 {
+            "QuinticTrajectory3"
+        } else {
+            "QuinticTrajectory6"
+        },
         parameters,
     }
 }
 
-fn closed_loop(name: &'static str, description: &'static str, n: usize, controller: &'static str, robot: &'static str, feedforward_acceleration: bool) -> System {
+fn closed_loop(
+    name: &'static str,
+    description: &'static str,
+    n: usize,
+    controller: &'static str,
+    robot: &'static str,
+    feedforward_acceleration: bool,
+) -> System {
     let mut connections = joints(n, "trajectory", "q_ref", "controller", "q_ref");
     connections.extend(joints(n, "trajectory", "qd_ref", "controller", "qd_ref"));
     if feedforward_acceleration {
@@ -65,8 +85,16 @@ fn closed_loop(name: &'static str, description: &'static str, n: usize, controll
         description,
         components: vec![
             trajectory(n),
-            Component { name: "controller", fmu: controller, parameters: vec![] },
-            Component { name: "robot", fmu: robot, parameters: vec![] },
+            Component {
+                name: "controller",
+                fmu: controller,
+                parameters: vec![],
+            },
+            Component {
+                name: "robot",
+                fmu: robot,
+                parameters: vec![],
+            },
         ],
         connections,
     }
@@ -137,14 +165,21 @@ fn ssd(sys: &System, catalog: &[FmuEntry]) -> Result<String, String> {
         ));
         // Every connected variable of this component, in the order of the FMU's variables.
         for v in &iface.variables {
-            let used = sys.connections.iter().any(|(fc, fv, tc, tv)| (*fc == c.name && *fv == v.name) || (*tc == c.name && *tv == v.name));
+            let used = sys.connections.iter().any(|(fc, fv, tc, tv)| {
+                (*fc == c.name && *fv == v.name) || (*tc == c.name && *tv == v.name)
+            });
             if !used {
                 continue;
             }
             let kind = match v.causality {
                 robofmu::cosim::interface::Causality::Input => "input",
                 robofmu::cosim::interface::Causality::Output => "output",
-                other => return Err(format!("{}.{} has causality {other:?} and cannot be connected", c.name, v.name)),
+                other => {
+                    return Err(format!(
+                        "{}.{} has causality {other:?} and cannot be connected",
+                        c.name, v.name
+                    ))
+                }
             };
             x.push_str(&format!("          <ssd:Connector name=\"{}\" kind=\"{kind}\"><ssc:Real/></ssd:Connector>\n", v.name));
         }
@@ -197,20 +232,32 @@ pub fn write_all(dist: &Path, out: &Path, catalog: &[FmuEntry]) -> Result<Vec<Pa
         let opts = zip::write::SimpleFileOptions::default()
             .compression_method(zip::CompressionMethod::Deflated)
             .unix_permissions(0o644);
-        let mut add = |name: &str, data: &[u8], method: zip::CompressionMethod| -> Result<(), String> {
-            zip.start_file(name, opts.compression_method(method)).map_err(|e| format!("{name}: {e}"))?;
-            zip.write_all(data).map_err(|e| format!("{name}: {e}"))
-        };
-        add("SystemStructure.ssd", xml.as_bytes(), zip::CompressionMethod::Deflated)?;
+        let mut add =
+            |name: &str, data: &[u8], method: zip::CompressionMethod| -> Result<(), String> {
+                zip.start_file(name, opts.compression_method(method))
+                    .map_err(|e| format!("{name}: {e}"))?;
+                zip.write_all(data).map_err(|e| format!("{name}: {e}"))
+            };
+        add(
+            "SystemStructure.ssd",
+            xml.as_bytes(),
+            zip::CompressionMethod::Deflated,
+        )?;
         let mut fmus: Vec<&str> = sys.components.iter().map(|c| c.fmu).collect();
         fmus.dedup();
         for fmu in fmus {
             let src = dist.join(format!("{fmu}.fmu"));
-            let bytes = std::fs::read(&src).map_err(|e| format!("{}: {e} (run `packaging build` first)", src.display()))?;
+            let bytes = std::fs::read(&src)
+                .map_err(|e| format!("{}: {e} (run `packaging build` first)", src.display()))?;
             // Already compressed: store.
-            add(&format!("resources/{fmu}.fmu"), &bytes, zip::CompressionMethod::Stored)?;
+            add(
+                &format!("resources/{fmu}.fmu"),
+                &bytes,
+                zip::CompressionMethod::Stored,
+            )?;
         }
-        zip.finish().map_err(|e| format!("{}: {e}", path.display()))?;
+        zip.finish()
+            .map_err(|e| format!("{}: {e}", path.display()))?;
         written.push(path);
     }
     Ok(written)

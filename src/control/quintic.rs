@@ -155,14 +155,14 @@ mod tests {
             let s = seg.coefficients();
             let poly = |x: f64| -> PathPoint {
                 let mut p = PathPoint::default();
-                for k in 0..6 {
+                for (k, c) in s.iter().enumerate() {
                     let kf = k as f64;
-                    p.q += s[k] * x.powi(k as i32);
+                    p.q += c * x.powi(k as i32);
                     if k >= 1 {
-                        p.qd += kf * s[k] * x.powi(k as i32 - 1);
+                        p.qd += kf * c * x.powi(k as i32 - 1);
                     }
                     if k >= 2 {
-                        p.qdd += kf * (kf - 1.0) * s[k] * x.powi(k as i32 - 2);
+                        p.qdd += kf * (kf - 1.0) * c * x.powi(k as i32 - 2);
                     }
                 }
                 p

@@ -17,7 +17,7 @@ pub const ZORO1_TORQUE_LIMITS: [f64; 6] = [40.0, 40.0, 20.0, 5.0, 5.0, 2.0];
 /// R-R-R motor torque limits (N·m), joints 1..3. Seed 003 sizes no motors; these are ours:
 /// twice the larger of the peak inverse-dynamics torque of the reference move (every joint
 /// 0 → 60° in 1.5 s, quintic, default parameters: 1.2, 11.8, 1.2 N·m) and the worst static
-/// gravity torque over the workspace (0, 11.8, 2.2 N·m), rounded up to one significant digit
+/// gravity torque over the workspace (0, 12.0, 2.2 N·m), rounded up to one significant digit
 /// (`packaging/motor_sizing.py` recomputes both).
 pub const RRR_TORQUE_LIMITS: [f64; 3] = [3.0, 30.0, 5.0];
 

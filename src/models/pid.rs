@@ -206,9 +206,9 @@ impl<const N: usize> Model for Pid<N> {
         u: &[f64],
         x: &mut [f64],
     ) -> Result<(), String> {
-        for i in 0..N {
+        for (i, xi) in x.iter_mut().enumerate() {
             let (e, ed) = self.errors(u, i);
-            x[i] = self.joints[i].bumpless_integral(e, ed, self.tau0[i]);
+            *xi = self.joints[i].bumpless_integral(e, ed, self.tau0[i]);
         }
         Ok(())
     }
@@ -228,5 +228,58 @@ impl<const N: usize> Model for Pid<N> {
             y[self.l.e[i].0] = e;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cosim::{Described, Driven, Unit};
+
+    /// The integrator is set from the inputs while initialising (bumpless), and only then:
+    /// an input change after fmi2ExitInitializationMode moves the output by kp Δe with the
+    /// integral kept.
+    #[test]
+    fn bumpless_initial_integral_is_taken_once_at_initialisation() {
+        let g = PidGains {
+            kp: 10.0,
+            ki: 5.0,
+            kd: 1.0,
+            tau_max: 100.0,
+            tracking_time: 0.1,
+        };
+        let d: &'static Described<Pid<3>> =
+            Box::leak(Box::new(Described::new([g; 3], "PID3", "PID3", "")));
+        let vr = |n: &str| d.interface.value_reference(n).unwrap() as usize;
+        let mut u = Driven::new(d);
+        u.setup_experiment(None, 0.0, None);
+        u.set_real(vr("tau0[1]"), 2.0).unwrap();
+        u.set_real(vr("q_ref[1]"), 0.3).unwrap();
+        // Outputs read during initialisation already see the bumpless integral …
+        assert!((u.get_real(vr("tau[1]")).unwrap() - 2.0).abs() < 1e-15);
+        u.set_real(vr("qd_ref[1]"), -0.5).unwrap();
+        assert!((u.get_real(vr("tau[1]")).unwrap() - 2.0).abs() < 1e-15);
+        u.exit_initialization().unwrap();
+        assert!((u.get_real(vr("tau[1]")).unwrap() - 2.0).abs() < 1e-15);
+        // … and after it an input change is a proportional step, not a new start.
+        u.set_real(vr("q_ref[1]"), 0.4).unwrap();
+        assert!((u.get_real(vr("tau[1]")).unwrap() - 3.0).abs() < 1e-14);
+    }
+
+    /// The default gains of the shipped PIDs follow the triple-pole rule on the design
+    /// inertias (to the 2-digit rounding).
+    #[test]
+    fn default_gains_follow_the_design_rule() {
+        use crate::dynamics::arms::{zoro1, zoro1_default, ZORO1_TORQUE_LIMITS};
+        let chain = zoro1(&zoro1_default()).unwrap();
+        let gains = default_gains(&chain, ZORO1_TORQUE_LIMITS);
+        let j = design_inertias(&chain);
+        for i in 0..6 {
+            let w = DEFAULT_BANDWIDTH;
+            assert!((gains[i].kp / (3.0 * j[i] * w * w) - 1.0).abs() < 0.05);
+            assert!((gains[i].ki / (j[i] * w.powi(3)) - 1.0).abs() < 0.05);
+            assert!((gains[i].kd / (3.0 * j[i] * w) - 1.0).abs() < 0.05);
+            assert_eq!(gains[i].tau_max, ZORO1_TORQUE_LIMITS[i]);
+        }
     }
 }

@@ -170,3 +170,38 @@ impl<const N: usize> Model for QuinticTrajectory<N> {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cosim::{Described, Driven, StepOutcome, Unit};
+
+    /// The generic driver runs a model with no continuous state: every step succeeds with
+    /// either solver, the state stays empty and the outputs follow time.
+    #[test]
+    fn driver_runs_a_model_without_states() {
+        let d: &'static Described<QuinticTrajectory<3>> = Box::leak(Box::new(Described::new(
+            (),
+            "QuinticTrajectory3",
+            "QuinticTrajectory3",
+            "",
+        )));
+        let vr = |n: &str| d.interface.value_reference(n).unwrap() as usize;
+        for method in [1, 2] {
+            let mut u = Driven::new(d);
+            u.setup_experiment(None, 0.0, None);
+            u.set_integer(vr("solver.method"), method).unwrap();
+            u.set_real(vr("q_end[2]"), 1.5).unwrap();
+            u.set_real(vr("move_time"), 0.5).unwrap();
+            u.exit_initialization().unwrap();
+            assert_eq!(u.get_real(vr("q_ref[2]")).unwrap(), 0.0);
+            let h = 1e-3;
+            for k in 0..1000 {
+                assert_eq!(u.do_step(k as f64 * h, h), StepOutcome::Ok);
+            }
+            assert!(u.state().x.is_empty());
+            assert_eq!(u.get_real(vr("q_ref[2]")).unwrap(), 1.5);
+            assert_eq!(u.get_real(vr("qd_ref[2]")).unwrap(), 0.0);
+        }
+    }
+}

@@ -77,23 +77,27 @@ def test_masters_agree(arm, controller):
         assert dq <= bound
 
 
-def max_error(r):
-    return np.abs(r["q_ref"] - r["q"]).max()
+def max_error(r, after=0.0):
+    return np.abs((r["q_ref"] - r["q"])[:, r["time"] > after]).max()
 
 
 @pytest.mark.parametrize("arm", ARMS)
 def test_computed_torque_tracks_an_order_of_magnitude_better_than_pid(arm):
     """At equal bandwidth (PID: triple pole at -20 rad/s on the design inertias; computed
     torque: double error pole at -20 rad/s) and with the exact model, the computed torque's
-    largest tracking error over the run is below a tenth of the PID's; at rest it returns to
-    the reference to 1e-9 rad (no integral needed: the model cancels gravity exactly)."""
+    largest tracking error is below a tenth of the PID's, over the whole run and also after
+    the first 0.5 s (the PID starts from zero torque, tau0 = 0, and its first 0.2 s are the
+    arm sagging until the integral holds it). At rest the computed torque returns to the
+    reference to 1e-9 rad without an integral: its model cancels gravity exactly."""
     for master in ("libcosim", "ecos"):
         pid, ct = run(master, arm, "PID"), run(master, arm, "ComputedTorque")
         ratio = max_error(ct) / max_error(pid)
+        ratio_late = max_error(ct, 0.5) / max_error(pid, 0.5)
         final = np.abs(ct["q_ref"][:, -1] - ct["q"][:, -1]).max()
-        print(f"{arm} in {master}: max|e| PID {max_error(pid):.2e}, computed torque {max_error(ct):.2e} rad "
-              f"(ratio {ratio:.3f}); computed torque final {final:.1e} rad")
-        assert ratio < 0.1
+        print(f"{arm} in {master}: max|e| PID {max_error(pid):.2e} (after 0.5 s {max_error(pid, 0.5):.2e}), "
+              f"computed torque {max_error(ct):.2e} ({max_error(ct, 0.5):.2e}) rad; ratios {ratio:.3f}, "
+              f"{ratio_late:.3f}; computed torque final {final:.1e} rad")
+        assert ratio < 0.1 and ratio_late < 0.1
         assert final < 1e-9
 
 
@@ -148,3 +152,21 @@ def test_payload_mismatch_degrades_computed_torque_by_the_static_offset(arm):
           f"(x{growth:.0f}); final error {np.round(e_final, 5)} vs static offset {np.round(e_pred, 5)} (rel {rel:.1e})")
     assert growth > 10
     assert rel < 1e-5
+
+
+@pytest.mark.parametrize("name,fmus,links", [("Zoro1_PID", {"QuinticTrajectory6", "PID6", "Zoro1"}, 30),
+                                             ("Zoro1_ComputedTorque", {"QuinticTrajectory6", "ComputedTorqueZoro1", "Zoro1"}, 36),
+                                             ("RRR_PID", {"QuinticTrajectory3", "PID3", "RRRArm"}, 15),
+                                             ("RRR_ComputedTorque", {"QuinticTrajectory3", "ComputedTorqueRRR", "RRRArm"}, 18)])
+def test_systems_are_valid_ssp(name, fmus, links):
+    """Each system validates against the SSP 1.0 schema (fmpy.ssp's read_ssd), holds the
+    three FMUs and one connection per joint signal: q_ref, qd_ref (and qdd_ref for computed
+    torque) in, q and qd back, tau out."""
+    from fmpy.ssp.ssd import read_ssd
+
+    from control_systems import ssp_path
+
+    ssd = read_ssd(ssp_path(name), validate=True)
+    assert ssd.version == "1.0"
+    assert {c.source.split("/")[-1][:-4] for c in ssd.system.elements} == fmus
+    assert len(ssd.system.connections) == links
