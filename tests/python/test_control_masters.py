@@ -6,8 +6,8 @@ How closely the masters must agree, and why. All three are Jacobi masters: every
 from the values of the previous communication point, so each link delays by one step, in the
 same way in all three. Two things differ:
 - the communication time: fmpy accumulates t += h (|dt| <= 2500 ulp(2.5) = 1.1e-12 s after
-  2500 steps), libcosim counts integer nanoseconds; the trajectory then moves by
-  max|qd_ref| |dt| < 2e-12 rad, far below the 1e-9 rad we allow;
+  2500 steps; measured 1.6e-13 s against the others), libcosim counts integer nanoseconds;
+  the trajectory then moves by max|qd_ref| |dt| < 2e-12 rad, far below the 1e-9 rad we allow;
 - initialisation: libcosim and ecos pass the connected outputs on in initialisation mode,
   fmpy.ssp starts every connector at 0. Where the controllers' first outputs are 0 (the PID's
   bumpless first torque is tau0 = 0) this changes nothing: 1e-9 rad between all three. The
@@ -16,7 +16,7 @@ same way in all three. Two things differ:
   loop's decoupled error dynamics (critically damped, omega = 20 rad/s) turn that into
   e(t) = dv t exp(-omega t), peak |dv| / (omega e). fmpy must stay within 1.1 times that peak
   (the 10 % for the loop's own one-step delays) of libcosim; libcosim and ecos within 1e-9.
-A Gauss-Seidel master would differ from these by O(h) everywhere (1e-4 rad here).
+A Gauss-Seidel master (one delay fewer per loop) would differ from these by O(h) throughout.
 
 Sampling: fmpy and ecos record a connected input (the torque the robot gets) as it is after
 the step's transfer (applied in the next step), libcosim's observer before it, one step later.
