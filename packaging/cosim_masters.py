@@ -9,7 +9,8 @@
   nanosecond clock; passes a NULL fmuResourceLocation; applies the first parameter set of
   every component; propagates connected values during initialisation.
 - ecos (ecospy.EcosSimulation): fixed-step, models stepped in parallel (Jacobi); parameter
-  set chosen by name ("initial").
+  set chosen by name ("initial"); like libcosim it passes connected values on during
+  initialisation (its records equal libcosim's to 1e-14, tests/python/test_control_masters.py).
 
 `run(master, ssp, names, stop, step, overrides)` returns {"time": t, "<component>.<variable>":
 values} sampled after every communication step, t = (k + 1) h for k = 0 .. n - 1.
