@@ -4,6 +4,7 @@
 mod documentation;
 mod icon;
 mod simulate;
+mod systems;
 
 use clap::{Parser, Subcommand};
 use robofmu::fmi2::description_files::{regenerated, reviewed};
@@ -62,6 +63,16 @@ enum Cmd {
         #[arg(long = "output")]
         outputs: Vec<String>,
         #[arg(long, default_value = "simulation.csv")]
+        out: PathBuf,
+    },
+    /// Write the SSP co-simulation systems of the control FMUs (packaging/systems/*.ssp)
+    /// from the FMUs in dist/.
+    Systems {
+        /// Folder holding the FMUs.
+        #[arg(long, default_value = "dist")]
+        dist: PathBuf,
+        /// Output folder.
+        #[arg(long, default_value = "packaging/systems")]
         out: PathBuf,
     },
 }
@@ -179,6 +190,11 @@ fn run(cli: Cli) -> Result<(), String> {
             }
         }
         Cmd::Simulate { .. } => unreachable!("handled above"),
+        Cmd::Systems { dist, out } => {
+            for p in systems::write_all(&dist, &out, catalog)? {
+                println!("wrote {}", p.display());
+            }
+        }
         Cmd::List => {
             for e in catalog {
                 println!(
