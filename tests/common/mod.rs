@@ -103,7 +103,7 @@ pub fn library_path() -> PathBuf {
     dir.join("librobofmu.so")
 }
 
-type Instantiate = unsafe extern "C" fn(
+pub type Instantiate = unsafe extern "C" fn(
     *const c_char,
     c_int,
     *const c_char,
@@ -357,4 +357,286 @@ pub fn take_log(env: usize) -> Vec<LogLine> {
     let (mine, rest): (Vec<_>, Vec<_>) = log.drain(..).partition(|l| l.env == env);
     *log = rest;
     mine
+}
+
+/// Every FMI 2.0 Co-Simulation entry point as a raw function pointer, resolved once (the
+/// fuzzer makes millions of calls; a symbol lookup per call would dominate).
+pub struct Api {
+    pub get_types_platform: unsafe extern "C" fn() -> *const c_char,
+    pub get_version: unsafe extern "C" fn() -> *const c_char,
+    pub set_debug_logging:
+        unsafe extern "C" fn(Component, c_int, usize, *const *const c_char) -> Status,
+    pub instantiate: Instantiate,
+    pub free_instance: unsafe extern "C" fn(Component),
+    pub setup_experiment: unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> Status,
+    pub enter_init: unsafe extern "C" fn(Component) -> Status,
+    pub exit_init: unsafe extern "C" fn(Component) -> Status,
+    pub terminate: unsafe extern "C" fn(Component) -> Status,
+    pub reset: unsafe extern "C" fn(Component) -> Status,
+    pub get_real: unsafe extern "C" fn(Component, *const Vr, usize, *mut f64) -> Status,
+    pub get_integer: unsafe extern "C" fn(Component, *const Vr, usize, *mut c_int) -> Status,
+    pub get_boolean: unsafe extern "C" fn(Component, *const Vr, usize, *mut c_int) -> Status,
+    pub get_string: unsafe extern "C" fn(Component, *const Vr, usize, *mut *const c_char) -> Status,
+    pub set_real: unsafe extern "C" fn(Component, *const Vr, usize, *const f64) -> Status,
+    pub set_integer: unsafe extern "C" fn(Component, *const Vr, usize, *const c_int) -> Status,
+    pub set_boolean: unsafe extern "C" fn(Component, *const Vr, usize, *const c_int) -> Status,
+    pub set_string:
+        unsafe extern "C" fn(Component, *const Vr, usize, *const *const c_char) -> Status,
+    pub get_fmu_state: unsafe extern "C" fn(Component, *mut *mut c_void) -> Status,
+    pub set_fmu_state: unsafe extern "C" fn(Component, *mut c_void) -> Status,
+    pub free_fmu_state: unsafe extern "C" fn(Component, *mut *mut c_void) -> Status,
+    pub serialized_size: unsafe extern "C" fn(Component, *mut c_void, *mut usize) -> Status,
+    pub serialize: unsafe extern "C" fn(Component, *mut c_void, *mut u8, usize) -> Status,
+    pub deserialize: unsafe extern "C" fn(Component, *const u8, usize, *mut *mut c_void) -> Status,
+    pub directional: unsafe extern "C" fn(
+        Component,
+        *const Vr,
+        usize,
+        *const Vr,
+        usize,
+        *const f64,
+        *mut f64,
+    ) -> Status,
+    pub set_input_derivatives:
+        unsafe extern "C" fn(Component, *const Vr, usize, *const c_int, *const f64) -> Status,
+    pub get_output_derivatives:
+        unsafe extern "C" fn(Component, *const Vr, usize, *const c_int, *mut f64) -> Status,
+    pub do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> Status,
+    pub cancel_step: unsafe extern "C" fn(Component) -> Status,
+    pub get_status: unsafe extern "C" fn(Component, c_int, *mut Status) -> Status,
+    pub get_real_status: unsafe extern "C" fn(Component, c_int, *mut f64) -> Status,
+    pub get_integer_status: unsafe extern "C" fn(Component, c_int, *mut c_int) -> Status,
+    pub get_boolean_status: unsafe extern "C" fn(Component, c_int, *mut c_int) -> Status,
+    pub get_string_status: unsafe extern "C" fn(Component, c_int, *mut *const c_char) -> Status,
+}
+
+impl Fmi {
+    /// Resolves every entry point; the pointers stay valid while `self` lives.
+    pub fn api(&self) -> Api {
+        Api {
+            get_types_platform: sym!(self, "fmi2GetTypesPlatform", _),
+            get_version: sym!(self, "fmi2GetVersion", _),
+            set_debug_logging: sym!(self, "fmi2SetDebugLogging", _),
+            instantiate: sym!(self, "fmi2Instantiate", _),
+            free_instance: sym!(self, "fmi2FreeInstance", _),
+            setup_experiment: sym!(self, "fmi2SetupExperiment", _),
+            enter_init: sym!(self, "fmi2EnterInitializationMode", _),
+            exit_init: sym!(self, "fmi2ExitInitializationMode", _),
+            terminate: sym!(self, "fmi2Terminate", _),
+            reset: sym!(self, "fmi2Reset", _),
+            get_real: sym!(self, "fmi2GetReal", _),
+            get_integer: sym!(self, "fmi2GetInteger", _),
+            get_boolean: sym!(self, "fmi2GetBoolean", _),
+            get_string: sym!(self, "fmi2GetString", _),
+            set_real: sym!(self, "fmi2SetReal", _),
+            set_integer: sym!(self, "fmi2SetInteger", _),
+            set_boolean: sym!(self, "fmi2SetBoolean", _),
+            set_string: sym!(self, "fmi2SetString", _),
+            get_fmu_state: sym!(self, "fmi2GetFMUstate", _),
+            set_fmu_state: sym!(self, "fmi2SetFMUstate", _),
+            free_fmu_state: sym!(self, "fmi2FreeFMUstate", _),
+            serialized_size: sym!(self, "fmi2SerializedFMUstateSize", _),
+            serialize: sym!(self, "fmi2SerializeFMUstate", _),
+            deserialize: sym!(self, "fmi2DeSerializeFMUstate", _),
+            directional: sym!(self, "fmi2GetDirectionalDerivative", _),
+            set_input_derivatives: sym!(self, "fmi2SetRealInputDerivatives", _),
+            get_output_derivatives: sym!(self, "fmi2GetRealOutputDerivatives", _),
+            do_step: sym!(self, "fmi2DoStep", _),
+            cancel_step: sym!(self, "fmi2CancelStep", _),
+            get_status: sym!(self, "fmi2GetStatus", _),
+            get_real_status: sym!(self, "fmi2GetRealStatus", _),
+            get_integer_status: sym!(self, "fmi2GetIntegerStatus", _),
+            get_boolean_status: sym!(self, "fmi2GetBooleanStatus", _),
+            get_string_status: sym!(self, "fmi2GetStringStatus", _),
+        }
+    }
+}
+
+/// SplitMix64: a tiny deterministic generator, so that a failing fuzz run is replayed from
+/// its seed alone (no dependency needed).
+pub struct Rng(pub u64);
+
+impl Rng {
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+    /// Uniform in 0..n (n > 0).
+    pub fn below(&mut self, n: u64) -> u64 {
+        self.next_u64() % n
+    }
+    pub fn chance(&mut self, p: f64) -> bool {
+        self.unit() < p
+    }
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    pub fn pick<'a, T>(&mut self, xs: &'a [T]) -> &'a T {
+        &xs[self.below(xs.len() as u64) as usize]
+    }
+}
+
+/// An instance that is instantiated, initialised with `setup` values and ready to step, for
+/// tests that drive every catalog FMU the same way.
+pub struct Session<'a> {
+    pub api: &'a Api,
+    pub env: usize,
+    pub cb: Box<Callbacks>,
+    pub c: Component,
+    pub iface: &'static robofmu::cosim::Interface,
+}
+
+impl<'a> Session<'a> {
+    pub fn instantiate(api: &'a Api, entry: &robofmu::fmi2::catalog::FmuEntry, env: usize) -> Self {
+        let cb = callbacks(env);
+        let name = CString::new(entry.interface.model_identifier.as_str()).unwrap();
+        let guid = CString::new(entry.guid).unwrap();
+        let c = unsafe {
+            (api.instantiate)(
+                name.as_ptr(),
+                1,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &*cb,
+                0,
+                0,
+            )
+        };
+        assert!(!c.is_null(), "{:?}", take_log(env));
+        Session {
+            api,
+            env,
+            cb,
+            c,
+            iface: entry.interface,
+        }
+    }
+
+    /// Instantiated, experiment set up with `tol`, `reals`/`ints` set by name, initialised.
+    pub fn initialised(
+        api: &'a Api,
+        entry: &robofmu::fmi2::catalog::FmuEntry,
+        env: usize,
+        tol: Option<f64>,
+        reals: &[(&str, f64)],
+        ints: &[(&str, c_int)],
+    ) -> Self {
+        let s = Session::instantiate(api, entry, env);
+        unsafe {
+            let st = (api.setup_experiment)(
+                s.c,
+                tol.is_some() as c_int,
+                tol.unwrap_or(0.0),
+                0.0,
+                0,
+                0.0,
+            );
+            assert_eq!(st, OK);
+            assert_eq!((api.enter_init)(s.c), OK);
+        }
+        for (n, v) in reals {
+            assert_eq!(s.set_real(&[s.vr(n)], &[*v]), OK, "{n}: {:?}", s.log());
+        }
+        for (n, v) in ints {
+            let vr = s.vr(n);
+            let st = unsafe { (api.set_integer)(s.c, &vr, 1, v) };
+            assert_eq!(st, OK, "{n}: {:?}", s.log());
+        }
+        let st = unsafe { (api.exit_init)(s.c) };
+        assert_eq!(st, OK, "{:?}", s.log());
+        s
+    }
+
+    pub fn id(&self) -> &str {
+        &self.iface.model_identifier
+    }
+    pub fn vr(&self, name: &str) -> Vr {
+        self.iface
+            .value_reference(name)
+            .unwrap_or_else(|| panic!("{}: no variable {name}", self.id()))
+    }
+    pub fn log(&self) -> Vec<LogLine> {
+        take_log(self.env)
+    }
+    pub fn set_real(&self, vr: &[Vr], v: &[f64]) -> Status {
+        assert_eq!(vr.len(), v.len());
+        unsafe { (self.api.set_real)(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) }
+    }
+    pub fn get_real(&self, vr: &[Vr]) -> (Status, Vec<f64>) {
+        let mut out = vec![f64::NAN; vr.len()];
+        let s = unsafe { (self.api.get_real)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
+        (s, out)
+    }
+    pub fn do_step(&self, t: f64, h: f64) -> Status {
+        unsafe { (self.api.do_step)(self.c, t, h, 0) }
+    }
+    /// Value references of every output, then of `time`.
+    pub fn observed(&self) -> Vec<Vr> {
+        let mut v: Vec<Vr> = self
+            .iface
+            .variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == robofmu::cosim::interface::Causality::Output)
+            .map(|(i, _)| i as Vr)
+            .collect();
+        v.push(self.vr("time"));
+        v
+    }
+    /// Every output and `time`, asserting the call succeeds.
+    pub fn observe(&self) -> Vec<f64> {
+        let (s, v) = self.get_real(&self.observed());
+        assert_eq!(s, OK, "{}: {:?}", self.id(), self.log());
+        v
+    }
+    pub fn input_vrs(&self) -> Vec<Vr> {
+        self.iface
+            .variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == robofmu::cosim::interface::Causality::Input)
+            .map(|(i, _)| i as Vr)
+            .collect()
+    }
+    pub fn get_state(&self) -> *mut c_void {
+        let mut s = std::ptr::null_mut();
+        assert_eq!(unsafe { (self.api.get_fmu_state)(self.c, &mut s) }, OK);
+        s
+    }
+    pub fn set_state(&self, s: *mut c_void) -> Status {
+        unsafe { (self.api.set_fmu_state)(self.c, s) }
+    }
+    pub fn free_state(&self, mut s: *mut c_void) {
+        assert_eq!(unsafe { (self.api.free_fmu_state)(self.c, &mut s) }, OK);
+    }
+    pub fn serialize(&self, s: *mut c_void) -> Vec<u8> {
+        let mut n = 0usize;
+        assert_eq!(unsafe { (self.api.serialized_size)(self.c, s, &mut n) }, OK);
+        let mut buf = vec![0u8; n];
+        assert_eq!(
+            unsafe { (self.api.serialize)(self.c, s, buf.as_mut_ptr(), n) },
+            OK
+        );
+        buf
+    }
+    /// Deserialises `bytes` into a new FMU state (null on failure) and the status.
+    pub fn deserialize(&self, bytes: &[u8]) -> (Status, *mut c_void) {
+        let mut s = std::ptr::null_mut();
+        let st = unsafe { (self.api.deserialize)(self.c, bytes.as_ptr(), bytes.len(), &mut s) };
+        (st, s)
+    }
+    pub fn last_successful_time(&self) -> (Status, f64) {
+        let mut t = f64::NAN;
+        let s = unsafe { (self.api.get_real_status)(self.c, 2, &mut t) };
+        (s, t)
+    }
+}
+
+impl Drop for Session<'_> {
+    fn drop(&mut self) {
+        unsafe { (self.api.free_instance)(self.c) };
+    }
 }
