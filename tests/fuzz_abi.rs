@@ -429,11 +429,22 @@ impl<'a> Fuzzer<'a> {
             let mut y = vec![f64::NAN; outs.len()];
             let s2 = unsafe { (self.api.get_real)(c, outs.as_ptr(), outs.len(), y.as_mut_ptr()) };
             let log = take_log(self.slots[i].env);
-            assert_eq!(
-                s2, OK,
-                "outputs unreadable after an OK step: {log:?}\n{:#?}",
-                self.trace
-            );
+            if s2 != OK {
+                // Everything readable, to reproduce the case.
+                let mut shown = Vec::new();
+                for (k, v) in self.fmus[fmu].iface.variables.iter().enumerate() {
+                    let (vr, mut x, mut n) = (k as Vr, f64::NAN, 0 as c_int);
+                    if unsafe { (self.api.get_real)(c, &vr, 1, &mut x) } == OK {
+                        shown.push(format!("{} = {x:e}", v.name));
+                    } else if unsafe { (self.api.get_integer)(c, &vr, 1, &mut n) } == OK {
+                        shown.push(format!("{} = {n}", v.name));
+                    }
+                }
+                panic!(
+                    "outputs unreadable after an OK step ({t}, {h}): {log:?}\n{shown:?}\n{:#?}",
+                    self.trace
+                );
+            }
             if let Some(k) = y.iter().position(|v| !v.is_finite()) {
                 panic!(
                     "output {} = {} after an OK step\n{:#?}",
@@ -1011,4 +1022,63 @@ fn random_call_sequences_never_crash_and_every_failure_is_logged() {
         "{:?}",
         f.stats
     );
+}
+
+/// Regression (found by the fuzzer, seed 7, Zoro1 with rk4 and tau[3] = 3.5e63): a step the
+/// solver completed ended in a state whose outputs cannot be evaluated (the accelerations
+/// overflow there, and RK4 never evaluates its end point), so fmi2DoStep said fmi2OK and the
+/// next fmi2GetReal failed. Now such a step is discarded back to its start.
+#[test]
+fn a_step_ending_where_outputs_overflow_is_discarded_to_its_start() {
+    let fmi = Fmi::load();
+    let api = fmi.api();
+    let mut discards = 0;
+    for e in robofmu::catalog() {
+        for method in [1, 2] {
+            for k in 0..e.interface.n_inputs {
+                for big in [1e40, 1e60, 3.5e63, 1e100, 1e150, 1e200, 1e300, f64::MAX] {
+                    let s = Session::initialised(
+                        &api,
+                        e,
+                        900,
+                        None,
+                        &[],
+                        &[("solver.method", method), ("solver.max_steps", 1000)],
+                    );
+                    let u = s.input_vrs();
+                    let before = s.observe();
+                    assert_eq!(s.set_real(&[u[k]], &[big]), OK);
+                    let st = s.do_step(0.0, 1e-9);
+                    let log = s.log();
+                    if st == OK {
+                        let (st2, y) = s.get_real(&s.observed());
+                        assert!(
+                            st2 == OK && y.iter().all(|v| v.is_finite()),
+                            "{} method {method}, input {k} = {big:e}: OK step, then outputs {st2} {:?}",
+                            s.id(),
+                            s.log()
+                        );
+                        continue;
+                    }
+                    assert_eq!(st, DISCARD, "{}: {log:?}", s.id());
+                    assert!(log.iter().any(|l| l.status == DISCARD), "{log:?}");
+                    discards += 1;
+                    // Where the FMU is, its outputs can be read: the start of the step or a
+                    // good point inside it.
+                    let (st2, y) = s.get_real(&s.observed());
+                    if st2 == OK {
+                        assert!(y.iter().all(|v| v.is_finite()));
+                    } else {
+                        // Only the torque itself can make the outputs unreadable, and then the
+                        // state is the one before the step.
+                        s.log();
+                        let (_, t) = s.last_successful_time();
+                        assert_eq!(t, 0.0);
+                    }
+                    let _ = &before;
+                }
+            }
+        }
+    }
+    assert!(discards > 0);
 }

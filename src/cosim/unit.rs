@@ -184,6 +184,11 @@ pub struct Driven<M: Model> {
     x: Vec<f64>,
     x_scratch: Vec<f64>,
     dx_scratch: Vec<f64>,
+    /// State, inputs and input slopes at the start of the current step, to go back to when
+    /// the step ends where the outputs cannot be evaluated.
+    x_start: Vec<f64>,
+    u_start: Vec<f64>,
+    der1_start: Vec<f64>,
     outputs_valid: bool,
     initialized: bool,
     time: f64,
@@ -216,6 +221,9 @@ impl<M: Model> Driven<M> {
             x: Vec::new(),
             x_scratch: Vec::new(),
             dx_scratch: Vec::new(),
+            x_start: Vec::new(),
+            u_start: vec![0.0; ni],
+            der1_start: vec![0.0; ni],
             outputs_valid: false,
             initialized: false,
             time: 0.0,
@@ -300,6 +308,7 @@ impl<M: Model> Driven<M> {
         }
         self.x_scratch = vec![0.0; n];
         self.dx_scratch = vec![0.0; n];
+        self.x_start = vec![0.0; n];
         Ok(())
     }
 
@@ -549,6 +558,9 @@ impl<M: Model> Unit for Driven<M> {
         // The master's communication point is authoritative: adopting it keeps the FMU's clock
         // from drifting away over millions of steps.
         self.time = t;
+        self.x_start.copy_from_slice(&self.x);
+        self.u_start.copy_from_slice(&self.values.inputs);
+        self.der1_start.copy_from_slice(&self.der1);
         let t1 = t + h;
         let model = self.model.as_mut().expect("built");
         let mut rhs = StepRhs {
@@ -592,6 +604,25 @@ impl<M: Model> Unit for Driven<M> {
         self.u_scratch = u;
         self.time = t_reached;
         self.outputs_valid = false;
+        // A state whose outputs cannot be evaluated (they overflow, or the model refuses it
+        // although every solver stage was fine, as RK4 never evaluates its end point) is no
+        // good point: found by tests/fuzz_abi.rs, the step is discarded back to its start,
+        // so that the master can always read the outputs of the state the FMU is in.
+        if let Err(why) = self.ensure_outputs() {
+            self.x.copy_from_slice(&self.x_start);
+            self.values.inputs.copy_from_slice(&self.u_start);
+            self.der1.copy_from_slice(&self.der1_start);
+            self.time = t;
+            self.outputs_valid = false;
+            self.last_successful_time = t;
+            return StepOutcome::Discard {
+                t_reached: t,
+                reason: format!(
+                    "the state reached at t = {t_reached} has no valid outputs ({why}); the \
+                     state stays at the start of the step"
+                ),
+            };
+        }
         match result {
             Ok(_) => {
                 self.last_successful_time = t1;
