@@ -1,0 +1,125 @@
+//! Long and odd runs of every catalog FMU: 10^6 communication steps without clock drift, one
+//! long step against many short ones, steps from 1e-9 s to 100 s.
+//!
+//! The 10^6-step run uses solver.method = rk4 with solver.fixed_step = 1 ms, one internal step
+//! per communication step, so it takes seconds, not minutes (ROBOFMU_LONG_STEPS changes the
+//! count).
+
+mod common;
+
+use common::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+static NEXT_ENV: AtomicUsize = AtomicUsize::new(80_000);
+fn env() -> usize {
+    NEXT_ENV.fetch_add(1, Ordering::SeqCst)
+}
+
+#[test]
+fn a_million_steps_of_one_millisecond_do_not_drift_from_the_master_clock() {
+    let n: u64 = std::env::var("ROBOFMU_LONG_STEPS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1_000_000);
+    let fmi = Fmi::load();
+    let api = fmi.api();
+    let h = 1e-3;
+    for e in robofmu::catalog() {
+        let s = Session::initialised(
+            &api,
+            e,
+            env(),
+            None,
+            &[("solver.fixed_step", h)],
+            &[("solver.method", 2)],
+        );
+        let time = [s.vr("time")];
+        let mut worst = 0.0f64;
+        for k in 0..n {
+            // The master computes its communication points as t = k·h, never by summation.
+            let t = k as f64 * h;
+            assert_eq!(s.do_step(t, h), OK, "{} step {k}: {:?}", s.id(), s.log());
+            let (st, y) = s.get_real(&time);
+            assert_eq!(st, OK);
+            let want = (k + 1) as f64 * h;
+            let ulps = (y[0] - want).abs() / (f64::EPSILON * want);
+            worst = worst.max(ulps);
+        }
+        // time = (k·h) + h rounded once, against (k+1)·h rounded once: at most a rounding
+        // apart, whatever k, so nothing accumulates (measured: 1 ulp at most).
+        assert!(worst <= 2.0, "{}: time off by {worst} ulp", s.id());
+        let y = s.observe();
+        assert!(y.iter().all(|v| v.is_finite()), "{}: {y:?}", s.id());
+        eprintln!(
+            "{}: {n} steps of {h} s, time at most {worst:.2} eps·t from k·h, ends at {}",
+            s.id(),
+            y.last().unwrap()
+        );
+    }
+}
+
+#[test]
+fn one_step_of_ten_seconds_equals_ten_thousand_steps_of_one_millisecond() {
+    let fmi = Fmi::load();
+    let api = fmi.api();
+    let tol = 1e-10;
+    for e in robofmu::catalog() {
+        // Joint damping where the FMU has it (`*.viscous`, MODELS.md naming): an undamped arm
+        // falling under gravity is chaotic, and two correct integrations part within seconds.
+        let damping: Vec<(&str, f64)> = e
+            .interface
+            .variables
+            .iter()
+            .filter(|v| v.name.ends_with(".viscous"))
+            .map(|v| (v.name.as_str(), 0.05))
+            .collect();
+        let long = Session::initialised(&api, e, env(), Some(tol), &damping, &[]);
+        let short = Session::initialised(&api, e, env(), Some(tol), &damping, &[]);
+        assert_eq!(long.do_step(0.0, 10.0), OK, "{:?}", long.log());
+        for k in 0..10_000 {
+            assert_eq!(short.do_step(k as f64 * 1e-3, 1e-3), OK);
+        }
+        let (a, b) = (long.observe(), short.observe());
+        let names: Vec<&str> = long
+            .observed()
+            .iter()
+            .map(|&vr| e.interface.variables[vr as usize].name.as_str())
+            .collect();
+        let mut worst = (0.0, "");
+        for ((x, y), n) in a.iter().zip(&b).zip(&names) {
+            let d = (x - y).abs() / (1.0 + x.abs().max(y.abs()));
+            if d > worst.0 {
+                worst = (d, n);
+            }
+        }
+        eprintln!(
+            "{}: 1 x 10 s against 10,000 x 1 ms at rel_tol {tol}: largest difference {:.2e} ({})",
+            e.interface.model_identifier, worst.0, worst.1
+        );
+        // Measured: 4.2e-8 (RRRArm, qdd[1]) and 1.9e-8 (Zoro1, qdd[5]).
+        assert!(
+            worst.0 < 1e-6,
+            "{}: {} differs by {:e}",
+            e.interface.model_identifier,
+            worst.1,
+            worst.0
+        );
+    }
+}
+
+#[test]
+fn steps_from_a_nanosecond_to_a_hundred_seconds_are_accepted() {
+    let fmi = Fmi::load();
+    let api = fmi.api();
+    for e in robofmu::catalog() {
+        let s = Session::initialised(&api, e, env(), None, &[], &[]);
+        let mut t = 0.0;
+        for h in [1e-9, 1e-8, 1e-6, 1e-4, 1e-3, 0.1, 1.0, 10.0, 100.0, 1e-9] {
+            assert_eq!(s.do_step(t, h), OK, "{}, h = {h}: {:?}", s.id(), s.log());
+            t += h;
+            let y = s.observe();
+            assert_eq!(*y.last().unwrap(), t, "{}: time after h = {h}", s.id());
+            assert!(y.iter().all(|v| v.is_finite()), "{}: {y:?}", s.id());
+        }
+    }
+}
