@@ -1,0 +1,213 @@
+//! Diverging simulations of every catalog FMU and what a master does about them: a step that
+//! blows up returns fmi2Discard with the reason logged and the state at the last good point;
+//! the master rolls back with fmi2SetFMUstate and retries with a smaller step.
+
+mod common;
+
+use common::*;
+use robofmu::cosim::interface::Kind;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+static NEXT_ENV: AtomicUsize = AtomicUsize::new(90_000);
+fn env() -> usize {
+    NEXT_ENV.fetch_add(1, Ordering::SeqCst)
+}
+
+fn bits(v: &[f64]) -> Vec<u64> {
+    v.iter().map(|x| x.to_bits()).collect()
+}
+
+/// The last call was a discard, and the log says so with a reason.
+fn discard_logged(s: &Session) -> String {
+    let log = s.log();
+    let line = log
+        .iter()
+        .find(|l| l.status == DISCARD && l.message.contains("discarded"))
+        .unwrap_or_else(|| panic!("{}: discard without a log line: {log:?}", s.id()));
+    line.message.clone()
+}
+
+#[test]
+fn a_non_finite_blow_up_is_discarded_and_the_master_rolls_back() {
+    let fmi = Fmi::load();
+    let api = fmi.api();
+    for e in robofmu::catalog() {
+        let s = Session::initialised(
+            &api,
+            e,
+            env(),
+            Some(1e-8),
+            &[],
+            &[("solver.max_steps", 10_000)],
+        );
+        let u = s.input_vrs();
+        if u.is_empty() {
+            continue;
+        }
+        for k in 0..50 {
+            assert_eq!(s.do_step(k as f64 * 1e-3, 1e-3), OK);
+        }
+        let t = 0.05;
+        let saved = s.get_state();
+        let before = bits(&s.observe());
+        // A huge torque: the accelerations overflow within the step.
+        assert_eq!(s.set_real(&u, &vec![1e300; u.len()]), OK);
+        assert_eq!(s.do_step(t, 0.01), DISCARD, "{}", s.id());
+        let why = discard_logged(&s);
+        let (st, t_good) = s.last_successful_time();
+        assert_eq!(st, OK);
+        assert!(
+            (t..t + 0.01).contains(&t_good),
+            "{}: last good time {t_good}",
+            s.id()
+        );
+        // The state kept is a good one: its outputs can be read and are finite.
+        let (st, y) = s.get_real(&s.observed());
+        assert!(
+            st == OK && y.iter().all(|v| v.is_finite()),
+            "{}: {st} {y:?} {:?}",
+            s.id(),
+            s.log()
+        );
+        assert_eq!(s.do_step(t_good, 1e-3), ERROR, "stepFailed allows no step");
+        s.log();
+        // The master rolls back and goes on with sane inputs.
+        assert_eq!(s.set_state(saved), OK, "{:?}", s.log());
+        assert_eq!(bits(&s.observe()), before, "{}: rollback is exact", s.id());
+        for k in 0..10 {
+            assert_eq!(s.do_step(t + k as f64 * 1e-3, 1e-3), OK, "{:?}", s.log());
+        }
+        s.free_state(saved);
+        eprintln!("{}: discarded at t = {t_good}: {why}", s.id());
+    }
+}
+
+/// Parameters of an FMU with the physics pushed towards blowing up: every mass and inertia
+/// (unit kg, kg.m2) scaled by `mass_scale`.
+fn scaled_masses(
+    e: &robofmu::fmi2::catalog::FmuEntry,
+    mass_scale: f64,
+) -> Vec<(&'static str, f64)> {
+    e.interface
+        .variables
+        .iter()
+        .filter_map(|v| match v.kind {
+            Kind::Real {
+                unit: Some("kg" | "kg.m2"),
+                start: Some(x),
+                ..
+            } if v.causality == robofmu::cosim::interface::Causality::Parameter && x > 0.0 => {
+                Some((v.name.as_str(), x * mass_scale))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+struct Outcome {
+    end: Vec<f64>,
+    discards: usize,
+    smallest: f64,
+}
+
+/// The master of FMI 2.0 §4.2.2 with rollback: before each step it takes an FMU state; a
+/// discarded step is rolled back and retried with half the step, a good one lets the step grow
+/// back towards `h0`. The FMU's step budget is `budget` internal steps.
+fn master(
+    api: &Api,
+    e: &robofmu::fmi2::catalog::FmuEntry,
+    params: &[(&str, f64)],
+    input: f64,
+    budget: i32,
+    h0: f64,
+    stop: f64,
+) -> Outcome {
+    let s = Session::initialised(
+        api,
+        e,
+        env(),
+        Some(1e-10),
+        params,
+        &[("solver.max_steps", budget)],
+    );
+    let u = s.input_vrs();
+    assert_eq!(s.set_real(&u, &vec![input; u.len()]), OK);
+    let (mut t, mut h) = (0.0, h0);
+    let mut discards = 0;
+    let mut smallest = h0;
+    let mut state = std::ptr::null_mut();
+    while t < stop - 1e-12 {
+        let hs = h.min(stop - t);
+        assert_eq!(unsafe { (api.get_fmu_state)(s.c, &mut state) }, OK);
+        let here = bits(&s.observe());
+        match s.do_step(t, hs) {
+            OK => {
+                t += hs;
+                h = (2.0 * h).min(h0);
+            }
+            DISCARD => {
+                discards += 1;
+                discard_logged(&s);
+                assert_eq!(s.set_state(state), OK, "{:?}", s.log());
+                assert_eq!(bits(&s.observe()), here, "{}: rollback is exact", s.id());
+                h = hs / 2.0;
+                smallest = smallest.min(h);
+                assert!(h > 1e-9, "{}: retrying down to h = {h} at t = {t}", s.id());
+            }
+            st => panic!("{}: status {st}: {:?}", s.id(), s.log()),
+        }
+    }
+    s.free_state(state);
+    Outcome {
+        end: s.observe(),
+        discards,
+        smallest,
+    }
+}
+
+#[test]
+fn a_master_retrying_discarded_steps_smaller_gets_through_a_blow_up() {
+    let fmi = Fmi::load();
+    let api = fmi.api();
+    let (h0, stop, budget) = (0.02, 0.2, 12);
+    for e in robofmu::catalog() {
+        if e.interface.n_inputs == 0 {
+            continue;
+        }
+        let cases = [
+            // Torques far beyond what the step budget can follow at h0 ...
+            ("every input at 30", Vec::new(), 30.0),
+            // ... or moderate torques on an arm a thousand times lighter.
+            ("masses and inertias / 1000", scaled_masses(e, 1e-3), 0.05),
+        ];
+        for (what, params, input) in cases {
+            let retried = master(&api, e, &params, input, budget, h0, stop);
+            // The same run with an unbounded budget and short steps: no discards.
+            let reference = master(&api, e, &params, input, 1_000_000, 1e-3, stop);
+            assert_eq!(reference.discards, 0);
+            assert!(
+                retried.discards > 0,
+                "{}, {what}: the budget of {budget} steps never ran out",
+                e.interface.model_identifier
+            );
+            let mut worst = 0.0f64;
+            for (k, (a, b)) in retried.end.iter().zip(&reference.end).enumerate() {
+                let d = (a - b).abs() / (1.0 + a.abs().max(b.abs()));
+                if d > 1e-5 {
+                    eprintln!("  observed value #{k}: {a} against {b}");
+                }
+                worst = worst.max(d);
+            }
+            eprintln!(
+                "{}, {what}: {} discards, smallest retry {:.1e} s, end state within {worst:.1e} of the reference",
+                e.interface.model_identifier, retried.discards, retried.smallest
+            );
+            // Both runs integrate to rel_tol 1e-10; measured: 1.6e-9 (RRRArm) to 1.1e-7 (Zoro1).
+            assert!(
+                worst < 1e-5,
+                "{}, {what}: {worst:e}",
+                e.interface.model_identifier
+            );
+        }
+    }
+}
