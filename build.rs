@@ -33,6 +33,13 @@ fn model_identifier(xml: &str) -> Result<String, String> {
 }
 
 fn main() {
+    // The FMU binary builds its catalog once per process (`robofmu::catalog()`, a static that
+    // owns ~110 kB of heap). A master that unloads the binary with dlclose would unmap that
+    // static and lose the memory, again at every load/unload cycle (valgrind: "definitely
+    // lost"). Marked nodelete, the binary stays mapped: a reload reuses the catalog.
+    if std::env::var("CARGO_CFG_TARGET_OS").as_deref() == Ok("linux") {
+        println!("cargo:rustc-cdylib-link-arg=-Wl,-z,nodelete");
+    }
     let dir = Path::new("modelDescription");
     println!("cargo:rerun-if-changed=modelDescription");
     let mut entries = Vec::new();
