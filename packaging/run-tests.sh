@@ -15,7 +15,7 @@ ROBOFMU_LIB="$PWD/target/release/librobofmu.so" cargo test --profile fmu-dev
 # Memory: 1,000 instantiate/initialise/step/serialise/free cycles per FMU, and the fixed-seed
 # fuzz run (20,000 calls), under memcheck: no invalid access, no byte definitely lost.
 # (Possibly-lost blocks are the catalog's hash tables, held through an interior pointer.)
-memcheck="valgrind --tool=memcheck --leak-check=full --errors-for-leak-kinds=definite --error-exitcode=1 -q"
+memcheck="valgrind --tool=memcheck --leak-check=full --show-leak-kinds=definite --errors-for-leak-kinds=definite --error-exitcode=1 -q"
 cargo build --profile fmu-dev --example abuse_cycles
 ROBOFMU_LIB="$PWD/target/release/librobofmu.so" $memcheck target/fmu-dev/examples/abuse_cycles 1000
 ROBOFMU_LIB="$PWD/target/release/librobofmu.so" ROBOFMU_FUZZ_CALLS=20000 \
