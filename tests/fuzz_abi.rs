@@ -13,6 +13,10 @@
 //!
 //! Fixed seed and 100,000 calls in the normal suite. Long run:
 //! `ROBOFMU_FUZZ_CALLS=10000000 ROBOFMU_FUZZ_SEED=7 cargo test --profile fmu-dev --test fuzz_abi -- --nocapture`
+//!
+//! Under AddressSanitizer (nightly), with the FMU code linked in-process:
+//! `ROBOFMU_FUZZ_IN_PROCESS=1 RUSTFLAGS=-Zsanitizer=address CARGO_TARGET_DIR=target/asan cargo
+//! +nightly test --target x86_64-unknown-linux-gnu --profile fmu-dev --test fuzz_abi random`
 
 mod common;
 
@@ -1009,8 +1013,11 @@ fn env_u64(name: &str, default: u64) -> u64 {
 fn random_call_sequences_never_crash_and_every_failure_is_logged() {
     let calls = env_u64("ROBOFMU_FUZZ_CALLS", 100_000);
     let seed = env_u64("ROBOFMU_FUZZ_SEED", 0x5eed_f00d);
-    let fmi = Fmi::load();
-    let api = fmi.api();
+    // ROBOFMU_FUZZ_IN_PROCESS=1: the rlib's entry points instead of the cdylib, for a run
+    // under AddressSanitizer (see README, Robustness).
+    let in_process = std::env::var("ROBOFMU_FUZZ_IN_PROCESS").is_ok_and(|v| v == "1");
+    let fmi = (!in_process).then(Fmi::load);
+    let api = fmi.as_ref().map_or_else(Api::in_process, Fmi::api);
     let mut f = Fuzzer::new(&api, seed);
     f.run(calls);
     eprintln!("fuzz_abi: seed {seed:#x}, {:?}", f.stats);

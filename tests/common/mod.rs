@@ -452,6 +452,56 @@ impl Fmi {
     }
 }
 
+impl Api {
+    /// The same entry points linked into this test binary (the rlib), not loaded from the
+    /// cdylib: for runs under a sanitizer, whose runtime a dlopen'ed binary cannot reach.
+    pub fn in_process() -> Api {
+        use robofmu::fmi2::export as x;
+        macro_rules! f {
+            ($f:path) => {
+                // Same C ABI; the harness's pointer types differ only in name.
+                unsafe { std::mem::transmute::<*const (), _>($f as *const ()) }
+            };
+        }
+        Api {
+            get_types_platform: f!(x::fmi2GetTypesPlatform),
+            get_version: f!(x::fmi2GetVersion),
+            set_debug_logging: f!(x::fmi2SetDebugLogging),
+            instantiate: f!(x::fmi2Instantiate),
+            free_instance: f!(x::fmi2FreeInstance),
+            setup_experiment: f!(x::fmi2SetupExperiment),
+            enter_init: f!(x::fmi2EnterInitializationMode),
+            exit_init: f!(x::fmi2ExitInitializationMode),
+            terminate: f!(x::fmi2Terminate),
+            reset: f!(x::fmi2Reset),
+            get_real: f!(x::fmi2GetReal),
+            get_integer: f!(x::fmi2GetInteger),
+            get_boolean: f!(x::fmi2GetBoolean),
+            get_string: f!(x::fmi2GetString),
+            set_real: f!(x::fmi2SetReal),
+            set_integer: f!(x::fmi2SetInteger),
+            set_boolean: f!(x::fmi2SetBoolean),
+            set_string: f!(x::fmi2SetString),
+            get_fmu_state: f!(x::fmi2GetFMUstate),
+            set_fmu_state: f!(x::fmi2SetFMUstate),
+            free_fmu_state: f!(x::fmi2FreeFMUstate),
+            serialized_size: f!(x::fmi2SerializedFMUstateSize),
+            serialize: f!(x::fmi2SerializeFMUstate),
+            deserialize: f!(x::fmi2DeSerializeFMUstate),
+            directional: f!(x::fmi2GetDirectionalDerivative),
+            set_input_derivatives: f!(x::fmi2SetRealInputDerivatives),
+            get_output_derivatives: f!(x::fmi2GetRealOutputDerivatives),
+            do_step: f!(x::fmi2DoStep),
+            cancel_step: f!(x::fmi2CancelStep),
+            get_status: f!(x::fmi2GetStatus),
+            get_real_status: f!(x::fmi2GetRealStatus),
+            get_integer_status: f!(x::fmi2GetIntegerStatus),
+            get_boolean_status: f!(x::fmi2GetBooleanStatus),
+            get_string_status: f!(x::fmi2GetStringStatus),
+        }
+    }
+}
+
 /// SplitMix64: a tiny deterministic generator, so that a failing fuzz run is replayed from
 /// its seed alone (no dependency needed).
 pub struct Rng(pub u64);
