@@ -457,10 +457,15 @@ impl Api {
     /// cdylib: for runs under a sanitizer, whose runtime a dlopen'ed binary cannot reach.
     pub fn in_process() -> Api {
         use robofmu::fmi2::export as x;
+        /// A function pointer re-typed: same C ABI, the harness's pointer types differ from
+        /// the crate's only in name.
+        fn cast<T: Copy>(p: *const ()) -> T {
+            assert_eq!(std::mem::size_of::<T>(), std::mem::size_of::<*const ()>());
+            unsafe { std::mem::transmute_copy(&p) }
+        }
         macro_rules! f {
             ($f:path) => {
-                // Same C ABI; the harness's pointer types differ only in name.
-                unsafe { std::mem::transmute::<*const (), _>($f as *const ()) }
+                cast($f as *const ())
             };
         }
         Api {
