@@ -683,6 +683,15 @@ impl<M: Model> Unit for Driven<M> {
         if !finite {
             return Err("the FMU state holds non-finite values".into());
         }
+        // A state passes the same range checks as values set one by one.
+        for (vr, v) in iface.variables.iter().enumerate() {
+            match v.slot {
+                Slot::RealParam(i) => self.check_limits(vr, s.values.real[i]),
+                Slot::IntParam(i) => self.check_integer(vr, s.values.int[i]),
+                _ => Ok(()),
+            }
+            .map_err(|e| format!("the FMU state holds an illegal value: {e}"))?;
+        }
         let mut next = Driven::new(self.d);
         next.values = s.values.clone();
         next.tolerance = s.tolerance;
