@@ -6,7 +6,8 @@ mod icon;
 mod simulate;
 
 use clap::{Parser, Subcommand};
-use robofmu::fmi2::description_files::{regenerated, reviewed};
+use robofmu::fmi2::description_files::{generated, regenerated, reviewed};
+use robofmu::fmi2::model_description::date_time;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -40,6 +41,37 @@ enum Cmd {
     Regen,
     /// List the FMUs with their GUIDs and variable counts.
     List,
+    /// Generate a mobile-manipulator FMU (seed 001) for any link and mode count: compiles a
+    /// library whose catalog holds that configuration (into target/generated) and writes
+    /// dist/<id>.fmu. Counts are per link, comma-separated; a single number applies to all.
+    GenerateMobileFlex {
+        /// Number of links.
+        #[arg(long)]
+        links: usize,
+        /// Bending modes along each link's y axis (the plane its joint drives).
+        #[arg(long, alias = "bending", default_value = "1")]
+        bending_y: String,
+        /// Bending modes along each link's z axis.
+        #[arg(long, default_value = "0")]
+        bending_z: String,
+        /// Axial modes per link.
+        #[arg(long, default_value = "0")]
+        axial: String,
+        /// Torsional modes per link.
+        #[arg(long, default_value = "0")]
+        torsion: String,
+        /// Model identifier (default MobileFlex<links>_<total modes>).
+        #[arg(long)]
+        id: Option<String>,
+        #[arg(long, default_value = "dist")]
+        out: PathBuf,
+        /// Cargo profile of the library.
+        #[arg(long, default_value = "release")]
+        profile: String,
+        /// Only print the configuration string and the interface size; compile nothing.
+        #[arg(long)]
+        dry_run: bool,
+    },
     /// Simulate one model in-process (no C ABI, no FMI master): inputs from a CSV table held
     /// constant over each communication step, outputs to a CSV file.
     Simulate {
@@ -66,16 +98,24 @@ enum Cmd {
     },
 }
 
-fn build_library(profile: &str) -> Result<PathBuf, String> {
+/// Builds the cdylib; `extra` = (target dir, `ROBOFMU_EXTRA_MOBILE_FLEX` value) for a
+/// generated FMU.
+fn build_library(profile: &str, extra: Option<(&str, &str)>) -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let status = Command::new(cargo)
-        .args(["build", "--profile", profile, "--lib"])
-        .status()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
+    let mut cmd = Command::new(cargo);
+    cmd.args(["build", "--profile", profile, "--lib"]);
+    let target = match extra {
+        Some((dir, spec)) => {
+            cmd.env("CARGO_TARGET_DIR", dir)
+                .env("ROBOFMU_EXTRA_MOBILE_FLEX", spec);
+            dir.to_string()
+        }
+        None => std::env::var("CARGO_TARGET_DIR").unwrap_or_else(|_| "target".into()),
+    };
+    let status = cmd.status().map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
         return Err(format!("cargo build --profile {profile} --lib failed"));
     }
-    let target = std::env::var("CARGO_TARGET_DIR").unwrap_or_else(|_| "target".into());
     let dir = if profile == "dev" { "debug" } else { profile };
     let lib = Path::new(&target).join(dir).join("librobofmu.so");
     if !lib.exists() {
@@ -87,10 +127,10 @@ fn build_library(profile: &str) -> Result<PathBuf, String> {
 fn write_fmu(
     out: &Path,
     e: &robofmu::fmi2::catalog::FmuEntry,
+    xml: &str,
     lib: &[u8],
 ) -> Result<PathBuf, String> {
     let id = &e.interface.model_identifier;
-    let xml = reviewed(e)?;
     let html = documentation::page(e, xml);
     let png = icon::draw(e)?;
     let path = out.join(format!("{id}.fmu"));
@@ -152,7 +192,7 @@ fn run(cli: Cli) -> Result<(), String> {
         } => {
             let lib = match lib {
                 Some(l) => l,
-                None => build_library(&profile)?,
+                None => build_library(&profile, None)?,
             };
             let bytes = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
             std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
@@ -160,7 +200,7 @@ fn run(cli: Cli) -> Result<(), String> {
                 if !only.is_empty() && !only.contains(&e.interface.model_identifier) {
                     continue;
                 }
-                let p = write_fmu(&out, e, &bytes)?;
+                let p = write_fmu(&out, e, reviewed(e)?, &bytes)?;
                 println!("wrote {}", p.display());
             }
         }
@@ -179,6 +219,60 @@ fn run(cli: Cli) -> Result<(), String> {
             }
         }
         Cmd::Simulate { .. } => unreachable!("handled above"),
+        Cmd::GenerateMobileFlex {
+            links,
+            bending_y,
+            bending_z,
+            axial,
+            torsion,
+            id,
+            out,
+            profile,
+            dry_run,
+        } => {
+            let per_link = |what: &str, s: &str| -> Result<String, String> {
+                let v: Vec<&str> = s.split(',').map(str::trim).collect();
+                match v.len() {
+                    1 => Ok(vec![v[0]; links].join(",")),
+                    k if k == links => Ok(v.join(",")),
+                    k => Err(format!("--{what} lists {k} counts for {links} links")),
+                }
+            };
+            let spec = format!(
+                "by={};bz={};ax={};tor={}",
+                per_link("bending-y", &bending_y)?,
+                per_link("bending-z", &bending_z)?,
+                per_link("axial", &axial)?,
+                per_link("torsion", &torsion)?
+            );
+            let cfg = robofmu::models::mobile_flex::FlexConfig::parse(&spec)?;
+            let id = id.unwrap_or_else(|| format!("MobileFlex{links}_{}", cfg.total_modes()));
+            let full = format!("{id}:{}", cfg.spec());
+            let (id, cfg) = robofmu::models::parse_mobile_flex_spec(&full)?;
+            if catalog.iter().any(|e| e.interface.model_identifier == id) {
+                return Err(format!("{id} is a shipped FMU: choose another --id"));
+            }
+            let e = robofmu::models::mobile_flex_entry(&id, cfg);
+            e.interface
+                .check_rules()
+                .map_err(|errs| format!("{id}: {}", errs.join("; ")))?;
+            println!(
+                "{id}: ROBOFMU_EXTRA_MOBILE_FLEX={full}, {} variables, GUID {}",
+                e.interface.variables.len(),
+                e.guid
+            );
+            if dry_run {
+                return Ok(());
+            }
+            // One target dir for every generated configuration: cargo tracks the variable
+            // that option_env! reads and recompiles only this crate when it changes.
+            let lib = build_library(&profile, Some(("target/generated", &full)))?;
+            let bytes = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+            std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+            let xml = generated(&e, &date_time(std::time::SystemTime::now()))?;
+            let p = write_fmu(&out, &e, &xml, &bytes)?;
+            println!("wrote {}", p.display());
+        }
         Cmd::List => {
             for e in catalog {
                 println!(

@@ -1,6 +1,7 @@
 //! Co-simulation: the variables of a unit, the model contract, ODE solvers, and the generic
 //! driver that advances a model over communication steps. Knows nothing of the C ABI.
 
+pub mod implicit;
 pub mod interface;
 pub mod model;
 pub mod solver;

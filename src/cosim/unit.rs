@@ -3,6 +3,7 @@
 //!
 //! The FMI layer talks to it through the object-safe [`Unit`] trait; it never sees a robot.
 
+use super::implicit::Sdirk4;
 use super::interface::{
     IntParamRef, Interface, InterfaceBuilder, Kind, ParamRef, Parameters, Slot, StartValues,
 };
@@ -89,6 +90,7 @@ struct SolverParams {
 pub enum Method {
     DormandPrince45 = 1,
     RungeKutta4 = 2,
+    Sdirk4 = 3,
 }
 
 const METHODS: &[(&str, &str)] = &[
@@ -97,6 +99,10 @@ const METHODS: &[(&str, &str)] = &[
         "adaptive explicit Dormand-Prince 5(4), relative tolerance from fmi2SetupExperiment or solver.rel_tol",
     ),
     ("rk4", "fixed-step classical Runge-Kutta 4 with step solver.fixed_step"),
+    (
+        "sdirk4",
+        "adaptive implicit L-stable SDIRK 4(3) with a numerical Jacobian, for stiff models (many flexible modes); same tolerances as dopri45",
+    ),
 ];
 
 impl<M: Model> Described<M> {
@@ -166,6 +172,7 @@ impl<M: Model> Described<M> {
 enum Integrator {
     Adaptive(DormandPrince),
     Fixed(RungeKutta4),
+    Implicit(Sdirk4),
 }
 
 /// The generic unit: a [`Model`] plus parameters, inputs, state and solver.
@@ -273,9 +280,10 @@ impl<M: Model> Driven<M> {
         self.method = match self.values.int[p.method.0] {
             1 => Method::DormandPrince45,
             2 => Method::RungeKutta4,
+            3 => Method::Sdirk4,
             v => {
                 return Err(format!(
-                    "solver.method = {v} is not one of 1 (dopri45), 2 (rk4)"
+                    "solver.method = {v} is not one of 1 (dopri45), 2 (rk4), 3 (sdirk4)"
                 ))
             }
         };
@@ -287,8 +295,13 @@ impl<M: Model> Driven<M> {
             max_step: self.values.real[p.max_step.0],
         };
         self.fixed_step = self.values.real[p.fixed_step.0];
-        let fits = match &self.integrator {
+        let fits = match &mut self.integrator {
             Some(Integrator::Adaptive(s)) => self.method == Method::DormandPrince45 && s.len() == n,
+            Some(Integrator::Implicit(s)) => {
+                // A rebuilt model may have other parameters: the Jacobian is stale.
+                s.invalidate();
+                self.method == Method::Sdirk4 && s.len() == n
+            }
             Some(Integrator::Fixed(_)) => false,
             None => false,
         };
@@ -296,6 +309,7 @@ impl<M: Model> Driven<M> {
             self.integrator = Some(match self.method {
                 Method::DormandPrince45 => Integrator::Adaptive(DormandPrince::new(n)),
                 Method::RungeKutta4 => Integrator::Fixed(RungeKutta4::new(n)),
+                Method::Sdirk4 => Integrator::Implicit(Sdirk4::new(n)),
             });
         }
         self.x_scratch = vec![0.0; n];
@@ -561,6 +575,14 @@ impl<M: Model> Unit for Driven<M> {
         };
         let result = match self.integrator.as_mut().expect("configured") {
             Integrator::Adaptive(s) => s.integrate(
+                &mut rhs,
+                t,
+                t1,
+                &mut self.x,
+                &mut self.h_estimate,
+                &self.options,
+            ),
+            Integrator::Implicit(s) => s.integrate(
                 &mut rhs,
                 t,
                 t1,

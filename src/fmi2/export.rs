@@ -644,14 +644,23 @@ mod tests {
         };
         let guid = CString::new(crate::catalog()[0].guid).unwrap();
         let c = unsafe {
-            fmi2Instantiate(c"p".as_ptr(), fmi2CoSimulation, guid.as_ptr(), ptr::null(), &cb, 0, 0)
+            fmi2Instantiate(
+                c"p".as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                ptr::null(),
+                &cb,
+                0,
+                0,
+            )
         };
         assert!(!c.is_null());
         let s = guard(c, "fmi2Test", |_| panic!("deliberate 100% failure"));
         assert_eq!(s, fmi2Fatal);
         let log = MESSAGES.lock().unwrap().clone();
         assert!(
-            log.iter().any(|(st, m)| *st == fmi2Fatal && m.contains("deliberate 100% failure")),
+            log.iter()
+                .any(|(st, m)| *st == fmi2Fatal && m.contains("deliberate 100% failure")),
             "{log:?}"
         );
         // Nothing but fmi2FreeInstance is accepted afterwards.

@@ -1,15 +1,64 @@
 //! One module per FMU: which parameters, inputs, states and outputs it has and how they map
 //! onto a dynamics engine. Knows nothing of the C ABI.
 
+pub mod mobile_flex;
 pub mod rrr_arm;
 pub mod serial_arm;
 pub mod zoro1;
 
 use crate::fmi2::catalog::FmuEntry;
+use nalgebra::{Matrix3, Rotation3, UnitQuaternion};
+
+/// Configuration of a generated mobile-manipulator FMU, baked in at compile time by
+/// `packaging generate-mobile-flex` (fmi2Instantiate only receives the GUID, and some
+/// importers pass no resource location, so the binary itself must know the configuration).
+/// Form: `<ModelIdentifier>:<FlexConfig::spec>`.
+const EXTRA_MOBILE_FLEX: Option<&str> = option_env!("ROBOFMU_EXTRA_MOBILE_FLEX");
+
+/// Documentation fragment shared by every mobile-manipulator FMU.
+pub const MOBILE_FLEX_DOC: &str = include_str!("doc/mobile_flex.html");
+
+/// The catalog entry of a mobile-manipulator FMU with identifier `id` and configuration
+/// `cfg` (shipped or generated: one path for both, so their descriptions agree).
+pub fn mobile_flex_entry(id: &str, cfg: mobile_flex::FlexConfig) -> FmuEntry {
+    let n = cfg.links.len();
+    let description = format!(
+        "{n} viscoelastic Timoshenko links ({} assumed modes) on a differential-drive mobile \
+         base (seed 001, Gibbs-Appell), torque-driven",
+        cfg.total_modes()
+    );
+    FmuEntry::new::<mobile_flex::MobileFlex>(cfg, id, &description, MOBILE_FLEX_DOC)
+}
+
+/// Parses `<ModelIdentifier>:<spec>` (the form of `ROBOFMU_EXTRA_MOBILE_FLEX`).
+pub fn parse_mobile_flex_spec(s: &str) -> Result<(String, mobile_flex::FlexConfig), String> {
+    let (id, spec) = s
+        .split_once(':')
+        .ok_or_else(|| format!("'{s}': expected <ModelIdentifier>:<mode counts>"))?;
+    let id_ok = id.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
+        && id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+    if !id_ok {
+        return Err(format!(
+            "model identifier '{id}' must be a letter followed by letters, digits or _"
+        ));
+    }
+    Ok((id.to_string(), mobile_flex::FlexConfig::parse(spec)?))
+}
+
+/// Unit quaternion (w, x, y, z) with w >= 0 of a rotation matrix.
+pub(crate) fn quaternion_wxyz(rot: &Matrix3<f64>) -> [f64; 4] {
+    let r3 = Rotation3::from_matrix_unchecked(*rot);
+    let mut quat = UnitQuaternion::from_rotation_matrix(&r3);
+    if quat.w < 0.0 {
+        quat = UnitQuaternion::new_unchecked(-quat.into_inner());
+    }
+    let q = quat.into_inner();
+    [q.w, q.i, q.j, q.k]
+}
 
 /// Every FMU this crate builds, in the order `packaging` writes them.
 pub fn all() -> Vec<FmuEntry> {
-    vec![
+    let mut v = vec![
         FmuEntry::new::<rrr_arm::RrrArm>(
             (),
             "RRRArm",
@@ -22,5 +71,15 @@ pub fn all() -> Vec<FmuEntry> {
             "ZORO-1 6-DOF serial arm, modified DH (seed 004), torque-driven",
             include_str!("doc/zoro1.html"),
         ),
-    ]
+        mobile_flex_entry("MobileFlex2", mobile_flex::FlexConfig::mobile_flex2()),
+        mobile_flex_entry("MobileFlex3", mobile_flex::FlexConfig::mobile_flex3()),
+    ];
+    if let Some(s) = EXTRA_MOBILE_FLEX {
+        // A malformed spec is refused by the packaging tool before it compiles; here it can
+        // only be absent or valid, and a broken one must not take the shipped FMUs down.
+        if let Ok((id, cfg)) = parse_mobile_flex_spec(s) {
+            v.push(mobile_flex_entry(&id, cfg));
+        }
+    }
+    v
 }

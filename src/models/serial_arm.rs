@@ -8,7 +8,7 @@
 use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters};
 use crate::cosim::{Model, Sketch};
 use crate::dynamics::serial_chain::{ChainData, JointDrive, SerialChain};
-use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, UnitQuaternion};
+use nalgebra::{Matrix3, Rotation3, SMatrix, SVector};
 use std::marker::PhantomData;
 
 /// What makes one serial arm different from another: its own parameters and how they
@@ -361,15 +361,10 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
                 y[l.ee_r[3 * i + c].0] = rot[(i, c)];
             }
         }
-        let r3 = Rotation3::from_matrix_unchecked(rot);
-        let mut quat = UnitQuaternion::from_rotation_matrix(&r3);
-        if quat.w < 0.0 {
-            quat = UnitQuaternion::new_unchecked(-quat.into_inner());
-        }
-        let qc = quat.into_inner();
-        for (k, val) in [qc.w, qc.i, qc.j, qc.k].into_iter().enumerate() {
+        for (k, val) in super::quaternion_wxyz(&rot).into_iter().enumerate() {
             y[l.ee_quat[k].0] = val;
         }
+        let r3 = Rotation3::from_matrix_unchecked(rot);
         let (roll, pitch, yaw) = r3.euler_angles();
         y[l.ee_rpy[0].0] = roll;
         y[l.ee_rpy[1].0] = pitch;

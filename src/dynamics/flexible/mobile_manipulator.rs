@@ -719,6 +719,27 @@ impl MobileManipulator {
         })
     }
 
+    /// World positions (z up) of A, G, O1, every joint and the deflected tip, from the full
+    /// state x: the polyline of a drawing of the system. Allocates (not for the hot path).
+    pub fn skeleton(&self, ws: &mut Workspace, x: &[f64]) -> Result<Vec<Vector3<f64>>, FlexError> {
+        let l = self.layout;
+        check_len("x", x, l.len)?;
+        check_finite("x", x)?;
+        let theta = &x[..l.theta];
+        self.kernel.configure(ws, theta);
+        let (xa, ya, phi) = (x[l.pose], x[l.pose + 1], x[l.pose + 2]);
+        self.forward_positions(ws, xa, ya, phi, theta);
+        let pf = &self.params.platform;
+        let p = paper_to_world();
+        let a = Vector3::new(xa, 0.0, -ya);
+        let g = a + rot_y(phi) * (X * pf.com_offset);
+        let mut pts = vec![p * a, p * g];
+        pts.extend(ws.links.iter().map(|w| p * w.o_abs));
+        let last = &ws.links[self.links.len() - 1];
+        pts.push(p * (last.o_abs + last.r_abs * last.p));
+        Ok(pts)
+    }
+
     /// End-effector position of the rigid counterpart (same q and platform pose, all δ = 0).
     pub fn rigid_end_effector_position(
         &self,

@@ -1,0 +1,84 @@
+//! Speed of the mobile-manipulator FMUs (seed 001): µs per evaluation of the equations of
+//! motion (x' = f(x, u), the dynamics alone) and µs per 1 ms communication step of the FMU
+//! unit (solver + model, in process: the C ABI adds a few hundred ns, see `fmu_step`), with
+//! the explicit (dopri45) and the implicit (sdirk4) solver, and the real-time factor
+//! 1 ms / (time per step).
+//!
+//! `cargo bench --bench mobile_flex`. Prints a table; asserts nothing about time.
+
+use robofmu::dynamics::flexible::{MobileManipulator, MobileManipulatorParams};
+use std::hint::black_box;
+use std::time::Instant;
+
+fn evaluation_us(name: &str, p: MobileManipulatorParams) {
+    let mm = MobileManipulator::new(p).unwrap();
+    let mut ws = mm.workspace();
+    let l = mm.layout();
+    let n = mm.links().len();
+    let x: Vec<f64> = (0..l.len).map(|i| 0.01 * ((i * 7) % 11) as f64).collect();
+    let mut dx = vec![0.0; l.len];
+    let tau = vec![0.1; n];
+    let reps = 20_000;
+    let mut best = f64::INFINITY;
+    for _ in 0..5 {
+        let t = Instant::now();
+        for _ in 0..reps {
+            mm.derivatives(&mut ws, black_box(&x), &tau, 0.2, 0.1, &mut dx)
+                .unwrap();
+            black_box(&dx);
+        }
+        best = best.min(t.elapsed().as_secs_f64() / reps as f64);
+    }
+    println!(
+        "{name:<12} {} states: one evaluation of f(x, u) {:8.2} µs",
+        l.len,
+        best * 1e6
+    );
+}
+
+fn step_us(id: &str, method: i64, steps: usize) {
+    let e = robofmu::catalog()
+        .iter()
+        .find(|e| e.interface.model_identifier == id)
+        .expect("model in catalog");
+    let vr = |n: &str| e.interface.value_reference(n).unwrap() as usize;
+    let mut u = e.instantiate();
+    u.setup_experiment(Some(1e-6), 0.0, None);
+    u.set_integer(vr("solver.method"), method).unwrap();
+    u.set_real(vr("qd0[1]"), 0.5).unwrap();
+    u.set_real(vr("q0[2]"), 0.3).unwrap();
+    u.exit_initialization().unwrap();
+    u.set_real(vr("tau[1]"), 0.2).unwrap();
+    u.set_real(vr("tau[2]"), 1.5).unwrap();
+    u.set_real(vr("tauR"), 0.3).unwrap();
+    u.set_real(vr("tauL"), 0.2).unwrap();
+    let h = 1e-3;
+    // Warm-up (first step sizes, Jacobian).
+    let mut t = 0.0;
+    for _ in 0..20 {
+        assert_eq!(u.do_step(t, h), robofmu::cosim::StepOutcome::Ok);
+        t += h;
+    }
+    let start = Instant::now();
+    for _ in 0..steps {
+        assert_eq!(u.do_step(t, h), robofmu::cosim::StepOutcome::Ok);
+        black_box(u.get_real(vr("ee.p[3]")).unwrap());
+        t += h;
+    }
+    let per = start.elapsed().as_secs_f64() / steps as f64;
+    let name = if method == 1 { "dopri45" } else { "sdirk4" };
+    println!(
+        "{id:<12} {name:<8} 1 ms step (tol 1e-6, get ee.p[3]): {:9.1} µs   real-time factor {:7.1}",
+        per * 1e6,
+        h / per
+    );
+}
+
+fn main() {
+    evaluation_us("MobileFlex2", MobileManipulatorParams::mobile_flex2());
+    evaluation_us("MobileFlex3", MobileManipulatorParams::mobile_flex3());
+    for (id, steps) in [("MobileFlex2", 2000), ("MobileFlex3", 500)] {
+        step_us(id, 1, steps);
+        step_us(id, 3, steps);
+    }
+}

@@ -1,0 +1,733 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="MobileFlex3" guid="{61fa11b8-1712-577f-8ab8-8cd3d801f42e}" description="3 viscoelastic Timoshenko links (18 assumed modes) on a differential-drive mobile base (seed 001, Gibbs-Appell), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T14:07:13Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="MobileFlex3" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="Pa.s">
+      <BaseUnit kg="1" m="-1" s="-1"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="SolverMethod">
+      <Enumeration>
+        <Item name="dopri45" value="1" description="adaptive explicit Dormand-Prince 5(4), relative tolerance from fmi2SetupExperiment or solver.rel_tol"/>
+        <Item name="rk4" value="2" description="fixed-step classical Runge-Kutta 4 with step solver.fixed_step"/>
+        <Item name="sdirk4" value="3" description="adaptive implicit L-stable SDIRK 4(3) with a numerical Jacobian, for stiff models (many flexible modes); same tolerances as dopri45"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="SectionShape">
+      <Enumeration>
+        <Item name="solid_circle" value="1" description="solid circle of radius link[i].radius"/>
+        <Item name="hollow_tube" value="2" description="circular tube, outer radius link[i].radius, inner radius link[i].inner_radius"/>
+        <Item name="rectangle" value="3" description="solid rectangle, link[i].width along the link's y axis, link[i].height along z"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="warnings: something was adjusted or may be inaccurate"/>
+    <Category name="logStatusDiscard" description="a step that could not be completed and why"/>
+    <Category name="logStatusError" description="errors: bad arguments, illegal call order, invalid parameters"/>
+    <Category name="logStatusFatal" description="fatal errors: the instance cannot be used any more"/>
+    <Category name="logCalls" description="every FMI function call with its arguments (verbose)"/>
+    <Category name="logAll" description="every message of every category"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="5" tolerance="1e-6" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="time" valueReference="0" description="simulation time" causality="independent" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method" valueReference="1" description="ODE solver used inside fmi2DoStep" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SolverMethod" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.rel_tol" valueReference="2" description="relative tolerance of the adaptive solver when fmi2SetupExperiment gives none" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-14" max="0.1" start="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.abs_tol" valueReference="3" description="absolute tolerance of the adaptive solver" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-16" max="1" start="1e-9"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.fixed_step" valueReference="4" description="largest step of the fixed-step solver" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-9" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.max_step" valueReference="5" description="largest internal step of the adaptive solver, 0 = none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.max_steps" valueReference="6" description="most internal steps in one fmi2DoStep; more is fmi2Discard" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" start="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].E" valueReference="7" description="Young's modulus E of link 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0" start="70000000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].rho" valueReference="8" description="density of link 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0" start="2700"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].length" valueReference="9" description="length L of link 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].radius" valueReference="10" description="section radius (outer radius of a tube) of link 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].inner_radius" valueReference="11" description="inner radius of a hollow_tube section of link 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.008"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].width" valueReference="12" description="width along the link's y axis of a rectangle section of link 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].height" valueReference="13" description="height along the link's z axis of a rectangle section of link 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].gamma" valueReference="14" description="air damping gamma per unit length on the transverse velocities (seed eq. 44) of link 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" start="0.025"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].kv" valueReference="15" description="Kelvin-Voigt coefficient K_v on the curvature rates (seed eq. 44) of link 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" start="125"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].nu" valueReference="16" description="Poisson ratio of link 1: G = E/(2(1+nu)), Cowper shear factor" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="-0.999" max="0.499" start="0.33"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].section" valueReference="17" description="cross-section shape of link 1" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SectionShape" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].bending_y.freq[1]" valueReference="18" description="natural frequency of bending along the link's y axis (in the plane its own joint drives) mode 1 of link 1, clamped-free, alone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].bending_y.freq[2]" valueReference="19" description="natural frequency of bending along the link's y axis (in the plane its own joint drives) mode 2 of link 1, clamped-free, alone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].bending_z.freq[1]" valueReference="20" description="natural frequency of bending along the link's z axis (out of its joint's plane) mode 1 of link 1, clamped-free, alone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].bending_z.freq[2]" valueReference="21" description="natural frequency of bending along the link's z axis (out of its joint's plane) mode 2 of link 1, clamped-free, alone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].axial.freq[1]" valueReference="22" description="natural frequency of axial (tension-compression) mode 1 of link 1, clamped-free, alone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].torsion.freq[1]" valueReference="23" description="natural frequency of torsional mode 1 of link 1, clamped-free, alone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].bending_y.delta[1]" valueReference="24" description="modal coordinate of bending along the link's y axis (in the plane its own joint drives) mode 1 of link 1 (tip deflection it contributes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].bending_y.delta[2]" valueReference="25" description="modal coordinate of bending along the link's y axis (in the plane its own joint drives) mode 2 of link 1 (tip deflection it contributes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].bending_y.deltad[1]" valueReference="26" description="rate of the modal coordinate of bending along the link's y axis (in the plane its own joint drives) mode 1 of link 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].bending_y.deltad[2]" valueReference="27" description="rate of the modal coordinate of bending along the link's y axis (in the plane its own joint drives) mode 2 of link 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].bending_z.delta[1]" valueReference="28" description="modal coordinate of bending along the link's z axis (out of its joint's plane) mode 1 of link 1 (tip deflection it contributes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].bending_z.delta[2]" valueReference="29" description="modal coordinate of bending along the link's z axis (out of its joint's plane) mode 2 of link 1 (tip deflection it contributes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].bending_z.deltad[1]" valueReference="30" description="rate of the modal coordinate of bending along the link's z axis (out of its joint's plane) mode 1 of link 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].bending_z.deltad[2]" valueReference="31" description="rate of the modal coordinate of bending along the link's z axis (out of its joint's plane) mode 2 of link 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].axial.delta[1]" valueReference="32" description="modal coordinate of axial (tension-compression) mode 1 of link 1 (tip elongation it contributes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].axial.deltad[1]" valueReference="33" description="rate of the modal coordinate of axial (tension-compression) mode 1 of link 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].torsion.delta[1]" valueReference="34" description="modal coordinate of torsional mode 1 of link 1 (tip twist it contributes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[1].torsion.deltad[1]" valueReference="35" description="rate of the modal coordinate of torsional mode 1 of link 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].E" valueReference="36" description="Young's modulus E of link 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0" start="70000000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].rho" valueReference="37" description="density of link 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0" start="2700"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].length" valueReference="38" description="length L of link 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].radius" valueReference="39" description="section radius (outer radius of a tube) of link 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].inner_radius" valueReference="40" description="inner radius of a hollow_tube section of link 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.008"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].width" valueReference="41" description="width along the link's y axis of a rectangle section of link 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].height" valueReference="42" description="height along the link's z axis of a rectangle section of link 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].gamma" valueReference="43" description="air damping gamma per unit length on the transverse velocities (seed eq. 44) of link 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" start="0.025"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].kv" valueReference="44" description="Kelvin-Voigt coefficient K_v on the curvature rates (seed eq. 44) of link 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" start="125"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].nu" valueReference="45" description="Poisson ratio of link 2: G = E/(2(1+nu)), Cowper shear factor" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="-0.999" max="0.499" start="0.33"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].section" valueReference="46" description="cross-section shape of link 2" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SectionShape" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].bending_y.freq[1]" valueReference="47" description="natural frequency of bending along the link's y axis (in the plane its own joint drives) mode 1 of link 2, clamped-free, alone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].bending_y.freq[2]" valueReference="48" description="natural frequency of bending along the link's y axis (in the plane its own joint drives) mode 2 of link 2, clamped-free, alone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].bending_z.freq[1]" valueReference="49" description="natural frequency of bending along the link's z axis (out of its joint's plane) mode 1 of link 2, clamped-free, alone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].bending_z.freq[2]" valueReference="50" description="natural frequency of bending along the link's z axis (out of its joint's plane) mode 2 of link 2, clamped-free, alone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].axial.freq[1]" valueReference="51" description="natural frequency of axial (tension-compression) mode 1 of link 2, clamped-free, alone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].torsion.freq[1]" valueReference="52" description="natural frequency of torsional mode 1 of link 2, clamped-free, alone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].bending_y.delta[1]" valueReference="53" description="modal coordinate of bending along the link's y axis (in the plane its own joint drives) mode 1 of link 2 (tip deflection it contributes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].bending_y.delta[2]" valueReference="54" description="modal coordinate of bending along the link's y axis (in the plane its own joint drives) mode 2 of link 2 (tip deflection it contributes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].bending_y.deltad[1]" valueReference="55" description="rate of the modal coordinate of bending along the link's y axis (in the plane its own joint drives) mode 1 of link 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].bending_y.deltad[2]" valueReference="56" description="rate of the modal coordinate of bending along the link's y axis (in the plane its own joint drives) mode 2 of link 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].bending_z.delta[1]" valueReference="57" description="modal coordinate of bending along the link's z axis (out of its joint's plane) mode 1 of link 2 (tip deflection it contributes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].bending_z.delta[2]" valueReference="58" description="modal coordinate of bending along the link's z axis (out of its joint's plane) mode 2 of link 2 (tip deflection it contributes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].bending_z.deltad[1]" valueReference="59" description="rate of the modal coordinate of bending along the link's z axis (out of its joint's plane) mode 1 of link 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].bending_z.deltad[2]" valueReference="60" description="rate of the modal coordinate of bending along the link's z axis (out of its joint's plane) mode 2 of link 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].axial.delta[1]" valueReference="61" description="modal coordinate of axial (tension-compression) mode 1 of link 2 (tip elongation it contributes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].axial.deltad[1]" valueReference="62" description="rate of the modal coordinate of axial (tension-compression) mode 1 of link 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].torsion.delta[1]" valueReference="63" description="modal coordinate of torsional mode 1 of link 2 (tip twist it contributes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[2].torsion.deltad[1]" valueReference="64" description="rate of the modal coordinate of torsional mode 1 of link 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].E" valueReference="65" description="Young's modulus E of link 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0" start="70000000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].rho" valueReference="66" description="density of link 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0" start="2700"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].length" valueReference="67" description="length L of link 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].radius" valueReference="68" description="section radius (outer radius of a tube) of link 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].inner_radius" valueReference="69" description="inner radius of a hollow_tube section of link 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.008"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].width" valueReference="70" description="width along the link's y axis of a rectangle section of link 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].height" valueReference="71" description="height along the link's z axis of a rectangle section of link 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].gamma" valueReference="72" description="air damping gamma per unit length on the transverse velocities (seed eq. 44) of link 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" start="0.025"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].kv" valueReference="73" description="Kelvin-Voigt coefficient K_v on the curvature rates (seed eq. 44) of link 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0" start="125"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].nu" valueReference="74" description="Poisson ratio of link 3: G = E/(2(1+nu)), Cowper shear factor" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="-0.999" max="0.499" start="0.33"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].section" valueReference="75" description="cross-section shape of link 3" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SectionShape" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].bending_y.freq[1]" valueReference="76" description="natural frequency of bending along the link's y axis (in the plane its own joint drives) mode 1 of link 3, clamped-free, alone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].bending_y.freq[2]" valueReference="77" description="natural frequency of bending along the link's y axis (in the plane its own joint drives) mode 2 of link 3, clamped-free, alone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].bending_z.freq[1]" valueReference="78" description="natural frequency of bending along the link's z axis (out of its joint's plane) mode 1 of link 3, clamped-free, alone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].bending_z.freq[2]" valueReference="79" description="natural frequency of bending along the link's z axis (out of its joint's plane) mode 2 of link 3, clamped-free, alone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].axial.freq[1]" valueReference="80" description="natural frequency of axial (tension-compression) mode 1 of link 3, clamped-free, alone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].torsion.freq[1]" valueReference="81" description="natural frequency of torsional mode 1 of link 3, clamped-free, alone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].bending_y.delta[1]" valueReference="82" description="modal coordinate of bending along the link's y axis (in the plane its own joint drives) mode 1 of link 3 (tip deflection it contributes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].bending_y.delta[2]" valueReference="83" description="modal coordinate of bending along the link's y axis (in the plane its own joint drives) mode 2 of link 3 (tip deflection it contributes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].bending_y.deltad[1]" valueReference="84" description="rate of the modal coordinate of bending along the link's y axis (in the plane its own joint drives) mode 1 of link 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].bending_y.deltad[2]" valueReference="85" description="rate of the modal coordinate of bending along the link's y axis (in the plane its own joint drives) mode 2 of link 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].bending_z.delta[1]" valueReference="86" description="modal coordinate of bending along the link's z axis (out of its joint's plane) mode 1 of link 3 (tip deflection it contributes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].bending_z.delta[2]" valueReference="87" description="modal coordinate of bending along the link's z axis (out of its joint's plane) mode 2 of link 3 (tip deflection it contributes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].bending_z.deltad[1]" valueReference="88" description="rate of the modal coordinate of bending along the link's z axis (out of its joint's plane) mode 1 of link 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].bending_z.deltad[2]" valueReference="89" description="rate of the modal coordinate of bending along the link's z axis (out of its joint's plane) mode 2 of link 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].axial.delta[1]" valueReference="90" description="modal coordinate of axial (tension-compression) mode 1 of link 3 (tip elongation it contributes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].axial.deltad[1]" valueReference="91" description="rate of the modal coordinate of axial (tension-compression) mode 1 of link 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].torsion.delta[1]" valueReference="92" description="modal coordinate of torsional mode 1 of link 3 (tip twist it contributes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="link[3].torsion.deltad[1]" valueReference="93" description="rate of the modal coordinate of torsional mode 1 of link 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip.mass" valueReference="94" description="point mass at the tip of the last link" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="95" description="gravitational acceleration, along -z of the world" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" start="9.80665"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.mass" valueReference="96" description="M_pw: mass of platform and wheels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.yaw_inertia" valueReference="97" description="I_pw: yaw inertia of platform and wheels about the vertical through G" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.wheel_inertia" valueReference="98" description="I_w: inertia of each driving wheel about its axle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.wheel_radius" valueReference="99" description="r_a: radius of the driving wheels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.half_track" valueReference="100" description="b: distance from A (mid-axle) to each driving wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.com_offset" valueReference="101" description="d: distance from A forward to G, the centre of mass below the arm base O1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.height" valueReference="102" description="height of the arm base O1 above G (enters only positions and gravity)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="q0[1]" valueReference="103" description="initial angle of joint 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q0[2]" valueReference="104" description="initial angle of joint 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q0[3]" valueReference="105" description="initial angle of joint 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd0[1]" valueReference="106" description="initial rate of joint 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd0[2]" valueReference="107" description="initial rate of joint 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd0[3]" valueReference="108" description="initial rate of joint 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.x0" valueReference="109" description="initial x of A (world)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.y0" valueReference="110" description="initial y of A (world)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.phi0" valueReference="111" description="initial heading of the platform" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.v0" valueReference="112" description="initial forward speed of A" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.phid0" valueReference="113" description="initial yaw rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[1]" valueReference="114" description="motor torque at joint 1" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[2]" valueReference="115" description="motor torque at joint 2" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[3]" valueReference="116" description="motor torque at joint 3" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tauR" valueReference="117" description="torque on the right driving wheel (positive drives forward)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tauL" valueReference="118" description="torque on the left driving wheel (positive drives forward)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[1]" valueReference="119" description="angle of joint 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[2]" valueReference="120" description="angle of joint 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[3]" valueReference="121" description="angle of joint 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[1]" valueReference="122" description="rate of joint 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[2]" valueReference="123" description="rate of joint 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[3]" valueReference="124" description="rate of joint 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.x" valueReference="125" description="x of A, the mid-point of the wheel axle (world)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.y" valueReference="126" description="y of A (world)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.phi" valueReference="127" description="heading of the platform, yaw about world z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.v" valueReference="128" description="forward speed v_A of A (no sideways slip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.phid" valueReference="129" description="yaw rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelR.angle" valueReference="130" description="angle of the right driving wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelL.angle" valueReference="131" description="angle of the left driving wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelR.rate" valueReference="132" description="rate of the right driving wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelL.rate" valueReference="133" description="rate of the left driving wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.p[1]" valueReference="134" description="end-effector (deflected tip of link 3) position x (world)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.p[2]" valueReference="135" description="end-effector (deflected tip of link 3) position y (world)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.p[3]" valueReference="136" description="end-effector (deflected tip of link 3) position z (world)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.quat[1]" valueReference="137" description="end-effector orientation quaternion w (w &gt;= 0), deflection included" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.quat[2]" valueReference="138" description="end-effector orientation quaternion x (w &gt;= 0), deflection included" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.quat[3]" valueReference="139" description="end-effector orientation quaternion y (w &gt;= 0), deflection included" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.quat[4]" valueReference="140" description="end-effector orientation quaternion z (w &gt;= 0), deflection included" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.R[1,1]" valueReference="141" description="end-effector rotation matrix, row 1 column 1 (world from tip frame)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.R[1,2]" valueReference="142" description="end-effector rotation matrix, row 1 column 2 (world from tip frame)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.R[1,3]" valueReference="143" description="end-effector rotation matrix, row 1 column 3 (world from tip frame)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.R[2,1]" valueReference="144" description="end-effector rotation matrix, row 2 column 1 (world from tip frame)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.R[2,2]" valueReference="145" description="end-effector rotation matrix, row 2 column 2 (world from tip frame)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.R[2,3]" valueReference="146" description="end-effector rotation matrix, row 2 column 3 (world from tip frame)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.R[3,1]" valueReference="147" description="end-effector rotation matrix, row 3 column 1 (world from tip frame)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.R[3,2]" valueReference="148" description="end-effector rotation matrix, row 3 column 2 (world from tip frame)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.R[3,3]" valueReference="149" description="end-effector rotation matrix, row 3 column 3 (world from tip frame)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.p_rigid[1]" valueReference="150" description="end-effector position x of the rigid counterpart (same q and platform, all delta = 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.p_rigid[2]" valueReference="151" description="end-effector position y of the rigid counterpart (same q and platform, all delta = 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.p_rigid[3]" valueReference="152" description="end-effector position z of the rigid counterpart (same q and platform, all delta = 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.kinetic" valueReference="153" description="kinetic energy T of platform, wheels and links" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.potential" valueReference="154" description="potential energy V: gravity of links and tip mass (A on the ground = 0) plus strain" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.dissipated" valueReference="155" description="energy dissipated by air damping and Kelvin-Voigt since the start (integral of 2D)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.input" valueReference="156" description="work done by joint and wheel torques since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="power.input" valueReference="157" description="power of the joint and wheel torques, sum tau_i qd_i + tauR wR + tauL wL" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
+      <Unknown index="149" dependencies=""/>
+      <Unknown index="150" dependencies=""/>
+      <Unknown index="151" dependencies=""/>
+      <Unknown index="152" dependencies=""/>
+      <Unknown index="153" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies="115 116 117 118 119" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,563 @@
+//! Adaptive implicit integrator for stiff models (many flexible modes): the L-stable,
+//! stiffly accurate SDIRK method of order 4 with embedded order 3 of Hairer & Wanner
+//! (Solving ODEs II, §IV.6, Table 6.5, γ = 1/4), simplified Newton iterations on
+//! `I − γhJ` with a forward-difference Jacobian, and the error estimate filtered through
+//! `(I − γhJ)⁻¹` (ibid. §IV.8) so that stiff components do not force tiny steps.
+//!
+//! Written here for the reasons `solver.rs` gives (no allocation per step, state owned by
+//! the FMU, the accept hook). The Jacobian and the LU factors are dense nalgebra matrices
+//! allocated once in [`Sdirk4::new`]; the factorisation is done in place (nalgebra's `LU`
+//! takes its matrix by value and allocates its permutation), so a step allocates nothing.
+//! The Jacobian is kept across steps and recomputed only when Newton converges badly.
+// The kernels index several arrays with one loop variable.
+#![allow(clippy::needless_range_loop)]
+
+use super::solver::{Failure, Options, Rhs, Stats};
+use nalgebra::DMatrix;
+
+const GAMMA: f64 = 0.25;
+const STAGES: usize = 5;
+const C: [f64; STAGES] = [0.25, 0.75, 11.0 / 20.0, 0.5, 1.0];
+/// Strictly lower part of the Butcher matrix (diagonal γ); the last row is b (stiffly
+/// accurate).
+const A: [[f64; 4]; STAGES] = [
+    [0.0, 0.0, 0.0, 0.0],
+    [0.5, 0.0, 0.0, 0.0],
+    [17.0 / 50.0, -1.0 / 25.0, 0.0, 0.0],
+    [371.0 / 1360.0, -137.0 / 2720.0, 15.0 / 544.0, 0.0],
+    [25.0 / 24.0, -49.0 / 48.0, 125.0 / 16.0, -85.0 / 12.0],
+];
+const B: [f64; STAGES] = [25.0 / 24.0, -49.0 / 48.0, 125.0 / 16.0, -85.0 / 12.0, 0.25];
+/// Embedded third-order weights.
+const B_HAT: [f64; STAGES] = [59.0 / 48.0, -17.0 / 96.0, 225.0 / 32.0, -85.0 / 12.0, 0.0];
+/// Newton iterations per stage before the step is retried with a fresh Jacobian / smaller h.
+const MAX_NEWTON: usize = 8;
+
+/// Workspace of the SDIRK4 integrator (allocated once).
+pub struct Sdirk4 {
+    n: usize,
+    jac: DMatrix<f64>,
+    /// LU factors of I − γhJ (in place), row permutation in `perm`.
+    lu: DMatrix<f64>,
+    perm: Vec<usize>,
+    /// h for which `lu` holds the factors (0: none).
+    lu_h: f64,
+    jac_current: bool,
+    k: [Vec<f64>; STAGES],
+    f0: Vec<f64>,
+    y_stage: Vec<f64>,
+    base: Vec<f64>,
+    delta: Vec<f64>,
+    err: Vec<f64>,
+    scratch: Vec<f64>,
+    y_new: Vec<f64>,
+}
+
+/// Weighted RMS norm with the solver's tolerances.
+fn wrms(v: &[f64], x: &[f64], o: &Options) -> f64 {
+    let mut s = 0.0;
+    for i in 0..v.len() {
+        let sc = o.abs_tol + o.rel_tol * x[i].abs();
+        s += (v[i] / sc).powi(2);
+    }
+    (s / v.len().max(1) as f64).sqrt()
+}
+
+/// Solves (LU) z = v in place, `lu` and `perm` from [`Sdirk4::factor`].
+fn lu_solve(lu: &DMatrix<f64>, perm: &[usize], v: &mut [f64], tmp: &mut [f64]) {
+    let n = perm.len();
+    for i in 0..n {
+        tmp[i] = v[perm[i]];
+    }
+    for i in 0..n {
+        let mut s = tmp[i];
+        for k in 0..i {
+            s -= lu[(i, k)] * tmp[k];
+        }
+        tmp[i] = s;
+    }
+    for i in (0..n).rev() {
+        let mut s = tmp[i];
+        for k in i + 1..n {
+            s -= lu[(i, k)] * tmp[k];
+        }
+        tmp[i] = s / lu[(i, i)];
+    }
+    v.copy_from_slice(tmp);
+}
+
+impl Sdirk4 {
+    pub fn new(n: usize) -> Self {
+        Sdirk4 {
+            n,
+            jac: DMatrix::zeros(n, n),
+            lu: DMatrix::zeros(n, n),
+            perm: vec![0; n],
+            lu_h: 0.0,
+            jac_current: false,
+            k: std::array::from_fn(|_| vec![0.0; n]),
+            f0: vec![0.0; n],
+            y_stage: vec![0.0; n],
+            base: vec![0.0; n],
+            delta: vec![0.0; n],
+            err: vec![0.0; n],
+            scratch: vec![0.0; n],
+            y_new: vec![0.0; n],
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.n
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.n == 0
+    }
+
+    /// Forward-difference Jacobian at (t, x) with f(t, x) = `f0` (Hairer's increment
+    /// sqrt(ε·max(1e-5, |x_j|)), as in RADAU5).
+    fn jacobian<F: Rhs>(
+        &mut self,
+        f: &mut F,
+        t: f64,
+        x: &[f64],
+        st: &mut Stats,
+    ) -> Result<(), String> {
+        self.y_stage.copy_from_slice(x);
+        for j in 0..self.n {
+            let d = (f64::EPSILON * x[j].abs().max(1e-5)).sqrt();
+            self.y_stage[j] = x[j] + d;
+            f.eval(t, &self.y_stage, &mut self.scratch)?;
+            st.evaluations += 1;
+            for i in 0..self.n {
+                self.jac[(i, j)] = (self.scratch[i] - self.f0[i]) / d;
+            }
+            self.y_stage[j] = x[j];
+        }
+        self.jac_current = true;
+        self.lu_h = 0.0;
+        Ok(())
+    }
+
+    /// Factors I − γhJ in place (partial pivoting).
+    fn factor(&mut self, h: f64) -> Result<(), String> {
+        let n = self.n;
+        for i in 0..n {
+            for j in 0..n {
+                self.lu[(i, j)] = -GAMMA * h * self.jac[(i, j)];
+            }
+            self.lu[(i, i)] += 1.0;
+            self.perm[i] = i;
+        }
+        for c in 0..n {
+            let mut p = c;
+            for r in c + 1..n {
+                if self.lu[(r, c)].abs() > self.lu[(p, c)].abs() {
+                    p = r;
+                }
+            }
+            let piv = self.lu[(p, c)];
+            if piv == 0.0 || !piv.is_finite() {
+                self.lu_h = 0.0;
+                return Err(format!("singular Newton matrix I - gamma h J at h = {h:e}"));
+            }
+            if p != c {
+                self.lu.swap_rows(p, c);
+                self.perm.swap(p, c);
+            }
+            for r in c + 1..n {
+                let m = self.lu[(r, c)] / piv;
+                self.lu[(r, c)] = m;
+                if m != 0.0 {
+                    for k in c + 1..n {
+                        self.lu[(r, k)] -= m * self.lu[(c, k)];
+                    }
+                }
+            }
+        }
+        self.lu_h = h;
+        Ok(())
+    }
+
+    /// One trial step: Ok(error norm), or Err if Newton failed (the caller retries).
+    fn attempt<F: Rhs>(
+        &mut self,
+        f: &mut F,
+        t: f64,
+        h: f64,
+        x: &[f64],
+        o: &Options,
+        st: &mut Stats,
+    ) -> Result<f64, String> {
+        if self.lu_h != h {
+            self.factor(h)?;
+        }
+        let n = self.n;
+        // Newton tolerance on the stage increments, a fraction of the error tolerance.
+        let newton_tol = 0.03_f64.max(10.0 * f64::EPSILON / o.rel_tol);
+        for s in 0..STAGES {
+            for i in 0..n {
+                let mut acc = 0.0;
+                for j in 0..s {
+                    acc += A[s][j] * self.k[j][i];
+                }
+                self.base[i] = x[i] + h * acc;
+            }
+            // Predictor: the previous stage's slope (f(t, x) for the first stage).
+            let guess = if s == 0 { &self.f0 } else { &self.k[s - 1] };
+            for i in 0..n {
+                self.y_stage[i] = self.base[i] + GAMMA * h * guess[i];
+            }
+            let ts = t + C[s] * h;
+            let mut prev_norm = f64::INFINITY;
+            let mut converged = false;
+            for it in 0..MAX_NEWTON {
+                f.eval(ts, &self.y_stage, &mut self.k[s])?;
+                st.evaluations += 1;
+                // Residual G(Y) = Y − base − γh f(Y); Newton step Δ = −M⁻¹G.
+                for i in 0..n {
+                    self.delta[i] = -(self.y_stage[i] - self.base[i] - GAMMA * h * self.k[s][i]);
+                }
+                lu_solve(&self.lu, &self.perm, &mut self.delta, &mut self.scratch);
+                for i in 0..n {
+                    self.y_stage[i] += self.delta[i];
+                }
+                let norm = wrms(&self.delta, x, o);
+                if !norm.is_finite() {
+                    return Err(format!("Newton iteration diverged at t = {ts}"));
+                }
+                let rate = norm / prev_norm;
+                if it > 0 && rate >= 0.9 {
+                    return Err(format!(
+                        "Newton iteration converges too slowly (rate {rate:.2}) at t = {ts}"
+                    ));
+                }
+                // Stop when the estimated remaining error is small (HW II, eq. IV.8.10).
+                let est = if it == 0 {
+                    norm
+                } else {
+                    rate / (1.0 - rate) * norm
+                };
+                prev_norm = norm;
+                if est <= newton_tol || norm <= 1e-14 {
+                    converged = true;
+                    break;
+                }
+            }
+            if !converged {
+                return Err(format!(
+                    "Newton iteration did not converge in {MAX_NEWTON} iterations at t = {ts}"
+                ));
+            }
+            // The stage slope at the converged stage value: k_s = (Y_s − base)/(γh), exact
+            // for the converged implicit equation and without another evaluation.
+            for i in 0..n {
+                self.k[s][i] = (self.y_stage[i] - self.base[i]) / (GAMMA * h);
+            }
+        }
+        // Stiffly accurate: the last stage is the new state.
+        self.y_new.copy_from_slice(&self.y_stage);
+        for i in 0..n {
+            let mut e = 0.0;
+            for s in 0..STAGES {
+                e += (B[s] - B_HAT[s]) * self.k[s][i];
+            }
+            self.err[i] = h * e;
+        }
+        lu_solve(&self.lu, &self.perm, &mut self.err, &mut self.scratch);
+        let mut s = 0.0;
+        for i in 0..n {
+            let sc = o.abs_tol + o.rel_tol * x[i].abs().max(self.y_new[i].abs());
+            s += (self.err[i] / sc).powi(2);
+        }
+        Ok((s / n.max(1) as f64).sqrt())
+    }
+
+    /// Integrates from `t0` to `t1`; `h` carries the step-size estimate between calls (0 =
+    /// unknown). On failure `x` holds the last accepted state.
+    pub fn integrate<F: Rhs>(
+        &mut self,
+        f: &mut F,
+        t0: f64,
+        t1: f64,
+        x: &mut [f64],
+        h: &mut f64,
+        o: &Options,
+    ) -> Result<Stats, Failure> {
+        let mut st = Stats::default();
+        let mut t = t0;
+        let fail = |t: f64, reason: String| Failure {
+            t_reached: t,
+            reason,
+        };
+        if !(h.is_finite() && *h > 0.0) {
+            *h = (t1 - t0).min(1e-3).max(1e-8);
+        }
+        let mut need_f0 = true;
+        let mut last_rejected = false;
+        let mut last_reason = String::new();
+        // A new step starts with the old Jacobian; it is refreshed after a Newton failure.
+        self.jac_current = false;
+        let mut have_jac = self.lu_h != 0.0;
+        while t < t1 {
+            if st.accepted + st.rejected >= o.max_steps {
+                return Err(fail(
+                    t,
+                    format!(
+                        "{} solver steps did not reach t = {t1} (stopped at t = {t}); raise \
+                         solver.max_steps or loosen the tolerance",
+                        o.max_steps
+                    ),
+                ));
+            }
+            if need_f0 {
+                if let Err(e) = f.eval(t, x, &mut self.f0) {
+                    return Err(fail(t, format!("right-hand side failed at t = {t}: {e}")));
+                }
+                st.evaluations += 1;
+                need_f0 = false;
+            }
+            if !have_jac {
+                if let Err(e) = self.jacobian(f, t, x, &mut st) {
+                    return Err(fail(t, format!("Jacobian failed at t = {t}: {e}")));
+                }
+                have_jac = true;
+            }
+            if o.max_step > 0.0 {
+                *h = h.min(o.max_step);
+            }
+            let remaining = t1 - t;
+            let hs = if *h * 1.01 >= remaining {
+                remaining
+            } else {
+                *h
+            };
+            let h_min = 16.0 * f64::EPSILON * t.abs().max(1e-300);
+            match self.attempt(f, t, hs, x, o, &mut st) {
+                Ok(err) if err <= 1.0 => {
+                    let t_new = if hs == remaining { t1 } else { t + hs };
+                    if let Err(e) = f.accept(t_new, &mut self.y_new) {
+                        return Err(fail(t, e));
+                    }
+                    x.copy_from_slice(&self.y_new);
+                    t = t_new;
+                    st.accepted += 1;
+                    need_f0 = true;
+                    self.jac_current = false;
+                    let mut fac = 0.9 * err.max(1e-10).powf(-0.25);
+                    fac = fac.clamp(0.2, if last_rejected { 1.0 } else { 5.0 });
+                    // Keep the factorisation when the step would change only a little.
+                    if !(1.0..=1.2).contains(&fac) {
+                        *h = hs * fac;
+                    } else {
+                        *h = hs;
+                    }
+                    last_rejected = false;
+                }
+                Ok(err) => {
+                    st.rejected += 1;
+                    let fac = if err.is_finite() {
+                        (0.9 * err.powf(-0.25)).clamp(0.1, 0.9)
+                    } else {
+                        0.25
+                    };
+                    *h = hs * fac;
+                    last_rejected = true;
+                }
+                Err(reason) => {
+                    // Newton failed: refresh the Jacobian if it is old, else halve the step.
+                    st.rejected += 1;
+                    last_reason = reason;
+                    if self.jac_current {
+                        *h = hs * 0.25;
+                    } else {
+                        have_jac = false;
+                        *h = hs * 0.5;
+                    }
+                    last_rejected = true;
+                }
+            }
+            if *h < h_min {
+                let why = if last_reason.is_empty() {
+                    "error test failed repeatedly".to_string()
+                } else {
+                    last_reason.clone()
+                };
+                return Err(fail(
+                    t,
+                    format!("step size underflow (h = {:e}) at t = {t}: {why}", *h),
+                ));
+            }
+        }
+        Ok(st)
+    }
+
+    /// Forgets the Jacobian (e.g. after the state was set from outside).
+    pub fn invalidate(&mut self) {
+        self.lu_h = 0.0;
+        self.jac_current = false;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn opts(tol: f64) -> Options {
+        Options {
+            rel_tol: tol,
+            abs_tol: tol,
+            max_steps: 1_000_000,
+            max_step: 0.0,
+        }
+    }
+
+    /// Harmonic oscillator x'' = −ω² x.
+    struct Oscillator(f64);
+    impl Rhs for Oscillator {
+        fn eval(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), String> {
+            dx[0] = x[1];
+            dx[1] = -self.0 * self.0 * x[0];
+            Ok(())
+        }
+    }
+
+    /// Prothero–Robinson-type stiff linear system with known solution:
+    /// x1' = −λ(x1 − cos t) − sin t (solution cos t), x2' = −x2 + … coupled:
+    /// y' = A y with A = [[−1, 1], [0, −λ]], solution in closed form.
+    struct StiffLinear {
+        lambda: f64,
+    }
+    impl Rhs for StiffLinear {
+        fn eval(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), String> {
+            dx[0] = -self.lambda * (x[0] - t.cos()) - t.sin();
+            dx[1] = -x[1] + x[0];
+            Ok(())
+        }
+    }
+    /// Exact solution of [`StiffLinear`] from x(0) = (1, 0): x1 = cos t,
+    /// x2 = (cos t + sin t)/2 − e^{−t}/2.
+    fn stiff_exact(t: f64) -> [f64; 2] {
+        [t.cos(), 0.5 * (t.cos() + t.sin()) - 0.5 * (-t).exp()]
+    }
+
+    /// Fixed-step runs (huge tolerance so every step is accepted, max_step fixes h).
+    fn fixed_run<F: Rhs>(f: &mut F, x0: [f64; 2], t1: f64, h: f64) -> [f64; 2] {
+        let mut s = Sdirk4::new(2);
+        let mut x = x0;
+        let mut hh = h;
+        let o = Options {
+            rel_tol: 1e3,
+            abs_tol: 1e3,
+            max_steps: 1_000_000,
+            max_step: h,
+        };
+        let n = (t1 / h).round() as usize;
+        for i in 0..n {
+            let t = i as f64 * h;
+            s.integrate(f, t, t + h, &mut x, &mut hh, &o).unwrap();
+        }
+        x
+    }
+
+    #[test]
+    fn sdirk4_converges_at_fourth_order() {
+        let err = |h: f64| {
+            let x = fixed_run(&mut Oscillator(1.0), [1.0, 0.0], 2.0, h);
+            (x[0] - 2f64.cos()).abs() + (x[1] + 2f64.sin()).abs()
+        };
+        let (e1, e2, e3) = (err(0.1), err(0.05), err(0.025));
+        let p1 = (e1 / e2).log2();
+        let p2 = (e2 / e3).log2();
+        eprintln!("SDIRK4 oscillator errors {e1:e} {e2:e} {e3:e}, observed orders {p1:.3} {p2:.3}");
+        assert!((p2 - 4.0).abs() < 0.3, "observed order {p2}");
+        assert!((p1 - 4.0).abs() < 0.5, "observed order {p1}");
+    }
+
+    #[test]
+    fn sdirk4_adaptive_error_follows_tolerance() {
+        let mut prev = f64::INFINITY;
+        for tol in [1e-4, 1e-6, 1e-8] {
+            let mut s = Sdirk4::new(2);
+            let mut x = [1.0, 0.0];
+            let mut h = 0.0;
+            s.integrate(&mut Oscillator(3.0), 0.0, 5.0, &mut x, &mut h, &opts(tol))
+                .unwrap();
+            let err = (x[0] - 15f64.cos()).abs() + (x[1] + 3.0 * 15f64.sin()).abs();
+            eprintln!("SDIRK4 tol {tol:e}: error {err:e}");
+            assert!(err < 300.0 * tol, "tol {tol}: err {err}");
+            assert!(err < prev);
+            prev = err;
+        }
+    }
+
+    #[test]
+    fn sdirk4_is_stable_and_accurate_on_a_stiff_linear_system() {
+        // λ = 1e6: an explicit method needs h < 3.3e-6 (≈ 3e5 steps over [0, 1]).
+        let mut s = Sdirk4::new(2);
+        let mut x = [1.0, 0.0];
+        let mut h = 0.0;
+        let st = s
+            .integrate(
+                &mut StiffLinear { lambda: 1e6 },
+                0.0,
+                1.0,
+                &mut x,
+                &mut h,
+                &opts(1e-8),
+            )
+            .unwrap();
+        let ex = stiff_exact(1.0);
+        let err = (x[0] - ex[0]).abs() + (x[1] - ex[1]).abs();
+        eprintln!(
+            "SDIRK4 stiff linear λ = 1e6, tol 1e-8: error {err:e}, {} accepted, {} rejected, \
+             {} evaluations",
+            st.accepted, st.rejected, st.evaluations
+        );
+        assert!(err < 1e-6, "error {err}");
+        assert!(st.accepted < 2000, "{st:?}");
+    }
+
+    /// Van der Pol, μ = 1000 (Hairer's stiff test): x'' − μ(1 − x²)x' + x = 0.
+    struct VanDerPol(f64);
+    impl Rhs for VanDerPol {
+        fn eval(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), String> {
+            dx[0] = x[1];
+            dx[1] = self.0 * (1.0 - x[0] * x[0]) * x[1] - x[0];
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn sdirk4_van_der_pol_mu_1000() {
+        // Reference at t = 3000 (about 1.6 relaxation periods, period ≈ (3 − 2 ln 2) μ ≈
+        // 1614): the method at a 100x tighter tolerance. The check is self-consistency plus
+        // the known amplitude ≈ 2 of the relaxation limit cycle.
+        let run = |tol: f64| {
+            let mut s = Sdirk4::new(2);
+            let mut x = [2.0, 0.0];
+            let mut h = 0.0;
+            let st = s
+                .integrate(
+                    &mut VanDerPol(1000.0),
+                    0.0,
+                    3000.0,
+                    &mut x,
+                    &mut h,
+                    &opts(tol),
+                )
+                .unwrap();
+            (x, st)
+        };
+        let (xa, sa) = run(1e-6);
+        let (xr, _) = run(1e-8);
+        eprintln!(
+            "SDIRK4 Van der Pol μ = 1000 to t = 3000: x = {:?} (tol 1e-6), {:?} (tol 1e-8); \
+             {} accepted, {} rejected, {} evaluations",
+            xa, xr, sa.accepted, sa.rejected, sa.evaluations
+        );
+        assert!((xa[0] - xr[0]).abs() < 1e-3, "{xa:?} vs {xr:?}");
+        assert!(xa[0].abs() < 2.1 && xa[0].abs() > 1.0, "{xa:?}");
+        assert!(sa.accepted < 20_000, "{sa:?}");
+    }
+}

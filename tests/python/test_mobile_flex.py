@@ -1,0 +1,286 @@
+"""MobileFlex2 / MobileFlex3 (seed 001, n viscoelastic links on a differential-drive base)
+through fmpy and libcosim: energy balance with and without damping, the nonholonomic base, the
+flexible end-effector path about the rigid one, explicit against implicit solver, natural
+frequencies against Euler-Bernoulli, and a PID joint loop in two masters.
+
+(fmpy validate and fmutool -check of these FMUs run in test_rrr_arm.py, over every FMU in
+dist/.)"""
+import os
+import pathlib
+
+import fmpy
+import numpy as np
+import pytest
+
+from conftest import DIST, Slave, fmu_path
+
+G = 9.80665
+PID_FMU = pathlib.Path(os.environ.get("ROBOFMU_PID_FMU", DIST / "PID3.fmu"))
+
+
+def sim(model, stop, step=1e-3, tol=1e-9, start_values=None, output=None, inputs=None):
+    return fmpy.simulate_fmu(fmu_path(model), stop_time=stop, output_interval=step,
+                             relative_tolerance=tol, start_values=start_values or {},
+                             output=output, input=inputs)
+
+
+def test_first_bending_frequency_is_timoshenko_just_below_euler_bernoulli():
+    md = fmpy.read_model_description(fmu_path("MobileFlex2"))
+    s = Slave("MobileFlex2").init()
+    f = s.get(["link[1].bending_y.freq[1]"])[0]
+    s.free()
+    # Euler-Bernoulli clamped-free: ω = (βL)² sqrt(EI/(ρA))/L², βL = 1.87510 (MODELS.md §5).
+    E, rho, r, L = 70e9, 2700.0, 0.01, 0.5
+    I, A = np.pi * r**4 / 4, np.pi * r**2
+    f_eb = 1.87510**2 * np.sqrt(E * I / (rho * A)) / L**2 / (2 * np.pi)
+    assert f < f_eb and f > 0.995 * f_eb, (f, f_eb)
+    names = {v.name for v in md.modelVariables}
+    assert {"link[2].bending_y.freq[1]", "link[2].bending_y.delta[1]", "tauR", "tauL",
+            "ee.p_rigid[3]", "ee.R[3,3]", "ee.quat[4]"} <= names
+
+
+@pytest.mark.parametrize("model", ["MobileFlex2", "MobileFlex3"])
+def test_energy_is_conserved_without_damping_and_inputs(model):
+    n = 2 if model == "MobileFlex2" else 3
+    sv = {"q0[2]": 0.4, "qd0[1]": 0.8, "qd0[2]": -0.5, "base.v0": 0.3}
+    for i in range(1, n + 1):
+        sv[f"link[{i}].gamma"] = 0.0
+        sv[f"link[{i}].kv"] = 0.0
+    stop = 5.0 if model == "MobileFlex2" else 1.0
+    r = sim(model, stop, step=1e-2, tol=1e-9, start_values=sv,
+            output=["energy.kinetic", "energy.potential", "energy.dissipated",
+                    "link[2].bending_y.delta[1]", "q[2]"])
+    e = r["energy.kinetic"] + r["energy.potential"]
+    drift = np.max(np.abs(e - e[0])) / abs(e[0])
+    print(f"{model}: T+V = {e[0]:.6f} J, relative drift over {stop} s {drift:.2e}, "
+          f"delta ptp {np.ptp(r['link[2].bending_y.delta[1]']):.2e} m")
+    assert np.ptp(r["q[2]"]) > 0.1, "the arm really moved"
+    assert np.ptp(r["link[2].bending_y.delta[1]"]) > 1e-5, "the modes were excited"
+    assert np.max(np.abs(r["energy.dissipated"])) == 0.0
+    assert drift < 1e-6, f"relative energy drift {drift:.2e}"
+
+
+def test_energy_lost_equals_the_integrated_dissipation():
+    sv = {"q0[2]": 0.4, "qd0[1]": 0.8, "qd0[2]": -0.5,
+          "link[1].kv": 2e4, "link[2].kv": 2e4, "link[1].gamma": 2.0, "link[2].gamma": 2.0}
+    r = sim("MobileFlex2", 3.0, step=1e-2, tol=1e-9, start_values=sv,
+            output=["energy.kinetic", "energy.potential", "energy.dissipated", "energy.input"])
+    e = r["energy.kinetic"] + r["energy.potential"]
+    lost = e[0] - e
+    diss = r["energy.dissipated"]
+    err = np.max(np.abs(lost - diss))
+    print(f"dissipated {diss[-1]:.4e} J, max |lost - dissipated| {err:.2e} J")
+    assert np.all(r["energy.input"] == 0.0)
+    assert diss[-1] > 1e-4, "damping removed a measurable energy"
+    assert np.all(np.diff(diss) >= 0.0)
+    assert err < 1e-6 * abs(e[0]) + 1e-3 * diss[-1], err
+
+
+def test_equal_wheel_torques_drive_a_symmetric_system_straight():
+    # Arm folded back in the vertical plane of the heading (q1 = 0): the system is symmetric
+    # about that plane, so A must neither turn nor drift sideways.
+    sv = {"q0[1]": 0.0, "q0[2]": 2.5}
+    r = sim("MobileFlex2", 2.0, step=1e-2, tol=1e-9, start_values=sv,
+            inputs=np.array([(0.0, 0.5, 0.5)], dtype=[("time", float), ("tauR", float),
+                                                      ("tauL", float)]),
+            output=["base.x", "base.y", "base.phi", "base.v", "wheelR.rate", "wheelL.rate"])
+    print(f"straight: x = {r['base.x'][-1]:.4f} m, max|y| = {np.max(np.abs(r['base.y'])):.1e}, "
+          f"max|phi| = {np.max(np.abs(r['base.phi'])):.1e}")
+    assert np.max(np.abs(r["base.y"])) < 1e-9
+    assert np.max(np.abs(r["base.phi"])) < 1e-9
+    assert r["base.x"][-1] > 0.05 and np.all(np.diff(r["base.x"]) >= 0)
+    assert np.max(np.abs(r["wheelR.rate"] - r["wheelL.rate"])) < 1e-9
+
+
+def test_opposite_wheel_torques_turn_the_base_in_place_without_side_slip():
+    sv = {"q0[2]": 2.5}
+    r = sim("MobileFlex2", 2.0, step=1e-3, tol=1e-10, start_values=sv,
+            inputs=np.array([(0.0, 0.3, -0.3)], dtype=[("time", float), ("tauR", float),
+                                                       ("tauL", float)]),
+            output=["base.x", "base.y", "base.phi", "base.v", "base.phid"])
+    phi, x, y = r["base.phi"], r["base.x"], r["base.y"]
+    moved = np.hypot(x, y)
+    print(f"turn: phi = {phi[-1]:.3f} rad, A moved at most {np.max(moved):.2e} m, "
+          f"max|v_A| = {np.max(np.abs(r['base.v'])):.2e} m/s")
+    assert phi[-1] > 0.3, "positive right-wheel torque turns left (about +z)"
+    assert np.all(np.diff(phi) > 0)
+    # A moves only through the second-order coupling (d·φ̇² of the offset centre of mass):
+    # far less than the wheels travel (b·φ).
+    assert np.max(moved) < 0.02 * 0.2 * phi[-1]
+    # No side slip (seed eq. 7): the velocity of A lies along the heading.
+    t = r["time"]
+    vx, vy = np.gradient(x, t), np.gradient(y, t)
+    side = -vx * np.sin(phi) + vy * np.cos(phi)
+    assert np.max(np.abs(side)) < 1e-3 * max(np.max(np.abs(r["base.v"])), 1e-6) + 1e-9
+
+
+def test_flexible_end_effector_oscillates_about_the_rigid_one():
+    # Fig. 6 in kind: zero-mean joint torques move the arm; without gravity (no static sag)
+    # the deflected tip oscillates about the rigid-counterpart tip.
+    t = np.linspace(0.0, 4.0, 4001)
+    inp = np.zeros(t.size, dtype=[("time", float), ("tau[1]", float), ("tau[2]", float),
+                                  ("tauR", float), ("tauL", float)])
+    inp["time"] = t
+    inp["tau[1]"] = 0.6 * np.sin(2 * np.pi * 1.0 * t)
+    inp["tau[2]"] = 0.3 * np.sin(2 * np.pi * 1.5 * t)
+    inp["tauR"] = 0.2
+    inp["tauL"] = 0.2
+    names = [f"ee.p[{k}]" for k in (1, 2, 3)] + [f"ee.p_rigid[{k}]" for k in (1, 2, 3)]
+    r = sim("MobileFlex2", 4.0, step=1e-3, tol=1e-8, start_values={"g": 0.0},
+            inputs=inp, output=names)
+    for k in (1, 2, 3):
+        d = r[f"ee.p[{k}]"] - r[f"ee.p_rigid[{k}]"]
+        mean, rms = np.mean(d), np.sqrt(np.mean(d**2))
+        print(f"ee.p[{k}] - ee.p_rigid[{k}]: mean {mean:.2e} m, rms {rms:.2e} m")
+        if rms > 1e-7:
+            assert abs(mean) < 0.2 * rms, (k, mean, rms)
+    dz = r["ee.p[3]"] - r["ee.p_rigid[3]"]
+    assert np.sqrt(np.mean(dz**2)) > 1e-6, "link 2 bends in its joint's (vertical) plane"
+
+
+@pytest.mark.parametrize("model", ["MobileFlex2", "MobileFlex3"])
+def test_explicit_and_implicit_solvers_agree(model):
+    t = np.array([0.0, 1.0])
+    n = 2 if model == "MobileFlex2" else 3
+    dt = [("time", float)] + [(f"tau[{i}]", float) for i in range(1, n + 1)] + \
+        [("tauR", float), ("tauL", float)]
+    inp = np.zeros(2, dtype=dt)
+    inp["time"] = t
+    inp["tau[1]"] = [0.2, 0.5]
+    inp["tau[2]"] = [1.0, 1.5]
+    inp["tauR"] = 0.4
+    inp["tauL"] = 0.1
+    out = [f"q[{i}]" for i in range(1, n + 1)] + ["ee.p[1]", "ee.p[2]", "ee.p[3]",
+                                                  "link[2].bending_y.delta[1]"]
+    stop = 0.5
+    res = {}
+    for method in (1, 3):
+        res[method] = sim(model, stop, step=1e-3, tol=1e-8,
+                          start_values={"solver.method": method, "q0[2]": 0.3}, inputs=inp,
+                          output=out)
+    for name in out:
+        d = np.max(np.abs(res[1][name] - res[3][name]))
+        scale = np.max(np.abs(res[1][name]))
+        print(f"{model} {name}: max |dopri45 - sdirk4| = {d:.2e} (scale {scale:.2e})")
+        assert d < 1e-6 * max(scale, 1e-3) + 1e-8, (name, d)
+
+
+def _pid_gains():
+    # Three poles at -ω, ω = 5 rad/s, for the joint inertias of the extended arm
+    # (J1 ≈ 0.48, J2 ≈ 0.085 kg·m², computed from the link and tip masses).
+    w, J = 5.0, [0.48, 0.085]
+    return [(3 * j * w**2, j * w**3, 3 * j * w) for j in J]
+
+
+Q_REF = [0.5, 0.4]
+
+
+def _pid_loop_python(steps, h):
+    """The joint PID written in the master (reference for the FMU loop)."""
+    s = Slave("MobileFlex2").init(tolerance=1e-6)
+    s.set({"tauR": 0.2, "tauL": 0.2})
+    gains = _pid_gains()
+    integ = [0.0, 0.0]
+    qs = []
+    for _ in range(steps):
+        q = s.get(["q[1]", "q[2]", "qd[1]", "qd[2]"])
+        tau = []
+        for i in range(2):
+            kp, ki, kd = gains[i]
+            e = Q_REF[i] - q[i]
+            integ[i] += ki * e * h
+            tau.append(kp * e - kd * q[2 + i] + integ[i])
+        s.set({"tau[1]": tau[0], "tau[2]": tau[1]})
+        s.step(h)
+        qs.append(q[:2])
+    s.free()
+    return np.array(qs)
+
+
+def test_pid_joint_loop_with_constant_wheel_torque_in_fmpy():
+    h = 1e-3
+    if PID_FMU.exists():
+        from fmpy.fmi2 import FMU2Slave
+        md = fmpy.read_model_description(str(PID_FMU))
+        vr = {v.name: v.valueReference for v in md.modelVariables}
+        pid = FMU2Slave(guid=md.guid, unzipDirectory=fmpy.extract(str(PID_FMU)),
+                        modelIdentifier=md.coSimulation.modelIdentifier, instanceName="pid")
+        pid.instantiate()
+        pid.setupExperiment(startTime=0.0)
+        pid.enterInitializationMode()
+        for i, (kp, ki, kd) in enumerate(_pid_gains(), start=1):
+            pid.setReal([vr[f"kp[{i}]"], vr[f"ki[{i}]"], vr[f"kd[{i}]"], vr[f"tau_max[{i}]"]],
+                        [kp, ki, kd, 20.0])
+        pid.setReal([vr["q_ref[1]"], vr["q_ref[2]"]], Q_REF)
+        pid.exitInitializationMode()
+        arm = Slave("MobileFlex2").init(tolerance=1e-6)
+        arm.set({"tauR": 0.2, "tauL": 0.2})
+        t = 0.0
+        qs = []
+        for _ in range(4000):
+            y = arm.get(["q[1]", "q[2]", "qd[1]", "qd[2]"])
+            pid.setReal([vr["q[1]"], vr["q[2]"], vr["qd[1]"], vr["qd[2]"]], y)
+            tau = pid.getReal([vr["tau[1]"], vr["tau[2]"]])
+            arm.set({"tau[1]": tau[0], "tau[2]": tau[1]})
+            pid.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            arm.step(h)
+            t += h
+            qs.append(y[:2])
+        x = arm.get(["base.x"])[0]
+        arm.free()
+        pid.terminate()
+        pid.freeInstance()
+        qs = np.array(qs)
+    else:
+        qs = _pid_loop_python(4000, h)
+        x = None
+    err = np.abs(qs[-1] - Q_REF)
+    print(f"PID ({'PID3 FMU' if PID_FMU.exists() else 'in the master'}): final joint errors "
+          f"{err}, base.x {x}")
+    assert np.all(err < 2e-3), err
+    assert np.max(np.abs(qs[:, 1] - Q_REF[1])) < 0.6
+
+
+def test_libcosim_runs_the_mobile_manipulator_with_constant_torques(tmp_path):
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+    ex = CosimExecution.from_step_size(step_size=int(1e6))  # 1 ms in ns
+    arm = ex.add_local_slave(CosimLocalSlave(fmu_path=fmu_path("MobileFlex2"),
+                                             instance_name="arm"))
+    names = {v.name.decode(): v.reference for v in ex.slave_variables(arm)}
+    use_pid = PID_FMU.exists()
+    if use_pid:
+        pid = ex.add_local_slave(CosimLocalSlave(fmu_path=str(PID_FMU), instance_name="pid"))
+        pv = {v.name.decode(): v.reference for v in ex.slave_variables(pid)}
+        for i, (kp, ki, kd) in enumerate(_pid_gains(), start=1):
+            for key, val in ((f"kp[{i}]", kp), (f"ki[{i}]", ki), (f"kd[{i}]", kd),
+                             (f"tau_max[{i}]", 20.0)):
+                ex.real_initial_value(pid, pv[key], val)
+            ex.real_initial_value(pid, pv[f"q_ref[{i}]"], Q_REF[i - 1])
+            ex.connect_real_variables(arm, names[f"q[{i}]"], pid, pv[f"q[{i}]"])
+            ex.connect_real_variables(arm, names[f"qd[{i}]"], pid, pv[f"qd[{i}]"])
+            ex.connect_real_variables(pid, pv[f"tau[{i}]"], arm, names[f"tau[{i}]"])
+    else:
+        ex.real_initial_value(arm, names["tau[2]"], 2.0)
+    ex.real_initial_value(arm, names["tauR"], 0.2)
+    ex.real_initial_value(arm, names["tauL"], 0.2)
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    assert ex.simulate_until(target_time=int(4e9))
+    q1, q2, x, y = obs.last_real_values(arm, [names["q[1]"], names["q[2]"], names["base.x"],
+                                              names["base.y"]])
+    print(f"libcosim ({'with PID3' if use_pid else 'constant torques'}): q = ({q1:.4f}, "
+          f"{q2:.4f}), base = ({x:.4f}, {y:.2e})")
+    # The same run through fmpy with the same master scheme is the reference.
+    if use_pid:
+        assert abs(q1 - Q_REF[0]) < 2e-3 and abs(q2 - Q_REF[1]) < 2e-3
+    else:
+        ref = sim("MobileFlex2", 4.0, step=1e-3, tol=1e-6,
+                  inputs=np.array([(0.0, 2.0, 0.2, 0.2)],
+                                  dtype=[("time", float), ("tau[2]", float), ("tauR", float),
+                                         ("tauL", float)]),
+                  output=["q[2]", "base.x"])
+        assert abs(q2 - ref["q[2]"][-1]) < 1e-4 and abs(x - ref["base.x"][-1]) < 1e-4
+    # Wheel torques only: straight ahead, the base moved forward.
+    assert x > 0.05
