@@ -530,34 +530,26 @@ mod tests {
 
     #[test]
     fn sdirk4_van_der_pol_mu_1000() {
-        // Reference at t = 3000 (about 1.6 relaxation periods, period ≈ (3 − 2 ln 2) μ ≈
-        // 1614): the method at a 100x tighter tolerance. The check is self-consistency plus
-        // the known amplitude ≈ 2 of the relaxation limit cycle.
-        let run = |tol: f64| {
+        // Reference x(3000) from x(0) = (2, 0): scipy 1.17 solve_ivp Radau with the exact
+        // Jacobian at rtol = atol = 1e-12 (1e-10 agrees to 2e-11). About 1.9 relaxation
+        // periods ((3 − 2 ln 2) μ ≈ 1614).
+        const X_REF: [f64; 2] = [-1.5106069367599528, 0.0011783800006902542];
+        for (tol, bound) in [(1e-6, 1e-3), (1e-8, 1e-4)] {
             let mut s = Sdirk4::new(2);
             let mut x = [2.0, 0.0];
             let mut h = 0.0;
             let st = s
-                .integrate(
-                    &mut VanDerPol(1000.0),
-                    0.0,
-                    3000.0,
-                    &mut x,
-                    &mut h,
-                    &opts(tol),
-                )
+                .integrate(&mut VanDerPol(1000.0), 0.0, 3000.0, &mut x, &mut h, &opts(tol))
                 .unwrap();
-            (x, st)
-        };
-        let (xa, sa) = run(1e-6);
-        let (xr, _) = run(1e-8);
-        eprintln!(
-            "SDIRK4 Van der Pol μ = 1000 to t = 3000: x = {:?} (tol 1e-6), {:?} (tol 1e-8); \
-             {} accepted, {} rejected, {} evaluations",
-            xa, xr, sa.accepted, sa.rejected, sa.evaluations
-        );
-        assert!((xa[0] - xr[0]).abs() < 1e-3, "{xa:?} vs {xr:?}");
-        assert!(xa[0].abs() < 2.1 && xa[0].abs() > 1.0, "{xa:?}");
-        assert!(sa.accepted < 20_000, "{sa:?}");
+            let err = (x[0] - X_REF[0]).abs();
+            eprintln!(
+                "SDIRK4 Van der Pol μ = 1000, tol {tol:e}: x1(3000) = {} (error {err:.2e}); \
+                 {} accepted, {} rejected, {} evaluations",
+                x[0], st.accepted, st.rejected, st.evaluations
+            );
+            assert!(err < bound, "tol {tol}: error {err}");
+            assert!((x[1] - X_REF[1]).abs() < bound * 1e-2, "{x:?}");
+            assert!(st.accepted < 20_000, "{st:?}");
+        }
     }
 }
