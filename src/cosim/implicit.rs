@@ -291,7 +291,7 @@ impl Sdirk4 {
             reason,
         };
         if !(h.is_finite() && *h > 0.0) {
-            *h = (t1 - t0).min(1e-3).max(1e-8);
+            *h = (t1 - t0).clamp(1e-8, 1e-3);
         }
         let mut need_f0 = true;
         let mut last_rejected = false;
@@ -539,7 +539,14 @@ mod tests {
             let mut x = [2.0, 0.0];
             let mut h = 0.0;
             let st = s
-                .integrate(&mut VanDerPol(1000.0), 0.0, 3000.0, &mut x, &mut h, &opts(tol))
+                .integrate(
+                    &mut VanDerPol(1000.0),
+                    0.0,
+                    3000.0,
+                    &mut x,
+                    &mut h,
+                    &opts(tol),
+                )
                 .unwrap();
             let err = (x[0] - X_REF[0]).abs();
             eprintln!(
