@@ -29,21 +29,46 @@ fn evaluation_us(name: &str, p: MobileManipulatorParams) {
         }
         best = best.min(t.elapsed().as_secs_f64() / reps as f64);
     }
+    // Stiffness: the largest |eigenvalue| of ∂f/∂x (forward differences) at this state,
+    // which bounds the explicit solver's stable step (DOPRI5: h·|λ| ≲ 3.3).
+    let n_x = l.len;
+    let mut jac = nalgebra::DMatrix::zeros(n_x, n_x);
+    let mut xp = x.clone();
+    let mut dxp = vec![0.0; n_x];
+    mm.derivatives(&mut ws, &x, &tau, 0.2, 0.1, &mut dx).unwrap();
+    for j in 0..n_x {
+        let d = 1e-7 * x[j].abs().max(1e-3);
+        xp[j] = x[j] + d;
+        mm.derivatives(&mut ws, &xp, &tau, 0.2, 0.1, &mut dxp).unwrap();
+        for i in 0..n_x {
+            jac[(i, j)] = (dxp[i] - dx[i]) / d;
+        }
+        xp[j] = x[j];
+    }
+    let lmax = jac
+        .complex_eigenvalues()
+        .iter()
+        .map(|z| z.norm())
+        .fold(0.0, f64::max);
     println!(
-        "{name:<12} {} states: one evaluation of f(x, u) {:8.2} µs",
+        "{name:<12} {} states: one evaluation of f(x, u) {:8.2} µs; max |eig(df/dx)| = {:.3e} 1/s \
+         ({:.0} Hz), explicit stable step <= {:.2e} s",
         l.len,
-        best * 1e6
+        best * 1e6,
+        lmax,
+        lmax / (2.0 * std::f64::consts::PI),
+        3.3 / lmax
     );
 }
 
-fn step_us(id: &str, method: i64, steps: usize) {
+fn step_us(id: &str, method: i64, tol: f64, steps: usize) {
     let e = robofmu::catalog()
         .iter()
         .find(|e| e.interface.model_identifier == id)
         .expect("model in catalog");
     let vr = |n: &str| e.interface.value_reference(n).unwrap() as usize;
     let mut u = e.instantiate();
-    u.setup_experiment(Some(1e-6), 0.0, None);
+    u.setup_experiment(Some(tol), 0.0, None);
     u.set_integer(vr("solver.method"), method).unwrap();
     u.set_real(vr("qd0[1]"), 0.5).unwrap();
     u.set_real(vr("q0[2]"), 0.3).unwrap();
@@ -68,7 +93,7 @@ fn step_us(id: &str, method: i64, steps: usize) {
     let per = start.elapsed().as_secs_f64() / steps as f64;
     let name = if method == 1 { "dopri45" } else { "sdirk4" };
     println!(
-        "{id:<12} {name:<8} 1 ms step (tol 1e-6, get ee.p[3]): {:9.1} µs   real-time factor {:7.1}",
+        "{id:<12} {name:<8} 1 ms step (rel tol {tol:.0e}, get ee.p[3]): {:9.1} µs   real-time factor {:7.2}",
         per * 1e6,
         h / per
     );
@@ -77,8 +102,10 @@ fn step_us(id: &str, method: i64, steps: usize) {
 fn main() {
     evaluation_us("MobileFlex2", MobileManipulatorParams::mobile_flex2());
     evaluation_us("MobileFlex3", MobileManipulatorParams::mobile_flex3());
-    for (id, steps) in [("MobileFlex2", 2000), ("MobileFlex3", 500)] {
-        step_us(id, 1, steps);
-        step_us(id, 3, steps);
+    for (id, steps) in [("MobileFlex2", 2000), ("MobileFlex3", 200)] {
+        for tol in [1e-6, 1e-4] {
+            step_us(id, 1, tol, steps);
+            step_us(id, 3, tol, steps);
+        }
     }
 }
