@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ComputedTorqueZoro1" guid="{22deee3a-bd38-5c59-9b61-9b4e1779cfc2}" description="joint-space computed-torque controller of ZORO-1 with its own arm model (seed 002, eqs. 50-52)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:33:26Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ComputedTorqueZoro1" guid="{19fa35d6-2b63-5f08-836d-19fb0f4cb74d}" description="joint-space computed-torque controller of ZORO-1 with its own arm model (seed 002, eqs. 50-52)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T14:32:43Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ComputedTorqueZoro1" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s">
@@ -49,6 +49,7 @@
       <Enumeration>
         <Item name="dopri45" value="1" description="adaptive explicit Dormand-Prince 5(4), relative tolerance from fmi2SetupExperiment or solver.rel_tol"/>
         <Item name="rk4" value="2" description="fixed-step classical Runge-Kutta 4 with step solver.fixed_step"/>
+        <Item name="sdirk4" value="3" description="adaptive implicit L-stable SDIRK 4(3) with a numerical Jacobian, for stiff models (many flexible modes); same tolerances as dopri45"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>

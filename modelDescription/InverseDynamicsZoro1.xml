@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="InverseDynamicsZoro1" guid="{a19b83b5-ea7e-5e2f-9a4e-f2af7d72d552}" description="inverse dynamics (recursive Newton-Euler) of ZORO-1: joint torques and their gravity part" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:33:26Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="InverseDynamicsZoro1" guid="{fcc0bc96-ee1f-5c69-8cce-2762e50447eb}" description="inverse dynamics (recursive Newton-Euler) of ZORO-1: joint torques and their gravity part" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T14:32:43Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="InverseDynamicsZoro1" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -43,6 +43,7 @@
       <Enumeration>
         <Item name="dopri45" value="1" description="adaptive explicit Dormand-Prince 5(4), relative tolerance from fmi2SetupExperiment or solver.rel_tol"/>
         <Item name="rk4" value="2" description="fixed-step classical Runge-Kutta 4 with step solver.fixed_step"/>
+        <Item name="sdirk4" value="3" description="adaptive implicit L-stable SDIRK 4(3) with a numerical Jacobian, for stiff models (many flexible modes); same tolerances as dopri45"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>

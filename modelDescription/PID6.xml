@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PID6" guid="{18b1ed6e-d090-5d11-b9f2-61e6dea826f2}" description="6-joint PID under motor torque limits, back-calculation anti-windup, bumpless start; defaults for ZORO-1" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:35:24Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PID6" guid="{21af001b-b048-5593-b3cf-1f2de42fc2c1}" description="6-joint PID under motor torque limits, back-calculation anti-windup, bumpless start; defaults for ZORO-1" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T14:32:43Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PID6" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -32,6 +32,7 @@
       <Enumeration>
         <Item name="dopri45" value="1" description="adaptive explicit Dormand-Prince 5(4), relative tolerance from fmi2SetupExperiment or solver.rel_tol"/>
         <Item name="rk4" value="2" description="fixed-step classical Runge-Kutta 4 with step solver.fixed_step"/>
+        <Item name="sdirk4" value="3" description="adaptive implicit L-stable SDIRK 4(3) with a numerical Jacobian, for stiff models (many flexible modes); same tolerances as dopri45"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
