@@ -2,6 +2,7 @@
 //! regenerates the reviewed `modelDescription/*.xml`, and lists what the binary provides.
 
 mod documentation;
+mod dynamics_probe;
 mod icon;
 mod simulate;
 
@@ -63,6 +64,28 @@ enum Cmd {
         outputs: Vec<String>,
         #[arg(long, default_value = "simulation.csv")]
         out: PathBuf,
+    },
+    /// Evaluate a serial arm's dynamics (the chain its FMU builds from its parameters) at
+    /// given states: FK of the last frame, Jacobian, RNEA, mass matrix and ABA as CSV; or write
+    /// the chain as a table of numbers; or time its ABA.
+    DynamicsProbe {
+        /// Model identifier: Zoro1 or RRRArm.
+        model: String,
+        /// Parameter settings `name=value` (default: the FMU's start values).
+        #[arg(long = "set")]
+        set: Vec<String>,
+        /// States CSV, one row `q[N], qd[N], tau[N], qdd[N]` per state (a header line allowed).
+        #[arg(long)]
+        states: Option<PathBuf>,
+        /// Instead of evaluating, write the chain (DH rows, bodies, gravity) as numbers.
+        #[arg(long)]
+        write_model: bool,
+        /// Instead of evaluating, print the median ns per ABA call over this many rounds.
+        #[arg(long)]
+        time_rounds: Option<usize>,
+        /// Output file (default: standard output).
+        #[arg(long)]
+        out: Option<PathBuf>,
     },
 }
 
@@ -142,6 +165,38 @@ fn run(cli: Cli) -> Result<(), String> {
         println!("wrote {}", out.display());
         return Ok(());
     }
+    if let Cmd::DynamicsProbe {
+        model,
+        set,
+        states,
+        write_model,
+        time_rounds,
+        out,
+    } = &cli.command
+    {
+        let text = match states {
+            Some(p) => std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?,
+            None => String::new(),
+        };
+        let action = if *write_model {
+            dynamics_probe::Action::WriteModel
+        } else if states.is_none() {
+            return Err("dynamics-probe needs --states (or --write-model)".into());
+        } else if let Some(rounds) = time_rounds {
+            dynamics_probe::Action::Time {
+                states: &text,
+                rounds: (*rounds).max(1),
+            }
+        } else {
+            dynamics_probe::Action::Evaluate { states: &text }
+        };
+        let result = dynamics_probe::run(model, set, action)?;
+        match out {
+            Some(p) => std::fs::write(p, result).map_err(|e| format!("{}: {e}", p.display()))?,
+            None => print!("{result}"),
+        }
+        return Ok(());
+    }
     let catalog = robofmu::catalog();
     match cli.command {
         Cmd::Build {
@@ -178,7 +233,7 @@ fn run(cli: Cli) -> Result<(), String> {
                 }
             }
         }
-        Cmd::Simulate { .. } => unreachable!("handled above"),
+        Cmd::Simulate { .. } | Cmd::DynamicsProbe { .. } => unreachable!("handled above"),
         Cmd::List => {
             for e in catalog {
                 println!(
