@@ -1,14 +1,23 @@
 //! Speed of the serial-arm FMUs, each number next to a peer measured in the same run:
 //! forward dynamics by ABA against CRBA + Cholesky on the same chain, and one 1 ms
-//! fmi2DoStep through the C ABI against the bare right-hand-side evaluations it contains.
+//! fmi2DoStep through the C ABI against what it contains: the right-hand-side evaluations
+//! (counted by running the FMU's own solver on the model in-process with the same options),
+//! one output evaluation (the GetReal after the step), and the rest, solver + FMI layer.
 //!
 //! `cargo bench --bench fmu_step` (release build of the cdylib first:
-//! `cargo build --release --lib`). Prints a table; asserts nothing about time.
+//! `cargo build --release --lib`; `ROBOFMU_LIB=path` loads another build, and
+//! `ROBOFMU_LIB_BEFORE=path` a second one whose doStep is timed in the same rounds, for
+//! before/after comparisons). Prints a table; asserts nothing about time.
 
 use libloading::Library;
 use nalgebra::SVector;
+use robofmu::cosim::interface::Slot;
+use robofmu::cosim::solver::{DormandPrince, Options, Rhs};
+use robofmu::cosim::{Described, Model, Parameters};
 use robofmu::dynamics::arms::{rrr_arm, zoro1, zoro1_default, RrrParams};
 use robofmu::dynamics::serial_chain::{ChainData, SerialChain};
+use robofmu::models::rrr_arm::RrrArm;
+use robofmu::models::zoro1::Zoro1;
 use std::ffi::{c_char, c_int, c_void, CString};
 use std::hint::black_box;
 use std::time::Instant;
@@ -79,12 +88,36 @@ struct Callbacks {
     env: *mut c_void,
 }
 
-fn do_step_row(lib: &Library, id: &str, n_joints: usize) {
-    let e = robofmu::catalog()
-        .iter()
-        .find(|e| e.interface.model_identifier == id)
-        .expect("model in catalog");
-    unsafe {
+/// The state every doStep measurement starts from: qd0[i] = 0.5 + 0.1 (i − 1), tau[i] = 0.05.
+fn qd0(i: usize) -> f64 {
+    0.5 + 0.1 * i as f64
+}
+const TAU: f64 = 0.05;
+
+type SetReal = unsafe extern "C" fn(*mut c_void, *const u32, usize, *const f64) -> Status;
+type GetReal = unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut f64) -> Status;
+type DoStep = unsafe extern "C" fn(*mut c_void, f64, f64, c_int) -> Status;
+
+/// One FMU instance of a loaded library, initialised and ready to step: measures
+/// "set tau, 1 ms fmi2DoStep, get q" as an importer does it.
+struct Stepper {
+    c: *mut c_void,
+    set: SetReal,
+    get: GetReal,
+    step: DoStep,
+    free: unsafe extern "C" fn(*mut c_void),
+    tau: Vec<u32>,
+    q: Vec<u32>,
+    u: Vec<f64>,
+    out: Vec<f64>,
+    t: f64,
+}
+impl Stepper {
+    fn new(lib: &Library, id: &str, n_joints: usize) -> Self {
+        let e = robofmu::catalog()
+            .iter()
+            .find(|e| e.interface.model_identifier == id)
+            .expect("model in catalog");
         type Inst = unsafe extern "C" fn(
             *const c_char,
             c_int,
@@ -94,61 +127,221 @@ fn do_step_row(lib: &Library, id: &str, n_joints: usize) {
             c_int,
             c_int,
         ) -> *mut c_void;
-        let inst: libloading::Symbol<Inst> = lib.get(b"fmi2Instantiate").unwrap();
-        let setup: libloading::Symbol<
-            unsafe extern "C" fn(*mut c_void, c_int, f64, f64, c_int, f64) -> Status,
-        > = lib.get(b"fmi2SetupExperiment").unwrap();
-        let enter: libloading::Symbol<unsafe extern "C" fn(*mut c_void) -> Status> =
-            lib.get(b"fmi2EnterInitializationMode").unwrap();
-        let exit: libloading::Symbol<unsafe extern "C" fn(*mut c_void) -> Status> =
-            lib.get(b"fmi2ExitInitializationMode").unwrap();
-        let set: libloading::Symbol<
-            unsafe extern "C" fn(*mut c_void, *const u32, usize, *const f64) -> Status,
-        > = lib.get(b"fmi2SetReal").unwrap();
-        let get: libloading::Symbol<
-            unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut f64) -> Status,
-        > = lib.get(b"fmi2GetReal").unwrap();
-        let step: libloading::Symbol<unsafe extern "C" fn(*mut c_void, f64, f64, c_int) -> Status> =
-            lib.get(b"fmi2DoStep").unwrap();
-        let free: libloading::Symbol<unsafe extern "C" fn(*mut c_void)> =
-            lib.get(b"fmi2FreeInstance").unwrap();
-        let cb = Callbacks {
-            logger: std::ptr::null(),
-            allocate: std::ptr::null(),
-            free: std::ptr::null(),
-            step_finished: std::ptr::null(),
-            env: std::ptr::null_mut(),
-        };
-        let name = CString::new("bench").unwrap();
-        let guid = CString::new(e.guid).unwrap();
-        let c = inst(name.as_ptr(), 1, guid.as_ptr(), std::ptr::null(), &cb, 0, 0);
-        assert!(!c.is_null());
-        assert_eq!(setup(c, 1, 1e-6, 0.0, 0, 0.0), 0);
-        assert_eq!(enter(c), 0);
-        let vr = |n: &str| e.interface.value_reference(n).unwrap();
-        let q0: Vec<u32> = (1..=n_joints).map(|i| vr(&format!("qd0[{i}]"))).collect();
-        let v: Vec<f64> = (0..n_joints).map(|i| 0.5 + 0.1 * i as f64).collect();
-        set(c, q0.as_ptr(), q0.len(), v.as_ptr());
-        assert_eq!(exit(c), 0);
-        let tau: Vec<u32> = (1..=n_joints).map(|i| vr(&format!("tau[{i}]"))).collect();
-        let q: Vec<u32> = (1..=n_joints).map(|i| vr(&format!("q[{i}]"))).collect();
-        let mut out = vec![0.0; n_joints];
-        let mut t = 0.0;
+        type Setup = unsafe extern "C" fn(*mut c_void, c_int, f64, f64, c_int, f64) -> Status;
+        type Mode = unsafe extern "C" fn(*mut c_void) -> Status;
+        unsafe {
+            let inst: Inst = *lib.get(b"fmi2Instantiate").unwrap();
+            let setup: Setup = *lib.get(b"fmi2SetupExperiment").unwrap();
+            let enter: Mode = *lib.get(b"fmi2EnterInitializationMode").unwrap();
+            let exit: Mode = *lib.get(b"fmi2ExitInitializationMode").unwrap();
+            let set: SetReal = *lib.get(b"fmi2SetReal").unwrap();
+            let cb = Callbacks {
+                logger: std::ptr::null(),
+                allocate: std::ptr::null(),
+                free: std::ptr::null(),
+                step_finished: std::ptr::null(),
+                env: std::ptr::null_mut(),
+            };
+            let name = CString::new("bench").unwrap();
+            // Both libraries of a before/after run carry the same interface, hence GUID.
+            let guid = CString::new(e.guid).unwrap();
+            let c = inst(name.as_ptr(), 1, guid.as_ptr(), std::ptr::null(), &cb, 0, 0);
+            assert!(
+                !c.is_null(),
+                "{id}: fmi2Instantiate failed (GUID of another build?)"
+            );
+            assert_eq!(setup(c, 1, 1e-6, 0.0, 0, 0.0), 0);
+            assert_eq!(enter(c), 0);
+            let vr = |n: &str| e.interface.value_reference(n).unwrap();
+            let qd0_vr: Vec<u32> = (1..=n_joints).map(|i| vr(&format!("qd0[{i}]"))).collect();
+            let v: Vec<f64> = (0..n_joints).map(qd0).collect();
+            set(c, qd0_vr.as_ptr(), qd0_vr.len(), v.as_ptr());
+            assert_eq!(exit(c), 0);
+            Stepper {
+                c,
+                set,
+                get: *lib.get(b"fmi2GetReal").unwrap(),
+                step: *lib.get(b"fmi2DoStep").unwrap(),
+                free: *lib.get(b"fmi2FreeInstance").unwrap(),
+                tau: (1..=n_joints).map(|i| vr(&format!("tau[{i}]"))).collect(),
+                q: (1..=n_joints).map(|i| vr(&format!("q[{i}]"))).collect(),
+                u: vec![TAU; n_joints],
+                out: vec![0.0; n_joints],
+                t: 0.0,
+            }
+        }
+    }
+
+    fn step(&mut self) {
         let h = 1e-3;
-        let u = vec![0.05; n_joints];
-        let per_step = time_ns(21, 500, || {
-            set(c, tau.as_ptr(), tau.len(), u.as_ptr());
-            assert_eq!(step(c, t, h, 1), 0);
-            get(c, q.as_ptr(), q.len(), out.as_mut_ptr());
-            t += h;
-        });
-        free(c);
+        unsafe {
+            (self.set)(self.c, self.tau.as_ptr(), self.tau.len(), self.u.as_ptr());
+            assert_eq!((self.step)(self.c, self.t, h, 1), 0);
+            (self.get)(self.c, self.q.as_ptr(), self.q.len(), self.out.as_mut_ptr());
+        }
+        self.t += h;
+    }
+}
+
+impl Drop for Stepper {
+    fn drop(&mut self) {
+        unsafe { (self.free)(self.c) }
+    }
+}
+
+/// The model of FMU `id` in-process, built as the FMU builds it, at the doStep start state.
+struct InProcess<M: Model> {
+    m: M,
+    x: Vec<f64>,
+    u: Vec<f64>,
+    y: Vec<f64>,
+    dx: Vec<f64>,
+}
+
+impl<M: Model<Config = ()>> InProcess<M> {
+    fn new(id: &str, n_joints: usize) -> Self {
+        let d: &'static Described<M> = Box::leak(Box::new(Described::new((), id, id, "bench")));
+        let mut values = d.interface.start_values();
+        for i in 0..n_joints {
+            let vr = d
+                .interface
+                .value_reference(&format!("qd0[{}]", i + 1))
+                .unwrap();
+            if let Slot::RealParam(k) = d.interface.variables[vr as usize].slot {
+                values.real[k] = qd0(i);
+            }
+        }
+        let p = Parameters {
+            real: &values.real,
+            int: &values.int,
+            boolean: &values.boolean,
+        };
+        let mut m = M::build(&d.config, &d.layout, &p).unwrap();
+        let n = m.state_len();
+        let mut x = vec![0.0; n];
+        m.initial_state(&mut x).unwrap();
+        InProcess {
+            m,
+            x,
+            u: vec![TAU; d.interface.n_inputs],
+            y: vec![0.0; d.interface.n_outputs],
+            dx: vec![0.0; n],
+        }
+    }
+
+    /// Right-hand-side evaluations per 1 ms communication step of the FMU's Dormand–Prince at
+    /// the FMU's tolerances (rel 1e-6 as fmi2SetupExperiment gives it, abs 1e-9), over 1000
+    /// steps from the doStep start state.
+    fn evaluations_per_step(&mut self) -> f64 {
+        struct F<'a, M: Model> {
+            m: &'a mut M,
+            u: &'a [f64],
+        }
+        impl<M: Model> Rhs for F<'_, M> {
+            fn eval(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), String> {
+                self.m.derivatives(t, x, self.u, dx)
+            }
+        }
+        let mut x = self.x.clone();
+        let mut solver = DormandPrince::new(x.len());
+        let o = Options {
+            rel_tol: 1e-6,
+            abs_tol: 1e-9,
+            max_steps: 1_000_000,
+            max_step: 0.0,
+        };
+        let (mut h, steps, mut evaluations) = (0.0, 1000, 0);
+        let mut f = F {
+            m: &mut self.m,
+            u: &self.u,
+        };
+        for k in 0..steps {
+            let t = k as f64 * 1e-3;
+            let st = solver
+                .integrate(&mut f, t, t + 1e-3, &mut x, &mut h, &o)
+                .unwrap();
+            evaluations += st.evaluations;
+        }
+        evaluations as f64 / steps as f64
+    }
+}
+
+/// Minimum over `rounds` of the mean ns per call of each measurement, the measurements
+/// interleaved round by round so that a load change on the shared machine hits all alike
+/// (the minimum is the estimate least disturbed by other processes).
+fn interleaved(rounds: usize, batch: usize, fs: &mut [&mut dyn FnMut()]) -> Vec<f64> {
+    let mut best = vec![f64::INFINITY; fs.len()];
+    for _ in 0..rounds {
+        for (k, f) in fs.iter_mut().enumerate() {
+            let t = Instant::now();
+            for _ in 0..batch {
+                f();
+            }
+            best[k] = best[k].min(t.elapsed().as_nanos() as f64 / batch as f64);
+        }
+    }
+    best
+}
+
+/// One 1 ms doStep through the C ABI and where its time goes: RHS evaluations × ns per RHS
+/// (in-process), one output evaluation (the GetReal after the step), the rest = solver and
+/// FMI layer. With `before`, the same doStep of a second build of the library, in the same
+/// rounds.
+fn do_step_rows<M: Model<Config = ()>>(
+    id: &str,
+    n_joints: usize,
+    lib: &Library,
+    before: Option<&Library>,
+) {
+    let mut after = Stepper::new(lib, id, n_joints);
+    let mut prior = before.map(|b| Stepper::new(b, id, n_joints));
+    let evaluations = InProcess::<M>::new(id, n_joints).evaluations_per_step();
+    let mut r = InProcess::<M>::new(id, n_joints);
+    let mut o = InProcess::<M>::new(id, n_joints);
+    let mut step_after = || after.step();
+    let mut step_before = || {
+        if let Some(s) = prior.as_mut() {
+            s.step()
+        }
+    };
+    let mut rhs = || {
+        r.m.derivatives(0.0, black_box(&r.x), &r.u, &mut r.dx)
+            .unwrap();
+        black_box(&r.dx);
+    };
+    let mut outputs = || {
+        o.m.outputs(0.0, black_box(&o.x), &o.u, &mut o.y).unwrap();
+        black_box(&o.y);
+    };
+    let t = interleaved(
+        41,
+        1000,
+        &mut [&mut step_after, &mut step_before, &mut rhs, &mut outputs],
+    );
+    let (step_ns, step_before_ns, rhs_ns, outputs_ns) = (t[0], t[1], t[2], t[3]);
+    let dynamics = evaluations * rhs_ns;
+    let rest = step_ns - dynamics - outputs_ns;
+    println!(
+        "{id:<8} one 1 ms fmi2DoStep through the C ABI (set tau, step, get q): {:6.2} µs \
+         ({:.0}x real time)",
+        step_ns / 1e3,
+        1e6 / step_ns
+    );
+    if before.is_some() {
         println!(
-            "{id:<8} one 1 ms fmi2DoStep through the C ABI (set tau, step, get q): {:7.2} µs  ({:.0}x real time)",
-            per_step / 1e3,
-            1e6 / per_step
+            "{id:<8}   the same with the library of ROBOFMU_LIB_BEFORE:            {:6.2} µs",
+            step_before_ns / 1e3
         );
     }
+    println!(
+        "{id:<8}   = {evaluations:.2} RHS evaluations x {rhs_ns:.0} ns = {:.2} µs dynamics \
+         + {:.2} µs outputs (one evaluation, for the GetReal) + {:.2} µs solver and FMI layer \
+         ({:.0} % of the step outside the model)",
+        dynamics / 1e3,
+        outputs_ns / 1e3,
+        rest / 1e3,
+        100.0 * rest / step_ns
+    );
 }
 
 fn main() {
@@ -156,10 +349,15 @@ fn main() {
     let z = zoro1(&zoro1_default()).unwrap();
     dynamics_row("RRRArm", &rrr);
     dynamics_row("Zoro1", &z);
+    let load = |path: &str| {
+        unsafe { Library::new(path) }
+            .unwrap_or_else(|e| panic!("{path}: {e} (cargo build --release --lib)"))
+    };
     let path =
         std::env::var("ROBOFMU_LIB").unwrap_or_else(|_| "target/release/librobofmu.so".into());
-    let lib = unsafe { Library::new(&path) }
-        .unwrap_or_else(|e| panic!("{path}: {e} (cargo build --release --lib)"));
-    do_step_row(&lib, "RRRArm", 3);
-    do_step_row(&lib, "Zoro1", 6);
+    let lib = load(&path);
+    // A second build (e.g. of an earlier commit) to compare doStep before/after in one run.
+    let before = std::env::var("ROBOFMU_LIB_BEFORE").ok().map(|p| load(&p));
+    do_step_rows::<RrrArm>("RRRArm", 3, &lib, before.as_ref());
+    do_step_rows::<Zoro1>("Zoro1", 6, &lib, before.as_ref());
 }

@@ -20,7 +20,7 @@ prefix="$(.venv/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["pu
 export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}"
 cargo build -q --release --bin packaging
 PATH="$PWD/.venv/bin:$PATH" cmake -S benches/pinocchio -B target/pinocchio-bench \
-  -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release -Wno-author -Wno-deprecated >/dev/null
 PATH="$PWD/.venv/bin:$PATH" cmake --build target/pinocchio-bench >/dev/null
 
 dir=target/pinocchio-bench
@@ -42,7 +42,8 @@ import sys
 import numpy as np
 import pinocchio as pin
 d = sys.argv[1]
-rows = np.loadtxt(f"{d}/zoro1_model.txt")
+lines = [l.split() for l in open(f"{d}/zoro1_model.txt") if l.strip()]
+rows = [np.array(l, dtype=float) for l in lines]
 m = pin.Model()
 for i, r in enumerate(rows[:-1]):
     X = pin.SE3(pin.utils.rotate("x", r[0]), np.array([r[1], 0, 0])) * \

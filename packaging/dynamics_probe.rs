@@ -32,7 +32,9 @@ pub fn run(id: &str, set: &[String], action: Action) -> Result<String, String> {
     match id {
         "Zoro1" => with_arm::<_, 6>(describe::<Zoro1>(id), set, action),
         "RRRArm" => with_arm::<_, 3>(describe::<RrrArm>(id), set, action),
-        _ => Err(format!("dynamics-probe knows the serial arms Zoro1, RRRArm, not {id}")),
+        _ => Err(format!(
+            "dynamics-probe knows the serial arms Zoro1, RRRArm, not {id}"
+        )),
     }
 }
 
@@ -59,9 +61,7 @@ fn with_arm<A: ArmKind<N>, const N: usize>(
         let var = &d.interface.variables[vr as usize];
         match (&var.kind, var.slot) {
             (Kind::Real { .. }, Slot::RealParam(i)) => {
-                values.real[i] = v
-                    .parse()
-                    .map_err(|_| format!("--set {s}: not a number"))?
+                values.real[i] = v.parse().map_err(|_| format!("--set {s}: not a number"))?
             }
             _ => return Err(format!("--set {s}: {n} is not a real parameter")),
         }
@@ -133,7 +133,9 @@ fn evaluate<const N: usize>(chain: &SerialChain<N>, states: &[State<N>]) -> Resu
         push_all(&mut row, chain.rnea(q, qd, qdd, &mut data).iter().copied());
         let m = chain.mass_matrix(q, &mut data);
         push_all(&mut row, (0..N * N).map(|k| m[(k / N, k % N)]));
-        let a = chain.aba(q, qd, tau, &mut data).map_err(|e| e.to_string())?;
+        let a = chain
+            .aba(q, qd, tau, &mut data)
+            .map_err(|e| e.to_string())?;
         push_all(&mut row, a.iter().copied());
         writeln!(out, "{}", row.join(",")).unwrap();
     }

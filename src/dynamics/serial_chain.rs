@@ -1048,6 +1048,12 @@ impl<const N: usize> SerialChain<N> {
     /// `forward_kinematics`.
     pub fn jacobian(&self, q: &SVector<f64, N>, data: &mut ChainData<N>) -> SMatrix<f64, 6, N> {
         self.forward_kinematics(q, data);
+        self.jacobian_from_kinematics(data)
+    }
+
+    /// `jacobian` at the poses of the last `forward_kinematics` in `data` (no kinematics
+    /// pass: for callers that need several quantities at one q).
+    pub fn jacobian_from_kinematics(&self, data: &ChainData<N>) -> SMatrix<f64, 6, N> {
         let pt = data.tool_world.pos;
         let mut j = SMatrix::<f64, 6, N>::zeros();
         for i in 0..N {
@@ -1076,6 +1082,15 @@ impl<const N: usize> SerialChain<N> {
         data: &mut ChainData<N>,
     ) -> (Vector3<f64>, Vector3<f64>) {
         self.forward_kinematics(q, data);
+        self.tool_twist_from_kinematics(qd, data)
+    }
+
+    /// `tool_twist` at the poses of the last `forward_kinematics` in `data`.
+    pub fn tool_twist_from_kinematics(
+        &self,
+        qd: &SVector<f64, N>,
+        data: &ChainData<N>,
+    ) -> (Vector3<f64>, Vector3<f64>) {
         let pt = data.tool_world.pos;
         let mut v = Vector3::zeros();
         let mut w = Vector3::zeros();
@@ -1359,6 +1374,15 @@ impl<const N: usize> SerialChain<N> {
         data: &mut ChainData<N>,
     ) -> f64 {
         self.update_local(q, data);
+        self.kinetic_energy_from_kinematics(qd, data)
+    }
+
+    /// `kinetic_energy` at the joint transforms of the last `forward_kinematics` in `data`.
+    pub fn kinetic_energy_from_kinematics(
+        &self,
+        qd: &SVector<f64, N>,
+        data: &mut ChainData<N>,
+    ) -> f64 {
         self.update_velocities(qd, data);
         let mut t = 0.0;
         for i in 0..N {
@@ -1376,6 +1400,11 @@ impl<const N: usize> SerialChain<N> {
     /// `forward_kinematics`.
     pub fn potential_energy(&self, q: &SVector<f64, N>, data: &mut ChainData<N>) -> f64 {
         self.forward_kinematics(q, data);
+        self.potential_energy_from_kinematics(data)
+    }
+
+    /// `potential_energy` at the poses of the last `forward_kinematics` in `data`.
+    pub fn potential_energy_from_kinematics(&self, data: &ChainData<N>) -> f64 {
         let mut v = 0.0;
         for i in 0..N {
             let jw = &data.joint_world[i];

@@ -344,9 +344,12 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
             .chain
             .aba(&q, &qd, &tau, &mut self.data)
             .map_err(|e| e.to_string())?;
-        let jac: SMatrix<f64, 6, N> = self.chain.jacobian(&q, &mut self.data);
+        // One kinematics pass serves the pose, Jacobian, twist and both energies below
+        // (each used to run its own: four passes per output evaluation).
+        self.chain.forward_kinematics(&q, &mut self.data);
+        let jac: SMatrix<f64, 6, N> = self.chain.jacobian_from_kinematics(&self.data);
         let tool = *self.data.tool();
-        let (v, w) = self.chain.tool_twist(&q, &qd, &mut self.data);
+        let (v, w) = self.chain.tool_twist_from_kinematics(&qd, &self.data);
         for i in 0..N {
             y[l.q[i].0] = q[i];
             y[l.qd[i].0] = qd[i];
@@ -376,8 +379,10 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
         y[l.ee_rpy[2].0] = yaw;
         let jtj = jac.transpose() * jac;
         y[l.manipulability.0] = determinant(jtj).max(0.0).sqrt();
-        y[l.kinetic.0] = self.chain.kinetic_energy(&q, &qd, &mut self.data);
-        y[l.potential.0] = self.chain.potential_energy(&q, &mut self.data);
+        y[l.kinetic.0] = self
+            .chain
+            .kinetic_energy_from_kinematics(&qd, &mut self.data);
+        y[l.potential.0] = self.chain.potential_energy_from_kinematics(&self.data);
         y[l.dissipated.0] = x[2 * N];
         y[l.input_work.0] = x[2 * N + 1];
         y[l.power.0] = tau.dot(&qd);
@@ -397,6 +402,80 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
         Sketch {
             dots: line[1..].to_vec(),
             polylines: vec![line],
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cosim::interface::Slot;
+    use crate::cosim::Described;
+    use crate::models::zoro1::Zoro1;
+
+    /// `outputs` runs one kinematics pass for pose, Jacobian, twist and energies; it must give
+    /// bit for bit what the chain's self-contained functions give, each running its own pass.
+    #[test]
+    fn outputs_with_one_kinematics_pass_equal_the_separate_chain_functions() {
+        let d: &'static Described<Zoro1> =
+            Box::leak(Box::new(Described::new((), "Zoro1", "Zoro1", "test")));
+        let values = d.interface.start_values();
+        let p = Parameters {
+            real: &values.real,
+            int: &values.int,
+            boolean: &values.boolean,
+        };
+        let mut m = Zoro1::build(&d.config, &d.layout, &p).unwrap();
+        let l = &d.layout;
+        let mut y = vec![0.0; d.interface.n_outputs];
+        let mut u = vec![0.0; d.interface.n_inputs];
+        let out = |name: &str, y: &[f64]| {
+            let vr = d.interface.value_reference(name).unwrap();
+            match d.interface.variables[vr as usize].slot {
+                Slot::Output(k) => y[k],
+                s => panic!("{name} is {s:?}"),
+            }
+        };
+        for k in 0..20 {
+            let x: Vec<f64> = (0..14)
+                .map(|i| ((7 * k + 3 * i) as f64 * 0.731).sin() * 2.0)
+                .collect();
+            for (i, ui) in u.iter_mut().enumerate() {
+                *ui = (k as f64 - i as f64) * 0.3;
+            }
+            m.outputs(0.0, &x, &u, &mut y).unwrap();
+            let (q, qd) = split::<6>(&x);
+            let tau = SVector::<f64, 6>::from_fn(|i, _| u[l.tau[i].0]);
+            let chain = m.chain();
+            let mut data = ChainData::new();
+            let jac = chain.jacobian(&q, &mut data);
+            let tool = *data.tool();
+            let (v, w) = chain.tool_twist(&q, &qd, &mut data);
+            let qdd = chain.aba(&q, &qd, &tau, &mut data).unwrap();
+            for i in 0..3 {
+                assert_eq!(out(&format!("ee.p[{}]", i + 1), &y), tool.pos[i]);
+                assert_eq!(out(&format!("ee.v[{}]", i + 1), &y), v[i]);
+                assert_eq!(out(&format!("ee.w[{}]", i + 1), &y), w[i]);
+                for c in 0..3 {
+                    assert_eq!(
+                        out(&format!("ee.R[{},{}]", i + 1, c + 1), &y),
+                        tool.rot[(i, c)]
+                    );
+                }
+            }
+            for i in 0..6 {
+                assert_eq!(out(&format!("qdd[{}]", i + 1), &y), qdd[i]);
+            }
+            let manip = determinant(jac.transpose() * jac).max(0.0).sqrt();
+            assert_eq!(out("manipulability", &y), manip);
+            assert_eq!(
+                out("energy.kinetic", &y),
+                chain.kinetic_energy(&q, &qd, &mut data)
+            );
+            assert_eq!(
+                out("energy.potential", &y),
+                chain.potential_energy(&q, &mut data)
+            );
         }
     }
 }
