@@ -183,6 +183,18 @@ impl Stepper {
     }
 }
 
+impl Stepper {
+    /// "set tau, get q" without a step: the new input invalidates the outputs, so the GetReal
+    /// runs one output evaluation (plus the FMI layer's two calls).
+    fn set_get(&mut self) {
+        self.u[0] = -self.u[0];
+        unsafe {
+            (self.set)(self.c, self.tau.as_ptr(), self.tau.len(), self.u.as_ptr());
+            (self.get)(self.c, self.q.as_ptr(), self.q.len(), self.out.as_mut_ptr());
+        }
+    }
+}
+
 impl Drop for Stepper {
     fn drop(&mut self) {
         unsafe { (self.free)(self.c) }
@@ -295,6 +307,8 @@ fn do_step_rows<M: Model<Config = ()>>(
 ) {
     let mut after = Stepper::new(lib, id, n_joints);
     let mut prior = before.map(|b| Stepper::new(b, id, n_joints));
+    let mut after_o = Stepper::new(lib, id, n_joints);
+    let mut prior_o = before.map(|b| Stepper::new(b, id, n_joints));
     let evaluations = InProcess::<M>::new(id, n_joints).evaluations_per_step();
     let mut r = InProcess::<M>::new(id, n_joints);
     let mut o = InProcess::<M>::new(id, n_joints);
@@ -302,6 +316,12 @@ fn do_step_rows<M: Model<Config = ()>>(
     let mut step_before = || {
         if let Some(s) = prior.as_mut() {
             s.step()
+        }
+    };
+    let mut outputs_after = || after_o.set_get();
+    let mut outputs_before = || {
+        if let Some(s) = prior_o.as_mut() {
+            s.set_get()
         }
     };
     let mut rhs = || {
@@ -316,9 +336,17 @@ fn do_step_rows<M: Model<Config = ()>>(
     let t = interleaved(
         41,
         1000,
-        &mut [&mut step_after, &mut step_before, &mut rhs, &mut outputs],
+        &mut [
+            &mut step_after,
+            &mut step_before,
+            &mut rhs,
+            &mut outputs,
+            &mut outputs_after,
+            &mut outputs_before,
+        ],
     );
     let (step_ns, step_before_ns, rhs_ns, outputs_ns) = (t[0], t[1], t[2], t[3]);
+    let (set_get_ns, set_get_before_ns) = (t[4], t[5]);
     let dynamics = evaluations * rhs_ns;
     let rest = step_ns - dynamics - outputs_ns;
     println!(
@@ -331,6 +359,12 @@ fn do_step_rows<M: Model<Config = ()>>(
         println!(
             "{id:<8}   the same with the library of ROBOFMU_LIB_BEFORE:            {:6.2} µs",
             step_before_ns / 1e3
+        );
+        println!(
+            "{id:<8}   set tau + get q, no step (one output evaluation): {:.2} µs, with \
+             ROBOFMU_LIB_BEFORE {:.2} µs",
+            set_get_ns / 1e3,
+            set_get_before_ns / 1e3
         );
     }
     println!(
