@@ -15,8 +15,9 @@ cd "$(dirname "$0")/.."
 rounds="${1:-31}"
 bash packaging/setup-env.sh
 prefix="$(.venv/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')/cmeel.prefix"
-# Pinocchio's headers need Eigen's; the pin wheel does not bring them.
-[ -d "$prefix/include/eigen3" ] || .venv/bin/pip install -q "cmeel-eigen==3.4.1"
+# Pinocchio's headers need Eigen's; the pin wheel does not bring them (cmeel-eigen does, pinned
+# in packaging/requirements.txt).
+[ -d "$prefix/include/eigen3" ] || { echo "no Eigen headers in $prefix (cmeel-eigen)" >&2; exit 1; }
 export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}"
 cargo build -q --release --bin packaging
 PATH="$PWD/.venv/bin:$PATH" cmake -S benches/pinocchio -B target/pinocchio-bench \
