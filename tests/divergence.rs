@@ -13,6 +13,12 @@ fn env() -> usize {
     NEXT_ENV.fetch_add(1, Ordering::SeqCst)
 }
 
+/// The mechanical plants (robots): forces or torques in, motion out, so that huge inputs
+/// really make them diverge. Controllers and trajectory generators saturate or have no state.
+fn is_plant(e: &robofmu::fmi2::catalog::FmuEntry) -> bool {
+    e.interface.n_inputs > 0 && e.interface.value_reference("energy.kinetic").is_some()
+}
+
 fn bits(v: &[f64]) -> Vec<u64> {
     v.iter().map(|x| x.to_bits()).collect()
 }
@@ -41,7 +47,7 @@ fn a_non_finite_blow_up_is_discarded_and_the_master_rolls_back() {
             &[("solver.max_steps", 10_000)],
         );
         let u = s.input_vrs();
-        if u.is_empty() {
+        if !is_plant(e) {
             continue;
         }
         for k in 0..50 {
@@ -171,7 +177,7 @@ fn a_master_retrying_discarded_steps_smaller_gets_through_a_blow_up() {
     let api = fmi.api();
     let (h0, stop, budget) = (0.02, 0.2, 12);
     for e in robofmu::catalog() {
-        if e.interface.n_inputs == 0 {
+        if !is_plant(e) {
             continue;
         }
         let cases = [

@@ -134,6 +134,10 @@ fn a_state_of_another_model_or_another_structure_is_refused() {
         for (what, edit) in edits {
             let mut unit = good.unit.clone();
             edit(&mut unit);
+            if unit == good.unit {
+                // The edit changes nothing for this model (e.g. it has no continuous states).
+                continue;
+            }
             let forged = robofmu::fmi2::instance::SavedState::new(&good.guid, good.machine, unit);
             let bytes = state_format::encode(&forged);
             let (status, p) = s.deserialize(&bytes);

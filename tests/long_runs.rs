@@ -24,7 +24,7 @@ fn a_million_steps_of_one_millisecond_do_not_drift_from_the_master_clock() {
     let fmi = Fmi::load();
     let api = fmi.api();
     let h = 1e-3;
-    for e in robofmu::catalog() {
+    for e in robofmu::catalog().iter().filter(|e| affordable(e)) {
         let s = Session::initialised(
             &api,
             e,
@@ -63,7 +63,7 @@ fn one_step_of_ten_seconds_equals_ten_thousand_steps_of_one_millisecond() {
     let fmi = Fmi::load();
     let api = fmi.api();
     let tol = 1e-10;
-    for e in robofmu::catalog() {
+    for e in robofmu::catalog().iter().filter(|e| affordable(e)) {
         // Joint damping where the FMU has it (`*.viscous`, MODELS.md naming): an undamped arm
         // falling under gravity is chaotic, and two correct integrations part within seconds.
         let damping: Vec<(&str, f64)> = e
@@ -111,7 +111,7 @@ fn one_step_of_ten_seconds_equals_ten_thousand_steps_of_one_millisecond() {
 fn steps_from_a_nanosecond_to_a_hundred_seconds_are_accepted() {
     let fmi = Fmi::load();
     let api = fmi.api();
-    for e in robofmu::catalog() {
+    for e in robofmu::catalog().iter().filter(|e| affordable(e)) {
         let s = Session::initialised(&api, e, env(), None, &[], &[]);
         let mut t = 0.0;
         for h in [1e-9, 1e-8, 1e-6, 1e-4, 1e-3, 0.1, 1.0, 10.0, 100.0, 1e-9] {

@@ -79,7 +79,8 @@ fn do_step_allocates_nothing_after_the_first_step() {
                 assert_eq!(fmi2SetupExperiment(c, 1, 1e-8, 0.0, 0, 0.0), fmi2OK);
                 assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
                 assert_eq!(fmi2SetInteger(c, &method, 1, &m), fmi2OK);
-                assert_eq!(fmi2SetReal(c, &fixed, 1, &2.5e-4), fmi2OK);
+                // Small enough for the stiffest shipped FMU (MobileFlex3's 5.9 kHz modes).
+                assert_eq!(fmi2SetReal(c, &fixed, 1, &1e-5), fmi2OK);
                 assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
                 assert_eq!(fmi2DoStep(c, 0.0, 1e-3, 0), fmi2OK);
                 let mut t = 1e-3;
@@ -94,7 +95,9 @@ fn do_step_allocates_nothing_after_the_first_step() {
                     );
                     // Communication steps of changing size, as a variable-step master makes.
                     let h = [1e-3, 2e-3, 5e-4][k % 3];
-                    total += allocations(|| assert_eq!(fmi2DoStep(c, t, h, 0), fmi2OK));
+                    total += allocations(|| {
+                        assert_eq!(fmi2DoStep(c, t, h, 0), fmi2OK, "{id}, solver.method = {m}")
+                    });
                     t += h;
                 }
                 assert_eq!(

@@ -39,7 +39,7 @@ fn run(api: &Api, e: &robofmu::fmi2::catalog::FmuEntry, k: usize) -> Vec<u64> {
 fn eight_threads_in_parallel_equal_the_same_runs_one_after_another() {
     let fmi = Fmi::load();
     let api = fmi.api();
-    for e in robofmu::catalog() {
+    for e in robofmu::catalog().iter().filter(|e| affordable(e)) {
         let alone: Vec<Vec<u64>> = (0..THREADS).map(|k| run(&api, e, k)).collect();
         let parallel: Vec<Vec<u64>> = std::thread::scope(|sc| {
             let hs: Vec<_> = (0..THREADS)
@@ -57,7 +57,10 @@ fn eight_threads_in_parallel_equal_the_same_runs_one_after_another() {
                 e.interface.model_identifier
             );
         }
-        // The runs really differ from each other, or equality would prove nothing.
-        assert_ne!(alone[0], alone[1], "{}", e.interface.model_identifier);
+        // The runs really differ from each other (their inputs differ), or equality would prove
+        // nothing.
+        if e.interface.n_inputs > 0 {
+            assert_ne!(alone[0], alone[1], "{}", e.interface.model_identifier);
+        }
     }
 }

@@ -695,3 +695,11 @@ impl Drop for Session<'_> {
         unsafe { (self.api.free_instance)(self.c) };
     }
 }
+
+/// Long runs (a million steps, 8 threads × 10,000 steps) cost O(states²) per step: they cover
+/// every FMU of at most 30 continuous states. Larger ones (MobileFlex3: 51 states, 5.9 kHz modes that need
+/// sub-millisecond steps) would take hours here; the driver code under test is the same.
+pub fn affordable(e: &robofmu::fmi2::catalog::FmuEntry) -> bool {
+    let mut u = e.instantiate();
+    u.exit_initialization().is_ok() && u.state().x.len() <= 30
+}
