@@ -47,7 +47,10 @@ fn main() {
             let xml = std::fs::read_to_string(&path).expect("readable modelDescription file");
             match model_identifier(&xml) {
                 Ok(id) if id == stem => {}
-                Ok(id) => panic!("{}: modelIdentifier '{id}' differs from the file name", path.display()),
+                Ok(id) => panic!(
+                    "{}: modelIdentifier '{id}' differs from the file name",
+                    path.display()
+                ),
                 Err(e) => panic!("{}: {e}", path.display()),
             }
             let abs = std::fs::canonicalize(&path).unwrap();
@@ -60,7 +63,12 @@ fn main() {
          pub const DESCRIPTIONS: &[(&str, &str)] = &[\n",
     );
     for (id, path) in &entries {
-        writeln!(out, "    ({id:?}, include_str!({:?})),", path.display().to_string()).unwrap();
+        writeln!(
+            out,
+            "    ({id:?}, include_str!({:?})),",
+            path.display().to_string()
+        )
+        .unwrap();
     }
     out.push_str("];\n");
     let dest = Path::new(&std::env::var("OUT_DIR").unwrap()).join("checked_in.rs");

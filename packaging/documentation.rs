@@ -5,7 +5,9 @@ use robofmu::cosim::interface::{Causality, Kind};
 use robofmu::fmi2::catalog::FmuEntry;
 
 fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 pub fn page(e: &FmuEntry, xml: &str) -> String {
@@ -14,7 +16,12 @@ pub fn page(e: &FmuEntry, xml: &str) -> String {
     let mut rows = String::new();
     for (vr, v) in i.variables.iter().enumerate() {
         let (unit, start) = match &v.kind {
-            Kind::Real { unit, display_unit, start, .. } => (
+            Kind::Real {
+                unit,
+                display_unit,
+                start,
+                ..
+            } => (
                 match (unit, display_unit) {
                     (Some(u), Some(d)) => format!("{u} (shown in {d})"),
                     (Some(u), None) => u.to_string(),
@@ -26,7 +33,10 @@ pub fn page(e: &FmuEntry, xml: &str) -> String {
             Kind::Boolean { start } => (String::new(), start.to_string()),
             Kind::Enumeration { type_index, start } => {
                 let items = &i.enumerations[*type_index].items;
-                let name = items.get((*start - 1) as usize).map(|x| x.0.as_str()).unwrap_or("?");
+                let name = items
+                    .get((*start - 1) as usize)
+                    .map(|x| x.0.as_str())
+                    .unwrap_or("?");
                 (String::new(), format!("{start} ({name})"))
             }
         };

@@ -8,7 +8,10 @@ const SIZE: u32 = 256;
 
 fn project(p: &[f64; 3]) -> (f64, f64) {
     // Cabinet-like projection: y recedes up-right at 30°, half length.
-    let (c, s) = (30f64.to_radians().cos() * 0.5, 30f64.to_radians().sin() * 0.5);
+    let (c, s) = (
+        30f64.to_radians().cos() * 0.5,
+        30f64.to_radians().sin() * 0.5,
+    );
     (p[0] + c * p[1], p[2] + s * p[1])
 }
 
@@ -55,7 +58,10 @@ pub fn draw(e: &FmuEntry) -> Result<Vec<u8>, String> {
     pb.move_to(8.0, ground);
     pb.line_to(SIZE as f32 - 8.0, ground);
     if let Some(path) = pb.finish() {
-        let stroke = Stroke { width: 2.0, ..Stroke::default() };
+        let stroke = Stroke {
+            width: 2.0,
+            ..Stroke::default()
+        };
         pixmap.stroke_path(&path, &paint, &stroke, Transform::identity(), None);
     }
     paint.set_color_rgba8(30, 90, 160, 255);
@@ -70,7 +76,11 @@ pub fn draw(e: &FmuEntry) -> Result<Vec<u8>, String> {
             }
         }
         if let Some(path) = pb.finish() {
-            let stroke = Stroke { width: 7.0, line_cap: tiny_skia::LineCap::Round, ..Stroke::default() };
+            let stroke = Stroke {
+                width: 7.0,
+                line_cap: tiny_skia::LineCap::Round,
+                ..Stroke::default()
+            };
             pixmap.stroke_path(&path, &paint, &stroke, Transform::identity(), None);
         }
     }

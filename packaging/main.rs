@@ -59,7 +59,11 @@ fn build_library(profile: &str) -> Result<PathBuf, String> {
     Ok(lib)
 }
 
-fn write_fmu(out: &Path, e: &robofmu::fmi2::catalog::FmuEntry, lib: &[u8]) -> Result<PathBuf, String> {
+fn write_fmu(
+    out: &Path,
+    e: &robofmu::fmi2::catalog::FmuEntry,
+    lib: &[u8],
+) -> Result<PathBuf, String> {
     let id = &e.interface.model_identifier;
     let xml = reviewed(e)?;
     let html = documentation::page(e, xml);
@@ -79,7 +83,8 @@ fn write_fmu(out: &Path, e: &robofmu::fmi2::catalog::FmuEntry, lib: &[u8]) -> Re
     add(&format!("binaries/linux64/{id}.so"), lib, 0o755)?;
     add("documentation/index.html", html.as_bytes(), 0o644)?;
     add("model.png", &png, 0o644)?;
-    zip.finish().map_err(|err| format!("{}: {err}", path.display()))?;
+    zip.finish()
+        .map_err(|err| format!("{}: {err}", path.display()))?;
     Ok(path)
 }
 

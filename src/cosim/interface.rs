@@ -218,9 +218,7 @@ impl Interface {
 
     /// Variable index of the input with input slot `i`.
     pub fn input_variable(&self, i: usize) -> Option<usize> {
-        self.variables
-            .iter()
-            .position(|v| v.slot == Slot::Input(i))
+        self.variables.iter().position(|v| v.slot == Slot::Input(i))
     }
 
     /// Checks FMI's structural rules (FMI 2.0 §2.2.7, Table of causality/variability/initial):
@@ -231,16 +229,27 @@ impl Interface {
         let mut seen = HashMap::new();
         for (vr, v) in self.variables.iter().enumerate() {
             if let Some(prev) = seen.insert(v.name.as_str(), vr) {
-                errs.push(format!("variable name '{}' used by vr {prev} and {vr}", v.name));
+                errs.push(format!(
+                    "variable name '{}' used by vr {prev} and {vr}",
+                    v.name
+                ));
             }
             use Causality as C;
             use Variability as V;
             let legal = matches!(
                 (v.causality, v.variability, v.initial),
                 (C::Parameter, V::Fixed | V::Tunable, Some(Initial::Exact))
-                    | (C::CalculatedParameter, V::Fixed | V::Tunable, Some(Initial::Calculated | Initial::Approx))
+                    | (
+                        C::CalculatedParameter,
+                        V::Fixed | V::Tunable,
+                        Some(Initial::Calculated | Initial::Approx)
+                    )
                     | (C::Input, V::Continuous | V::Discrete, None)
-                    | (C::Output, V::Continuous | V::Discrete, Some(Initial::Calculated | Initial::Exact))
+                    | (
+                        C::Output,
+                        V::Continuous | V::Discrete,
+                        Some(Initial::Calculated | Initial::Exact)
+                    )
                     | (C::Independent, V::Continuous, None)
             );
             if !legal {
@@ -255,19 +264,23 @@ impl Interface {
             } = &v.kind
             {
                 if needs_start && start.is_none() {
-                    errs.push(format!("{}: a {:?} needs a start value", v.name, v.causality));
+                    errs.push(format!(
+                        "{}: a {:?} needs a start value",
+                        v.name, v.causality
+                    ));
                 }
                 if let Some(s) = start {
-                    if !s.is_finite()
-                        || min.is_some_and(|m| *s < m)
-                        || max.is_some_and(|m| *s > m)
+                    if !s.is_finite() || min.is_some_and(|m| *s < m) || max.is_some_and(|m| *s > m)
                     {
                         errs.push(format!("{}: start {s} outside [{min:?}, {max:?}]", v.name));
                     }
                 }
                 if v.causality == C::Output && start.is_some() && v.initial != Some(Initial::Exact)
                 {
-                    errs.push(format!("{}: calculated output must not have a start", v.name));
+                    errs.push(format!(
+                        "{}: calculated output must not have a start",
+                        v.name
+                    ));
                 }
             }
             if let Kind::Enumeration { type_index, start } = &v.kind {
@@ -435,7 +448,13 @@ impl RealDecl<'_> {
         } else {
             Variability::Continuous
         };
-        self.finish(Causality::Input, var, None, Slot::Input(i), Feedthrough::None);
+        self.finish(
+            Causality::Input,
+            var,
+            None,
+            Slot::Input(i),
+            Feedthrough::None,
+        );
         InputRef(i)
     }
 
@@ -532,7 +551,11 @@ impl InterfaceBuilder {
         self.iface.variables.push(v);
     }
 
-    pub fn real(&mut self, name: impl Into<String>, description: impl Into<String>) -> RealDecl<'_> {
+    pub fn real(
+        &mut self,
+        name: impl Into<String>,
+        description: impl Into<String>,
+    ) -> RealDecl<'_> {
         RealDecl {
             b: self,
             name: name.into(),
@@ -583,7 +606,12 @@ impl InterfaceBuilder {
         IntParamRef(i)
     }
 
-    pub fn boolean_parameter(&mut self, name: &str, description: &str, start: bool) -> BoolParamRef {
+    pub fn boolean_parameter(
+        &mut self,
+        name: &str,
+        description: &str,
+        start: bool,
+    ) -> BoolParamRef {
         let i = self.iface.n_bool_params;
         self.iface.n_bool_params += 1;
         self.push(Variable {

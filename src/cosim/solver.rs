@@ -121,7 +121,11 @@ impl DormandPrince {
         let mut sum = 0.0;
         for i in 0..x.len() {
             let e = h
-                * (E1 * k[0][i] + E3 * k[2][i] + E4 * k[3][i] + E5 * k[4][i] + E6 * k[5][i]
+                * (E1 * k[0][i]
+                    + E3 * k[2][i]
+                    + E4 * k[3][i]
+                    + E5 * k[4][i]
+                    + E6 * k[5][i]
                     + E7 * k[6][i]);
             let sc = o.abs_tol + o.rel_tol * x[i].abs().max(self.y_new[i].abs());
             sum += (e / sc) * (e / sc);
@@ -361,7 +365,8 @@ impl RungeKutta4 {
                 }
                 for j in 0..x.len() {
                     let k = &self.k;
-                    self.y[j] = x[j] + h / 6.0 * (k[0][j] + 2.0 * k[1][j] + 2.0 * k[2][j] + k[3][j]);
+                    self.y[j] =
+                        x[j] + h / 6.0 * (k[0][j] + 2.0 * k[1][j] + 2.0 * k[2][j] + k[3][j]);
                 }
                 if !all_finite(&self.y) {
                     return Err(format!("non-finite state after the fixed step at t = {t}"));
@@ -423,13 +428,27 @@ mod tests {
         // Many short calls reach the same point as one long call, within tolerance.
         let mut s = DormandPrince::new(2);
         let (mut x1, mut h1) = ([1.0, 0.0], 0.0);
-        s.integrate(&mut Oscillator(2.0), 0.0, 2.0, &mut x1, &mut h1, &opts(1e-10))
-            .unwrap();
+        s.integrate(
+            &mut Oscillator(2.0),
+            0.0,
+            2.0,
+            &mut x1,
+            &mut h1,
+            &opts(1e-10),
+        )
+        .unwrap();
         let (mut x2, mut h2) = ([1.0, 0.0], 0.0);
         for i in 0..2000 {
             let t = i as f64 * 1e-3;
-            s.integrate(&mut Oscillator(2.0), t, t + 1e-3, &mut x2, &mut h2, &opts(1e-10))
-                .unwrap();
+            s.integrate(
+                &mut Oscillator(2.0),
+                t,
+                t + 1e-3,
+                &mut x2,
+                &mut h2,
+                &opts(1e-10),
+            )
+            .unwrap();
         }
         assert!((x1[0] - x2[0]).abs() < 1e-8 && (x1[1] - x2[1]).abs() < 1e-8);
     }

@@ -4,7 +4,7 @@
 //! The FMI layer talks to it through the object-safe [`Unit`] trait; it never sees a robot.
 
 use super::interface::{
-    Interface, InterfaceBuilder, IntParamRef, Kind, ParamRef, Parameters, Slot, StartValues,
+    IntParamRef, Interface, InterfaceBuilder, Kind, ParamRef, Parameters, Slot, StartValues,
 };
 use super::model::{Model, Sketch};
 use super::solver::{DormandPrince, Options, Rhs, RungeKutta4};
@@ -15,7 +15,10 @@ use serde::{Deserialize, Serialize};
 pub enum StepOutcome {
     Ok,
     /// Only part of the step was done: the state stays at `t_reached`, the last good point.
-    Discard { t_reached: f64, reason: String },
+    Discard {
+        t_reached: f64,
+        reason: String,
+    },
 }
 
 /// Everything that evolves in a unit, as fmi2GetFMUstate captures it.
@@ -118,7 +121,10 @@ impl<M: Model> Described<M> {
                 .max(0.1)
                 .parameter(),
             abs_tol: b
-                .real("solver.abs_tol", "absolute tolerance of the adaptive solver")
+                .real(
+                    "solver.abs_tol",
+                    "absolute tolerance of the adaptive solver",
+                )
                 .start(1e-9)
                 .min(1e-16)
                 .max(1.0)
@@ -130,7 +136,10 @@ impl<M: Model> Described<M> {
                 .min(1e-9)
                 .parameter(),
             max_step: b
-                .real("solver.max_step", "largest internal step of the adaptive solver, 0 = none")
+                .real(
+                    "solver.max_step",
+                    "largest internal step of the adaptive solver, 0 = none",
+                )
                 .unit("s")
                 .start(0.0)
                 .min(0.0)
@@ -264,7 +273,11 @@ impl<M: Model> Driven<M> {
         self.method = match self.values.int[p.method.0] {
             1 => Method::DormandPrince45,
             2 => Method::RungeKutta4,
-            v => return Err(format!("solver.method = {v} is not one of 1 (dopri45), 2 (rk4)")),
+            v => {
+                return Err(format!(
+                    "solver.method = {v} is not one of 1 (dopri45), 2 (rk4)"
+                ))
+            }
         };
         let rel = self.tolerance.unwrap_or(self.values.real[p.rel_tol.0]);
         self.options = Options {
@@ -341,7 +354,12 @@ impl<M: Model> Driven<M> {
         let mut u = std::mem::take(&mut self.u_scratch);
         self.inputs_at(self.time + dt, &mut u);
         let r = (|| {
-            m.derivatives(self.time, &self.x, &self.values.inputs, &mut self.dx_scratch)?;
+            m.derivatives(
+                self.time,
+                &self.x,
+                &self.values.inputs,
+                &mut self.dx_scratch,
+            )?;
             for k in 0..self.x.len() {
                 self.x_scratch[k] = self.x[k] + dt * self.dx_scratch[k];
             }
@@ -469,12 +487,16 @@ impl<M: Model> Unit for Driven<M> {
                 !(min.is_some_and(|m| value < m) || max.is_some_and(|m| value > m))
             }
             Kind::Enumeration { type_index, .. } => {
-                value >= 1 && value as usize <= self.d.interface.enumerations[*type_index].items.len()
+                value >= 1
+                    && value as usize <= self.d.interface.enumerations[*type_index].items.len()
             }
             _ => false,
         };
         if !ok {
-            return Err(format!("{} = {value} is outside its allowed values", v.name));
+            return Err(format!(
+                "{} = {value} is outside its allowed values",
+                v.name
+            ));
         }
         Ok(())
     }
@@ -538,9 +560,14 @@ impl<M: Model> Unit for Driven<M> {
             u: &mut self.u_scratch,
         };
         let result = match self.integrator.as_mut().expect("configured") {
-            Integrator::Adaptive(s) => {
-                s.integrate(&mut rhs, t, t1, &mut self.x, &mut self.h_estimate, &self.options)
-            }
+            Integrator::Adaptive(s) => s.integrate(
+                &mut rhs,
+                t,
+                t1,
+                &mut self.x,
+                &mut self.h_estimate,
+                &self.options,
+            ),
             Integrator::Fixed(s) => s.integrate(
                 &mut rhs,
                 t,
@@ -611,7 +638,13 @@ impl<M: Model> Unit for Driven<M> {
         if !shape_ok {
             return Err("the FMU state does not match this model's variables".into());
         }
-        let finite = s.values.real.iter().chain(&s.values.inputs).chain(&s.x).all(|v| v.is_finite())
+        let finite = s
+            .values
+            .real
+            .iter()
+            .chain(&s.values.inputs)
+            .chain(&s.x)
+            .all(|v| v.is_finite())
             && s.time.is_finite();
         if !finite {
             return Err("the FMU state holds non-finite values".into());
@@ -654,7 +687,9 @@ impl<M: Model> Unit for Driven<M> {
             (Slot::Input(i), 1) => self.der1[i] = value,
             (Slot::Input(i), 2) => self.der2[i] = value,
             (Slot::Input(_), o) => {
-                return Err(format!("input derivatives of order {o} are not supported (1 or 2)"))
+                return Err(format!(
+                    "input derivatives of order {o} are not supported (1 or 2)"
+                ))
             }
             _ => return Err(format!("{name} is not a real input")),
         }
@@ -663,10 +698,15 @@ impl<M: Model> Unit for Driven<M> {
 
     fn output_derivative(&mut self, vr: usize, order: i32) -> Result<f64, String> {
         let Slot::Output(i) = self.slot(vr) else {
-            return Err(format!("{} is not an output", self.d.interface.variables[vr].name));
+            return Err(format!(
+                "{} is not an output",
+                self.d.interface.variables[vr].name
+            ));
         };
         if order != 1 {
-            return Err(format!("output derivatives of order {order} are not provided (only 1)"));
+            return Err(format!(
+                "output derivatives of order {order} are not provided (only 1)"
+            ));
         }
         self.ensure_outputs()?;
         // Central difference along the trajectory: y' = (g(t+ε) − g(t−ε)) / 2ε with the state

@@ -60,13 +60,33 @@ fn check(name: String, value: f64, ok: bool, rule: &'static str) -> Result<(), C
 pub fn rrr_arm(params: &RrrParams) -> Result<SerialChain<3>, ChainError> {
     for k in 0..4 {
         let l = params.length[k];
-        check(format!("L[{}]", k + 1), l, l >= 0.0, "must be finite and >= 0")?;
+        check(
+            format!("L[{}]", k + 1),
+            l,
+            l >= 0.0,
+            "must be finite and >= 0",
+        )?;
         let m = params.mass[k];
-        check(format!("m[{}]", k + 1), m, m >= 0.0, "must be finite and >= 0")?;
+        check(
+            format!("m[{}]", k + 1),
+            m,
+            m >= 0.0,
+            "must be finite and >= 0",
+        )?;
     }
     let p = params.payload_mass;
-    check("payload.mass".into(), p, p >= 0.0, "must be finite and >= 0")?;
-    check("g".into(), params.g, params.g >= 0.0, "must be finite and >= 0")?;
+    check(
+        "payload.mass".into(),
+        p,
+        p >= 0.0,
+        "must be finite and >= 0",
+    )?;
+    check(
+        "g".into(),
+        params.g,
+        params.g >= 0.0,
+        "must be finite and >= 0",
+    )?;
 
     let [l1, l2, l3, l4] = params.length;
     let joints = [
@@ -79,8 +99,11 @@ pub fn rrr_arm(params: &RrrParams) -> Result<SerialChain<3>, ChainError> {
         RigidBody::point_mass(m, p).map_err(|source| ChainError::InvalidBody { link, source })
     };
     let origin = Vector3::zeros();
-    let body3 = point(params.mass[2], origin, 3)?
-        .combined(&point(params.mass[3] + params.payload_mass, tool.pos, 3)?);
+    let body3 = point(params.mass[2], origin, 3)?.combined(&point(
+        params.mass[3] + params.payload_mass,
+        tool.pos,
+        3,
+    )?);
     let bodies = [
         point(params.mass[0], origin, 1)?,
         point(params.mass[1], origin, 2)?,
@@ -157,8 +180,18 @@ pub fn revolute_dh_arm<const N: usize>(
     params: &DhArmParams<N>,
 ) -> Result<SerialChain<N>, ChainError> {
     let p = params.payload_mass;
-    check("payload.mass".into(), p, p >= 0.0, "must be finite and >= 0")?;
-    check("g".into(), params.g, params.g >= 0.0, "must be finite and >= 0")?;
+    check(
+        "payload.mass".into(),
+        p,
+        p >= 0.0,
+        "must be finite and >= 0",
+    )?;
+    check(
+        "g".into(),
+        params.g,
+        params.g >= 0.0,
+        "must be finite and >= 0",
+    )?;
     let mut bodies = [RigidBody::massless(); N];
     for (i, body) in bodies.iter_mut().enumerate() {
         let [xx, yy, zz, xy, xz, yz] = params.inertia[i];
@@ -173,7 +206,12 @@ pub fn revolute_dh_arm<const N: usize>(
         bodies[N - 1] = bodies[N - 1].combined(&payload);
     }
     let joints = std::array::from_fn(|i| {
-        DhJoint::revolute(params.alpha[i], params.a[i], params.d[i], params.theta_offset[i])
+        DhJoint::revolute(
+            params.alpha[i],
+            params.a[i],
+            params.d[i],
+            params.theta_offset[i],
+        )
     });
     SerialChain::new(
         convention,
@@ -233,7 +271,11 @@ mod tests {
         let mut rng = Rng(31);
         let mut worst: f64 = 0.0;
         for k in 0..20 {
-            let mut p = if k == 0 { RrrParams::default() } else { random_rrr(&mut rng) };
+            let mut p = if k == 0 {
+                RrrParams::default()
+            } else {
+                random_rrr(&mut rng)
+            };
             let [_, l2, l3, l4] = p.length;
             let q = rng.svec::<3>(3.0);
             let (c2, s2, c3, s3) = (q[1].cos(), q[1].sin(), q[2].cos(), q[2].sin());
@@ -249,7 +291,11 @@ mod tests {
                     m3 * l2 * l3 * s2 + m4 * (l2 - l4 * s3) * (l3 * s2 - l4 * c2 * c3),
                     m4 * l4 * (l2 * s2 * s3 - l3 * c2 * c3 - l4 * s2),
                 ],
-                [0.0, m3 * l3 * l3 + m4 * (l3 * l3 + l4 * l4 * c3 * c3), m4 * l3 * l4 * s3],
+                [
+                    0.0,
+                    m3 * l3 * l3 + m4 * (l3 * l3 + l4 * l4 * c3 * c3),
+                    m4 * l3 * l4 * s3,
+                ],
                 [0.0, 0.0, m4 * l4 * l4],
             ];
             for i in 0..3 {
@@ -303,8 +349,14 @@ mod tests {
                         + m3 * (l2 * l2 + l3 * l3 * c2 * c2)
                         + m4 * ((l4 * s2 * c3 - l3 * c2).powi(2) + (l4 * s3 + l2).powi(2)),
                 ),
-                ((0, 1), m3 * s2 * l2 * l3 + m4 * (l2 + l4 * s3) * (l4 * c2 * c3 + l3 * s2)),
-                ((0, 2), m4 * (l3 * l4 * c2 * c3 - l2 * l4 * s2 * s3 - l4 * l4 * s2)),
+                (
+                    (0, 1),
+                    m3 * s2 * l2 * l3 + m4 * (l2 + l4 * s3) * (l4 * c2 * c3 + l3 * s2),
+                ),
+                (
+                    (0, 2),
+                    m4 * (l3 * l4 * c2 * c3 - l2 * l4 * s2 * s3 - l4 * l4 * s2),
+                ),
                 ((1, 1), m3 * l3 * l3 + m4 * (l3 * l3 + l4 * l4 * c3 * c3)),
                 ((1, 2), -m4 * l3 * l4 * s3),
                 ((2, 2), m4 * l4 * l4),
@@ -352,7 +404,12 @@ mod tests {
 
     /// Free motion (tau = 0, no friction) for 10 s with classical RK4; returns
     /// max_t |E(t) − E(0)| / max_t T(t).
-    fn energy_drift<const N: usize>(chain: &SerialChain<N>, q0: SVector<f64, N>, qd0: SVector<f64, N>, h: f64) -> f64 {
+    fn energy_drift<const N: usize>(
+        chain: &SerialChain<N>,
+        q0: SVector<f64, N>,
+        qd0: SVector<f64, N>,
+        h: f64,
+    ) -> f64 {
         let mut data = ChainData::new();
         let energy = |q: &SVector<f64, N>, qd: &SVector<f64, N>, d: &mut ChainData<N>| {
             let t = chain.kinetic_energy(q, qd, d);
@@ -385,15 +442,28 @@ mod tests {
         let (zq, zqd) = (rng.svec::<6>(1.5), rng.svec::<6>(1.0));
         let (rq, rqd) = (rng.svec::<3>(1.5), rng.svec::<3>(1.0));
         let results = [
-            ("ZORO-1", 2.5e-4, energy_drift(&zoro, zq, zqd, 5e-4), energy_drift(&zoro, zq, zqd, 2.5e-4)),
-            ("R-R-R", 2.5e-4, energy_drift(&rrr, rq, rqd, 5e-4), energy_drift(&rrr, rq, rqd, 2.5e-4)),
+            (
+                "ZORO-1",
+                2.5e-4,
+                energy_drift(&zoro, zq, zqd, 5e-4),
+                energy_drift(&zoro, zq, zqd, 2.5e-4),
+            ),
+            (
+                "R-R-R",
+                2.5e-4,
+                energy_drift(&rrr, rq, rqd, 5e-4),
+                energy_drift(&rrr, rq, rqd, 2.5e-4),
+            ),
         ];
         for (name, h, coarse, fine) in results {
             eprintln!("{name}: relative energy drift over 10 s: h = {h:e} s: {fine:e}, 2h: {coarse:e}, ratio {:.1}", coarse / fine);
         }
         for (name, _, coarse, fine) in results {
             assert!(fine < 1e-7, "{name}: drift {fine:e}");
-            assert!(coarse / fine > 8.0, "{name}: drift does not converge at 4th order");
+            assert!(
+                coarse / fine > 8.0,
+                "{name}: drift does not converge at 4th order"
+            );
         }
     }
 
@@ -401,17 +471,29 @@ mod tests {
     fn parameters_are_validated_with_names() {
         let mut p = RrrParams::default();
         p.length[1] = -0.1;
-        assert_eq!(rrr_arm(&p).unwrap_err().to_string(), "L[2] = -0.1 must be finite and >= 0");
+        assert_eq!(
+            rrr_arm(&p).unwrap_err().to_string(),
+            "L[2] = -0.1 must be finite and >= 0"
+        );
         let mut p = RrrParams::default();
         p.payload_mass = f64::NAN;
-        assert_eq!(rrr_arm(&p).unwrap_err().to_string(), "payload.mass = NaN must be finite and >= 0");
+        assert_eq!(
+            rrr_arm(&p).unwrap_err().to_string(),
+            "payload.mass = NaN must be finite and >= 0"
+        );
         let mut p = RrrParams::default();
         p.drives[2].coulomb = -1.0;
-        assert_eq!(rrr_arm(&p).unwrap_err().to_string(), "joint[3].coulomb = -1 must be finite and >= 0");
+        assert_eq!(
+            rrr_arm(&p).unwrap_err().to_string(),
+            "joint[3].coulomb = -1 must be finite and >= 0"
+        );
 
         let mut z = zoro1_default();
         z.mass[1] = -1.0;
-        assert_eq!(zoro1(&z).unwrap_err().to_string(), "link[2]: mass = -1 must be >= 0");
+        assert_eq!(
+            zoro1(&z).unwrap_err().to_string(),
+            "link[2]: mass = -1 must be >= 0"
+        );
         let mut z = zoro1_default();
         z.inertia[2] = [0.001, 0.001, 0.01, 0.0, 0.0, 0.0];
         let e = zoro1(&z).unwrap_err();
@@ -419,16 +501,25 @@ mod tests {
         assert!(e.to_string().contains("triangle inequality"));
         let mut z = zoro1_default();
         z.d[3] = f64::INFINITY;
-        assert_eq!(zoro1(&z).unwrap_err().to_string(), "dh[4].d = inf must be finite");
+        assert_eq!(
+            zoro1(&z).unwrap_err().to_string(),
+            "dh[4].d = inf must be finite"
+        );
         let mut z = zoro1_default();
         z.g = -9.81;
-        assert_eq!(zoro1(&z).unwrap_err().to_string(), "g = -9.81 must be finite and >= 0");
+        assert_eq!(
+            zoro1(&z).unwrap_err().to_string(),
+            "g = -9.81 must be finite and >= 0"
+        );
         // Products of inertia enter as tensor entries, symmetric.
         let mut z = zoro1_default();
         z.inertia[0] = [0.010, 0.012, 0.006, 0.001, -0.0005, 0.0002];
         let chain = zoro1(&z).unwrap();
         let i = chain.bodies()[0].inertia_com;
-        assert_eq!((i[(0, 1)], i[(1, 0)], i[(0, 2)], i[(1, 2)]), (0.001, 0.001, -0.0005, 0.0002));
+        assert_eq!(
+            (i[(0, 1)], i[(1, 0)], i[(0, 2)], i[(1, 2)]),
+            (0.001, 0.001, -0.0005, 0.0002)
+        );
         // Payload folded into link 6 at the frame-6 origin.
         let b6 = zoro1(&zoro1_default()).unwrap().bodies()[5];
         assert!((b6.mass - 0.8).abs() < 1e-15);

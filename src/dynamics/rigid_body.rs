@@ -152,7 +152,12 @@ impl Frame {
     /// How far `rot` is from a proper rotation: max |(rotᵀ·rot − I)_jk| + |det(rot) − 1|
     /// (infinite when an entry is not finite). Zero for an exact rotation.
     pub fn rotation_error(&self) -> f64 {
-        if !self.rot.iter().chain(self.pos.iter()).all(|x| x.is_finite()) {
+        if !self
+            .rot
+            .iter()
+            .chain(self.pos.iter())
+            .all(|x| x.is_finite())
+        {
             return f64::INFINITY;
         }
         let orth = (self.rot.transpose() * self.rot - Matrix3::identity()).amax();
@@ -199,7 +204,10 @@ impl fmt::Display for BodyError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             BodyError::NonFinite { field } => {
-                write!(f, "{field} has a non-finite entry; every entry must be finite")
+                write!(
+                    f,
+                    "{field} has a non-finite entry; every entry must be finite"
+                )
             }
             BodyError::NegativeMass { mass } => write!(f, "mass = {mass} must be >= 0"),
             BodyError::AsymmetricInertia { asymmetry } => write!(
@@ -237,11 +245,7 @@ pub struct RigidBody {
 
 impl RigidBody {
     /// Validated mass properties (see `validate`); the inertia is stored symmetrised.
-    pub fn new(
-        mass: f64,
-        com: Vector3<f64>,
-        inertia_com: Matrix3<f64>,
-    ) -> Result<Self, BodyError> {
+    pub fn new(mass: f64, com: Vector3<f64>, inertia_com: Matrix3<f64>) -> Result<Self, BodyError> {
         let body = Self {
             mass,
             com,
@@ -447,8 +451,10 @@ mod tests {
             let tx = elementary(Matrix3::identity(), Vector3::new(a, 0.0, 0.0));
             let std = rz * tz * tx * rx;
             let modi = rx * tx * rz * tz;
-            let e1 = (Frame::dh(DhConvention::Standard, al, a, d, th).to_homogeneous() - std).amax();
-            let e2 = (Frame::dh(DhConvention::Modified, al, a, d, th).to_homogeneous() - modi).amax();
+            let e1 =
+                (Frame::dh(DhConvention::Standard, al, a, d, th).to_homogeneous() - std).amax();
+            let e2 =
+                (Frame::dh(DhConvention::Modified, al, a, d, th).to_homogeneous() - modi).amax();
             assert!(e1 < 1e-15 && e2 < 1e-15, "{e1} {e2}");
         }
     }
@@ -488,7 +494,9 @@ mod tests {
             assert!((b.mass - o.mass).abs() < 1e-14);
             assert!((b.com - o.com).amax() < 1e-14);
             assert!((b.inertia_com - o.inertia_com).amax() < 1e-13);
-            assert!((b.inertia_about_origin() - union.inertia_about(&Vector3::zeros())).amax() < 1e-13);
+            assert!(
+                (b.inertia_about_origin() - union.inertia_about(&Vector3::zeros())).amax() < 1e-13
+            );
 
             let f = rng.frame();
             let t = c1.body().transformed(&f);
@@ -501,7 +509,9 @@ mod tests {
         let p = RigidBody::point_mass(1.0, Vector3::new(0.5, 0.0, 0.0)).unwrap();
         let q = RigidBody::point_mass(1.0, Vector3::new(-0.5, 0.0, 0.0)).unwrap();
         let pq = p.combined(&q);
-        assert!((pq.inertia_com - Matrix3::from_diagonal(&Vector3::new(0.0, 0.5, 0.5))).amax() < 1e-15);
+        assert!(
+            (pq.inertia_com - Matrix3::from_diagonal(&Vector3::new(0.0, 0.5, 0.5))).amax() < 1e-15
+        );
         let none = RigidBody::massless().combined(&RigidBody::massless());
         assert_eq!(none.mass, 0.0);
         assert!(none.validate().is_ok());
@@ -529,16 +539,25 @@ mod tests {
         let e = RigidBody::new(1.0, z, asym).unwrap_err();
         assert!(matches!(e, BodyError::AsymmetricInertia { .. }), "{e}");
         assert!(e.to_string().contains("symmetric"));
-        let e = RigidBody::new(1.0, z, Matrix3::from_diagonal(&Vector3::new(-0.1, 1.0, 1.0)))
-            .unwrap_err();
-        assert!(matches!(e, BodyError::NotPositiveSemidefinite { .. }), "{e}");
+        let e = RigidBody::new(
+            1.0,
+            z,
+            Matrix3::from_diagonal(&Vector3::new(-0.1, 1.0, 1.0)),
+        )
+        .unwrap_err();
+        assert!(
+            matches!(e, BodyError::NotPositiveSemidefinite { .. }),
+            "{e}"
+        );
         assert!(e.to_string().contains("positive semidefinite"));
         let e = RigidBody::new(1.0, z, Matrix3::from_diagonal(&Vector3::new(0.1, 0.1, 1.0)))
             .unwrap_err();
         assert!(matches!(e, BodyError::TriangleInequality { .. }), "{e}");
         assert!(e.to_string().contains("triangle inequality"));
         // A thin rod (I1 + I2 = I3 exactly for a flat body, here a rod: 0 + I = I) is fine.
-        assert!(RigidBody::new(1.0, z, Matrix3::from_diagonal(&Vector3::new(0.0, 1.0, 1.0))).is_ok());
+        assert!(
+            RigidBody::new(1.0, z, Matrix3::from_diagonal(&Vector3::new(0.0, 1.0, 1.0))).is_ok()
+        );
         // Symmetrised on construction.
         let mut nearly = ok;
         nearly[(0, 1)] = 1e-13;

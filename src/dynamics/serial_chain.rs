@@ -87,12 +87,20 @@ impl DhJoint {
     /// The DH transform of this row for the joint value `q`.
     pub fn transform(&self, convention: DhConvention, q: f64) -> Frame {
         match self.kind {
-            JointType::Revolute => {
-                Frame::dh(convention, self.alpha, self.a, self.d, q + self.theta_offset)
-            }
-            JointType::Prismatic => {
-                Frame::dh(convention, self.alpha, self.a, q + self.d, self.theta_offset)
-            }
+            JointType::Revolute => Frame::dh(
+                convention,
+                self.alpha,
+                self.a,
+                self.d,
+                q + self.theta_offset,
+            ),
+            JointType::Prismatic => Frame::dh(
+                convention,
+                self.alpha,
+                self.a,
+                q + self.d,
+                self.theta_offset,
+            ),
         }
     }
 }
@@ -618,7 +626,10 @@ impl JointSteps {
                 } else {
                     (rot_z(joint.theta_offset), joint.d)
                 };
-                Self::new(&[rot_x(joint.alpha), Step::TransX(joint.a), fixed_z], offset)
+                Self::new(
+                    &[rot_x(joint.alpha), Step::TransX(joint.a), fixed_z],
+                    offset,
+                )
             }
             // Joint i moves about z_{i−1}: constant part = B_{i−1} of the previous row.
             DhConvention::Standard => match previous {
@@ -780,13 +791,19 @@ impl<const N: usize> SerialChain<N> {
                 ("theta_offset", j.theta_offset),
             ] {
                 if !value.is_finite() {
-                    return Err(invalid(format!("dh[{}].{field}", i + 1), value, "must be finite"));
+                    return Err(invalid(
+                        format!("dh[{}].{field}", i + 1),
+                        value,
+                        "must be finite",
+                    ));
                 }
             }
         }
         for (i, b) in bodies.iter().enumerate() {
-            b.validate()
-                .map_err(|source| ChainError::InvalidBody { link: i + 1, source })?;
+            b.validate().map_err(|source| ChainError::InvalidBody {
+                link: i + 1,
+                source,
+            })?;
         }
         for (i, d) in drives.iter().enumerate() {
             for (field, value) in [
@@ -805,10 +822,18 @@ impl<const N: usize> SerialChain<N> {
         }
         for k in 0..3 {
             if !tool.pos[k].is_finite() {
-                return Err(invalid(format!("tool.pos[{}]", k + 1), tool.pos[k], "must be finite"));
+                return Err(invalid(
+                    format!("tool.pos[{}]", k + 1),
+                    tool.pos[k],
+                    "must be finite",
+                ));
             }
             if !gravity[k].is_finite() {
-                return Err(invalid(format!("gravity[{}]", k + 1), gravity[k], "must be finite"));
+                return Err(invalid(
+                    format!("gravity[{}]", k + 1),
+                    gravity[k],
+                    "must be finite",
+                ));
             }
         }
         let rot_err = tool.rotation_error();
@@ -821,17 +846,32 @@ impl<const N: usize> SerialChain<N> {
         }
 
         // Constant transforms at q = 0 of each row.
-        let row = |i: usize| Frame::dh(convention, joints[i].alpha, joints[i].a, joints[i].d, joints[i].theta_offset);
+        let row = |i: usize| {
+            Frame::dh(
+                convention,
+                joints[i].alpha,
+                joints[i].a,
+                joints[i].d,
+                joints[i].theta_offset,
+            )
+        };
         let (fixed, joint_to_dh): ([Frame; N], [Frame; N]) = match convention {
             DhConvention::Modified => (std::array::from_fn(row), [Frame::identity(); N]),
             DhConvention::Standard => (
-                std::array::from_fn(|i| if i == 0 { Frame::identity() } else { row(i - 1) }),
+                std::array::from_fn(|i| {
+                    if i == 0 {
+                        Frame::identity()
+                    } else {
+                        row(i - 1)
+                    }
+                }),
                 std::array::from_fn(row),
             ),
         };
         let tool_in_joint = &joint_to_dh[N - 1] * &tool;
-        let inertia: [BodyInertia; N] =
-            std::array::from_fn(|i| BodyInertia::from_body(&bodies[i].transformed(&joint_to_dh[i])));
+        let inertia: [BodyInertia; N] = std::array::from_fn(|i| {
+            BodyInertia::from_body(&bodies[i].transformed(&joint_to_dh[i]))
+        });
         let blocks = std::array::from_fn(|i| inertia[i].blocks());
         let steps = std::array::from_fn(|i| {
             JointSteps::of_row(convention, &joints[i], i.checked_sub(1).map(|p| &joints[p]))
@@ -856,7 +896,11 @@ impl<const N: usize> SerialChain<N> {
     /// The same chain with another Coulomb regularisation velocity v_eps (rad/s or m/s, > 0).
     pub fn with_friction_velocity(mut self, v_eps: f64) -> Result<Self, ChainError> {
         if !(v_eps.is_finite() && v_eps > 0.0) {
-            return Err(invalid("friction_velocity".into(), v_eps, "must be finite and > 0"));
+            return Err(invalid(
+                "friction_velocity".into(),
+                v_eps,
+                "must be finite and > 0",
+            ));
         }
         self.friction_velocity = v_eps;
         Ok(self)
@@ -975,7 +1019,8 @@ impl<const N: usize> SerialChain<N> {
             let z: Vector3<f64> = jw.rot.column(2).into_owned();
             match self.joints[i].kind {
                 JointType::Revolute => {
-                    j.fixed_view_mut::<3, 1>(0, i).copy_from(&z.cross(&(pt - jw.pos)));
+                    j.fixed_view_mut::<3, 1>(0, i)
+                        .copy_from(&z.cross(&(pt - jw.pos)));
                     j.fixed_view_mut::<3, 1>(3, i).copy_from(&z);
                 }
                 JointType::Prismatic => {
@@ -1031,7 +1076,12 @@ impl<const N: usize> SerialChain<N> {
         // Outward: accelerations (gravity as base acceleration −g) and body forces.
         for i in 0..N {
             let (mut aw, mut av) = if i == 0 {
-                motion_to_child(&data.rot[0], &data.pos[0], &Vector3::zeros(), &-self.gravity)
+                motion_to_child(
+                    &data.rot[0],
+                    &data.pos[0],
+                    &Vector3::zeros(),
+                    &-self.gravity,
+                )
             } else {
                 motion_to_child(&data.rot[i], &data.pos[i], &data.aw[i - 1], &data.av[i - 1])
             };
@@ -1320,14 +1370,20 @@ pub(crate) mod test_support {
             lo + (hi - lo) * self.next()
         }
         pub fn vec3(&mut self, r: f64) -> Vector3<f64> {
-            Vector3::new(self.uniform(-r, r), self.uniform(-r, r), self.uniform(-r, r))
+            Vector3::new(
+                self.uniform(-r, r),
+                self.uniform(-r, r),
+                self.uniform(-r, r),
+            )
         }
         pub fn svec<const N: usize>(&mut self, r: f64) -> SVector<f64, N> {
             SVector::from_fn(|_, _| self.uniform(-r, r))
         }
         pub fn rotation(&mut self) -> Matrix3<f64> {
             use crate::dynamics::rigid_body::{rot_x, rot_z};
-            rot_z(self.uniform(-3.2, 3.2)) * rot_x(self.uniform(-3.2, 3.2)) * rot_z(self.uniform(-3.2, 3.2))
+            rot_z(self.uniform(-3.2, 3.2))
+                * rot_x(self.uniform(-3.2, 3.2))
+                * rot_z(self.uniform(-3.2, 3.2))
         }
         /// A physical body: a cloud of 3 point masses plus a rotated solid-box inertia.
         pub fn body(&mut self) -> RigidBody {
@@ -1337,8 +1393,14 @@ pub(crate) mod test_support {
                 b = b.combined(&p);
             }
             let m = self.uniform(0.1, 1.0);
-            let (x, y, z) = (self.uniform(0.01, 0.2), self.uniform(0.01, 0.2), self.uniform(0.01, 0.2));
-            let box_i = Matrix3::from_diagonal(&Vector3::new(y * y + z * z, x * x + z * z, x * x + y * y)) * (m / 12.0);
+            let (x, y, z) = (
+                self.uniform(0.01, 0.2),
+                self.uniform(0.01, 0.2),
+                self.uniform(0.01, 0.2),
+            );
+            let box_i =
+                Matrix3::from_diagonal(&Vector3::new(y * y + z * z, x * x + z * z, x * x + y * y))
+                    * (m / 12.0);
             let r = self.rotation();
             let solid = RigidBody::new(m, self.vec3(0.2), r * box_i * r.transpose()).unwrap();
             b.combined(&solid)
@@ -1368,7 +1430,13 @@ pub(crate) mod test_support {
             theta_offset: rng.uniform(-3.2, 3.2),
         });
         let bodies = std::array::from_fn(|_| rng.body());
-        let drives = std::array::from_fn(|_| if with_drives { rng.drive() } else { JointDrive::default() });
+        let drives = std::array::from_fn(|_| {
+            if with_drives {
+                rng.drive()
+            } else {
+                JointDrive::default()
+            }
+        });
         let tool = Frame::new(rng.rotation(), rng.vec3(0.3));
         let gravity = rng.vec3(10.0);
         SerialChain::new(convention, joints, bodies, drives, tool, gravity).unwrap()
@@ -1384,14 +1452,21 @@ pub(crate) mod test_support {
         Matrix4::new(1., 0., 0., 0., 0., c, -s, 0., 0., s, c, 0., 0., 0., 0., 1.)
     }
     pub fn trans_z4(d: f64) -> Matrix4<f64> {
-        Matrix4::new(1., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1., d, 0., 0., 0., 1.)
+        Matrix4::new(
+            1., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1., d, 0., 0., 0., 1.,
+        )
     }
     pub fn trans_x4(a: f64) -> Matrix4<f64> {
-        Matrix4::new(1., 0., 0., a, 0., 1., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1.)
+        Matrix4::new(
+            1., 0., 0., a, 0., 1., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1.,
+        )
     }
 
     /// World poses 0T_i, i = 1..N, as explicit products of 4×4 DH matrices.
-    pub fn explicit_fk<const N: usize>(chain: &SerialChain<N>, q: &SVector<f64, N>) -> [Matrix4<f64>; N] {
+    pub fn explicit_fk<const N: usize>(
+        chain: &SerialChain<N>,
+        q: &SVector<f64, N>,
+    ) -> [Matrix4<f64>; N] {
         let mut t = Matrix4::identity();
         std::array::from_fn(|i| {
             let j = chain.joints()[i];
@@ -1400,8 +1475,12 @@ pub(crate) mod test_support {
                 JointType::Prismatic => (j.theta_offset, q[i] + j.d),
             };
             let a_i = match chain.convention() {
-                DhConvention::Standard => rot_z4(theta) * trans_z4(d) * trans_x4(j.a) * rot_x4(j.alpha),
-                DhConvention::Modified => rot_x4(j.alpha) * trans_x4(j.a) * rot_z4(theta) * trans_z4(d),
+                DhConvention::Standard => {
+                    rot_z4(theta) * trans_z4(d) * trans_x4(j.a) * rot_x4(j.alpha)
+                }
+                DhConvention::Modified => {
+                    rot_x4(j.alpha) * trans_x4(j.a) * rot_z4(theta) * trans_z4(d)
+                }
             };
             t *= a_i;
             t
@@ -1417,7 +1496,8 @@ pub(crate) mod test_support {
         h: f64,
     ) {
         let tau = SVector::<f64, N>::zeros();
-        let mut f = |q: &SVector<f64, N>, qd: &SVector<f64, N>| chain.aba(q, qd, &tau, data).unwrap();
+        let mut f =
+            |q: &SVector<f64, N>, qd: &SVector<f64, N>| chain.aba(q, qd, &tau, data).unwrap();
         let k1v = *qd;
         let k1a = f(q, qd);
         let k2v = *qd + k1a * (h / 2.0);
@@ -1447,7 +1527,9 @@ pub(crate) mod test_support {
         qdd: &SVector<f64, N>,
     ) -> (f64, f64) {
         let mut d = ChainData::<N>::new();
-        let t_of = |q: &SVector<f64, N>, qd: &SVector<f64, N>| chain.kinetic_energy(q, qd, &mut ChainData::new());
+        let t_of = |q: &SVector<f64, N>, qd: &SVector<f64, N>| {
+            chain.kinetic_energy(q, qd, &mut ChainData::new())
+        };
         let v_of = |q: &SVector<f64, N>| chain.potential_energy(q, &mut ChainData::new());
         let unit = |j: usize| SVector::<f64, N>::from_fn(|i, _| if i == j { 1.0 } else { 0.0 });
         let momentum = |q: &SVector<f64, N>, qd: &SVector<f64, N>, j: usize| {
@@ -1529,7 +1611,8 @@ mod tests {
                     chain = chain.with_friction_velocity(0.7).unwrap();
                 }
                 for _ in 0..10 {
-                    let (q, qd, tau) = (rng.svec::<6>(3.0), rng.svec::<6>(2.0), rng.svec::<6>(10.0));
+                    let (q, qd, tau) =
+                        (rng.svec::<6>(3.0), rng.svec::<6>(2.0), rng.svec::<6>(10.0));
                     worst = worst.max(round_trip_error(&chain, &q, &qd, &tau));
                 }
             }
@@ -1547,7 +1630,12 @@ mod tests {
             for _ in 0..10 {
                 let chain = random_chain(&mut rng, conv, [R, P, R, R, R, P], true);
                 let mut d = ChainData::new();
-                let (q, qd, tau, qdd) = (rng.svec::<6>(3.0), rng.svec::<6>(2.0), rng.svec::<6>(10.0), rng.svec::<6>(5.0));
+                let (q, qd, tau, qdd) = (
+                    rng.svec::<6>(3.0),
+                    rng.svec::<6>(2.0),
+                    rng.svec::<6>(10.0),
+                    rng.svec::<6>(5.0),
+                );
                 let m = chain.mass_matrix(&q, &mut d);
                 sym = sym.max((m - m.transpose()).amax());
                 let eig = SymmetricEigen::new(m).eigenvalues.min();
@@ -1562,7 +1650,9 @@ mod tests {
                 lin = lin.max((r - (m * qdd + bias)).amax() / r.amax().max(1.0));
             }
         }
-        eprintln!("M asym {sym:e}, min eig {min_eig:e}, aba vs chol {solve:e}, rnea affine {lin:e}");
+        eprintln!(
+            "M asym {sym:e}, min eig {min_eig:e}, aba vs chol {solve:e}, rnea affine {lin:e}"
+        );
         assert!(sym < 1e-15, "asymmetry {sym:e}");
         assert!(min_eig > 0.0, "min eigenvalue {min_eig:e}");
         assert!(solve < 1e-10, "aba vs Cholesky {solve:e}");
@@ -1596,7 +1686,9 @@ mod tests {
                 let qd = rng.svec::<6>(2.0);
                 let (v, w) = chain.tool_twist(&q, &qd, &mut d);
                 let jqd = jac * qd;
-                twist = twist.max((jqd.fixed_rows::<3>(0) - v).amax()).max((jqd.fixed_rows::<3>(3) - w).amax());
+                twist = twist
+                    .max((jqd.fixed_rows::<3>(0) - v).amax())
+                    .max((jqd.fixed_rows::<3>(3) - w).amax());
             }
         }
         eprintln!("J vs numeric {worst:e}, twist {twist:e}");
@@ -1648,7 +1740,10 @@ mod tests {
                 let mut v_direct = 0.0;
                 for i in 0..6 {
                     let b = &chain.bodies()[i];
-                    v_direct -= b.mass * chain.gravity().dot(&d.frame(i + 1).unwrap().transform_point(&b.com));
+                    v_direct -= b.mass
+                        * chain
+                            .gravity()
+                            .dot(&d.frame(i + 1).unwrap().transform_point(&b.com));
                 }
                 pot = pot.max((v - v_direct).abs());
                 let g = chain.gravity_torques(&q, &mut d);
@@ -1703,10 +1798,17 @@ mod tests {
             ];
             let bodies = [rng.body(), rng.body(), rng.body()];
             let drives = [rng.drive(), rng.drive(), rng.drive()];
-            let chain = SerialChain::new(conv, joints, bodies, drives, Frame::identity(), Vector3::new(0.0, 0.0, -9.81))
-                .unwrap()
-                .with_friction_velocity(0.2)
-                .unwrap();
+            let chain = SerialChain::new(
+                conv,
+                joints,
+                bodies,
+                drives,
+                Frame::identity(),
+                Vector3::new(0.0, 0.0, -9.81),
+            )
+            .unwrap()
+            .with_friction_velocity(0.2)
+            .unwrap();
             for _ in 0..5 {
                 let (q, qd) = (rng.svec::<3>(1.5), rng.svec::<3>(1.0));
                 rt = rt.max(round_trip_error(&chain, &q, &qd, &rng.svec::<3>(10.0)));
@@ -1744,7 +1846,11 @@ mod tests {
             chain.convention(),
             *chain.joints(),
             *chain.bodies(),
-            chain.drives().map(|d| JointDrive { viscous: 0.0, coulomb: 0.0, ..d }),
+            chain.drives().map(|d| JointDrive {
+                viscous: 0.0,
+                coulomb: 0.0,
+                ..d
+            }),
             *chain.tool(),
             *chain.gravity(),
         )
@@ -1757,16 +1863,31 @@ mod tests {
     fn invalid_parameters_are_named() {
         let mut rng = Rng(19);
         let base = random_chain(&mut rng, DhConvention::Standard, [R, R], true);
-        let rebuild = |joints: [DhJoint; 2], bodies: [RigidBody; 2], drives: [JointDrive; 2], tool: Frame, g: Vector3<f64>| {
-            SerialChain::new(DhConvention::Standard, joints, bodies, drives, tool, g).unwrap_err().to_string()
+        let rebuild = |joints: [DhJoint; 2],
+                       bodies: [RigidBody; 2],
+                       drives: [JointDrive; 2],
+                       tool: Frame,
+                       g: Vector3<f64>| {
+            SerialChain::new(DhConvention::Standard, joints, bodies, drives, tool, g)
+                .unwrap_err()
+                .to_string()
         };
-        let (j, b, dr, t, g) = (*base.joints(), *base.bodies(), *base.drives(), *base.tool(), *base.gravity());
+        let (j, b, dr, t, g) = (
+            *base.joints(),
+            *base.bodies(),
+            *base.drives(),
+            *base.tool(),
+            *base.gravity(),
+        );
         let mut jj = j;
         jj[1].alpha = f64::NAN;
         assert_eq!(rebuild(jj, b, dr, t, g), "dh[2].alpha = NaN must be finite");
         let mut dd = dr;
         dd[0].viscous = -1.0;
-        assert_eq!(rebuild(j, b, dd, t, g), "joint[1].viscous = -1 must be finite and >= 0");
+        assert_eq!(
+            rebuild(j, b, dd, t, g),
+            "joint[1].viscous = -1 must be finite and >= 0"
+        );
         let mut bb = b;
         bb[1].mass = -2.0;
         assert_eq!(rebuild(j, bb, dr, t, g), "link[2]: mass = -2 must be >= 0");
@@ -1778,33 +1899,70 @@ mod tests {
             "gravity[2] = inf must be finite"
         );
         assert_eq!(
-            base.clone().with_friction_velocity(0.0).unwrap_err().to_string(),
+            base.clone()
+                .with_friction_velocity(0.0)
+                .unwrap_err()
+                .to_string(),
             "friction_velocity = 0 must be finite and > 0"
         );
-        let none: Result<SerialChain<0>, _> =
-            SerialChain::new(DhConvention::Standard, [], [], [], Frame::identity(), Vector3::zeros());
+        let none: Result<SerialChain<0>, _> = SerialChain::new(
+            DhConvention::Standard,
+            [],
+            [],
+            [],
+            Frame::identity(),
+            Vector3::zeros(),
+        );
         assert_eq!(none.unwrap_err(), ChainError::NoJoints);
     }
 
     #[test]
     fn aba_reports_singular_chains_and_non_finite_inputs() {
         // Joint 2 carries only a point mass on its own axis: nothing moves when it turns.
-        let joints = [DhJoint::revolute(0.3, 0.2, 0.1, 0.0), DhJoint::revolute(0.0, 0.0, 0.0, 0.0)];
+        let joints = [
+            DhJoint::revolute(0.3, 0.2, 0.1, 0.0),
+            DhJoint::revolute(0.0, 0.0, 0.0, 0.0),
+        ];
         let bodies = [
             RigidBody::point_mass(1.0, Vector3::new(0.3, 0.0, 0.0)).unwrap(),
             RigidBody::point_mass(1.0, Vector3::new(0.0, 0.0, 0.5)).unwrap(),
         ];
         let drives = [JointDrive::default(); 2];
         let g = Vector3::new(0.0, 0.0, -9.81);
-        let chain = SerialChain::new(DhConvention::Modified, joints, bodies, drives, Frame::identity(), g).unwrap();
+        let chain = SerialChain::new(
+            DhConvention::Modified,
+            joints,
+            bodies,
+            drives,
+            Frame::identity(),
+            g,
+        )
+        .unwrap();
         let mut d = ChainData::new();
         let z = Vector3::zeros().fixed_rows::<2>(0).into_owned();
         let err = chain.aba(&z, &z, &z, &mut d).unwrap_err();
-        assert!(matches!(err, ChainError::SingularInertia { joint: 2, .. }), "{err}");
+        assert!(
+            matches!(err, ChainError::SingularInertia { joint: 2, .. }),
+            "{err}"
+        );
         assert!(err.to_string().starts_with("joint[2]: articulated inertia"));
         // Armature makes it regular again.
-        let arm = [JointDrive::default(), JointDrive { armature: 0.01, ..Default::default() }];
-        let chain = SerialChain::new(DhConvention::Modified, joints, bodies, arm, Frame::identity(), g).unwrap();
+        let arm = [
+            JointDrive::default(),
+            JointDrive {
+                armature: 0.01,
+                ..Default::default()
+            },
+        ];
+        let chain = SerialChain::new(
+            DhConvention::Modified,
+            joints,
+            bodies,
+            arm,
+            Frame::identity(),
+            g,
+        )
+        .unwrap();
         assert!(chain.aba(&z, &z, &z, &mut d).is_ok());
         let mut tau = z;
         tau[0] = f64::NAN;

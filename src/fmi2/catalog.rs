@@ -22,7 +22,8 @@ impl FmuEntry {
         documentation: &'static str,
     ) -> Self {
         let name = id;
-        let d: &'static Described<M> = Box::leak(Box::new(Described::new(config, id, name, description)));
+        let d: &'static Described<M> =
+            Box::leak(Box::new(Described::new(config, id, name, description)));
         let guid = match guid_of(&d.interface) {
             Ok(g) => g,
             // Only a unit without an SI definition ends here; the catalog test names it.

@@ -29,7 +29,9 @@ pub fn generated(e: &FmuEntry, date: &str) -> Result<String, String> {
 pub fn reviewed(e: &FmuEntry) -> Result<&'static str, String> {
     let id = &e.interface.model_identifier;
     let file = checked_in::find(id).ok_or_else(|| {
-        format!("modelDescription/{id}.xml does not exist: run `cargo run --bin packaging -- regen`")
+        format!(
+            "modelDescription/{id}.xml does not exist: run `cargo run --bin packaging -- regen`"
+        )
     })?;
     let fresh = generated(e, "")?;
     if without_date(file) != without_date(&fresh) {

@@ -36,8 +36,9 @@ fn guard(c: fmi2Component, function: &str, f: impl FnOnce(&mut Instance) -> Outc
         return fmi2Error;
     };
     if inst.machine == Machine::Fatal {
-        inst.logger
-            .fatal(&format!("{function}: the instance is in the fatal state; only fmi2FreeInstance is allowed"));
+        inst.logger.fatal(&format!(
+            "{function}: the instance is in the fatal state; only fmi2FreeInstance is allowed"
+        ));
         return fmi2Error;
     }
     if inst.logger.enabled(CALLS) {
@@ -60,8 +61,10 @@ fn guard(c: fmi2Component, function: &str, f: impl FnOnce(&mut Instance) -> Outc
         Err(p) => {
             let inst = unsafe { &mut *inst_ptr };
             inst.machine = Machine::Fatal;
-            inst.logger
-                .fatal(&format!("{function}: internal error (panic: {}); the instance is unusable", panic_message(&p)));
+            inst.logger.fatal(&format!(
+                "{function}: internal error (panic: {}); the instance is unusable",
+                panic_message(&p)
+            ));
             fmi2Fatal
         }
     }
@@ -82,7 +85,11 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], (fm
     }
 }
 
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], (fmi2Status, String)> {
+unsafe fn slice_mut<'a, T>(
+    p: *mut T,
+    n: usize,
+    what: &str,
+) -> Result<&'a mut [T], (fmi2Status, String)> {
     if n == 0 {
         Ok(&mut [])
     } else if p.is_null() {
@@ -212,12 +219,16 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    guard(c, "fmi2EnterInitializationMode", |i| i.enter_initialization_mode())
+    guard(c, "fmi2EnterInitializationMode", |i| {
+        i.enter_initialization_mode()
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    guard(c, "fmi2ExitInitializationMode", |i| i.exit_initialization_mode())
+    guard(c, "fmi2ExitInitializationMode", |i| {
+        i.exit_initialization_mode()
+    })
 }
 
 #[no_mangle]
@@ -309,7 +320,10 @@ unsafe fn saved<'a>(s: fmi2FMUstate) -> Result<&'a mut SavedState, (fmi2Status, 
     if st.is_valid() {
         Ok(st)
     } else {
-        Err((fmi2Error, "FMUstate is not a state of this FMU (or was freed)".into()))
+        Err((
+            fmi2Error,
+            "FMUstate is not a state of this FMU (or was freed)".into(),
+        ))
     }
 }
 
@@ -339,7 +353,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) 
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     guard(c, "fmi2FreeFMUstate", |_inst| {
         if state.is_null() {
             return null_error("FMUstate*");
@@ -488,7 +505,8 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     guard(c, "fmi2CancelStep", |_| {
         Err((
             fmi2Error,
-            "steps run synchronously (canRunAsynchronuously = false): there is no step to cancel".into(),
+            "steps run synchronously (canRunAsynchronuously = false): there is no step to cancel"
+                .into(),
         ))
     })
 }
@@ -533,7 +551,10 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
     guard(c, "fmi2GetIntegerStatus", |_| {
-        Err((fmi2Error, format!("status kind {s}: FMI 2.0 defines no integer status")))
+        Err((
+            fmi2Error,
+            format!("status kind {s}: FMI 2.0 defines no integer status"),
+        ))
     })
 }
 
@@ -547,7 +568,11 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
         if value.is_null() {
             return null_error("value");
         }
-        *value = if inst.boolean_status(s)? { fmi2True } else { fmi2False };
+        *value = if inst.boolean_status(s)? {
+            fmi2True
+        } else {
+            fmi2False
+        };
         Ok(fmi2OK)
     })
 }
@@ -561,7 +586,9 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     guard(c, "fmi2GetStringStatus", |_| {
         Err((
             fmi2Error,
-            format!("status kind {s}: no asynchronous step is pending, so there is no string status"),
+            format!(
+                "status kind {s}: no asynchronous step is pending, so there is no string status"
+            ),
         ))
     })
 }

@@ -57,7 +57,13 @@ pub mod allowed {
         Terminated,
         Error,
     ];
-    pub const GET: &[Machine] = &[InitializationMode, StepComplete, StepFailed, Terminated, Error];
+    pub const GET: &[Machine] = &[
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ];
     pub const SET: &[Machine] = &[Instantiated, InitializationMode, StepComplete];
     pub const FMU_STATE: &[Machine] = RESET;
     pub const INPUT_DERIVATIVES: &[Machine] = &[Instantiated, InitializationMode, StepComplete];
@@ -150,7 +156,10 @@ impl Instance {
         ))
     }
 
-    fn variable(&self, vr: fmi2ValueReference) -> Result<&crate::cosim::interface::Variable, (fmi2Status, String)> {
+    fn variable(
+        &self,
+        vr: fmi2ValueReference,
+    ) -> Result<&crate::cosim::interface::Variable, (fmi2Status, String)> {
         let iface = self.unit.interface();
         iface.variable(vr).ok_or_else(|| {
             (
@@ -163,7 +172,11 @@ impl Instance {
         })
     }
 
-    fn check_type(&self, vr: fmi2ValueReference, want: &str) -> Result<usize, (fmi2Status, String)> {
+    fn check_type(
+        &self,
+        vr: fmi2ValueReference,
+        want: &str,
+    ) -> Result<usize, (fmi2Status, String)> {
         let v = self.variable(vr)?;
         let is = match v.kind {
             Kind::Real { .. } => "Real",
@@ -219,7 +232,9 @@ impl Instance {
         }
         if let Some(s) = stop {
             if !(s.is_finite() && s >= start) {
-                return err(format!("stopTime = {s} must be finite and not before startTime = {start}"));
+                return err(format!(
+                    "stopTime = {s} must be finite and not before startTime = {start}"
+                ));
             }
         }
         self.unit.setup_experiment(tol, start, stop);
@@ -266,7 +281,10 @@ impl Instance {
             self.check_type(vr, "Real")?;
         }
         for (o, &vr) in out.iter_mut().zip(vrs) {
-            *o = self.unit.get_real(vr as usize).map_err(Self::unit_err(fmi2Error))?;
+            *o = self
+                .unit
+                .get_real(vr as usize)
+                .map_err(Self::unit_err(fmi2Error))?;
         }
         Ok(fmi2OK)
     }
@@ -277,7 +295,10 @@ impl Instance {
             self.check_type(vr, "Integer")?;
         }
         for (o, &vr) in out.iter_mut().zip(vrs) {
-            let v = self.unit.get_integer(vr as usize).map_err(Self::unit_err(fmi2Error))?;
+            let v = self
+                .unit
+                .get_integer(vr as usize)
+                .map_err(Self::unit_err(fmi2Error))?;
             *o = v as fmi2Integer;
         }
         Ok(fmi2OK)
@@ -289,7 +310,10 @@ impl Instance {
             self.check_type(vr, "Boolean")?;
         }
         for (o, &vr) in out.iter_mut().zip(vrs) {
-            let v = self.unit.get_boolean(vr as usize).map_err(Self::unit_err(fmi2Error))?;
+            let v = self
+                .unit
+                .get_boolean(vr as usize)
+                .map_err(Self::unit_err(fmi2Error))?;
             *o = if v { fmi2True } else { fmi2False };
         }
         Ok(fmi2OK)
@@ -301,10 +325,14 @@ impl Instance {
         for (&vr, &v) in vrs.iter().zip(values) {
             self.check_type(vr, "Real")?;
             self.check_settable(vr)?;
-            self.unit.check_real(vr as usize, v).map_err(Self::unit_err(fmi2Error))?;
+            self.unit
+                .check_real(vr as usize, v)
+                .map_err(Self::unit_err(fmi2Error))?;
         }
         for (&vr, &v) in vrs.iter().zip(values) {
-            self.unit.set_real(vr as usize, v).map_err(Self::unit_err(fmi2Error))?;
+            self.unit
+                .set_real(vr as usize, v)
+                .map_err(Self::unit_err(fmi2Error))?;
         }
         Ok(fmi2OK)
     }
@@ -314,10 +342,14 @@ impl Instance {
         for (&vr, &v) in vrs.iter().zip(values) {
             self.check_type(vr, "Integer")?;
             self.check_settable(vr)?;
-            self.unit.check_integer(vr as usize, v as i64).map_err(Self::unit_err(fmi2Error))?;
+            self.unit
+                .check_integer(vr as usize, v as i64)
+                .map_err(Self::unit_err(fmi2Error))?;
         }
         for (&vr, &v) in vrs.iter().zip(values) {
-            self.unit.set_integer(vr as usize, v as i64).map_err(Self::unit_err(fmi2Error))?;
+            self.unit
+                .set_integer(vr as usize, v as i64)
+                .map_err(Self::unit_err(fmi2Error))?;
         }
         Ok(fmi2OK)
     }
@@ -337,7 +369,12 @@ impl Instance {
     }
 
     /// This FMU has no String variables: any value reference is unknown.
-    pub fn strings(&mut self, function: &str, vrs: &[fmi2ValueReference], states: &[Machine]) -> Outcome {
+    pub fn strings(
+        &mut self,
+        function: &str,
+        vrs: &[fmi2ValueReference],
+        states: &[Machine],
+    ) -> Outcome {
         self.require(function, states)?;
         for &vr in vrs {
             self.check_type(vr, "String")?;
@@ -397,7 +434,9 @@ impl Instance {
         if s.machine == Machine::Fatal {
             return err("cannot restore a state taken in the fatal state");
         }
-        self.unit.set_state(&s.unit).map_err(Self::unit_err(fmi2Error))?;
+        self.unit
+            .set_state(&s.unit)
+            .map_err(Self::unit_err(fmi2Error))?;
         self.machine = s.machine;
         Ok(fmi2OK)
     }

@@ -5,11 +5,26 @@ use std::ffi::CString;
 
 /// Log categories declared in every modelDescription.xml, in this order.
 pub const CATEGORIES: &[(&str, &str)] = &[
-    ("logStatusWarning", "warnings: something was adjusted or may be inaccurate"),
-    ("logStatusDiscard", "a step that could not be completed and why"),
-    ("logStatusError", "errors: bad arguments, illegal call order, invalid parameters"),
-    ("logStatusFatal", "fatal errors: the instance cannot be used any more"),
-    ("logCalls", "every FMI function call with its arguments (verbose)"),
+    (
+        "logStatusWarning",
+        "warnings: something was adjusted or may be inaccurate",
+    ),
+    (
+        "logStatusDiscard",
+        "a step that could not be completed and why",
+    ),
+    (
+        "logStatusError",
+        "errors: bad arguments, illegal call order, invalid parameters",
+    ),
+    (
+        "logStatusFatal",
+        "fatal errors: the instance cannot be used any more",
+    ),
+    (
+        "logCalls",
+        "every FMI function call with its arguments (verbose)",
+    ),
     ("logAll", "every message of every category"),
 ];
 

@@ -40,7 +40,10 @@ struct Fmd<'a> {
     co_simulation: CoSimulation<'a>,
     #[serde(rename = "UnitDefinitions")]
     units: UnitDefinitions,
-    #[serde(rename = "TypeDefinitions", skip_serializing_if = "TypeDefinitions::is_empty")]
+    #[serde(
+        rename = "TypeDefinitions",
+        skip_serializing_if = "TypeDefinitions::is_empty"
+    )]
     types: TypeDefinitions,
     #[serde(rename = "LogCategories")]
     log_categories: LogCategories,
@@ -321,8 +324,8 @@ pub fn render(iface: &Interface, guid: &str, date: &str) -> Result<String, Strin
     unit_names.sort_unstable();
     let mut units = Vec::new();
     for u in &unit_names {
-        let (b, display) =
-            unit_table(u).ok_or_else(|| format!("unit '{u}' has no SI definition in unit_table"))?;
+        let (b, display) = unit_table(u)
+            .ok_or_else(|| format!("unit '{u}' has no SI definition in unit_table"))?;
         let nz = |e: i8| (e != 0).then_some(e);
         units.push(UnitXml {
             name: u.to_string(),
@@ -356,7 +359,10 @@ pub fn render(iface: &Interface, guid: &str, date: &str) -> Result<String, Strin
                 .and_then(unit_table)
                 .is_some_and(|(_, ds)| ds.iter().any(|(n, _)| *n == d));
             if !known {
-                return Err(format!("{}: displayUnit '{d}' is not defined for its unit", v.name));
+                return Err(format!(
+                    "{}: displayUnit '{d}' is not defined for its unit",
+                    v.name
+                ));
             }
         }
     }
@@ -426,13 +432,18 @@ pub fn render(iface: &Interface, guid: &str, date: &str) -> Result<String, Strin
             Causality::Output => {
                 let deps: Vec<usize> = match &v.feedthrough {
                     Feedthrough::None => vec![],
-                    Feedthrough::Inputs(list) => list.iter().filter_map(|&i| input_index(i)).collect(),
+                    Feedthrough::Inputs(list) => {
+                        list.iter().filter_map(|&i| input_index(i)).collect()
+                    }
                 };
                 let kinds = vec!["dependent"; deps.len()];
                 outputs.push(Unknown {
                     index: vi + 1,
                     dependencies: Some(
-                        deps.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(" "),
+                        deps.iter()
+                            .map(|d| d.to_string())
+                            .collect::<Vec<_>>()
+                            .join(" "),
                     ),
                     dependencies_kind: (!kinds.is_empty()).then(|| kinds.join(" ")),
                 });
@@ -520,8 +531,11 @@ pub fn render(iface: &Interface, guid: &str, date: &str) -> Result<String, Strin
     let mut body = String::new();
     let mut ser = quick_xml::se::Serializer::new(&mut body);
     ser.indent(' ', 2);
-    fmd.serialize(ser).map_err(|e| format!("XML serialisation failed: {e}"))?;
-    Ok(format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"))
+    fmd.serialize(ser)
+        .map_err(|e| format!("XML serialisation failed: {e}"))?;
+    Ok(format!(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"
+    ))
 }
 
 /// GUID of an interface: a name-based UUID (RFC 4122 v5) of its XML with empty GUID and date,

@@ -60,10 +60,16 @@ pub fn decode(bytes: &[u8]) -> Result<SavedState, String> {
         return Err("not a robofmu FMU state (wrong magic bytes)".into());
     }
     if bytes.len() < MAGIC.len() + 8 {
-        return Err(format!("serialized FMU state is truncated ({} bytes)", bytes.len()));
+        return Err(format!(
+            "serialized FMU state is truncated ({} bytes)",
+            bytes.len()
+        ));
     }
     let (body, crc) = bytes.split_at(bytes.len() - 4);
-    let mut r = Reader { bytes: body, at: MAGIC.len() };
+    let mut r = Reader {
+        bytes: body,
+        at: MAGIC.len(),
+    };
     let version = r.u32("format version")?;
     if version != FORMAT_VERSION {
         return Err(format!(
@@ -79,7 +85,8 @@ pub fn decode(bytes: &[u8]) -> Result<SavedState, String> {
         .map_err(|_| "serialized FMU state: GUID is not UTF-8".to_string())?
         .to_string();
     let m = r.take(1, "machine state")?[0];
-    let machine = Machine::from_u8(m).ok_or_else(|| format!("serialized FMU state: bad machine state {m}"))?;
+    let machine = Machine::from_u8(m)
+        .ok_or_else(|| format!("serialized FMU state: bad machine state {m}"))?;
     let plen = r.u32("payload length")? as usize;
     let payload = r.take(plen, "payload")?;
     if r.at != body.len() {

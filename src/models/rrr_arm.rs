@@ -27,16 +27,24 @@ impl ArmKind<3> for Rrr {
     fn declare(b: &mut InterfaceBuilder) -> RrrHandles {
         let def = RrrParams::default();
         let length = std::array::from_fn(|i| {
-            b.real(format!("L[{}]", i + 1), format!("length L{} ({})", i + 1, LENGTH_ROLE[i]))
-                .unit("m")
-                .min(0.0)
-                .start(def.length[i])
-                .parameter()
+            b.real(
+                format!("L[{}]", i + 1),
+                format!("length L{} ({})", i + 1, LENGTH_ROLE[i]),
+            )
+            .unit("m")
+            .min(0.0)
+            .start(def.length[i])
+            .parameter()
         });
         let mass = std::array::from_fn(|i| {
             b.real(
                 format!("m[{}]", i + 1),
-                format!("point mass m{} at the origin of frame {} (distal end of link {})", i + 1, i + 1, i + 1),
+                format!(
+                    "point mass m{} at the origin of frame {} (distal end of link {})",
+                    i + 1,
+                    i + 1,
+                    i + 1
+                ),
             )
             .unit("kg")
             .min(0.0)
@@ -50,7 +58,10 @@ impl ArmKind<3> for Rrr {
             .start(def.payload_mass)
             .parameter();
         let g = b
-            .real("g", "gravitational acceleration, along -z of the base frame")
+            .real(
+                "g",
+                "gravitational acceleration, along -z of the base frame",
+            )
             .unit("m/s2")
             .min(0.0)
             .start(def.g)
@@ -63,7 +74,11 @@ impl ArmKind<3> for Rrr {
         }
     }
 
-    fn chain(h: &RrrHandles, p: &Parameters, drives: [JointDrive; 3]) -> Result<SerialChain<3>, String> {
+    fn chain(
+        h: &RrrHandles,
+        p: &Parameters,
+        drives: [JointDrive; 3],
+    ) -> Result<SerialChain<3>, String> {
         let params = RrrParams {
             length: p.reals(&h.length),
             mass: p.reals(&h.mass),

@@ -111,34 +111,56 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
         let arm = A::declare(b);
         let joint = |b: &mut InterfaceBuilder, field: &str, unit: &'static str, what: &str| {
             let refs: [ParamRef; N] = std::array::from_fn(|i| {
-                b.real(format!("joint[{}].{field}", i + 1), format!("{what} of joint {}", i + 1))
-                    .unit(unit)
-                    .start(0.0)
-                    .min(0.0)
-                    .parameter()
+                b.real(
+                    format!("joint[{}].{field}", i + 1),
+                    format!("{what} of joint {}", i + 1),
+                )
+                .unit(unit)
+                .start(0.0)
+                .min(0.0)
+                .parameter()
             });
             refs
         };
         let viscous = joint(b, "viscous", "N.m.s/rad", "viscous friction coefficient");
-        let coulomb = joint(b, "coulomb", "N.m", "Coulomb friction torque (tanh-regularised)");
-        let armature = joint(b, "armature", "kg.m2", "rotor inertia reflected to the joint");
+        let coulomb = joint(
+            b,
+            "coulomb",
+            "N.m",
+            "Coulomb friction torque (tanh-regularised)",
+        );
+        let armature = joint(
+            b,
+            "armature",
+            "kg.m2",
+            "rotor inertia reflected to the joint",
+        );
         let q0 = std::array::from_fn(|i| {
-            b.real(format!("q0[{}]", i + 1), format!("initial angle of joint {}", i + 1))
-                .angle()
-                .start(0.0)
-                .parameter()
+            b.real(
+                format!("q0[{}]", i + 1),
+                format!("initial angle of joint {}", i + 1),
+            )
+            .angle()
+            .start(0.0)
+            .parameter()
         });
         let qd0 = std::array::from_fn(|i| {
-            b.real(format!("qd0[{}]", i + 1), format!("initial rate of joint {}", i + 1))
-                .unit("rad/s")
-                .display("deg/s")
-                .start(0.0)
-                .parameter()
+            b.real(
+                format!("qd0[{}]", i + 1),
+                format!("initial rate of joint {}", i + 1),
+            )
+            .unit("rad/s")
+            .display("deg/s")
+            .start(0.0)
+            .parameter()
         });
         let tau: [InputRef; N] = std::array::from_fn(|i| {
-            b.real(format!("tau[{}]", i + 1), format!("motor torque at joint {}", i + 1))
-                .unit("N.m")
-                .input()
+            b.real(
+                format!("tau[{}]", i + 1),
+                format!("motor torque at joint {}", i + 1),
+            )
+            .unit("N.m")
+            .input()
         });
         let q = std::array::from_fn(|i| {
             b.real(format!("q[{}]", i + 1), format!("angle of joint {}", i + 1))
@@ -152,16 +174,22 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
                 .output()
         });
         let qdd = std::array::from_fn(|i| {
-            b.real(format!("qdd[{}]", i + 1), format!("acceleration of joint {}", i + 1))
-                .unit("rad/s2")
-                .display("deg/s2")
-                .output_fed_by(&tau)
+            b.real(
+                format!("qdd[{}]", i + 1),
+                format!("acceleration of joint {}", i + 1),
+            )
+            .unit("rad/s2")
+            .display("deg/s2")
+            .output_fed_by(&tau)
         });
         let xyz = ["x", "y", "z"];
         let ee_p = std::array::from_fn(|i| {
-            b.real(format!("ee.p[{}]", i + 1), format!("end-effector position {} (world)", xyz[i]))
-                .unit("m")
-                .output()
+            b.real(
+                format!("ee.p[{}]", i + 1),
+                format!("end-effector position {} (world)", xyz[i]),
+            )
+            .unit("m")
+            .output()
         });
         let wxyz = ["w", "x", "y", "z"];
         let ee_quat = std::array::from_fn(|i| {
@@ -191,14 +219,20 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
             .output()
         });
         let ee_v = std::array::from_fn(|i| {
-            b.real(format!("ee.v[{}]", i + 1), format!("end-effector linear velocity {} (world)", xyz[i]))
-                .unit("m/s")
-                .output()
+            b.real(
+                format!("ee.v[{}]", i + 1),
+                format!("end-effector linear velocity {} (world)", xyz[i]),
+            )
+            .unit("m/s")
+            .output()
         });
         let ee_w = std::array::from_fn(|i| {
-            b.real(format!("ee.w[{}]", i + 1), format!("end-effector angular velocity {} (world)", xyz[i]))
-                .unit("rad/s")
-                .output()
+            b.real(
+                format!("ee.w[{}]", i + 1),
+                format!("end-effector angular velocity {} (world)", xyz[i]),
+            )
+            .unit("rad/s")
+            .output()
         });
         let manipulability = b
             .real(
@@ -215,11 +249,17 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
             .unit("J")
             .output();
         let dissipated = b
-            .real("energy.dissipated", "energy dissipated by joint friction since the start")
+            .real(
+                "energy.dissipated",
+                "energy dissipated by joint friction since the start",
+            )
             .unit("J")
             .output();
         let input_work = b
-            .real("energy.input", "work done by the joint torques since the start")
+            .real(
+                "energy.input",
+                "work done by the joint torques since the start",
+            )
             .unit("J")
             .output();
         let power = b

@@ -23,30 +23,61 @@ const INERTIA: [&str; 6] = ["xx", "yy", "zz", "xy", "xz", "yz"];
 
 /// Declares the `dh[i].*`, `link[i].*`, `payload.mass` and `g` parameters of a modified-DH
 /// arm with defaults `def` (MODELS.md naming).
-pub fn declare_dh_arm<const N: usize>(b: &mut InterfaceBuilder, def: &DhArmParams<N>) -> DhHandles<N> {
-    let row = |b: &mut InterfaceBuilder, field: &str, what: &str, vals: &[f64; N], angle: bool| -> [ParamRef; N] {
+pub fn declare_dh_arm<const N: usize>(
+    b: &mut InterfaceBuilder,
+    def: &DhArmParams<N>,
+) -> DhHandles<N> {
+    let row = |b: &mut InterfaceBuilder,
+               field: &str,
+               what: &str,
+               vals: &[f64; N],
+               angle: bool|
+     -> [ParamRef; N] {
         std::array::from_fn(|i| {
-            let d = b.real(format!("dh[{}].{field}", i + 1), format!("{what} of DH row {} (modified convention)", i + 1));
+            let d = b.real(
+                format!("dh[{}].{field}", i + 1),
+                format!("{what} of DH row {} (modified convention)", i + 1),
+            );
             let d = if angle { d.angle() } else { d.unit("m") };
             d.start(vals[i]).parameter()
         })
     };
-    let alpha = row(b, "alpha", "alpha_{i-1}, twist about x_{i-1}", &def.alpha, true);
+    let alpha = row(
+        b,
+        "alpha",
+        "alpha_{i-1}, twist about x_{i-1}",
+        &def.alpha,
+        true,
+    );
     let a = row(b, "a", "a_{i-1}, distance along x_{i-1}", &def.a, false);
     let d = row(b, "d", "d_i, offset along z_i", &def.d, false);
-    let theta_offset = row(b, "theta_offset", "constant added to q_i in theta_i", &def.theta_offset, true);
+    let theta_offset = row(
+        b,
+        "theta_offset",
+        "constant added to q_i in theta_i",
+        &def.theta_offset,
+        true,
+    );
     let mass = std::array::from_fn(|i| {
-        b.real(format!("link[{}].mass", i + 1), format!("mass of link {}", i + 1))
-            .unit("kg")
-            .min(0.0)
-            .start(def.mass[i])
-            .parameter()
+        b.real(
+            format!("link[{}].mass", i + 1),
+            format!("mass of link {}", i + 1),
+        )
+        .unit("kg")
+        .min(0.0)
+        .start(def.mass[i])
+        .parameter()
     });
     let com = std::array::from_fn(|i| {
         std::array::from_fn(|k| {
             b.real(
                 format!("link[{}].com[{}]", i + 1, k + 1),
-                format!("centre of mass of link {}, {} in link frame {}", i + 1, ["x", "y", "z"][k], i + 1),
+                format!(
+                    "centre of mass of link {}, {} in link frame {}",
+                    i + 1,
+                    ["x", "y", "z"][k],
+                    i + 1
+                ),
             )
             .unit("m")
             .start(def.com[i][k])
@@ -58,7 +89,11 @@ pub fn declare_dh_arm<const N: usize>(b: &mut InterfaceBuilder, def: &DhArmParam
             let dd = b
                 .real(
                     format!("link[{}].inertia[{}]", i + 1, k + 1),
-                    format!("inertia I{} of link {} about its centre of mass, link frame axes", INERTIA[k], i + 1),
+                    format!(
+                        "inertia I{} of link {} about its centre of mass, link frame axes",
+                        INERTIA[k],
+                        i + 1
+                    ),
                 )
                 .unit("kg.m2")
                 .start(def.inertia[i][k]);
@@ -67,13 +102,19 @@ pub fn declare_dh_arm<const N: usize>(b: &mut InterfaceBuilder, def: &DhArmParam
         })
     });
     let payload = b
-        .real("payload.mass", "point mass at the origin of the last frame (end effector)")
+        .real(
+            "payload.mass",
+            "point mass at the origin of the last frame (end effector)",
+        )
         .unit("kg")
         .min(0.0)
         .start(def.payload_mass)
         .parameter();
     let g = b
-        .real("g", "gravitational acceleration, along -z of the base frame")
+        .real(
+            "g",
+            "gravitational acceleration, along -z of the base frame",
+        )
         .unit("m/s2")
         .min(0.0)
         .start(def.g)
@@ -92,7 +133,11 @@ pub fn declare_dh_arm<const N: usize>(b: &mut InterfaceBuilder, def: &DhArmParam
 }
 
 /// Reads the DH arm parameters back.
-pub fn dh_params<const N: usize>(h: &DhHandles<N>, p: &Parameters, drives: [JointDrive; N]) -> DhArmParams<N> {
+pub fn dh_params<const N: usize>(
+    h: &DhHandles<N>,
+    p: &Parameters,
+    drives: [JointDrive; N],
+) -> DhArmParams<N> {
     DhArmParams {
         alpha: p.reals(&h.alpha),
         a: p.reals(&h.a),
@@ -114,7 +159,11 @@ impl ArmKind<6> for Zoro {
         declare_dh_arm(b, &zoro1_default())
     }
 
-    fn chain(h: &DhHandles<6>, p: &Parameters, drives: [JointDrive; 6]) -> Result<SerialChain<6>, String> {
+    fn chain(
+        h: &DhHandles<6>,
+        p: &Parameters,
+        drives: [JointDrive; 6],
+    ) -> Result<SerialChain<6>, String> {
         zoro1(&dh_params(h, p, drives)).map_err(|e| e.to_string())
     }
 }

@@ -29,6 +29,13 @@
 //! `b = (−m g, ω × I_w ω) + Σ J_Biᵀ (M_i ω × (ω × R B_i) + c_i − Q_g,i)`.
 //! `A` is the Hessian of the kinetic energy w.r.t. the twist, hence symmetric positive
 //! definite for a platform with positive mass and inertia.
+//!
+//! # Actuator friction
+//! Each prismatic actuator loses `φ_i = viscous_i q̇_i + coulomb_i tanh(q̇_i / v_eps)` of
+//! its force (the seed notes after eq. 26 that friction is easy to add to the active
+//! forces), so the platform equation reads `A τ̇ + b = J_invᵀ (f − φ(q̇))`. The passive
+//! universal and spherical joints stay frictionless: their relative rates are not state
+//! variables of this Cartesian model and the seed gives no data for them.
 
 use super::kinematics::{pose_derivative, unpack_state};
 use super::{
@@ -149,8 +156,29 @@ impl GoughStewart {
         Ok(())
     }
 
+    /// Actuator friction forces `φ_i(q̇_i)` (N) at the leg rates in `ws` (see the module
+    /// comment).
+    pub fn friction_forces(&self, ws: &GsWorkspace) -> [f64; LEGS] {
+        let p = &self.params;
+        std::array::from_fn(|i| {
+            let qd = ws.legs[i].qd;
+            let mut f = p.viscous[i] * qd;
+            // tanh costs ~20 ns; skip it for the common frictionless actuator.
+            if p.coulomb[i] != 0.0 {
+                f += p.coulomb[i] * (qd / p.friction_velocity).tanh();
+            }
+            f
+        })
+    }
+
+    /// Power dissipated by actuator friction `Σ φ_i q̇_i` (W, ≥ 0) at the rates in `ws`.
+    pub fn friction_power(&self, ws: &GsWorkspace) -> f64 {
+        let phi = self.friction_forces(ws);
+        ws.legs.iter().zip(&phi).map(|(l, f)| f * l.qd).sum()
+    }
+
     /// Forward dynamics: `(v̇, ω̇)` from leg forces `f` (N, positive extends), solving
-    /// `A(X) τ̇ = J_invᵀ f − b` by Cholesky.
+    /// `A(X) τ̇ = J_invᵀ (f − φ(q̇)) − b` by Cholesky.
     pub fn forward_dynamics(
         &self,
         ws: &mut GsWorkspace,
@@ -160,14 +188,16 @@ impl GoughStewart {
     ) -> Result<Twist, GsError> {
         check_finite_slice(f, "f")?;
         self.mass_matrix_and_bias(ws, pose, twist)?;
-        let rhs = ws.j_inv.tr_mul(&Vector6::from(*f)) - ws.bias;
+        let phi = self.friction_forces(ws);
+        let net: [f64; LEGS] = std::array::from_fn(|i| f[i] - phi[i]);
+        let rhs = ws.j_inv.tr_mul(&Vector6::from(net)) - ws.bias;
         let chol = ws.mass.cholesky().ok_or(GsError::SingularMassMatrix)?;
         let acc = chol.solve(&rhs);
         Ok(Twist::from_vector(&acc))
     }
 
     /// Inverse dynamics: leg forces `f` (N) that produce the twist rate `twist_dot`
-    /// (`(v̇, ω̇)`, world frame), solving `J_invᵀ f = A(X) τ̇ + b` by LU.
+    /// (`(v̇, ω̇)`, world frame), solving `J_invᵀ (f − φ) = A(X) τ̇ + b` by LU.
     pub fn inverse_dynamics(
         &self,
         ws: &mut GsWorkspace,
@@ -178,7 +208,12 @@ impl GoughStewart {
         check_twist(twist_dot, "twist_dot.v", "twist_dot.w")?;
         self.mass_matrix_and_bias(ws, pose, twist)?;
         let wrench = ws.mass * twist_dot.to_vector() + ws.bias;
-        self.forces_for_wrench(ws, &wrench)
+        let mut f = self.forces_for_wrench(ws, &wrench)?;
+        let phi = self.friction_forces(ws);
+        for (fi, p) in f.iter_mut().zip(phi) {
+            *fi += p;
+        }
+        Ok(f)
     }
 
     /// Solves `J_invᵀ f = wrench` with the Jacobian in `ws`.

@@ -226,6 +226,15 @@ pub struct GoughStewartParams {
     pub q_max: f64,
     /// `g` (m/s²), gravity along −z.
     pub g: f64,
+    /// `joint[i].viscous` (N·s/m): viscous friction of prismatic actuator i, a force
+    /// `−viscous·q̇_i` along the leg (seed 002 after eq. 26: "easy to include the friction").
+    pub viscous: [f64; LEGS],
+    /// `joint[i].coulomb` (N): Coulomb friction of prismatic actuator i, applied as
+    /// `coulomb·tanh(q̇_i / friction_velocity)` (regularised like the serial chain's
+    /// `JointDrive::friction`, so that adaptive solvers do not chatter at q̇ = 0).
+    pub coulomb: [f64; LEGS],
+    /// Regularisation velocity v_eps of the Coulomb term (m/s).
+    pub friction_velocity: f64,
     /// Largest accepted Frobenius-norm condition number `‖J_inv‖_F ‖J_inv⁻¹‖_F` (not in
     /// MODELS.md; ours). At home it is 13.9 (2-norm: 8.0);
     /// over ±8 cm, ±10° about home it stays below 16.
@@ -251,6 +260,9 @@ impl Default for GoughStewartParams {
             q_min: 0.45,
             q_max: 0.95,
             g: 9.80665,
+            viscous: [0.0; LEGS],
+            coulomb: [0.0; LEGS],
+            friction_velocity: 1e-3,
             condition_limit: 1.0e3,
         }
     }
@@ -448,6 +460,26 @@ impl GoughStewart {
                 "must be finite",
             )?;
         }
+        for i in 0..LEGS {
+            require(
+                p.viscous[i].is_finite() && p.viscous[i] >= 0.0,
+                &format!("joint[{}].viscous", i + 1),
+                p.viscous[i],
+                "must be finite and >= 0",
+            )?;
+            require(
+                p.coulomb[i].is_finite() && p.coulomb[i] >= 0.0,
+                &format!("joint[{}].coulomb", i + 1),
+                p.coulomb[i],
+                "must be finite and >= 0",
+            )?;
+        }
+        require(
+            p.friction_velocity.is_finite() && p.friction_velocity > 0.0,
+            "friction_velocity",
+            p.friction_velocity,
+            "must be finite and > 0",
+        )?;
         for (k, &c) in p.platform_inertia.iter().enumerate() {
             require(
                 c.is_finite(),

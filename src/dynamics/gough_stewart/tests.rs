@@ -852,3 +852,65 @@ fn errors_instead_of_panics() {
     .to_string();
     assert_eq!(msg, "leg[3].q = 1 m must lie in the stroke [0.45, 0.95] m");
 }
+
+// ---------------------------------------------------------------- actuator friction
+#[test]
+fn actuator_friction_is_regularised_coulomb_plus_viscous() {
+    // Oracle: the frictional model under forces f equals the frictionless one under
+    // f − φ(q̇) with φ_i = c_v q̇_i + c_c tanh(q̇_i / v_eps) computed here from eq. (16).
+    let p = GoughStewartParams {
+        viscous: [40.0, 35.0, 50.0, 45.0, 30.0, 42.0],
+        coulomb: [5.0, 8.0, 6.0, 7.0, 4.0, 9.0],
+        friction_velocity: 2e-3,
+        ..GoughStewartParams::default()
+    };
+    let mf = GoughStewart::new(p.clone()).unwrap();
+    let m0 = model();
+    let mut ws = GsWorkspace::new();
+    let mut rng = Rng(97);
+    let (mut worst_fd, mut worst_rt): (f64, f64) = (0.0, 0.0);
+    for _ in 0..100 {
+        let pose = random_pose(&m0, &mut rng);
+        let tw = random_twist(&mut rng);
+        let f: [f64; 6] = std::array::from_fn(|_| rng.uniform(-300.0, 300.0));
+        m0.inverse_kinematics(&mut ws, &pose, &tw).unwrap();
+        let net: [f64; 6] = std::array::from_fn(|i| {
+            let qd = ws.legs()[i].u.dot(&(tw.v + tw.w.cross(&ws.legs()[i].r)));
+            f[i] - p.viscous[i] * qd - p.coulomb[i] * (qd / p.friction_velocity).tanh()
+        });
+        let a0 = m0.forward_dynamics(&mut ws, &pose, &tw, &net).unwrap();
+        let a1 = mf.forward_dynamics(&mut ws, &pose, &tw, &f).unwrap();
+        worst_fd = worst_fd.max((a1.to_vector() - a0.to_vector()).amax());
+        // Dissipation is never negative.
+        assert!(mf.friction_power(&ws) >= 0.0);
+        let back = mf.inverse_dynamics(&mut ws, &pose, &tw, &a1).unwrap();
+        worst_rt = worst_rt.max((0..6).map(|i| (back[i] - f[i]).abs()).fold(0.0, f64::max));
+    }
+    println!("friction: FD vs oracle {worst_fd:.2e} m/s², ID∘FD {worst_rt:.2e} N");
+    assert!(worst_fd < 1e-10 && worst_rt < 1e-9);
+    // Smooth through q̇ = 0: at rest no friction, at q̇ = v_eps exactly c_c tanh(1).
+    let mut ws = GsWorkspace::new();
+    mf.inverse_kinematics(&mut ws, &home_pose(), &Twist::zero())
+        .unwrap();
+    assert_eq!(mf.friction_forces(&ws), [0.0; 6]);
+    let up = Twist::new(
+        Vector3::new(0.0, 0.0, p.friction_velocity),
+        Vector3::zeros(),
+    );
+    mf.inverse_kinematics(&mut ws, &home_pose(), &up).unwrap();
+    let phi = mf.friction_forces(&ws);
+    for i in 0..6 {
+        let qd = ws.legs()[i].qd;
+        let want = p.viscous[i] * qd + p.coulomb[i] * (qd / p.friction_velocity).tanh();
+        assert!((phi[i] - want).abs() < 1e-12, "{} vs {want}", phi[i]);
+    }
+    let bad = GoughStewart::new(GoughStewartParams {
+        viscous: [0.0, -1.0, 0.0, 0.0, 0.0, 0.0],
+        ..GoughStewartParams::default()
+    })
+    .unwrap_err();
+    assert_eq!(
+        bad.to_string(),
+        "joint[2].viscous = -1 must be finite and >= 0"
+    );
+}

@@ -66,16 +66,6 @@ impl Energies {
     }
 }
 
-fn sign0(x: f64) -> f64 {
-    if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
-    } else {
-        0.0
-    }
-}
-
 impl Quattro {
     /// Fills the workspace with the kinematics at `(pose, twist)` and the dynamic
     /// terms `A(X)`, `b(X, Ẋ)`, the gravity part of b and the friction torques.
@@ -134,7 +124,12 @@ impl Quattro {
         ws.bias = vel + grav;
         for i in 0..4 {
             let qd = ws.legs[i].qd;
-            ws.friction[i] = self.p.viscous[i] * qd + self.p.coulomb[i] * sign0(qd);
+            let mut f = self.p.viscous[i] * qd;
+            // tanh costs ~20 ns; skip it for the common frictionless joint.
+            if self.p.coulomb[i] != 0.0 {
+                f += self.p.coulomb[i] * (qd / self.p.friction_velocity).tanh();
+            }
+            ws.friction[i] = f;
         }
         Ok(())
     }

@@ -76,6 +76,10 @@ impl QuattroWorkspace {
     pub fn gravity(&self) -> &Vector4<f64> {
         &self.gravity
     }
+    /// Actuator friction torques `τ_f(q̇)` from the last dynamics call.
+    pub fn friction(&self) -> &Vector4<f64> {
+        &self.friction
+    }
 }
 
 const FK_MAX_ITERATIONS: usize = 60;

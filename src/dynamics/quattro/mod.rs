@@ -116,8 +116,12 @@ pub struct QuattroParams {
     pub armature: [f64; 4],
     /// `joint[i].viscous` (N·m·s/rad).
     pub viscous: [f64; 4],
-    /// `joint[i].coulomb` (N·m), applied as `coulomb·sign(q̇)` with sign(0) = 0.
+    /// `joint[i].coulomb` (N·m), applied as `coulomb·tanh(q̇ / friction_velocity)`:
+    /// regularised like the serial chain's `JointDrive::friction`, because a sign(q̇)
+    /// discontinuity makes adaptive solvers chatter (reject steps) wherever q̇ crosses 0.
     pub coulomb: [f64; 4],
+    /// Regularisation velocity v_eps of the Coulomb term (rad/s).
+    pub friction_velocity: f64,
     /// IK branch of each leg.
     pub branch: [ElbowBranch; 4],
     /// A leg is singular (seed eq. 38) when `|y_p·x_a|` is below this (dimensionless).
@@ -148,6 +152,7 @@ impl Default for QuattroParams {
             armature: [0.0; 4],
             viscous: [0.0; 4],
             coulomb: [0.0; 4],
+            friction_velocity: 1e-3,
             branch: [ElbowBranch::Out; 4],
             serial_singularity_tol: 1e-3,
             parallel_singularity_tol: 1e-3,
@@ -333,6 +338,12 @@ impl Quattro {
                 "must be >= 0",
             )?;
         }
+        check(
+            "friction_velocity",
+            p.friction_velocity,
+            p.friction_velocity > 0.0,
+            "must be > 0",
+        )?;
         for (name, v) in [
             ("serial_singularity_tol", p.serial_singularity_tol),
             ("parallel_singularity_tol", p.parallel_singularity_tol),

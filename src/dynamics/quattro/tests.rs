@@ -990,3 +990,45 @@ fn parallel_singularity_is_an_error_for_inverse_models_only() {
         .unwrap();
     assert!(a.v.iter().all(|x| x.is_finite()) && a.wz.is_finite());
 }
+
+#[test]
+fn coulomb_friction_is_tanh_regularised() {
+    // Oracle: inverse dynamics with friction minus without = c_v q̇ + c_c tanh(q̇ / v_eps),
+    // with q̇ from the frictionless model; continuous through q̇ = 0 (no sign jump).
+    let p = QuattroParams {
+        viscous: [0.05, 0.04, 0.06, 0.05],
+        coulomb: [0.2, 0.1, 0.15, 0.3],
+        friction_velocity: 2e-3,
+        ..QuattroParams::default()
+    };
+    let mf = Quattro::new(p.clone()).unwrap();
+    let m0 = model();
+    let mut ws = m0.workspace();
+    let mut rng = Rng(41);
+    let mut worst: f64 = 0.0;
+    for k in 0..60 {
+        let pose = random_pose(&mut rng, &m0);
+        // Small twists put q̇ inside the regularisation band, large ones outside it.
+        let scale = if k % 2 == 0 { 1e-3 } else { 1.0 };
+        let tw = random_twist(&mut rng, scale, scale);
+        let acc = random_twist(&mut rng, 5.0, 10.0);
+        let qd = m0.velocity_kinematics(&mut ws, &pose, &tw).unwrap();
+        let t0 = m0.inverse_dynamics(&mut ws, &pose, &tw, &acc).unwrap();
+        let t1 = mf.inverse_dynamics(&mut ws, &pose, &tw, &acc).unwrap();
+        for i in 0..4 {
+            let want = p.viscous[i] * qd[i] + p.coulomb[i] * (qd[i] / p.friction_velocity).tanh();
+            worst = worst.max((t1[i] - t0[i] - want).abs());
+        }
+    }
+    println!("Quattro friction vs tanh oracle: {worst:.2e} N·m");
+    assert!(worst < 1e-11);
+    let at_rest = mf
+        .inverse_dynamics(&mut ws, &mf.home_pose(), &Twist::ZERO, &Twist::ZERO)
+        .unwrap();
+    let rest0 = m0
+        .inverse_dynamics(&mut ws, &m0.home_pose(), &Twist::ZERO, &Twist::ZERO)
+        .unwrap();
+    for i in 0..4 {
+        assert!((at_rest[i] - rest0[i]).abs() < 1e-12);
+    }
+}
