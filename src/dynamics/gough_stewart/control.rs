@@ -65,3 +65,30 @@ impl GoughStewart {
         Ok((f, pose, twist))
     }
 }
+
+/// A desired platform motion from roll–pitch–yaw coordinates and their first two time
+/// derivatives (what a Cartesian trajectory generator gives): the orientation
+/// `R = Rz(ψ) Ry(θ) Rx(φ)`, the world-frame angular velocity
+/// `ω = φ̇ a + θ̇ b + ψ̇ e_z` with `a = Rz Ry e_x`, `b = Rz e_y`, and its derivative
+/// `ω̇ = φ̈ a + θ̈ b + ψ̈ e_z + φ̇ (ψ̇ e_z + θ̇ b) × a + θ̇ ψ̇ e_z × b`.
+/// Returns `(R as a quaternion, ω, ω̇)`.
+pub fn rpy_motion(
+    rpy: &Vector3<f64>,
+    rpy_d: &Vector3<f64>,
+    rpy_dd: &Vector3<f64>,
+) -> (nalgebra::UnitQuaternion<f64>, Vector3<f64>, Vector3<f64>) {
+    let (sy, cy) = rpy.z.sin_cos();
+    let (sp, cp) = rpy.y.sin_cos();
+    let a = Vector3::new(cy * cp, sy * cp, -sp);
+    let b = Vector3::new(-sy, cy, 0.0);
+    let c = Vector3::z();
+    let w = a * rpy_d.x + b * rpy_d.y + c * rpy_d.z;
+    let w_zy = c * rpy_d.z + b * rpy_d.y;
+    let w_dot = a * rpy_dd.x
+        + b * rpy_dd.y
+        + c * rpy_dd.z
+        + w_zy.cross(&a) * rpy_d.x
+        + c.cross(&b) * (rpy_d.y * rpy_d.z);
+    let q = nalgebra::UnitQuaternion::from_euler_angles(rpy.x, rpy.y, rpy.z);
+    (q, w, w_dot)
+}

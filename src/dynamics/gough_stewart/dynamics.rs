@@ -187,7 +187,33 @@ impl GoughStewart {
         f: &[f64; LEGS],
     ) -> Result<Twist, GsError> {
         check_finite_slice(f, "f")?;
-        self.mass_matrix_and_bias(ws, pose, twist)?;
+        self.inverse_kinematics(ws, pose, twist)?;
+        self.accelerations(ws, twist, f)
+    }
+
+    /// [`Self::forward_dynamics`] without the stroke and condition checks (see
+    /// [`Self::inverse_kinematics_unchecked`]); the mass matrix must still be positive
+    /// definite.
+    pub fn forward_dynamics_unchecked(
+        &self,
+        ws: &mut GsWorkspace,
+        pose: &Pose,
+        twist: &Twist,
+        f: &[f64; LEGS],
+    ) -> Result<Twist, GsError> {
+        check_finite_slice(f, "f")?;
+        self.inverse_kinematics_unchecked(ws, pose, twist)?;
+        self.accelerations(ws, twist, f)
+    }
+
+    /// `A⁻¹ (J_invᵀ (f − φ) − b)` from the kinematics in `ws`.
+    fn accelerations(
+        &self,
+        ws: &mut GsWorkspace,
+        twist: &Twist,
+        f: &[f64; LEGS],
+    ) -> Result<Twist, GsError> {
+        self.assemble(ws, twist);
         let phi = self.friction_forces(ws);
         let net: [f64; LEGS] = std::array::from_fn(|i| f[i] - phi[i]);
         let rhs = ws.j_inv.tr_mul(&Vector6::from(net)) - ws.bias;
@@ -253,8 +279,36 @@ impl GoughStewart {
         f: &[f64; LEGS],
         dx: &mut [f64; STATE_LEN],
     ) -> Result<(), GsError> {
+        self.derivatives_impl(ws, x, f, dx, true)
+    }
+
+    /// [`Self::derivatives`] without the stroke and condition checks: the integrator's
+    /// trial stages may leave the domain; check accepted states with
+    /// [`Self::check_domain`] after [`Self::inverse_kinematics_unchecked`].
+    pub fn derivatives_unchecked(
+        &self,
+        ws: &mut GsWorkspace,
+        x: &[f64; STATE_LEN],
+        f: &[f64; LEGS],
+        dx: &mut [f64; STATE_LEN],
+    ) -> Result<(), GsError> {
+        self.derivatives_impl(ws, x, f, dx, false)
+    }
+
+    fn derivatives_impl(
+        &self,
+        ws: &mut GsWorkspace,
+        x: &[f64; STATE_LEN],
+        f: &[f64; LEGS],
+        dx: &mut [f64; STATE_LEN],
+        checked: bool,
+    ) -> Result<(), GsError> {
         let (pose, twist) = unpack_state(x)?;
-        let acc = self.forward_dynamics(ws, &pose, &twist, f)?;
+        let acc = if checked {
+            self.forward_dynamics(ws, &pose, &twist, f)?
+        } else {
+            self.forward_dynamics_unchecked(ws, &pose, &twist, f)?
+        };
         pose_derivative(x, dx);
         for k in 0..3 {
             dx[7 + k] = acc.v[k];

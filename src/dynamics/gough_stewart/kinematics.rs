@@ -98,8 +98,22 @@ impl GoughStewart {
     /// `J_inv` with its Frobenius-norm condition number.
     ///
     /// Errors: non-finite input, leg outside `[q_min, q_max]`, Frobenius condition number
-    /// of `J_inv` above `condition_limit`.
+    /// of `J_inv` above `condition_limit` (see [`Self::check_domain`]).
     pub fn inverse_kinematics(
+        &self,
+        ws: &mut GsWorkspace,
+        pose: &Pose,
+        twist: &Twist,
+    ) -> Result<(), GsError> {
+        self.inverse_kinematics_unchecked(ws, pose, twist)?;
+        self.check_domain(ws)
+    }
+
+    /// [`Self::inverse_kinematics`] without the stroke and condition checks and without
+    /// the condition number (left NaN): for integrators that evaluate trial stages
+    /// slightly outside the domain and check it on accepted steps only. Still refuses
+    /// non-finite input and a degenerate quaternion.
+    pub fn inverse_kinematics_unchecked(
         &self,
         ws: &mut GsWorkspace,
         pose: &Pose,
@@ -109,7 +123,6 @@ impl GoughStewart {
         check_twist(twist, "twist.v", "twist.w")?;
         ws.rot = rotation_of(pose);
         self.leg_geometry(&ws.rot, &pose.position, &mut ws.legs);
-        self.check_stroke(&ws.legs)?;
         for leg in ws.legs.iter_mut() {
             // seed eq. (14): velocity of B_i = J_Bi τ = v + ω × R B_i
             let b_dot = twist.v + twist.w.cross(&leg.r);
@@ -117,6 +130,14 @@ impl GoughStewart {
             leg.ud = (b_dot - leg.u * leg.qd) / leg.q; // eq. (17)
         }
         Self::jacobian_rows(&ws.legs, &mut ws.j_inv);
+        ws.condition = f64::NAN;
+        Ok(())
+    }
+
+    /// The workspace checks of the kinematics in `ws`: every leg within its stroke, and the
+    /// Frobenius condition number of `J_inv` (computed here) at most `condition_limit`.
+    pub fn check_domain(&self, ws: &mut GsWorkspace) -> Result<(), GsError> {
+        self.check_stroke(&ws.legs)?;
         ws.condition = condition_number_frobenius(&ws.j_inv);
         if ws.condition.is_nan() || ws.condition > self.params.condition_limit {
             return Err(GsError::IllConditioned {

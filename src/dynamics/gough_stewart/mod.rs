@@ -34,7 +34,7 @@ mod leg_sensing;
 #[cfg(test)]
 mod tests;
 
-pub use control::{cartesian_pd_command, PdGains};
+pub use control::{cartesian_pd_command, rpy_motion, PdGains};
 pub use dynamics::Energies;
 pub use kinematics::{pack_state, pose_derivative, renormalise, unpack_state};
 

@@ -914,3 +914,41 @@ fn actuator_friction_is_regularised_coulomb_plus_viscous() {
         "joint[2].viscous = -1 must be finite and >= 0"
     );
 }
+
+#[test]
+fn rpy_motion_matches_finite_differences() {
+    // Oracle: ω from [ω]× = Ṙ Rᵀ by central differences of R(rpy(t)), ω̇ by differences
+    // of ω, along a smooth rpy(t).
+    let rpy = |t: f64| Vector3::new(0.3 * t.sin(), -0.2 + 0.4 * t * t, 0.7 * (2.0 * t).cos());
+    let rpy_d = |t: f64| Vector3::new(0.3 * t.cos(), 0.8 * t, -1.4 * (2.0 * t).sin());
+    let rpy_dd = |t: f64| Vector3::new(-0.3 * t.sin(), 0.8, -2.8 * (2.0 * t).cos());
+    let rot = |t: f64| {
+        let r = rpy(t);
+        Rotation3::from_euler_angles(r.x, r.y, r.z).into_inner()
+    };
+    let omega_fd = |t: f64| {
+        let h = 1e-5;
+        let rd = (rot(t + h) - rot(t - h)) / (2.0 * h);
+        let s = rd * rot(t).transpose();
+        Vector3::new(s[(2, 1)], s[(0, 2)], s[(1, 0)])
+    };
+    let mut worst: (f64, f64, f64) = (0.0, 0.0, 0.0);
+    for k in 0..20 {
+        let t = -1.0 + 0.1 * k as f64;
+        let (q, w, wd) = rpy_motion(&rpy(t), &rpy_d(t), &rpy_dd(t));
+        worst.0 = worst
+            .0
+            .max((q.to_rotation_matrix().into_inner() - rot(t)).amax());
+        worst.1 = worst.1.max((w - omega_fd(t)).amax());
+        let h = 1e-4;
+        let wd_fd = (rpy_motion(&rpy(t + h), &rpy_d(t + h), &rpy_dd(t + h)).1
+            - rpy_motion(&rpy(t - h), &rpy_d(t - h), &rpy_dd(t - h)).1)
+            / (2.0 * h);
+        worst.2 = worst.2.max((wd - wd_fd).amax());
+    }
+    println!(
+        "rpy_motion: R {:.1e}, ω {:.1e}, ω̇ {:.1e}",
+        worst.0, worst.1, worst.2
+    );
+    assert!(worst.0 < 1e-14 && worst.1 < 1e-8 && worst.2 < 1e-6);
+}

@@ -253,7 +253,9 @@ impl Quattro {
         Ok([ws.legs[0].qd, ws.legs[1].qd, ws.legs[2].qd, ws.legs[3].qd])
     }
 
-    pub(super) fn check_parallel(&self, ws: &QuattroWorkspace) -> Result<(), QuattroError> {
+    /// Refuses a workspace whose parallel (type 2) singularity measure is below
+    /// `parallel_singularity_tol`.
+    pub fn check_parallel(&self, ws: &QuattroWorkspace) -> Result<(), QuattroError> {
         let tol = self.p.parallel_singularity_tol;
         if ws.parallel_measure.abs() < tol {
             Err(QuattroError::ParallelSingularity {

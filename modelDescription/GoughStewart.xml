@@ -1,0 +1,668 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="GoughStewart" guid="{8c3645cc-fc48-5392-b28d-b99331ede42a}" description="Gough-Stewart 6-UPS platform (seed 002 §3.1), Cartesian state, leg-force driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:29:06Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="GoughStewart" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="SolverMethod">
+      <Enumeration>
+        <Item name="dopri45" value="1" description="adaptive explicit Dormand-Prince 5(4), relative tolerance from fmi2SetupExperiment or solver.rel_tol"/>
+        <Item name="rk4" value="2" description="fixed-step classical Runge-Kutta 4 with step solver.fixed_step"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="warnings: something was adjusted or may be inaccurate"/>
+    <Category name="logStatusDiscard" description="a step that could not be completed and why"/>
+    <Category name="logStatusError" description="errors: bad arguments, illegal call order, invalid parameters"/>
+    <Category name="logStatusFatal" description="fatal errors: the instance cannot be used any more"/>
+    <Category name="logCalls" description="every FMI function call with its arguments (verbose)"/>
+    <Category name="logAll" description="every message of every category"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" tolerance="1e-6" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="time" valueReference="0" description="simulation time" causality="independent" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method" valueReference="1" description="ODE solver used inside fmi2DoStep" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SolverMethod" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.rel_tol" valueReference="2" description="relative tolerance of the adaptive solver when fmi2SetupExperiment gives none" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-14" max="0.1" start="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.abs_tol" valueReference="3" description="absolute tolerance of the adaptive solver" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-16" max="1" start="1e-9"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.fixed_step" valueReference="4" description="largest step of the fixed-step solver" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-9" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.max_step" valueReference="5" description="largest internal step of the adaptive solver, 0 = none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.max_steps" valueReference="6" description="most internal steps in one fmi2DoStep; more is fmi2Discard" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" start="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.radius" valueReference="7" description="radius Rb of the circle of base joints A_i" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.radius" valueReference="8" description="radius Rp of the circle of platform joints B_i (platform frame)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.angle[1]" valueReference="9" description="polar angle a_1 of base joint A_1 = Rb (cos a, sin a, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.2617993877991494"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.angle[2]" valueReference="10" description="polar angle a_2 of base joint A_2 = Rb (cos a, sin a, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.2617993877991494"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.angle[3]" valueReference="11" description="polar angle a_3 of base joint A_3 = Rb (cos a, sin a, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.8325957145940461"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.angle[4]" valueReference="12" description="polar angle a_4 of base joint A_4 = Rb (cos a, sin a, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="2.356194490192345"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.angle[5]" valueReference="13" description="polar angle a_5 of base joint A_5 = Rb (cos a, sin a, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.9269908169872414"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.angle[6]" valueReference="14" description="polar angle a_6 of base joint A_6 = Rb (cos a, sin a, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="4.4505895925855405"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.angle[1]" valueReference="15" description="polar angle b_1 of platform joint B_1 = Rp (cos b, sin b, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.7853981633974483"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.angle[2]" valueReference="16" description="polar angle b_2 of platform joint B_2 = Rp (cos b, sin b, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.7853981633974483"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.angle[3]" valueReference="17" description="polar angle b_3 of platform joint B_3 = Rp (cos b, sin b, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.3089969389957472"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.angle[4]" valueReference="18" description="polar angle b_4 of platform joint B_4 = Rp (cos b, sin b, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="2.8797932657906435"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.angle[5]" valueReference="19" description="polar angle b_5 of platform joint B_5 = Rp (cos b, sin b, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.4033920413889427"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.angle[6]" valueReference="20" description="polar angle b_6 of platform joint B_6 = Rp (cos b, sin b, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="4.974188368183839"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.mass" valueReference="21" description="platform mass, centre of mass at the platform frame origin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.inertia[1]" valueReference="22" description="platform inertia Ixx about its centre of mass, platform axes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0.225"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.inertia[2]" valueReference="23" description="platform inertia Iyy about its centre of mass, platform axes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0.225"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.inertia[3]" valueReference="24" description="platform inertia Izz about its centre of mass, platform axes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0.45"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.inertia[4]" valueReference="25" description="platform inertia Ixy about its centre of mass, platform axes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.inertia[5]" valueReference="26" description="platform inertia Ixz about its centre of mass, platform axes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="platform.inertia[6]" valueReference="27" description="platform inertia Iyz about its centre of mass, platform axes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg.lower.mass" valueReference="28" description="mass m_b of the lower (cylinder) body of each leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg.lower.com" valueReference="29" description="l_b: centre of the lower body at A_i + l_b u_i (seed eq. 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg.lower.inertia" valueReference="30" description="transverse inertia of the lower body about its centre (no spin inertia, eq. 9)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg.upper.mass" valueReference="31" description="mass m_h of the upper (rod) body of each leg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg.upper.com" valueReference="32" description="l_h: centre of the upper body at B_i - l_h u_i (seed eq. 3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg.upper.inertia" valueReference="33" description="transverse inertia of the upper body about its centre (no spin inertia, eq. 9)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg.q_min" valueReference="34" description="shortest leg length (stroke); shorter is fmi2Discard" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.45"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg.q_max" valueReference="35" description="longest leg length (stroke); longer is fmi2Discard" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.95"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="36" description="gravitational acceleration, along -z of the world frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" start="9.80665"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[1].viscous" valueReference="37" description="viscous friction of prismatic actuator 1 (force -c qd along the leg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].viscous" valueReference="38" description="viscous friction of prismatic actuator 2 (force -c qd along the leg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].viscous" valueReference="39" description="viscous friction of prismatic actuator 3 (force -c qd along the leg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].viscous" valueReference="40" description="viscous friction of prismatic actuator 4 (force -c qd along the leg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].viscous" valueReference="41" description="viscous friction of prismatic actuator 5 (force -c qd along the leg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[6].viscous" valueReference="42" description="viscous friction of prismatic actuator 6 (force -c qd along the leg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[1].coulomb" valueReference="43" description="Coulomb friction of prismatic actuator 1, c tanh(qd / friction_velocity)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].coulomb" valueReference="44" description="Coulomb friction of prismatic actuator 2, c tanh(qd / friction_velocity)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].coulomb" valueReference="45" description="Coulomb friction of prismatic actuator 3, c tanh(qd / friction_velocity)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].coulomb" valueReference="46" description="Coulomb friction of prismatic actuator 4, c tanh(qd / friction_velocity)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].coulomb" valueReference="47" description="Coulomb friction of prismatic actuator 5, c tanh(qd / friction_velocity)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[6].coulomb" valueReference="48" description="Coulomb friction of prismatic actuator 6, c tanh(qd / friction_velocity)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction_velocity" valueReference="49" description="leg rate at which Coulomb friction reaches tanh(1) = 76 % of its value" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="1e-12" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="condition_limit" valueReference="50" description="largest Frobenius condition number of the inverse kinematic Jacobian; beyond it the pose counts as singular (fmi2Discard); 13.9 at home" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" start="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose0.p[1]" valueReference="51" description="initial platform position x (world)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose0.p[2]" valueReference="52" description="initial platform position y (world)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose0.p[3]" valueReference="53" description="initial platform position z (world)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose0.rpy[1]" valueReference="54" description="initial platform roll (about x), R = Rz(yaw) Ry(pitch) Rx(roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose0.rpy[2]" valueReference="55" description="initial platform pitch (about y), R = Rz(yaw) Ry(pitch) Rx(roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose0.rpy[3]" valueReference="56" description="initial platform yaw (about z), R = Rz(yaw) Ry(pitch) Rx(roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist0.v[1]" valueReference="57" description="initial platform velocity x (world)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist0.v[2]" valueReference="58" description="initial platform velocity y (world)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist0.v[3]" valueReference="59" description="initial platform velocity z (world)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist0.w[1]" valueReference="60" description="initial platform angular velocity x (world)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist0.w[2]" valueReference="61" description="initial platform angular velocity y (world)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist0.w[3]" valueReference="62" description="initial platform angular velocity z (world)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f[1]" valueReference="63" description="force of prismatic actuator 1 (positive extends the leg)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f[2]" valueReference="64" description="force of prismatic actuator 2 (positive extends the leg)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f[3]" valueReference="65" description="force of prismatic actuator 3 (positive extends the leg)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f[4]" valueReference="66" description="force of prismatic actuator 4 (positive extends the leg)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f[5]" valueReference="67" description="force of prismatic actuator 5 (positive extends the leg)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f[6]" valueReference="68" description="force of prismatic actuator 6 (positive extends the leg)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose.p[1]" valueReference="69" description="platform position (world) x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose.p[2]" valueReference="70" description="platform position (world) y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose.p[3]" valueReference="71" description="platform position (world) z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose.quat[1]" valueReference="72" description="platform orientation quaternion (platform to world, w &gt;= 0) w" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose.quat[2]" valueReference="73" description="platform orientation quaternion (platform to world, w &gt;= 0) x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose.quat[3]" valueReference="74" description="platform orientation quaternion (platform to world, w &gt;= 0) y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose.quat[4]" valueReference="75" description="platform orientation quaternion (platform to world, w &gt;= 0) z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose.rpy[1]" valueReference="76" description="platform orientation, R = Rz(yaw) Ry(pitch) Rx(roll): roll (about x)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose.rpy[2]" valueReference="77" description="platform orientation, R = Rz(yaw) Ry(pitch) Rx(roll): pitch (about y)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose.rpy[3]" valueReference="78" description="platform orientation, R = Rz(yaw) Ry(pitch) Rx(roll): yaw (about z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist.v[1]" valueReference="79" description="platform velocity (world) x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist.v[2]" valueReference="80" description="platform velocity (world) y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist.v[3]" valueReference="81" description="platform velocity (world) z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist.w[1]" valueReference="82" description="platform angular velocity (world) x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist.w[2]" valueReference="83" description="platform angular velocity (world) y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist.w[3]" valueReference="84" description="platform angular velocity (world) z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist_dot.v[1]" valueReference="85" description="platform acceleration (world) x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist_dot.v[2]" valueReference="86" description="platform acceleration (world) y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist_dot.v[3]" valueReference="87" description="platform acceleration (world) z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist_dot.w[1]" valueReference="88" description="platform angular acceleration (world) x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist_dot.w[2]" valueReference="89" description="platform angular acceleration (world) y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist_dot.w[3]" valueReference="90" description="platform angular acceleration (world) z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].q" valueReference="91" description="length q_1 of leg 1 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].q" valueReference="92" description="length q_2 of leg 2 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].q" valueReference="93" description="length q_3 of leg 3 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[4].q" valueReference="94" description="length q_4 of leg 4 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[5].q" valueReference="95" description="length q_5 of leg 5 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[6].q" valueReference="96" description="length q_6 of leg 6 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].qd" valueReference="97" description="rate of leg length 1 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].qd" valueReference="98" description="rate of leg length 2 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].qd" valueReference="99" description="rate of leg length 3 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[4].qd" valueReference="100" description="rate of leg length 4 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[5].qd" valueReference="101" description="rate of leg length 5 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[6].qd" valueReference="102" description="rate of leg length 6 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].u[1]" valueReference="103" description="unit direction u_1 of leg 1 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].u[2]" valueReference="104" description="unit direction u_1 of leg 1 (A_i to B_i, world), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].u[3]" valueReference="105" description="unit direction u_1 of leg 1 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].u[1]" valueReference="106" description="unit direction u_2 of leg 2 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].u[2]" valueReference="107" description="unit direction u_2 of leg 2 (A_i to B_i, world), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].u[3]" valueReference="108" description="unit direction u_2 of leg 2 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].u[1]" valueReference="109" description="unit direction u_3 of leg 3 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].u[2]" valueReference="110" description="unit direction u_3 of leg 3 (A_i to B_i, world), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].u[3]" valueReference="111" description="unit direction u_3 of leg 3 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[4].u[1]" valueReference="112" description="unit direction u_4 of leg 4 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[4].u[2]" valueReference="113" description="unit direction u_4 of leg 4 (A_i to B_i, world), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[4].u[3]" valueReference="114" description="unit direction u_4 of leg 4 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[5].u[1]" valueReference="115" description="unit direction u_5 of leg 5 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[5].u[2]" valueReference="116" description="unit direction u_5 of leg 5 (A_i to B_i, world), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[5].u[3]" valueReference="117" description="unit direction u_5 of leg 5 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[6].u[1]" valueReference="118" description="unit direction u_6 of leg 6 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[6].u[2]" valueReference="119" description="unit direction u_6 of leg 6 (A_i to B_i, world), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[6].u[3]" valueReference="120" description="unit direction u_6 of leg 6 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].ud[1]" valueReference="121" description="rate of the direction of leg 1 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].ud[2]" valueReference="122" description="rate of the direction of leg 1 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].ud[3]" valueReference="123" description="rate of the direction of leg 1 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].ud[1]" valueReference="124" description="rate of the direction of leg 2 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].ud[2]" valueReference="125" description="rate of the direction of leg 2 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].ud[3]" valueReference="126" description="rate of the direction of leg 2 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].ud[1]" valueReference="127" description="rate of the direction of leg 3 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].ud[2]" valueReference="128" description="rate of the direction of leg 3 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].ud[3]" valueReference="129" description="rate of the direction of leg 3 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[4].ud[1]" valueReference="130" description="rate of the direction of leg 4 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[4].ud[2]" valueReference="131" description="rate of the direction of leg 4 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[4].ud[3]" valueReference="132" description="rate of the direction of leg 4 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[5].ud[1]" valueReference="133" description="rate of the direction of leg 5 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[5].ud[2]" valueReference="134" description="rate of the direction of leg 5 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[5].ud[3]" valueReference="135" description="rate of the direction of leg 5 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[6].ud[1]" valueReference="136" description="rate of the direction of leg 6 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[6].ud[2]" valueReference="137" description="rate of the direction of leg 6 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[6].ud[3]" valueReference="138" description="rate of the direction of leg 6 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="jacobian.condition" valueReference="139" description="Frobenius condition number of the inverse kinematic Jacobian (checked against condition_limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.kinetic" valueReference="140" description="kinetic energy of platform and legs" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.potential" valueReference="141" description="gravitational potential energy, zero at z = 0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.dissipated" valueReference="142" description="energy dissipated by actuator friction since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.input" valueReference="143" description="work done by the leg forces since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="power.input" valueReference="144" description="power of the leg forces, sum f_i qd_i" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="90" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

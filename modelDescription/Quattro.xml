@@ -1,0 +1,646 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Quattro" guid="{6032a236-fb4a-5e2e-8c24-d273a4e9c282}" description="Quattro 4-RPa parallel robot (seed 002 §3.2), Cartesian state, torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:29:06Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Quattro" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="SolverMethod">
+      <Enumeration>
+        <Item name="dopri45" value="1" description="adaptive explicit Dormand-Prince 5(4), relative tolerance from fmi2SetupExperiment or solver.rel_tol"/>
+        <Item name="rk4" value="2" description="fixed-step classical Runge-Kutta 4 with step solver.fixed_step"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ElbowBranch">
+      <Enumeration>
+        <Item name="out" value="1" description="elbow outside, y_p . x_a &gt; 0 (the home configuration, arms at 30 deg)"/>
+        <Item name="in" value="2" description="elbow folded inwards, y_p . x_a &lt; 0"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="warnings: something was adjusted or may be inaccurate"/>
+    <Category name="logStatusDiscard" description="a step that could not be completed and why"/>
+    <Category name="logStatusError" description="errors: bad arguments, illegal call order, invalid parameters"/>
+    <Category name="logStatusFatal" description="fatal errors: the instance cannot be used any more"/>
+    <Category name="logCalls" description="every FMI function call with its arguments (verbose)"/>
+    <Category name="logAll" description="every message of every category"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" tolerance="1e-6" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="time" valueReference="0" description="simulation time" causality="independent" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method" valueReference="1" description="ODE solver used inside fmi2DoStep" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SolverMethod" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.rel_tol" valueReference="2" description="relative tolerance of the adaptive solver when fmi2SetupExperiment gives none" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-14" max="0.1" start="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.abs_tol" valueReference="3" description="absolute tolerance of the adaptive solver" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-16" max="1" start="1e-9"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.fixed_step" valueReference="4" description="largest step of the fixed-step solver" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-9" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.max_step" valueReference="5" description="largest internal step of the adaptive solver, 0 = none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.max_steps" valueReference="6" description="most internal steps in one fmi2DoStep; more is fmi2Discard" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" start="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.radius" valueReference="7" description="radius Rb of the circle of actuator pivots P_i" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.275"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.angle[1]" valueReference="8" description="polar angle psi_1 of pivot P_1 = Rb (cos psi, sin psi, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="5.497787143782138"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.angle[2]" valueReference="9" description="polar angle psi_2 of pivot P_2 = Rb (cos psi, sin psi, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.7853981633974483"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.angle[3]" valueReference="10" description="polar angle psi_3 of pivot P_3 = Rb (cos psi, sin psi, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="2.356194490192345"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.angle[4]" valueReference="11" description="polar angle psi_4 of pivot P_4 = Rb (cos psi, sin psi, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.9269908169872414"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm.length" valueReference="12" description="arm length l (pivot to elbow)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.375"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm.length" valueReference="13" description="forearm (parallelogram) length L" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.825"/>
+    </ScalarVariable>
+    <ScalarVariable name="nacelle.h" valueReference="14" description="distance h between the rotating nacelle joints along x_e" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="nacelle.w" valueReference="15" description="lateral offset w of the nacelle joints, c_i = (0, s_i w, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm.mass" valueReference="16" description="arm mass, centre at l/2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="1.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm.inertia" valueReference="17" description="arm inertia about its centre, about the actuator axis direction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0.015"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm.mass" valueReference="18" description="forearm mass (both bars), centre at L/2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm.inertia" valueReference="19" description="transverse inertia of the forearm about its centre" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0.023"/>
+    </ScalarVariable>
+    <ScalarVariable name="nacelle.mass" valueReference="20" description="translating nacelle mass at t_e" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="nacelle.inertia" valueReference="21" description="inertia of the rotating nacelle parts about z (lumped eqs. 29-30, 49)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0.002"/>
+    </ScalarVariable>
+    <ScalarVariable name="payload.mass" valueReference="22" description="payload, a point mass at t_e" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="23" description="gravitational acceleration, along -z of the world frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" start="9.80665"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[1].armature" valueReference="24" description="rotor inertia reflected of actuator 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].armature" valueReference="25" description="rotor inertia reflected of actuator 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].armature" valueReference="26" description="rotor inertia reflected of actuator 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].armature" valueReference="27" description="rotor inertia reflected of actuator 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[1].viscous" valueReference="28" description="viscous friction coefficient of actuator 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].viscous" valueReference="29" description="viscous friction coefficient of actuator 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].viscous" valueReference="30" description="viscous friction coefficient of actuator 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].viscous" valueReference="31" description="viscous friction coefficient of actuator 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[1].coulomb" valueReference="32" description="Coulomb friction torque, c tanh(qd / friction_velocity), of actuator 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].coulomb" valueReference="33" description="Coulomb friction torque, c tanh(qd / friction_velocity), of actuator 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].coulomb" valueReference="34" description="Coulomb friction torque, c tanh(qd / friction_velocity), of actuator 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].coulomb" valueReference="35" description="Coulomb friction torque, c tanh(qd / friction_velocity), of actuator 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction_velocity" valueReference="36" description="joint rate at which Coulomb friction reaches tanh(1) = 76 % of its value" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="1e-12" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].elbow" valueReference="37" description="inverse kinematic branch of leg 1" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ElbowBranch" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].elbow" valueReference="38" description="inverse kinematic branch of leg 2" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ElbowBranch" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].elbow" valueReference="39" description="inverse kinematic branch of leg 3" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ElbowBranch" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[4].elbow" valueReference="40" description="inverse kinematic branch of leg 4" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ElbowBranch" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="singularity.serial_tol" valueReference="41" description="a leg is singular (seed eq. 38, fmi2Discard) when |y_p . x_a| falls below this" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="singularity.parallel_tol" valueReference="42" description="the mechanism is singular (fmi2Discard) when |det| of the leg direction matrix falls below this" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose0.p[1]" valueReference="43" description="initial nacelle point t_e, x (world); the default is home (see home.z)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose0.p[2]" valueReference="44" description="initial nacelle point t_e, y (world); the default is home (see home.z)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose0.p[3]" valueReference="45" description="initial nacelle point t_e, z (world); the default is home (see home.z)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.8205342140136693"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose0.theta" valueReference="46" description="initial nacelle yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist0.v[1]" valueReference="47" description="initial nacelle velocity x (world)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist0.v[2]" valueReference="48" description="initial nacelle velocity y (world)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist0.v[3]" valueReference="49" description="initial nacelle velocity z (world)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist0.wz" valueReference="50" description="initial nacelle yaw rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="home.z" valueReference="51" description="home height z_h: the nacelle height at which every arm sits at q = 30 deg (theta = 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[1]" valueReference="52" description="torque of actuator 1 (positive turns the arm down)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[2]" valueReference="53" description="torque of actuator 2 (positive turns the arm down)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[3]" valueReference="54" description="torque of actuator 3 (positive turns the arm down)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[4]" valueReference="55" description="torque of actuator 4 (positive turns the arm down)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose.p[1]" valueReference="56" description="nacelle point t_e (world) x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose.p[2]" valueReference="57" description="nacelle point t_e (world) y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose.p[3]" valueReference="58" description="nacelle point t_e (world) z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose.theta" valueReference="59" description="nacelle yaw theta, x_e = (cos, sin, 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist.v[1]" valueReference="60" description="nacelle velocity (world) x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist.v[2]" valueReference="61" description="nacelle velocity (world) y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist.v[3]" valueReference="62" description="nacelle velocity (world) z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist.wz" valueReference="63" description="nacelle yaw rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist_dot.v[1]" valueReference="64" description="nacelle acceleration (world) x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist_dot.v[2]" valueReference="65" description="nacelle acceleration (world) y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist_dot.v[3]" valueReference="66" description="nacelle acceleration (world) z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="twist_dot.wz" valueReference="67" description="nacelle yaw acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[1]" valueReference="68" description="angle q_1 of actuated arm 1 (0 horizontal, positive down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[2]" valueReference="69" description="angle q_2 of actuated arm 2 (0 horizontal, positive down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[3]" valueReference="70" description="angle q_3 of actuated arm 3 (0 horizontal, positive down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[4]" valueReference="71" description="angle q_4 of actuated arm 4 (0 horizontal, positive down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[1]" valueReference="72" description="rate of arm 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[2]" valueReference="73" description="rate of arm 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[3]" valueReference="74" description="rate of arm 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[4]" valueReference="75" description="rate of arm 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[1].x[1]" valueReference="76" description="unit direction x_a1 of forearm 1 (elbow to nacelle, world), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[1].x[2]" valueReference="77" description="unit direction x_a1 of forearm 1 (elbow to nacelle, world), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[1].x[3]" valueReference="78" description="unit direction x_a1 of forearm 1 (elbow to nacelle, world), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[2].x[1]" valueReference="79" description="unit direction x_a2 of forearm 2 (elbow to nacelle, world), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[2].x[2]" valueReference="80" description="unit direction x_a2 of forearm 2 (elbow to nacelle, world), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[2].x[3]" valueReference="81" description="unit direction x_a2 of forearm 2 (elbow to nacelle, world), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[3].x[1]" valueReference="82" description="unit direction x_a3 of forearm 3 (elbow to nacelle, world), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[3].x[2]" valueReference="83" description="unit direction x_a3 of forearm 3 (elbow to nacelle, world), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[3].x[3]" valueReference="84" description="unit direction x_a3 of forearm 3 (elbow to nacelle, world), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[4].x[1]" valueReference="85" description="unit direction x_a4 of forearm 4 (elbow to nacelle, world), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[4].x[2]" valueReference="86" description="unit direction x_a4 of forearm 4 (elbow to nacelle, world), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[4].x[3]" valueReference="87" description="unit direction x_a4 of forearm 4 (elbow to nacelle, world), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[1].xd[1]" valueReference="88" description="rate of the direction of forearm 1 (seed eq. 39), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[1].xd[2]" valueReference="89" description="rate of the direction of forearm 1 (seed eq. 39), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[1].xd[3]" valueReference="90" description="rate of the direction of forearm 1 (seed eq. 39), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[2].xd[1]" valueReference="91" description="rate of the direction of forearm 2 (seed eq. 39), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[2].xd[2]" valueReference="92" description="rate of the direction of forearm 2 (seed eq. 39), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[2].xd[3]" valueReference="93" description="rate of the direction of forearm 2 (seed eq. 39), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[3].xd[1]" valueReference="94" description="rate of the direction of forearm 3 (seed eq. 39), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[3].xd[2]" valueReference="95" description="rate of the direction of forearm 3 (seed eq. 39), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[3].xd[3]" valueReference="96" description="rate of the direction of forearm 3 (seed eq. 39), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[4].xd[1]" valueReference="97" description="rate of the direction of forearm 4 (seed eq. 39), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[4].xd[2]" valueReference="98" description="rate of the direction of forearm 4 (seed eq. 39), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="forearm[4].xd[3]" valueReference="99" description="rate of the direction of forearm 4 (seed eq. 39), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[1].x[1]" valueReference="100" description="unit direction x_p1 of arm 1 (pivot to elbow, world), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[1].x[2]" valueReference="101" description="unit direction x_p1 of arm 1 (pivot to elbow, world), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[1].x[3]" valueReference="102" description="unit direction x_p1 of arm 1 (pivot to elbow, world), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[2].x[1]" valueReference="103" description="unit direction x_p2 of arm 2 (pivot to elbow, world), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[2].x[2]" valueReference="104" description="unit direction x_p2 of arm 2 (pivot to elbow, world), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[2].x[3]" valueReference="105" description="unit direction x_p2 of arm 2 (pivot to elbow, world), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[3].x[1]" valueReference="106" description="unit direction x_p3 of arm 3 (pivot to elbow, world), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[3].x[2]" valueReference="107" description="unit direction x_p3 of arm 3 (pivot to elbow, world), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[3].x[3]" valueReference="108" description="unit direction x_p3 of arm 3 (pivot to elbow, world), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[4].x[1]" valueReference="109" description="unit direction x_p4 of arm 4 (pivot to elbow, world), x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[4].x[2]" valueReference="110" description="unit direction x_p4 of arm 4 (pivot to elbow, world), y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[4].x[3]" valueReference="111" description="unit direction x_p4 of arm 4 (pivot to elbow, world), z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[1].xd[1]" valueReference="112" description="rate of the direction of arm 1, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[1].xd[2]" valueReference="113" description="rate of the direction of arm 1, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[1].xd[3]" valueReference="114" description="rate of the direction of arm 1, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[2].xd[1]" valueReference="115" description="rate of the direction of arm 2, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[2].xd[2]" valueReference="116" description="rate of the direction of arm 2, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[2].xd[3]" valueReference="117" description="rate of the direction of arm 2, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[3].xd[1]" valueReference="118" description="rate of the direction of arm 3, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[3].xd[2]" valueReference="119" description="rate of the direction of arm 3, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[3].xd[3]" valueReference="120" description="rate of the direction of arm 3, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[4].xd[1]" valueReference="121" description="rate of the direction of arm 4, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[4].xd[2]" valueReference="122" description="rate of the direction of arm 4, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm[4].xd[3]" valueReference="123" description="rate of the direction of arm 4, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[1].singularity" valueReference="124" description="y_p . x_a of leg 1 (seed eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[2].singularity" valueReference="125" description="y_p . x_a of leg 2 (seed eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[3].singularity" valueReference="126" description="y_p . x_a of leg 3 (seed eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg[4].singularity" valueReference="127" description="y_p . x_a of leg 4 (seed eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="parallel.singularity" valueReference="128" description="det of the leg direction matrix: 0 at a parallel singularity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.kinetic" valueReference="129" description="kinetic energy of arms, forearms and nacelle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.potential" valueReference="130" description="gravitational potential energy, zero at z = 0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.dissipated" valueReference="131" description="energy dissipated by joint friction since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.input" valueReference="132" description="work done by the actuator torques since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="power.input" valueReference="133" description="power of the actuator torques, sum tau_i qd_i" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies="53 54 55 56" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="53 54 55 56" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="53 54 55 56" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="53 54 55 56" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies="53 54 55 56" dependenciesKind="dependent dependent dependent dependent"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="52"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

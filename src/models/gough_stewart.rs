@@ -1,0 +1,941 @@
+//! `GoughStewart`: the 6-UPS platform of seed 002 §3.1 (MODELS.md §3), driven by leg forces.
+//!
+//! State `[t(3), quat(4: w,x,y,z), v(3), ω(3), E_dissipated, W_input]`: the platform pose
+//! and twist (the seed's Cartesian state, legs from closed-form inverse kinematics) plus two
+//! energy integrals that make `T + V + E_dissipated − W_input = const` observable.
+//! Every accepted solver step renormalises the quaternion and checks the workspace (leg
+//! stroke, condition of the inverse Jacobian); leaving it ends the step with fmi2Discard at
+//! the last good point.
+//!
+//! [`GsRobotParams`] is the one declaration of the robot's parameters, used by this FMU and
+//! by the controller FMUs (`super::parallel_control`).
+
+use super::parallel_control::CartesianRobot;
+use super::ports::{
+    declare, declare_array, inputs, outputs, LegPorts, Port, Quantity, Role, RPY, WXYZ, XYZ,
+};
+use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters};
+use crate::cosim::{Model, Sketch};
+use crate::dynamics::gough_stewart::{
+    home_pose, pack_state, renormalise, rpy_motion, unpack_state, GoughStewart, GoughStewartParams,
+    GsWorkspace, Pose, Twist, LEGS, STATE_LEN,
+};
+use nalgebra::Vector3;
+
+/// Handles of the robot parameters (MODELS.md §3 names).
+pub struct GsRobotParams {
+    base_radius: ParamRef,
+    platform_radius: ParamRef,
+    base_angle: [ParamRef; LEGS],
+    platform_angle: [ParamRef; LEGS],
+    platform_mass: ParamRef,
+    platform_inertia: [ParamRef; 6],
+    lower_mass: ParamRef,
+    lower_com: ParamRef,
+    lower_inertia: ParamRef,
+    upper_mass: ParamRef,
+    upper_com: ParamRef,
+    upper_inertia: ParamRef,
+    q_min: ParamRef,
+    q_max: ParamRef,
+    g: ParamRef,
+    viscous: [ParamRef; LEGS],
+    coulomb: [ParamRef; LEGS],
+    friction_velocity: ParamRef,
+    condition_limit: ParamRef,
+}
+
+const INERTIA: [&str; 6] = ["xx", "yy", "zz", "xy", "xz", "yz"];
+
+impl GsRobotParams {
+    /// Declares the robot parameters with the MODELS.md §3 defaults.
+    pub fn declare(b: &mut InterfaceBuilder) -> Self {
+        let d = GoughStewartParams::default();
+        let len = |b: &mut InterfaceBuilder, name: &str, what: &str, v: f64| {
+            b.real(name, what).unit("m").start(v).parameter()
+        };
+        let mass = |b: &mut InterfaceBuilder, name: &str, what: &str, v: f64| {
+            b.real(name, what).unit("kg").min(0.0).start(v).parameter()
+        };
+        let inertia = |b: &mut InterfaceBuilder, name: &str, what: &str, v: f64| {
+            b.real(name, what)
+                .unit("kg.m2")
+                .min(0.0)
+                .start(v)
+                .parameter()
+        };
+        let base_radius = len(
+            b,
+            "base.radius",
+            "radius Rb of the circle of base joints A_i",
+            d.base_radius,
+        );
+        let platform_radius = len(
+            b,
+            "platform.radius",
+            "radius Rp of the circle of platform joints B_i (platform frame)",
+            d.platform_radius,
+        );
+        let base_angle = std::array::from_fn(|i| {
+            b.real(
+                format!("base.angle[{}]", i + 1),
+                format!(
+                    "polar angle a_{} of base joint A_{} = Rb (cos a, sin a, 0)",
+                    i + 1,
+                    i + 1
+                ),
+            )
+            .angle()
+            .start(d.base_angles[i])
+            .parameter()
+        });
+        let platform_angle = std::array::from_fn(|i| {
+            b.real(
+                format!("platform.angle[{}]", i + 1),
+                format!(
+                    "polar angle b_{} of platform joint B_{} = Rp (cos b, sin b, 0)",
+                    i + 1,
+                    i + 1
+                ),
+            )
+            .angle()
+            .start(d.platform_angles[i])
+            .parameter()
+        });
+        let platform_mass = mass(
+            b,
+            "platform.mass",
+            "platform mass, centre of mass at the platform frame origin",
+            d.platform_mass,
+        );
+        let platform_inertia = std::array::from_fn(|k| {
+            let r = b
+                .real(
+                    format!("platform.inertia[{}]", k + 1),
+                    format!(
+                        "platform inertia I{} about its centre of mass, platform axes",
+                        INERTIA[k]
+                    ),
+                )
+                .unit("kg.m2")
+                .start(d.platform_inertia[k]);
+            if k < 3 { r.min(0.0) } else { r }.parameter()
+        });
+        let lower_mass = mass(
+            b,
+            "leg.lower.mass",
+            "mass m_b of the lower (cylinder) body of each leg",
+            d.lower_mass,
+        );
+        let lower_com = len(
+            b,
+            "leg.lower.com",
+            "l_b: centre of the lower body at A_i + l_b u_i (seed eq. 2)",
+            d.lower_com,
+        );
+        let lower_inertia = inertia(
+            b,
+            "leg.lower.inertia",
+            "transverse inertia of the lower body about its centre (no spin inertia, eq. 9)",
+            d.lower_inertia,
+        );
+        let upper_mass = mass(
+            b,
+            "leg.upper.mass",
+            "mass m_h of the upper (rod) body of each leg",
+            d.upper_mass,
+        );
+        let upper_com = len(
+            b,
+            "leg.upper.com",
+            "l_h: centre of the upper body at B_i - l_h u_i (seed eq. 3)",
+            d.upper_com,
+        );
+        let upper_inertia = inertia(
+            b,
+            "leg.upper.inertia",
+            "transverse inertia of the upper body about its centre (no spin inertia, eq. 9)",
+            d.upper_inertia,
+        );
+        let q_min = len(
+            b,
+            "leg.q_min",
+            "shortest leg length (stroke); shorter is fmi2Discard",
+            d.q_min,
+        );
+        let q_max = len(
+            b,
+            "leg.q_max",
+            "longest leg length (stroke); longer is fmi2Discard",
+            d.q_max,
+        );
+        let g = b
+            .real(
+                "g",
+                "gravitational acceleration, along -z of the world frame",
+            )
+            .unit("m/s2")
+            .min(0.0)
+            .start(d.g)
+            .parameter();
+        let viscous = std::array::from_fn(|i| {
+            b.real(
+                format!("joint[{}].viscous", i + 1),
+                format!(
+                    "viscous friction of prismatic actuator {} (force -c qd along the leg)",
+                    i + 1
+                ),
+            )
+            .unit("N.s/m")
+            .min(0.0)
+            .start(d.viscous[i])
+            .parameter()
+        });
+        let coulomb = std::array::from_fn(|i| {
+            b.real(
+                format!("joint[{}].coulomb", i + 1),
+                format!(
+                    "Coulomb friction of prismatic actuator {}, c tanh(qd / friction_velocity)",
+                    i + 1
+                ),
+            )
+            .unit("N")
+            .min(0.0)
+            .start(d.coulomb[i])
+            .parameter()
+        });
+        let friction_velocity = b
+            .real(
+                "friction_velocity",
+                "leg rate at which Coulomb friction reaches tanh(1) = 76 % of its value",
+            )
+            .unit("m/s")
+            .min(1e-12)
+            .start(d.friction_velocity)
+            .parameter();
+        let condition_limit = b
+            .real(
+                "condition_limit",
+                "largest Frobenius condition number of the inverse kinematic Jacobian; beyond it \
+                 the pose counts as singular (fmi2Discard); 13.9 at home",
+            )
+            .unit("1")
+            .min(1.0)
+            .start(d.condition_limit)
+            .parameter();
+        GsRobotParams {
+            base_radius,
+            platform_radius,
+            base_angle,
+            platform_angle,
+            platform_mass,
+            platform_inertia,
+            lower_mass,
+            lower_com,
+            lower_inertia,
+            upper_mass,
+            upper_com,
+            upper_inertia,
+            q_min,
+            q_max,
+            g,
+            viscous,
+            coulomb,
+            friction_velocity,
+            condition_limit,
+        }
+    }
+
+    /// The parameter values as the dynamics expects them.
+    pub fn values(&self, p: &Parameters) -> GoughStewartParams {
+        GoughStewartParams {
+            base_radius: p.real(self.base_radius),
+            platform_radius: p.real(self.platform_radius),
+            base_angles: p.reals(&self.base_angle),
+            platform_angles: p.reals(&self.platform_angle),
+            platform_mass: p.real(self.platform_mass),
+            platform_inertia: p.reals(&self.platform_inertia),
+            lower_mass: p.real(self.lower_mass),
+            lower_com: p.real(self.lower_com),
+            lower_inertia: p.real(self.lower_inertia),
+            upper_mass: p.real(self.upper_mass),
+            upper_com: p.real(self.upper_com),
+            upper_inertia: p.real(self.upper_inertia),
+            q_min: p.real(self.q_min),
+            q_max: p.real(self.q_max),
+            g: p.real(self.g),
+            viscous: p.reals(&self.viscous),
+            coulomb: p.reals(&self.coulomb),
+            friction_velocity: p.real(self.friction_velocity),
+            condition_limit: p.real(self.condition_limit),
+        }
+    }
+
+    /// Builds the model, refusing illegal values with name, value and rule.
+    pub fn build(&self, p: &Parameters) -> Result<GoughStewart, String> {
+        GoughStewart::new(self.values(p)).map_err(|e| e.to_string())
+    }
+}
+
+/// Handles of every variable of the `GoughStewart` FMU.
+pub struct GsLayout {
+    robot: GsRobotParams,
+    pose0_p: [ParamRef; 3],
+    pose0_rpy: [ParamRef; 3],
+    twist0_v: [ParamRef; 3],
+    twist0_w: [ParamRef; 3],
+    f: [InputRef; LEGS],
+    pose_p: [OutputRef; 3],
+    pose_quat: [OutputRef; 4],
+    pose_rpy: [OutputRef; 3],
+    twist_v: [OutputRef; 3],
+    twist_w: [OutputRef; 3],
+    accel_v: [OutputRef; 3],
+    accel_w: [OutputRef; 3],
+    leg_q: [OutputRef; LEGS],
+    leg_qd: [OutputRef; LEGS],
+    leg_u: [[OutputRef; 3]; LEGS],
+    leg_ud: [[OutputRef; 3]; LEGS],
+    condition: OutputRef,
+    kinetic: OutputRef,
+    potential: OutputRef,
+    dissipated: OutputRef,
+    input_work: OutputRef,
+    power: OutputRef,
+}
+
+/// Declares the leg sensor signals `leg[i].q`, `leg[i].qd`, `leg[i].u[1..3]`,
+/// `leg[i].ud[1..3]` (outputs of the robot, inputs of the sensor-based controller).
+pub fn declare_leg_signals(b: &mut InterfaceBuilder, role: Role) -> LegPorts<LEGS> {
+    let q = std::array::from_fn(|i| {
+        declare(
+            b,
+            format!("leg[{}].q", i + 1),
+            format!("length q_{} of leg {} (A_i to B_i)", i + 1, i + 1),
+            Quantity::Length,
+            role,
+        )
+    });
+    let qd = std::array::from_fn(|i| {
+        declare(
+            b,
+            format!("leg[{}].qd", i + 1),
+            format!("rate of leg length {} (seed eq. 16)", i + 1),
+            Quantity::Velocity,
+            role,
+        )
+    });
+    let u = std::array::from_fn(|i| {
+        declare_array(
+            b,
+            &format!("leg[{}].u", i + 1),
+            &format!(
+                "unit direction u_{} of leg {} (A_i to B_i, world),",
+                i + 1,
+                i + 1
+            ),
+            XYZ,
+            Quantity::Dimensionless,
+            role,
+        )
+    });
+    let ud = std::array::from_fn(|i| {
+        declare_array(
+            b,
+            &format!("leg[{}].ud", i + 1),
+            &format!("rate of the direction of leg {} (seed eq. 17),", i + 1),
+            XYZ,
+            Quantity::PerSecond,
+            role,
+        )
+    });
+    (q, qd, u, ud)
+}
+
+/// The `GoughStewart` FMU model.
+pub struct GoughStewartFmu {
+    model: GoughStewart,
+    ws: GsWorkspace,
+    l: &'static GsLayout,
+    pose0: Pose,
+    twist0: Twist,
+}
+
+fn split(x: &[f64]) -> [f64; STATE_LEN] {
+    std::array::from_fn(|k| x[k])
+}
+
+impl GoughStewartFmu {
+    fn forces(&self, u: &[f64]) -> [f64; LEGS] {
+        std::array::from_fn(|i| u[self.l.f[i].0])
+    }
+}
+
+impl Model for GoughStewartFmu {
+    type Config = ();
+    type Layout = GsLayout;
+
+    fn declare(_: &(), b: &mut InterfaceBuilder) -> GsLayout {
+        let robot = GsRobotParams::declare(b);
+        let home = home_pose();
+        let pose0_p = std::array::from_fn(|i| {
+            b.real(
+                format!("pose0.p[{}]", i + 1),
+                format!("initial platform position {} (world)", XYZ[i]),
+            )
+            .unit("m")
+            .start(home.position[i])
+            .parameter()
+        });
+        let pose0_rpy = std::array::from_fn(|i| {
+            b.real(
+                format!("pose0.rpy[{}]", i + 1),
+                format!(
+                    "initial platform {}, R = Rz(yaw) Ry(pitch) Rx(roll)",
+                    RPY[i]
+                ),
+            )
+            .angle()
+            .start(0.0)
+            .parameter()
+        });
+        let twist0_v = std::array::from_fn(|i| {
+            b.real(
+                format!("twist0.v[{}]", i + 1),
+                format!("initial platform velocity {} (world)", XYZ[i]),
+            )
+            .unit("m/s")
+            .start(0.0)
+            .parameter()
+        });
+        let twist0_w = std::array::from_fn(|i| {
+            b.real(
+                format!("twist0.w[{}]", i + 1),
+                format!("initial platform angular velocity {} (world)", XYZ[i]),
+            )
+            .unit("rad/s")
+            .display("deg/s")
+            .start(0.0)
+            .parameter()
+        });
+        let f: [InputRef; LEGS] = std::array::from_fn(|i| {
+            b.real(
+                format!("f[{}]", i + 1),
+                format!(
+                    "force of prismatic actuator {} (positive extends the leg)",
+                    i + 1
+                ),
+            )
+            .unit("N")
+            .input()
+        });
+        let o = Role::Output;
+        let pose_p = outputs(declare_array(
+            b,
+            "pose.p",
+            "platform position (world)",
+            XYZ,
+            Quantity::Length,
+            o,
+        ));
+        let pose_quat = outputs(declare_array(
+            b,
+            "pose.quat",
+            "platform orientation quaternion (platform to world, w >= 0)",
+            WXYZ,
+            Quantity::Dimensionless,
+            o,
+        ));
+        let pose_rpy = outputs(declare_array(
+            b,
+            "pose.rpy",
+            "platform orientation, R = Rz(yaw) Ry(pitch) Rx(roll):",
+            RPY,
+            Quantity::Angle,
+            o,
+        ));
+        let twist_v = outputs(declare_array(
+            b,
+            "twist.v",
+            "platform velocity (world)",
+            XYZ,
+            Quantity::Velocity,
+            o,
+        ));
+        let twist_w = outputs(declare_array(
+            b,
+            "twist.w",
+            "platform angular velocity (world)",
+            XYZ,
+            Quantity::AngularVelocity,
+            o,
+        ));
+        let fed = Role::OutputFedBy(&f);
+        let accel_v = outputs(declare_array(
+            b,
+            "twist_dot.v",
+            "platform acceleration (world)",
+            XYZ,
+            Quantity::Acceleration,
+            fed,
+        ));
+        let accel_w = outputs(declare_array(
+            b,
+            "twist_dot.w",
+            "platform angular acceleration (world)",
+            XYZ,
+            Quantity::AngularAcceleration,
+            fed,
+        ));
+        let (q, qd, u, ud) = declare_leg_signals(b, o);
+        let condition = b
+            .real(
+                "jacobian.condition",
+                "Frobenius condition number of the inverse kinematic Jacobian (checked against condition_limit)",
+            )
+            .unit("1")
+            .output();
+        let kinetic = b
+            .real("energy.kinetic", "kinetic energy of platform and legs")
+            .unit("J")
+            .output();
+        let potential = b
+            .real(
+                "energy.potential",
+                "gravitational potential energy, zero at z = 0",
+            )
+            .unit("J")
+            .output();
+        let dissipated = b
+            .real(
+                "energy.dissipated",
+                "energy dissipated by actuator friction since the start",
+            )
+            .unit("J")
+            .output();
+        let input_work = b
+            .real(
+                "energy.input",
+                "work done by the leg forces since the start",
+            )
+            .unit("J")
+            .output();
+        let power = b
+            .real("power.input", "power of the leg forces, sum f_i qd_i")
+            .unit("W")
+            .output_fed_by(&f);
+        GsLayout {
+            robot,
+            pose0_p,
+            pose0_rpy,
+            twist0_v,
+            twist0_w,
+            f,
+            pose_p,
+            pose_quat,
+            pose_rpy,
+            twist_v,
+            twist_w,
+            accel_v,
+            accel_w,
+            leg_q: outputs(q),
+            leg_qd: outputs(qd),
+            leg_u: u.map(outputs),
+            leg_ud: ud.map(outputs),
+            condition,
+            kinetic,
+            potential,
+            dissipated,
+            input_work,
+            power,
+        }
+    }
+
+    fn build(_: &'static (), l: &'static GsLayout, p: &Parameters) -> Result<Self, String> {
+        let model = l.robot.build(p)?;
+        let v3 = |r: &[ParamRef; 3]| Vector3::from(p.reals(r));
+        Ok(GoughStewartFmu {
+            model,
+            ws: GsWorkspace::new(),
+            l,
+            pose0: Pose::from_rpy(v3(&l.pose0_p), v3(&l.pose0_rpy)),
+            twist0: Twist::new(v3(&l.twist0_v), v3(&l.twist0_w)),
+        })
+    }
+
+    fn state_len(&self) -> usize {
+        STATE_LEN + 2
+    }
+
+    fn initial_state(&mut self, x: &mut [f64]) -> Result<(), String> {
+        self.model
+            .inverse_kinematics(&mut self.ws, &self.pose0, &self.twist0)
+            .map_err(|e| {
+                format!("initial pose (pose0.p, pose0.rpy) is outside the workspace: {e}")
+            })?;
+        x[..STATE_LEN].copy_from_slice(&pack_state(&self.pose0, &self.twist0));
+        x[STATE_LEN] = 0.0;
+        x[STATE_LEN + 1] = 0.0;
+        Ok(())
+    }
+
+    #[inline]
+    fn derivatives(&mut self, _t: f64, x: &[f64], u: &[f64], dx: &mut [f64]) -> Result<(), String> {
+        let xs = split(x);
+        let f = self.forces(u);
+        let mut d = [0.0; STATE_LEN];
+        // Trial stages may step outside the stroke; accepted states are checked below.
+        self.model
+            .derivatives_unchecked(&mut self.ws, &xs, &f, &mut d)
+            .map_err(|e| e.to_string())?;
+        dx[..STATE_LEN].copy_from_slice(&d);
+        dx[STATE_LEN] = self.model.friction_power(&self.ws);
+        dx[STATE_LEN + 1] = GoughStewart::actuator_power(&self.ws, &f);
+        Ok(())
+    }
+
+    fn accept_state(&mut self, x: &mut [f64]) -> Result<bool, String> {
+        let mut xs = split(x);
+        renormalise(&mut xs).map_err(|e| e.to_string())?;
+        let changed = xs[3..7] != x[3..7];
+        x[3..7].copy_from_slice(&xs[3..7]);
+        let (pose, twist) = unpack_state(&xs).map_err(|e| e.to_string())?;
+        self.model
+            .inverse_kinematics(&mut self.ws, &pose, &twist)
+            .map_err(|e| format!("the platform left its workspace: {e}"))?;
+        Ok(changed)
+    }
+
+    fn outputs(&mut self, _t: f64, x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
+        let l = self.l;
+        let xs = split(x);
+        let f = self.forces(u);
+        let (pose, twist) = unpack_state(&xs).map_err(|e| e.to_string())?;
+        let acc = self
+            .model
+            .forward_dynamics_unchecked(&mut self.ws, &pose, &twist, &f)
+            .map_err(|e| e.to_string())?;
+        // Condition number of the same kinematics (the stroke is reported, not refused, here).
+        let _ = self.model.check_domain(&mut self.ws);
+        let ws = &self.ws;
+        let mut quat = *pose.orientation.quaternion();
+        if quat.w < 0.0 {
+            quat = -quat;
+        }
+        let rpy = pose.rpy();
+        for k in 0..3 {
+            y[l.pose_p[k].0] = pose.position[k];
+            y[l.pose_rpy[k].0] = rpy[k];
+            y[l.twist_v[k].0] = twist.v[k];
+            y[l.twist_w[k].0] = twist.w[k];
+            y[l.accel_v[k].0] = acc.v[k];
+            y[l.accel_w[k].0] = acc.w[k];
+        }
+        for (k, v) in [quat.w, quat.i, quat.j, quat.k].into_iter().enumerate() {
+            y[l.pose_quat[k].0] = v;
+        }
+        for (i, leg) in ws.legs().iter().enumerate() {
+            y[l.leg_q[i].0] = leg.q;
+            y[l.leg_qd[i].0] = leg.qd;
+            for k in 0..3 {
+                y[l.leg_u[i][k].0] = leg.u[k];
+                y[l.leg_ud[i][k].0] = leg.ud[k];
+            }
+        }
+        y[l.condition.0] = ws.condition_number();
+        y[l.power.0] = GoughStewart::actuator_power(ws, &f);
+        let e = self.model.energies(&mut self.ws, &pose, &twist);
+        // energies() refuses poses outside the stroke; outputs of such a state (only ever the
+        // trial of a discarded step) still report the kinematics.
+        let e = match e {
+            Ok(e) => e,
+            Err(_) => {
+                self.model
+                    .inverse_kinematics_unchecked(&mut self.ws, &pose, &twist)
+                    .map_err(|e| e.to_string())?;
+                Default::default()
+            }
+        };
+        y[l.kinetic.0] = e.kinetic();
+        y[l.potential.0] = e.potential();
+        y[l.dissipated.0] = x[STATE_LEN];
+        y[l.input_work.0] = x[STATE_LEN + 1];
+        Ok(())
+    }
+
+    fn sketch(&mut self, x: &[f64]) -> Sketch {
+        let xs = split(x);
+        let Ok((pose, _)) = unpack_state(&xs) else {
+            return Sketch::default();
+        };
+        let rot = pose.orientation.to_rotation_matrix();
+        let a = self.model.base_points();
+        let bp: Vec<[f64; 3]> = self
+            .model
+            .platform_points()
+            .iter()
+            .map(|b| (rot * b + pose.position).into())
+            .collect();
+        let mut polylines = Vec::new();
+        // Base and platform hexagons, then the six legs.
+        let mut base: Vec<[f64; 3]> = a.iter().map(|p| (*p).into()).collect();
+        base.push(base[0]);
+        let mut plat = bp.clone();
+        plat.push(plat[0]);
+        polylines.push(base);
+        polylines.push(plat);
+        for i in 0..LEGS {
+            polylines.push(vec![a[i].into(), bp[i]]);
+        }
+        Sketch {
+            polylines,
+            dots: vec![pose.position.into()],
+        }
+    }
+}
+
+// ------------------------------------------------------------------ controllers
+
+/// The Gough–Stewart platform as the generic controllers see it (`super::parallel_control`).
+pub struct GsController {
+    model: GoughStewart,
+    ws: GsWorkspace,
+}
+
+fn pose_from(s: &[f64]) -> Result<Pose, String> {
+    let q = nalgebra::Quaternion::new(s[3], s[4], s[5], s[6]);
+    let n = q.norm();
+    if !(n.is_finite() && n > 0.5) {
+        return Err(format!(
+            "pose.quat has norm {n}: it must be a unit quaternion (w, x, y, z)"
+        ));
+    }
+    Ok(Pose::new(
+        Vector3::new(s[0], s[1], s[2]),
+        nalgebra::UnitQuaternion::new_normalize(q),
+    ))
+}
+
+fn write_pose(pose: &Pose, out: &mut [f64]) {
+    let mut q = *pose.orientation.quaternion();
+    if q.w < 0.0 {
+        q = -q;
+    }
+    out[..3].copy_from_slice(pose.position.as_slice());
+    out[3..7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
+}
+
+fn twist_from(s: &[f64]) -> Twist {
+    Twist::new(
+        Vector3::new(s[0], s[1], s[2]),
+        Vector3::new(s[3], s[4], s[5]),
+    )
+}
+
+fn write_twist(t: &Twist, out: &mut [f64]) {
+    out[..3].copy_from_slice(t.v.as_slice());
+    out[3..6].copy_from_slice(t.w.as_slice());
+}
+
+impl CartesianRobot for GsController {
+    const DOF: usize = 6;
+    const POSE_LEN: usize = 7;
+    const NAME: &'static str = "Gough-Stewart platform";
+    type Handles = GsRobotParams;
+
+    fn declare_params(b: &mut InterfaceBuilder) -> GsRobotParams {
+        GsRobotParams::declare(b)
+    }
+
+    fn build(h: &GsRobotParams, p: &Parameters) -> Result<Self, String> {
+        Ok(GsController {
+            model: h.build(p)?,
+            ws: GsWorkspace::new(),
+        })
+    }
+
+    fn declare_pose(b: &mut InterfaceBuilder, prefix: &str, role: Role) -> Vec<Port> {
+        let mut v = declare_array(
+            b,
+            &format!("{prefix}.p"),
+            "platform position (world)",
+            XYZ,
+            Quantity::Length,
+            role,
+        )
+        .to_vec();
+        v.extend(declare_array(
+            b,
+            &format!("{prefix}.quat"),
+            "platform orientation quaternion (platform to world)",
+            WXYZ,
+            Quantity::Dimensionless,
+            role,
+        ));
+        v
+    }
+
+    fn declare_twist(b: &mut InterfaceBuilder, prefix: &str, rate: bool, role: Role) -> Vec<Port> {
+        let (lin, ang, what) = if rate {
+            (
+                Quantity::Acceleration,
+                Quantity::AngularAcceleration,
+                "rate of the platform",
+            )
+        } else {
+            (Quantity::Velocity, Quantity::AngularVelocity, "platform")
+        };
+        let mut v = declare_array(
+            b,
+            &format!("{prefix}.v"),
+            &format!("{what} velocity (world)"),
+            XYZ,
+            lin,
+            role,
+        )
+        .to_vec();
+        v.extend(declare_array(
+            b,
+            &format!("{prefix}.w"),
+            &format!("{what} angular velocity (world)"),
+            XYZ,
+            ang,
+            role,
+        ));
+        v
+    }
+
+    fn declare_reference(b: &mut InterfaceBuilder) -> [Vec<InputRef>; 3] {
+        let i = Role::Input;
+        let mut out: [Vec<InputRef>; 3] = Default::default();
+        let names = [
+            ("p", "rpy", ""),
+            ("pd", "rpyd", "rate of the "),
+            ("pdd", "rpydd", "second rate of the "),
+        ];
+        let mut q = (Quantity::Length, Quantity::Angle);
+        for (k, (p, r, what)) in names.iter().enumerate() {
+            out[k] = inputs(declare_array(
+                b,
+                &format!("ref.{p}"),
+                &format!("{what}desired platform position"),
+                XYZ,
+                q.0,
+                i,
+            ))
+            .to_vec();
+            out[k].extend(inputs(declare_array(
+                b,
+                &format!("ref.{r}"),
+                &format!("{what}desired platform orientation, R = Rz(yaw) Ry(pitch) Rx(roll):"),
+                RPY,
+                q.1,
+                i,
+            )));
+            q = (q.0.rate(), q.1.rate());
+        }
+        out
+    }
+
+    fn declare_leg_inputs(b: &mut InterfaceBuilder) -> Vec<InputRef> {
+        let (q, qd, u, ud) = declare_leg_signals(b, Role::Input);
+        q.iter()
+            .chain(&qd)
+            .chain(u.iter().flatten())
+            .chain(ud.iter().flatten())
+            .map(|p| p.input())
+            .collect()
+    }
+
+    fn declare_actuators(b: &mut InterfaceBuilder, inputs: &[InputRef]) -> Vec<OutputRef> {
+        (1..=LEGS)
+            .map(|i| {
+                b.real(
+                    format!("f[{i}]"),
+                    format!("force command for prismatic actuator {i} (positive extends)"),
+                )
+                .unit("N")
+                .output_fed_by(inputs)
+            })
+            .collect()
+    }
+
+    fn inverse_dynamics(
+        &mut self,
+        pose: &[f64],
+        twist: &[f64],
+        acc: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        let f = self
+            .model
+            .inverse_dynamics(
+                &mut self.ws,
+                &pose_from(pose)?,
+                &twist_from(twist),
+                &twist_from(acc),
+            )
+            .map_err(|e| e.to_string())?;
+        out.copy_from_slice(&f);
+        Ok(())
+    }
+
+    fn estimate(
+        &mut self,
+        legs: &[f64],
+        pose: &mut [f64],
+        twist: &mut [f64],
+    ) -> Result<(), String> {
+        let q: [f64; LEGS] = std::array::from_fn(|i| legs[i]);
+        let qd: [f64; LEGS] = std::array::from_fn(|i| legs[LEGS + i]);
+        let vec = |base: usize, i: usize| {
+            Vector3::new(
+                legs[base + 3 * i],
+                legs[base + 3 * i + 1],
+                legs[base + 3 * i + 2],
+            )
+        };
+        let u: [Vector3<f64>; LEGS] = std::array::from_fn(|i| vec(2 * LEGS, i));
+        let ud: [Vector3<f64>; LEGS] = std::array::from_fn(|i| vec(5 * LEGS, i));
+        // seed eq. (56): pose from the leg pairs, then its time derivative for the twist.
+        let p = self
+            .model
+            .estimate_pose_from_legs(&u, &q)
+            .map_err(|e| e.to_string())?;
+        let t = self
+            .model
+            .estimate_twist(&p, &u, &q, &ud, &qd)
+            .map_err(|e| e.to_string())?;
+        write_pose(&p, pose);
+        write_twist(&t, twist);
+        Ok(())
+    }
+
+    fn reference(
+        r: &[f64],
+        rd: &[f64],
+        rdd: &[f64],
+        pose: &mut [f64],
+        twist: &mut [f64],
+        acc: &mut [f64],
+    ) {
+        let v = |s: &[f64], k: usize| Vector3::new(s[k], s[k + 1], s[k + 2]);
+        let (q, w, wd) = rpy_motion(&v(r, 3), &v(rd, 3), &v(rdd, 3));
+        write_pose(&Pose::new(v(r, 0), q), pose);
+        write_twist(&Twist::new(v(rd, 0), w), twist);
+        write_twist(&Twist::new(v(rdd, 0), wd), acc);
+    }
+
+    fn pose_error(desired: &[f64], actual: &[f64], e: &mut [f64]) {
+        // Both come from write_pose/pose_from, so they are unit quaternions (or the
+        // measurement was refused before).
+        let (Ok(d), Ok(a)) = (pose_from(desired), pose_from(actual)) else {
+            e.fill(f64::NAN);
+            return;
+        };
+        let et = d.position - a.position;
+        let er = (d.orientation * a.orientation.inverse()).scaled_axis();
+        e[..3].copy_from_slice(et.as_slice());
+        e[3..6].copy_from_slice(er.as_slice());
+    }
+}

@@ -1,0 +1,134 @@
+//! Declaration helpers for the vector-valued variables the parallel-robot FMUs share
+//! (positions, quaternions, twists): one place that spells their names, units and
+//! descriptions, so that a robot's outputs and a controller's inputs match by name.
+
+use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, RealDecl};
+
+pub const XYZ: [&str; 3] = ["x", "y", "z"];
+pub const WXYZ: [&str; 4] = ["w", "x", "y", "z"];
+pub const RPY: [&str; 3] = ["roll (about x)", "pitch (about y)", "yaw (about z)"];
+
+/// Physical kind of a real variable: sets its unit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantity {
+    Length,
+    Velocity,
+    Acceleration,
+    Angle,
+    AngularVelocity,
+    AngularAcceleration,
+    Dimensionless,
+    PerSecond,
+    Force,
+    Torque,
+}
+
+impl Quantity {
+    pub fn apply<'a>(self, d: RealDecl<'a>) -> RealDecl<'a> {
+        match self {
+            Quantity::Length => d.unit("m"),
+            Quantity::Velocity => d.unit("m/s"),
+            Quantity::Acceleration => d.unit("m/s2"),
+            Quantity::Angle => d.angle(),
+            Quantity::AngularVelocity => d.unit("rad/s").display("deg/s"),
+            Quantity::AngularAcceleration => d.unit("rad/s2").display("deg/s2"),
+            Quantity::Dimensionless => d.unit("1"),
+            Quantity::PerSecond => d.unit("1/s"),
+            Quantity::Force => d.unit("N"),
+            Quantity::Torque => d.unit("N.m"),
+        }
+    }
+
+    /// The kind of the time derivative.
+    pub fn rate(self) -> Quantity {
+        match self {
+            Quantity::Length => Quantity::Velocity,
+            Quantity::Velocity => Quantity::Acceleration,
+            Quantity::Angle => Quantity::AngularVelocity,
+            Quantity::AngularVelocity => Quantity::AngularAcceleration,
+            Quantity::Dimensionless => Quantity::PerSecond,
+            other => other,
+        }
+    }
+}
+
+/// How a declared variable is finished.
+#[derive(Clone, Copy)]
+pub enum Role<'a> {
+    Input,
+    Output,
+    /// An output that depends directly on these inputs.
+    OutputFedBy(&'a [InputRef]),
+}
+
+/// A variable handle of either kind, as returned by [`declare`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Port {
+    In(InputRef),
+    Out(OutputRef),
+}
+
+impl Port {
+    pub fn input(self) -> InputRef {
+        match self {
+            Port::In(r) => r,
+            Port::Out(_) => panic!("port declared as an output"),
+        }
+    }
+    pub fn output(self) -> OutputRef {
+        match self {
+            Port::Out(r) => r,
+            Port::In(_) => panic!("port declared as an input"),
+        }
+    }
+}
+
+/// Declares one real variable `name` of kind `q` with description `what`.
+pub fn declare(
+    b: &mut InterfaceBuilder,
+    name: String,
+    what: String,
+    q: Quantity,
+    role: Role,
+) -> Port {
+    let d = q.apply(b.real(name, what));
+    match role {
+        Role::Input => Port::In(d.input()),
+        Role::Output => Port::Out(d.output()),
+        Role::OutputFedBy(inputs) => Port::Out(d.output_fed_by(inputs)),
+    }
+}
+
+/// `name[1..N]` with component labels `labels` (e.g. [`XYZ`]): description
+/// `"{what} {label}"`.
+pub fn declare_array<const N: usize>(
+    b: &mut InterfaceBuilder,
+    name: &str,
+    what: &str,
+    labels: [&str; N],
+    q: Quantity,
+    role: Role,
+) -> [Port; N] {
+    std::array::from_fn(|i| {
+        declare(
+            b,
+            format!("{name}[{}]", i + 1),
+            format!("{what} {}", labels[i]),
+            q,
+            role,
+        )
+    })
+}
+
+pub fn inputs<const N: usize>(p: [Port; N]) -> [InputRef; N] {
+    p.map(Port::input)
+}
+
+pub fn outputs<const N: usize>(p: [Port; N]) -> [OutputRef; N] {
+    p.map(Port::output)
+}
+
+/// Per-leg scalar and vector signals `(a[i], ȧ[i], x[i][1..3], ẋ[i][1..3])` of a parallel
+/// robot's legs (Gough–Stewart: lengths and directions; Quattro: arm angles and forearm
+/// directions).
+pub type LegPorts<const N: usize> = ([Port; N], [Port; N], [[Port; 3]; N], [[Port; 3]; N]);

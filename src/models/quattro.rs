@@ -1,0 +1,991 @@
+//! `Quattro`: the 4-RPa parallel robot of seed 002 §3.2 (MODELS.md §4), driven by actuator
+//! torques.
+//!
+//! State `[t_e(3), θ, v(3), ω_z, E_dissipated, W_input]`: the nacelle pose and twist (legs
+//! from the closed-form inverse kinematics with the chosen elbow branches) plus two energy
+//! integrals. Every accepted step checks the serial (seed eq. 38) and parallel
+//! singularities; reaching one ends the step with fmi2Discard at the last good point.
+//!
+//! [`QuattroRobotParams`] is the one declaration of the robot's parameters, used by this
+//! FMU and by the controller FMUs (`super::parallel_control`).
+
+use super::parallel_control::CartesianRobot;
+use super::ports::{declare, declare_array, inputs, outputs, LegPorts, Port, Quantity, Role, XYZ};
+use crate::cosim::interface::{
+    CalcRef, InputRef, IntParamRef, InterfaceBuilder, OutputRef, ParamRef, Parameters,
+};
+use crate::cosim::{Model, Sketch};
+use crate::dynamics::quattro::{
+    pose_twist_to_state, state_to_pose_twist, ElbowBranch, LegMeasurements, Pose, Quattro,
+    QuattroParams, QuattroWorkspace, Twist,
+};
+use nalgebra::Vector3;
+
+const LEGS: usize = 4;
+const STATE: usize = 8;
+
+const ELBOW: &[(&str, &str)] = &[
+    (
+        "out",
+        "elbow outside, y_p . x_a > 0 (the home configuration, arms at 30 deg)",
+    ),
+    ("in", "elbow folded inwards, y_p . x_a < 0"),
+];
+
+/// Handles of the robot parameters (MODELS.md §4 names).
+pub struct QuattroRobotParams {
+    base_radius: ParamRef,
+    base_angle: [ParamRef; LEGS],
+    arm_length: ParamRef,
+    forearm_length: ParamRef,
+    nacelle_h: ParamRef,
+    nacelle_w: ParamRef,
+    arm_mass: ParamRef,
+    arm_inertia: ParamRef,
+    forearm_mass: ParamRef,
+    forearm_inertia: ParamRef,
+    nacelle_mass: ParamRef,
+    nacelle_inertia: ParamRef,
+    payload_mass: ParamRef,
+    g: ParamRef,
+    armature: [ParamRef; LEGS],
+    viscous: [ParamRef; LEGS],
+    coulomb: [ParamRef; LEGS],
+    friction_velocity: ParamRef,
+    elbow: [IntParamRef; LEGS],
+    serial_tol: ParamRef,
+    parallel_tol: ParamRef,
+}
+
+impl QuattroRobotParams {
+    /// Declares the robot parameters with the MODELS.md §4 defaults.
+    pub fn declare(b: &mut InterfaceBuilder) -> Self {
+        let d = QuattroParams::default();
+        let len = |b: &mut InterfaceBuilder, name: &str, what: &str, v: f64| {
+            b.real(name, what).unit("m").min(0.0).start(v).parameter()
+        };
+        let mass = |b: &mut InterfaceBuilder, name: &str, what: &str, v: f64| {
+            b.real(name, what).unit("kg").min(0.0).start(v).parameter()
+        };
+        let inertia = |b: &mut InterfaceBuilder, name: &str, what: &str, v: f64| {
+            b.real(name, what)
+                .unit("kg.m2")
+                .min(0.0)
+                .start(v)
+                .parameter()
+        };
+        let joint = |b: &mut InterfaceBuilder,
+                     field: &str,
+                     unit: &'static str,
+                     what: &str,
+                     v: &[f64; LEGS]| {
+            let r: [ParamRef; LEGS] = std::array::from_fn(|i| {
+                b.real(
+                    format!("joint[{}].{field}", i + 1),
+                    format!("{what} of actuator {}", i + 1),
+                )
+                .unit(unit)
+                .min(0.0)
+                .start(v[i])
+                .parameter()
+            });
+            r
+        };
+        let base_radius = len(
+            b,
+            "base.radius",
+            "radius Rb of the circle of actuator pivots P_i",
+            d.base_radius,
+        );
+        let base_angle = std::array::from_fn(|i| {
+            b.real(
+                format!("base.angle[{}]", i + 1),
+                format!(
+                    "polar angle psi_{} of pivot P_{} = Rb (cos psi, sin psi, 0)",
+                    i + 1,
+                    i + 1
+                ),
+            )
+            .angle()
+            .start(d.base_angle[i])
+            .parameter()
+        });
+        let arm_length = len(
+            b,
+            "arm.length",
+            "arm length l (pivot to elbow)",
+            d.arm_length,
+        );
+        let forearm_length = len(
+            b,
+            "forearm.length",
+            "forearm (parallelogram) length L",
+            d.forearm_length,
+        );
+        let nacelle_h = len(
+            b,
+            "nacelle.h",
+            "distance h between the rotating nacelle joints along x_e",
+            d.nacelle_h,
+        );
+        let nacelle_w = len(
+            b,
+            "nacelle.w",
+            "lateral offset w of the nacelle joints, c_i = (0, s_i w, 0)",
+            d.nacelle_w,
+        );
+        let arm_mass = mass(b, "arm.mass", "arm mass, centre at l/2", d.arm_mass);
+        let arm_inertia = inertia(
+            b,
+            "arm.inertia",
+            "arm inertia about its centre, about the actuator axis direction",
+            d.arm_inertia,
+        );
+        let forearm_mass = mass(
+            b,
+            "forearm.mass",
+            "forearm mass (both bars), centre at L/2",
+            d.forearm_mass,
+        );
+        let forearm_inertia = inertia(
+            b,
+            "forearm.inertia",
+            "transverse inertia of the forearm about its centre",
+            d.forearm_inertia,
+        );
+        let nacelle_mass = mass(
+            b,
+            "nacelle.mass",
+            "translating nacelle mass at t_e",
+            d.nacelle_mass,
+        );
+        let nacelle_inertia = inertia(
+            b,
+            "nacelle.inertia",
+            "inertia of the rotating nacelle parts about z (lumped eqs. 29-30, 49)",
+            d.nacelle_inertia,
+        );
+        let payload_mass = mass(
+            b,
+            "payload.mass",
+            "payload, a point mass at t_e",
+            d.payload_mass,
+        );
+        let g = b
+            .real(
+                "g",
+                "gravitational acceleration, along -z of the world frame",
+            )
+            .unit("m/s2")
+            .min(0.0)
+            .start(d.g)
+            .parameter();
+        let armature = joint(
+            b,
+            "armature",
+            "kg.m2",
+            "rotor inertia reflected",
+            &d.armature,
+        );
+        let viscous = joint(
+            b,
+            "viscous",
+            "N.m.s/rad",
+            "viscous friction coefficient",
+            &d.viscous,
+        );
+        let coulomb = joint(
+            b,
+            "coulomb",
+            "N.m",
+            "Coulomb friction torque, c tanh(qd / friction_velocity),",
+            &d.coulomb,
+        );
+        let friction_velocity = b
+            .real(
+                "friction_velocity",
+                "joint rate at which Coulomb friction reaches tanh(1) = 76 % of its value",
+            )
+            .unit("rad/s")
+            .min(1e-12)
+            .start(d.friction_velocity)
+            .parameter();
+        let elbow = std::array::from_fn(|i| {
+            b.enumeration_parameter(
+                &format!("leg[{}].elbow", i + 1),
+                &format!("inverse kinematic branch of leg {}", i + 1),
+                "ElbowBranch",
+                ELBOW,
+                1,
+            )
+        });
+        let serial_tol = b
+            .real(
+                "singularity.serial_tol",
+                "a leg is singular (seed eq. 38, fmi2Discard) when |y_p . x_a| falls below this",
+            )
+            .unit("1")
+            .min(0.0)
+            .max(1.0)
+            .start(d.serial_singularity_tol)
+            .parameter();
+        let parallel_tol = b
+            .real(
+                "singularity.parallel_tol",
+                "the mechanism is singular (fmi2Discard) when |det| of the leg direction matrix falls below this",
+            )
+            .unit("1")
+            .min(0.0)
+            .max(1.0)
+            .start(d.parallel_singularity_tol)
+            .parameter();
+        QuattroRobotParams {
+            base_radius,
+            base_angle,
+            arm_length,
+            forearm_length,
+            nacelle_h,
+            nacelle_w,
+            arm_mass,
+            arm_inertia,
+            forearm_mass,
+            forearm_inertia,
+            nacelle_mass,
+            nacelle_inertia,
+            payload_mass,
+            g,
+            armature,
+            viscous,
+            coulomb,
+            friction_velocity,
+            elbow,
+            serial_tol,
+            parallel_tol,
+        }
+    }
+
+    /// The parameter values as the dynamics expects them.
+    pub fn values(&self, p: &Parameters) -> Result<QuattroParams, String> {
+        let mut branch = [ElbowBranch::Out; LEGS];
+        for (i, b) in branch.iter_mut().enumerate() {
+            *b = match p.int(self.elbow[i]) {
+                1 => ElbowBranch::Out,
+                2 => ElbowBranch::In,
+                v => {
+                    return Err(format!(
+                        "leg[{}].elbow = {v} must be 1 (out) or 2 (in)",
+                        i + 1
+                    ))
+                }
+            };
+        }
+        Ok(QuattroParams {
+            base_radius: p.real(self.base_radius),
+            base_angle: p.reals(&self.base_angle),
+            arm_length: p.real(self.arm_length),
+            forearm_length: p.real(self.forearm_length),
+            nacelle_h: p.real(self.nacelle_h),
+            nacelle_w: p.real(self.nacelle_w),
+            arm_mass: p.real(self.arm_mass),
+            arm_inertia: p.real(self.arm_inertia),
+            forearm_mass: p.real(self.forearm_mass),
+            forearm_inertia: p.real(self.forearm_inertia),
+            nacelle_mass: p.real(self.nacelle_mass),
+            nacelle_inertia: p.real(self.nacelle_inertia),
+            payload_mass: p.real(self.payload_mass),
+            g: p.real(self.g),
+            armature: p.reals(&self.armature),
+            viscous: p.reals(&self.viscous),
+            coulomb: p.reals(&self.coulomb),
+            friction_velocity: p.real(self.friction_velocity),
+            branch,
+            serial_singularity_tol: p.real(self.serial_tol),
+            parallel_singularity_tol: p.real(self.parallel_tol),
+        })
+    }
+
+    /// Builds the model, refusing illegal values with name, value and rule.
+    pub fn build(&self, p: &Parameters) -> Result<Quattro, String> {
+        Quattro::new(self.values(p)?).map_err(|e| e.to_string())
+    }
+}
+
+/// Declares the leg sensor signals `q[i]`, `qd[i]`, `forearm[i].x[1..3]`,
+/// `forearm[i].xd[1..3]` (outputs of the robot, inputs of the sensor-based controller).
+pub fn declare_leg_signals(b: &mut InterfaceBuilder, role: Role) -> LegPorts<LEGS> {
+    let q = std::array::from_fn(|i| {
+        declare(
+            b,
+            format!("q[{}]", i + 1),
+            format!(
+                "angle q_{} of actuated arm {} (0 horizontal, positive down)",
+                i + 1,
+                i + 1
+            ),
+            Quantity::Angle,
+            role,
+        )
+    });
+    let qd = std::array::from_fn(|i| {
+        declare(
+            b,
+            format!("qd[{}]", i + 1),
+            format!("rate of arm {}", i + 1),
+            Quantity::AngularVelocity,
+            role,
+        )
+    });
+    let x = std::array::from_fn(|i| {
+        declare_array(
+            b,
+            &format!("forearm[{}].x", i + 1),
+            &format!(
+                "unit direction x_a{} of forearm {} (elbow to nacelle, world),",
+                i + 1,
+                i + 1
+            ),
+            XYZ,
+            Quantity::Dimensionless,
+            role,
+        )
+    });
+    let xd = std::array::from_fn(|i| {
+        declare_array(
+            b,
+            &format!("forearm[{}].xd", i + 1),
+            &format!("rate of the direction of forearm {} (seed eq. 39),", i + 1),
+            XYZ,
+            Quantity::PerSecond,
+            role,
+        )
+    });
+    (q, qd, x, xd)
+}
+
+/// Handles of every variable of the `Quattro` FMU.
+pub struct QuattroLayout {
+    robot: QuattroRobotParams,
+    pose0_p: [ParamRef; 3],
+    pose0_theta: ParamRef,
+    twist0_v: [ParamRef; 3],
+    twist0_wz: ParamRef,
+    home_z: CalcRef,
+    tau: [InputRef; LEGS],
+    pose_p: [OutputRef; 3],
+    pose_theta: OutputRef,
+    twist_v: [OutputRef; 3],
+    twist_wz: OutputRef,
+    accel_v: [OutputRef; 3],
+    accel_wz: OutputRef,
+    q: [OutputRef; LEGS],
+    qd: [OutputRef; LEGS],
+    forearm_x: [[OutputRef; 3]; LEGS],
+    forearm_xd: [[OutputRef; 3]; LEGS],
+    arm_x: [[OutputRef; 3]; LEGS],
+    arm_xd: [[OutputRef; 3]; LEGS],
+    leg_singularity: [OutputRef; LEGS],
+    parallel_singularity: OutputRef,
+    kinetic: OutputRef,
+    potential: OutputRef,
+    dissipated: OutputRef,
+    input_work: OutputRef,
+    power: OutputRef,
+}
+
+/// The `Quattro` FMU model.
+pub struct QuattroFmu {
+    model: Quattro,
+    ws: QuattroWorkspace,
+    l: &'static QuattroLayout,
+    pose0: Pose,
+    twist0: Twist,
+}
+
+fn split(x: &[f64]) -> (Pose, Twist) {
+    state_to_pose_twist(&std::array::from_fn(|k| x[k]))
+}
+
+impl QuattroFmu {
+    fn torques(&self, u: &[f64]) -> [f64; LEGS] {
+        std::array::from_fn(|i| u[self.l.tau[i].0])
+    }
+
+    fn friction_power(&self) -> f64 {
+        (0..LEGS)
+            .map(|i| self.ws.friction()[i] * self.ws.leg(i).qd)
+            .sum()
+    }
+}
+
+impl Model for QuattroFmu {
+    type Config = ();
+    type Layout = QuattroLayout;
+
+    fn declare(_: &(), b: &mut InterfaceBuilder) -> QuattroLayout {
+        let robot = QuattroRobotParams::declare(b);
+        let home = Quattro::new(QuattroParams::default())
+            .map(|m| m.home_pose())
+            .map(|p| p.t)
+            .unwrap_or_default();
+        let pose0_p = std::array::from_fn(|i| {
+            b.real(
+                format!("pose0.p[{}]", i + 1),
+                format!(
+                    "initial nacelle point t_e, {} (world); the default is home (see home.z)",
+                    XYZ[i]
+                ),
+            )
+            .unit("m")
+            .start(home[i])
+            .parameter()
+        });
+        let pose0_theta = b
+            .real("pose0.theta", "initial nacelle yaw")
+            .angle()
+            .start(0.0)
+            .parameter();
+        let twist0_v = std::array::from_fn(|i| {
+            b.real(
+                format!("twist0.v[{}]", i + 1),
+                format!("initial nacelle velocity {} (world)", XYZ[i]),
+            )
+            .unit("m/s")
+            .start(0.0)
+            .parameter()
+        });
+        let twist0_wz = b
+            .real("twist0.wz", "initial nacelle yaw rate")
+            .unit("rad/s")
+            .display("deg/s")
+            .start(0.0)
+            .parameter();
+        let home_z = b
+            .real("home.z", "home height z_h: the nacelle height at which every arm sits at q = 30 deg (theta = 0)")
+            .unit("m")
+            .calculated();
+        let tau: [InputRef; LEGS] = std::array::from_fn(|i| {
+            b.real(
+                format!("tau[{}]", i + 1),
+                format!("torque of actuator {} (positive turns the arm down)", i + 1),
+            )
+            .unit("N.m")
+            .input()
+        });
+        let o = Role::Output;
+        let fed = Role::OutputFedBy(&tau);
+        let pose_p = outputs(declare_array(
+            b,
+            "pose.p",
+            "nacelle point t_e (world)",
+            XYZ,
+            Quantity::Length,
+            o,
+        ));
+        let pose_theta = declare(
+            b,
+            "pose.theta".into(),
+            "nacelle yaw theta, x_e = (cos, sin, 0)".into(),
+            Quantity::Angle,
+            o,
+        )
+        .output();
+        let twist_v = outputs(declare_array(
+            b,
+            "twist.v",
+            "nacelle velocity (world)",
+            XYZ,
+            Quantity::Velocity,
+            o,
+        ));
+        let twist_wz = declare(
+            b,
+            "twist.wz".into(),
+            "nacelle yaw rate".into(),
+            Quantity::AngularVelocity,
+            o,
+        )
+        .output();
+        let accel_v = outputs(declare_array(
+            b,
+            "twist_dot.v",
+            "nacelle acceleration (world)",
+            XYZ,
+            Quantity::Acceleration,
+            fed,
+        ));
+        let accel_wz = declare(
+            b,
+            "twist_dot.wz".into(),
+            "nacelle yaw acceleration".into(),
+            Quantity::AngularAcceleration,
+            fed,
+        )
+        .output();
+        let (q, qd, fx, fxd) = declare_leg_signals(b, o);
+        let arm_x = std::array::from_fn(|i| {
+            outputs(declare_array(
+                b,
+                &format!("arm[{}].x", i + 1),
+                &format!(
+                    "unit direction x_p{} of arm {} (pivot to elbow, world),",
+                    i + 1,
+                    i + 1
+                ),
+                XYZ,
+                Quantity::Dimensionless,
+                o,
+            ))
+        });
+        let arm_xd = std::array::from_fn(|i| {
+            outputs(declare_array(
+                b,
+                &format!("arm[{}].xd", i + 1),
+                &format!("rate of the direction of arm {},", i + 1),
+                XYZ,
+                Quantity::PerSecond,
+                o,
+            ))
+        });
+        let leg_singularity = std::array::from_fn(|i| {
+            b.real(
+                format!("leg[{}].singularity", i + 1),
+                format!(
+                    "y_p . x_a of leg {} (seed eq. 38): 0 at a serial singularity",
+                    i + 1
+                ),
+            )
+            .unit("1")
+            .output()
+        });
+        let parallel_singularity = b
+            .real(
+                "parallel.singularity",
+                "det of the leg direction matrix: 0 at a parallel singularity",
+            )
+            .unit("1")
+            .output();
+        let kinetic = b
+            .real(
+                "energy.kinetic",
+                "kinetic energy of arms, forearms and nacelle",
+            )
+            .unit("J")
+            .output();
+        let potential = b
+            .real(
+                "energy.potential",
+                "gravitational potential energy, zero at z = 0",
+            )
+            .unit("J")
+            .output();
+        let dissipated = b
+            .real(
+                "energy.dissipated",
+                "energy dissipated by joint friction since the start",
+            )
+            .unit("J")
+            .output();
+        let input_work = b
+            .real(
+                "energy.input",
+                "work done by the actuator torques since the start",
+            )
+            .unit("J")
+            .output();
+        let power = b
+            .real(
+                "power.input",
+                "power of the actuator torques, sum tau_i qd_i",
+            )
+            .unit("W")
+            .output_fed_by(&tau);
+        QuattroLayout {
+            robot,
+            pose0_p,
+            pose0_theta,
+            twist0_v,
+            twist0_wz,
+            home_z,
+            tau,
+            pose_p,
+            pose_theta,
+            twist_v,
+            twist_wz,
+            accel_v,
+            accel_wz,
+            q: outputs(q),
+            qd: outputs(qd),
+            forearm_x: fx.map(outputs),
+            forearm_xd: fxd.map(outputs),
+            arm_x,
+            arm_xd,
+            leg_singularity,
+            parallel_singularity,
+            kinetic,
+            potential,
+            dissipated,
+            input_work,
+            power,
+        }
+    }
+
+    fn build(_: &'static (), l: &'static QuattroLayout, p: &Parameters) -> Result<Self, String> {
+        let model = l.robot.build(p)?;
+        let ws = model.workspace();
+        Ok(QuattroFmu {
+            model,
+            ws,
+            l,
+            pose0: Pose {
+                t: Vector3::from(p.reals(&l.pose0_p)),
+                theta: p.real(l.pose0_theta),
+            },
+            twist0: Twist {
+                v: Vector3::from(p.reals(&l.twist0_v)),
+                wz: p.real(l.twist0_wz),
+            },
+        })
+    }
+
+    fn state_len(&self) -> usize {
+        STATE + 2
+    }
+
+    fn calculated(&self, c: &mut [f64]) {
+        c[self.l.home_z.0] = self.model.home_height();
+    }
+
+    fn initial_state(&mut self, x: &mut [f64]) -> Result<(), String> {
+        let check = (|| {
+            self.model
+                .velocity_kinematics(&mut self.ws, &self.pose0, &self.twist0)?;
+            self.model.check_parallel(&self.ws)
+        })();
+        check.map_err(|e| {
+            format!("initial pose (pose0.p, pose0.theta) is outside the workspace: {e}")
+        })?;
+        x[..STATE].copy_from_slice(&pose_twist_to_state(&self.pose0, &self.twist0));
+        x[STATE] = 0.0;
+        x[STATE + 1] = 0.0;
+        Ok(())
+    }
+
+    #[inline]
+    fn derivatives(&mut self, _t: f64, x: &[f64], u: &[f64], dx: &mut [f64]) -> Result<(), String> {
+        let xs: [f64; STATE] = std::array::from_fn(|k| x[k]);
+        let tau = self.torques(u);
+        let mut d = [0.0; STATE];
+        self.model
+            .derivatives(&mut self.ws, &xs, &tau, &mut d)
+            .map_err(|e| e.to_string())?;
+        dx[..STATE].copy_from_slice(&d);
+        dx[STATE] = self.friction_power();
+        dx[STATE + 1] = self.model.actuator_power(&self.ws, &tau);
+        Ok(())
+    }
+
+    fn accept_state(&mut self, x: &mut [f64]) -> Result<bool, String> {
+        let (pose, twist) = split(x);
+        let check = (|| {
+            self.model
+                .velocity_kinematics(&mut self.ws, &pose, &twist)?;
+            self.model.check_parallel(&self.ws)
+        })();
+        check
+            .map_err(|e| format!("the nacelle reached a singularity or left the workspace: {e}"))?;
+        Ok(false)
+    }
+
+    fn outputs(&mut self, _t: f64, x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
+        let l = self.l;
+        let (pose, twist) = split(x);
+        let tau = self.torques(u);
+        let acc = self
+            .model
+            .forward_dynamics(&mut self.ws, &pose, &twist, &tau)
+            .map_err(|e| e.to_string())?;
+        for k in 0..3 {
+            y[l.pose_p[k].0] = pose.t[k];
+            y[l.twist_v[k].0] = twist.v[k];
+            y[l.accel_v[k].0] = acc.v[k];
+        }
+        y[l.pose_theta.0] = pose.theta;
+        y[l.twist_wz.0] = twist.wz;
+        y[l.accel_wz.0] = acc.wz;
+        for i in 0..LEGS {
+            let leg = self.ws.leg(i);
+            y[l.q[i].0] = leg.q;
+            y[l.qd[i].0] = leg.qd;
+            for k in 0..3 {
+                y[l.forearm_x[i][k].0] = leg.forearm_dir[k];
+                y[l.forearm_xd[i][k].0] = leg.forearm_dir_rate[k];
+                y[l.arm_x[i][k].0] = leg.arm_dir[k];
+                y[l.arm_xd[i][k].0] = leg.arm_dir_rate[k];
+            }
+            y[l.leg_singularity[i].0] = leg.singularity_measure;
+        }
+        y[l.parallel_singularity.0] = self.ws.parallel_measure();
+        y[l.power.0] = self.model.actuator_power(&self.ws, &tau);
+        let e = self
+            .model
+            .energies(&mut self.ws, &pose, &twist)
+            .map_err(|e| e.to_string())?;
+        y[l.kinetic.0] = e.kinetic();
+        y[l.potential.0] = e.potential();
+        y[l.dissipated.0] = x[STATE];
+        y[l.input_work.0] = x[STATE + 1];
+        Ok(())
+    }
+
+    fn sketch(&mut self, x: &[f64]) -> Sketch {
+        let (pose, twist) = split(x);
+        if self
+            .model
+            .velocity_kinematics(&mut self.ws, &pose, &twist)
+            .is_err()
+        {
+            return Sketch::default();
+        }
+        let p = self.model.params();
+        let mut polylines = Vec::new();
+        let mut dots = Vec::new();
+        let mut base: Vec<[f64; 3]> = (0..LEGS).map(|i| self.model.base_pivot(i).into()).collect();
+        base.push(base[0]);
+        polylines.push(base);
+        let mut nacelle = Vec::new();
+        for i in 0..LEGS {
+            let leg = self.ws.leg(i);
+            let pivot = self.model.base_pivot(i);
+            let elbow = pivot + leg.arm_dir * p.arm_length;
+            polylines.push(vec![pivot.into(), elbow.into(), leg.nacelle_joint.into()]);
+            dots.push(elbow.into());
+            nacelle.push(leg.nacelle_joint.into());
+        }
+        // Nacelle outline through the four joints (legs 1, 2 on +x, 3, 4 on −x).
+        let order = [0, 1, 2, 3, 0];
+        polylines.push(order.iter().map(|&k| nacelle[k]).collect());
+        dots.push(pose.t.into());
+        Sketch { polylines, dots }
+    }
+}
+
+// ------------------------------------------------------------------ controllers
+
+/// The Quattro as the generic controllers see it (`super::parallel_control`).
+pub struct QuattroController {
+    model: Quattro,
+    ws: QuattroWorkspace,
+}
+
+fn pose_from(s: &[f64]) -> Pose {
+    Pose {
+        t: Vector3::new(s[0], s[1], s[2]),
+        theta: s[3],
+    }
+}
+
+fn twist_from(s: &[f64]) -> Twist {
+    Twist {
+        v: Vector3::new(s[0], s[1], s[2]),
+        wz: s[3],
+    }
+}
+
+fn write4(v: &Vector3<f64>, a: f64, out: &mut [f64]) {
+    out[..3].copy_from_slice(v.as_slice());
+    out[3] = a;
+}
+
+impl CartesianRobot for QuattroController {
+    const DOF: usize = 4;
+    const POSE_LEN: usize = 4;
+    const NAME: &'static str = "Quattro";
+    type Handles = QuattroRobotParams;
+
+    fn declare_params(b: &mut InterfaceBuilder) -> QuattroRobotParams {
+        QuattroRobotParams::declare(b)
+    }
+
+    fn build(h: &QuattroRobotParams, p: &Parameters) -> Result<Self, String> {
+        let model = h.build(p)?;
+        let ws = model.workspace();
+        Ok(QuattroController { model, ws })
+    }
+
+    fn declare_pose(b: &mut InterfaceBuilder, prefix: &str, role: Role) -> Vec<Port> {
+        let mut v = declare_array(
+            b,
+            &format!("{prefix}.p"),
+            "nacelle point t_e (world)",
+            XYZ,
+            Quantity::Length,
+            role,
+        )
+        .to_vec();
+        v.push(declare(
+            b,
+            format!("{prefix}.theta"),
+            "nacelle yaw".into(),
+            Quantity::Angle,
+            role,
+        ));
+        v
+    }
+
+    fn declare_twist(b: &mut InterfaceBuilder, prefix: &str, rate: bool, role: Role) -> Vec<Port> {
+        let (lin, ang, what) = if rate {
+            (
+                Quantity::Acceleration,
+                Quantity::AngularAcceleration,
+                "rate of the nacelle",
+            )
+        } else {
+            (Quantity::Velocity, Quantity::AngularVelocity, "nacelle")
+        };
+        let mut v = declare_array(
+            b,
+            &format!("{prefix}.v"),
+            &format!("{what} velocity (world)"),
+            XYZ,
+            lin,
+            role,
+        )
+        .to_vec();
+        v.push(declare(
+            b,
+            format!("{prefix}.wz"),
+            format!("{what} yaw rate"),
+            ang,
+            role,
+        ));
+        v
+    }
+
+    fn declare_reference(b: &mut InterfaceBuilder) -> [Vec<InputRef>; 3] {
+        let i = Role::Input;
+        let mut out: [Vec<InputRef>; 3] = Default::default();
+        let names = [
+            ("p", "theta", ""),
+            ("pd", "thetad", "rate of the "),
+            ("pdd", "thetadd", "second rate of the "),
+        ];
+        let mut q = (Quantity::Length, Quantity::Angle);
+        for (k, (p, th, what)) in names.iter().enumerate() {
+            out[k] = inputs(declare_array(
+                b,
+                &format!("ref.{p}"),
+                &format!("{what}desired nacelle point"),
+                XYZ,
+                q.0,
+                i,
+            ))
+            .to_vec();
+            out[k].push(
+                declare(
+                    b,
+                    format!("ref.{th}"),
+                    format!("{what}desired nacelle yaw"),
+                    q.1,
+                    i,
+                )
+                .input(),
+            );
+            q = (q.0.rate(), q.1.rate());
+        }
+        out
+    }
+
+    fn declare_leg_inputs(b: &mut InterfaceBuilder) -> Vec<InputRef> {
+        let (q, qd, x, xd) = declare_leg_signals(b, Role::Input);
+        q.iter()
+            .chain(&qd)
+            .chain(x.iter().flatten())
+            .chain(xd.iter().flatten())
+            .map(|p| p.input())
+            .collect()
+    }
+
+    fn declare_actuators(b: &mut InterfaceBuilder, inputs: &[InputRef]) -> Vec<OutputRef> {
+        (1..=LEGS)
+            .map(|i| {
+                b.real(
+                    format!("tau[{i}]"),
+                    format!("torque command for actuator {i} (positive turns the arm down)"),
+                )
+                .unit("N.m")
+                .output_fed_by(inputs)
+            })
+            .collect()
+    }
+
+    fn inverse_dynamics(
+        &mut self,
+        pose: &[f64],
+        twist: &[f64],
+        acc: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        let tau = self
+            .model
+            .inverse_dynamics(
+                &mut self.ws,
+                &pose_from(pose),
+                &twist_from(twist),
+                &twist_from(acc),
+            )
+            .map_err(|e| e.to_string())?;
+        out.copy_from_slice(&tau);
+        Ok(())
+    }
+
+    fn estimate(
+        &mut self,
+        legs: &[f64],
+        pose: &mut [f64],
+        twist: &mut [f64],
+    ) -> Result<(), String> {
+        let vec = |base: usize, i: usize| {
+            Vector3::new(
+                legs[base + 3 * i],
+                legs[base + 3 * i + 1],
+                legs[base + 3 * i + 2],
+            )
+        };
+        let meas = LegMeasurements {
+            q: std::array::from_fn(|i| legs[i]),
+            qd: std::array::from_fn(|i| legs[LEGS + i]),
+            forearm_dir: std::array::from_fn(|i| vec(2 * LEGS, i)),
+            forearm_dir_rate: std::array::from_fn(|i| vec(5 * LEGS, i)),
+        };
+        // seed eq. (56) and its time derivative, linear least squares.
+        let est = self
+            .model
+            .estimate_state(&meas)
+            .map_err(|e| e.to_string())?;
+        write4(&est.pose.t, est.pose.theta, pose);
+        write4(&est.twist.v, est.twist.wz, twist);
+        Ok(())
+    }
+
+    fn reference(
+        r: &[f64],
+        rd: &[f64],
+        rdd: &[f64],
+        pose: &mut [f64],
+        twist: &mut [f64],
+        acc: &mut [f64],
+    ) {
+        pose.copy_from_slice(r);
+        twist.copy_from_slice(rd);
+        acc.copy_from_slice(rdd);
+    }
+
+    fn pose_error(desired: &[f64], actual: &[f64], e: &mut [f64]) {
+        for k in 0..3 {
+            e[k] = desired[k] - actual[k];
+        }
+        // Yaw difference wrapped to [−π, π).
+        let pi = std::f64::consts::PI;
+        e[3] = (desired[3] - actual[3] + pi).rem_euclid(2.0 * pi) - pi;
+    }
+}
