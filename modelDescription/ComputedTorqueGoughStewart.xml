@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ComputedTorqueGoughStewart" guid="{e0defb93-8998-51e6-9f4a-14f05e8d0c94}" description="Gough-Stewart Cartesian computed-torque controller with pose feedback (seed 002 eq. 53)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:29:06Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ComputedTorqueGoughStewart" guid="{ca8b0e6a-cee5-5cc2-b5be-f89ffd4b483f}" description="Gough-Stewart Cartesian computed-torque controller with pose feedback (seed 002 eq. 53)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:52:48Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ComputedTorqueGoughStewart" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -258,7 +258,7 @@
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="ref.p[3]" valueReference="65" description="desired platform position z" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="ref.rpy[1]" valueReference="66" description="desired platform orientation, R = Rz(yaw) Ry(pitch) Rx(roll): roll (about x)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
@@ -312,10 +312,10 @@
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose.p[3]" valueReference="83" description="platform position (world) z" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="pose.quat[1]" valueReference="84" description="platform orientation quaternion (platform to world) w" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="pose.quat[2]" valueReference="85" description="platform orientation quaternion (platform to world) x" causality="input" variability="continuous">
       <Real unit="1" start="0"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ComputedTorqueQuattro" guid="{3b2e6b2e-b06c-521d-b802-d35751734ad4}" description="Quattro Cartesian computed-torque controller with pose feedback (seed 002 eq. 53)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:29:06Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ComputedTorqueQuattro" guid="{b064c194-6b47-5299-b2a7-ec5a86e47e9a}" description="Quattro Cartesian computed-torque controller with pose feedback (seed 002 eq. 53)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:52:48Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ComputedTorqueQuattro" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -228,7 +228,7 @@
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="ref.p[3]" valueReference="53" description="desired nacelle point z" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="-0.8205342140136693"/>
     </ScalarVariable>
     <ScalarVariable name="ref.theta" valueReference="54" description="desired nacelle yaw" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
@@ -264,7 +264,7 @@
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose.p[3]" valueReference="65" description="nacelle point t_e (world) z" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="-0.8205342140136693"/>
     </ScalarVariable>
     <ScalarVariable name="pose.theta" valueReference="66" description="nacelle yaw" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="InverseDynamicsGoughStewart" guid="{a9ceba26-d0f1-54a8-95ed-d6c4d154eddf}" description="Gough-Stewart inverse dynamics (seed 002 eqs. 1, 13-26): pose, twist, twist rate to leg forces" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:29:06Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="InverseDynamicsGoughStewart" guid="{f520eadc-a8da-5c63-bdd0-3e860e95792a}" description="Gough-Stewart inverse dynamics (seed 002 eqs. 1, 13-26): pose, twist, twist rate to leg forces" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:52:48Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="InverseDynamicsGoughStewart" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -222,10 +222,10 @@
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose.p[3]" valueReference="53" description="platform position (world) z" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="pose.quat[1]" valueReference="54" description="platform orientation quaternion (platform to world) w" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="pose.quat[2]" valueReference="55" description="platform orientation quaternion (platform to world) x" causality="input" variability="continuous">
       <Real unit="1" start="0"/>

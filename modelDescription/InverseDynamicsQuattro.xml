@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="InverseDynamicsQuattro" guid="{16c7d7b2-72fa-5c2c-9df5-3f8a11cc8761}" description="Quattro inverse dynamics (seed 002 eqs. 27-49): pose, twist, twist rate to actuator torques" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:29:06Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="InverseDynamicsQuattro" guid="{35637490-d54a-539a-99ef-a3e660fccee0}" description="Quattro inverse dynamics (seed 002 eqs. 27-49): pose, twist, twist rate to actuator torques" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:52:48Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="InverseDynamicsQuattro" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -204,7 +204,7 @@
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose.p[3]" valueReference="45" description="nacelle point t_e (world) z" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="-0.8205342140136693"/>
     </ScalarVariable>
     <ScalarVariable name="pose.theta" valueReference="46" description="nacelle yaw" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>

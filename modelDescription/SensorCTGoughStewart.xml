@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SensorCTGoughStewart" guid="{a73c57bf-9896-5645-8a0c-fc832d99f32d}" description="Gough-Stewart sensor-based computed torque on leg directions and lengths (seed 002 eqs. 54, 56)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:29:06Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SensorCTGoughStewart" guid="{fca31242-aa96-5b9f-8bc1-e7d5dbe17c47}" description="Gough-Stewart sensor-based computed torque on leg directions and lengths (seed 002 eqs. 54, 56)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:52:48Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SensorCTGoughStewart" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -261,7 +261,7 @@
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="ref.p[3]" valueReference="65" description="desired platform position z" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="ref.rpy[1]" valueReference="66" description="desired platform orientation, R = Rz(yaw) Ry(pitch) Rx(roll): roll (about x)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
@@ -309,22 +309,22 @@
       <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="leg[1].q" valueReference="81" description="length q_1 of leg 1 (A_i to B_i)" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="0.6634699532493302"/>
     </ScalarVariable>
     <ScalarVariable name="leg[2].q" valueReference="82" description="length q_2 of leg 2 (A_i to B_i)" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="0.6634699532493302"/>
     </ScalarVariable>
     <ScalarVariable name="leg[3].q" valueReference="83" description="length q_3 of leg 3 (A_i to B_i)" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="0.6634699532493302"/>
     </ScalarVariable>
     <ScalarVariable name="leg[4].q" valueReference="84" description="length q_4 of leg 4 (A_i to B_i)" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="0.6634699532493302"/>
     </ScalarVariable>
     <ScalarVariable name="leg[5].q" valueReference="85" description="length q_5 of leg 5 (A_i to B_i)" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="0.6634699532493302"/>
     </ScalarVariable>
     <ScalarVariable name="leg[6].q" valueReference="86" description="length q_6 of leg 6 (A_i to B_i)" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="0.6634699532493301"/>
     </ScalarVariable>
     <ScalarVariable name="leg[1].qd" valueReference="87" description="rate of leg length 1 (seed eq. 16)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
@@ -345,58 +345,58 @@
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="leg[1].u[1]" valueReference="93" description="unit direction u_1 of leg 1 (A_i to B_i, world), x" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="-0.4082036834707907"/>
     </ScalarVariable>
     <ScalarVariable name="leg[1].u[2]" valueReference="94" description="unit direction u_1 of leg 1 (A_i to B_i, world), y" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="-0.12468162484159544"/>
     </ScalarVariable>
     <ScalarVariable name="leg[1].u[3]" valueReference="95" description="unit direction u_1 of leg 1 (A_i to B_i, world), z" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="0.9043363562456936"/>
     </ScalarVariable>
     <ScalarVariable name="leg[2].u[1]" valueReference="96" description="unit direction u_2 of leg 2 (A_i to B_i, world), x" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="-0.4082036834707907"/>
     </ScalarVariable>
     <ScalarVariable name="leg[2].u[2]" valueReference="97" description="unit direction u_2 of leg 2 (A_i to B_i, world), y" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="0.12468162484159544"/>
     </ScalarVariable>
     <ScalarVariable name="leg[2].u[3]" valueReference="98" description="unit direction u_2 of leg 2 (A_i to B_i, world), z" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="0.9043363562456936"/>
     </ScalarVariable>
     <ScalarVariable name="leg[3].u[1]" valueReference="99" description="unit direction u_3 of leg 3 (A_i to B_i, world), x" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="0.312079296233338"/>
     </ScalarVariable>
     <ScalarVariable name="leg[3].u[2]" valueReference="100" description="unit direction u_3 of leg 3 (A_i to B_i, world), y" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="-0.29117394738328894"/>
     </ScalarVariable>
     <ScalarVariable name="leg[3].u[3]" valueReference="101" description="unit direction u_3 of leg 3 (A_i to B_i, world), z" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="0.9043363562456936"/>
     </ScalarVariable>
     <ScalarVariable name="leg[4].u[1]" valueReference="102" description="unit direction u_4 of leg 4 (A_i to B_i, world), x" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="0.09612438723745273"/>
     </ScalarVariable>
     <ScalarVariable name="leg[4].u[2]" valueReference="103" description="unit direction u_4 of leg 4 (A_i to B_i, world), y" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="-0.4158555722248844"/>
     </ScalarVariable>
     <ScalarVariable name="leg[4].u[3]" valueReference="104" description="unit direction u_4 of leg 4 (A_i to B_i, world), z" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="0.9043363562456936"/>
     </ScalarVariable>
     <ScalarVariable name="leg[5].u[1]" valueReference="105" description="unit direction u_5 of leg 5 (A_i to B_i, world), x" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="0.09612438723745281"/>
     </ScalarVariable>
     <ScalarVariable name="leg[5].u[2]" valueReference="106" description="unit direction u_5 of leg 5 (A_i to B_i, world), y" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="0.4158555722248844"/>
     </ScalarVariable>
     <ScalarVariable name="leg[5].u[3]" valueReference="107" description="unit direction u_5 of leg 5 (A_i to B_i, world), z" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="0.9043363562456936"/>
     </ScalarVariable>
     <ScalarVariable name="leg[6].u[1]" valueReference="108" description="unit direction u_6 of leg 6 (A_i to B_i, world), x" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="0.3120792962333377"/>
     </ScalarVariable>
     <ScalarVariable name="leg[6].u[2]" valueReference="109" description="unit direction u_6 of leg 6 (A_i to B_i, world), y" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="0.291173947383289"/>
     </ScalarVariable>
     <ScalarVariable name="leg[6].u[3]" valueReference="110" description="unit direction u_6 of leg 6 (A_i to B_i, world), z" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="0.9043363562456938"/>
     </ScalarVariable>
     <ScalarVariable name="leg[1].ud[1]" valueReference="111" description="rate of the direction of leg 1 (seed eq. 17), x" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>

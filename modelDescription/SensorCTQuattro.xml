@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SensorCTQuattro" guid="{51c4efc6-1cda-562d-a007-0b8ad0bded01}" description="Quattro sensor-based computed torque on forearm directions and arm angles (seed 002 eqs. 54, 56)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:29:06Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SensorCTQuattro" guid="{24661d08-019b-5d55-90f5-30b48b5a7a28}" description="Quattro sensor-based computed torque on forearm directions and arm angles (seed 002 eqs. 54, 56)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:52:48Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SensorCTQuattro" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -231,7 +231,7 @@
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="ref.p[3]" valueReference="53" description="desired nacelle point z" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="-0.8205342140136693"/>
     </ScalarVariable>
     <ScalarVariable name="ref.theta" valueReference="54" description="desired nacelle yaw" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
@@ -261,16 +261,16 @@
       <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="q[1]" valueReference="63" description="angle q_1 of actuated arm 1 (0 horizontal, positive down)" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
     </ScalarVariable>
     <ScalarVariable name="q[2]" valueReference="64" description="angle q_2 of actuated arm 2 (0 horizontal, positive down)" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
     </ScalarVariable>
     <ScalarVariable name="q[3]" valueReference="65" description="angle q_3 of actuated arm 3 (0 horizontal, positive down)" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
     </ScalarVariable>
     <ScalarVariable name="q[4]" valueReference="66" description="angle q_4 of actuated arm 4 (0 horizontal, positive down)" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" start="0.5235987755982989"/>
     </ScalarVariable>
     <ScalarVariable name="qd[1]" valueReference="67" description="rate of arm 1" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
@@ -285,40 +285,40 @@
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="forearm[1].x[1]" valueReference="71" description="unit direction x_a1 of forearm 1 (elbow to nacelle, world), x" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="-0.4534473069239072"/>
     </ScalarVariable>
     <ScalarVariable name="forearm[1].x[2]" valueReference="72" description="unit direction x_a1 of forearm 1 (elbow to nacelle, world), y" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="0.4534473069239074"/>
     </ScalarVariable>
     <ScalarVariable name="forearm[1].x[3]" valueReference="73" description="unit direction x_a1 of forearm 1 (elbow to nacelle, world), z" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="-0.7673141988044477"/>
     </ScalarVariable>
     <ScalarVariable name="forearm[2].x[1]" valueReference="74" description="unit direction x_a2 of forearm 2 (elbow to nacelle, world), x" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="-0.45344730692390733"/>
     </ScalarVariable>
     <ScalarVariable name="forearm[2].x[2]" valueReference="75" description="unit direction x_a2 of forearm 2 (elbow to nacelle, world), y" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="-0.4534473069239073"/>
     </ScalarVariable>
     <ScalarVariable name="forearm[2].x[3]" valueReference="76" description="unit direction x_a2 of forearm 2 (elbow to nacelle, world), z" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="-0.7673141988044477"/>
     </ScalarVariable>
     <ScalarVariable name="forearm[3].x[1]" valueReference="77" description="unit direction x_a3 of forearm 3 (elbow to nacelle, world), x" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="0.4534473069239073"/>
     </ScalarVariable>
     <ScalarVariable name="forearm[3].x[2]" valueReference="78" description="unit direction x_a3 of forearm 3 (elbow to nacelle, world), y" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="-0.45344730692390733"/>
     </ScalarVariable>
     <ScalarVariable name="forearm[3].x[3]" valueReference="79" description="unit direction x_a3 of forearm 3 (elbow to nacelle, world), z" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="-0.7673141988044477"/>
     </ScalarVariable>
     <ScalarVariable name="forearm[4].x[1]" valueReference="80" description="unit direction x_a4 of forearm 4 (elbow to nacelle, world), x" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="0.4534473069239074"/>
     </ScalarVariable>
     <ScalarVariable name="forearm[4].x[2]" valueReference="81" description="unit direction x_a4 of forearm 4 (elbow to nacelle, world), y" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="0.4534473069239073"/>
     </ScalarVariable>
     <ScalarVariable name="forearm[4].x[3]" valueReference="82" description="unit direction x_a4 of forearm 4 (elbow to nacelle, world), z" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="-0.7673141988044477"/>
     </ScalarVariable>
     <ScalarVariable name="forearm[1].xd[1]" valueReference="83" description="rate of the direction of forearm 1 (seed eq. 39), x" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>

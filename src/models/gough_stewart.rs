@@ -12,7 +12,8 @@
 
 use super::parallel_control::CartesianRobot;
 use super::ports::{
-    declare, declare_array, inputs, outputs, LegPorts, Port, Quantity, Role, RPY, WXYZ, XYZ,
+    declare, declare_array, input_at, inputs, outputs, starting_at, HomeSignals, LegPorts, Port,
+    Quantity, Role, RPY, WXYZ, XYZ,
 };
 use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters};
 use crate::cosim::{Model, Sketch};
@@ -306,14 +307,18 @@ pub struct GsLayout {
 
 /// Declares the leg sensor signals `leg[i].q`, `leg[i].qd`, `leg[i].u[1..3]`,
 /// `leg[i].ud[1..3]` (outputs of the robot, inputs of the sensor-based controller).
-pub fn declare_leg_signals(b: &mut InterfaceBuilder, role: Role) -> LegPorts<LEGS> {
+pub fn declare_leg_signals<'a>(
+    b: &mut InterfaceBuilder,
+    role: Role<'a>,
+    home: Option<&'a [f64]>,
+) -> LegPorts<LEGS> {
     let q = std::array::from_fn(|i| {
         declare(
             b,
             format!("leg[{}].q", i + 1),
             format!("length q_{} of leg {} (A_i to B_i)", i + 1, i + 1),
             Quantity::Length,
-            role,
+            starting_at(role, home, i),
         )
     });
     let qd = std::array::from_fn(|i| {
@@ -322,7 +327,7 @@ pub fn declare_leg_signals(b: &mut InterfaceBuilder, role: Role) -> LegPorts<LEG
             format!("leg[{}].qd", i + 1),
             format!("rate of leg length {} (seed eq. 16)", i + 1),
             Quantity::Velocity,
-            role,
+            starting_at(role, home, LEGS + i),
         )
     });
     let u = std::array::from_fn(|i| {
@@ -336,7 +341,7 @@ pub fn declare_leg_signals(b: &mut InterfaceBuilder, role: Role) -> LegPorts<LEG
             ),
             XYZ,
             Quantity::Dimensionless,
-            role,
+            starting_at(role, home, 2 * LEGS + 3 * i),
         )
     });
     let ud = std::array::from_fn(|i| {
@@ -346,7 +351,7 @@ pub fn declare_leg_signals(b: &mut InterfaceBuilder, role: Role) -> LegPorts<LEG
             &format!("rate of the direction of leg {} (seed eq. 17),", i + 1),
             XYZ,
             Quantity::PerSecond,
-            role,
+            starting_at(role, home, 5 * LEGS + 3 * i),
         )
     });
     (q, qd, u, ud)
@@ -487,7 +492,7 @@ impl Model for GoughStewartFmu {
             Quantity::AngularAcceleration,
             fed,
         ));
-        let (q, qd, u, ud) = declare_leg_signals(b, o);
+        let (q, qd, u, ud) = declare_leg_signals(b, o, None);
         let condition = b
             .real(
                 "jacobian.condition",
@@ -618,10 +623,10 @@ impl Model for GoughStewartFmu {
         // Condition number of the same kinematics (the stroke is reported, not refused, here).
         let _ = self.model.check_domain(&mut self.ws);
         let ws = &self.ws;
-        let mut quat = *pose.orientation.quaternion();
-        if quat.w < 0.0 {
-            quat = -quat;
-        }
+        // The state's own quaternion (renormalised on every accepted step, not here), so
+        // that its norm shows what the integration does; sign chosen with w >= 0.
+        let sign = if x[3] < 0.0 { -1.0 } else { 1.0 };
+        let quat = nalgebra::Quaternion::new(x[3], x[4], x[5], x[6]) * sign;
         let rpy = pose.rpy();
         for k in 0..3 {
             y[l.pose_p[k].0] = pose.position[k];
@@ -696,6 +701,29 @@ impl Model for GoughStewartFmu {
 
 // ------------------------------------------------------------------ controllers
 
+/// Home signals of the default platform (start values of the controllers' inputs).
+static HOME_SIGNALS: std::sync::LazyLock<HomeSignals> = std::sync::LazyLock::new(|| {
+    let m = GoughStewart::default();
+    let mut ws = GsWorkspace::new();
+    let home = home_pose();
+    let mut legs = vec![0.0; 8 * LEGS];
+    if m.inverse_kinematics(&mut ws, &home, &Twist::zero()).is_ok() {
+        for (i, l) in ws.legs().iter().enumerate() {
+            legs[i] = l.q;
+            legs[2 * LEGS + 3 * i..2 * LEGS + 3 * i + 3].copy_from_slice(l.u.as_slice());
+        }
+    }
+    let mut pose = vec![0.0; 7];
+    write_pose(&home, &mut pose);
+    let mut reference = vec![0.0; 6];
+    reference[..3].copy_from_slice(home.position.as_slice());
+    HomeSignals {
+        pose,
+        reference,
+        legs,
+    }
+});
+
 /// The Gough–Stewart platform as the generic controllers see it (`super::parallel_control`).
 pub struct GsController {
     model: GoughStewart,
@@ -755,13 +783,14 @@ impl CartesianRobot for GsController {
     }
 
     fn declare_pose(b: &mut InterfaceBuilder, prefix: &str, role: Role) -> Vec<Port> {
+        let home = &HOME_SIGNALS.pose;
         let mut v = declare_array(
             b,
             &format!("{prefix}.p"),
             "platform position (world)",
             XYZ,
             Quantity::Length,
-            role,
+            input_at(role, home),
         )
         .to_vec();
         v.extend(declare_array(
@@ -770,7 +799,7 @@ impl CartesianRobot for GsController {
             "platform orientation quaternion (platform to world)",
             WXYZ,
             Quantity::Dimensionless,
-            role,
+            input_at(role, &home[3..]),
         ));
         v
     }
@@ -806,7 +835,7 @@ impl CartesianRobot for GsController {
     }
 
     fn declare_reference(b: &mut InterfaceBuilder) -> [Vec<InputRef>; 3] {
-        let i = Role::Input;
+        let home = &HOME_SIGNALS.reference;
         let mut out: [Vec<InputRef>; 3] = Default::default();
         let names = [
             ("p", "rpy", ""),
@@ -815,6 +844,12 @@ impl CartesianRobot for GsController {
         ];
         let mut q = (Quantity::Length, Quantity::Angle);
         for (k, (p, r, what)) in names.iter().enumerate() {
+            // The coordinates start at home, their rates at rest.
+            let (i, j) = if k == 0 {
+                (Role::InputAt(home), Role::InputAt(&home[3..]))
+            } else {
+                (Role::Input, Role::Input)
+            };
             out[k] = inputs(declare_array(
                 b,
                 &format!("ref.{p}"),
@@ -830,7 +865,7 @@ impl CartesianRobot for GsController {
                 &format!("{what}desired platform orientation, R = Rz(yaw) Ry(pitch) Rx(roll):"),
                 RPY,
                 q.1,
-                i,
+                j,
             )));
             q = (q.0.rate(), q.1.rate());
         }
@@ -838,7 +873,7 @@ impl CartesianRobot for GsController {
     }
 
     fn declare_leg_inputs(b: &mut InterfaceBuilder) -> Vec<InputRef> {
-        let (q, qd, u, ud) = declare_leg_signals(b, Role::Input);
+        let (q, qd, u, ud) = declare_leg_signals(b, Role::Input, Some(&HOME_SIGNALS.legs));
         q.iter()
             .chain(&qd)
             .chain(u.iter().flatten())

@@ -56,6 +56,10 @@ impl Quantity {
 #[derive(Clone, Copy)]
 pub enum Role<'a> {
     Input,
+    /// An input with these start values (one per declared element): a controller's inputs
+    /// start at the robot's home signals, so that an importer that reads outputs before it
+    /// connects anything (libcosim does, in initialisation mode) gets sensible values.
+    InputAt(&'a [f64]),
     Output,
     /// An output that depends directly on these inputs.
     OutputFedBy(&'a [InputRef]),
@@ -94,6 +98,7 @@ pub fn declare(
     let d = q.apply(b.real(name, what));
     match role {
         Role::Input => Port::In(d.input()),
+        Role::InputAt(start) => Port::In(d.start(start[0]).input()),
         Role::Output => Port::Out(d.output()),
         Role::OutputFedBy(inputs) => Port::Out(d.output_fed_by(inputs)),
     }
@@ -110,6 +115,10 @@ pub fn declare_array<const N: usize>(
     role: Role,
 ) -> [Port; N] {
     std::array::from_fn(|i| {
+        let role = match role {
+            Role::InputAt(start) => Role::InputAt(&start[i..]),
+            r => r,
+        };
         declare(
             b,
             format!("{name}[{}]", i + 1),
@@ -132,3 +141,30 @@ pub fn outputs<const N: usize>(p: [Port; N]) -> [OutputRef; N] {
 /// robot's legs (Gough–Stewart: lengths and directions; Quattro: arm angles and forearm
 /// directions).
 pub type LegPorts<const N: usize> = ([Port; N], [Port; N], [[Port; 3]; N], [[Port; 3]; N]);
+
+/// `role`, or an input starting at `home[offset..]` when the home signals are given.
+pub fn starting_at<'a>(role: Role<'a>, home: Option<&'a [f64]>, offset: usize) -> Role<'a> {
+    match home {
+        Some(h) => Role::InputAt(&h[offset..]),
+        None => role,
+    }
+}
+
+/// A robot's signals at its home pose with the default parameters, at rest: the start
+/// values of the controllers' inputs.
+pub struct HomeSignals {
+    /// Pose on the wire (Gough–Stewart p + quat, Quattro p + θ).
+    pub pose: Vec<f64>,
+    /// Reference coordinates (Gough–Stewart p + rpy, Quattro p + θ).
+    pub reference: Vec<f64>,
+    /// Leg signals in the order of the sensor-based controller's inputs.
+    pub legs: Vec<f64>,
+}
+
+/// Inputs start at `home` (the robot's home signals); outputs are left alone.
+pub fn input_at<'a>(role: Role<'a>, home: &'a [f64]) -> Role<'a> {
+    match role {
+        Role::Input => Role::InputAt(home),
+        r => r,
+    }
+}

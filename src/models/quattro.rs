@@ -10,7 +10,10 @@
 //! FMU and by the controller FMUs (`super::parallel_control`).
 
 use super::parallel_control::CartesianRobot;
-use super::ports::{declare, declare_array, inputs, outputs, LegPorts, Port, Quantity, Role, XYZ};
+use super::ports::{
+    declare, declare_array, input_at, inputs, outputs, starting_at, HomeSignals, LegPorts, Port,
+    Quantity, Role, XYZ,
+};
 use crate::cosim::interface::{
     CalcRef, InputRef, IntParamRef, InterfaceBuilder, OutputRef, ParamRef, Parameters,
 };
@@ -312,7 +315,11 @@ impl QuattroRobotParams {
 
 /// Declares the leg sensor signals `q[i]`, `qd[i]`, `forearm[i].x[1..3]`,
 /// `forearm[i].xd[1..3]` (outputs of the robot, inputs of the sensor-based controller).
-pub fn declare_leg_signals(b: &mut InterfaceBuilder, role: Role) -> LegPorts<LEGS> {
+pub fn declare_leg_signals<'a>(
+    b: &mut InterfaceBuilder,
+    role: Role<'a>,
+    home: Option<&'a [f64]>,
+) -> LegPorts<LEGS> {
     let q = std::array::from_fn(|i| {
         declare(
             b,
@@ -323,7 +330,7 @@ pub fn declare_leg_signals(b: &mut InterfaceBuilder, role: Role) -> LegPorts<LEG
                 i + 1
             ),
             Quantity::Angle,
-            role,
+            starting_at(role, home, i),
         )
     });
     let qd = std::array::from_fn(|i| {
@@ -332,7 +339,7 @@ pub fn declare_leg_signals(b: &mut InterfaceBuilder, role: Role) -> LegPorts<LEG
             format!("qd[{}]", i + 1),
             format!("rate of arm {}", i + 1),
             Quantity::AngularVelocity,
-            role,
+            starting_at(role, home, LEGS + i),
         )
     });
     let x = std::array::from_fn(|i| {
@@ -346,7 +353,7 @@ pub fn declare_leg_signals(b: &mut InterfaceBuilder, role: Role) -> LegPorts<LEG
             ),
             XYZ,
             Quantity::Dimensionless,
-            role,
+            starting_at(role, home, 2 * LEGS + 3 * i),
         )
     });
     let xd = std::array::from_fn(|i| {
@@ -356,7 +363,7 @@ pub fn declare_leg_signals(b: &mut InterfaceBuilder, role: Role) -> LegPorts<LEG
             &format!("rate of the direction of forearm {} (seed eq. 39),", i + 1),
             XYZ,
             Quantity::PerSecond,
-            role,
+            starting_at(role, home, 5 * LEGS + 3 * i),
         )
     });
     (q, qd, x, xd)
@@ -521,7 +528,7 @@ impl Model for QuattroFmu {
             fed,
         )
         .output();
-        let (q, qd, fx, fxd) = declare_leg_signals(b, o);
+        let (q, qd, fx, fxd) = declare_leg_signals(b, o, None);
         let arm_x = std::array::from_fn(|i| {
             outputs(declare_array(
                 b,
@@ -771,6 +778,30 @@ impl Model for QuattroFmu {
 
 // ------------------------------------------------------------------ controllers
 
+/// Home signals of the default Quattro (start values of the controllers' inputs).
+static HOME_SIGNALS: std::sync::LazyLock<HomeSignals> = std::sync::LazyLock::new(|| {
+    let mut legs = vec![0.0; 8 * LEGS];
+    let mut pose = vec![0.0; 4];
+    if let Ok(m) = Quattro::new(QuattroParams::default()) {
+        let mut ws = m.workspace();
+        let home = m.home_pose();
+        write4(&home.t, home.theta, &mut pose);
+        if m.velocity_kinematics(&mut ws, &home, &Twist::ZERO).is_ok() {
+            for i in 0..LEGS {
+                let l = ws.leg(i);
+                legs[i] = l.q;
+                legs[2 * LEGS + 3 * i..2 * LEGS + 3 * i + 3]
+                    .copy_from_slice(l.forearm_dir.as_slice());
+            }
+        }
+    }
+    HomeSignals {
+        reference: pose.clone(),
+        pose,
+        legs,
+    }
+});
+
 /// The Quattro as the generic controllers see it (`super::parallel_control`).
 pub struct QuattroController {
     model: Quattro,
@@ -813,13 +844,14 @@ impl CartesianRobot for QuattroController {
     }
 
     fn declare_pose(b: &mut InterfaceBuilder, prefix: &str, role: Role) -> Vec<Port> {
+        let home = &HOME_SIGNALS.pose;
         let mut v = declare_array(
             b,
             &format!("{prefix}.p"),
             "nacelle point t_e (world)",
             XYZ,
             Quantity::Length,
-            role,
+            input_at(role, home),
         )
         .to_vec();
         v.push(declare(
@@ -862,7 +894,7 @@ impl CartesianRobot for QuattroController {
     }
 
     fn declare_reference(b: &mut InterfaceBuilder) -> [Vec<InputRef>; 3] {
-        let i = Role::Input;
+        let home = &HOME_SIGNALS.reference;
         let mut out: [Vec<InputRef>; 3] = Default::default();
         let names = [
             ("p", "theta", ""),
@@ -871,6 +903,12 @@ impl CartesianRobot for QuattroController {
         ];
         let mut q = (Quantity::Length, Quantity::Angle);
         for (k, (p, th, what)) in names.iter().enumerate() {
+            // The coordinates start at home, their rates at rest.
+            let (i, j) = if k == 0 {
+                (Role::InputAt(home), Role::InputAt(&home[3..]))
+            } else {
+                (Role::Input, Role::Input)
+            };
             out[k] = inputs(declare_array(
                 b,
                 &format!("ref.{p}"),
@@ -886,7 +924,7 @@ impl CartesianRobot for QuattroController {
                     format!("ref.{th}"),
                     format!("{what}desired nacelle yaw"),
                     q.1,
-                    i,
+                    j,
                 )
                 .input(),
             );
@@ -896,7 +934,7 @@ impl CartesianRobot for QuattroController {
     }
 
     fn declare_leg_inputs(b: &mut InterfaceBuilder) -> Vec<InputRef> {
-        let (q, qd, x, xd) = declare_leg_signals(b, Role::Input);
+        let (q, qd, x, xd) = declare_leg_signals(b, Role::Input, Some(&HOME_SIGNALS.legs));
         q.iter()
             .chain(&qd)
             .chain(x.iter().flatten())
