@@ -4,7 +4,11 @@
 //!
 //! - `Zoro1_PID.ssp`: QuinticTrajectory6 → PID6 → Zoro1 → PID6 (q, q̇ fed back);
 //! - `Zoro1_ComputedTorque.ssp`: QuinticTrajectory6 → ComputedTorqueZoro1 → Zoro1 → back;
-//! - `RRR_PID.ssp`, `RRR_ComputedTorque.ssp`: the same with the 3-joint FMUs.
+//! - `RRR_PID.ssp`, `RRR_ComputedTorque.ssp`: the same with the 3-joint FMUs;
+//! - `GoughStewart_SensorCT.ssp`, `Quattro_SensorCT.ssp`: a Cartesian quintic move →
+//!   sensor-based computed torque (seed 002 eq. 54) → robot, the leg variables fed back;
+//!   `GoughStewart_ComputedTorque.ssp`, `Quattro_ComputedTorque.ssp`: the same with exact
+//!   pose feedback (eq. 53). 1.5 s (1 s move, 0.5 s hold).
 //!
 //! The reference move is every joint 0 → 60° in 1.5 s from t = 0 (the motor-sizing move of
 //! `packaging/motor_sizing.py`), then 1 s of hold. Parameter values that differ from the FMU
@@ -31,9 +35,13 @@ struct Component {
 struct System {
     name: &'static str,
     description: &'static str,
+    stop_time: f64,
     components: Vec<Component>,
     /// (from component, from variable, to component, to variable)
     connections: Vec<(&'static str, String, &'static str, String)>,
+    /// Unconnected outputs listed as connectors all the same, so that every master records
+    /// them (fmpy's SSP master records connectors only): (component, variable).
+    observed: Vec<(&'static str, String)>,
 }
 
 /// Connections of `n` joint signals `from.var[i] → to.var2[i]`.
@@ -83,6 +91,8 @@ fn closed_loop(
     System {
         name,
         description,
+        stop_time: STOP_TIME,
+        observed: vec![],
         components: vec![
             trajectory(n),
             Component {
@@ -100,8 +110,188 @@ fn closed_loop(
     }
 }
 
+/// The parallel-robot systems (seed 002 §4): a Cartesian quintic move
+/// (QuinticTrajectory6 for the Gough–Stewart's p + rpy, QuinticTrajectory4 for the Quattro's
+/// p + θ) → controller → robot, with the robot's leg variables (SensorCT…, eq. 54) or its
+/// exact pose and twist (ComputedTorque…, eq. 53) fed back.
+pub const PARALLEL_MOVE_TIME: f64 = 1.0;
+pub const PARALLEL_STOP_TIME: f64 = 1.5;
+
+/// Start and end of the Cartesian move of each parallel robot, in reference coordinates.
+pub fn parallel_move(robot: &str) -> (Vec<f64>, Vec<f64>) {
+    if robot == "GoughStewart" {
+        (
+            vec![0.0, 0.0, 0.6, 0.0, 0.0, 0.0],
+            vec![0.03, -0.02, 0.64, 0.05, -0.04, 0.08],
+        )
+    } else {
+        let z = robofmu::dynamics::quattro::Quattro::new(Default::default())
+            .map(|m| m.home_height())
+            .unwrap_or(f64::NAN);
+        (vec![0.0, 0.0, z, 0.0], vec![0.05, -0.04, z + 0.05, 0.3])
+    }
+}
+
+fn parallel_loop(
+    robot: &'static str,
+    controller: &'static str,
+    sensing: bool,
+    description: &'static str,
+) -> System {
+    let gs = robot == "GoughStewart";
+    let n = if gs { 6 } else { 4 };
+    let (start, end) = parallel_move(robot);
+    let mut parameters: Vec<(String, f64)> = Vec::new();
+    for i in 0..n {
+        parameters.push((format!("q_start[{}]", i + 1), start[i]));
+        parameters.push((format!("q_end[{}]", i + 1), end[i]));
+    }
+    parameters.push(("move_time".into(), PARALLEL_MOVE_TIME));
+    // Reference channel i → controller coordinate (p[1..3], then rpy[1..3] or theta).
+    let coordinate = |i: usize, d: &str| -> String {
+        if i < 3 {
+            format!("ref.p{d}[{}]", i + 1)
+        } else if gs {
+            format!("ref.rpy{d}[{}]", i - 2)
+        } else {
+            format!("ref.theta{d}")
+        }
+    };
+    let mut connections = Vec::new();
+    for (out, d) in [("q_ref", ""), ("qd_ref", "d"), ("qdd_ref", "dd")] {
+        for i in 0..n {
+            connections.push((
+                "trajectory",
+                format!("{out}[{}]", i + 1),
+                "controller",
+                coordinate(i, d),
+            ));
+        }
+    }
+    let measured: Vec<String> = match (gs, sensing) {
+        (true, true) => (1..=6)
+            .flat_map(|i| {
+                let mut v = vec![format!("leg[{i}].q"), format!("leg[{i}].qd")];
+                v.extend((1..=3).map(|k| format!("leg[{i}].u[{k}]")));
+                v.extend((1..=3).map(|k| format!("leg[{i}].ud[{k}]")));
+                v
+            })
+            .collect(),
+        (false, true) => (1..=4)
+            .flat_map(|i| {
+                let mut v = vec![format!("q[{i}]"), format!("qd[{i}]")];
+                v.extend((1..=3).map(|k| format!("forearm[{i}].x[{k}]")));
+                v.extend((1..=3).map(|k| format!("forearm[{i}].xd[{k}]")));
+                v
+            })
+            .collect(),
+        (true, false) => {
+            let mut v: Vec<String> = (1..=3).map(|k| format!("pose.p[{k}]")).collect();
+            v.extend((1..=4).map(|k| format!("pose.quat[{k}]")));
+            v.extend((1..=3).map(|k| format!("twist.v[{k}]")));
+            v.extend((1..=3).map(|k| format!("twist.w[{k}]")));
+            v
+        }
+        (false, false) => {
+            let mut v: Vec<String> = (1..=3).map(|k| format!("pose.p[{k}]")).collect();
+            v.push("pose.theta".into());
+            v.extend((1..=3).map(|k| format!("twist.v[{k}]")));
+            v.push("twist.wz".into());
+            v
+        }
+    };
+    connections.extend(
+        measured
+            .into_iter()
+            .map(|m| ("robot", m.clone(), "controller", m)),
+    );
+    // The robot's pose is recorded in every system (connected only with exact feedback).
+    let pose: Vec<String> = if gs {
+        let mut v: Vec<String> = (1..=3).map(|k| format!("pose.p[{k}]")).collect();
+        v.extend((1..=4).map(|k| format!("pose.quat[{k}]")));
+        v
+    } else {
+        let mut v: Vec<String> = (1..=3).map(|k| format!("pose.p[{k}]")).collect();
+        v.push("pose.theta".into());
+        v
+    };
+    let observed = pose
+        .into_iter()
+        .filter(|p| {
+            !connections
+                .iter()
+                .any(|(c, v, _, _)| *c == "robot" && v == p)
+        })
+        .map(|p| ("robot", p))
+        .collect();
+    let act = if gs { "f" } else { "tau" };
+    connections.extend(joints(n, "controller", act, "robot", act));
+    System {
+        name: Box::leak(
+            format!(
+                "{robot}_{}",
+                if sensing {
+                    "SensorCT"
+                } else {
+                    "ComputedTorque"
+                }
+            )
+            .into_boxed_str(),
+        ),
+        description,
+        stop_time: PARALLEL_STOP_TIME,
+        observed,
+        components: vec![
+            Component {
+                name: "trajectory",
+                fmu: if gs {
+                    "QuinticTrajectory6"
+                } else {
+                    "QuinticTrajectory4"
+                },
+                parameters,
+            },
+            Component {
+                name: "controller",
+                fmu: controller,
+                parameters: vec![],
+            },
+            Component {
+                name: "robot",
+                fmu: robot,
+                parameters: vec![],
+            },
+        ],
+        connections,
+    }
+}
+
 fn systems() -> Vec<System> {
     vec![
+        parallel_loop(
+            "GoughStewart",
+            "SensorCTGoughStewart",
+            true,
+            "Gough-Stewart platform tracking a Cartesian quintic move (3-4 cm, 3-5 deg in 1 s) under sensor-based computed torque on leg directions and lengths (seed 002, eqs. 54, 56)",
+        ),
+        parallel_loop(
+            "GoughStewart",
+            "ComputedTorqueGoughStewart",
+            false,
+            "Gough-Stewart platform tracking a Cartesian quintic move (3-4 cm, 3-5 deg in 1 s) under Cartesian computed torque with exact pose feedback (seed 002, eq. 53)",
+        ),
+        parallel_loop(
+            "Quattro",
+            "SensorCTQuattro",
+            true,
+            "Quattro tracking a Cartesian quintic move (4-5 cm, 17 deg of yaw in 1 s) under sensor-based computed torque on forearm directions and arm angles (seed 002, eqs. 54, 56)",
+        ),
+        parallel_loop(
+            "Quattro",
+            "ComputedTorqueQuattro",
+            false,
+            "Quattro tracking a Cartesian quintic move (4-5 cm, 17 deg of yaw in 1 s) under Cartesian computed torque with exact pose feedback (seed 002, eq. 53)",
+        ),
         closed_loop(
             "Zoro1_PID",
             "ZORO-1 tracking a quintic move of every joint (0 to 60 deg in 1.5 s) under independent-joint PID with the seed-004 torque limits",
@@ -167,7 +357,10 @@ fn ssd(sys: &System, catalog: &[FmuEntry]) -> Result<String, String> {
         for v in &iface.variables {
             let used = sys.connections.iter().any(|(fc, fv, tc, tv)| {
                 (*fc == c.name && *fv == v.name) || (*tc == c.name && *tv == v.name)
-            });
+            }) || sys
+                .observed
+                .iter()
+                .any(|(oc, ov)| *oc == c.name && *ov == v.name);
             if !used {
                 continue;
             }
@@ -214,7 +407,7 @@ fn ssd(sys: &System, catalog: &[FmuEntry]) -> Result<String, String> {
   </ssd:DefaultExperiment>
 </ssd:SystemStructureDescription>
 "#,
-        stop = num(STOP_TIME),
+        stop = num(sys.stop_time),
         step = num(STEP)
     ));
     Ok(x)

@@ -75,6 +75,20 @@ pub trait CartesianRobot: Sized + Send + 'static {
     fn pose_error(desired: &[f64], actual: &[f64], e: &mut [f64]);
 }
 
+/// Every listed input is exactly 0: the master has not delivered a measurement yet (fmpy's
+/// SSP master starts every connector at 0 and steps once before it propagates values).
+/// The controllers then command zero actuator forces instead of refusing the degenerate
+/// "measurement" (a zero quaternion, zero leg directions); any other input is evaluated.
+fn not_yet_measured(u: &[f64], refs: &[InputRef]) -> bool {
+    !refs.is_empty() && refs.iter().all(|r| u[r.0] == 0.0)
+}
+
+fn zero_outputs(y: &mut [f64], outs: &[&[OutputRef]]) {
+    for o in outs.iter().flat_map(|o| o.iter()) {
+        y[o.0] = 0.0;
+    }
+}
+
 fn read(u: &[f64], refs: &[InputRef], out: &mut [f64]) {
     for (o, r) in out.iter_mut().zip(refs) {
         *o = u[r.0];
@@ -188,6 +202,10 @@ impl<R: CartesianRobot> Model for InverseDynamics<R> {
 
     fn outputs(&mut self, _t: f64, _x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
         let (l, s) = (self.l, &mut self.scratch);
+        if not_yet_measured(u, &l.pose) {
+            zero_outputs(y, &[&l.actuators]);
+            return Ok(());
+        }
         read(u, &l.pose, &mut s.pose);
         read(u, &l.twist, &mut s.twist);
         read(u, &l.accel, &mut s.accel);
@@ -387,6 +405,19 @@ impl<R: CartesianRobot> Model for ComputedTorque<R> {
 
     fn outputs(&mut self, _t: f64, _x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
         let (l, s) = (self.l, &mut self.scratch);
+        if not_yet_measured(u, &l.pose) || not_yet_measured(u, &l.legs) {
+            zero_outputs(
+                y,
+                &[
+                    &l.actuators,
+                    &l.error,
+                    &l.command,
+                    &l.est_pose,
+                    &l.est_twist,
+                ],
+            );
+            return Ok(());
+        }
         for k in 0..3 {
             read(u, &l.reference[k], &mut s.r[k]);
         }
