@@ -899,10 +899,10 @@ fn actuator_friction_is_regularised_coulomb_plus_viscous() {
     );
     mf.inverse_kinematics(&mut ws, &home_pose(), &up).unwrap();
     let phi = mf.friction_forces(&ws);
-    for i in 0..6 {
-        let qd = ws.legs()[i].qd;
+    for (i, (leg, got)) in ws.legs().iter().zip(phi).enumerate() {
+        let qd = leg.qd;
         let want = p.viscous[i] * qd + p.coulomb[i] * (qd / p.friction_velocity).tanh();
-        assert!((phi[i] - want).abs() < 1e-12, "{} vs {want}", phi[i]);
+        assert!((got - want).abs() < 1e-12, "{got} vs {want}");
     }
     let bad = GoughStewart::new(GoughStewartParams {
         viscous: [0.0, -1.0, 0.0, 0.0, 0.0, 0.0],
