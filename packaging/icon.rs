@@ -50,8 +50,10 @@ pub fn draw(e: &FmuEntry) -> Result<Vec<u8>, String> {
         )
     };
     // Ground line under the base.
-    let mut paint = Paint::default();
-    paint.anti_alias = true;
+    let mut paint = Paint {
+        anti_alias: true,
+        ..Paint::default()
+    };
     paint.set_color_rgba8(150, 150, 150, 255);
     let mut pb = PathBuilder::new();
     let ground = to_px(&[x0.min(0.0), 0.0, 0.0]).1;

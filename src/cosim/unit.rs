@@ -375,8 +375,8 @@ impl<M: Model> Driven<M> {
 
     fn inputs_at(&self, t: f64, u: &mut [f64]) {
         let tau = t - self.time;
-        for i in 0..u.len() {
-            u[i] = self.values.inputs[i] + tau * (self.der1[i] + 0.5 * tau * self.der2[i]);
+        for (i, ui) in u.iter_mut().enumerate() {
+            *ui = self.values.inputs[i] + tau * (self.der1[i] + 0.5 * tau * self.der2[i]);
         }
     }
 }

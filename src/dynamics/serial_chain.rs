@@ -30,6 +30,16 @@
 //! `J_i = Rot_z(q_i)` or `Trans_z(q_i)`. Spatial quantities are kept as pairs of 3-vectors
 //! (angular, linear) and spatial inertias as three 3×3 blocks, in the local joint frame:
 //! the 6×6 algebra of Featherstone's algorithms written out in 3×3 pieces.
+//!
+//! Two ways of applying F_i · J_i, on purpose: kinematics, RNEA and CRBA use the 3×3
+//! rotation and offset; the ABA (the hot path of simulation) applies them as the DH row's
+//! elementary steps (rotations about x/z, translations along x/z, ±90° twists as index
+//! swaps), which needs about a third of the arithmetic. The tests compare the two, so each
+//! checks the other.
+//!
+//! Speed (ZORO-1, 6 DOF, this 2-core shared Xeon, release build, default target):
+//! `aba` ≈ 430 ns, `rnea` ≈ 220 ns, `mass_matrix` ≈ 400 ns per call (minimum of 30 rounds
+//! of 100k calls on 64 random states); `aba` ≈ 60 ns of it is the six sin_cos.
 
 use crate::dynamics::rigid_body::{skew, BodyError, Frame, RigidBody};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
@@ -552,6 +562,7 @@ impl Step {
         }
     }
 
+    #[cfg(test)]
     fn frame(&self) -> Frame {
         use crate::dynamics::rigid_body::{rot_x, rot_z};
         match *self {
@@ -609,11 +620,11 @@ impl JointSteps {
             }
         };
         let rot_x = |a: f64| match snapped(a) {
-            (s, c) if c == 0.0 => Step::QuarterX { s },
+            (s, 0.0) => Step::QuarterX { s },
             (s, c) => Step::RotX { s, c },
         };
         let rot_z = |a: f64| match snapped(a) {
-            (s, c) if c == 0.0 => Step::QuarterZ { s },
+            (s, 0.0) => Step::QuarterZ { s },
             (s, c) => Step::RotZ { s, c },
         };
         let revolute = joint.kind == JointType::Revolute;
@@ -658,6 +669,31 @@ impl JointSteps {
             JointType::Prismatic => Step::TransZ(q + self.offset),
         }
     }
+}
+
+/// `m − u sᵀ` for a symmetric m where u sᵀ is symmetric too (s = u / D): the upper triangle
+/// is computed and mirrored.
+#[inline(always)]
+fn sym_rank1_sub(m: &Matrix3<f64>, u: &Vector3<f64>, s: &Vector3<f64>) -> Matrix3<f64> {
+    let m00 = m[(0, 0)] - u.x * s.x;
+    let m01 = m[(0, 1)] - u.x * s.y;
+    let m02 = m[(0, 2)] - u.x * s.z;
+    let m11 = m[(1, 1)] - u.y * s.y;
+    let m12 = m[(1, 2)] - u.y * s.z;
+    let m22 = m[(2, 2)] - u.z * s.z;
+    Matrix3::new(m00, m01, m02, m01, m11, m12, m02, m12, m22)
+}
+
+/// `m x` for x with x.z = 0.
+#[inline(always)]
+fn mul_xy(m: &Matrix3<f64>, x: &Vector3<f64>) -> Vector3<f64> {
+    m.column(0) * x.x + m.column(1) * x.y
+}
+
+/// `mᵀ x` for x with x.z = 0.
+#[inline(always)]
+fn tr_mul_xy(m: &Matrix3<f64>, x: &Vector3<f64>) -> Vector3<f64> {
+    (m.row(0) * x.x + m.row(1) * x.y).transpose()
 }
 
 /// Immutable model of a rigid serial chain with `N` joints (see the module documentation).
@@ -837,7 +873,7 @@ impl<const N: usize> SerialChain<N> {
             }
         }
         let rot_err = tool.rotation_error();
-        if !(rot_err <= 1e-9) {
+        if rot_err.is_nan() || rot_err > 1e-9 {
             return Err(invalid(
                 "tool.rot".into(),
                 rot_err,
@@ -868,7 +904,7 @@ impl<const N: usize> SerialChain<N> {
                 std::array::from_fn(row),
             ),
         };
-        let tool_in_joint = &joint_to_dh[N - 1] * &tool;
+        let tool_in_joint = joint_to_dh[N - 1] * tool;
         let inertia: [BodyInertia; N] = std::array::from_fn(|i| {
             BodyInertia::from_body(&bodies[i].transformed(&joint_to_dh[i]))
         });
@@ -999,12 +1035,12 @@ impl<const N: usize> SerialChain<N> {
     fn update_world(&self, data: &mut ChainData<N>) {
         let mut parent = Frame::identity();
         for i in 0..N {
-            let jw = &parent * &Frame::new(data.rot[i], data.pos[i]);
+            let jw = parent * Frame::new(data.rot[i], data.pos[i]);
             data.joint_world[i] = jw;
-            data.dh_world[i] = &jw * &self.joint_to_dh[i];
+            data.dh_world[i] = jw * self.joint_to_dh[i];
             parent = jw;
         }
-        data.tool_world = &parent * &self.tool_in_joint;
+        data.tool_world = parent * self.tool_in_joint;
     }
 
     /// Geometric Jacobian of the tool in the world frame: `(v_tool, ω) = J qd`, rows 0..3
@@ -1255,7 +1291,8 @@ impl<const N: usize> SerialChain<N> {
                         tau[i] - drive.friction(qd[i], self.friction_velocity) - pf.z,
                     ),
                 };
-            if !(d > SINGULAR_PIVOT * scale) {
+            // Written so that a NaN pivot also fails.
+            if d.is_nan() || d <= SINGULAR_PIVOT * scale {
                 return Err(ChainError::SingularInertia {
                     joint: i + 1,
                     pivot: d,
@@ -1270,13 +1307,14 @@ impl<const N: usize> SerialChain<N> {
                 // I^a = I^A − U Uᵀ / D,  p^a = p^A + I^a c + U u / D.
                 let (sw, sv) = (uw * d_inv, uv * d_inv);
                 carry = Inertia6 {
-                    a: a - uw * sw.transpose(),
+                    a: sym_rank1_sub(&a, &uw, &sw),
                     b: b - uw * sv.transpose(),
-                    c: c - uv * sv.transpose(),
+                    c: sym_rank1_sub(&c, &uv, &sv),
                 };
+                // c_i has no z component (see pass 1), so only two columns take part.
                 let (cw, cv) = (&data.cw[i], &data.cv[i]);
-                carry_n = pn + carry.a * cw + carry.b * cv + sw * u;
-                carry_f = pf + carry.b.tr_mul(cw) + carry.c * cv + sv * u;
+                carry_n = pn + mul_xy(&carry.a, cw) + mul_xy(&carry.b, cv) + sw * u;
+                carry_f = pf + tr_mul_xy(&carry.b, cw) + mul_xy(&carry.c, cv) + sv * u;
                 // Carry to the parent: joint motion first, then the fixed steps backwards.
                 let motion = &data.motion[i];
                 motion.inertia_to_parent(&mut carry);
@@ -1586,8 +1624,8 @@ mod tests {
                 let mut data = ChainData::new();
                 chain.forward_kinematics(&q, &mut data);
                 let t = explicit_fk(&chain, &q);
-                for i in 0..6 {
-                    worst = worst.max((data.frame(i + 1).unwrap().to_homogeneous() - t[i]).amax());
+                for (i, ti) in t.iter().enumerate() {
+                    worst = worst.max((data.frame(i + 1).unwrap().to_homogeneous() - ti).amax());
                 }
                 let tool = t[5] * chain.tool().to_homogeneous();
                 worst = worst.max((data.tool().to_homogeneous() - tool).amax());
@@ -1619,6 +1657,102 @@ mod tests {
         }
         eprintln!("round trip: {worst:e}");
         assert!(worst < 1e-10, "relative round-trip error {worst:e}");
+    }
+
+    /// DH angles that are multiples of 90° take the quarter-turn steps of the ABA; the seed
+    /// arms are made of them. Round trip against the (matrix-based) RNEA.
+    #[test]
+    fn aba_round_trip_on_quarter_turns_and_seed_arms() {
+        use crate::dynamics::arms::{rrr_arm, zoro1, zoro1_default, RrrParams};
+        let mut rng = Rng(20);
+        let mut worst: f64 = 0.0;
+        let quarter =
+            |rng: &mut Rng| [0.0, 1.0, -1.0, 2.0][(rng.next() * 4.0) as usize] * FRAC_PI_2_TEST;
+        for conv in CONVENTIONS {
+            for _ in 0..5 {
+                let mut chain = random_chain(&mut rng, conv, [R, P, R, R, P, R], true);
+                let joints = chain.joints().map(|j| DhJoint {
+                    alpha: quarter(&mut rng),
+                    theta_offset: quarter(&mut rng),
+                    ..j
+                });
+                chain = SerialChain::new(
+                    conv,
+                    joints,
+                    *chain.bodies(),
+                    *chain.drives(),
+                    *chain.tool(),
+                    *chain.gravity(),
+                )
+                .unwrap();
+                let (q, qd, tau) = (rng.svec::<6>(3.0), rng.svec::<6>(2.0), rng.svec::<6>(10.0));
+                worst = worst.max(round_trip_error(&chain, &q, &qd, &tau));
+            }
+        }
+        let mut zp = zoro1_default();
+        zp.drives = std::array::from_fn(|_| rng.drive());
+        let rp = RrrParams {
+            drives: std::array::from_fn(|_| rng.drive()),
+            ..RrrParams::default()
+        };
+        let (zoro, rrr) = (zoro1(&zp).unwrap(), rrr_arm(&rp).unwrap());
+        for _ in 0..10 {
+            worst = worst.max(round_trip_error(
+                &zoro,
+                &rng.svec::<6>(3.0),
+                &rng.svec::<6>(2.0),
+                &rng.svec::<6>(10.0),
+            ));
+            worst = worst.max(round_trip_error(
+                &rrr,
+                &rng.svec::<3>(3.0),
+                &rng.svec::<3>(2.0),
+                &rng.svec::<3>(10.0),
+            ));
+        }
+        eprintln!("round trip, quarter turns and seed arms: {worst:e}");
+        assert!(worst < 1e-10, "{worst:e}");
+    }
+
+    /// The ABA's elementary steps compose to the joint transform F_i · J_i(q) used by the
+    /// kinematics, RNEA and CRBA (angles snapped to 90° differ by < 1e-15).
+    #[test]
+    fn aba_steps_compose_to_joint_transforms() {
+        let mut rng = Rng(21);
+        let mut worst: f64 = 0.0;
+        for conv in CONVENTIONS {
+            for k in 0..10 {
+                let mut chain = random_chain(&mut rng, conv, [R, P, R, P], false);
+                if k % 2 == 1 {
+                    let joints = chain.joints().map(|j| DhJoint {
+                        alpha: -FRAC_PI_2_TEST,
+                        theta_offset: FRAC_PI_2_TEST,
+                        ..j
+                    });
+                    chain = SerialChain::new(
+                        conv,
+                        joints,
+                        *chain.bodies(),
+                        *chain.drives(),
+                        *chain.tool(),
+                        *chain.gravity(),
+                    )
+                    .unwrap();
+                }
+                for i in 0..4 {
+                    let qi = rng.uniform(-3.0, 3.0);
+                    let st = &chain.steps[i];
+                    let mut f = Frame::identity();
+                    for step in &st.fixed[..st.n_fixed] {
+                        f = f * step.frame();
+                    }
+                    f = f * st.motion(chain.joints()[i].kind, qi).frame();
+                    let (rot, pos) = chain.local_transform(i, qi);
+                    worst = worst.max((f.rot - rot).amax()).max((f.pos - pos).amax());
+                }
+            }
+        }
+        assert!(worst < 1e-14, "{worst:e}");
     }
 
     #[test]

@@ -281,8 +281,11 @@ fn num(v: f64) -> String {
     s.strip_suffix(".0").map(str::to_string).unwrap_or(s)
 }
 
-/// SI decomposition (kg, m, s, A, K, mol, cd, rad) and display units of every unit we use.
-fn unit_table(name: &str) -> Option<([i8; 8], Vec<(&'static str, f64)>)> {
+/// Exponents of kg, m, s, A, K, mol, cd, rad, and display units (name, factor).
+type UnitSpec = ([i8; 8], Vec<(&'static str, f64)>);
+
+/// SI decomposition and display units of every unit we use.
+fn unit_table(name: &str) -> Option<UnitSpec> {
     let deg = 180.0 / std::f64::consts::PI;
     Some(match name {
         "s" => ([0, 0, 1, 0, 0, 0, 0, 0], vec![("ms", 1e3)]),
