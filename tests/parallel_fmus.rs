@@ -141,13 +141,13 @@ fn controllers_start_at_the_holding_forces() {
     ] {
         let mut c = unit(id);
         init(c.as_mut(), &[]);
-        for i in 0..6 {
+        for (i, h) in hold.iter().enumerate() {
             let f = get(c.as_mut(), &format!("f[{}]", i + 1));
             assert!(
-                (f - hold[i]).abs() < 1e-9,
+                (f - h).abs() < 1e-9,
                 "{id}: f[{}] = {f}, hold {}",
                 i + 1,
-                hold[i]
+                h
             );
         }
     }
@@ -162,13 +162,13 @@ fn controllers_start_at_the_holding_forces() {
     ] {
         let mut c = unit(id);
         init(c.as_mut(), &[]);
-        for i in 0..4 {
+        for (i, h) in hold.iter().enumerate() {
             let t = get(c.as_mut(), &format!("tau[{}]", i + 1));
             assert!(
-                (t - hold[i]).abs() < 1e-9,
+                (t - h).abs() < 1e-9,
                 "{id}: tau[{}] = {t}, hold {}",
                 i + 1,
-                hold[i]
+                h
             );
         }
     }
