@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ComputedTorqueGoughStewart" guid="{ca8b0e6a-cee5-5cc2-b5be-f89ffd4b483f}" description="Gough-Stewart Cartesian computed-torque controller with pose feedback (seed 002 eq. 53)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:52:48Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ComputedTorqueGoughStewart" guid="{d131a585-b413-5226-85de-b498deb8d972}" description="Gough-Stewart Cartesian computed-torque controller with pose feedback (seed 002 eq. 53)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T14:30:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ComputedTorqueGoughStewart" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -362,41 +362,41 @@
     <ScalarVariable name="f[6]" valueReference="99" description="force command for prismatic actuator 6 (positive extends)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="error[1]" valueReference="100" description="tracking error e_1 (X_d - X: position in m, then orientation as a rotation vector or yaw in rad)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="error[1]" valueReference="100" description="tracking error e_1 = X_d - X, position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="error[2]" valueReference="101" description="tracking error e_2 (X_d - X: position in m, then orientation as a rotation vector or yaw in rad)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="error[2]" valueReference="101" description="tracking error e_2 = X_d - X, position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="error[3]" valueReference="102" description="tracking error e_3 (X_d - X: position in m, then orientation as a rotation vector or yaw in rad)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="error[3]" valueReference="102" description="tracking error e_3 = X_d - X, position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="error[4]" valueReference="103" description="tracking error e_4 (X_d - X: position in m, then orientation as a rotation vector or yaw in rad)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="error[4]" valueReference="103" description="tracking error e_4 = X_d - X, orientation (rotation vector, world, or yaw)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="error[5]" valueReference="104" description="tracking error e_5 (X_d - X: position in m, then orientation as a rotation vector or yaw in rad)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="error[5]" valueReference="104" description="tracking error e_5 = X_d - X, orientation (rotation vector, world, or yaw)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="error[6]" valueReference="105" description="tracking error e_6 (X_d - X: position in m, then orientation as a rotation vector or yaw in rad)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="error[6]" valueReference="105" description="tracking error e_6 = X_d - X, orientation (rotation vector, world, or yaw)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="u[1]" valueReference="106" description="auxiliary control u_1, the commanded twist rate (eq. 51; m/s2, then rad/s2)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="u[1]" valueReference="106" description="auxiliary control u_1: the commanded twist rate (eq. 51)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="u[2]" valueReference="107" description="auxiliary control u_2, the commanded twist rate (eq. 51; m/s2, then rad/s2)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="u[2]" valueReference="107" description="auxiliary control u_2: the commanded twist rate (eq. 51)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="u[3]" valueReference="108" description="auxiliary control u_3, the commanded twist rate (eq. 51; m/s2, then rad/s2)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="u[3]" valueReference="108" description="auxiliary control u_3: the commanded twist rate (eq. 51)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="u[4]" valueReference="109" description="auxiliary control u_4, the commanded twist rate (eq. 51; m/s2, then rad/s2)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="u[4]" valueReference="109" description="auxiliary control u_4: the commanded twist rate (eq. 51)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="u[5]" valueReference="110" description="auxiliary control u_5, the commanded twist rate (eq. 51; m/s2, then rad/s2)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="u[5]" valueReference="110" description="auxiliary control u_5: the commanded twist rate (eq. 51)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="u[6]" valueReference="111" description="auxiliary control u_6, the commanded twist rate (eq. 51; m/s2, then rad/s2)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="u[6]" valueReference="111" description="auxiliary control u_6: the commanded twist rate (eq. 51)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ComputedTorqueQuattro" guid="{b064c194-6b47-5299-b2a7-ec5a86e47e9a}" description="Quattro Cartesian computed-torque controller with pose feedback (seed 002 eq. 53)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:52:48Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ComputedTorqueQuattro" guid="{30f891c6-165c-5438-bcfc-e917606523c4}" description="Quattro Cartesian computed-torque controller with pose feedback (seed 002 eq. 53)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T14:30:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ComputedTorqueQuattro" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -293,29 +293,29 @@
     <ScalarVariable name="tau[4]" valueReference="74" description="torque command for actuator 4 (positive turns the arm down)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="error[1]" valueReference="75" description="tracking error e_1 (X_d - X: position in m, then orientation as a rotation vector or yaw in rad)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="error[1]" valueReference="75" description="tracking error e_1 = X_d - X, position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="error[2]" valueReference="76" description="tracking error e_2 (X_d - X: position in m, then orientation as a rotation vector or yaw in rad)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="error[2]" valueReference="76" description="tracking error e_2 = X_d - X, position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="error[3]" valueReference="77" description="tracking error e_3 (X_d - X: position in m, then orientation as a rotation vector or yaw in rad)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="error[3]" valueReference="77" description="tracking error e_3 = X_d - X, position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="error[4]" valueReference="78" description="tracking error e_4 (X_d - X: position in m, then orientation as a rotation vector or yaw in rad)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="error[4]" valueReference="78" description="tracking error e_4 = X_d - X, orientation (rotation vector, world, or yaw)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="u[1]" valueReference="79" description="auxiliary control u_1, the commanded twist rate (eq. 51; m/s2, then rad/s2)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="u[1]" valueReference="79" description="auxiliary control u_1: the commanded twist rate (eq. 51)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="u[2]" valueReference="80" description="auxiliary control u_2, the commanded twist rate (eq. 51; m/s2, then rad/s2)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="u[2]" valueReference="80" description="auxiliary control u_2: the commanded twist rate (eq. 51)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="u[3]" valueReference="81" description="auxiliary control u_3, the commanded twist rate (eq. 51; m/s2, then rad/s2)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="u[3]" valueReference="81" description="auxiliary control u_3: the commanded twist rate (eq. 51)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="u[4]" valueReference="82" description="auxiliary control u_4, the commanded twist rate (eq. 51; m/s2, then rad/s2)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="u[4]" valueReference="82" description="auxiliary control u_4: the commanded twist rate (eq. 51)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SensorCTGoughStewart" guid="{fca31242-aa96-5b9f-8bc1-e7d5dbe17c47}" description="Gough-Stewart sensor-based computed torque on leg directions and lengths (seed 002 eqs. 54, 56)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:52:48Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SensorCTGoughStewart" guid="{84d07652-1d52-59ff-b665-9679307132aa}" description="Gough-Stewart sensor-based computed torque on leg directions and lengths (seed 002 eqs. 54, 56)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T14:30:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SensorCTGoughStewart" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -509,41 +509,41 @@
     <ScalarVariable name="f[6]" valueReference="147" description="force command for prismatic actuator 6 (positive extends)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="error[1]" valueReference="148" description="tracking error e_1 (X_d - X: position in m, then orientation as a rotation vector or yaw in rad)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="error[1]" valueReference="148" description="tracking error e_1 = X_d - X, position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="error[2]" valueReference="149" description="tracking error e_2 (X_d - X: position in m, then orientation as a rotation vector or yaw in rad)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="error[2]" valueReference="149" description="tracking error e_2 = X_d - X, position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="error[3]" valueReference="150" description="tracking error e_3 (X_d - X: position in m, then orientation as a rotation vector or yaw in rad)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="error[3]" valueReference="150" description="tracking error e_3 = X_d - X, position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="error[4]" valueReference="151" description="tracking error e_4 (X_d - X: position in m, then orientation as a rotation vector or yaw in rad)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="error[4]" valueReference="151" description="tracking error e_4 = X_d - X, orientation (rotation vector, world, or yaw)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="error[5]" valueReference="152" description="tracking error e_5 (X_d - X: position in m, then orientation as a rotation vector or yaw in rad)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="error[5]" valueReference="152" description="tracking error e_5 = X_d - X, orientation (rotation vector, world, or yaw)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="error[6]" valueReference="153" description="tracking error e_6 (X_d - X: position in m, then orientation as a rotation vector or yaw in rad)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="error[6]" valueReference="153" description="tracking error e_6 = X_d - X, orientation (rotation vector, world, or yaw)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="u[1]" valueReference="154" description="auxiliary control u_1, the commanded twist rate (eq. 51; m/s2, then rad/s2)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="u[1]" valueReference="154" description="auxiliary control u_1: the commanded twist rate (eq. 51)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="u[2]" valueReference="155" description="auxiliary control u_2, the commanded twist rate (eq. 51; m/s2, then rad/s2)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="u[2]" valueReference="155" description="auxiliary control u_2: the commanded twist rate (eq. 51)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="u[3]" valueReference="156" description="auxiliary control u_3, the commanded twist rate (eq. 51; m/s2, then rad/s2)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="u[3]" valueReference="156" description="auxiliary control u_3: the commanded twist rate (eq. 51)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="u[4]" valueReference="157" description="auxiliary control u_4, the commanded twist rate (eq. 51; m/s2, then rad/s2)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="u[4]" valueReference="157" description="auxiliary control u_4: the commanded twist rate (eq. 51)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="u[5]" valueReference="158" description="auxiliary control u_5, the commanded twist rate (eq. 51; m/s2, then rad/s2)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="u[5]" valueReference="158" description="auxiliary control u_5: the commanded twist rate (eq. 51)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="u[6]" valueReference="159" description="auxiliary control u_6, the commanded twist rate (eq. 51; m/s2, then rad/s2)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="u[6]" valueReference="159" description="auxiliary control u_6: the commanded twist rate (eq. 51)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -143,12 +143,7 @@ fn controllers_start_at_the_holding_forces() {
         init(c.as_mut(), &[]);
         for (i, h) in hold.iter().enumerate() {
             let f = get(c.as_mut(), &format!("f[{}]", i + 1));
-            assert!(
-                (f - h).abs() < 1e-9,
-                "{id}: f[{}] = {f}, hold {}",
-                i + 1,
-                h
-            );
+            assert!((f - h).abs() < 1e-9, "{id}: f[{}] = {f}, hold {}", i + 1, h);
         }
     }
     let q = Quattro::new(QuattroParams::default()).unwrap();

@@ -14,7 +14,7 @@
 //! inputs and are declared so. The robot parameters are the robot FMU's own declaration
 //! (same names and defaults), so a controller's model can be set to an estimate of the robot.
 
-use super::ports::Port;
+use super::ports::{Port, Quantity};
 use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters};
 use crate::cosim::Model;
 
@@ -318,24 +318,39 @@ impl<R: CartesianRobot> Model for ComputedTorque<R> {
         };
         let actuators = R::declare_actuators(b, &all);
         let fed_pose: Vec<InputRef> = reference[0].iter().chain(&measured).copied().collect();
+        // Both robots order their Cartesian coordinates as position (3), then orientation.
+        let kind = |i: usize| {
+            if i <= 3 {
+                Quantity::Length
+            } else {
+                Quantity::Angle
+            }
+        };
         let error = (1..=R::DOF)
             .map(|i| {
-                b.real(
-                    format!("error[{i}]"),
-                    format!(
-                        "tracking error e_{i} (X_d - X: position in m, then orientation as a rotation vector or yaw in rad)"
-                    ),
-                )
-                .output_fed_by(&fed_pose)
+                let what = if i <= 3 {
+                    "position"
+                } else {
+                    "orientation (rotation vector, world, or yaw)"
+                };
+                kind(i)
+                    .apply(b.real(
+                        format!("error[{i}]"),
+                        format!("tracking error e_{i} = X_d - X, {what}"),
+                    ))
+                    .output_fed_by(&fed_pose)
             })
             .collect();
         let command = (1..=R::DOF)
             .map(|i| {
-                b.real(
-                    format!("u[{i}]"),
-                    format!("auxiliary control u_{i}, the commanded twist rate (eq. 51; m/s2, then rad/s2)"),
-                )
-                .output_fed_by(&all)
+                kind(i)
+                    .rate()
+                    .rate()
+                    .apply(b.real(
+                        format!("u[{i}]"),
+                        format!("auxiliary control u_{i}: the commanded twist rate (eq. 51)"),
+                    ))
+                    .output_fed_by(&all)
             })
             .collect();
         CtLayout {
