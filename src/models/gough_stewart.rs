@@ -768,7 +768,6 @@ fn write_twist(t: &Twist, out: &mut [f64]) {
 impl CartesianRobot for GsController {
     const DOF: usize = 6;
     const POSE_LEN: usize = 7;
-    const NAME: &'static str = "Gough-Stewart platform";
     type Handles = GsRobotParams;
 
     fn declare_params(b: &mut InterfaceBuilder) -> GsRobotParams {

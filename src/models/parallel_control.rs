@@ -26,8 +26,6 @@ pub trait CartesianRobot: Sized + Send + 'static {
     const DOF: usize;
     /// Numbers in a pose on the wire (Gough–Stewart p + quat = 7, Quattro p + θ = 4).
     const POSE_LEN: usize;
-    /// What the robot is called in descriptions.
-    const NAME: &'static str;
     type Handles: Send + Sync + 'static;
 
     fn declare_params(b: &mut InterfaceBuilder) -> Self::Handles;

@@ -20,7 +20,7 @@ use crate::cosim::interface::{
 use crate::cosim::{Model, Sketch};
 use crate::dynamics::quattro::{
     pose_twist_to_state, state_to_pose_twist, ElbowBranch, LegMeasurements, Pose, Quattro,
-    QuattroParams, QuattroWorkspace, Twist,
+    QuattroError, QuattroParams, QuattroWorkspace, Twist,
 };
 use nalgebra::Vector3;
 
@@ -399,9 +399,15 @@ pub struct QuattroLayout {
     power: OutputRef,
 }
 
+/// Serial-singularity tolerance of the model evaluated in trial stages (see `build`).
+const SERIAL_TOL_TRIAL: f64 = 1e-12;
+
 /// The `Quattro` FMU model.
 pub struct QuattroFmu {
+    /// The robot with `singularity.serial_tol` replaced by [`SERIAL_TOL_TRIAL`].
     model: Quattro,
+    /// `singularity.serial_tol`, applied in `accept_state` and at initialisation.
+    serial_tol: f64,
     ws: QuattroWorkspace,
     l: &'static QuattroLayout,
     pose0: Pose,
@@ -415,6 +421,23 @@ fn split(x: &[f64]) -> (Pose, Twist) {
 impl QuattroFmu {
     fn torques(&self, u: &[f64]) -> [f64; LEGS] {
         std::array::from_fn(|i| u[self.l.tau[i].0])
+    }
+
+    /// Inverse kinematics at (pose, twist) with the user's serial tolerance (seed eq. 38) and
+    /// the parallel-singularity check.
+    fn check_regular(&mut self, pose: &Pose, twist: &Twist) -> Result<(), QuattroError> {
+        self.model.velocity_kinematics(&mut self.ws, pose, twist)?;
+        for i in 0..LEGS {
+            let measure = self.ws.leg(i).singularity_measure;
+            if measure.abs() < self.serial_tol {
+                return Err(QuattroError::SerialSingularity {
+                    leg: i + 1,
+                    measure,
+                    tol: self.serial_tol,
+                });
+            }
+        }
+        self.model.check_parallel(&self.ws)
     }
 
     fn friction_power(&self) -> f64 {
@@ -638,9 +661,20 @@ impl Model for QuattroFmu {
 
     fn build(_: &'static (), l: &'static QuattroLayout, p: &Parameters) -> Result<Self, String> {
         let model = l.robot.build(p)?;
+        // The integrated model refuses only legs that are singular to rounding, so that trial
+        // stages near the user's tolerance are evaluated; accept_state applies the tolerance
+        // to accepted states (a clean fmi2Discard at the last good point, not a step-size
+        // underflow).
+        let serial_tol = model.params().serial_singularity_tol;
+        let integrated = Quattro::new(QuattroParams {
+            serial_singularity_tol: SERIAL_TOL_TRIAL,
+            ..model.params().clone()
+        })
+        .map_err(|e| e.to_string())?;
         let ws = model.workspace();
         Ok(QuattroFmu {
-            model,
+            model: integrated,
+            serial_tol,
             ws,
             l,
             pose0: Pose {
@@ -663,12 +697,8 @@ impl Model for QuattroFmu {
     }
 
     fn initial_state(&mut self, x: &mut [f64]) -> Result<(), String> {
-        let check = (|| {
-            self.model
-                .velocity_kinematics(&mut self.ws, &self.pose0, &self.twist0)?;
-            self.model.check_parallel(&self.ws)
-        })();
-        check.map_err(|e| {
+        let (pose0, twist0) = (self.pose0, self.twist0);
+        self.check_regular(&pose0, &twist0).map_err(|e| {
             format!("initial pose (pose0.p, pose0.theta) is outside the workspace: {e}")
         })?;
         x[..STATE].copy_from_slice(&pose_twist_to_state(&self.pose0, &self.twist0));
@@ -693,12 +723,7 @@ impl Model for QuattroFmu {
 
     fn accept_state(&mut self, x: &mut [f64]) -> Result<bool, String> {
         let (pose, twist) = split(x);
-        let check = (|| {
-            self.model
-                .velocity_kinematics(&mut self.ws, &pose, &twist)?;
-            self.model.check_parallel(&self.ws)
-        })();
-        check
+        self.check_regular(&pose, &twist)
             .map_err(|e| format!("the nacelle reached a singularity or left the workspace: {e}"))?;
         Ok(false)
     }
@@ -830,7 +855,6 @@ fn write4(v: &Vector3<f64>, a: f64, out: &mut [f64]) {
 impl CartesianRobot for QuattroController {
     const DOF: usize = 4;
     const POSE_LEN: usize = 4;
-    const NAME: &'static str = "Quattro";
     type Handles = QuattroRobotParams;
 
     fn declare_params(b: &mut InterfaceBuilder) -> QuattroRobotParams {

@@ -190,7 +190,8 @@ def test_quattro_driven_into_a_singularity_is_a_discard():
         t_last = discard_step(s, 1.0)
         print(s.text())
         assert 0.0 < t_last < 1.0
-        assert "singularity" in s.text()
+        assert "the nacelle reached a singularity or left the workspace: leg " in s.text()
+        assert "near singularity: |y_p·x_a| = " in s.text() and "(seed eq. 38)" in s.text()
         assert all(abs(v) >= 1e-3 for v in s.get([f"leg[{i}].singularity" for i in range(1, 5)]))
     finally:
         s.free()
