@@ -669,33 +669,33 @@ impl Model for GoughStewartFmu {
     }
 
     fn sketch(&mut self, x: &[f64]) -> Sketch {
-        let xs = split(x);
-        let Ok((pose, _)) = unpack_state(&xs) else {
-            return Sketch::default();
-        };
-        let rot = pose.orientation.to_rotation_matrix();
-        let a = self.model.base_points();
-        let bp: Vec<[f64; 3]> = self
-            .model
-            .platform_points()
-            .iter()
-            .map(|b| (rot * b + pose.position).into())
-            .collect();
-        let mut polylines = Vec::new();
-        // Base and platform hexagons, then the six legs.
-        let mut base: Vec<[f64; 3]> = a.iter().map(|p| (*p).into()).collect();
-        base.push(base[0]);
-        let mut plat = bp.clone();
-        plat.push(plat[0]);
-        polylines.push(base);
-        polylines.push(plat);
-        for i in 0..LEGS {
-            polylines.push(vec![a[i].into(), bp[i]]);
+        match unpack_state(&split(x)) {
+            Ok((pose, _)) => sketch_platform(&self.model, &pose),
+            Err(_) => Sketch::default(),
         }
-        Sketch {
-            polylines,
-            dots: vec![pose.position.into()],
-        }
+    }
+}
+
+/// Base and platform hexagons and the six legs at `pose` (the FMUs' `model.png`).
+fn sketch_platform(model: &GoughStewart, pose: &Pose) -> Sketch {
+    let rot = pose.orientation.to_rotation_matrix();
+    let a = model.base_points();
+    let bp: Vec<[f64; 3]> = model
+        .platform_points()
+        .iter()
+        .map(|b| (rot * b + pose.position).into())
+        .collect();
+    let mut base: Vec<[f64; 3]> = a.iter().map(|p| (*p).into()).collect();
+    base.push(base[0]);
+    let mut plat = bp.clone();
+    plat.push(plat[0]);
+    let mut polylines = vec![base, plat];
+    for i in 0..LEGS {
+        polylines.push(vec![a[i].into(), bp[i]]);
+    }
+    Sketch {
+        polylines,
+        dots: vec![pose.position.into()],
     }
 }
 
@@ -912,6 +912,10 @@ impl CartesianRobot for GsController {
             .map_err(|e| e.to_string())?;
         out.copy_from_slice(&f);
         Ok(())
+    }
+
+    fn sketch(&mut self) -> Sketch {
+        sketch_platform(&self.model, &home_pose())
     }
 
     fn estimate(

@@ -16,7 +16,7 @@
 
 use super::ports::{Port, Quantity};
 use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters};
-use crate::cosim::Model;
+use crate::cosim::{Model, Sketch};
 
 /// What a robot gives the generic controllers: its parameters, its wire format (names of
 /// pose, twist, reference and leg variables) and its control mathematics (which lives in
@@ -56,6 +56,8 @@ pub trait CartesianRobot: Sized + Send + 'static {
         acc: &[f64],
         out: &mut [f64],
     ) -> Result<(), String>;
+    /// The robot at its home pose, for the controller's `model.png`.
+    fn sketch(&mut self) -> Sketch;
     /// Pose and twist from the leg signals (seed eq. 56 and its time derivative).
     fn estimate(&mut self, legs: &[f64], pose: &mut [f64], twist: &mut [f64])
         -> Result<(), String>;
@@ -182,6 +184,10 @@ impl<R: CartesianRobot> Model for InverseDynamics<R> {
 
     fn state_len(&self) -> usize {
         0
+    }
+
+    fn sketch(&mut self, _x: &[f64]) -> Sketch {
+        self.robot.sketch()
     }
 
     fn initial_state(&mut self, _x: &mut [f64]) -> Result<(), String> {
@@ -400,6 +406,10 @@ impl<R: CartesianRobot> Model for ComputedTorque<R> {
 
     fn state_len(&self) -> usize {
         0
+    }
+
+    fn sketch(&mut self, _x: &[f64]) -> Sketch {
+        self.robot.sketch()
     }
 
     fn initial_state(&mut self, _x: &mut [f64]) -> Result<(), String> {

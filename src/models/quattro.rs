@@ -771,34 +771,40 @@ impl Model for QuattroFmu {
 
     fn sketch(&mut self, x: &[f64]) -> Sketch {
         let (pose, twist) = split(x);
-        if self
-            .model
-            .velocity_kinematics(&mut self.ws, &pose, &twist)
-            .is_err()
-        {
-            return Sketch::default();
-        }
-        let p = self.model.params();
-        let mut polylines = Vec::new();
-        let mut dots = Vec::new();
-        let mut base: Vec<[f64; 3]> = (0..LEGS).map(|i| self.model.base_pivot(i).into()).collect();
-        base.push(base[0]);
-        polylines.push(base);
-        let mut nacelle = Vec::new();
-        for i in 0..LEGS {
-            let leg = self.ws.leg(i);
-            let pivot = self.model.base_pivot(i);
-            let elbow = pivot + leg.arm_dir * p.arm_length;
-            polylines.push(vec![pivot.into(), elbow.into(), leg.nacelle_joint.into()]);
-            dots.push(elbow.into());
-            nacelle.push(leg.nacelle_joint.into());
-        }
-        // Nacelle outline through the four joints (legs 1, 2 on +x, 3, 4 on −x).
-        let order = [0, 1, 2, 3, 0];
-        polylines.push(order.iter().map(|&k| nacelle[k]).collect());
-        dots.push(pose.t.into());
-        Sketch { polylines, dots }
+        sketch_quattro(&self.model, &mut self.ws, &pose, &twist)
     }
+}
+
+/// Base, arms, forearms and nacelle at (pose, twist) (the FMUs' `model.png`).
+fn sketch_quattro(
+    model: &Quattro,
+    ws: &mut QuattroWorkspace,
+    pose: &Pose,
+    twist: &Twist,
+) -> Sketch {
+    if model.velocity_kinematics(ws, pose, twist).is_err() {
+        return Sketch::default();
+    }
+    let p = model.params();
+    let mut polylines = Vec::new();
+    let mut dots = Vec::new();
+    let mut base: Vec<[f64; 3]> = (0..LEGS).map(|i| model.base_pivot(i).into()).collect();
+    base.push(base[0]);
+    polylines.push(base);
+    let mut nacelle = Vec::new();
+    for i in 0..LEGS {
+        let leg = ws.leg(i);
+        let pivot = model.base_pivot(i);
+        let elbow = pivot + leg.arm_dir * p.arm_length;
+        polylines.push(vec![pivot.into(), elbow.into(), leg.nacelle_joint.into()]);
+        dots.push(elbow.into());
+        nacelle.push(leg.nacelle_joint.into());
+    }
+    // Nacelle outline through the four joints (legs 1, 2 on +x, 3, 4 on −x).
+    let order = [0, 1, 2, 3, 0];
+    polylines.push(order.iter().map(|&k| nacelle[k]).collect());
+    dots.push(pose.t.into());
+    Sketch { polylines, dots }
 }
 
 // ------------------------------------------------------------------ controllers
@@ -998,6 +1004,11 @@ impl CartesianRobot for QuattroController {
             .map_err(|e| e.to_string())?;
         out.copy_from_slice(&tau);
         Ok(())
+    }
+
+    fn sketch(&mut self) -> Sketch {
+        let home = self.model.home_pose();
+        sketch_quattro(&self.model, &mut self.ws, &home, &Twist::ZERO)
     }
 
     fn estimate(
