@@ -2,10 +2,14 @@
 //! onto a dynamics engine. Knows nothing of the C ABI.
 
 pub mod computed_torque;
+pub mod gough_stewart;
 pub mod inverse_dynamics;
 pub mod joint_io;
 pub mod mobile_flex;
+pub mod parallel_control;
 pub mod pid;
+pub mod ports;
+pub mod quattro;
 pub mod rrr_arm;
 pub mod serial_arm;
 pub mod trajectory;
@@ -63,6 +67,7 @@ pub(crate) fn quaternion_wxyz(rot: &Matrix3<f64>) -> [f64; 4] {
     let q = quat.into_inner();
     [q.w, q.i, q.j, q.k]
 }
+use parallel_control::{ComputedTorque, Feedback, InverseDynamics};
 
 /// Every FMU this crate builds, in the order `packaging` writes them.
 pub fn all() -> Vec<FmuEntry> {
@@ -137,6 +142,54 @@ pub fn all() -> Vec<FmuEntry> {
             "InverseDynamicsZoro1",
             "inverse dynamics (recursive Newton-Euler) of ZORO-1: joint torques and their gravity part",
             include_str!("doc/inverse_dynamics.html"),
+        ),
+        FmuEntry::new::<gough_stewart::GoughStewartFmu>(
+            (),
+            "GoughStewart",
+            "Gough-Stewart 6-UPS platform (seed 002 §3.1), Cartesian state, leg-force driven",
+            include_str!("doc/gough_stewart.html"),
+        ),
+        FmuEntry::new::<quattro::QuattroFmu>(
+            (),
+            "Quattro",
+            "Quattro 4-RPa parallel robot (seed 002 §3.2), Cartesian state, torque-driven",
+            include_str!("doc/quattro.html"),
+        ),
+        FmuEntry::new::<InverseDynamics<gough_stewart::GsController>>(
+            (),
+            "InverseDynamicsGoughStewart",
+            "Gough-Stewart inverse dynamics (seed 002 eqs. 1, 13-26): pose, twist, twist rate to leg forces",
+            include_str!("doc/parallel_control.html"),
+        ),
+        FmuEntry::new::<ComputedTorque<gough_stewart::GsController>>(
+            Feedback::ExactPose,
+            "ComputedTorqueGoughStewart",
+            "Gough-Stewart Cartesian computed-torque controller with pose feedback (seed 002 eq. 53)",
+            include_str!("doc/parallel_control.html"),
+        ),
+        FmuEntry::new::<ComputedTorque<gough_stewart::GsController>>(
+            Feedback::LegSensors,
+            "SensorCTGoughStewart",
+            "Gough-Stewart sensor-based computed torque on leg directions and lengths (seed 002 eqs. 54, 56)",
+            include_str!("doc/parallel_control.html"),
+        ),
+        FmuEntry::new::<InverseDynamics<quattro::QuattroController>>(
+            (),
+            "InverseDynamicsQuattro",
+            "Quattro inverse dynamics (seed 002 eqs. 27-49): pose, twist, twist rate to actuator torques",
+            include_str!("doc/parallel_control.html"),
+        ),
+        FmuEntry::new::<ComputedTorque<quattro::QuattroController>>(
+            Feedback::ExactPose,
+            "ComputedTorqueQuattro",
+            "Quattro Cartesian computed-torque controller with pose feedback (seed 002 eq. 53)",
+            include_str!("doc/parallel_control.html"),
+        ),
+        FmuEntry::new::<ComputedTorque<quattro::QuattroController>>(
+            Feedback::LegSensors,
+            "SensorCTQuattro",
+            "Quattro sensor-based computed torque on forearm directions and arm angles (seed 002 eqs. 54, 56)",
+            include_str!("doc/parallel_control.html"),
         ),
         mobile_flex_entry("MobileFlex2", mobile_flex::FlexConfig::mobile_flex2()),
         mobile_flex_entry("MobileFlex3", mobile_flex::FlexConfig::mobile_flex3()),

@@ -852,3 +852,103 @@ fn errors_instead_of_panics() {
     .to_string();
     assert_eq!(msg, "leg[3].q = 1 m must lie in the stroke [0.45, 0.95] m");
 }
+
+// ---------------------------------------------------------------- actuator friction
+#[test]
+fn actuator_friction_is_regularised_coulomb_plus_viscous() {
+    // Oracle: the frictional model under forces f equals the frictionless one under
+    // f − φ(q̇) with φ_i = c_v q̇_i + c_c tanh(q̇_i / v_eps) computed here from eq. (16).
+    let p = GoughStewartParams {
+        viscous: [40.0, 35.0, 50.0, 45.0, 30.0, 42.0],
+        coulomb: [5.0, 8.0, 6.0, 7.0, 4.0, 9.0],
+        friction_velocity: 2e-3,
+        ..GoughStewartParams::default()
+    };
+    let mf = GoughStewart::new(p.clone()).unwrap();
+    let m0 = model();
+    let mut ws = GsWorkspace::new();
+    let mut rng = Rng(97);
+    let (mut worst_fd, mut worst_rt): (f64, f64) = (0.0, 0.0);
+    for _ in 0..100 {
+        let pose = random_pose(&m0, &mut rng);
+        let tw = random_twist(&mut rng);
+        let f: [f64; 6] = std::array::from_fn(|_| rng.uniform(-300.0, 300.0));
+        m0.inverse_kinematics(&mut ws, &pose, &tw).unwrap();
+        let net: [f64; 6] = std::array::from_fn(|i| {
+            let qd = ws.legs()[i].u.dot(&(tw.v + tw.w.cross(&ws.legs()[i].r)));
+            f[i] - p.viscous[i] * qd - p.coulomb[i] * (qd / p.friction_velocity).tanh()
+        });
+        let a0 = m0.forward_dynamics(&mut ws, &pose, &tw, &net).unwrap();
+        let a1 = mf.forward_dynamics(&mut ws, &pose, &tw, &f).unwrap();
+        worst_fd = worst_fd.max((a1.to_vector() - a0.to_vector()).amax());
+        // Dissipation is never negative.
+        assert!(mf.friction_power(&ws) >= 0.0);
+        let back = mf.inverse_dynamics(&mut ws, &pose, &tw, &a1).unwrap();
+        worst_rt = worst_rt.max((0..6).map(|i| (back[i] - f[i]).abs()).fold(0.0, f64::max));
+    }
+    println!("friction: FD vs oracle {worst_fd:.2e} m/s², ID∘FD {worst_rt:.2e} N");
+    assert!(worst_fd < 1e-10 && worst_rt < 1e-9);
+    // Smooth through q̇ = 0: at rest no friction, at q̇ = v_eps exactly c_c tanh(1).
+    let mut ws = GsWorkspace::new();
+    mf.inverse_kinematics(&mut ws, &home_pose(), &Twist::zero())
+        .unwrap();
+    assert_eq!(mf.friction_forces(&ws), [0.0; 6]);
+    let up = Twist::new(
+        Vector3::new(0.0, 0.0, p.friction_velocity),
+        Vector3::zeros(),
+    );
+    mf.inverse_kinematics(&mut ws, &home_pose(), &up).unwrap();
+    let phi = mf.friction_forces(&ws);
+    for (i, (leg, got)) in ws.legs().iter().zip(phi).enumerate() {
+        let qd = leg.qd;
+        let want = p.viscous[i] * qd + p.coulomb[i] * (qd / p.friction_velocity).tanh();
+        assert!((got - want).abs() < 1e-12, "{got} vs {want}");
+    }
+    let bad = GoughStewart::new(GoughStewartParams {
+        viscous: [0.0, -1.0, 0.0, 0.0, 0.0, 0.0],
+        ..GoughStewartParams::default()
+    })
+    .unwrap_err();
+    assert_eq!(
+        bad.to_string(),
+        "joint[2].viscous = -1 must be finite and >= 0"
+    );
+}
+
+#[test]
+fn rpy_motion_matches_finite_differences() {
+    // Oracle: ω from [ω]× = Ṙ Rᵀ by central differences of R(rpy(t)), ω̇ by differences
+    // of ω, along a smooth rpy(t).
+    let rpy = |t: f64| Vector3::new(0.3 * t.sin(), -0.2 + 0.4 * t * t, 0.7 * (2.0 * t).cos());
+    let rpy_d = |t: f64| Vector3::new(0.3 * t.cos(), 0.8 * t, -1.4 * (2.0 * t).sin());
+    let rpy_dd = |t: f64| Vector3::new(-0.3 * t.sin(), 0.8, -2.8 * (2.0 * t).cos());
+    let rot = |t: f64| {
+        let r = rpy(t);
+        Rotation3::from_euler_angles(r.x, r.y, r.z).into_inner()
+    };
+    let omega_fd = |t: f64| {
+        let h = 1e-5;
+        let rd = (rot(t + h) - rot(t - h)) / (2.0 * h);
+        let s = rd * rot(t).transpose();
+        Vector3::new(s[(2, 1)], s[(0, 2)], s[(1, 0)])
+    };
+    let mut worst: (f64, f64, f64) = (0.0, 0.0, 0.0);
+    for k in 0..20 {
+        let t = -1.0 + 0.1 * k as f64;
+        let (q, w, wd) = rpy_motion(&rpy(t), &rpy_d(t), &rpy_dd(t));
+        worst.0 = worst
+            .0
+            .max((q.to_rotation_matrix().into_inner() - rot(t)).amax());
+        worst.1 = worst.1.max((w - omega_fd(t)).amax());
+        let h = 1e-4;
+        let wd_fd = (rpy_motion(&rpy(t + h), &rpy_d(t + h), &rpy_dd(t + h)).1
+            - rpy_motion(&rpy(t - h), &rpy_d(t - h), &rpy_dd(t - h)).1)
+            / (2.0 * h);
+        worst.2 = worst.2.max((wd - wd_fd).amax());
+    }
+    println!(
+        "rpy_motion: R {:.1e}, ω {:.1e}, ω̇ {:.1e}",
+        worst.0, worst.1, worst.2
+    );
+    assert!(worst.0 < 1e-14 && worst.1 < 1e-8 && worst.2 < 1e-6);
+}

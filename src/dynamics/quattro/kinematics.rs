@@ -76,6 +76,10 @@ impl QuattroWorkspace {
     pub fn gravity(&self) -> &Vector4<f64> {
         &self.gravity
     }
+    /// Actuator friction torques `τ_f(q̇)` from the last dynamics call.
+    pub fn friction(&self) -> &Vector4<f64> {
+        &self.friction
+    }
 }
 
 const FK_MAX_ITERATIONS: usize = 60;
@@ -249,7 +253,9 @@ impl Quattro {
         Ok([ws.legs[0].qd, ws.legs[1].qd, ws.legs[2].qd, ws.legs[3].qd])
     }
 
-    pub(super) fn check_parallel(&self, ws: &QuattroWorkspace) -> Result<(), QuattroError> {
+    /// Refuses a workspace whose parallel (type 2) singularity measure is below
+    /// `parallel_singularity_tol`.
+    pub fn check_parallel(&self, ws: &QuattroWorkspace) -> Result<(), QuattroError> {
         let tol = self.p.parallel_singularity_tol;
         if ws.parallel_measure.abs() < tol {
             Err(QuattroError::ParallelSingularity {
