@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GoughStewart" guid="{f082129f-ffd0-5f7f-855d-468411e081d1}" description="Gough-Stewart 6-UPS platform (seed 002 §3.1), Cartesian state, leg-force driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T14:52:15Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GoughStewart" guid="{3430d12f-29ec-5aae-b8b8-b09af20bf520}" description="Gough-Stewart 6-UPS platform (seed 002 §3.1), Cartesian state, leg-force driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T15:02:30Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="GoughStewart" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -261,23 +261,23 @@
     <ScalarVariable name="twist0.w[3]" valueReference="62" description="initial platform angular velocity z (world)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f[1]" valueReference="63" description="force of prismatic actuator 1 (positive extends the leg)" causality="input" variability="continuous">
-      <Real unit="N" start="0"/>
+    <ScalarVariable name="f[1]" valueReference="63" description="force of prismatic actuator 1 (positive extends the leg); starts at the force that holds the default platform at home" causality="input" variability="continuous">
+      <Real unit="N" start="29.438484008704144"/>
     </ScalarVariable>
-    <ScalarVariable name="f[2]" valueReference="64" description="force of prismatic actuator 2 (positive extends the leg)" causality="input" variability="continuous">
-      <Real unit="N" start="0"/>
+    <ScalarVariable name="f[2]" valueReference="64" description="force of prismatic actuator 2 (positive extends the leg); starts at the force that holds the default platform at home" causality="input" variability="continuous">
+      <Real unit="N" start="29.438484008704183"/>
     </ScalarVariable>
-    <ScalarVariable name="f[3]" valueReference="65" description="force of prismatic actuator 3 (positive extends the leg)" causality="input" variability="continuous">
-      <Real unit="N" start="0"/>
+    <ScalarVariable name="f[3]" valueReference="65" description="force of prismatic actuator 3 (positive extends the leg); starts at the force that holds the default platform at home" causality="input" variability="continuous">
+      <Real unit="N" start="29.438484008704158"/>
     </ScalarVariable>
-    <ScalarVariable name="f[4]" valueReference="66" description="force of prismatic actuator 4 (positive extends the leg)" causality="input" variability="continuous">
-      <Real unit="N" start="0"/>
+    <ScalarVariable name="f[4]" valueReference="66" description="force of prismatic actuator 4 (positive extends the leg); starts at the force that holds the default platform at home" causality="input" variability="continuous">
+      <Real unit="N" start="29.43848400870417"/>
     </ScalarVariable>
-    <ScalarVariable name="f[5]" valueReference="67" description="force of prismatic actuator 5 (positive extends the leg)" causality="input" variability="continuous">
-      <Real unit="N" start="0"/>
+    <ScalarVariable name="f[5]" valueReference="67" description="force of prismatic actuator 5 (positive extends the leg); starts at the force that holds the default platform at home" causality="input" variability="continuous">
+      <Real unit="N" start="29.438484008704155"/>
     </ScalarVariable>
-    <ScalarVariable name="f[6]" valueReference="68" description="force of prismatic actuator 6 (positive extends the leg)" causality="input" variability="continuous">
-      <Real unit="N" start="0"/>
+    <ScalarVariable name="f[6]" valueReference="68" description="force of prismatic actuator 6 (positive extends the leg); starts at the force that holds the default platform at home" causality="input" variability="continuous">
+      <Real unit="N" start="29.43848400870417"/>
     </ScalarVariable>
     <ScalarVariable name="pose.p[1]" valueReference="69" description="platform position (world) x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>

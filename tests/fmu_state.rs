@@ -15,12 +15,21 @@ fn env() -> usize {
     NEXT_ENV.fetch_add(1, Ordering::SeqCst)
 }
 
-/// A run of 60 steps of 1 ms with every input at a small value: the state to serialise.
+/// Every input a small offset from its start value (robots start at holding forces,
+/// controllers at the robot's home signals, so small offsets keep every FMU in its domain).
+fn near_start(iface: &robofmu::cosim::Interface, scale: f64) -> Vec<f64> {
+    let start = iface.start_values().inputs;
+    (0..start.len())
+        .map(|i| start[i] + scale * (i as f64 + 1.0))
+        .collect()
+}
+
+/// A run of 60 steps of 1 ms with every input near its start value: the state to serialise.
 fn prepared<'a>(api: &'a Api, e: &robofmu::fmi2::catalog::FmuEntry) -> Session<'a> {
     let s = Session::initialised(api, e, env(), Some(1e-8), &[], &[]);
     let u = s.input_vrs();
     for k in 0..60 {
-        let vals: Vec<f64> = (0..u.len()).map(|i| 0.05 * (i as f64 + 1.0)).collect();
+        let vals = near_start(e.interface, 1e-5);
         assert_eq!(s.set_real(&u, &vals), OK);
         assert_eq!(s.do_step(k as f64 * 1e-3, 1e-3), OK, "{:?}", s.log());
     }
@@ -32,7 +41,7 @@ fn continuation(s: &Session) -> Vec<u64> {
     let u = s.input_vrs();
     let mut t = s.observe().last().copied().unwrap();
     for _ in 0..200 {
-        let vals: Vec<f64> = (0..u.len()).map(|i| -0.03 * (i as f64 + 1.0)).collect();
+        let vals = near_start(s.iface, -3e-6);
         assert_eq!(s.set_real(&u, &vals), OK);
         assert_eq!(s.do_step(t, 1e-3), OK, "{:?}", s.log());
         t += 1e-3;

@@ -423,15 +423,26 @@ impl Model for GoughStewartFmu {
             .start(0.0)
             .parameter()
         });
+        // Inputs start at the forces that hold the default robot at its home pose, so that an
+        // unconnected platform hovers instead of falling out of its stroke.
+        let hold = {
+            let robot = crate::dynamics::gough_stewart::GoughStewart::default();
+            let mut ws = crate::dynamics::gough_stewart::GsWorkspace::new();
+            robot
+                .static_forces(&mut ws, &crate::dynamics::gough_stewart::home_pose())
+                .unwrap_or([0.0; LEGS])
+        };
         let f: [InputRef; LEGS] = std::array::from_fn(|i| {
             b.real(
                 format!("f[{}]", i + 1),
                 format!(
-                    "force of prismatic actuator {} (positive extends the leg)",
+                    "force of prismatic actuator {} (positive extends the leg); starts at the \
+                     force that holds the default platform at home",
                     i + 1
                 ),
             )
             .unit("N")
+            .start(hold[i])
             .input()
         });
         let o = Role::Output;
