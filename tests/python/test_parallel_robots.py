@@ -42,7 +42,8 @@ def holding(robot):
 def test_energy_is_conserved_with_zero_forces(robot):
     # g = 0 so that zero actuator forces keep the robot in its workspace: the kinetic
     # energy of the coupled legs and platform must stay constant.
-    s = LoggedSlave(robot).init({"g": 0.0, **TWIST0[robot]}, tolerance=1e-9)
+    zero = {n: 0.0 for n in actuators(robot)}  # GoughStewart's forces start at holding forces
+    s = LoggedSlave(robot).init({"g": 0.0, **TWIST0[robot], **zero}, tolerance=1e-9)
     try:
         e0 = sum(s.get(ENERGY[:2]))
         worst, worst_norm = 0.0, 0.0
