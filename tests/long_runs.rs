@@ -15,6 +15,34 @@ fn env() -> usize {
     NEXT_ENV.fetch_add(1, Ordering::SeqCst)
 }
 
+/// FMUs that can run open loop for a long time: affordable (see `affordable`) and staying in
+/// their domain for 20 s at their default inputs. The parallel robots hover at an unstable
+/// equilibrium and leave their workspace within seconds (a discard their own tests check), so
+/// an open-loop run of 10^3 s cannot test the clock on them.
+fn long_run_candidate(e: &robofmu::fmi2::catalog::FmuEntry) -> bool {
+    if !affordable(e) {
+        return false;
+    }
+    let mut u = e.instantiate();
+    u.setup_experiment(Some(1e-6), 0.0, None);
+    if u.exit_initialization().is_err() {
+        return false;
+    }
+    let ok = (0..200).all(|k| {
+        matches!(
+            u.do_step(k as f64 * 0.1, 0.1),
+            robofmu::cosim::StepOutcome::Ok
+        )
+    });
+    if !ok {
+        eprintln!(
+            "{}: leaves its domain open loop within 20 s; not a long-run case",
+            e.interface.model_identifier
+        );
+    }
+    ok
+}
+
 #[test]
 fn a_million_steps_of_one_millisecond_do_not_drift_from_the_master_clock() {
     let n: u64 = std::env::var("ROBOFMU_LONG_STEPS")
@@ -24,7 +52,7 @@ fn a_million_steps_of_one_millisecond_do_not_drift_from_the_master_clock() {
     let fmi = Fmi::load();
     let api = fmi.api();
     let h = 1e-3;
-    for e in robofmu::catalog().iter().filter(|e| affordable(e)) {
+    for e in robofmu::catalog().iter().filter(|e| long_run_candidate(e)) {
         let s = Session::initialised(
             &api,
             e,
@@ -63,7 +91,7 @@ fn one_step_of_ten_seconds_equals_ten_thousand_steps_of_one_millisecond() {
     let fmi = Fmi::load();
     let api = fmi.api();
     let tol = 1e-10;
-    for e in robofmu::catalog().iter().filter(|e| affordable(e)) {
+    for e in robofmu::catalog().iter().filter(|e| long_run_candidate(e)) {
         // Joint damping where the FMU has it (`*.viscous`, MODELS.md naming): an undamped arm
         // falling under gravity is chaotic, and two correct integrations part within seconds.
         let damping: Vec<(&str, f64)> = e
@@ -111,7 +139,7 @@ fn one_step_of_ten_seconds_equals_ten_thousand_steps_of_one_millisecond() {
 fn steps_from_a_nanosecond_to_a_hundred_seconds_are_accepted() {
     let fmi = Fmi::load();
     let api = fmi.api();
-    for e in robofmu::catalog().iter().filter(|e| affordable(e)) {
+    for e in robofmu::catalog().iter().filter(|e| long_run_candidate(e)) {
         let s = Session::initialised(&api, e, env(), None, &[], &[]);
         let mut t = 0.0;
         for h in [1e-9, 1e-8, 1e-6, 1e-4, 1e-3, 0.1, 1.0, 10.0, 100.0, 1e-9] {
