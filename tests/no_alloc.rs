@@ -61,6 +61,7 @@ fn do_step_allocates_nothing_after_the_first_step() {
     for e in robofmu::catalog() {
         let iface = e.interface;
         let id = &iface.model_identifier;
+        let start = iface.start_values().inputs;
         let inputs: Vec<u32> = iface
             .variables
             .iter()
@@ -86,8 +87,10 @@ fn do_step_allocates_nothing_after_the_first_step() {
                 let mut t = 1e-3;
                 let mut total = 0;
                 for k in 0..2000 {
+                    // Around the start values (GoughStewart starts at holding forces,
+                    // controllers at the robot's home signals).
                     let vals: Vec<f64> = (0..inputs.len())
-                        .map(|i| 0.1 * ((k + i) as f64).sin())
+                        .map(|i| start[i] + 0.1 * ((k + i) as f64).sin())
                         .collect();
                     assert_eq!(
                         fmi2SetReal(c, inputs.as_ptr(), inputs.len(), vals.as_ptr()),
@@ -95,14 +98,21 @@ fn do_step_allocates_nothing_after_the_first_step() {
                     );
                     // Communication steps of changing size, as a variable-step master makes.
                     let h = [1e-3, 2e-3, 5e-4][k % 3];
-                    total += allocations(|| {
-                        assert_eq!(fmi2DoStep(c, t, h, 0), fmi2OK, "{id}, solver.method = {m}")
-                    });
+                    let mut status = fmi2OK;
+                    let step_allocations = allocations(|| status = fmi2DoStep(c, t, h, 0));
+                    if status == fmi2Discard && k >= 100 {
+                        // A parallel robot open loop leaves its workspace after a while: a
+                        // discard of the model's domain (whose message is allocated), not a
+                        // step of this test.
+                        break;
+                    }
+                    total += step_allocations;
+                    assert_eq!(status, fmi2OK, "{id}, solver.method = {m}, step {k}");
                     t += h;
                 }
                 assert_eq!(
                     total, 0,
-                    "{id}, solver.method = {m}: {total} heap allocations in 2000 doSteps"
+                    "{id}, solver.method = {m}: {total} heap allocations in up to 2000 doSteps"
                 );
                 fmi2FreeInstance(c);
             }

@@ -703,3 +703,31 @@ pub fn affordable(e: &robofmu::fmi2::catalog::FmuEntry) -> bool {
     let mut u = e.instantiate();
     u.exit_initialization().is_ok() && u.state().x.len() <= 30
 }
+
+/// FMUs that can run open loop for a long time: affordable (see `affordable`) and staying in
+/// their domain for 20 s at their default inputs. The parallel robots hover at an unstable
+/// equilibrium and leave their workspace within seconds (a discard their own tests check), so
+/// an open-loop run of 10^3 s cannot test the clock on them.
+pub fn long_run_candidate(e: &robofmu::fmi2::catalog::FmuEntry) -> bool {
+    if !affordable(e) {
+        return false;
+    }
+    let mut u = e.instantiate();
+    u.setup_experiment(Some(1e-6), 0.0, None);
+    if u.exit_initialization().is_err() {
+        return false;
+    }
+    let ok = (0..200).all(|k| {
+        matches!(
+            u.do_step(k as f64 * 0.1, 0.1),
+            robofmu::cosim::StepOutcome::Ok
+        )
+    });
+    if !ok {
+        eprintln!(
+            "{}: leaves its domain open loop within 20 s; not a long-run case",
+            e.interface.model_identifier
+        );
+    }
+    ok
+}
