@@ -307,6 +307,13 @@ fn gough_stewart_quaternion_stays_unit_in_the_state() {
             ("twist0.w[1]", 0.3),
             ("twist0.w[2]", -0.2),
             ("twist0.w[3]", 0.5),
+            // The forces start at the holding forces; this motion is force-free.
+            ("f[1]", 0.0),
+            ("f[2]", 0.0),
+            ("f[3]", 0.0),
+            ("f[4]", 0.0),
+            ("f[5]", 0.0),
+            ("f[6]", 0.0),
         ],
     );
     let mut worst: f64 = 0.0;
