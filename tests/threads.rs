@@ -24,10 +24,11 @@ fn run(api: &Api, e: &robofmu::fmi2::catalog::FmuEntry, k: usize) -> Vec<u64> {
         &[],
     );
     let u = s.input_vrs();
+    let start = e.interface.start_values().inputs;
     for n in 0..STEPS {
         let t = n as f64 * 1e-3;
         let vals: Vec<f64> = (0..u.len())
-            .map(|i| 0.02 * (k as f64 + 1.0) * ((i + 1) as f64 * t).sin())
+            .map(|i| start[i] + 2e-3 * (k as f64 + 1.0) * ((i + 1) as f64 * t).sin())
             .collect();
         assert_eq!(s.set_real(&u, &vals), OK);
         assert_eq!(s.do_step(t, 1e-3), OK, "{}: {:?}", s.id(), s.log());
@@ -39,7 +40,7 @@ fn run(api: &Api, e: &robofmu::fmi2::catalog::FmuEntry, k: usize) -> Vec<u64> {
 fn eight_threads_in_parallel_equal_the_same_runs_one_after_another() {
     let fmi = Fmi::load();
     let api = fmi.api();
-    for e in robofmu::catalog().iter().filter(|e| affordable(e)) {
+    for e in robofmu::catalog().iter().filter(|e| long_run_candidate(e)) {
         let alone: Vec<Vec<u64>> = (0..THREADS).map(|k| run(&api, e, k)).collect();
         let parallel: Vec<Vec<u64>> = std::thread::scope(|sc| {
             let hs: Vec<_> = (0..THREADS)
