@@ -25,7 +25,16 @@ fn main() {
         for k in 0..cycles {
             let s = Session::initialised(&api, e, k, Some(1e-6), &[], &[]);
             let u = s.input_vrs();
-            assert_eq!(s.set_real(&u, &vec![0.1; u.len()]), OK);
+            // Near the start values, which keep every FMU in its domain (controllers start at
+            // the robot's home signals).
+            let vals: Vec<f64> = e
+                .interface
+                .start_values()
+                .inputs
+                .iter()
+                .map(|v| v + 1e-4)
+                .collect();
+            assert_eq!(s.set_real(&u, &vals), OK);
             for n in 0..5 {
                 assert_eq!(s.do_step(n as f64 * 1e-3, 1e-3), OK);
             }
