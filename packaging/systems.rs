@@ -8,7 +8,9 @@
 //! - `GoughStewart_SensorCT.ssp`, `Quattro_SensorCT.ssp`: a Cartesian quintic move →
 //!   sensor-based computed torque (seed 002 eq. 54) → robot, the leg variables fed back;
 //!   `GoughStewart_ComputedTorque.ssp`, `Quattro_ComputedTorque.ssp`: the same with exact
-//!   pose feedback (eq. 53). 1.5 s (1 s move, 0.5 s hold).
+//!   pose feedback (eq. 53). 1.5 s (1 s move, 0.5 s hold);
+//! - `MobileFlex2_PID.ssp`: QuinticTrajectory3 → PID3 → MobileFlex2 (joints 1, 2) with
+//!   constant wheel torques, at a 0.1 ms step (see [`MOBILE_FLEX_STEP`]). 3 s.
 //!
 //! The reference move is every joint 0 → 60° in 1.5 s from t = 0 (the motor-sizing move of
 //! `packaging/motor_sizing.py`), then 1 s of hold. Parameter values that differ from the FMU
@@ -36,6 +38,8 @@ struct System {
     name: &'static str,
     description: &'static str,
     stop_time: f64,
+    /// Communication step of the default experiment (s).
+    step: f64,
     components: Vec<Component>,
     /// (from component, from variable, to component, to variable)
     connections: Vec<(&'static str, String, &'static str, String)>,
@@ -92,6 +96,7 @@ fn closed_loop(
         name,
         description,
         stop_time: STOP_TIME,
+        step: STEP,
         observed: vec![],
         components: vec![
             trajectory(n),
@@ -240,6 +245,7 @@ fn parallel_loop(
         ),
         description,
         stop_time: PARALLEL_STOP_TIME,
+        step: STEP,
         observed,
         components: vec![
             Component {
@@ -266,8 +272,119 @@ fn parallel_loop(
     }
 }
 
-fn systems() -> Vec<System> {
-    vec![
+/// The flexible mobile manipulator (seed 001) under joint PID: reference move of joints 1
+/// and 2 (rad) in `MOVE_TIME`, constant wheel torques (N·m), stop time (s).
+pub const MOBILE_FLEX_Q_END: [f64; 2] = [0.5, 0.4];
+pub const MOBILE_FLEX_WHEEL_TORQUE: f64 = 0.2;
+pub const MOBILE_FLEX_STOP_TIME: f64 = 3.0;
+/// 0.1 ms, not 1 ms: a flexible link's effective inertia at high frequency, 1/(I⁻¹)_ii, is
+/// 0.7 % (joint 1) and 1.6 % (joint 2) of the rigid one, so a rate gain kd designed on the
+/// rigid inertia gives kd·h/J_eff ≈ 1 at h = 1 ms: with the one step of delay of a Jacobi
+/// master that loop is at its sampled stability limit, and it diverges. At 0.1 ms the
+/// ratio is ≈ 0.1 (tests/python/test_mobile_flex.py measures J_eff through the FMU).
+pub const MOBILE_FLEX_STEP: f64 = 1e-4;
+
+/// Gains of the MobileFlex2 joint PIDs: three poles at −ω on the rigid joint inertias of the
+/// extended arm (J1 ≈ 0.48, J2 ≈ 0.085 kg·m²), torque limit 20 N·m. ω1 = 3 rad/s: the rate
+/// of link 1's bending shows in qd[1], and a stiffer joint-1 loop excites it.
+pub fn mobile_flex_pid_gains() -> [robofmu::control::pid::PidGains; 2] {
+    [(0.48, 3.0), (0.085, 5.0)]
+        .map(|(j, w)| robofmu::control::pid::PidGains::triple_pole(j, w, 20.0))
+}
+
+/// Gravity torque of the undeformed MobileFlex2 arm at q = 0 (link 2 horizontal), ∂V/∂q_i
+/// by central differences of the model's potential energy: the PIDs start from it (their
+/// bumpless `tau0`) instead of letting the arm drop while the integral builds up.
+pub fn mobile_flex_holding_torques() -> Result<[f64; 2], String> {
+    use robofmu::dynamics::flexible::{MobileManipulator, MobileManipulatorParams};
+    let arm = MobileManipulator::new(MobileManipulatorParams::mobile_flex2())
+        .map_err(|e| e.to_string())?;
+    let mut ws = arm.workspace();
+    let layout = arm.layout();
+    let mut theta = vec![0.0; layout.theta];
+    let mut out = [0.0; 2];
+    let d = 1e-6;
+    // Θ = (q1, δ1, q2, δ2): one mode per link.
+    for (joint, slot) in [0, 2].into_iter().enumerate() {
+        theta[slot] = d;
+        let up = arm
+            .potential_energy(&mut ws, &theta)
+            .map_err(|e| e.to_string())?;
+        theta[slot] = -d;
+        let down = arm
+            .potential_energy(&mut ws, &theta)
+            .map_err(|e| e.to_string())?;
+        theta[slot] = 0.0;
+        out[joint] = (up - down) / (2.0 * d);
+    }
+    Ok(out)
+}
+
+fn mobile_flex_pid() -> Result<System, String> {
+    let mut trajectory: Vec<(String, f64)> = MOBILE_FLEX_Q_END
+        .iter()
+        .enumerate()
+        .map(|(i, q)| (format!("q_end[{}]", i + 1), *q))
+        .collect();
+    trajectory.push(("move_time".into(), MOVE_TIME));
+    let hold = mobile_flex_holding_torques()?;
+    let mut controller = Vec::new();
+    for (i, g) in mobile_flex_pid_gains().iter().enumerate() {
+        let j = i + 1;
+        controller.extend([
+            (format!("kp[{j}]"), g.kp),
+            (format!("ki[{j}]"), g.ki),
+            (format!("kd[{j}]"), g.kd),
+            (format!("tau_max[{j}]"), g.tau_max),
+            (format!("tracking_time[{j}]"), g.tracking_time),
+            (format!("tau0[{j}]"), hold[i]),
+        ]);
+    }
+    // PID3 and QuinticTrajectory3 serve the two joints; their third channel stays unconnected.
+    let mut connections = joints(2, "trajectory", "q_ref", "controller", "q_ref");
+    connections.extend(joints(2, "trajectory", "qd_ref", "controller", "qd_ref"));
+    connections.extend(joints(2, "robot", "q", "controller", "q"));
+    connections.extend(joints(2, "robot", "qd", "controller", "qd"));
+    connections.extend(joints(2, "controller", "tau", "robot", "tau"));
+    let mut observed: Vec<(&'static str, String)> = ["base.x", "base.y", "base.phi"]
+        .iter()
+        .map(|v| ("robot", v.to_string()))
+        .collect();
+    observed.extend((1..=3).map(|k| ("robot", format!("ee.p[{k}]"))));
+    observed.extend((1..=2).map(|k| ("robot", format!("link[{k}].bending_y.delta[1]"))));
+    Ok(System {
+        name: "MobileFlex2_PID",
+        description: "Two viscoelastic links on a differential-drive base (seed 001) under joint PID: joints 1 and 2 follow a quintic move to 0.5 and 0.4 rad in 1.5 s while constant wheel torques of 0.2 N.m drive the base",
+        stop_time: MOBILE_FLEX_STOP_TIME,
+        step: MOBILE_FLEX_STEP,
+        components: vec![
+            Component {
+                name: "trajectory",
+                fmu: "QuinticTrajectory3",
+                parameters: trajectory,
+            },
+            Component {
+                name: "controller",
+                fmu: "PID3",
+                parameters: controller,
+            },
+            Component {
+                name: "robot",
+                fmu: "MobileFlex2",
+                parameters: vec![
+                    ("tauR".into(), MOBILE_FLEX_WHEEL_TORQUE),
+                    ("tauL".into(), MOBILE_FLEX_WHEEL_TORQUE),
+                ],
+            },
+        ],
+        connections,
+        observed,
+    })
+}
+
+fn systems() -> Result<Vec<System>, String> {
+    Ok(vec![
+        mobile_flex_pid()?,
         parallel_loop(
             "GoughStewart",
             "SensorCTGoughStewart",
@@ -324,7 +441,7 @@ fn systems() -> Vec<System> {
             "RRRArm",
             true,
         ),
-    ]
+    ])
 }
 
 /// A real number as xs:double: shortest text that round-trips.
@@ -408,7 +525,7 @@ fn ssd(sys: &System, catalog: &[FmuEntry]) -> Result<String, String> {
 </ssd:SystemStructureDescription>
 "#,
         stop = num(sys.stop_time),
-        step = num(STEP)
+        step = num(sys.step)
     ));
     Ok(x)
 }
@@ -417,7 +534,7 @@ fn ssd(sys: &System, catalog: &[FmuEntry]) -> Result<String, String> {
 pub fn write_all(dist: &Path, out: &Path, catalog: &[FmuEntry]) -> Result<Vec<PathBuf>, String> {
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut written = Vec::new();
-    for sys in systems() {
+    for sys in systems()? {
         let xml = ssd(&sys, catalog)?;
         let path = out.join(format!("{}.ssp", sys.name));
         let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;

@@ -248,9 +248,8 @@ def test_pid_joint_loop_with_constant_wheel_torque_in_fmpy():
 
 
 def test_libcosim_runs_the_mobile_manipulator_with_constant_torques():
-    # Constant joint-2 and wheel torques, compared with the same run through fmpy. (A PID3
-    # loop under libcosim's fixed-step master was unstable with every gain set tried: see the
-    # report of branch flexfmu.)
+    # Constant joint-2 and wheel torques, compared with the same run through fmpy. (The PID
+    # loop in three masters: test_pid_joint_loop_with_constant_wheel_torque_in_three_masters.)
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
@@ -274,3 +273,107 @@ def test_libcosim_runs_the_mobile_manipulator_with_constant_torques():
           f"(fmpy {ref['base.x'][-1]:.6f}), base.y = {y:.1e}")
     assert abs(q2 - ref["q[2]"][-1]) < 1e-4 and abs(x - ref["base.x"][-1]) < 1e-4
     assert x > 0.05 and abs(y) < 1e-9
+
+
+# --- MobileFlex2_PID.ssp (packaging/systems.rs): QuinticTrajectory3 -> PID3 -> MobileFlex2 ----
+# Joints 1, 2 move to (0.5, 0.4) rad in 1.5 s (quintic), wheel torques 0.2 N.m, 3 s, 0.1 ms
+# steps; the PIDs start from the holding torques tau0 = dV/dq at q = 0.
+FLEX_SYSTEM = "MobileFlex2_PID"
+FLEX_NAMES = ["robot.q[1]", "robot.q[2]", "controller.q_ref[1]", "controller.q_ref[2]",
+              "robot.base.x", "robot.base.y", "robot.base.phi", "controller.tau[2]"]
+FLEX_STEP = 1e-4
+_flex_runs = {}
+
+
+def _flex_run(master, step=FLEX_STEP):
+    from control_systems import cosim_masters, ssp_path
+    key = (master, step)
+    if key not in _flex_runs:
+        _flex_runs[key] = cosim_masters.run(master, ssp_path(FLEX_SYSTEM), FLEX_NAMES, 3.0,
+                                            step=step)
+    return _flex_runs[key]
+
+
+def _pid_parameters():
+    from control_systems import cosim_masters, ssp_path
+    return cosim_masters.ssp_parameters(ssp_path(FLEX_SYSTEM))["controller"]
+
+
+def _effective_joint_inertia():
+    """1 / (I^-1)_ii of joints 1 and 2 at rest, q = 0: the inertia a torque step meets in its
+    first instant, from the rate a 1 us step of 1 N.m adds (the gravity-only run subtracted)."""
+    dt = 1e-6
+
+    def rates(tau):
+        s = Slave("MobileFlex2").init(tolerance=1e-12)
+        s.set({"tau[1]": tau[0], "tau[2]": tau[1]})
+        s.step(dt)
+        r = np.array(s.get(["qd[1]", "qd[2]"]))
+        s.free()
+        return r
+
+    free = rates((0.0, 0.0))
+    return np.array([dt / (rates((1.0, 0.0)) - free)[0], dt / (rates((0.0, 1.0)) - free)[1]])
+
+
+def test_pid_joint_loop_with_constant_wheel_torque_in_three_masters():
+    """The PID loop of MobileFlex2 in fmpy.ssp, libcosim and ecos (all Jacobi: one step of
+    delay per connection). libcosim and ecos pass connected values on in initialisation and
+    agree to 1e-9. fmpy.ssp starts connectors at 0, so its robot misses the holding torque
+    tau0[2] in the first step: an impulse tau0 h, whose response through the loop (three
+    poles at -w, q/tau = s / (J (s + w)^3)) peaks at 0.2306 tau0 h / (J w) for the rigid
+    joint-2 inertia J; fmpy must differ from libcosim by 0.8 to 1.1 times that (the bending
+    mode and the loop's own delays make up the rest)."""
+    runs = {m: _flex_run(m) for m in ("libcosim", "ecos", "fmpy")}
+    lc = runs["libcosim"]
+    for i in (1, 2):
+        e = np.abs(lc[f"robot.q[{i}]"] - lc[f"controller.q_ref[{i}]"])
+        print(f"MobileFlex2 + PID3 (libcosim, h = 0.1 ms): joint {i} max |e| {e.max():.4f}, "
+              f"final {e[-1]:.1e} rad")
+        assert e.max() < 0.04 and e[-1] < 5e-3
+    print(f"  base: x {lc['robot.base.x'][-1]:.4f} m, y {lc['robot.base.y'][-1]:.4f} m, "
+          f"phi {lc['robot.base.phi'][-1]:.4f} rad")
+    assert lc["robot.base.x"][-1] > 0.5
+    states = ["robot.q[1]", "robot.q[2]", "robot.base.x", "robot.base.y", "robot.base.phi"]
+    d_ecos = max(np.abs(lc[n] - runs["ecos"][n]).max() for n in states)
+    d_fmpy = max(np.abs(lc[n] - runs["fmpy"][n]).max() for n in states)
+    p = _pid_parameters()
+    w2 = p["ki[2]"] / p["kp[2]"] * 3.0  # ki / kp = w / 3
+    j2 = p["kd[2]"] / (3.0 * w2)
+    bound = 0.2306 * p["tau0[2]"] * FLEX_STEP / (j2 * w2)
+    print(f"  max |libcosim - ecos| {d_ecos:.1e}, |libcosim - fmpy.ssp| {d_fmpy:.2e} "
+          f"(first-step impulse bound {bound:.2e})")
+    assert d_ecos < 1e-9
+    assert 0.8 * bound < d_fmpy < 1.1 * bound
+
+
+def test_pid_loop_converges_in_the_communication_step():
+    """libcosim at h = 0.2, 0.1 ms against 0.05 ms: the Jacobi delay is O(h), so the
+    difference falls in proportion to h - h_ref (ratio 3 from 0.2 to 0.1 ms)."""
+    ref = _flex_run("libcosim", 5e-5)
+    ts = np.linspace(0.1, 3.0, 300)
+    diff = {}
+    for h in (2e-4, 1e-4):
+        r = _flex_run("libcosim", h)
+        diff[h] = max(np.abs(np.interp(ts, r["time"], r[f"robot.q[{i}]"])
+                             - np.interp(ts, ref["time"], ref[f"robot.q[{i}]"])).max()
+                      for i in (1, 2))
+    print(f"max |q(h) - q(0.05 ms)|: 0.2 ms {diff[2e-4]:.2e}, 0.1 ms {diff[1e-4]:.2e} rad, "
+          f"ratio {diff[2e-4] / diff[1e-4]:.2f} (first order: 3)")
+    assert diff[1e-4] < 2e-5
+    assert 2.4 < diff[2e-4] / diff[1e-4] < 3.6
+
+
+def test_pid_communication_step_is_inside_the_flexible_joint_stability_limit():
+    """Why the system runs at 0.1 ms and not 1 ms: a flexible link's inertia seen by a torque
+    step, 1 / (I^-1)_ii, is a small fraction of the rigid one (the bending mode takes the rest),
+    and a delayed rate feedback kd is stable only while kd h / J_eff stays well below 1 (1 ms
+    gives about 1 here, and libcosim diverges). The system's step must keep it below 0.15."""
+    j_eff = _effective_joint_inertia()
+    p = _pid_parameters()
+    kd = np.array([p["kd[1]"], p["kd[2]"]])
+    rigid = kd / (3.0 * np.array([3.0 * p[f"ki[{i}]"] / p[f"kp[{i}]"] for i in (1, 2)]))
+    print(f"J_eff {j_eff} kg.m^2 = {j_eff / rigid} of the rigid joint inertias {rigid}; "
+          f"kd h / J_eff: {kd * 1e-3 / j_eff} at 1 ms, {kd * FLEX_STEP / j_eff} at 0.1 ms")
+    assert np.all(j_eff < 0.05 * rigid)
+    assert np.all(kd * FLEX_STEP / j_eff < 0.15)
