@@ -63,7 +63,8 @@ fn evaluation_us(name: &str, p: MobileManipulatorParams) {
     );
 }
 
-fn step_us(id: &str, method: i64, tol: f64, steps: usize) {
+/// Seconds per 1 ms communication step; `kv` overrides every link's Kelvin–Voigt K_v.
+fn step_seconds(id: &str, method: i64, tol: f64, kv: Option<f64>, steps: usize) -> f64 {
     let e = robofmu::catalog()
         .iter()
         .find(|e| e.interface.model_identifier == id)
@@ -72,6 +73,14 @@ fn step_us(id: &str, method: i64, tol: f64, steps: usize) {
     let mut u = e.instantiate();
     u.setup_experiment(Some(tol), 0.0, None);
     u.set_integer(vr("solver.method"), method).unwrap();
+    if let Some(kv) = kv {
+        for i in 1.. {
+            match e.interface.value_reference(&format!("link[{i}].kv")) {
+                Some(r) => u.set_real(r as usize, kv).unwrap(),
+                None => break,
+            }
+        }
+    }
     u.set_real(vr("qd0[1]"), 0.5).unwrap();
     u.set_real(vr("q0[2]"), 0.3).unwrap();
     u.exit_initialization().unwrap();
@@ -92,12 +101,25 @@ fn step_us(id: &str, method: i64, tol: f64, steps: usize) {
         black_box(u.get_real(vr("ee.p[3]")).unwrap());
         t += h;
     }
-    let per = start.elapsed().as_secs_f64() / steps as f64;
-    let name = if method == 1 { "dopri45" } else { "sdirk4" };
+    start.elapsed().as_secs_f64() / steps as f64
+}
+
+/// Both solvers on the same motion, in the same run, and their ratio.
+fn solver_pair(id: &str, tol: f64, kv: Option<f64>, steps: usize) {
+    let h = 1e-3;
+    let explicit = step_seconds(id, 1, tol, kv, steps);
+    let implicit = step_seconds(id, 3, tol, kv, steps);
+    let kv = kv.map_or("default".to_string(), |k| format!("{k:.0e}"));
+    for (name, per) in [("dopri45", explicit), ("sdirk4", implicit)] {
+        println!(
+            "{id:<12} K_v {kv:<7} {name:<8} 1 ms step (rel tol {tol:.0e}, get ee.p[3]): {:9.1} µs   real-time factor {:7.2}",
+            per * 1e6,
+            h / per
+        );
+    }
     println!(
-        "{id:<12} {name:<8} 1 ms step (rel tol {tol:.0e}, get ee.p[3]): {:9.1} µs   real-time factor {:7.2}",
-        per * 1e6,
-        h / per
+        "{id:<12} K_v {kv:<7} sdirk4 / dopri45 time per step: {:.2}",
+        implicit / explicit
     );
 }
 
@@ -106,8 +128,16 @@ fn main() {
     evaluation_us("MobileFlex3", MobileManipulatorParams::mobile_flex3());
     for (id, steps) in [("MobileFlex2", 2000), ("MobileFlex3", 200)] {
         for tol in [1e-6, 1e-4] {
-            step_us(id, 1, tol, steps);
-            step_us(id, 3, tol, steps);
+            solver_pair(id, tol, None, steps);
+        }
+    }
+    // Structural damping that overdamps the fast axial/torsional modes (Kelvin–Voigt
+    // retardation time K_v/E = 1e-4 s and 1e-3 s: damping ratio of the first bending mode
+    // 2.4 % and 24 %): the system becomes stiff, the explicit method is held at its
+    // stability limit and the implicit one takes the steps the slow motion allows.
+    for kv in [7e6, 7e7] {
+        for tol in [1e-6, 1e-4] {
+            solver_pair("MobileFlex3", tol, Some(kv), 100);
         }
     }
 }

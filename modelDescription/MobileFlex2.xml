@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MobileFlex2" guid="{b09799b8-380d-5dc4-8a15-8ce9ed2990c0}" description="2 viscoelastic Timoshenko links (2 assumed modes) on a differential-drive mobile base (seed 001, Gibbs-Appell), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T14:07:13Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MobileFlex2" guid="{ea26b83a-e141-59e7-b010-ecc03512ec1f}" description="2 viscoelastic Timoshenko links (2 assumed modes) on a differential-drive mobile base (seed 001, Gibbs-Appell), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T16:07:17Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MobileFlex2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -126,7 +126,7 @@
     <ScalarVariable name="link[1].gamma" valueReference="14" description="air damping gamma per unit length on the transverse velocities (seed eq. 44) of link 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.s" min="0" start="0.025"/>
     </ScalarVariable>
-    <ScalarVariable name="link[1].kv" valueReference="15" description="Kelvin-Voigt coefficient K_v on the curvature rates (seed eq. 44) of link 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="link[1].kv" valueReference="15" description="Kelvin-Voigt coefficient K_v: sigma = E eps + K_v d(eps)/dt on the bending curvature (seed eq. 44), axial strain and twist (retardation time K_v/E) of link 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.s" min="0" start="125"/>
     </ScalarVariable>
     <ScalarVariable name="link[1].nu" valueReference="16" description="Poisson ratio of link 1: G = E/(2(1+nu)), Cowper shear factor" causality="parameter" variability="fixed" initial="exact">
@@ -168,7 +168,7 @@
     <ScalarVariable name="link[2].gamma" valueReference="28" description="air damping gamma per unit length on the transverse velocities (seed eq. 44) of link 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.s" min="0" start="0.025"/>
     </ScalarVariable>
-    <ScalarVariable name="link[2].kv" valueReference="29" description="Kelvin-Voigt coefficient K_v on the curvature rates (seed eq. 44) of link 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="link[2].kv" valueReference="29" description="Kelvin-Voigt coefficient K_v: sigma = E eps + K_v d(eps)/dt on the bending curvature (seed eq. 44), axial strain and twist (retardation time K_v/E) of link 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.s" min="0" start="125"/>
     </ScalarVariable>
     <ScalarVariable name="link[2].nu" valueReference="30" description="Poisson ratio of link 2: G = E/(2(1+nu)), Cowper shear factor" causality="parameter" variability="fixed" initial="exact">

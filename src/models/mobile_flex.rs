@@ -398,7 +398,7 @@ fn declare_link(b: &mut InterfaceBuilder, i: usize, modes: &ModeCounts) -> LinkH
     );
     let kelvin_voigt = real(
         "kv",
-        "Kelvin-Voigt coefficient K_v on the curvature rates (seed eq. 44)",
+        "Kelvin-Voigt coefficient K_v: sigma = E eps + K_v d(eps)/dt on the bending curvature (seed eq. 44), axial strain and twist (retardation time K_v/E)",
         "Pa.s",
         def.kelvin_voigt,
         0.0,

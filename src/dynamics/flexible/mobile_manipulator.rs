@@ -32,7 +32,9 @@
 //! Strain: V_e = ½Σ δᵢᵀ K_i δᵢ (eq. 40–41). Dissipation: D = ½Σ δ̇ᵢᵀ D_i δ̇ᵢ (eq. 45–46):
 //! air damping γ on the transverse velocities and Kelvin–Voigt K_v on the rates of the
 //! second derivatives of the transverse deflections (I_z ∂³v/∂η²∂t, I_y ∂³w/∂η²∂t), exactly
-//! as eq. (44); axial and torsional modes carry no damping (as in the seed).
+//! as eq. (44). The seed has bending modes only; on the axial and torsional modes we apply
+//! the same material law (σ = Eε + K_v ε̇, one retardation time K_v/E): A (∂²u/∂η∂t)² and
+//! (G/E) J (∂²θx/∂η∂t)², so that every strain of a viscoelastic link is damped.
 
 // Numeric kernels index several parallel arrays with the same mode index.
 #![allow(clippy::needless_range_loop)]

@@ -237,6 +237,8 @@ fn oracle_damping_force(model: &MobileManipulator, xid: &[f64]) -> DVector<f64> 
         let sec = l.section();
         for (eta, w) in g.composite(0.0, l.length(), 4) {
             let (mut vy, mut vz, mut cy, mut cz) = (0.0, 0.0, 0.0, 0.0);
+            // Axial strain rate ∂²u/∂η∂t and twist-rate rate ∂²θx/∂η∂t.
+            let (mut ea, mut tw) = (0.0, 0.0);
             for (j, md) in l.modes().iter().enumerate() {
                 let s = md.sample(eta);
                 let dj = xid[l.offset() + 1 + j];
@@ -244,12 +246,19 @@ fn oracle_damping_force(model: &MobileManipulator, xid: &[f64]) -> DVector<f64> 
                 vz += s.r.z * dj;
                 cy += s.d2r.y * dj;
                 cz += s.d2r.z * dj;
+                ea += s.dr.x * dj;
+                tw += s.dtheta.x * dj;
             }
+            let g_over_e = 1.0 / (2.0 * (1.0 + lp.poisson_ratio));
             for (j, md) in l.modes().iter().enumerate() {
                 let s = md.sample(eta);
                 out[l.offset() + 1 + j] += w
                     * (lp.air_damping * (s.r.y * vy + s.r.z * vz)
-                        + lp.kelvin_voigt * (sec.iz * s.d2r.y * cy + sec.iy * s.d2r.z * cz));
+                        + lp.kelvin_voigt
+                            * (sec.iz * s.d2r.y * cy
+                                + sec.iy * s.d2r.z * cz
+                                + sec.area * s.dr.x * ea
+                                + g_over_e * sec.torsion_constant * s.dtheta.x * tw));
             }
         }
     }

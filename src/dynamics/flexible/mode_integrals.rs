@@ -105,6 +105,7 @@ impl LinkIntegrals {
         let (ei_y, ei_z) = (input.youngs_modulus * sec.iy, input.youngs_modulus * sec.iz);
         let ea = input.youngs_modulus * sec.area;
         let gj = input.shear_modulus * sec.torsion_constant;
+        let g_over_e = input.shear_modulus / input.youngs_modulus;
 
         let mut out = Self {
             m,
@@ -169,11 +170,16 @@ impl LinkIntegrals {
                             + ei_z * sj.dtheta.z * sk.dtheta.z
                             + ea * sj.dr.x * sk.dr.x
                             + gj * sj.dtheta.x * sk.dtheta.x);
-                    // eq. (46)
+                    // eq. (46), bending; the same Kelvin–Voigt law σ = Eε + K_v ε̇ on the
+                    // axial strain u′ and (with the same retardation time K_v/E) on the twist
+                    // rate θx′, which the seed has no modes for: D = (K_v/E)·K on those modes.
                     out.damping[(j, k)] += w
                         * (input.air_damping * (sj.r.y * sk.r.y + sj.r.z * sk.r.z)
                             + input.kelvin_voigt
-                                * (sec.iz * sj.d2r.y * sk.d2r.y + sec.iy * sj.d2r.z * sk.d2r.z));
+                                * (sec.iz * sj.d2r.y * sk.d2r.y
+                                    + sec.iy * sj.d2r.z * sk.d2r.z
+                                    + sec.area * sj.dr.x * sk.dr.x
+                                    + g_over_e * sec.torsion_constant * sj.dtheta.x * sk.dtheta.x));
                 }
             }
         }
@@ -206,7 +212,7 @@ impl LinkIntegrals {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dynamics::flexible::link_modes::{link_modes, ModeCounts};
+    use crate::dynamics::flexible::link_modes::{link_modes, ModeCounts, ModeKind};
     use crate::dynamics::flexible::section::SectionShape;
     use std::f64::consts::PI;
 
@@ -277,6 +283,46 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn axial_and_torsional_modes_get_the_kelvin_voigt_law_of_the_material() {
+        // σ = Eε + K_v ε̇ on u′ and (with τ = K_v/E) on θx′: D = (K_v/E)·K exactly on those
+        // modes (no air damping: they do not move the section sideways), and no coupling
+        // to the bending modes.
+        let (modes, sec) = setup(ALL, 0.0);
+        let inp = input(&modes, &sec, 0.0);
+        let li = LinkIntegrals::new(&inp).unwrap();
+        let tau = inp.kelvin_voigt / inp.youngs_modulus;
+        let slow = |k: ModeKind| matches!(k, ModeKind::Axial | ModeKind::Torsion);
+        let mut checked = 0;
+        for j in (0..li.m).filter(|&j| slow(modes[j].kind())) {
+            for k in 0..li.m {
+                let expect = if slow(modes[k].kind()) {
+                    tau * li.stiffness[(j, k)]
+                } else {
+                    0.0
+                };
+                let scale = tau * li.stiffness[(j, j)];
+                assert!(
+                    (li.damping[(j, k)] - expect).abs() <= 1e-12 * scale,
+                    "D[{j},{k}] = {:e}, expected {expect:e}",
+                    li.damping[(j, k)]
+                );
+                checked += 1;
+            }
+        }
+        assert_eq!(checked, 4 * li.m);
+        // ζ = τω/2 of the first axial mode, for the record.
+        let ax = (0..li.m)
+            .find(|&j| modes[j].kind() == ModeKind::Axial)
+            .unwrap();
+        eprintln!(
+            "first axial mode {:.0} Hz: Kelvin-Voigt damping ratio {:.2e} at K_v = {}",
+            modes[ax].omega() / (2.0 * PI),
+            tau * modes[ax].omega() / 2.0,
+            inp.kelvin_voigt
+        );
     }
 
     #[test]
