@@ -245,16 +245,16 @@ pub struct MobileManipulator {
     kernel: Kernel<f64>,
 }
 
-const X: Vector3<f64> = Vector3::new(1.0, 0.0, 0.0);
-const Y: Vector3<f64> = Vector3::new(0.0, 1.0, 0.0);
-const Z: Vector3<f64> = Vector3::new(0.0, 0.0, 1.0);
+pub(crate) const X: Vector3<f64> = Vector3::new(1.0, 0.0, 0.0);
+pub(crate) const Y: Vector3<f64> = Vector3::new(0.0, 1.0, 0.0);
+pub(crate) const Z: Vector3<f64> = Vector3::new(0.0, 0.0, 1.0);
 
-fn rot_x(a: f64) -> Matrix3<f64> {
+pub(crate) fn rot_x(a: f64) -> Matrix3<f64> {
     let (s, c) = a.sin_cos();
     Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
 }
 
-fn rot_y(a: f64) -> Matrix3<f64> {
+pub(crate) fn rot_y(a: f64) -> Matrix3<f64> {
     let (s, c) = a.sin_cos();
     Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
 }

@@ -258,9 +258,10 @@ fn oracle_damping_force(model: &MobileManipulator, xid: &[f64]) -> DVector<f64> 
 
 // ---------------------------------------------------------------------------- helpers
 
-struct Lcg(u64);
+/// Deterministic pseudo-random numbers, uniform in [−1, 1) (also used by paper_inertia.rs).
+pub(super) struct Lcg(pub(super) u64);
 impl Lcg {
-    fn next(&mut self) -> f64 {
+    pub(super) fn next(&mut self) -> f64 {
         self.0 = self
             .0
             .wrapping_mul(6364136223846793005)

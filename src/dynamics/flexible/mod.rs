@@ -19,6 +19,8 @@ pub mod timoshenko;
 mod mobile_manipulator_tests;
 #[cfg(test)]
 mod op_count_tests;
+#[cfg(test)]
+mod paper_inertia;
 
 pub use mobile_manipulator::{
     LinkParams, MobileManipulator, MobileManipulatorParams, ModeCounts, PlatformParams, Pose,
