@@ -4,7 +4,8 @@
 //! the explicit (dopri45) and the implicit (sdirk4) solver, and the real-time factor
 //! 1 ms / (time per step).
 //!
-//! `cargo bench --bench mobile_flex`. Prints a table; asserts nothing about time.
+//! `cargo bench --profile fmu-dev --bench mobile_flex`. Prints a table (both solvers per row, in the
+//! same run, and their ratio); asserts nothing about time.
 
 use robofmu::dynamics::flexible::{MobileManipulator, MobileManipulatorParams};
 use std::hint::black_box;

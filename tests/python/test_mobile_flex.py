@@ -143,8 +143,15 @@ def test_flexible_end_effector_oscillates_about_the_rigid_one():
     assert np.sqrt(np.mean(dz**2)) > 1e-6, "link 2 bends in its joint's (vertical) plane"
 
 
-@pytest.mark.parametrize("model", ["MobileFlex2", "MobileFlex3"])
-def test_explicit_and_implicit_solvers_agree(model):
+@pytest.mark.parametrize("model,kv", [("MobileFlex2", None), ("MobileFlex3", None),
+                                      ("MobileFlex3", 7e7)])
+def test_explicit_and_implicit_solvers_agree(model, kv):
+    """Also in the stiff configuration (K_v = 7e7 Pa.s overdamps the axial and torsional
+    modes), where sdirk4 is the fast one (benches/mobile_flex.rs). There dopri45 is held at
+    its stability limit (steps of ~2 us) and is far more accurate than asked; sdirk4's error
+    follows the absolute tolerance (q[1] off by 5e-8, 1.7e-9, 2.2e-11 rad at abs_tol 1e-9,
+    1e-11, 1e-13: every state, modal coordinates of 1e-9 included, shares it), so this case
+    runs at abs_tol 1e-11."""
     t = np.array([0.0, 1.0])
     n = 2 if model == "MobileFlex2" else 3
     dt = [("time", float)] + [(f"tau[{i}]", float) for i in range(1, n + 1)] + \
@@ -159,14 +166,18 @@ def test_explicit_and_implicit_solvers_agree(model):
                                                   "link[2].bending_y.delta[1]"]
     stop = 0.5
     res = {}
+    damping = {f"link[{i}].kv": kv for i in range(1, n + 1)} if kv else {}
+    if kv:
+        damping["solver.abs_tol"] = 1e-11
     for method in (1, 3):
         res[method] = sim(model, stop, step=1e-3, tol=1e-8,
-                          start_values={"solver.method": method, "q0[2]": 0.3}, inputs=inp,
-                          output=out)
+                          start_values={"solver.method": method, "q0[2]": 0.3, **damping},
+                          inputs=inp, output=out)
     for name in out:
         d = np.max(np.abs(res[1][name] - res[3][name]))
         scale = np.max(np.abs(res[1][name]))
-        print(f"{model} {name}: max |dopri45 - sdirk4| = {d:.2e} (scale {scale:.2e})")
+        print(f"{model} (K_v {kv or 'default'}) {name}: max |dopri45 - sdirk4| = {d:.2e} "
+              f"(scale {scale:.2e})")
         assert d < 1e-6 * max(scale, 1e-3) + 1e-8, (name, d)
 
 
