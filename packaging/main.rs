@@ -4,6 +4,7 @@
 mod documentation;
 mod dynamics_probe;
 mod icon;
+mod op_count;
 mod simulate;
 mod systems;
 
@@ -130,6 +131,14 @@ enum Cmd {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Count the arithmetic of one evaluation of the seed-001 equations of motion (n links, m
+    /// bending modes each, mobile base) at n = 1..6 for m = 1..3 and m = 1..6 for n = 2, 3,
+    /// print it against the seed's Table 1 with the fitted growth, and write the figure
+    /// (products against m and against n, like the seed's Figs. 3–4).
+    OpCount {
+        #[arg(long, default_value = "doc/op_count_growth.svg")]
+        out: PathBuf,
+    },
 }
 
 /// Builds the cdylib; `extra` = (target dir, `ROBOFMU_EXTRA_MOBILE_FLEX` value) for a
@@ -248,6 +257,11 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         return Ok(());
     }
+    if let Cmd::OpCount { out } = &cli.command {
+        print!("{}", op_count::run(out)?);
+        println!("wrote {}", out.display());
+        return Ok(());
+    }
     let catalog = robofmu::catalog();
     match cli.command {
         Cmd::Build {
@@ -284,7 +298,9 @@ fn run(cli: Cli) -> Result<(), String> {
                 }
             }
         }
-        Cmd::Simulate { .. } | Cmd::DynamicsProbe { .. } => unreachable!("handled above"),
+        Cmd::Simulate { .. } | Cmd::DynamicsProbe { .. } | Cmd::OpCount { .. } => {
+            unreachable!("handled above")
+        }
         Cmd::Systems { dist, out } => {
             for p in systems::write_all(&dist, &out, catalog)? {
                 println!("wrote {}", p.display());

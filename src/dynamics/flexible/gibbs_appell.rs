@@ -184,9 +184,8 @@ impl<T: KernelScalar> Workspace<T> {
     }
 }
 
-#[cfg(test)]
 impl Kernel<f64> {
-    /// The same constants in another scalar type (the operation-count test).
+    /// The same constants in another scalar type (the operation count, `op_count.rs`).
     pub(crate) fn convert<U: KernelScalar>(&self) -> Kernel<U> {
         let v = |x: &Vector3<f64>| x.map(U::from_f64);
         let m3 = |x: &Matrix3<f64>| x.map(U::from_f64);

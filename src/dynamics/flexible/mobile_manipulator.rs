@@ -464,7 +464,6 @@ impl MobileManipulator {
     }
 
     /// The recursion's constants (f64), e.g. to convert to another scalar type.
-    #[cfg(test)]
     pub(crate) fn kernel(&self) -> &Kernel<f64> {
         &self.kernel
     }
