@@ -26,7 +26,10 @@ pub trait Model: Send + Sized + 'static {
     fn state_len(&self) -> usize;
 
     /// Initial state from the parameters (e.g. `q0`, `qd0`), or why it is not admissible.
-    fn initial_state(&mut self, x: &mut [f64]) -> Result<(), String>;
+    /// The default serves stateless models (controllers, trajectories) only.
+    fn initial_state(&mut self, x: &mut [f64]) -> Result<(), String> {
+        stateless_only(x.len(), "initial_state")
+    }
 
     /// The initial state adjusted to the inputs present at the end of initialisation, for a
     /// model whose initial state depends on them (a controller's integrator started
@@ -43,7 +46,16 @@ pub trait Model: Send + Sized + 'static {
     }
 
     /// `dx = f(t, x, u)`. An error (singularity, leaving the workspace) rejects the trial step.
-    fn derivatives(&mut self, t: f64, x: &[f64], u: &[f64], dx: &mut [f64]) -> Result<(), String>;
+    /// The default serves stateless models only.
+    fn derivatives(
+        &mut self,
+        _t: f64,
+        x: &[f64],
+        _u: &[f64],
+        _dx: &mut [f64],
+    ) -> Result<(), String> {
+        stateless_only(x.len(), "derivatives")
+    }
 
     /// `y = g(t, x, u)`, every output in declaration order.
     fn outputs(&mut self, t: f64, x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String>;
@@ -61,6 +73,18 @@ pub trait Model: Send + Sized + 'static {
     /// Geometry for the FMU's `model.png`: polylines in the world frame at state `x`.
     fn sketch(&mut self, _x: &[f64]) -> Sketch {
         Sketch::default()
+    }
+}
+
+/// The default state methods are right only for a model without states: a model that
+/// declares states but forgets one of them fails loudly instead of integrating garbage.
+fn stateless_only(states: usize, method: &str) -> Result<(), String> {
+    if states == 0 {
+        Ok(())
+    } else {
+        Err(format!(
+            "internal error: a model with {states} states must implement Model::{method}"
+        ))
     }
 }
 

@@ -146,20 +146,6 @@ impl<A: ArmKind<N>, const N: usize> Model for ComputedTorqueController<A, N> {
         0
     }
 
-    fn initial_state(&mut self, _x: &mut [f64]) -> Result<(), String> {
-        Ok(())
-    }
-
-    fn derivatives(
-        &mut self,
-        _t: f64,
-        _x: &[f64],
-        _u: &[f64],
-        _dx: &mut [f64],
-    ) -> Result<(), String> {
-        Ok(())
-    }
-
     fn outputs(&mut self, _t: f64, _x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
         let l = self.l;
         let x = Tracking {

@@ -190,20 +190,6 @@ impl<R: CartesianRobot> Model for InverseDynamics<R> {
         self.robot.sketch()
     }
 
-    fn initial_state(&mut self, _x: &mut [f64]) -> Result<(), String> {
-        Ok(())
-    }
-
-    fn derivatives(
-        &mut self,
-        _t: f64,
-        _x: &[f64],
-        _u: &[f64],
-        _dx: &mut [f64],
-    ) -> Result<(), String> {
-        Ok(())
-    }
-
     fn outputs(&mut self, _t: f64, _x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
         let (l, s) = (self.l, &mut self.scratch);
         if not_yet_measured(u, &l.pose) {
@@ -410,20 +396,6 @@ impl<R: CartesianRobot> Model for ComputedTorque<R> {
 
     fn sketch(&mut self, _x: &[f64]) -> Sketch {
         self.robot.sketch()
-    }
-
-    fn initial_state(&mut self, _x: &mut [f64]) -> Result<(), String> {
-        Ok(())
-    }
-
-    fn derivatives(
-        &mut self,
-        _t: f64,
-        _x: &[f64],
-        _u: &[f64],
-        _dx: &mut [f64],
-    ) -> Result<(), String> {
-        Ok(())
     }
 
     fn outputs(&mut self, _t: f64, _x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {

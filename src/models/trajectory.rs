@@ -145,20 +145,6 @@ impl<const N: usize> Model for QuinticTrajectory<N> {
         0
     }
 
-    fn initial_state(&mut self, _x: &mut [f64]) -> Result<(), String> {
-        Ok(())
-    }
-
-    fn derivatives(
-        &mut self,
-        _t: f64,
-        _x: &[f64],
-        _u: &[f64],
-        _dx: &mut [f64],
-    ) -> Result<(), String> {
-        Ok(())
-    }
-
     fn outputs(&mut self, t: f64, _x: &[f64], _u: &[f64], y: &mut [f64]) -> Result<(), String> {
         let l = self.l;
         for (i, seg) in self.segments.iter().enumerate() {
