@@ -351,6 +351,7 @@ fn mobile_flex_pid() -> Result<System, String> {
         .map(|v| ("robot", v.to_string()))
         .collect();
     observed.extend((1..=3).map(|k| ("robot", format!("ee.p[{k}]"))));
+    observed.extend((1..=3).map(|k| ("robot", format!("ee.p_rigid[{k}]"))));
     observed.extend((1..=2).map(|k| ("robot", format!("link[{k}].bending_y.delta[1]"))));
     Ok(System {
         name: "MobileFlex2_PID",
