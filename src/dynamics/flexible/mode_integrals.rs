@@ -105,7 +105,7 @@ impl LinkIntegrals {
         let (ei_y, ei_z) = (input.youngs_modulus * sec.iy, input.youngs_modulus * sec.iz);
         let ea = input.youngs_modulus * sec.area;
         let gj = input.shear_modulus * sec.torsion_constant;
-        let g_over_e = input.shear_modulus / input.youngs_modulus;
+        let retardation = input.kelvin_voigt / input.youngs_modulus;
 
         let mut out = Self {
             m,
@@ -163,23 +163,22 @@ impl LinkIntegrals {
                     let sk = &samples[k];
                     let (phz_k, phy_k) = (sk.dr.y - sk.theta.z, -sk.dr.z - sk.theta.y);
                     out.c7[(j, k)] += w * sj.theta.dot(&jdiag.component_mul(&sk.theta));
+                    // Axial strain u′ and twist rate θx′ (strain energy EA u′² + GJ θx′²).
+                    let axial_twist = ea * sj.dr.x * sk.dr.x + gj * sj.dtheta.x * sk.dtheta.x;
                     // eq. (41)
                     out.stiffness[(j, k)] += w
                         * (kga * (phy_j * phy_k + phz_j * phz_k)
                             + ei_y * sj.dtheta.y * sk.dtheta.y
                             + ei_z * sj.dtheta.z * sk.dtheta.z
-                            + ea * sj.dr.x * sk.dr.x
-                            + gj * sj.dtheta.x * sk.dtheta.x);
+                            + axial_twist);
                     // eq. (46), bending; the same Kelvin–Voigt law σ = Eε + K_v ε̇ on the
-                    // axial strain u′ and (with the same retardation time K_v/E) on the twist
-                    // rate θx′, which the seed has no modes for: D = (K_v/E)·K on those modes.
+                    // axial strain and (with the same retardation time K_v/E) on the twist,
+                    // which the seed has no modes for: D = (K_v/E)·K on those modes.
                     out.damping[(j, k)] += w
                         * (input.air_damping * (sj.r.y * sk.r.y + sj.r.z * sk.r.z)
                             + input.kelvin_voigt
-                                * (sec.iz * sj.d2r.y * sk.d2r.y
-                                    + sec.iy * sj.d2r.z * sk.d2r.z
-                                    + sec.area * sj.dr.x * sk.dr.x
-                                    + g_over_e * sec.torsion_constant * sj.dtheta.x * sk.dtheta.x));
+                                * (sec.iz * sj.d2r.y * sk.d2r.y + sec.iy * sj.d2r.z * sk.d2r.z)
+                            + retardation * axial_twist);
                 }
             }
         }
