@@ -12,7 +12,7 @@
 //! 54–56, 90–102, Cholesky included), what the FMU evaluates; `inertia`: I(Θ) alone
 //! (`inertia_matrix`).
 
-use robofmu::dynamics::flexible::op_count::paper_case;
+use robofmu::dynamics::flexible::op_count::{generic_state, paper_case};
 use std::hint::black_box;
 
 fn main() {
@@ -27,9 +27,8 @@ fn main() {
     let model = paper_case(n, m).expect("valid model");
     let mut ws = model.workspace();
     let l = model.layout();
-    // The state of the operation count (op_count.rs): generic, no zeros or ones.
-    let theta: Vec<f64> = (0..l.theta).map(|i| 0.0123 + 0.1 * i as f64).collect();
-    let u: Vec<f64> = (0..l.quasi).map(|i| 0.37 + 0.05 * i as f64).collect();
+    // The state of the operation count: generic, no zeros or ones.
+    let (theta, u, _) = generic_state(&model);
     let tau: Vec<f64> = (0..n).map(|i| 0.2 + 0.1 * i as f64).collect();
     let mut udot = vec![0.0; l.quasi];
     let mut check = 0.0;

@@ -300,12 +300,12 @@ pub fn mobile_flex_holding_torques() -> Result<[f64; 2], String> {
     let arm = MobileManipulator::new(MobileManipulatorParams::mobile_flex2())
         .map_err(|e| e.to_string())?;
     let mut ws = arm.workspace();
-    let layout = arm.layout();
-    let mut theta = vec![0.0; layout.theta];
+    let mut theta = vec![0.0; arm.layout().theta];
     let mut out = [0.0; 2];
     let d = 1e-6;
-    // Θ = (q1, δ1, q2, δ2): one mode per link.
-    for (joint, slot) in [0, 2].into_iter().enumerate() {
+    // q_i is the first entry of link i's block of Θ.
+    for (torque, link) in out.iter_mut().zip(arm.links()) {
+        let slot = link.offset();
         theta[slot] = d;
         let up = arm
             .potential_energy(&mut ws, &theta)
@@ -315,7 +315,7 @@ pub fn mobile_flex_holding_torques() -> Result<[f64; 2], String> {
             .potential_energy(&mut ws, &theta)
             .map_err(|e| e.to_string())?;
         theta[slot] = 0.0;
-        out[joint] = (up - down) / (2.0 * d);
+        *torque = (up - down) / (2.0 * d);
     }
     Ok(out)
 }

@@ -307,7 +307,7 @@ pub fn paper_case(n: usize, m: usize) -> Result<MobileManipulator, FlexError> {
 }
 
 /// A generic state (no accidental zeros or ones): Θ, u, Q.
-pub(crate) fn generic_state(model: &MobileManipulator) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+pub fn generic_state(model: &MobileManipulator) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
     let l = model.layout();
     let theta = (0..l.theta).map(|i| 0.0123 + 0.1 * i as f64).collect();
     let u = (0..l.quasi).map(|i| 0.37 + 0.05 * i as f64).collect();
