@@ -182,11 +182,20 @@ def test_explicit_and_implicit_solvers_agree(model, kv):
 
 
 def _pid_gains():
-    # Three closed-loop poles at -ω for the joint inertias of the extended arm (J1 ≈ 0.48,
-    # J2 ≈ 0.085 kg·m², from the link and tip masses): kp = 3Jω², ki = Jω³, kd = 3Jω.
-    # ω1 = 3 rad/s: the rate of link 1's bending mode shows in qd[1], and a stiffer joint-1
-    # loop with 1 ms sampling excites it (ω1 = 5 was seen to limit-cycle at tau_max).
-    return [(3 * j * w**2, j * w**3, 3 * j * w) for j, w in ((0.48, 3.0), (0.085, 5.0))]
+    """(kp, ki, kd) of joints 1, 2: those of MobileFlex2_PID.ssp (packaging/systems.rs,
+    mobile_flex_pid_gains: three closed-loop poles at -w on the rigid joint inertias; w1 = 3
+    rad/s because a stiffer joint-1 loop excites link 1's bending, w1 = 5 was seen to
+    limit-cycle at tau_max with 1 ms sampling)."""
+    p = _pid_parameters()
+    return [(p[f"kp[{i}]"], p[f"ki[{i}]"], p[f"kd[{i}]"]) for i in (1, 2)]
+
+
+def _pid_design():
+    """(J, w) of joints 1, 2 behind those gains: kp = 3 J w^2, ki = J w^3, kd = 3 J w."""
+    p = _pid_parameters()
+    w = np.array([3.0 * p[f"ki[{i}]"] / p[f"kp[{i}]"] for i in (1, 2)])
+    j = np.array([p[f"kd[{i}]"] for i in (1, 2)]) / (3.0 * w)
+    return j, w
 
 
 Q_REF = [0.5, 0.4]
@@ -227,7 +236,7 @@ def test_pid_joint_loop_with_constant_wheel_torque_in_fmpy():
         pid.enterInitializationMode()
         for i, (kp, ki, kd) in enumerate(_pid_gains(), start=1):
             pid.setReal([vr[f"kp[{i}]"], vr[f"ki[{i}]"], vr[f"kd[{i}]"], vr[f"tau_max[{i}]"]],
-                        [kp, ki, kd, 20.0])
+                        [kp, ki, kd, _pid_parameters()[f"tau_max[{i}]"]])
         pid.setReal([vr["q_ref[1]"], vr["q_ref[2]"]], Q_REF)
         pid.exitInitializationMode()
         arm = Slave("MobileFlex2").init(tolerance=1e-6)
@@ -348,10 +357,8 @@ def test_pid_joint_loop_with_constant_wheel_torque_in_three_masters():
     states = ["robot.q[1]", "robot.q[2]", "robot.base.x", "robot.base.y", "robot.base.phi"]
     d_ecos = max(np.abs(lc[n] - runs["ecos"][n]).max() for n in states)
     d_fmpy = max(np.abs(lc[n] - runs["fmpy"][n]).max() for n in states)
-    p = _pid_parameters()
-    w2 = p["ki[2]"] / p["kp[2]"] * 3.0  # ki / kp = w / 3
-    j2 = p["kd[2]"] / (3.0 * w2)
-    bound = 0.2306 * p["tau0[2]"] * FLEX_STEP / (j2 * w2)
+    j, w = _pid_design()
+    bound = 0.2306 * _pid_parameters()["tau0[2]"] * FLEX_STEP / (j[1] * w[1])
     print(f"  max |libcosim - ecos| {d_ecos:.1e}, |libcosim - fmpy.ssp| {d_fmpy:.2e} "
           f"(first-step impulse bound {bound:.2e})")
     assert d_ecos < 1e-9
@@ -381,9 +388,8 @@ def test_pid_communication_step_is_inside_the_flexible_joint_stability_limit():
     and a delayed rate feedback kd is stable only while kd h / J_eff stays well below 1 (1 ms
     gives about 1 here, and libcosim diverges). The system's step must keep it below 0.15."""
     j_eff = _effective_joint_inertia()
-    p = _pid_parameters()
-    kd = np.array([p["kd[1]"], p["kd[2]"]])
-    rigid = kd / (3.0 * np.array([3.0 * p[f"ki[{i}]"] / p[f"kp[{i}]"] for i in (1, 2)]))
+    kd = np.array([g[2] for g in _pid_gains()])
+    rigid, _ = _pid_design()
     print(f"J_eff {j_eff} kg.m^2 = {j_eff / rigid} of the rigid joint inertias {rigid}; "
           f"kd h / J_eff: {kd * 1e-3 / j_eff} at 1 ms, {kd * FLEX_STEP / j_eff} at 0.1 ms")
     assert np.all(j_eff < 0.05 * rigid)
