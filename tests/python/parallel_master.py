@@ -1,65 +1,21 @@
 """Helpers for the parallel-robot tests: an FMU instance that records its log, a quintic
 reference, and a small fixed-step co-simulation master (robot + controller) on fmpy."""
 import math
-from ctypes import byref
 
-import fmpy
-from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, \
-    fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, calloc, free
-
-from fmpy.logging import addLoggerProxy
-
-from conftest import fmu_path
+from conftest import Slave
 
 
-class LoggedSlave:
-    """An FMU2Slave whose log messages land in `self.logs` as (status, category, text)."""
+class LoggedSlave(Slave):
+    """conftest's Slave (its log lands in `self.logs` as (status, category, text)), with
+    shorthands for one value and the whole log, and a `free` that tolerates an instance
+    already in the error state."""
 
     def __init__(self, model_identifier, instance_name="inst"):
-        self.path = fmu_path(model_identifier)
-        self.md = fmpy.read_model_description(self.path)
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.unzipped = fmpy.extract(self.path)
-        self.logs = []
-
-        def logger(env, name, status, category, message):
-            self.logs.append((status, category.decode(), message.decode()))
-
-        self._cb = fmi2CallbackFunctions()
-        self._cb.logger = fmi2CallbackLoggerTYPE(logger)
-        self._cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self._cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        # The FMU logs through a printf-style variadic callback; fmpy's C proxy formats the
-        # message before it reaches Python.
-        addLoggerProxy(byref(self._cb))
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipped,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier,
-                             instanceName=instance_name)
-        self.fmu.instantiate(loggingOn=False, callbacks=self._cb)
+        super().__init__(model_identifier, instance_name)
         self.t = 0.0
-
-    def init(self, params=None, tolerance=1e-8, start=0.0):
-        self.fmu.setupExperiment(tolerance=tolerance, startTime=start)
-        self.fmu.enterInitializationMode()
-        if params:
-            self.set(params)
-        self.fmu.exitInitializationMode()
-        self.t = start
-        return self
-
-    def set(self, values):
-        names = list(values)
-        self.fmu.setReal([self.vr[n] for n in names], [float(values[n]) for n in names])
-
-    def get(self, names):
-        return self.fmu.getReal([self.vr[n] for n in names])
 
     def get1(self, name):
         return self.get([name])[0]
-
-    def step(self, h):
-        self.fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
-        self.t += h
 
     def text(self):
         return "\n".join(m for _, _, m in self.logs)
