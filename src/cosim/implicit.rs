@@ -12,7 +12,9 @@
 // The kernels index several arrays with one loop variable.
 #![allow(clippy::needless_range_loop)]
 
-use super::solver::{Failure, Options, Rhs, Stats};
+use super::solver::{
+    budget_exhausted, trial_step, underflow, Failure, Options, Rhs, Stats, StepControl,
+};
 use nalgebra::DMatrix;
 
 const GAMMA: f64 = 0.25;
@@ -30,6 +32,8 @@ const A: [[f64; 4]; STAGES] = [
 const B: [f64; STAGES] = [25.0 / 24.0, -49.0 / 48.0, 125.0 / 16.0, -85.0 / 12.0, 0.25];
 /// Embedded third-order weights.
 const B_HAT: [f64; STAGES] = [59.0 / 48.0, -17.0 / 96.0, 225.0 / 32.0, -85.0 / 12.0, 0.0];
+/// The embedded error estimate of SDIRK 4(3) is of order 3.
+const CONTROL: StepControl = StepControl::for_estimate_order(3);
 /// Newton iterations per stage before the step is retried with a fresh Jacobian / smaller h.
 const MAX_NEWTON: usize = 8;
 
@@ -301,14 +305,7 @@ impl Sdirk4 {
         let mut have_jac = self.lu_h != 0.0;
         while t < t1 {
             if st.accepted + st.rejected >= o.max_steps {
-                return Err(fail(
-                    t,
-                    format!(
-                        "{} solver steps did not reach t = {t1} (stopped at t = {t}); raise \
-                         solver.max_steps or loosen the tolerance",
-                        o.max_steps
-                    ),
-                ));
+                return Err(fail(t, budget_exhausted(o, t, t1)));
             }
             if need_f0 {
                 if let Err(e) = f.eval(t, x, &mut self.f0) {
@@ -323,16 +320,7 @@ impl Sdirk4 {
                 }
                 have_jac = true;
             }
-            if o.max_step > 0.0 {
-                *h = h.min(o.max_step);
-            }
-            let remaining = t1 - t;
-            let hs = if *h * 1.01 >= remaining {
-                remaining
-            } else {
-                *h
-            };
-            let h_min = 16.0 * f64::EPSILON * t.abs().max(1e-300);
+            let (hs, remaining, h_min) = trial_step(h, t, t1, o);
             match self.attempt(f, t, hs, x, o, &mut st) {
                 Ok(err) if err <= 1.0 => {
                     let t_new = if hs == remaining { t1 } else { t + hs };
@@ -344,8 +332,7 @@ impl Sdirk4 {
                     st.accepted += 1;
                     need_f0 = true;
                     self.jac_current = false;
-                    let mut fac = 0.9 * err.max(1e-10).powf(-0.25);
-                    fac = fac.clamp(0.2, if last_rejected { 1.0 } else { 5.0 });
+                    let fac = CONTROL.after_accept(err, last_rejected);
                     // Keep the factorisation when the step would change only a little.
                     if !(1.0..=1.2).contains(&fac) {
                         *h = hs * fac;
@@ -356,12 +343,7 @@ impl Sdirk4 {
                 }
                 Ok(err) => {
                     st.rejected += 1;
-                    let fac = if err.is_finite() {
-                        (0.9 * err.powf(-0.25)).clamp(0.1, 0.9)
-                    } else {
-                        0.25
-                    };
-                    *h = hs * fac;
+                    *h = hs * CONTROL.after_reject(err);
                     last_rejected = true;
                 }
                 Err(reason) => {
@@ -378,15 +360,7 @@ impl Sdirk4 {
                 }
             }
             if *h < h_min {
-                let why = if last_reason.is_empty() {
-                    "error test failed repeatedly".to_string()
-                } else {
-                    last_reason.clone()
-                };
-                return Err(fail(
-                    t,
-                    format!("step size underflow (h = {:e}) at t = {t}: {why}", *h),
-                ));
+                return Err(fail(t, underflow(*h, t, &last_reason)));
             }
         }
         Ok(st)

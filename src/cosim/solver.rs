@@ -45,6 +45,8 @@ pub struct DormandPrince {
 }
 
 // Butcher tableau of DOPRI5.
+/// The embedded error estimate of Dormand–Prince 5(4) is of order 4.
+const CONTROL: StepControl = StepControl::for_estimate_order(4);
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
 const C4: f64 = 4.0 / 5.0;
@@ -85,6 +87,69 @@ pub trait Rhs {
     fn accept(&mut self, _t: f64, _x: &mut [f64]) -> Result<bool, String> {
         Ok(false)
     }
+}
+
+/// Step-size control shared by the adaptive methods (Hairer, Nørsett & Wanner I, §II.4) for an
+/// embedded pair whose error estimate is of order `q`: the next step is h·0.9·err^(−1/(q+1)).
+pub(super) struct StepControl {
+    exponent: f64,
+}
+
+impl StepControl {
+    pub(super) const fn for_estimate_order(q: u32) -> Self {
+        StepControl {
+            exponent: -1.0 / (q as f64 + 1.0),
+        }
+    }
+
+    /// Factor after an accepted step: within [0.2, 5], and no growth right after a rejection.
+    pub(super) fn after_accept(&self, err: f64, last_rejected: bool) -> f64 {
+        let fac = 0.9 * err.max(1e-10).powf(self.exponent);
+        fac.clamp(0.2, if last_rejected { 1.0 } else { 5.0 })
+    }
+
+    /// Factor after a rejected step: within [0.1, 0.9], 0.25 when the error is not finite.
+    pub(super) fn after_reject(&self, err: f64) -> f64 {
+        if err.is_finite() {
+            (0.9 * err.powf(self.exponent)).clamp(0.1, 0.9)
+        } else {
+            0.25
+        }
+    }
+}
+
+/// The next trial step from (t, h) towards `t1`: (trial step, remaining time, smallest step
+/// still resolvable at t). `h` is capped at `max_step`; a step within 1 % of the rest takes it.
+pub(super) fn trial_step(h: &mut f64, t: f64, t1: f64, o: &Options) -> (f64, f64, f64) {
+    if o.max_step > 0.0 {
+        *h = h.min(o.max_step);
+    }
+    let remaining = t1 - t;
+    let hs = if *h * 1.01 >= remaining {
+        remaining
+    } else {
+        *h
+    };
+    (hs, remaining, 16.0 * f64::EPSILON * t.abs().max(1e-300))
+}
+
+/// The failure message when `max_steps` attempts did not reach `t1`.
+pub(super) fn budget_exhausted(o: &Options, t: f64, t1: f64) -> String {
+    format!(
+        "{} solver steps did not reach t = {t1} (stopped at t = {t}); raise \
+         solver.max_steps or loosen the tolerance",
+        o.max_steps
+    )
+}
+
+/// The failure message when the step fell below the resolvable size after rejections.
+pub(super) fn underflow(h: f64, t: f64, last_reason: &str) -> String {
+    let why = if last_reason.is_empty() {
+        "error test failed repeatedly"
+    } else {
+        last_reason
+    };
+    format!("step size underflow (h = {h:e}) at t = {t}: {why}")
 }
 
 fn all_finite(x: &[f64]) -> bool {
@@ -203,25 +268,9 @@ impl DormandPrince {
         let mut last_reason = String::new();
         while t < t1 {
             if st.accepted + st.rejected >= o.max_steps {
-                return Err(fail(
-                    t,
-                    format!(
-                        "{} solver steps did not reach t = {t1} (stopped at t = {t}); raise \
-                         solver.max_steps or loosen the tolerance",
-                        o.max_steps
-                    ),
-                ));
+                return Err(fail(t, budget_exhausted(o, t, t1)));
             }
-            let h_min = 16.0 * f64::EPSILON * t.abs().max(1e-300);
-            if o.max_step > 0.0 {
-                *h = h.min(o.max_step);
-            }
-            let remaining = t1 - t;
-            let hs = if *h * 1.01 >= remaining {
-                remaining
-            } else {
-                *h
-            };
+            let (hs, remaining, h_min) = trial_step(h, t, t1, o);
             if hs < h_min && remaining > h_min {
                 // t + h would round to t: the solution is not resolvable in floating point.
                 return Err(fail(
@@ -254,29 +303,14 @@ impl DormandPrince {
                 }
                 t = t_new;
                 st.accepted += 1;
-                let mut fac = 0.9 * err.max(1e-10).powf(-0.2);
-                fac = fac.clamp(0.2, if last_rejected { 1.0 } else { 5.0 });
-                *h = hs * fac;
+                *h = hs * CONTROL.after_accept(err, last_rejected);
                 last_rejected = false;
             } else {
                 st.rejected += 1;
-                let fac = if err.is_finite() {
-                    (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
-                } else {
-                    0.25
-                };
-                *h = hs * fac;
+                *h = hs * CONTROL.after_reject(err);
                 last_rejected = true;
                 if *h < h_min {
-                    let why = if last_reason.is_empty() {
-                        "error test failed repeatedly".to_string()
-                    } else {
-                        last_reason.clone()
-                    };
-                    return Err(fail(
-                        t,
-                        format!("step size underflow (h = {:e}) at t = {t}: {why}", *h),
-                    ));
+                    return Err(fail(t, underflow(*h, t, &last_reason)));
                 }
             }
         }
