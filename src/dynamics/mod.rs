@@ -5,6 +5,7 @@
 pub mod arms;
 pub mod flexible;
 pub mod gough_stewart;
+pub mod kinematic_tree;
 pub mod quattro;
 pub mod rigid_body;
 pub mod serial_chain;
