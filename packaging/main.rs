@@ -1,17 +1,13 @@
 //! `packaging`: builds the release cdylib and assembles `dist/<Id>.fmu` for every FMU,
 //! regenerates the reviewed `modelDescription/*.xml`, and lists what the binary provides.
 
-mod documentation;
 mod dynamics_probe;
-mod icon;
 mod op_count;
 mod simulate;
 mod systems;
 
 use clap::{Parser, Subcommand};
-use robofmu::fmi2::description_files::{generated, regenerated, reviewed};
-use robofmu::fmi2::model_description::date_time;
-use std::io::Write;
+use robofmu::fmi2::description_files::{regenerated, reviewed};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -44,37 +40,6 @@ enum Cmd {
     Regen,
     /// List the FMUs with their GUIDs and variable counts.
     List,
-    /// Generate a mobile-manipulator FMU (seed 001) for any link and mode count: compiles a
-    /// library whose catalog holds that configuration (into target/generated) and writes
-    /// dist/<id>.fmu. Counts are per link, comma-separated; a single number applies to all.
-    GenerateMobileFlex {
-        /// Number of links.
-        #[arg(long)]
-        links: usize,
-        /// Bending modes along each link's y axis (the plane its joint drives).
-        #[arg(long, alias = "bending", default_value = "1")]
-        bending_y: String,
-        /// Bending modes along each link's z axis.
-        #[arg(long, default_value = "0")]
-        bending_z: String,
-        /// Axial modes per link.
-        #[arg(long, default_value = "0")]
-        axial: String,
-        /// Torsional modes per link.
-        #[arg(long, default_value = "0")]
-        torsion: String,
-        /// Model identifier (default MobileFlex<links>_<total modes>).
-        #[arg(long)]
-        id: Option<String>,
-        #[arg(long, default_value = "dist")]
-        out: PathBuf,
-        /// Cargo profile of the library.
-        #[arg(long, default_value = "release")]
-        profile: String,
-        /// Only print the configuration string and the interface size; compile nothing.
-        #[arg(long)]
-        dry_run: bool,
-    },
     /// Simulate one model in-process (no C ABI, no FMI master): inputs from a CSV table held
     /// constant over each communication step, outputs to a CSV file.
     Simulate {
@@ -141,20 +106,12 @@ enum Cmd {
     },
 }
 
-/// Builds the cdylib; `extra` = (target dir, `ROBOFMU_EXTRA_MOBILE_FLEX` value) for a
-/// generated FMU.
-fn build_library(profile: &str, extra: Option<(&str, &str)>) -> Result<PathBuf, String> {
+/// Builds the cdylib with cargo profile `profile`.
+fn build_library(profile: &str) -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(cargo);
     cmd.args(["build", "--profile", profile, "--lib"]);
-    let target = match extra {
-        Some((dir, spec)) => {
-            cmd.env("CARGO_TARGET_DIR", dir)
-                .env("ROBOFMU_EXTRA_MOBILE_FLEX", spec);
-            dir.to_string()
-        }
-        None => std::env::var("CARGO_TARGET_DIR").unwrap_or_else(|_| "target".into()),
-    };
+    let target = std::env::var("CARGO_TARGET_DIR").unwrap_or_else(|_| "target".into());
     let status = cmd.status().map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
         return Err(format!("cargo build --profile {profile} --lib failed"));
@@ -165,35 +122,6 @@ fn build_library(profile: &str, extra: Option<(&str, &str)>) -> Result<PathBuf, 
         return Err(format!("{} was not built", lib.display()));
     }
     Ok(lib)
-}
-
-fn write_fmu(
-    out: &Path,
-    e: &robofmu::fmi2::catalog::FmuEntry,
-    xml: &str,
-    lib: &[u8],
-) -> Result<PathBuf, String> {
-    let id = &e.interface.model_identifier;
-    let html = documentation::page(e, xml);
-    let png = icon::draw(e)?;
-    let path = out.join(format!("{id}.fmu"));
-    let file = std::fs::File::create(&path).map_err(|err| format!("{}: {err}", path.display()))?;
-    let mut zip = zip::ZipWriter::new(file);
-    let opts = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated)
-        .unix_permissions(0o644);
-    let mut add = |name: &str, data: &[u8], mode: u32| -> Result<(), String> {
-        zip.start_file(name, opts.unix_permissions(mode))
-            .map_err(|err| format!("{name}: {err}"))?;
-        zip.write_all(data).map_err(|err| format!("{name}: {err}"))
-    };
-    add("modelDescription.xml", xml.as_bytes(), 0o644)?;
-    add(&format!("binaries/linux64/{id}.so"), lib, 0o755)?;
-    add("documentation/index.html", html.as_bytes(), 0o644)?;
-    add("model.png", &png, 0o644)?;
-    zip.finish()
-        .map_err(|err| format!("{}: {err}", path.display()))?;
-    Ok(path)
 }
 
 fn run(cli: Cli) -> Result<(), String> {
@@ -272,7 +200,7 @@ fn run(cli: Cli) -> Result<(), String> {
         } => {
             let lib = match lib {
                 Some(l) => l,
-                None => build_library(&profile, None)?,
+                None => build_library(&profile)?,
             };
             let bytes = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
             std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
@@ -280,7 +208,7 @@ fn run(cli: Cli) -> Result<(), String> {
                 if !only.is_empty() && !only.contains(&e.interface.model_identifier) {
                     continue;
                 }
-                let p = write_fmu(&out, e, reviewed(e)?, &bytes)?;
+                let p = robofmu::fmu_archive::write_fmu(&out, e, reviewed(e)?, &bytes, &[])?;
                 println!("wrote {}", p.display());
             }
         }
@@ -305,60 +233,6 @@ fn run(cli: Cli) -> Result<(), String> {
             for p in systems::write_all(&dist, &out, catalog)? {
                 println!("wrote {}", p.display());
             }
-        }
-        Cmd::GenerateMobileFlex {
-            links,
-            bending_y,
-            bending_z,
-            axial,
-            torsion,
-            id,
-            out,
-            profile,
-            dry_run,
-        } => {
-            let per_link = |what: &str, s: &str| -> Result<String, String> {
-                let v: Vec<&str> = s.split(',').map(str::trim).collect();
-                match v.len() {
-                    1 => Ok(vec![v[0]; links].join(",")),
-                    k if k == links => Ok(v.join(",")),
-                    k => Err(format!("--{what} lists {k} counts for {links} links")),
-                }
-            };
-            let spec = format!(
-                "by={};bz={};ax={};tor={}",
-                per_link("bending-y", &bending_y)?,
-                per_link("bending-z", &bending_z)?,
-                per_link("axial", &axial)?,
-                per_link("torsion", &torsion)?
-            );
-            let cfg = robofmu::models::mobile_flex::FlexConfig::parse(&spec)?;
-            let id = id.unwrap_or_else(|| format!("MobileFlex{links}_{}", cfg.total_modes()));
-            let full = format!("{id}:{}", cfg.spec());
-            let (id, cfg) = robofmu::models::parse_mobile_flex_spec(&full)?;
-            if catalog.iter().any(|e| e.interface.model_identifier == id) {
-                return Err(format!("{id} is a shipped FMU: choose another --id"));
-            }
-            let e = robofmu::models::mobile_flex_entry(&id, cfg);
-            e.interface
-                .check_rules()
-                .map_err(|errs| format!("{id}: {}", errs.join("; ")))?;
-            println!(
-                "{id}: ROBOFMU_EXTRA_MOBILE_FLEX={full}, {} variables, GUID {}",
-                e.interface.variables.len(),
-                e.guid
-            );
-            if dry_run {
-                return Ok(());
-            }
-            // One target dir for every generated configuration: cargo tracks the variable
-            // that option_env! reads and recompiles only this crate when it changes.
-            let lib = build_library(&profile, Some(("target/generated", &full)))?;
-            let bytes = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
-            std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-            let xml = generated(&e, &date_time(std::time::SystemTime::now()))?;
-            let p = write_fmu(&out, &e, &xml, &bytes)?;
-            println!("wrote {}", p.display());
         }
         Cmd::List => {
             for e in catalog {

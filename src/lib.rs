@@ -1,4 +1,4 @@
-//! robofmu: robot dynamics as FMI 2.0 Co-Simulation FMUs.
+//! robofmu: robot dynamics as FMI 2.0 FMUs.
 //!
 //! Layers, each knowing only the one below: [`fmi2`] (C ABI, state machine, XML) →
 //! [`cosim`] (driver, solvers, variables) → [`models`] (one module per FMU) →
@@ -8,9 +8,20 @@ pub mod control;
 pub mod cosim;
 pub mod dynamics;
 pub mod fmi2;
+pub mod fmu_archive;
 pub mod models;
+pub mod robot_import;
 
 use std::sync::OnceLock;
+
+/// The generated FMU with `guid` whose resources are in `folder` (see
+/// [`models::generated`]); built once per process and GUID.
+pub fn generated_entry(
+    folder: &std::path::Path,
+    guid: &str,
+) -> Result<&'static fmi2::catalog::FmuEntry, String> {
+    models::generated::load(folder, guid)
+}
 
 /// The FMUs of this binary, built once per process.
 pub fn catalog() -> &'static [fmi2::catalog::FmuEntry] {

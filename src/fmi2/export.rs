@@ -122,7 +122,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     instanceName: fmi2String,
     fmuType: fmi2Type,
     fmuGUID: fmi2String,
-    _fmuResourceLocation: fmi2String,
+    fmuResourceLocation: fmi2String,
     functions: *const fmi2CallbackFunctions,
     _visible: fmi2Boolean,
     loggingOn: fmi2Boolean,
@@ -148,17 +148,29 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let Some(guid) = c_str(fmuGUID) else {
             return fail("fmuGUID is a null pointer or not UTF-8");
         };
-        // The resource location may be NULL or empty (libcosim passes NULL): nothing here
-        // needs resources, every model is compiled into the binary.
-        let Some(entry) = catalog::find(crate::catalog(), guid) else {
-            return fail(&format!(
-                "fmuGUID {guid} does not match this binary; it provides {}",
-                crate::catalog()
-                    .iter()
-                    .map(|e| format!("{} {}", e.interface.model_identifier, e.guid))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ));
+        // A shipped FMU is compiled into the binary; a generated one (robofmu urdf|dh|flex)
+        // is described by its resources, which may be NULL or "" (libcosim passes NULL):
+        // then they are found next to the binary.
+        let entry = match catalog::find(crate::catalog(), guid) {
+            Some(e) => e,
+            None => {
+                let location = c_str(fmuResourceLocation);
+                let loaded = super::resources::folder(location)
+                    .and_then(|folder| crate::generated_entry(&folder, guid));
+                match loaded {
+                    Ok(e) => e,
+                    Err(why) => {
+                        return fail(&format!(
+                            "fmuGUID {guid} is not a shipped FMU of this binary ({}), and its resources do not describe it: {why}",
+                            crate::catalog()
+                                .iter()
+                                .map(|e| e.interface.model_identifier.as_str())
+                                .collect::<Vec<_>>()
+                                .join(", ")
+                        ))
+                    }
+                }
+            }
         };
         let logger = Logger::new(*cb, name, loggingOn != fmi2False);
         let inst = Box::new(Instance::new(logger, entry.instantiate(), entry.guid));

@@ -9,6 +9,7 @@ pub mod export;
 pub mod instance;
 pub mod logger;
 pub mod model_description;
+pub mod resources;
 pub mod state_format;
 pub mod types;
 

@@ -548,10 +548,16 @@ pub fn render(iface: &Interface, guid: &str, date: &str) -> Result<String, Strin
 /// GUID of an interface: a name-based UUID (RFC 4122 v5) of its XML with empty GUID and date,
 /// so that any change of a variable, unit, start value or capability changes the GUID, and
 /// nothing else does.
-pub fn guid_of(iface: &Interface) -> Result<String, String> {
+pub fn guid_of(iface: &Interface, identity: &[u8]) -> Result<String, String> {
     let canonical = render(iface, "", "")?;
     let ns = uuid::Uuid::NAMESPACE_URL;
-    let id = uuid::Uuid::new_v5(&ns, format!("robofmu:{}", canonical).as_bytes());
+    let mut bytes = format!("robofmu:{}", canonical).into_bytes();
+    if !identity.is_empty() {
+        // A generated FMU: its resource description is part of what the GUID names.
+        bytes.extend_from_slice(b"\0resources:");
+        bytes.extend_from_slice(identity);
+    }
+    let id = uuid::Uuid::new_v5(&ns, &bytes);
     Ok(format!("{{{id}}}"))
 }
 

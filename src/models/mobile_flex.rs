@@ -70,7 +70,7 @@ impl FlexConfig {
     }
 
     /// Compact text form `by=1,1;bz=0,0;ax=0,0;tor=0,0` (one number per link per kind), as
-    /// the packaging tool passes it to the compiler in `ROBOFMU_EXTRA_MOBILE_FLEX`.
+    /// `robofmu flex` takes it and a generated FMU's `resources/model.json` carries it.
     pub fn spec(&self) -> String {
         let list = |k: ModeKind| {
             self.links
@@ -1019,9 +1019,9 @@ mod tests {
         assert!(parse_mobile_flex_spec("by=1").is_err());
     }
 
-    /// What `packaging generate-mobile-flex` writes (XML from the parsed spec in the tool)
-    /// and what the compiled binary's catalog holds (the same spec through option_env!) are
-    /// the same interface: same GUID, same variables.
+    /// A configuration parsed from its spec (as `robofmu flex` and a generated FMU's
+    /// manifest give it) and the same configuration built directly are the same interface:
+    /// same GUID, same variables.
     #[test]
     fn generated_entry_and_xml_agree_for_a_four_link_config() {
         let cfg = four_links();

@@ -2,6 +2,7 @@
 //! onto a dynamics engine. Knows nothing of the C ABI.
 
 pub mod computed_torque;
+pub mod generated;
 pub mod gough_stewart;
 pub mod inverse_dynamics;
 pub mod joint_io;
@@ -13,6 +14,7 @@ pub mod quattro;
 pub mod rrr_arm;
 pub mod serial_arm;
 pub mod trajectory;
+pub mod tree_robot;
 pub mod zoro1;
 
 use crate::dynamics::arms::{
@@ -21,40 +23,57 @@ use crate::dynamics::arms::{
 use crate::fmi2::catalog::FmuEntry;
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion};
 
-/// Configuration of a generated mobile-manipulator FMU, baked in at compile time by
-/// `packaging generate-mobile-flex` (fmi2Instantiate only receives the GUID, and some
-/// importers pass no resource location, so the binary itself must know the configuration).
-/// Form: `<ModelIdentifier>:<FlexConfig::spec>`.
-const EXTRA_MOBILE_FLEX: Option<&str> = option_env!("ROBOFMU_EXTRA_MOBILE_FLEX");
-
 /// Documentation fragment shared by every mobile-manipulator FMU.
 pub const MOBILE_FLEX_DOC: &str = include_str!("doc/mobile_flex.html");
 
 /// The catalog entry of a mobile-manipulator FMU with identifier `id` and configuration
 /// `cfg` (shipped or generated: one path for both, so their descriptions agree).
 pub fn mobile_flex_entry(id: &str, cfg: mobile_flex::FlexConfig) -> FmuEntry {
+    mobile_flex_entry_with_identity(id, cfg, &[])
+}
+
+/// As [`mobile_flex_entry`], for a generated FMU whose resource description is `identity`.
+pub fn mobile_flex_entry_with_identity(
+    id: &str,
+    cfg: mobile_flex::FlexConfig,
+    identity: &[u8],
+) -> FmuEntry {
     let n = cfg.links.len();
     let description = format!(
         "{n} viscoelastic Timoshenko links ({} assumed modes) on a differential-drive mobile \
          base (seed 001, Gibbs-Appell), torque-driven",
         cfg.total_modes()
     );
-    FmuEntry::new::<mobile_flex::MobileFlex>(cfg, id, &description, MOBILE_FLEX_DOC)
+    FmuEntry::with_identity::<mobile_flex::MobileFlex>(
+        cfg,
+        id,
+        &description,
+        MOBILE_FLEX_DOC,
+        identity,
+    )
 }
 
-/// Parses `<ModelIdentifier>:<spec>` (the form of `ROBOFMU_EXTRA_MOBILE_FLEX`).
+/// Parses `<ModelIdentifier>:<spec>`.
 pub fn parse_mobile_flex_spec(s: &str) -> Result<(String, mobile_flex::FlexConfig), String> {
     let (id, spec) = s
         .split_once(':')
         .ok_or_else(|| format!("'{s}': expected <ModelIdentifier>:<mode counts>"))?;
+    check_model_identifier(id)?;
+    Ok((id.to_string(), mobile_flex::FlexConfig::parse(spec)?))
+}
+
+/// A model identifier must be a C identifier (FMI 2.0 §2.2.1: it names the binary and
+/// prefixes its functions): a letter followed by letters, digits or _.
+pub fn check_model_identifier(id: &str) -> Result<(), String> {
     let id_ok = id.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
         && id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
-    if !id_ok {
-        return Err(format!(
+    if id_ok {
+        Ok(())
+    } else {
+        Err(format!(
             "model identifier '{id}' must be a letter followed by letters, digits or _"
-        ));
+        ))
     }
-    Ok((id.to_string(), mobile_flex::FlexConfig::parse(spec)?))
 }
 
 /// Unit quaternion (w, x, y, z) with w >= 0 of a rotation matrix.
@@ -76,7 +95,7 @@ pub fn all() -> Vec<FmuEntry> {
     let rrr = rrr_arm(&RrrParams::default()).expect("default R-R-R parameters");
     let zoro = zoro1(&zoro1_default()).expect("default ZORO-1 parameters");
     let trajectory_doc = include_str!("doc/trajectory.html");
-    let mut v = vec![
+    vec![
         FmuEntry::new::<rrr_arm::RrrArm>(
             (),
             "RRRArm",
@@ -193,13 +212,5 @@ pub fn all() -> Vec<FmuEntry> {
         ),
         mobile_flex_entry("MobileFlex2", mobile_flex::FlexConfig::mobile_flex2()),
         mobile_flex_entry("MobileFlex3", mobile_flex::FlexConfig::mobile_flex3()),
-    ];
-    if let Some(s) = EXTRA_MOBILE_FLEX {
-        // A malformed spec is refused by the packaging tool before it compiles; here it can
-        // only be absent or valid, and a broken one must not take the shipped FMUs down.
-        if let Ok((id, cfg)) = parse_mobile_flex_spec(s) {
-            v.push(mobile_flex_entry(&id, cfg));
-        }
-    }
-    v
+    ]
 }

@@ -1,7 +1,7 @@
 //! `model.png` of an FMU: the model's sketch at its initial state, drawn in an oblique
 //! projection (x to the right, z up, y receding).
 
-use robofmu::fmi2::catalog::FmuEntry;
+use crate::fmi2::catalog::FmuEntry;
 use tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
 const SIZE: u32 = 256;

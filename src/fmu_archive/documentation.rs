@@ -1,8 +1,8 @@
 //! `documentation/index.html` of an FMU: the model's own page (equations, frames, seed
 //! references) followed by every variable with its causality, unit, start value and meaning.
 
-use robofmu::cosim::interface::{Causality, Kind};
-use robofmu::fmi2::catalog::FmuEntry;
+use crate::cosim::interface::{Causality, Kind};
+use crate::fmi2::catalog::FmuEntry;
 
 fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -12,7 +12,7 @@ fn escape(s: &str) -> String {
 
 pub fn page(e: &FmuEntry, xml: &str) -> String {
     let i = e.interface;
-    let date = robofmu::fmi2::description_files::generation_date(xml).unwrap_or("");
+    let date = crate::fmi2::description_files::generation_date(xml).unwrap_or("");
     let mut rows = String::new();
     for (vr, v) in i.variables.iter().enumerate() {
         let (unit, start) = match &v.kind {
@@ -81,7 +81,7 @@ Units are SI; the world frame has z up.</p>
 "#,
         id = escape(&i.model_identifier),
         desc = escape(&i.description),
-        tool = robofmu::fmi2::model_description::GENERATION_TOOL,
+        tool = crate::fmi2::model_description::GENERATION_TOOL,
         guid = e.guid,
         body = e.documentation,
     )

@@ -1,0 +1,131 @@
+//! `robofmu`: the user's tool. Turns a robot (a URDF, a DH table, a flexible mobile
+//! manipulator's mode counts) into an FMI 2.0 FMU without a compiler — the FMU carries the
+//! shipped binary and a description of the robot in `resources/` — and tells what an FMU
+//! holds. (`packaging`, beside it, builds the shipped catalog and is a developer tool.)
+
+mod generate;
+mod info;
+
+use clap::{Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "robofmu",
+    version,
+    about = "Robots as FMI 2.0 FMUs: from a URDF or a DH table in a second, no compiler",
+    long_about = None
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Cmd,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Root {
+    /// The root link is fixed to the world.
+    Fixed,
+    /// The root link floats (6-DOF free-flyer with a unit quaternion).
+    Free,
+}
+
+/// Options every generator takes.
+#[derive(clap::Args)]
+struct Output {
+    /// The FMU to write (written to a temporary file and renamed: an error leaves none).
+    #[arg(short, long)]
+    output: PathBuf,
+    /// Model identifier (default: from the robot's name). A letter, then letters, digits, _.
+    #[arg(long)]
+    name: Option<String>,
+    /// The FMU binary to ship (default: librobofmu.so next to this executable, or
+    /// $ROBOFMU_FMU_BINARY).
+    #[arg(long)]
+    binary: Option<PathBuf>,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// A rigid robot from a URDF file.
+    Urdf {
+        /// The URDF file.
+        urdf: PathBuf,
+        #[command(flatten)]
+        out: Output,
+        /// How the root link is attached.
+        #[arg(long, value_enum, default_value = "fixed")]
+        root: Root,
+        /// A link whose world pose is an output, besides every leaf link (repeatable).
+        #[arg(long = "frame")]
+        frames: Vec<String>,
+    },
+    /// A serial arm from a DH table (TOML; see the README's "Your own robot").
+    Dh {
+        /// The DH table.
+        table: PathBuf,
+        #[command(flatten)]
+        out: Output,
+    },
+    /// A flexible mobile manipulator (Korayem & Shafei) with any link and mode count.
+    Flex {
+        /// Mode counts per link and kind, e.g. `by=2,2;bz=0,0;ax=0,0;tor=0,0` (bending along
+        /// y and z, axial, torsion; one number per link; omitted kinds are 0).
+        spec: String,
+        #[command(flatten)]
+        out: Output,
+    },
+    /// The FMUs compiled into the binary (the shipped catalog).
+    List,
+    /// What an FMU holds: interface, and for a generated robot its joints, frames and masses.
+    Info {
+        /// The FMU file.
+        fmu: PathBuf,
+    },
+}
+
+fn run(cli: Cli) -> Result<(), String> {
+    match cli.command {
+        Cmd::Urdf {
+            urdf,
+            out,
+            root,
+            frames,
+        } => {
+            let root = match root {
+                Root::Fixed => robofmu::dynamics::kinematic_tree::description::RootJoint::Fixed,
+                Root::Free => robofmu::dynamics::kinematic_tree::description::RootJoint::Free,
+            };
+            generate::urdf(&urdf, &out.output, out.name.as_deref(), out.binary.as_deref(), root, &frames)
+        }
+        Cmd::Dh { table, out } => {
+            generate::dh(&table, &out.output, out.name.as_deref(), out.binary.as_deref())
+        }
+        Cmd::Flex { spec, out } => {
+            generate::flex(&spec, &out.output, out.name.as_deref(), out.binary.as_deref())
+        }
+        Cmd::List => {
+            for e in robofmu::catalog() {
+                println!(
+                    "{:<28} {} {:>4} variables  {}",
+                    e.interface.model_identifier,
+                    e.guid,
+                    e.interface.variables.len(),
+                    e.interface.description
+                );
+            }
+            Ok(())
+        }
+        Cmd::Info { fmu } => info::print(&fmu),
+    }
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("robofmu: error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,717 @@
+//! Every rigid robot described at run time (a URDF, a DH table) as an FMU: joint torques in;
+//! joint states, accelerations, frame poses and energies out; masses, centres of mass,
+//! inertias, friction, armature and gravity as parameters, so that studies can vary them.
+//!
+//! Joints are numbered 1..n in the description's order, which is Pinocchio's
+//! (`model.names[1:]` of `buildModelFromUrdf`), so the two compare index by index.
+//!
+//! State: `[q(nq), v(nv), E_dissipated, W_input]`, with for a free root `q = [p, quat(w, x,
+//! y, z), joints]` and `v = [v_lin, w]` in the root body frame (Pinocchio's FreeFlyer); the
+//! quaternion is a non-minimal coordinate, renormalised on every accepted step.
+
+use crate::cosim::interface::{
+    InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, RealDecl,
+};
+use crate::cosim::{Model, Sketch};
+use crate::dynamics::kinematic_tree::description::{
+    Inertial, JointKind, RobotDescription, RootJoint,
+};
+use crate::dynamics::kinematic_tree::{KinematicTree, TreeData};
+use crate::dynamics::serial_chain::JointDrive;
+use crate::fmi2::catalog::FmuEntry;
+use crate::robot_import::urdf::check_inertia;
+use std::collections::HashSet;
+
+/// Regularisation velocity of the Coulomb friction (rad/s or m/s), as the serial arms use.
+const FRICTION_VELOCITY: f64 = 1e-3;
+
+/// The catalog entry of a generated tree robot; `identity` = the manifest bytes.
+pub fn entry(id: &str, robot: RobotDescription, identity: &[u8]) -> Result<FmuEntry, String> {
+    // Refuse a broken description before declaring anything from it.
+    KinematicTree::new(&robot).map_err(|e| e.to_string())?;
+    let config = TreeConfig::new(robot);
+    let description = format!(
+        "{} ({} joints{}, {} bodies) from {}, torque-driven",
+        config.robot.name,
+        config.joints.len(),
+        match config.robot.root {
+            RootJoint::Fixed => "",
+            RootJoint::Free => " on a free-floating base",
+        },
+        config.bodies.len(),
+        config.robot.source
+    );
+    let doc = documentation(&config);
+    Ok(FmuEntry::with_identity::<TreeRobot>(
+        config,
+        id,
+        &description,
+        doc,
+        identity,
+    ))
+}
+
+/// The description and the names the interface derives from it.
+pub struct TreeConfig {
+    pub robot: RobotDescription,
+    /// Indices into `robot.joints` of joints 1..n.
+    pub joints: Vec<usize>,
+    /// Indices into `robot.links` of the links with mass parameters (`link[k]`, k = 1..).
+    pub bodies: Vec<usize>,
+    /// (link index, identifier used in `frame.<identifier>`).
+    pub frames: Vec<(usize, String)>,
+}
+
+impl TreeConfig {
+    pub fn new(robot: RobotDescription) -> Self {
+        let joints: Vec<usize> = robot.moving_joints().collect();
+        // Bodies in tree order: the root link, then each joint's child.
+        let order = std::iter::once(robot.root_link).chain(robot.joints.iter().map(|j| j.child));
+        let bodies = order
+            .filter(|&l| robot.links[l].inertial.is_some())
+            .collect();
+        let mut used = HashSet::new();
+        let frames = robot
+            .frames
+            .iter()
+            .map(|&l| (l, unique_identifier(&robot.links[l].name, &mut used)))
+            .collect();
+        TreeConfig {
+            robot,
+            joints,
+            bodies,
+            frames,
+        }
+    }
+
+    fn nq(&self) -> usize {
+        self.joints.len() + if self.robot.root == RootJoint::Free { 7 } else { 0 }
+    }
+
+    fn nv(&self) -> usize {
+        self.joints.len() + if self.robot.root == RootJoint::Free { 6 } else { 0 }
+    }
+}
+
+/// A link name as an FMI identifier (FMI 2.0 §2.2.9 structured names): every character
+/// other than an ASCII letter, digit or `_` becomes `_`, a leading digit gets a `_` before
+/// it, and a name already taken gets `_2`, `_3`, … appended.
+pub fn identifier(name: &str) -> String {
+    let mut s: String = name
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() || c == '_' { c } else { '_' })
+        .collect();
+    if s.is_empty() || s.starts_with(|c: char| c.is_ascii_digit()) {
+        s.insert(0, '_');
+    }
+    s
+}
+
+fn unique_identifier(name: &str, used: &mut HashSet<String>) -> String {
+    let base = identifier(name);
+    let mut s = base.clone();
+    let mut k = 2;
+    while !used.insert(s.clone()) {
+        s = format!("{base}_{k}");
+        k += 1;
+    }
+    s
+}
+
+struct BodyParams {
+    mass: ParamRef,
+    com: [ParamRef; 3],
+    inertia: [ParamRef; 6],
+}
+
+struct FrameOutputs {
+    link: usize,
+    p: [OutputRef; 3],
+    quat: [OutputRef; 4],
+}
+
+struct RootHandles {
+    p0: [ParamRef; 3],
+    quat0: [ParamRef; 4],
+    v0: [ParamRef; 3],
+    w0: [ParamRef; 3],
+    p: [OutputRef; 3],
+    quat: [OutputRef; 4],
+    v: [OutputRef; 3],
+    w: [OutputRef; 3],
+}
+
+/// Handles of every variable of a tree-robot FMU.
+pub struct TreeLayout {
+    g: ParamRef,
+    q0: Vec<ParamRef>,
+    qd0: Vec<ParamRef>,
+    viscous: Vec<ParamRef>,
+    coulomb: Vec<ParamRef>,
+    armature: Vec<ParamRef>,
+    bodies: Vec<BodyParams>,
+    root: Option<RootHandles>,
+    tau: Vec<InputRef>,
+    q: Vec<OutputRef>,
+    qd: Vec<OutputRef>,
+    qdd: Vec<OutputRef>,
+    frames: Vec<FrameOutputs>,
+    kinetic: OutputRef,
+    potential: OutputRef,
+    dissipated: OutputRef,
+    input_work: OutputRef,
+    power: OutputRef,
+}
+
+/// The tree-robot model: engine (immutable), workspace, drives, initial state.
+pub struct TreeRobot {
+    tree: KinematicTree,
+    data: TreeData<f64>,
+    cfg: &'static TreeConfig,
+    l: &'static TreeLayout,
+    drives: Vec<JointDrive>,
+    x0: Vec<f64>,
+    /// Scratch: joint torques after friction, accelerations, dq/dt (sized once).
+    tau: Vec<f64>,
+    qdot: Vec<f64>,
+}
+
+const XYZ: [&str; 3] = ["x", "y", "z"];
+const WXYZ: [&str; 4] = ["w", "x", "y", "z"];
+const INERTIA: [&str; 6] = ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"];
+
+fn joint_unit(kind: JointKind) -> (&'static str, &'static str, &'static str, &'static str) {
+    // (position, rate, acceleration, effort)
+    match kind {
+        JointKind::Prismatic => ("m", "m/s", "m/s2", "N"),
+        _ => ("rad", "rad/s", "rad/s2", "N.m"),
+    }
+}
+
+/// A joint quantity in `unit`, shown in degrees where it is an angle.
+fn joint_real<'a>(b: &'a mut InterfaceBuilder, name: String, what: String, unit: &'static str) -> RealDecl<'a> {
+    let d = b.real(name, what).unit(unit);
+    match unit {
+        "rad" => d.display("deg"),
+        "rad/s" => d.display("deg/s"),
+        _ => d,
+    }
+}
+
+impl Model for TreeRobot {
+    type Config = TreeConfig;
+    type Layout = TreeLayout;
+
+    fn declare(cfg: &TreeConfig, b: &mut InterfaceBuilder) -> TreeLayout {
+        let robot = &cfg.robot;
+        let g = b
+            .real("g", "gravitational acceleration along world -z")
+            .unit("m/s2")
+            .min(0.0)
+            .start(robot.gravity)
+            .parameter();
+        let joint = |i: usize| &robot.joints[cfg.joints[i]];
+        let n = cfg.joints.len();
+        let kind_name = |k: JointKind| match k {
+            JointKind::Revolute => "revolute",
+            JointKind::Continuous => "continuous",
+            JointKind::Prismatic => "prismatic",
+            JointKind::Fixed => "fixed",
+        };
+        let label = |i: usize| format!("joint {} ('{}', {})", i + 1, joint(i).name, kind_name(joint(i).kind));
+        let q0 = (0..n)
+            .map(|i| {
+                let (u, ..) = joint_unit(joint(i).kind);
+                joint_real(b, format!("q0[{}]", i + 1), format!("initial position of {}", label(i)), u)
+                    .start(0.0)
+                    .parameter()
+            })
+            .collect();
+        let qd0 = (0..n)
+            .map(|i| {
+                let (_, u, ..) = joint_unit(joint(i).kind);
+                joint_real(b, format!("qd0[{}]", i + 1), format!("initial rate of {}", label(i)), u)
+                    .start(0.0)
+                    .parameter()
+            })
+            .collect();
+        let drive = |b: &mut InterfaceBuilder, field: &str, what: &str, start: &dyn Fn(usize) -> f64| -> Vec<ParamRef> {
+            (0..n)
+                .map(|i| {
+                    let unit = match (field, joint(i).kind) {
+                        ("viscous", JointKind::Prismatic) => "N.s/m",
+                        ("viscous", _) => "N.m.s/rad",
+                        ("coulomb", JointKind::Prismatic) => "N",
+                        ("coulomb", _) => "N.m",
+                        (_, JointKind::Prismatic) => "kg",
+                        _ => "kg.m2",
+                    };
+                    b.real(format!("joint[{}].{field}", i + 1), format!("{what} of {}", label(i)))
+                        .unit(unit)
+                        .min(0.0)
+                        .start(start(i))
+                        .parameter()
+                })
+                .collect()
+        };
+        let viscous = drive(b, "viscous", "viscous friction coefficient (URDF dynamics damping)", &|i| joint(i).damping);
+        let coulomb = drive(b, "coulomb", "Coulomb friction, tanh-regularised (URDF dynamics friction)", &|i| joint(i).friction);
+        let armature = drive(b, "armature", "rotor inertia reflected to the joint", &|i| joint(i).armature);
+        let bodies = cfg
+            .bodies
+            .iter()
+            .enumerate()
+            .map(|(k, &li)| {
+                let link = &robot.links[li];
+                let Inertial { mass, com, inertia } = link.inertial.expect("bodies have inertials");
+                let prefix = format!("link[{}]", k + 1);
+                BodyParams {
+                    mass: b
+                        .real(format!("{prefix}.mass"), format!("mass of link '{}'", link.name))
+                        .unit("kg")
+                        .min(0.0)
+                        .start(mass)
+                        .parameter(),
+                    com: std::array::from_fn(|c| {
+                        b.real(
+                            format!("{prefix}.com[{}]", c + 1),
+                            format!("centre of mass of link '{}', {} in the link frame", link.name, XYZ[c]),
+                        )
+                        .unit("m")
+                        .start(com[c])
+                        .parameter()
+                    }),
+                    inertia: std::array::from_fn(|c| {
+                        b.real(
+                            format!("{prefix}.inertia[{}]", c + 1),
+                            format!("inertia {} of link '{}' about its centre of mass, link-frame axes", INERTIA[c], link.name),
+                        )
+                        .unit("kg.m2")
+                        .start(inertia[c])
+                        .parameter()
+                    }),
+                }
+            })
+            .collect();
+        let root = (robot.root == RootJoint::Free).then(|| RootHandles {
+            p0: std::array::from_fn(|c| {
+                b.real(format!("root.p0[{}]", c + 1), format!("initial root position {} (world)", XYZ[c]))
+                    .unit("m")
+                    .start(0.0)
+                    .parameter()
+            }),
+            quat0: std::array::from_fn(|c| {
+                b.real(
+                    format!("root.quat0[{}]", c + 1),
+                    format!("initial root attitude quaternion {} (root to world; normalised)", WXYZ[c]),
+                )
+                .unit("1")
+                .start(if c == 0 { 1.0 } else { 0.0 })
+                .parameter()
+            }),
+            v0: std::array::from_fn(|c| {
+                b.real(format!("root.v0[{}]", c + 1), format!("initial root linear velocity {} (root body frame)", XYZ[c]))
+                    .unit("m/s")
+                    .start(0.0)
+                    .parameter()
+            }),
+            w0: std::array::from_fn(|c| {
+                b.real(format!("root.w0[{}]", c + 1), format!("initial root angular velocity {} (root body frame)", XYZ[c]))
+                    .unit("rad/s")
+                    .start(0.0)
+                    .parameter()
+            }),
+            p: [OutputRef(0); 3],
+            quat: [OutputRef(0); 4],
+            v: [OutputRef(0); 3],
+            w: [OutputRef(0); 3],
+        });
+        let tau: Vec<InputRef> = (0..n)
+            .map(|i| {
+                let (.., u) = joint_unit(joint(i).kind);
+                b.real(format!("tau[{}]", i + 1), format!("actuator effort at {}", label(i)))
+                    .unit(u)
+                    .input()
+            })
+            .collect();
+        let q = (0..n)
+            .map(|i| {
+                let (u, ..) = joint_unit(joint(i).kind);
+                joint_real(b, format!("q[{}]", i + 1), format!("position of {}", label(i)), u).output()
+            })
+            .collect();
+        let qd = (0..n)
+            .map(|i| {
+                let (_, u, ..) = joint_unit(joint(i).kind);
+                joint_real(b, format!("qd[{}]", i + 1), format!("rate of {}", label(i)), u).output()
+            })
+            .collect();
+        let qdd = (0..n)
+            .map(|i| {
+                let (_, _, u, _) = joint_unit(joint(i).kind);
+                b.real(format!("qdd[{}]", i + 1), format!("acceleration of {}", label(i)))
+                    .unit(u)
+                    .output_fed_by(&tau)
+            })
+            .collect();
+        let root = root.map(|mut r| {
+            r.p = std::array::from_fn(|c| {
+                b.real(format!("root.p[{}]", c + 1), format!("root position {} (world)", XYZ[c]))
+                    .unit("m")
+                    .output()
+            });
+            r.quat = std::array::from_fn(|c| {
+                b.real(format!("root.quat[{}]", c + 1), format!("root attitude quaternion {} (root to world)", WXYZ[c]))
+                    .unit("1")
+                    .output()
+            });
+            r.v = std::array::from_fn(|c| {
+                b.real(format!("root.v[{}]", c + 1), format!("root linear velocity {} (root body frame)", XYZ[c]))
+                    .unit("m/s")
+                    .output()
+            });
+            r.w = std::array::from_fn(|c| {
+                b.real(format!("root.w[{}]", c + 1), format!("root angular velocity {} (root body frame)", XYZ[c]))
+                    .unit("rad/s")
+                    .output()
+            });
+            r
+        });
+        let frames = cfg
+            .frames
+            .iter()
+            .map(|(link, ident)| {
+                let name = &robot.links[*link].name;
+                FrameOutputs {
+                    link: *link,
+                    p: std::array::from_fn(|c| {
+                        b.real(format!("frame.{ident}.p[{}]", c + 1), format!("origin of link '{name}', {} (world)", XYZ[c]))
+                            .unit("m")
+                            .output()
+                    }),
+                    quat: std::array::from_fn(|c| {
+                        b.real(
+                            format!("frame.{ident}.quat[{}]", c + 1),
+                            format!("attitude of link '{name}', quaternion {} (link to world, w >= 0)", WXYZ[c]),
+                        )
+                        .unit("1")
+                        .output()
+                    }),
+                }
+            })
+            .collect();
+        let kinetic = b.real("energy.kinetic", "kinetic energy, rotors included").unit("J").output();
+        let potential = b
+            .real("energy.potential", "gravitational potential energy (zero at world z = 0)")
+            .unit("J")
+            .output();
+        let dissipated = b
+            .real("energy.dissipated", "energy dissipated by joint friction since the start")
+            .unit("J")
+            .output();
+        let input_work = b
+            .real("energy.input", "work done by the joint efforts since the start")
+            .unit("J")
+            .output();
+        let power = b
+            .real("power.input", "power of the joint efforts, sum tau_i qd_i")
+            .unit("W")
+            .output_fed_by(&tau);
+        b.default_experiment(2.0, 1e-3);
+        TreeLayout {
+            g,
+            q0,
+            qd0,
+            viscous,
+            coulomb,
+            armature,
+            bodies,
+            root,
+            tau,
+            q,
+            qd,
+            qdd,
+            frames,
+            kinetic,
+            potential,
+            dissipated,
+            input_work,
+            power,
+        }
+    }
+
+    fn build(cfg: &'static TreeConfig, l: &'static TreeLayout, p: &Parameters) -> Result<Self, String> {
+        let mut robot = cfg.robot.clone();
+        robot.gravity = p.real(l.g);
+        let mut drives = Vec::with_capacity(cfg.joints.len());
+        for (i, &ji) in cfg.joints.iter().enumerate() {
+            let d = JointDrive {
+                viscous: p.real(l.viscous[i]),
+                coulomb: p.real(l.coulomb[i]),
+                armature: p.real(l.armature[i]),
+            };
+            for (what, v) in [("viscous", d.viscous), ("coulomb", d.coulomb), ("armature", d.armature)] {
+                if !(v >= 0.0) {
+                    return Err(format!("joint[{}].{what} = {v} must be >= 0", i + 1));
+                }
+            }
+            let j = &mut robot.joints[ji];
+            j.damping = d.viscous;
+            j.friction = d.coulomb;
+            j.armature = d.armature;
+            drives.push(d);
+        }
+        for (k, (&li, h)) in cfg.bodies.iter().zip(&l.bodies).enumerate() {
+            let mass = p.real(h.mass);
+            if !(mass >= 0.0) {
+                return Err(format!("link[{}].mass = {mass} must be >= 0", k + 1));
+            }
+            let com = p.reals(&h.com);
+            let c = p.reals(&h.inertia);
+            let i = nalgebra::Matrix3::new(c[0], c[1], c[2], c[1], c[3], c[4], c[2], c[4], c[5]);
+            check_inertia(&i).map_err(|why| format!("link[{}].inertia {why}", k + 1))?;
+            robot.links[li].inertial = Some(Inertial {
+                mass,
+                com,
+                inertia: c,
+            });
+        }
+        let tree = KinematicTree::new(&robot).map_err(|e| e.to_string())?;
+        let data = TreeData::new(&tree);
+        let (nq, nv) = (cfg.nq(), cfg.nv());
+        let mut x0 = vec![0.0; nq + nv + 2];
+        let (jq, jv) = match &l.root {
+            Some(r) => {
+                let quat = p.reals(&r.quat0);
+                let norm = quat.iter().map(|c| c * c).sum::<f64>().sqrt();
+                if !(norm > 1e-9) {
+                    return Err(format!("root.quat0 = {quat:?} has no direction: it must be a non-zero quaternion"));
+                }
+                x0[..3].copy_from_slice(&p.reals(&r.p0));
+                for c in 0..4 {
+                    x0[3 + c] = quat[c] / norm;
+                }
+                x0[nq..nq + 3].copy_from_slice(&p.reals(&r.v0));
+                x0[nq + 3..nq + 6].copy_from_slice(&p.reals(&r.w0));
+                (7, nq + 6)
+            }
+            None => (0, nq),
+        };
+        for i in 0..cfg.joints.len() {
+            x0[jq + i] = p.real(l.q0[i]);
+            x0[jv + i] = p.real(l.qd0[i]);
+        }
+        Ok(TreeRobot {
+            tree,
+            data,
+            cfg,
+            l,
+            drives,
+            x0,
+            tau: vec![0.0; nv],
+            qdot: vec![0.0; nq],
+        })
+    }
+
+    fn state_len(&self) -> usize {
+        self.x0.len()
+    }
+
+    fn initial_state(&mut self, x: &mut [f64]) -> Result<(), String> {
+        x.copy_from_slice(&self.x0);
+        Ok(())
+    }
+
+    fn derivatives(&mut self, _t: f64, x: &[f64], u: &[f64], dx: &mut [f64]) -> Result<(), String> {
+        let (nq, nv) = (self.cfg.nq(), self.cfg.nv());
+        let (q, rest) = x.split_at(nq);
+        let v = &rest[..nv];
+        let (dissipated, work) = self.efforts(v, u);
+        let qdd = self
+            .tree
+            .aba(q, v, &self.tau, &mut self.data)
+            .map_err(|e| e.to_string())?;
+        dx[nq..nq + nv].copy_from_slice(qdd);
+        self.tree.q_dot(q, v, &mut self.qdot);
+        dx[..nq].copy_from_slice(&self.qdot);
+        dx[nq + nv] = dissipated;
+        dx[nq + nv + 1] = work;
+        Ok(())
+    }
+
+    fn outputs(&mut self, _t: f64, x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
+        let (nq, nv) = (self.cfg.nq(), self.cfg.nv());
+        let l = self.l;
+        let (q, rest) = x.split_at(nq);
+        let v = &rest[..nv];
+        let (_, power) = self.efforts(v, u);
+        let (jq, jv) = if l.root.is_some() { (7, 6) } else { (0, 0) };
+        {
+            let qdd = self
+                .tree
+                .aba(q, v, &self.tau, &mut self.data)
+                .map_err(|e| e.to_string())?;
+            for i in 0..self.cfg.joints.len() {
+                y[l.q[i].0] = q[jq + i];
+                y[l.qd[i].0] = v[jv + i];
+                y[l.qdd[i].0] = qdd[jv + i];
+            }
+        }
+        if let Some(r) = &l.root {
+            for c in 0..3 {
+                y[r.p[c].0] = q[c];
+                y[r.v[c].0] = v[c];
+                y[r.w[c].0] = v[3 + c];
+            }
+            for c in 0..4 {
+                y[r.quat[c].0] = q[3 + c];
+            }
+        }
+        self.tree.forward_kinematics(q, &mut self.data);
+        for f in &l.frames {
+            let (rot, pos) = self.tree.link_pose(&self.data, f.link);
+            for c in 0..3 {
+                y[f.p[c].0] = pos[c];
+            }
+            for (c, val) in super::quaternion_wxyz(&rot).into_iter().enumerate() {
+                y[f.quat[c].0] = val;
+            }
+        }
+        y[l.kinetic.0] = self.tree.kinetic_energy(q, v, &mut self.data);
+        y[l.potential.0] = self.tree.potential_energy(q, &mut self.data);
+        y[l.dissipated.0] = x[nq + nv];
+        y[l.input_work.0] = x[nq + nv + 1];
+        y[l.power.0] = power;
+        Ok(())
+    }
+
+    fn accept_state(&mut self, x: &mut [f64]) -> Result<bool, String> {
+        if self.l.root.is_none() {
+            return Ok(false);
+        }
+        let norm = x[3..7].iter().map(|c| c * c).sum::<f64>().sqrt();
+        if !(norm > 0.5) {
+            return Err(format!("the root quaternion has norm {norm}: the state is corrupt"));
+        }
+        if norm == 1.0 {
+            return Ok(false);
+        }
+        for c in &mut x[3..7] {
+            *c /= norm;
+        }
+        Ok(true)
+    }
+
+    fn sketch(&mut self, x: &[f64]) -> Sketch {
+        let q = &x[..self.cfg.nq()];
+        self.tree.forward_kinematics(q, &mut self.data);
+        let robot = &self.cfg.robot;
+        let mut sketch = Sketch::default();
+        for j in &robot.joints {
+            let (_, a) = self.tree.link_pose(&self.data, j.parent);
+            let (_, b) = self.tree.link_pose(&self.data, j.child);
+            sketch.polylines.push(vec![a.into(), b.into()]);
+            sketch.dots.push(b.into());
+        }
+        sketch
+    }
+}
+
+impl TreeRobot {
+    /// Fills `self.tau` with the joint efforts after friction (zero for the free root) and
+    /// returns (friction power, input power).
+    fn efforts(&mut self, v: &[f64], u: &[f64]) -> (f64, f64) {
+        let jv = if self.l.root.is_some() { 6 } else { 0 };
+        self.tau[..jv].fill(0.0);
+        let (mut dissipated, mut work) = (0.0, 0.0);
+        for (i, d) in self.drives.iter().enumerate() {
+            let qd = v[jv + i];
+            let t = u[self.l.tau[i].0];
+            let f = d.friction(qd, FRICTION_VELOCITY);
+            self.tau[jv + i] = t - f;
+            dissipated += f * qd;
+            work += t * qd;
+        }
+        (dissipated, work)
+    }
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+/// The model's part of `documentation/index.html`: joints, bodies, frames, conventions.
+fn documentation(cfg: &TreeConfig) -> String {
+    let robot = &cfg.robot;
+    let mut joints = String::new();
+    for (i, &ji) in cfg.joints.iter().enumerate() {
+        let j = &robot.joints[ji];
+        let limits = match (j.kind, j.limit) {
+            (JointKind::Continuous, _) | (_, None) => "none".to_string(),
+            (_, Some(l)) => format!("[{}, {}], effort {}, velocity {}", l.lower, l.upper, l.effort, l.velocity),
+        };
+        let mimic = j
+            .mimic
+            .as_ref()
+            .map(|m| format!(" (mimics '{}' in the URDF; independent here)", escape(&m.joint)))
+            .unwrap_or_default();
+        joints.push_str(&format!(
+            "<tr><td>{}</td><td>{}{mimic}</td><td>{:?}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            i + 1,
+            escape(&j.name),
+            j.kind,
+            j.axis,
+            escape(&robot.links[j.parent].name),
+            escape(&robot.links[j.child].name),
+            limits
+        ));
+    }
+    let mut bodies = String::new();
+    for (k, &li) in cfg.bodies.iter().enumerate() {
+        let link = &robot.links[li];
+        let m = link.inertial.map(|i| i.mass).unwrap_or(0.0);
+        bodies.push_str(&format!("<tr><td>link[{}]</td><td>{}</td><td>{m}</td></tr>\n", k + 1, escape(&link.name)));
+    }
+    let frames: Vec<String> = cfg
+        .frames
+        .iter()
+        .map(|(l, id)| format!("<code>frame.{id}</code> = link '{}'", escape(&robot.links[*l].name)))
+        .collect();
+    let root = match robot.root {
+        RootJoint::Fixed => "The root link is fixed to the world.".to_string(),
+        RootJoint::Free => "The root link floats freely (6 degrees of freedom): position <code>root.p</code>, \
+            attitude quaternion <code>root.quat</code> (w, x, y, z; root to world), linear and angular velocity \
+            <code>root.v</code>, <code>root.w</code> in the root body frame, as Pinocchio's FreeFlyer joint. The \
+            quaternion is part of the state and is renormalised after every accepted solver step."
+            .to_string(),
+    };
+    format!(
+        r#"<h2>Robot '{name}'</h2>
+<p>Generated by <code>robofmu</code> from <code>{source}</code>. The binary reads the robot from
+<code>resources/model.json</code> (the canonical description; the GUID hashes it) and the original file is kept
+beside it. Rigid-body dynamics on the kinematic tree (Featherstone's articulated-body algorithm), fixed joints
+merged into their parent body as Pinocchio does; joints are numbered in Pinocchio's order
+(<code>buildModelFromUrdf</code>: depth first, the children of a link by joint name).</p>
+<p>{root}</p>
+<p>Joint efforts <code>tau[i]</code> (N·m, N for prismatic joints) drive the joints against friction
+<code>joint[i].viscous·qd + joint[i].coulomb·tanh(qd/0.001)</code>; <code>joint[i].armature</code> adds rotor
+inertia. Gravity <code>g</code> acts along world −z. Position limits are listed below and are <b>not</b> modelled
+as stops, so that the free dynamics equal Pinocchio's; effort limits are only reported, not applied: saturate in
+the controller. Energy balance: <code>energy.kinetic + energy.potential + energy.dissipated − energy.input</code>
+stays constant.</p>
+<h3>Joints</h3>
+<table><tr><th>i</th><th>joint</th><th>type</th><th>axis (joint frame)</th><th>parent</th><th>child</th><th>limits</th></tr>
+{joints}</table>
+<h3>Bodies with mass parameters</h3>
+<table><tr><th>parameter</th><th>link</th><th>mass (kg)</th></tr>
+{bodies}</table>
+<h3>Output frames</h3>
+<p>{frames}. Link names that are not identifiers are mapped: every character other than a letter, digit or
+<code>_</code> becomes <code>_</code>, a leading digit gets a <code>_</code> before it, a repeated name gets
+<code>_2</code>, <code>_3</code>, ….</p>
+"#,
+        name = escape(&robot.name),
+        source = escape(&robot.source),
+        frames = frames.join("; "),
+    )
+}
