@@ -5,6 +5,7 @@ mod dynamics_probe;
 mod op_count;
 mod simulate;
 mod systems;
+mod tree_probe;
 
 use clap::{Parser, Subcommand};
 use robofmu::fmi2::description_files::{regenerated, reviewed};
@@ -63,6 +64,21 @@ enum Cmd {
         outputs: Vec<String>,
         #[arg(long, default_value = "simulation.csv")]
         out: PathBuf,
+    },
+    /// Evaluate a generated robot's dynamics (the engine and description its FMU carries) at
+    /// given states: world pose of every link, RNEA, mass matrix and ABA as CSV; or time ABA.
+    TreeProbe {
+        /// A generated FMU (robofmu urdf | dh).
+        fmu: PathBuf,
+        /// States CSV, one row `q[nq], v[nv], tau[nv], a[nv]` per state.
+        #[arg(long)]
+        states: PathBuf,
+        /// Instead of evaluating, print the median ns per ABA call over this many rounds.
+        #[arg(long)]
+        time_rounds: Option<usize>,
+        /// Output file (default: standard output).
+        #[arg(long)]
+        out: Option<PathBuf>,
     },
     /// Write the SSP co-simulation systems of the control FMUs (packaging/systems/*.ssp)
     /// from the FMUs in dist/.
@@ -185,6 +201,21 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         return Ok(());
     }
+    if let Cmd::TreeProbe {
+        fmu,
+        states,
+        time_rounds,
+        out,
+    } = &cli.command
+    {
+        let text = std::fs::read_to_string(states).map_err(|e| format!("{}: {e}", states.display()))?;
+        let result = tree_probe::run(fmu, &text, *time_rounds)?;
+        match out {
+            Some(p) => std::fs::write(p, result).map_err(|e| format!("{}: {e}", p.display()))?,
+            None => print!("{result}"),
+        }
+        return Ok(());
+    }
     if let Cmd::OpCount { out } = &cli.command {
         print!("{}", op_count::run(out)?);
         println!("wrote {}", out.display());
@@ -226,7 +257,10 @@ fn run(cli: Cli) -> Result<(), String> {
                 }
             }
         }
-        Cmd::Simulate { .. } | Cmd::DynamicsProbe { .. } | Cmd::OpCount { .. } => {
+        Cmd::Simulate { .. }
+        | Cmd::DynamicsProbe { .. }
+        | Cmd::TreeProbe { .. }
+        | Cmd::OpCount { .. } => {
             unreachable!("handled above")
         }
         Cmd::Systems { dist, out } => {
