@@ -9,3 +9,4 @@ pub mod kinematic_tree;
 pub mod quattro;
 pub mod rigid_body;
 pub mod serial_chain;
+pub mod spatial;

@@ -41,7 +41,11 @@
 //! `aba` ≈ 430 ns, `rnea` ≈ 220 ns, `mass_matrix` ≈ 400 ns per call (minimum of 30 rounds
 //! of 100k calls on 64 random states); `aba` ≈ 60 ns of it is the six sin_cos.
 
-use crate::dynamics::rigid_body::{skew, BodyError, Frame, RigidBody};
+use crate::dynamics::rigid_body::{BodyError, Frame, RigidBody};
+use crate::dynamics::spatial::{
+    force_to_parent, inertia_to_parent, motion_to_child, rot_mat, rot_sym, rot_vec, rot_vec_t,
+    shift_inertia_along, sym_rank1_sub, BodyInertia, Inertia6,
+};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use std::fmt;
 
@@ -197,130 +201,6 @@ fn invalid(name: String, value: f64, rule: &'static str) -> ChainError {
 /// Relative size below which an articulated pivot `D_i` counts as zero (see `aba`).
 const SINGULAR_PIVOT: f64 = 1e-12;
 
-/// Spatial inertia (rigid or articulated) at a frame origin as 3×3 blocks
-/// `[[a, b], [bᵀ, c]]` acting on (ω, v): moment `n = a ω + b v`, force `f = bᵀ ω + c v`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Inertia6 {
-    a: Matrix3<f64>,
-    b: Matrix3<f64>,
-    c: Matrix3<f64>,
-}
-
-impl Inertia6 {
-    const ZERO: Inertia6 = Inertia6 {
-        a: Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-        b: Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-        c: Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-    };
-}
-
-/// Rigid-body inertia about a joint-frame origin: mass m, first moment h = m·c, rotational
-/// inertia about the origin `i_o`; as blocks `a = i_o`, `b = skew(h)`, `c = m·1`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct BodyInertia {
-    mass: f64,
-    h: Vector3<f64>,
-    i_o: Matrix3<f64>,
-}
-
-impl BodyInertia {
-    fn from_body(body: &RigidBody) -> Self {
-        Self {
-            mass: body.mass,
-            h: body.first_moment(),
-            i_o: body.inertia_about_origin(),
-        }
-    }
-
-    fn blocks(&self) -> Inertia6 {
-        Inertia6 {
-            a: self.i_o,
-            b: skew(&self.h),
-            c: Matrix3::identity() * self.mass,
-        }
-    }
-
-    /// Spatial momentum `I·(ω, v)` = (i_o ω + h × v, m v + ω × h).
-    #[inline(always)]
-    fn apply(&self, w: &Vector3<f64>, v: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
-        (
-            self.i_o * w + self.h.cross(v),
-            v * self.mass + w.cross(&self.h),
-        )
-    }
-}
-
-/// Motion vector of the parent expressed at the child: ω_c = Rᵀ ω, v_c = Rᵀ (v + ω × r).
-#[inline(always)]
-fn motion_to_child(
-    rot: &Matrix3<f64>,
-    pos: &Vector3<f64>,
-    w: &Vector3<f64>,
-    v: &Vector3<f64>,
-) -> (Vector3<f64>, Vector3<f64>) {
-    (rot.tr_mul(w), rot.tr_mul(&(v + w.cross(pos))))
-}
-
-/// Force vector of the child expressed at the parent: f_p = R f, n_p = R n + r × f_p.
-#[inline(always)]
-fn force_to_parent(
-    rot: &Matrix3<f64>,
-    pos: &Vector3<f64>,
-    n: &Vector3<f64>,
-    f: &Vector3<f64>,
-) -> (Vector3<f64>, Vector3<f64>) {
-    let fp = rot * f;
-    (rot * n + pos.cross(&fp), fp)
-}
-
-/// `skew(r) · m`, column by column (18 multiplications instead of 27).
-#[inline(always)]
-fn cross_columns(r: &Vector3<f64>, m: &Matrix3<f64>) -> Matrix3<f64> {
-    let c0 = r.cross(&m.column(0).into_owned());
-    let c1 = r.cross(&m.column(1).into_owned());
-    let c2 = r.cross(&m.column(2).into_owned());
-    Matrix3::from_columns(&[c0, c1, c2])
-}
-
-/// `R m Rᵀ` for a symmetric m, computing only the upper triangle of the result.
-#[inline(always)]
-fn rotate_symmetric(rot: &Matrix3<f64>, m: &Matrix3<f64>) -> Matrix3<f64> {
-    let t = rot * m; // t rows · rot rows
-    let r0 = rot.row(0);
-    let r1 = rot.row(1);
-    let r2 = rot.row(2);
-    let t0 = t.row(0);
-    let t1 = t.row(1);
-    let t2 = t.row(2);
-    let s00 = t0.dot(&r0);
-    let s01 = t0.dot(&r1);
-    let s02 = t0.dot(&r2);
-    let s11 = t1.dot(&r1);
-    let s12 = t1.dot(&r2);
-    let s22 = t2.dot(&r2);
-    Matrix3::new(s00, s01, s02, s01, s11, s12, s02, s12, s22)
-}
-
-/// Congruence `Xᵀ I X` that carries a spatial inertia from a child frame (pose `rot`, `pos`
-/// in the parent) to the parent origin and axes. Rotating gives a' = R a Rᵀ etc.; moving the
-/// reference point by r gives (Featherstone's shift, with r× = skew(r))
-/// `b_o = b' + r× c'`, `a_o = a' − b' r× + r× b_oᵀ`, `c_o = c'`.
-#[inline(always)]
-fn inertia_to_parent(rot: &Matrix3<f64>, pos: &Vector3<f64>, i: &Inertia6) -> Inertia6 {
-    let a = rotate_symmetric(rot, &i.a);
-    let b = rot * i.b * rot.transpose();
-    let c = rotate_symmetric(rot, &i.c);
-    let b_o = b + cross_columns(pos, &c);
-    // −b' r× = (r× b'ᵀ)ᵀ, so a_o = a' + (r× b'ᵀ)ᵀ + r× b_oᵀ.
-    let y = cross_columns(pos, &b.transpose());
-    let z = cross_columns(pos, &b_o.transpose());
-    Inertia6 {
-        a: a + y.transpose() + z,
-        b: b_o,
-        c,
-    }
-}
-
 /// One elementary rigid transform of a DH row, child frame in parent: a rotation about x
 /// or z (sin, cos) or a translation along x or z (m). The ABA applies a joint's transform as
 /// its 2–5 elementary steps instead of a full rotation matrix: a rotation about a
@@ -344,37 +224,6 @@ enum Step {
 
 // Below, (I, J) is the plane of a step and K its axis, with e_I × e_J = e_K:
 // x ↔ (I, J) = (1, 2), z ↔ (0, 1). The rotation R maps e_I → c e_I + s e_J, e_J → −s e_I + c e_J.
-
-/// x ← Rᵀ x.
-#[inline(always)]
-fn rot_vec_t<const I: usize, const J: usize>(x: &mut Vector3<f64>, s: f64, c: f64) {
-    let (xi, xj) = (x[I], x[J]);
-    x[I] = c * xi + s * xj;
-    x[J] = c * xj - s * xi;
-}
-
-/// x ← R x.
-#[inline(always)]
-fn rot_vec<const I: usize, const J: usize>(x: &mut Vector3<f64>, s: f64, c: f64) {
-    let (xi, xj) = (x[I], x[J]);
-    x[I] = c * xi - s * xj;
-    x[J] = s * xi + c * xj;
-}
-
-/// m ← R m Rᵀ (rows I, J then columns I, J: 24 multiplications).
-#[inline(always)]
-fn rot_mat<const I: usize, const J: usize>(m: &mut Matrix3<f64>, s: f64, c: f64) {
-    for k in 0..3 {
-        let (mi, mj) = (m[(I, k)], m[(J, k)]);
-        m[(I, k)] = c * mi - s * mj;
-        m[(J, k)] = s * mi + c * mj;
-    }
-    for k in 0..3 {
-        let (mi, mj) = (m[(k, I)], m[(k, J)]);
-        m[(k, I)] = c * mi - s * mj;
-        m[(k, J)] = s * mi + c * mj;
-    }
-}
 
 /// x ← Rᵀ x for a quarter turn (c = 0, s = ±1).
 #[inline(always)]
@@ -422,64 +271,18 @@ fn quarter_sym<const I: usize, const J: usize, const K: usize>(m: &mut Matrix3<f
     m[(K, J)] = s * aik;
 }
 
-/// m ← R m Rᵀ for a symmetric m, keeping it exactly symmetric (14 multiplications).
-#[inline(always)]
-fn rot_sym<const I: usize, const J: usize, const K: usize>(m: &mut Matrix3<f64>, s: f64, c: f64) {
-    let (aii, aij, ajj) = (m[(I, I)], m[(I, J)], m[(J, J)]);
-    let (aik, ajk) = (m[(I, K)], m[(J, K)]);
-    // 2×2 block: [c −s; s c] [aii aij; aij ajj] [c s; −s c].
-    let (pii, pij) = (c * aii - s * aij, c * aij - s * ajj);
-    let (pji, pjj) = (s * aii + c * aij, s * aij + c * ajj);
-    let nii = c * pii - s * pij;
-    let nij = s * pii + c * pij;
-    let njj = s * pji + c * pjj;
-    let nik = c * aik - s * ajk;
-    let njk = s * aik + c * ajk;
-    m[(I, I)] = nii;
-    m[(J, J)] = njj;
-    m[(I, J)] = nij;
-    m[(J, I)] = nij;
-    m[(I, K)] = nik;
-    m[(K, I)] = nik;
-    m[(J, K)] = njk;
-    m[(K, J)] = njk;
-}
-
-/// Spatial inertia of the child carried to the parent of a translation t e_K:
-/// b_o = b + t S c, a_o = a − t b S + t S b_oᵀ with S = skew(e_K) (S_JI = 1, S_IJ = −1).
-#[inline(always)]
-fn shift_inertia<const I: usize, const J: usize>(ia: &mut Inertia6, t: f64) {
-    let (a, b, c) = (&mut ia.a, &mut ia.b, &ia.c);
-    for p in 0..3 {
-        // −t b S: column I gets −t b[:, J], column J gets +t b[:, I].
-        let (bpi, bpj) = (b[(p, I)], b[(p, J)]);
-        a[(p, I)] -= t * bpj;
-        a[(p, J)] += t * bpi;
-    }
-    for q in 0..3 {
-        b[(J, q)] += t * c[(I, q)];
-        b[(I, q)] -= t * c[(J, q)];
-    }
-    for q in 0..3 {
-        // +t S b_oᵀ: row J gets +t b_o[:, I]ᵀ, row I gets −t b_o[:, J]ᵀ.
-        let (bqi, bqj) = (b[(q, I)], b[(q, J)]);
-        a[(J, q)] += t * bqi;
-        a[(I, q)] -= t * bqj;
-    }
-}
-
 impl Step {
     /// Parent motion vector (ω, v) → child: ω ← Rᵀ ω, v ← Rᵀ (v + ω × p).
     #[inline(always)]
     fn motion_to_child(&self, w: &mut Vector3<f64>, v: &mut Vector3<f64>) {
         match *self {
             Step::RotX { s, c } => {
-                rot_vec_t::<1, 2>(w, s, c);
-                rot_vec_t::<1, 2>(v, s, c);
+                rot_vec_t::<1, 2, f64>(w, s, c);
+                rot_vec_t::<1, 2, f64>(v, s, c);
             }
             Step::RotZ { s, c } => {
-                rot_vec_t::<0, 1>(w, s, c);
-                rot_vec_t::<0, 1>(v, s, c);
+                rot_vec_t::<0, 1, f64>(w, s, c);
+                rot_vec_t::<0, 1, f64>(v, s, c);
             }
             Step::QuarterX { s } => {
                 quarter_vec_t::<1, 2>(w, s);
@@ -506,12 +309,12 @@ impl Step {
     fn force_to_parent(&self, n: &mut Vector3<f64>, f: &mut Vector3<f64>) {
         match *self {
             Step::RotX { s, c } => {
-                rot_vec::<1, 2>(n, s, c);
-                rot_vec::<1, 2>(f, s, c);
+                rot_vec::<1, 2, f64>(n, s, c);
+                rot_vec::<1, 2, f64>(f, s, c);
             }
             Step::RotZ { s, c } => {
-                rot_vec::<0, 1>(n, s, c);
-                rot_vec::<0, 1>(f, s, c);
+                rot_vec::<0, 1, f64>(n, s, c);
+                rot_vec::<0, 1, f64>(f, s, c);
             }
             Step::QuarterX { s } => {
                 quarter_vec::<1, 2>(n, s);
@@ -538,14 +341,14 @@ impl Step {
     fn inertia_to_parent(&self, ia: &mut Inertia6) {
         match *self {
             Step::RotX { s, c } => {
-                rot_sym::<1, 2, 0>(&mut ia.a, s, c);
-                rot_mat::<1, 2>(&mut ia.b, s, c);
-                rot_sym::<1, 2, 0>(&mut ia.c, s, c);
+                rot_sym::<1, 2, 0, f64>(&mut ia.a, s, c);
+                rot_mat::<1, 2, f64>(&mut ia.b, s, c);
+                rot_sym::<1, 2, 0, f64>(&mut ia.c, s, c);
             }
             Step::RotZ { s, c } => {
-                rot_sym::<0, 1, 2>(&mut ia.a, s, c);
-                rot_mat::<0, 1>(&mut ia.b, s, c);
-                rot_sym::<0, 1, 2>(&mut ia.c, s, c);
+                rot_sym::<0, 1, 2, f64>(&mut ia.a, s, c);
+                rot_mat::<0, 1, f64>(&mut ia.b, s, c);
+                rot_sym::<0, 1, 2, f64>(&mut ia.c, s, c);
             }
             Step::QuarterX { s } => {
                 quarter_sym::<1, 2, 0>(&mut ia.a, s);
@@ -557,8 +360,8 @@ impl Step {
                 quarter_mat::<0, 1>(&mut ia.b, s);
                 quarter_sym::<0, 1, 2>(&mut ia.c, s);
             }
-            Step::TransX(t) => shift_inertia::<1, 2>(ia, t),
-            Step::TransZ(t) => shift_inertia::<0, 1>(ia, t),
+            Step::TransX(t) => shift_inertia_along::<1, 2, f64>(ia, t),
+            Step::TransZ(t) => shift_inertia_along::<0, 1, f64>(ia, t),
         }
     }
 
@@ -671,19 +474,6 @@ impl JointSteps {
     }
 }
 
-/// `m − u sᵀ` for a symmetric m where u sᵀ is symmetric too (s = u / D): the upper triangle
-/// is computed and mirrored.
-#[inline(always)]
-fn sym_rank1_sub(m: &Matrix3<f64>, u: &Vector3<f64>, s: &Vector3<f64>) -> Matrix3<f64> {
-    let m00 = m[(0, 0)] - u.x * s.x;
-    let m01 = m[(0, 1)] - u.x * s.y;
-    let m02 = m[(0, 2)] - u.x * s.z;
-    let m11 = m[(1, 1)] - u.y * s.y;
-    let m12 = m[(1, 2)] - u.y * s.z;
-    let m22 = m[(2, 2)] - u.z * s.z;
-    Matrix3::new(m00, m01, m02, m01, m11, m12, m02, m12, m22)
-}
-
 /// `m x` for x with x.z = 0.
 #[inline(always)]
 fn mul_xy(m: &Matrix3<f64>, x: &Vector3<f64>) -> Vector3<f64> {
@@ -778,7 +568,7 @@ impl<const N: usize> ChainData<N> {
             av: [z; N],
             fn_: [z; N],
             ff: [z; N],
-            inertia: [Inertia6::ZERO; N],
+            inertia: [Inertia6::zero(); N],
             uw: [z; N],
             uv: [z; N],
             d_inv: [0.0; N],
@@ -1275,7 +1065,7 @@ impl<const N: usize> SerialChain<N> {
         // Pass 2 (inward): articulated inertia I^A_i = I_i + (carried child part) and bias
         // force p^A_i = v_i ×* I_i v_i + (carried child part). A serial chain passes one
         // contribution to one parent, so it is carried in locals, not stored per body.
-        let mut carry = Inertia6::ZERO;
+        let mut carry = Inertia6::zero();
         let mut carry_n = Vector3::zeros();
         let mut carry_f = Vector3::zeros();
         for i in (0..N).rev() {
@@ -1481,6 +1271,17 @@ pub(crate) mod test_support {
         }
     }
 
+    /// Random DH rows of the given kinds (angles ±3.2 rad, lengths ±0.5 m).
+    pub fn random_rows<const N: usize>(rng: &mut Rng, kinds: [JointType; N]) -> [DhJoint; N] {
+        kinds.map(|kind| DhJoint {
+            kind,
+            alpha: rng.uniform(-3.2, 3.2),
+            a: rng.uniform(-0.5, 0.5),
+            d: rng.uniform(-0.5, 0.5),
+            theta_offset: rng.uniform(-3.2, 3.2),
+        })
+    }
+
     /// A random chain: random DH rows of the given kinds, random bodies, drives (zero when
     /// `with_drives` is false), tool and gravity.
     pub fn random_chain<const N: usize>(
@@ -1489,13 +1290,7 @@ pub(crate) mod test_support {
         kinds: [JointType; N],
         with_drives: bool,
     ) -> SerialChain<N> {
-        let joints = kinds.map(|kind| DhJoint {
-            kind,
-            alpha: rng.uniform(-3.2, 3.2),
-            a: rng.uniform(-0.5, 0.5),
-            d: rng.uniform(-0.5, 0.5),
-            theta_offset: rng.uniform(-3.2, 3.2),
-        });
+        let joints = random_rows(rng, kinds);
         let bodies = std::array::from_fn(|_| rng.body());
         let drives = std::array::from_fn(|_| {
             if with_drives {
