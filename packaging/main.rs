@@ -208,7 +208,8 @@ fn run(cli: Cli) -> Result<(), String> {
         out,
     } = &cli.command
     {
-        let text = std::fs::read_to_string(states).map_err(|e| format!("{}: {e}", states.display()))?;
+        let text =
+            std::fs::read_to_string(states).map_err(|e| format!("{}: {e}", states.display()))?;
         let result = tree_probe::run(fmu, &text, *time_rounds)?;
         match out {
             Some(p) => std::fs::write(p, result).map_err(|e| format!("{}: {e}", p.display()))?,

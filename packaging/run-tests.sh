@@ -9,6 +9,8 @@ export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}"
 cargo fmt --check
 cargo clippy --all-targets -- -D warnings
 cargo run --release --bin packaging -- build --out dist
+# The user's tool (robofmu urdf | dh | flex | …), next to the FMU binary it ships.
+cargo build --release --bin robofmu
 cargo run --release --bin packaging -- systems
 # Tests run optimised (profile fmu-dev: release without LTO) because the dynamics oracles
 # integrate for seconds; the C-ABI tests load the shipped release binary, not a test build.

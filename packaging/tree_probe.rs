@@ -15,15 +15,20 @@ use std::time::Instant;
 pub fn description(fmu: &Path) -> Result<RobotDescription, String> {
     let file = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
     let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{}: {e}", fmu.display()))?;
-    let mut entry = zip
-        .by_name(&format!("resources/{MANIFEST}"))
-        .map_err(|_| format!("{} has no resources/{MANIFEST}: not a generated robot", fmu.display()))?;
+    let mut entry = zip.by_name(&format!("resources/{MANIFEST}")).map_err(|_| {
+        format!(
+            "{} has no resources/{MANIFEST}: not a generated robot",
+            fmu.display()
+        )
+    })?;
     let mut bytes = Vec::new();
     entry.read_to_end(&mut bytes).map_err(|e| e.to_string())?;
     let m: Manifest = serde_json::from_slice(&bytes).map_err(|e| e.to_string())?;
     match m.model {
         GeneratedModel::KinematicTree { robot } => Ok(robot),
-        GeneratedModel::MobileFlex { .. } => Err("a flexible manipulator is not a kinematic tree".into()),
+        GeneratedModel::MobileFlex { .. } => {
+            Err("a flexible manipulator is not a kinematic tree".into())
+        }
     }
 }
 
@@ -37,7 +42,11 @@ fn rows(text: &str, width: usize) -> Result<Vec<Vec<f64>>, String> {
         let v: Result<Vec<f64>, _> = line.split(',').map(|s| s.trim().parse::<f64>()).collect();
         let v = v.map_err(|e| format!("states line {}: {e}", k + 1))?;
         if v.len() != width {
-            return Err(format!("states line {}: {} numbers, expected nq + 3 nv = {width}", k + 1, v.len()));
+            return Err(format!(
+                "states line {}: {} numbers, expected nq + 3 nv = {width}",
+                k + 1,
+                v.len()
+            ));
         }
         out.push(v);
     }
@@ -68,7 +77,11 @@ pub fn run(fmu: &Path, states: &str, rounds: Option<usize>) -> Result<String, St
             times.push(t.elapsed().as_nanos() as f64 / rows.len() as f64);
         }
         times.sort_by(f64::total_cmp);
-        return Ok(format!("{:.1} ns per aba ({} states, {rounds} rounds; checksum {sink:e})\n", times[rounds / 2], rows.len()));
+        return Ok(format!(
+            "{:.1} ns per aba ({} states, {rounds} rounds; checksum {sink:e})\n",
+            times[rounds / 2],
+            rows.len()
+        ));
     }
     let mut out = String::new();
     for r in &rows {
@@ -81,7 +94,11 @@ pub fn run(fmu: &Path, states: &str, rounds: Option<usize>) -> Result<String, St
             let (rot, pos) = tree.link_pose(&data, l);
             vals.extend(pos.iter());
             let uq = nalgebra::UnitQuaternion::from_matrix(&rot);
-            let uq = if uq.w < 0.0 { -uq.into_inner() } else { uq.into_inner() };
+            let uq = if uq.w < 0.0 {
+                -uq.into_inner()
+            } else {
+                uq.into_inner()
+            };
             vals.extend([uq.w, uq.i, uq.j, uq.k]);
         }
         vals.extend(tree.rnea(q, v, a, &mut data).iter());
@@ -91,7 +108,11 @@ pub fn run(fmu: &Path, states: &str, rounds: Option<usize>) -> Result<String, St
                 vals.push(m[(i, j)]);
             }
         }
-        vals.extend(tree.aba(q, v, tau, &mut data).map_err(|e| e.to_string())?.iter());
+        vals.extend(
+            tree.aba(q, v, tau, &mut data)
+                .map_err(|e| e.to_string())?
+                .iter(),
+        );
         let line: Vec<String> = vals.iter().map(|x| format!("{x:e}")).collect();
         writeln!(out, "{}", line.join(",")).expect("write to string");
     }

@@ -66,7 +66,10 @@ fn beside_binary() -> Result<PathBuf, String> {
     // SAFETY: dladdr only reads the address and fills `info`.
     let found = unsafe { libc::dladdr(here as *const libc::c_void, &mut info) };
     if found == 0 || info.dli_fname.is_null() {
-        return Err("no fmuResourceLocation was given and dladdr cannot tell where the FMU binary is".into());
+        return Err(
+            "no fmuResourceLocation was given and dladdr cannot tell where the FMU binary is"
+                .into(),
+        );
     }
     // SAFETY: dladdr returned a NUL-terminated path owned by the dynamic loader.
     let so = unsafe { std::ffi::CStr::from_ptr(info.dli_fname) };
@@ -75,7 +78,12 @@ fn beside_binary() -> Result<PathBuf, String> {
         .parent()
         .and_then(|p| p.parent())
         .and_then(|p| p.parent())
-        .ok_or_else(|| format!("the FMU binary {} is not in binaries/<platform>/", so.display()))?;
+        .ok_or_else(|| {
+            format!(
+                "the FMU binary {} is not in binaries/<platform>/",
+                so.display()
+            )
+        })?;
     Ok(dir.join("resources"))
 }
 

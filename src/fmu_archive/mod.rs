@@ -54,7 +54,8 @@ pub fn write_fmu_to(
         std::process::id()
     ));
     let written = (|| -> Result<(), String> {
-        let file = std::fs::File::create(&tmp).map_err(|err| format!("{}: {err}", tmp.display()))?;
+        let file =
+            std::fs::File::create(&tmp).map_err(|err| format!("{}: {err}", tmp.display()))?;
         let mut zip = zip::ZipWriter::new(file);
         let opts = zip::write::SimpleFileOptions::default()
             .compression_method(zip::CompressionMethod::Deflated)

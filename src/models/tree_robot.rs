@@ -85,11 +85,21 @@ impl TreeConfig {
     }
 
     fn nq(&self) -> usize {
-        self.joints.len() + if self.robot.root == RootJoint::Free { 7 } else { 0 }
+        self.joints.len()
+            + if self.robot.root == RootJoint::Free {
+                7
+            } else {
+                0
+            }
     }
 
     fn nv(&self) -> usize {
-        self.joints.len() + if self.robot.root == RootJoint::Free { 6 } else { 0 }
+        self.joints.len()
+            + if self.robot.root == RootJoint::Free {
+                6
+            } else {
+                0
+            }
     }
 }
 
@@ -99,7 +109,13 @@ impl TreeConfig {
 pub fn identifier(name: &str) -> String {
     let mut s: String = name
         .chars()
-        .map(|c| if c.is_ascii_alphanumeric() || c == '_' { c } else { '_' })
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
         .collect();
     if s.is_empty() || s.starts_with(|c: char| c.is_ascii_digit()) {
         s.insert(0, '_');
@@ -189,7 +205,12 @@ fn joint_unit(kind: JointKind) -> (&'static str, &'static str, &'static str, &'s
 }
 
 /// A joint quantity in `unit`, shown in degrees where it is an angle.
-fn joint_real<'a>(b: &'a mut InterfaceBuilder, name: String, what: String, unit: &'static str) -> RealDecl<'a> {
+fn joint_real<'a>(
+    b: &'a mut InterfaceBuilder,
+    name: String,
+    what: String,
+    unit: &'static str,
+) -> RealDecl<'a> {
     let d = b.real(name, what).unit(unit);
     match unit {
         "rad" => d.display("deg"),
@@ -218,24 +239,45 @@ impl Model for TreeRobot {
             JointKind::Prismatic => "prismatic",
             JointKind::Fixed => "fixed",
         };
-        let label = |i: usize| format!("joint {} ('{}', {})", i + 1, joint(i).name, kind_name(joint(i).kind));
+        let label = |i: usize| {
+            format!(
+                "joint {} ('{}', {})",
+                i + 1,
+                joint(i).name,
+                kind_name(joint(i).kind)
+            )
+        };
         let q0 = (0..n)
             .map(|i| {
                 let (u, ..) = joint_unit(joint(i).kind);
-                joint_real(b, format!("q0[{}]", i + 1), format!("initial position of {}", label(i)), u)
-                    .start(0.0)
-                    .parameter()
+                joint_real(
+                    b,
+                    format!("q0[{}]", i + 1),
+                    format!("initial position of {}", label(i)),
+                    u,
+                )
+                .start(0.0)
+                .parameter()
             })
             .collect();
         let qd0 = (0..n)
             .map(|i| {
                 let (_, u, ..) = joint_unit(joint(i).kind);
-                joint_real(b, format!("qd0[{}]", i + 1), format!("initial rate of {}", label(i)), u)
-                    .start(0.0)
-                    .parameter()
+                joint_real(
+                    b,
+                    format!("qd0[{}]", i + 1),
+                    format!("initial rate of {}", label(i)),
+                    u,
+                )
+                .start(0.0)
+                .parameter()
             })
             .collect();
-        let drive = |b: &mut InterfaceBuilder, field: &str, what: &str, start: &dyn Fn(usize) -> f64| -> Vec<ParamRef> {
+        let drive = |b: &mut InterfaceBuilder,
+                     field: &str,
+                     what: &str,
+                     start: &dyn Fn(usize) -> f64|
+         -> Vec<ParamRef> {
             (0..n)
                 .map(|i| {
                     let unit = match (field, joint(i).kind) {
@@ -246,17 +288,35 @@ impl Model for TreeRobot {
                         (_, JointKind::Prismatic) => "kg",
                         _ => "kg.m2",
                     };
-                    b.real(format!("joint[{}].{field}", i + 1), format!("{what} of {}", label(i)))
-                        .unit(unit)
-                        .min(0.0)
-                        .start(start(i))
-                        .parameter()
+                    b.real(
+                        format!("joint[{}].{field}", i + 1),
+                        format!("{what} of {}", label(i)),
+                    )
+                    .unit(unit)
+                    .min(0.0)
+                    .start(start(i))
+                    .parameter()
                 })
                 .collect()
         };
-        let viscous = drive(b, "viscous", "viscous friction coefficient (URDF dynamics damping)", &|i| joint(i).damping);
-        let coulomb = drive(b, "coulomb", "Coulomb friction, tanh-regularised (URDF dynamics friction)", &|i| joint(i).friction);
-        let armature = drive(b, "armature", "rotor inertia reflected to the joint", &|i| joint(i).armature);
+        let viscous = drive(
+            b,
+            "viscous",
+            "viscous friction coefficient (URDF dynamics damping)",
+            &|i| joint(i).damping,
+        );
+        let coulomb = drive(
+            b,
+            "coulomb",
+            "Coulomb friction, tanh-regularised (URDF dynamics friction)",
+            &|i| joint(i).friction,
+        );
+        let armature = drive(
+            b,
+            "armature",
+            "rotor inertia reflected to the joint",
+            &|i| joint(i).armature,
+        );
         let bodies = cfg
             .bodies
             .iter()
@@ -267,7 +327,10 @@ impl Model for TreeRobot {
                 let prefix = format!("link[{}]", k + 1);
                 BodyParams {
                     mass: b
-                        .real(format!("{prefix}.mass"), format!("mass of link '{}'", link.name))
+                        .real(
+                            format!("{prefix}.mass"),
+                            format!("mass of link '{}'", link.name),
+                        )
                         .unit("kg")
                         .min(0.0)
                         .start(mass)
@@ -275,7 +338,10 @@ impl Model for TreeRobot {
                     com: std::array::from_fn(|c| {
                         b.real(
                             format!("{prefix}.com[{}]", c + 1),
-                            format!("centre of mass of link '{}', {} in the link frame", link.name, XYZ[c]),
+                            format!(
+                                "centre of mass of link '{}', {} in the link frame",
+                                link.name, XYZ[c]
+                            ),
                         )
                         .unit("m")
                         .start(com[c])
@@ -284,7 +350,10 @@ impl Model for TreeRobot {
                     inertia: std::array::from_fn(|c| {
                         b.real(
                             format!("{prefix}.inertia[{}]", c + 1),
-                            format!("inertia {} of link '{}' about its centre of mass, link-frame axes", INERTIA[c], link.name),
+                            format!(
+                                "inertia {} of link '{}' about its centre of mass, link-frame axes",
+                                INERTIA[c], link.name
+                            ),
                         )
                         .unit("kg.m2")
                         .start(inertia[c])
@@ -295,31 +364,43 @@ impl Model for TreeRobot {
             .collect();
         let root = (robot.root == RootJoint::Free).then(|| RootHandles {
             p0: std::array::from_fn(|c| {
-                b.real(format!("root.p0[{}]", c + 1), format!("initial root position {} (world)", XYZ[c]))
-                    .unit("m")
-                    .start(0.0)
-                    .parameter()
+                b.real(
+                    format!("root.p0[{}]", c + 1),
+                    format!("initial root position {} (world)", XYZ[c]),
+                )
+                .unit("m")
+                .start(0.0)
+                .parameter()
             }),
             quat0: std::array::from_fn(|c| {
                 b.real(
                     format!("root.quat0[{}]", c + 1),
-                    format!("initial root attitude quaternion {} (root to world; normalised)", WXYZ[c]),
+                    format!(
+                        "initial root attitude quaternion {} (root to world; normalised)",
+                        WXYZ[c]
+                    ),
                 )
                 .unit("1")
                 .start(if c == 0 { 1.0 } else { 0.0 })
                 .parameter()
             }),
             v0: std::array::from_fn(|c| {
-                b.real(format!("root.v0[{}]", c + 1), format!("initial root linear velocity {} (root body frame)", XYZ[c]))
-                    .unit("m/s")
-                    .start(0.0)
-                    .parameter()
+                b.real(
+                    format!("root.v0[{}]", c + 1),
+                    format!("initial root linear velocity {} (root body frame)", XYZ[c]),
+                )
+                .unit("m/s")
+                .start(0.0)
+                .parameter()
             }),
             w0: std::array::from_fn(|c| {
-                b.real(format!("root.w0[{}]", c + 1), format!("initial root angular velocity {} (root body frame)", XYZ[c]))
-                    .unit("rad/s")
-                    .start(0.0)
-                    .parameter()
+                b.real(
+                    format!("root.w0[{}]", c + 1),
+                    format!("initial root angular velocity {} (root body frame)", XYZ[c]),
+                )
+                .unit("rad/s")
+                .start(0.0)
+                .parameter()
             }),
             p: [OutputRef(0); 3],
             quat: [OutputRef(0); 4],
@@ -329,51 +410,81 @@ impl Model for TreeRobot {
         let tau: Vec<InputRef> = (0..n)
             .map(|i| {
                 let (.., u) = joint_unit(joint(i).kind);
-                b.real(format!("tau[{}]", i + 1), format!("actuator effort at {}", label(i)))
-                    .unit(u)
-                    .input()
+                b.real(
+                    format!("tau[{}]", i + 1),
+                    format!("actuator effort at {}", label(i)),
+                )
+                .unit(u)
+                .input()
             })
             .collect();
         let q = (0..n)
             .map(|i| {
                 let (u, ..) = joint_unit(joint(i).kind);
-                joint_real(b, format!("q[{}]", i + 1), format!("position of {}", label(i)), u).output()
+                joint_real(
+                    b,
+                    format!("q[{}]", i + 1),
+                    format!("position of {}", label(i)),
+                    u,
+                )
+                .output()
             })
             .collect();
         let qd = (0..n)
             .map(|i| {
                 let (_, u, ..) = joint_unit(joint(i).kind);
-                joint_real(b, format!("qd[{}]", i + 1), format!("rate of {}", label(i)), u).output()
+                joint_real(
+                    b,
+                    format!("qd[{}]", i + 1),
+                    format!("rate of {}", label(i)),
+                    u,
+                )
+                .output()
             })
             .collect();
         let qdd = (0..n)
             .map(|i| {
                 let (_, _, u, _) = joint_unit(joint(i).kind);
-                b.real(format!("qdd[{}]", i + 1), format!("acceleration of {}", label(i)))
-                    .unit(u)
-                    .output_fed_by(&tau)
+                b.real(
+                    format!("qdd[{}]", i + 1),
+                    format!("acceleration of {}", label(i)),
+                )
+                .unit(u)
+                .output_fed_by(&tau)
             })
             .collect();
         let root = root.map(|mut r| {
             r.p = std::array::from_fn(|c| {
-                b.real(format!("root.p[{}]", c + 1), format!("root position {} (world)", XYZ[c]))
-                    .unit("m")
-                    .output()
+                b.real(
+                    format!("root.p[{}]", c + 1),
+                    format!("root position {} (world)", XYZ[c]),
+                )
+                .unit("m")
+                .output()
             });
             r.quat = std::array::from_fn(|c| {
-                b.real(format!("root.quat[{}]", c + 1), format!("root attitude quaternion {} (root to world)", WXYZ[c]))
-                    .unit("1")
-                    .output()
+                b.real(
+                    format!("root.quat[{}]", c + 1),
+                    format!("root attitude quaternion {} (root to world)", WXYZ[c]),
+                )
+                .unit("1")
+                .output()
             });
             r.v = std::array::from_fn(|c| {
-                b.real(format!("root.v[{}]", c + 1), format!("root linear velocity {} (root body frame)", XYZ[c]))
-                    .unit("m/s")
-                    .output()
+                b.real(
+                    format!("root.v[{}]", c + 1),
+                    format!("root linear velocity {} (root body frame)", XYZ[c]),
+                )
+                .unit("m/s")
+                .output()
             });
             r.w = std::array::from_fn(|c| {
-                b.real(format!("root.w[{}]", c + 1), format!("root angular velocity {} (root body frame)", XYZ[c]))
-                    .unit("rad/s")
-                    .output()
+                b.real(
+                    format!("root.w[{}]", c + 1),
+                    format!("root angular velocity {} (root body frame)", XYZ[c]),
+                )
+                .unit("rad/s")
+                .output()
             });
             r
         });
@@ -385,14 +496,20 @@ impl Model for TreeRobot {
                 FrameOutputs {
                     link: *link,
                     p: std::array::from_fn(|c| {
-                        b.real(format!("frame.{ident}.p[{}]", c + 1), format!("origin of link '{name}', {} (world)", XYZ[c]))
-                            .unit("m")
-                            .output()
+                        b.real(
+                            format!("frame.{ident}.p[{}]", c + 1),
+                            format!("origin of link '{name}', {} (world)", XYZ[c]),
+                        )
+                        .unit("m")
+                        .output()
                     }),
                     quat: std::array::from_fn(|c| {
                         b.real(
                             format!("frame.{ident}.quat[{}]", c + 1),
-                            format!("attitude of link '{name}', quaternion {} (link to world, w >= 0)", WXYZ[c]),
+                            format!(
+                                "attitude of link '{name}', quaternion {} (link to world, w >= 0)",
+                                WXYZ[c]
+                            ),
                         )
                         .unit("1")
                         .output()
@@ -400,17 +517,29 @@ impl Model for TreeRobot {
                 }
             })
             .collect();
-        let kinetic = b.real("energy.kinetic", "kinetic energy, rotors included").unit("J").output();
+        let kinetic = b
+            .real("energy.kinetic", "kinetic energy, rotors included")
+            .unit("J")
+            .output();
         let potential = b
-            .real("energy.potential", "gravitational potential energy (zero at world z = 0)")
+            .real(
+                "energy.potential",
+                "gravitational potential energy (zero at world z = 0)",
+            )
             .unit("J")
             .output();
         let dissipated = b
-            .real("energy.dissipated", "energy dissipated by joint friction since the start")
+            .real(
+                "energy.dissipated",
+                "energy dissipated by joint friction since the start",
+            )
             .unit("J")
             .output();
         let input_work = b
-            .real("energy.input", "work done by the joint efforts since the start")
+            .real(
+                "energy.input",
+                "work done by the joint efforts since the start",
+            )
             .unit("J")
             .output();
         let power = b
@@ -440,7 +569,11 @@ impl Model for TreeRobot {
         }
     }
 
-    fn build(cfg: &'static TreeConfig, l: &'static TreeLayout, p: &Parameters) -> Result<Self, String> {
+    fn build(
+        cfg: &'static TreeConfig,
+        l: &'static TreeLayout,
+        p: &Parameters,
+    ) -> Result<Self, String> {
         let mut robot = cfg.robot.clone();
         robot.gravity = p.real(l.g);
         let mut drives = Vec::with_capacity(cfg.joints.len());
@@ -450,8 +583,12 @@ impl Model for TreeRobot {
                 coulomb: p.real(l.coulomb[i]),
                 armature: p.real(l.armature[i]),
             };
-            for (what, v) in [("viscous", d.viscous), ("coulomb", d.coulomb), ("armature", d.armature)] {
-                if !(v >= 0.0) {
+            for (what, v) in [
+                ("viscous", d.viscous),
+                ("coulomb", d.coulomb),
+                ("armature", d.armature),
+            ] {
+                if v.is_nan() || v < 0.0 {
                     return Err(format!("joint[{}].{what} = {v} must be >= 0", i + 1));
                 }
             }
@@ -463,7 +600,7 @@ impl Model for TreeRobot {
         }
         for (k, (&li, h)) in cfg.bodies.iter().zip(&l.bodies).enumerate() {
             let mass = p.real(h.mass);
-            if !(mass >= 0.0) {
+            if mass.is_nan() || mass < 0.0 {
                 return Err(format!("link[{}].mass = {mass} must be >= 0", k + 1));
             }
             let com = p.reals(&h.com);
@@ -484,8 +621,10 @@ impl Model for TreeRobot {
             Some(r) => {
                 let quat = p.reals(&r.quat0);
                 let norm = quat.iter().map(|c| c * c).sum::<f64>().sqrt();
-                if !(norm > 1e-9) {
-                    return Err(format!("root.quat0 = {quat:?} has no direction: it must be a non-zero quaternion"));
+                if norm.is_nan() || norm <= 1e-9 {
+                    return Err(format!(
+                        "root.quat0 = {quat:?} has no direction: it must be a non-zero quaternion"
+                    ));
                 }
                 x0[..3].copy_from_slice(&p.reals(&r.p0));
                 for c in 0..4 {
@@ -590,8 +729,10 @@ impl Model for TreeRobot {
             return Ok(false);
         }
         let norm = x[3..7].iter().map(|c| c * c).sum::<f64>().sqrt();
-        if !(norm > 0.5) {
-            return Err(format!("the root quaternion has norm {norm}: the state is corrupt"));
+        if norm.is_nan() || norm <= 0.5 {
+            return Err(format!(
+                "the root quaternion has norm {norm}: the state is corrupt"
+            ));
         }
         if norm == 1.0 {
             return Ok(false);
@@ -637,7 +778,9 @@ impl TreeRobot {
 }
 
 fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 /// The model's part of `documentation/index.html`: joints, bodies, frames, conventions.
@@ -648,12 +791,20 @@ fn documentation(cfg: &TreeConfig) -> String {
         let j = &robot.joints[ji];
         let limits = match (j.kind, j.limit) {
             (JointKind::Continuous, _) | (_, None) => "none".to_string(),
-            (_, Some(l)) => format!("[{}, {}], effort {}, velocity {}", l.lower, l.upper, l.effort, l.velocity),
+            (_, Some(l)) => format!(
+                "[{}, {}], effort {}, velocity {}",
+                l.lower, l.upper, l.effort, l.velocity
+            ),
         };
         let mimic = j
             .mimic
             .as_ref()
-            .map(|m| format!(" (mimics '{}' in the URDF; independent here)", escape(&m.joint)))
+            .map(|m| {
+                format!(
+                    " (mimics '{}' in the URDF; independent here)",
+                    escape(&m.joint)
+                )
+            })
             .unwrap_or_default();
         joints.push_str(&format!(
             "<tr><td>{}</td><td>{}{mimic}</td><td>{:?}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
@@ -670,12 +821,21 @@ fn documentation(cfg: &TreeConfig) -> String {
     for (k, &li) in cfg.bodies.iter().enumerate() {
         let link = &robot.links[li];
         let m = link.inertial.map(|i| i.mass).unwrap_or(0.0);
-        bodies.push_str(&format!("<tr><td>link[{}]</td><td>{}</td><td>{m}</td></tr>\n", k + 1, escape(&link.name)));
+        bodies.push_str(&format!(
+            "<tr><td>link[{}]</td><td>{}</td><td>{m}</td></tr>\n",
+            k + 1,
+            escape(&link.name)
+        ));
     }
     let frames: Vec<String> = cfg
         .frames
         .iter()
-        .map(|(l, id)| format!("<code>frame.{id}</code> = link '{}'", escape(&robot.links[*l].name)))
+        .map(|(l, id)| {
+            format!(
+                "<code>frame.{id}</code> = link '{}'",
+                escape(&robot.links[*l].name)
+            )
+        })
         .collect();
     let root = match robot.root {
         RootJoint::Fixed => "The root link is fixed to the world.".to_string(),

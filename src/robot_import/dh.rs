@@ -193,7 +193,13 @@ pub fn read(text: &str, source: &str) -> Result<RobotDescription, ImportError> {
     };
     finite("gravity".into(), table.gravity)?;
     if table.gravity < 0.0 {
-        return Err(err(None, format!("gravity = {}: must be >= 0 (it points along −z)", table.gravity)));
+        return Err(err(
+            None,
+            format!(
+                "gravity = {}: must be >= 0 (it points along −z)",
+                table.gravity
+            ),
+        ));
     }
     let mut links = vec![Link {
         name: "base".into(),
@@ -206,14 +212,27 @@ pub fn read(text: &str, source: &str) -> Result<RobotDescription, ImportError> {
     for (k, row) in table.row.iter().enumerate() {
         let i = k + 1;
         let at = |field: &str| format!("row {i} ({field})");
-        for (f, v) in [("alpha", row.alpha), ("a", row.a), ("d", row.d), ("theta", row.theta),
-            ("mass", row.mass), ("viscous", row.viscous), ("coulomb", row.coulomb), ("armature", row.armature)] {
+        for (f, v) in [
+            ("alpha", row.alpha),
+            ("a", row.a),
+            ("d", row.d),
+            ("theta", row.theta),
+            ("mass", row.mass),
+            ("viscous", row.viscous),
+            ("coulomb", row.coulomb),
+            ("armature", row.armature),
+        ] {
             finite(at(f), v)?;
         }
         for v in row.com.iter().chain(&row.inertia) {
             finite(at("com/inertia"), *v)?;
         }
-        for (f, v) in [("mass", row.mass), ("viscous", row.viscous), ("coulomb", row.coulomb), ("armature", row.armature)] {
+        for (f, v) in [
+            ("mass", row.mass),
+            ("viscous", row.viscous),
+            ("coulomb", row.coulomb),
+            ("armature", row.armature),
+        ] {
             if v < 0.0 {
                 return Err(err(None, format!("{} = {v}: must be >= 0", at(f))));
             }
@@ -221,7 +240,8 @@ pub fn read(text: &str, source: &str) -> Result<RobotDescription, ImportError> {
         let (alpha, theta) = (row.alpha * angle, row.theta * angle);
         let [xx, xy, xz, yy, yz, zz] = row.inertia;
         let inertia = Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
-        check_inertia(&inertia).map_err(|why| err(None, format!("{}: inertia {why}", at("inertia"))))?;
+        check_inertia(&inertia)
+            .map_err(|why| err(None, format!("{}: inertia {why}", at("inertia"))))?;
         // origin: joint frame in the previous link frame; body: DH frame i in link frame i.
         let (origin, body) = match (table.convention, row.joint) {
             (Convention::Modified, _) => (
@@ -253,7 +273,14 @@ pub fn read(text: &str, source: &str) -> Result<RobotDescription, ImportError> {
             inertial: Some(Inertial {
                 mass: row.mass,
                 com: [com.x, com.y, com.z],
-                inertia: [il[(0, 0)], il[(0, 1)], il[(0, 2)], il[(1, 1)], il[(1, 2)], il[(2, 2)]],
+                inertia: [
+                    il[(0, 0)],
+                    il[(0, 1)],
+                    il[(0, 2)],
+                    il[(1, 1)],
+                    il[(1, 2)],
+                    il[(2, 2)],
+                ],
             }),
             visuals: vec![],
         });
@@ -261,7 +288,11 @@ pub fn read(text: &str, source: &str) -> Result<RobotDescription, ImportError> {
             RowJoint::Revolute => JointKind::Revolute,
             RowJoint::Prismatic => JointKind::Prismatic,
         };
-        let limit_scale = if kind == JointKind::Revolute { angle } else { 1.0 };
+        let limit_scale = if kind == JointKind::Revolute {
+            angle
+        } else {
+            1.0
+        };
         joints.push(Joint {
             name: format!("joint{i}"),
             kind,
@@ -282,11 +313,19 @@ pub fn read(text: &str, source: &str) -> Result<RobotDescription, ImportError> {
         });
     }
     let tool = table.tool.unwrap_or_default();
-    for v in tool.xyz.iter().chain(&tool.rpy).chain(std::iter::once(&tool.mass)) {
+    for v in tool
+        .xyz
+        .iter()
+        .chain(&tool.rpy)
+        .chain(std::iter::once(&tool.mass))
+    {
         finite("tool".into(), *v)?;
     }
     if tool.mass < 0.0 {
-        return Err(err(None, format!("tool.mass = {}: must be >= 0", tool.mass)));
+        return Err(err(
+            None,
+            format!("tool.mass = {}: must be >= 0", tool.mass),
+        ));
     }
     let tool_pose = carry.then(&Rigid {
         rot: rpy_matrix(tool.rpy),

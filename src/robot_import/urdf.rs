@@ -11,8 +11,8 @@
 
 use super::ImportError;
 use crate::dynamics::kinematic_tree::description::{
-    Geometry, Inertial, Joint, JointKind, Limit, Link, Mimic, Pose, RobotDescription,
-    RootJoint, Visual, FORMAT_VERSION,
+    Geometry, Inertial, Joint, JointKind, Limit, Link, Mimic, Pose, RobotDescription, RootJoint,
+    Visual, FORMAT_VERSION,
 };
 use std::collections::{BTreeMap, HashMap};
 
@@ -56,27 +56,42 @@ impl<'a, 'input> Reader<'a, 'input> {
     }
 
     fn attr<'n>(&self, node: Node<'n, 'input>, name: &str) -> Result<&'n str, ImportError> {
-        node.attribute(name)
-            .ok_or_else(|| self.err(node, format!("{} has no `{name}` attribute", Self::tag(node))))
+        node.attribute(name).ok_or_else(|| {
+            self.err(
+                node,
+                format!("{} has no `{name}` attribute", Self::tag(node)),
+            )
+        })
     }
 
     fn number(&self, node: Node, name: &str, text: &str) -> Result<f64, ImportError> {
         let v: f64 = text.trim().parse().map_err(|_| {
             self.err(
                 node,
-                format!("{} attribute `{name}`: '{text}' is not a number", Self::tag(node)),
+                format!(
+                    "{} attribute `{name}`: '{text}' is not a number",
+                    Self::tag(node)
+                ),
             )
         })?;
         if !v.is_finite() {
             return Err(self.err(
                 node,
-                format!("{} attribute `{name}` = {text}: must be finite", Self::tag(node)),
+                format!(
+                    "{} attribute `{name}` = {text}: must be finite",
+                    Self::tag(node)
+                ),
             ));
         }
         Ok(v)
     }
 
-    fn number_attr(&self, node: Node, name: &str, default: Option<f64>) -> Result<f64, ImportError> {
+    fn number_attr(
+        &self,
+        node: Node,
+        name: &str,
+        default: Option<f64>,
+    ) -> Result<f64, ImportError> {
         match (node.attribute(name), default) {
             (Some(t), _) => self.number(node, name, t),
             (None, Some(d)) => Ok(d),
@@ -123,14 +138,20 @@ impl<'a, 'input> Reader<'a, 'input> {
         if !robot.has_tag_name("robot") {
             return Err(self.err(
                 robot,
-                format!("the document's root element is <{}>, not <robot>", robot.tag_name().name()),
+                format!(
+                    "the document's root element is <{}>, not <robot>",
+                    robot.tag_name().name()
+                ),
             ));
         }
         let name = self.attr(robot, "name")?.to_string();
         let mut links = Vec::new();
         let mut link_nodes = Vec::new();
         let mut by_name: HashMap<String, usize> = HashMap::new();
-        for node in robot.children().filter(|c| c.is_element() && c.has_tag_name("link")) {
+        for node in robot
+            .children()
+            .filter(|c| c.is_element() && c.has_tag_name("link"))
+        {
             let link = self.link(node)?;
             if by_name.insert(link.name.clone(), links.len()).is_some() {
                 return Err(self.err(node, format!("a second link named '{}'", link.name)));
@@ -146,7 +167,10 @@ impl<'a, 'input> Reader<'a, 'input> {
         // in byte order of their joint names, which fixes Pinocchio's joint numbering.
         let mut joints: BTreeMap<String, (Joint, Node)> = BTreeMap::new();
         let mut parent_of: HashMap<usize, String> = HashMap::new();
-        for node in robot.children().filter(|c| c.is_element() && c.has_tag_name("joint")) {
+        for node in robot
+            .children()
+            .filter(|c| c.is_element() && c.has_tag_name("joint"))
+        {
             let joint = self.joint(node, &by_name, &mut warnings)?;
             if let Some(other) = parent_of.insert(joint.child, joint.name.clone()) {
                 return Err(self.err(
@@ -162,15 +186,23 @@ impl<'a, 'input> Reader<'a, 'input> {
             }
             joints.insert(joint.name.clone(), (joint, node));
         }
-        let roots: Vec<usize> = (0..links.len()).filter(|i| !parent_of.contains_key(i)).collect();
+        let roots: Vec<usize> = (0..links.len())
+            .filter(|i| !parent_of.contains_key(i))
+            .collect();
         let root_link = match roots.as_slice() {
             [r] => *r,
             [] => {
                 // Every link has a parent: the joints form a cycle.
-                let (j, node) = joints.values().next().expect("links without roots have joints");
+                let (j, node) = joints
+                    .values()
+                    .next()
+                    .expect("links without roots have joints");
                 return Err(self.err(
                     *node,
-                    format!("the joints form a cycle (through joint '{}'): no root link", j.name),
+                    format!(
+                        "the joints form a cycle (through joint '{}'): no root link",
+                        j.name
+                    ),
                 ));
             }
             [a, b, ..] => {
@@ -243,7 +275,10 @@ impl<'a, 'input> Reader<'a, 'input> {
             None => None,
         };
         let mut visuals = Vec::new();
-        for v in node.children().filter(|c| c.is_element() && c.has_tag_name("visual")) {
+        for v in node
+            .children()
+            .filter(|c| c.is_element() && c.has_tag_name("visual"))
+        {
             if let Some(visual) = self.visual(v)? {
                 visuals.push(visual);
             }
@@ -266,10 +301,17 @@ impl<'a, 'input> Reader<'a, 'input> {
                 format!("link '{link}': mass {mass} kg is negative"),
             ));
         }
-        let inode = element(node, "inertia")
-            .ok_or_else(|| self.err(node, format!("<inertial> of link '{link}' has no <inertia>")))?;
+        let inode = element(node, "inertia").ok_or_else(|| {
+            self.err(
+                node,
+                format!("<inertial> of link '{link}' has no <inertia>"),
+            )
+        })?;
         let mut c = [0.0; 6];
-        for (k, a) in ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"].iter().enumerate() {
+        for (k, a) in ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"]
+            .iter()
+            .enumerate()
+        {
             c[k] = self.number_attr(inode, a, Some(0.0))?;
         }
         let i = nalgebra::Matrix3::new(c[0], c[1], c[2], c[1], c[3], c[4], c[2], c[4], c[5]);
@@ -277,12 +319,25 @@ impl<'a, 'input> Reader<'a, 'input> {
         let r = rpy_matrix(origin.rpy);
         let il = r * i * r.transpose();
         check_inertia(&il).map_err(|why| {
-            self.err(inode, format!("link '{link}': inertia [{}] {why}", c.map(|v| v.to_string()).join(", ")))
+            self.err(
+                inode,
+                format!(
+                    "link '{link}': inertia [{}] {why}",
+                    c.map(|v| v.to_string()).join(", ")
+                ),
+            )
         })?;
         Ok(Inertial {
             mass,
             com: origin.xyz,
-            inertia: [il[(0, 0)], il[(0, 1)], il[(0, 2)], il[(1, 1)], il[(1, 2)], il[(2, 2)]],
+            inertia: [
+                il[(0, 0)],
+                il[(0, 1)],
+                il[(0, 2)],
+                il[(1, 1)],
+                il[(1, 2)],
+                il[(2, 2)],
+            ],
         })
     }
 
@@ -314,8 +369,12 @@ impl<'a, 'input> Reader<'a, 'input> {
         let rgba = match element(node, "material").and_then(|m| element(m, "color")) {
             Some(c) => match c.attribute("rgba") {
                 Some(t) => {
-                    let v: Vec<f64> = t.split_whitespace().filter_map(|p| p.parse().ok()).collect();
-                    (v.len() == 4 && v.iter().all(|x| x.is_finite())).then(|| [v[0], v[1], v[2], v[3]])
+                    let v: Vec<f64> = t
+                        .split_whitespace()
+                        .filter_map(|p| p.parse().ok())
+                        .collect();
+                    (v.len() == 4 && v.iter().all(|x| x.is_finite()))
+                        .then(|| [v[0], v[1], v[2], v[3]])
                 }
                 None => None,
             },
@@ -359,7 +418,10 @@ impl<'a, 'input> Reader<'a, 'input> {
                 .ok_or_else(|| self.err(node, format!("joint '{name}' has no <{tag}>")))?;
             let l = self.attr(n, "link")?;
             links.get(l).copied().ok_or_else(|| {
-                self.err(n, format!("joint '{name}': {tag} link '{l}' does not exist"))
+                self.err(
+                    n,
+                    format!("joint '{name}': {tag} link '{l}' does not exist"),
+                )
             })
         };
         let parent = link_of("parent")?;
@@ -435,7 +497,8 @@ impl<'a, 'input> Reader<'a, 'input> {
 
 /// The first child element of `node` with tag `tag`.
 fn element<'n, 'i>(node: Node<'n, 'i>, tag: &str) -> Option<Node<'n, 'i>> {
-    node.children().find(|c| c.is_element() && c.has_tag_name(tag))
+    node.children()
+        .find(|c| c.is_element() && c.has_tag_name(tag))
 }
 
 /// URDF's roll-pitch-yaw: `R = Rz(yaw) Ry(pitch) Rx(roll)`.

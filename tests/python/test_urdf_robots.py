@@ -14,7 +14,8 @@ nothing but the file.
   to rounding of the largest term: relative tolerance 1e-10 of each quantity's scale.
 - The FMU itself (fmpy, C ABI): `qdd` at random initial states with joint friction, against
   Pinocchio's ABA with the same friction subtracted from tau.
-- 1 s of motion under random constant torques through fmpy's CS master (the FMU's own adaptive
+- 1 s of motion under random constant torques (about 2 rad/s² each; URDF damping on, Coulomb
+  friction off) through fmpy's CS master (the FMU's own adaptive
   Dormand-Prince at tolerance 1e-11) against scipy's DOP853 on Pinocchio's ABA (rtol 1e-12):
   1e-6 rad / 1e-6 m; energy balance over the same run.
 - Every generated FMU passes fmpy validate and fmutool -check, and runs in libcosim (which
@@ -253,14 +254,16 @@ def test_dynamics_match_pinocchio_at_1000_random_states(robots, name, tmp_path):
         assert e < REL, f"{name} {k}: {e:.2e}"
 
 
-def friction(desc, v, root):
+def friction(desc, v, root, coulomb=True):
     """Joint friction the FMU applies: viscous (URDF damping) + tanh-regularised Coulomb."""
     joints = [j for j in desc["joints"] if j["kind"] != "fixed"]
     f = np.zeros_like(v)
     k = 6 if root == "free" else 0
     for i, j in enumerate(joints):
         qd = v[k + i]
-        f[k + i] = j.get("damping", 0.0) * qd + j.get("friction", 0.0) * np.tanh(qd / V_EPS)
+        f[k + i] = j.get("damping", 0.0) * qd
+        if coulomb:
+            f[k + i] += j.get("friction", 0.0) * np.tanh(qd / V_EPS)
     return f
 
 
@@ -342,7 +345,6 @@ def test_one_second_of_motion_matches_pinocchio_under_dop853(robots, name):
     desc = manifest(fmu)
     n = sum(j["kind"] != "fixed" for j in desc["joints"])
     rng = np.random.default_rng(11)
-    tau = rng.uniform(-1, 1, n)
     nf = model.nv - n
 
     def to_pin(q):
@@ -366,11 +368,15 @@ def test_one_second_of_motion_matches_pinocchio_under_dop853(robots, name):
     q0 = np.zeros(nq)
     if root == "free":
         q0[3] = 1.0
+    # Torques sized to each joint's own inertia (about 2 rad/s² or m/s² from rest), so that
+    # light fingers and heavy shoulders both move visibly without spinning up.
+    M0 = pin.crba(model, data, to_pin(q0))
+    tau = rng.uniform(-2, 2, n) * np.diag(M0)[nf:]
     full_tau = np.concatenate([np.zeros(nf), tau])
 
     def f(t, x):
         q, v = x[:nq], x[nq:]
-        a = pin.aba(model, data, to_pin(q), v, full_tau - friction(desc, v, root))
+        a = pin.aba(model, data, to_pin(q), v, full_tau - friction(desc, v, root, coulomb=False))
         dq = np.empty(nq)
         if root == "free":
             R = pin.Quaternion(q[3], q[4], q[5], q[6]).toRotationMatrix()
@@ -385,14 +391,19 @@ def test_one_second_of_motion_matches_pinocchio_under_dop853(robots, name):
     t = np.linspace(0.01, 1.0, 100)
     ref = solve_ivp(f, (0, 1.0), x0, method="DOP853", rtol=1e-12, atol=1e-12, t_eval=t)
     assert ref.success
+    # Coulomb friction off for this run: its tanh at 1e-3 rad/s makes a sticking joint stiff
+    # (xArm7: 1 N·m on a 1.4e-4 kg·m² wrist), which DOP853 cannot follow in reasonable time;
+    # the URDF damping stays, and the Coulomb term is checked exactly at the level of the
+    # accelerations (test_fmu_accelerations_with_friction_match_pinocchio).
+    start = {f"tau[{i + 1}]": tau[i] for i in range(n)}
+    start.update({f"joint[{i + 1}].coulomb": 0.0 for i in range(n)})
     names = [f"q[{i + 1}]" for i in range(n)]
     if root == "free":
         names = [f"root.p[{c}]" for c in (1, 2, 3)] + [f"root.quat[{c}]" for c in (1, 2, 3, 4)] + names
     energy = ["energy.kinetic", "energy.potential", "energy.dissipated", "energy.input"]
     res = fmpy.simulate_fmu(str(fmu), stop_time=1.0, output_interval=0.01,
                             relative_tolerance=1e-11,
-                            start_values={f"tau[{i + 1}]": tau[i] for i in range(n)},
-                            output=names + energy)
+                            start_values=start, output=names + energy)
     ours = np.array([res[nm] for nm in names])
     # fmpy's rows start at t = 0; compare at the reference's times.
     idx = [int(round(tt / 0.01)) for tt in t]
@@ -417,8 +428,9 @@ def test_generated_fmus_validate_and_run_in_libcosim(robots, name):
     assert r.returncode == 0 and "No semantic error" in out, out
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
     ex = CosimExecution.from_step_size(step_size=int(1e6))
-    slave = ex.add_local_slave(str(fmu), "robot")
+    slave = ex.add_local_slave(CosimLocalSlave(fmu_path=str(fmu), instance_name="robot"))
     assert slave >= 0, "libcosim could not instantiate the FMU (no resource location passed)"
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
@@ -552,5 +564,5 @@ def test_missing_file_and_bad_dh_table_are_refused(tmp_path):
     table = tmp_path / "arm.toml"
     table.write_text('name = "a"\nconvention = "modified"\n[[row]]\nalpha = 0\na = 0\nd = 0\nmass = 1\nmasss = 2\n')
     r = run_tool("dh", table, "-o", tmp_path / "a.fmu", check=False)
-    assert r.returncode != 0 and "masss" in r.stderr and "arm.toml:9" in r.stderr, r.stderr
+    assert r.returncode != 0 and "masss" in r.stderr and "arm.toml:8:" in r.stderr, r.stderr
     assert not (tmp_path / "a.fmu").exists()

@@ -79,20 +79,29 @@ fn write(
     started: Instant,
 ) -> Result<(), String> {
     if output.extension().and_then(|e| e.to_str()) != Some("fmu") {
-        return Err(format!("-o {}: the output file must end in .fmu", output.display()));
+        return Err(format!(
+            "-o {}: the output file must end in .fmu",
+            output.display()
+        ));
     }
     if let Some(dir) = output.parent().filter(|d| !d.as_os_str().is_empty()) {
         if !dir.is_dir() {
-            return Err(format!("-o {}: the folder {} does not exist", output.display(), dir.display()));
+            return Err(format!(
+                "-o {}: the folder {} does not exist",
+                output.display(),
+                dir.display()
+            ));
         }
     }
     let (_, lib) = fmu_binary(binary)?;
     let bytes = manifest.to_bytes();
     let entry = robofmu::models::generated::entry(&bytes)?;
-    entry
-        .interface
-        .check_rules()
-        .map_err(|errs| format!("the generated interface breaks FMI rules: {}", errs.join("; ")))?;
+    entry.interface.check_rules().map_err(|errs| {
+        format!(
+            "the generated interface breaks FMI rules: {}",
+            errs.join("; ")
+        )
+    })?;
     let xml = generated(&entry, &date_time(std::time::SystemTime::now()))?;
     resources.insert(
         0,
@@ -230,12 +239,21 @@ pub fn urdf(
     write(manifest, resources, output, binary, started)
 }
 
-pub fn dh(path: &Path, output: &Path, name: Option<&str>, binary: Option<&Path>) -> Result<(), String> {
+pub fn dh(
+    path: &Path,
+    output: &Path,
+    name: Option<&str>,
+    binary: Option<&Path>,
+) -> Result<(), String> {
     let started = Instant::now();
     let text = read_text(path)?;
     let source = file_name(path);
     let robot = dh_table::read(&text, &source).map_err(|e| e.to_string())?;
-    eprintln!("robofmu: {source}: arm '{}', {} joints", robot.name, robot.dof());
+    eprintln!(
+        "robofmu: {source}: arm '{}', {} joints",
+        robot.name,
+        robot.dof()
+    );
     let id = model_identifier(name, &robot.name)?;
     let manifest = Manifest {
         format: MANIFEST_FORMAT,
@@ -249,15 +267,29 @@ pub fn dh(path: &Path, output: &Path, name: Option<&str>, binary: Option<&Path>)
     write(manifest, resources, output, binary, started)
 }
 
-pub fn flex(spec: &str, output: &Path, name: Option<&str>, binary: Option<&Path>) -> Result<(), String> {
+pub fn flex(
+    spec: &str,
+    output: &Path,
+    name: Option<&str>,
+    binary: Option<&Path>,
+) -> Result<(), String> {
     let started = Instant::now();
-    let cfg = robofmu::models::mobile_flex::FlexConfig::parse(spec).map_err(|e| format!("SPEC '{spec}': {e}"))?;
+    let cfg = robofmu::models::mobile_flex::FlexConfig::parse(spec)
+        .map_err(|e| format!("SPEC '{spec}': {e}"))?;
     let default = format!("MobileFlex{}_{}", cfg.links.len(), cfg.total_modes());
     let id = model_identifier(name, &default)?;
-    if robofmu::catalog().iter().any(|e| e.interface.model_identifier == id) {
+    if robofmu::catalog()
+        .iter()
+        .any(|e| e.interface.model_identifier == id)
+    {
         return Err(format!("{id} is a shipped FMU: choose another --name"));
     }
-    eprintln!("robofmu: {} links, {} assumed modes ({})", cfg.links.len(), cfg.total_modes(), cfg.spec());
+    eprintln!(
+        "robofmu: {} links, {} assumed modes ({})",
+        cfg.links.len(),
+        cfg.total_modes(),
+        cfg.spec()
+    );
     let manifest = Manifest {
         format: MANIFEST_FORMAT,
         model_identifier: id,

@@ -20,8 +20,10 @@ fn attribute<'a>(xml: &'a str, name: &str) -> Option<&'a str> {
 }
 
 pub fn print(path: &Path) -> Result<(), String> {
-    let file = std::fs::File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
-    let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{} is not an FMU (zip): {e}", path.display()))?;
+    let file =
+        std::fs::File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+    let mut zip = zip::ZipArchive::new(file)
+        .map_err(|e| format!("{} is not an FMU (zip): {e}", path.display()))?;
     let xml = read_entry(&mut zip, "modelDescription.xml")
         .ok_or_else(|| format!("{} has no modelDescription.xml: not an FMU", path.display()))?;
     let xml = String::from_utf8_lossy(&xml).into_owned();
@@ -29,9 +31,16 @@ pub fn print(path: &Path) -> Result<(), String> {
     let guid = attribute(&xml, "guid").unwrap_or("?");
     let vars = xml.matches("<ScalarVariable").count();
     let count = |c: &str| xml.matches(&format!("causality=\"{c}\"")).count();
-    println!("{}: FMI {} model {id}", path.display(), attribute(&xml, "fmiVersion").unwrap_or("?"));
+    println!(
+        "{}: FMI {} model {id}",
+        path.display(),
+        attribute(&xml, "fmiVersion").unwrap_or("?")
+    );
     println!("  GUID        {guid}");
-    println!("  description {}", attribute(&xml, "description").unwrap_or(""));
+    println!(
+        "  description {}",
+        attribute(&xml, "description").unwrap_or("")
+    );
     println!(
         "  variables   {vars}: {} parameters, {} inputs, {} outputs",
         count("parameter"),
@@ -43,22 +52,41 @@ pub fn print(path: &Path) -> Result<(), String> {
         .filter(|k| xml.contains(&format!("<{k} ")))
         .collect();
     println!("  interfaces  {}", interfaces.join(", "));
-    let names: Vec<String> = zip.file_names().filter_map(|n| n.ok().map(|n| n.into_owned())).collect();
-    let binaries: Vec<&String> = names.iter().filter(|n| n.starts_with("binaries/")).collect();
-    println!("  binaries    {}", binaries.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", "));
+    let names: Vec<String> = zip
+        .file_names()
+        .filter_map(|n| n.ok().map(|n| n.into_owned()))
+        .collect();
+    let binaries: Vec<&String> = names
+        .iter()
+        .filter(|n| n.starts_with("binaries/"))
+        .collect();
+    println!(
+        "  binaries    {}",
+        binaries
+            .iter()
+            .map(|s| s.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
     match read_entry(&mut zip, &format!("resources/{MANIFEST}")) {
         None => {
             let shipped = robofmu::catalog().iter().any(|e| e.guid == guid);
             println!(
                 "  robot       compiled into the binary ({})",
-                if shipped { "a shipped FMU of this robofmu" } else { "not one this robofmu ships" }
+                if shipped {
+                    "a shipped FMU of this robofmu"
+                } else {
+                    "not one this robofmu ships"
+                }
             );
         }
         Some(bytes) => {
             let m: Manifest = serde_json::from_slice(&bytes)
                 .map_err(|e| format!("resources/{MANIFEST} is not a robofmu manifest: {e}"))?;
             match m.model {
-                GeneratedModel::MobileFlex { spec } => println!("  robot       flexible mobile manipulator, modes {spec}"),
+                GeneratedModel::MobileFlex { spec } => {
+                    println!("  robot       flexible mobile manipulator, modes {spec}")
+                }
                 GeneratedModel::KinematicTree { robot } => {
                     println!(
                         "  robot       '{}' from {}, root {}, gravity {} m/s2",
@@ -83,8 +111,16 @@ pub fn print(path: &Path) -> Result<(), String> {
                             robot.links[j.child].name
                         );
                     }
-                    let total: f64 = robot.links.iter().filter_map(|l| l.inertial).map(|i| i.mass).sum();
-                    println!("  links       {} (total mass {total:.4} kg)", robot.links.len());
+                    let total: f64 = robot
+                        .links
+                        .iter()
+                        .filter_map(|l| l.inertial)
+                        .map(|i| i.mass)
+                        .sum();
+                    println!(
+                        "  links       {} (total mass {total:.4} kg)",
+                        robot.links.len()
+                    );
                     for l in &robot.links {
                         if let Some(i) = l.inertial {
                             println!("    {:<32} {:>10.4} kg", l.name, i.mass);
@@ -92,7 +128,12 @@ pub fn print(path: &Path) -> Result<(), String> {
                     }
                     println!(
                         "  frames      {}",
-                        robot.frames.iter().map(|&l| robot.links[l].name.as_str()).collect::<Vec<_>>().join(", ")
+                        robot
+                            .frames
+                            .iter()
+                            .map(|&l| robot.links[l].name.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", ")
                     );
                 }
             }

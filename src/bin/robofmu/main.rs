@@ -96,14 +96,27 @@ fn run(cli: Cli) -> Result<(), String> {
                 Root::Fixed => robofmu::dynamics::kinematic_tree::description::RootJoint::Fixed,
                 Root::Free => robofmu::dynamics::kinematic_tree::description::RootJoint::Free,
             };
-            generate::urdf(&urdf, &out.output, out.name.as_deref(), out.binary.as_deref(), root, &frames)
+            generate::urdf(
+                &urdf,
+                &out.output,
+                out.name.as_deref(),
+                out.binary.as_deref(),
+                root,
+                &frames,
+            )
         }
-        Cmd::Dh { table, out } => {
-            generate::dh(&table, &out.output, out.name.as_deref(), out.binary.as_deref())
-        }
-        Cmd::Flex { spec, out } => {
-            generate::flex(&spec, &out.output, out.name.as_deref(), out.binary.as_deref())
-        }
+        Cmd::Dh { table, out } => generate::dh(
+            &table,
+            &out.output,
+            out.name.as_deref(),
+            out.binary.as_deref(),
+        ),
+        Cmd::Flex { spec, out } => generate::flex(
+            &spec,
+            &out.output,
+            out.name.as_deref(),
+            out.binary.as_deref(),
+        ),
         Cmd::List => {
             for e in robofmu::catalog() {
                 println!(
