@@ -14,7 +14,7 @@ use crate::cosim::interface::{
 };
 use crate::cosim::{Model, Sketch};
 use crate::dynamics::kinematic_tree::description::{
-    Inertial, JointKind, RobotDescription, RootJoint,
+    inertia_matrix, Inertial, JointKind, RobotDescription, RootJoint,
 };
 use crate::dynamics::kinematic_tree::{KinematicTree, TreeData};
 use crate::dynamics::serial_chain::JointDrive;
@@ -605,7 +605,7 @@ impl Model for TreeRobot {
             }
             let com = p.reals(&h.com);
             let c = p.reals(&h.inertia);
-            let i = nalgebra::Matrix3::new(c[0], c[1], c[2], c[1], c[3], c[4], c[2], c[4], c[5]);
+            let i = inertia_matrix(&c);
             check_inertia(&i).map_err(|why| format!("link[{}].inertia {why}", k + 1))?;
             robot.links[li].inertial = Some(Inertial {
                 mass,

@@ -17,7 +17,8 @@
 use super::urdf::{check_inertia, rpy_matrix};
 use super::ImportError;
 use crate::dynamics::kinematic_tree::description::{
-    Inertial, Joint, JointKind, Limit, Link, Pose, RobotDescription, RootJoint, FORMAT_VERSION,
+    inertia_components, inertia_matrix, Inertial, Joint, JointKind, Limit, Link, Pose,
+    RobotDescription, RootJoint, FORMAT_VERSION,
 };
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use serde::Deserialize;
@@ -238,8 +239,7 @@ pub fn read(text: &str, source: &str) -> Result<RobotDescription, ImportError> {
             }
         }
         let (alpha, theta) = (row.alpha * angle, row.theta * angle);
-        let [xx, xy, xz, yy, yz, zz] = row.inertia;
-        let inertia = Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
+        let inertia = inertia_matrix(&row.inertia);
         check_inertia(&inertia)
             .map_err(|why| err(None, format!("{}: inertia {why}", at("inertia"))))?;
         // origin: joint frame in the previous link frame; body: DH frame i in link frame i.
@@ -273,14 +273,7 @@ pub fn read(text: &str, source: &str) -> Result<RobotDescription, ImportError> {
             inertial: Some(Inertial {
                 mass: row.mass,
                 com: [com.x, com.y, com.z],
-                inertia: [
-                    il[(0, 0)],
-                    il[(0, 1)],
-                    il[(0, 2)],
-                    il[(1, 1)],
-                    il[(1, 2)],
-                    il[(2, 2)],
-                ],
+                inertia: inertia_components(&il),
             }),
             visuals: vec![],
         });

@@ -11,8 +11,8 @@
 
 use super::ImportError;
 use crate::dynamics::kinematic_tree::description::{
-    Geometry, Inertial, Joint, JointKind, Limit, Link, Mimic, Pose, RobotDescription, RootJoint,
-    Visual, FORMAT_VERSION,
+    inertia_components, inertia_matrix, Geometry, Inertial, Joint, JointKind, Limit, Link, Mimic,
+    Pose, RobotDescription, RootJoint, Visual, FORMAT_VERSION,
 };
 use std::collections::{BTreeMap, HashMap};
 
@@ -314,7 +314,7 @@ impl<'a, 'input> Reader<'a, 'input> {
         {
             c[k] = self.number_attr(inode, a, Some(0.0))?;
         }
-        let i = nalgebra::Matrix3::new(c[0], c[1], c[2], c[1], c[3], c[4], c[2], c[4], c[5]);
+        let i = inertia_matrix(&c);
         // Rotate from the inertial frame into the link frame: I_link = R I Rᵀ.
         let r = rpy_matrix(origin.rpy);
         let il = r * i * r.transpose();
@@ -330,14 +330,7 @@ impl<'a, 'input> Reader<'a, 'input> {
         Ok(Inertial {
             mass,
             com: origin.xyz,
-            inertia: [
-                il[(0, 0)],
-                il[(0, 1)],
-                il[(0, 2)],
-                il[(1, 1)],
-                il[(1, 2)],
-                il[(2, 2)],
-            ],
+            inertia: inertia_components(&il),
         })
     }
 

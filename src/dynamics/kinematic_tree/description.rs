@@ -75,6 +75,23 @@ pub struct Inertial {
     pub inertia: [f64; 6],
 }
 
+/// The symmetric matrix of URDF's six inertia components `[ixx, ixy, ixz, iyy, iyz, izz]`.
+pub fn inertia_matrix(c: &[f64; 6]) -> nalgebra::Matrix3<f64> {
+    nalgebra::Matrix3::new(c[0], c[1], c[2], c[1], c[3], c[4], c[2], c[4], c[5])
+}
+
+/// The six components `[ixx, ixy, ixz, iyy, iyz, izz]` of a symmetric inertia matrix.
+pub fn inertia_components(m: &nalgebra::Matrix3<f64>) -> [f64; 6] {
+    [
+        m[(0, 0)],
+        m[(0, 1)],
+        m[(0, 2)],
+        m[(1, 1)],
+        m[(1, 2)],
+        m[(2, 2)],
+    ]
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum JointKind {
