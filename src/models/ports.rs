@@ -168,3 +168,30 @@ pub fn input_at<'a>(role: Role<'a>, home: &'a [f64]) -> Role<'a> {
         r => r,
     }
 }
+
+/// The energy-balance outputs of a joint-driven robot: `kinetic + potential + dissipated −
+/// input` stays constant, which makes the balance observable from outside the FMU.
+pub struct EnergyOutputs {
+    pub kinetic: OutputRef,
+    pub potential: OutputRef,
+    pub dissipated: OutputRef,
+    pub input: OutputRef,
+}
+
+impl EnergyOutputs {
+    pub fn declare(b: &mut InterfaceBuilder) -> Self {
+        let mut energy = |name: &str, what: &str| b.real(name, what).unit("J").output();
+        EnergyOutputs {
+            kinetic: energy("energy.kinetic", "kinetic energy, rotors included"),
+            potential: energy("energy.potential", "gravitational potential energy"),
+            dissipated: energy(
+                "energy.dissipated",
+                "energy dissipated by joint friction since the start",
+            ),
+            input: energy(
+                "energy.input",
+                "work done by the joint torques since the start",
+            ),
+        }
+    }
+}

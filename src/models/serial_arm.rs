@@ -8,6 +8,7 @@
 use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters};
 use crate::cosim::{Model, Sketch};
 use crate::dynamics::serial_chain::{ChainData, JointDrive, SerialChain};
+use crate::models::ports::EnergyOutputs;
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector};
 use std::marker::PhantomData;
 
@@ -101,10 +102,7 @@ pub struct ArmLayout<A: ArmKind<N>, const N: usize> {
     ee_v: [OutputRef; 3],
     ee_w: [OutputRef; 3],
     manipulability: OutputRef,
-    kinetic: OutputRef,
-    potential: OutputRef,
-    dissipated: OutputRef,
-    input_work: OutputRef,
+    energy: EnergyOutputs,
     power: OutputRef,
 }
 
@@ -273,28 +271,7 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
                 "Yoshikawa measure sqrt(det(J^T J)) of the geometric Jacobian: 0 at a singularity",
             )
             .output();
-        let kinetic = b
-            .real("energy.kinetic", "kinetic energy, rotors included")
-            .unit("J")
-            .output();
-        let potential = b
-            .real("energy.potential", "gravitational potential energy")
-            .unit("J")
-            .output();
-        let dissipated = b
-            .real(
-                "energy.dissipated",
-                "energy dissipated by joint friction since the start",
-            )
-            .unit("J")
-            .output();
-        let input_work = b
-            .real(
-                "energy.input",
-                "work done by the joint torques since the start",
-            )
-            .unit("J")
-            .output();
+        let energy = EnergyOutputs::declare(b);
         let power = b
             .real("power.input", "power of the joint torques, sum tau_i qd_i")
             .unit("W")
@@ -314,10 +291,7 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
             ee_v,
             ee_w,
             manipulability,
-            kinetic,
-            potential,
-            dissipated,
-            input_work,
+            energy,
             power,
         }
     }
@@ -399,12 +373,12 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
         y[l.ee_rpy[2].0] = yaw;
         let jtj = jac.transpose() * jac;
         y[l.manipulability.0] = determinant(jtj).max(0.0).sqrt();
-        y[l.kinetic.0] = self
+        y[l.energy.kinetic.0] = self
             .chain
             .kinetic_energy_from_kinematics(&qd, &mut self.data);
-        y[l.potential.0] = self.chain.potential_energy_from_kinematics(&self.data);
-        y[l.dissipated.0] = x[2 * N];
-        y[l.input_work.0] = x[2 * N + 1];
+        y[l.energy.potential.0] = self.chain.potential_energy_from_kinematics(&self.data);
+        y[l.energy.dissipated.0] = x[2 * N];
+        y[l.energy.input.0] = x[2 * N + 1];
         y[l.power.0] = tau.dot(&qd);
         Ok(())
     }

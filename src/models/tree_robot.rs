@@ -19,6 +19,7 @@ use crate::dynamics::kinematic_tree::description::{
 use crate::dynamics::kinematic_tree::{KinematicTree, TreeData};
 use crate::dynamics::serial_chain::JointDrive;
 use crate::fmi2::catalog::FmuEntry;
+use crate::models::ports::{EnergyOutputs, WXYZ, XYZ};
 use crate::robot_import::urdf::check_inertia;
 use std::collections::HashSet;
 
@@ -172,10 +173,7 @@ pub struct TreeLayout {
     qd: Vec<OutputRef>,
     qdd: Vec<OutputRef>,
     frames: Vec<FrameOutputs>,
-    kinetic: OutputRef,
-    potential: OutputRef,
-    dissipated: OutputRef,
-    input_work: OutputRef,
+    energy: EnergyOutputs,
     power: OutputRef,
 }
 
@@ -192,8 +190,6 @@ pub struct TreeRobot {
     qdot: Vec<f64>,
 }
 
-const XYZ: [&str; 3] = ["x", "y", "z"];
-const WXYZ: [&str; 4] = ["w", "x", "y", "z"];
 const INERTIA: [&str; 6] = ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"];
 
 fn joint_unit(kind: JointKind) -> (&'static str, &'static str, &'static str, &'static str) {
@@ -517,31 +513,7 @@ impl Model for TreeRobot {
                 }
             })
             .collect();
-        let kinetic = b
-            .real("energy.kinetic", "kinetic energy, rotors included")
-            .unit("J")
-            .output();
-        let potential = b
-            .real(
-                "energy.potential",
-                "gravitational potential energy (zero at world z = 0)",
-            )
-            .unit("J")
-            .output();
-        let dissipated = b
-            .real(
-                "energy.dissipated",
-                "energy dissipated by joint friction since the start",
-            )
-            .unit("J")
-            .output();
-        let input_work = b
-            .real(
-                "energy.input",
-                "work done by the joint efforts since the start",
-            )
-            .unit("J")
-            .output();
+        let energy = EnergyOutputs::declare(b);
         let power = b
             .real("power.input", "power of the joint efforts, sum tau_i qd_i")
             .unit("W")
@@ -561,10 +533,7 @@ impl Model for TreeRobot {
             qd,
             qdd,
             frames,
-            kinetic,
-            potential,
-            dissipated,
-            input_work,
+            energy,
             power,
         }
     }
@@ -716,10 +685,10 @@ impl Model for TreeRobot {
                 y[f.quat[c].0] = val;
             }
         }
-        y[l.kinetic.0] = self.tree.kinetic_energy(q, v, &mut self.data);
-        y[l.potential.0] = self.tree.potential_energy(q, &mut self.data);
-        y[l.dissipated.0] = x[nq + nv];
-        y[l.input_work.0] = x[nq + nv + 1];
+        y[l.energy.kinetic.0] = self.tree.kinetic_energy(q, v, &mut self.data);
+        y[l.energy.potential.0] = self.tree.potential_energy(q, &mut self.data);
+        y[l.energy.dissipated.0] = x[nq + nv];
+        y[l.energy.input.0] = x[nq + nv + 1];
         y[l.power.0] = power;
         Ok(())
     }
