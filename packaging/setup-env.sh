@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs everything the demo and the tests need on a fresh machine: Debian packages
 # (libtbb12 for ecospy, valgrind), a Python venv in .venv with the pinned packages of
-# packaging/requirements.txt. Idempotent: a second run only checks.
+# packaging/requirements.txt and the repo's own Python package `robofmu` (python/, editable,
+# so `python -m robofmu.study` runs this checkout). Idempotent: a second run only checks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -17,9 +18,11 @@ if [ ${#need_apt[@]} -gt 0 ]; then
 fi
 
 stamp=.venv/.requirements.sha
-want=$(sha256sum packaging/requirements.txt | cut -d' ' -f1)
-if [ ! -x .venv/bin/python ] || [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
+want=$(cat packaging/requirements.txt python/pyproject.toml | sha256sum | cut -d' ' -f1)
+if [ ! -x .venv/bin/python ] || [ "$(cat "$stamp" 2>/dev/null)" != "$want" ] ||
+  [ "$(.venv/bin/python -c 'import robofmu; print(robofmu.__file__)' 2>/dev/null)" != "$PWD/python/robofmu/__init__.py" ]; then
   python3 -m venv .venv
   .venv/bin/pip install -q -r packaging/requirements.txt
+  .venv/bin/pip install -q --no-deps -e python
   echo "$want" > "$stamp"
 fi
