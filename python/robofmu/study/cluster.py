@@ -25,7 +25,7 @@ class Interrupted(Exception):
 
 def local_cluster(workers):
     return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                        dashboard_address=None, silence_logs=40)
+                        dashboard_address=":0", silence_logs=40)
 
 
 def _archive(client, study):

@@ -27,7 +27,8 @@ STATUS = {2: "discard", 3: "error", 4: "fatal"}
 
 # Per worker process: archive digest -> _System (unzipped, binaries loaded).
 _systems = {}
-unzip_count = 0  # archives unzipped by this process (a test reads it on every worker)
+# Per worker process and study digest: archives unzipped and runs done (read by a test).
+counts = {}
 
 
 class _Component:
@@ -63,10 +64,8 @@ class _System:
     """The unzipped archive: components, connections (grouped per receiving component)."""
 
     def __init__(self, data, is_ssp):
-        global unzip_count
         self.dir = tempfile.mkdtemp(prefix="robofmu-study-")
         atexit.register(shutil.rmtree, self.dir, True)
-        unzip_count += 1
         archive = os.path.join(self.dir, "archive")
         with open(archive, "wb") as f:
             f.write(data)
@@ -99,8 +98,11 @@ class _System:
         return self.components[comp], var
 
     def propagate(self):
-        for src, svr, dst, dvr in self.links:
-            dst.slave.setReal(dvr, src.slave.getReal(svr))
+        """Jacobi: every connected output is read before any input is set, so a direct
+        feedthrough (a PID's torque from its error) acts one step later, as in libcosim."""
+        values = [src.slave.getReal(svr) for src, svr, _, _ in self.links]
+        for (_, _, dst, dvr), v in zip(self.links, values):
+            dst.slave.setReal(dvr, v)
 
 
 def _unzip(path, into):
@@ -111,8 +113,11 @@ def _unzip(path, into):
 
 def system(archive_data, digest, is_ssp):
     """The unzipped system of this worker process (unzipped on first use)."""
+    c = counts.setdefault(digest, {"unzips": 0, "runs": 0})
     if digest not in _systems:
         _systems[digest] = _System(archive_data, is_ssp)
+        c["unzips"] += 1
+    c["runs"] += 1
     return _systems[digest]
 
 
@@ -189,7 +194,13 @@ def run(archive_data, study, index, values):
         t = study.stop_time
     except FMICallException as e:
         status = STATUS.get(e.status, "error")
-        logs.insert(0, f"{e.function} returned {status} at t = {t!r}")
+        logs.insert(0, f"{e.function} returned {status} in the step from t = {t!r}")
+        if e.status == 2:
+            # fmi2LastSuccessfulTime: where the FMU's state stopped inside that step.
+            try:
+                t = min(c.slave.getRealStatus(2) for c in live)
+            except FMICallException:
+                pass
     except Exception as e:  # noqa: BLE001 - any failure of one run is recorded, not raised
         status = "error"
         logs.insert(0, f"{type(e).__name__}: {e}")

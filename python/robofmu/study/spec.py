@@ -346,7 +346,9 @@ def load(path):
         raise StudyError(f"{path}: a quantity is kept twice")
     plot = _table(doc, "plot", path)
     scalar = [q.column for q in kept if q.stat != "series"]
-    quantity = plot.get("quantity", scalar[0] if scalar else None)
+    if not scalar:
+        raise StudyError(f"{path}: keep at least one scalar (final, max_abs, rms) for the summary plot")
+    quantity = plot.get("quantity", scalar[0])
     if set(plot) - {"quantity"} or quantity not in scalar:
         raise StudyError(f"{path}: plot.quantity must be one of the kept scalars {scalar}, not {quantity!r}")
 
