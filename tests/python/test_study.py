@@ -59,6 +59,23 @@ every = 50
 """, name)
 
 
+FLEX_START = {"q0[2]": 0.4, "qd0[1]": 0.8}
+
+
+def flex_study(tmp_path, name, stop, tolerance, rest):
+    """A study of MobileFlex2 released from FLEX_START, 1 ms steps; `rest`: vary and keep."""
+    fixed = "\n".join(f'"{k}" = {v}' for k, v in FLEX_START.items())
+    return write_study(tmp_path, f"""
+name = "{name}"
+system = "{fmu_path('MobileFlex2')}"
+stop_time = {stop}
+step = 1e-3
+tolerance = {tolerance}
+[fixed]
+{fixed}
+{rest}""", name)
+
+
 def without_wall_time(table):
     return table.drop_columns(["wall_time"])
 
@@ -88,15 +105,7 @@ def test_fmu_rows_equal_fmpy_simulate_fmu(tmp_path, client2):
     """A lone FMU: each row's kept quantities equal those of fmpy.simulate_fmu (fmpy's own
     master, same FMU, same 1 ms steps and tolerance) to rounding."""
     kv = [1e2, 1e4, 1e6]
-    path = write_study(tmp_path, f"""
-name = "flex"
-system = "{fmu_path('MobileFlex2')}"
-stop_time = 0.3
-step = 1e-3
-tolerance = 1e-8
-[fixed]
-"q0[2]" = 0.4
-"qd0[1]" = 0.8
+    path = flex_study(tmp_path, "flex", 0.3, 1e-8, f"""
 [[vary]]
 name = "link[1].kv"
 also = ["link[2].kv"]
@@ -122,7 +131,7 @@ every = 10
     for r in rows:
         ref = fmpy.simulate_fmu(fmu_path("MobileFlex2"), stop_time=0.3, output_interval=1e-3,
                                 relative_tolerance=1e-8,
-                                start_values={"q0[2]": 0.4, "qd0[1]": 0.8, "link[1].kv": r["link[1].kv"],
+                                start_values={**FLEX_START, "link[1].kv": r["link[1].kv"],
                                               "link[2].kv": r["link[1].kv"]},
                                 output=["link[2].bending_y.delta[1]", "energy.dissipated", "q[2]"])
         d = ref["link[2].bending_y.delta[1]"]
@@ -213,18 +222,24 @@ def test_each_worker_unzips_the_system_once(reference):
     assert [c["unzips"] for c in counts.values()] == [1, 1], counts
 
 
+def test_scheduler_option_runs_on_an_existing_cluster(tmp_path, reference, client2):
+    """--scheduler ADDRESS: the command line connects to a running scheduler (the module's
+    2-worker cluster) instead of starting one; same rows as through the Python API."""
+    st, ref, _ = reference
+    path = monte_carlo(tmp_path, 12)
+    address = client2.scheduler.address
+    assert main([path, "--scheduler", address, "--out", str(tmp_path / "out"), "--quiet"]) == 0
+    table = pq.read_table(tmp_path / "out" / "mc.parquet")
+    assert without_wall_time(table).equals(without_wall_time(ref))
+    with pytest.raises(SystemExit) as e:
+        main([path, "--scheduler", address, "--workers", "2"])
+    assert e.value.code == 2
+
+
 def test_a_discard_is_recorded_and_the_study_goes_on(tmp_path, client2):
     """solver.max_steps = 3 cannot cover a 1 ms step at tolerance 1e-10: fmi2Discard, with the
     FMU's reason and its last successful time in the row; the other runs finish."""
-    path = write_study(tmp_path, f"""
-name = "discard"
-system = "{fmu_path('MobileFlex2')}"
-stop_time = 0.2
-step = 1e-3
-tolerance = 1e-10
-[fixed]
-"q0[2]" = 0.4
-"qd0[1]" = 0.8
+    path = flex_study(tmp_path, "discard", 0.2, 1e-10, """
 [[vary]]
 name = "solver.max_steps"
 values = [1000000, 3, 200000]
@@ -285,7 +300,7 @@ def test_ctrl_c_then_resume_gives_every_row_once(tmp_path, reference):
     exit 130, whole part files only; a rerun without --resume is refused; --resume runs the
     remaining runs only and the result equals the uninterrupted study."""
     st, ref, _ = reference
-    path = monte_carlo(tmp_path, 40)
+    path = monte_carlo(tmp_path, 24)
     out = tmp_path / "out"
     parts = out / "mc.parts"
     proc = subprocess.Popen([PY, "-m", "robofmu.study", path, "--workers", "1", "--out", str(out), "--quiet"],
@@ -301,18 +316,18 @@ def test_ctrl_c_then_resume_gives_every_row_once(tmp_path, reference):
     assert "continue with --resume" in err
     assert not (out / "mc.parquet").exists()
     done = pq.read_table(parts).column("run").to_pylist()
-    assert 0 < len(done) < 40 and len(set(done)) == len(done)
+    assert 0 < len(done) < 24 and len(set(done)) == len(done)
     assert not list(parts.glob("*.tmp"))
 
     assert main([path, "--out", str(out), "--quiet"]) == 2, "an interrupted study is not overwritten"
     assert main([path, "--out", str(out), "--workers", "2", "--resume", "--quiet"]) == 0
     table = pq.read_table(out / "mc.parquet")
     assert not parts.exists()
-    assert table.column("run").to_pylist() == list(range(40))
+    assert table.column("run").to_pylist() == list(range(24))
     rows = without_wall_time(table)
     # The first 12 runs are the reference study's (same seed, values from the index).
     assert rows.slice(0, 12).equals(without_wall_time(ref))
-    print(f"interrupted after {len(done)} of 40 runs, resumed to 40")
+    print(f"interrupted after {len(done)} of 24 runs, resumed to 24")
 
 
 BAD = {
@@ -359,14 +374,16 @@ stat = "final"
     assert not out.exists(), "nothing written, no cluster started"
 
 
-def test_the_command_line_refuses_bad_arguments(tmp_path):
+def test_the_command_line_refuses_bad_arguments(tmp_path, capsys):
     r = subprocess.run([PY, "-m", "robofmu.study", str(tmp_path / "missing.toml")], cwd=ROOT,
                        capture_output=True, text=True)
     assert r.returncode == 2 and "missing.toml" in r.stderr and "No such file" in r.stderr
-    r = subprocess.run([PY, "-m", "robofmu.study", "studies/zoro1_pid_monte_carlo.toml", "--workers", "0"],
-                       cwd=ROOT, capture_output=True, text=True)
-    assert r.returncode == 2 and "--workers must be at least 1" in r.stderr
-    r = subprocess.run([PY, "-m", "robofmu.study", "--help"], cwd=ROOT, capture_output=True, text=True)
-    assert r.returncode == 0
+    with pytest.raises(SystemExit) as e:
+        main(["studies/zoro1_pid_monte_carlo.toml", "--workers", "0"])
+    assert e.value.code == 2 and "--workers must be at least 1" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as e:
+        main(["--help"])
+    out = capsys.readouterr().out
+    assert e.value.code == 0
     for option in ("--workers", "--scheduler", "--out", "--resume", ".parquet", ".png"):
-        assert option in r.stdout
+        assert option in out

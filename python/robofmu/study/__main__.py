@@ -55,8 +55,9 @@ def main(argv=None):
     except Interrupted as e:
         print(f"robofmu.study: {e}", file=sys.stderr)
         return 130
-    except (OSError, TimeoutError) as e:
-        print(f"robofmu.study: error: {e}", file=sys.stderr)
+    except Exception as e:  # noqa: BLE001 - the cluster unreachable or gone, a full disk...
+        print(f"robofmu.study: error: {type(e).__name__}: {e} (rows finished so far are kept "
+              "for --resume)", file=sys.stderr)
         return 1
     status = table.column("status").to_pylist()
     bad = len(status) - status.count("ok")

@@ -84,11 +84,14 @@ def execute(study, out, workers=None, scheduler=None, client=None, resume=False,
                     buffer, flushed = [], time.monotonic()
             store.append(buffer)
             buffer = []
-    except KeyboardInterrupt:
+    except BaseException as e:
+        # Ctrl-C, or the cluster gone: the rows received so far are kept for --resume.
         store.append(buffer)
         bar.close()
-        raise Interrupted(f"interrupted: the finished runs are in {store.parts}/; "
-                          "continue with --resume") from None
+        if isinstance(e, KeyboardInterrupt):
+            raise Interrupted(f"interrupted: the finished runs are in {store.parts}/; "
+                              "continue with --resume") from None
+        raise
     finally:
         bar.close()
         if own_client is not None:

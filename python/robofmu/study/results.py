@@ -62,16 +62,17 @@ class Store:
             for t in tables:
                 done.update(t.column("run").to_pylist())
             self.count = len(tables)
-        os.makedirs(self.parts, exist_ok=True)
-        if resume and os.path.isfile(self.path) and not glob.glob(os.path.join(self.parts, "part-*")):
-            # A finished study: its rows become the first part, so that finish() rewrites it.
-            shutil.copyfile(self.path, os.path.join(self.parts, "part-000000.parquet"))
-            self.count = 1
+            if os.path.isfile(self.path) and not glob.glob(os.path.join(self.parts, "part-*")):
+                # A finished study: its rows become the first part, so that finish() rewrites it.
+                os.makedirs(self.parts, exist_ok=True)
+                shutil.copyfile(self.path, os.path.join(self.parts, "part-000000.parquet"))
+                self.count = 1
         return done
 
     def append(self, rows):
         if not rows:
             return
+        os.makedirs(self.parts, exist_ok=True)
         _write(pa.Table.from_pylist(rows, schema=self.schema),
                os.path.join(self.parts, f"part-{self.count:06d}.parquet"))
         self.count += 1
@@ -86,5 +87,5 @@ class Store:
             first.setdefault(r, i)
         table = table.take(sorted(first.values(), key=lambda i: runs[i]))
         _write(table.replace_schema_metadata(self.schema.metadata), self.path)
-        shutil.rmtree(self.parts)
+        shutil.rmtree(self.parts, ignore_errors=True)
         return table

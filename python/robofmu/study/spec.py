@@ -2,7 +2,8 @@
 model descriptions before any run starts, and expanded into the list of runs.
 
     name = "zoro1_pid_monte_carlo"
-    system = "packaging/systems/Zoro1_PID.ssp"   # or an FMU: "dist/MobileFlex2.fmu"
+    system = "../packaging/systems/Zoro1_PID.ssp"   # or an FMU: "../dist/MobileFlex2.fmu";
+                                                 # relative to this file, else to the cwd
     stop_time = 2.0
     step = 1e-3
     tolerance = 1e-8                             # optional, fmi2SetupExperiment's
@@ -259,10 +260,10 @@ def load(path):
     name = doc["name"]
     if not isinstance(name, str) or not name or not all(ch.isalnum() or ch in "_-." for ch in name):
         raise StudyError(f"{path}: name must be a file-name-safe string, not {name!r}")
-    # The system path is relative to the working directory (the repository root, for the
-    # studies of studies/) when it exists there, else to the study file.
+    # The system path is relative to the study file (so a study runs from any folder), else
+    # to the working directory.
     system = doc["system"]
-    candidates = [os.path.abspath(system), os.path.join(base, system)]
+    candidates = [os.path.join(base, system), os.path.abspath(system)]
     system = next((c for c in candidates if os.path.isfile(c)), None)
     if system is None or not system.endswith((".fmu", ".ssp")):
         raise StudyError(f"{path}: system {doc['system']!r} is not an existing .fmu or .ssp file")
