@@ -175,9 +175,9 @@ def run(archive_data, study, index, values):
             c.slave.setupExperiment(tolerance=study.tolerance, startTime=0.0)
             c.slave.enterInitializationMode()
             c.set(settings[c])
-        # Initial values flow along the connections before the first step (as libcosim and
-        # ecos do); one pass per link is enough for the acyclic direct feedthrough here, two
-        # reach a fixed point for one level of feedthrough after an output depends on an input.
+        # Initial values flow along the connections in initialisation mode (as libcosim and
+        # ecos do); two Jacobi passes carry them through one direct feedthrough (trajectory
+        # and robot -> PID -> the robot's initial torque), which gives libcosim's record.
         for _ in range(2):
             sysm.propagate()
         for c in live:
