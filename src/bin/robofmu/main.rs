@@ -75,6 +75,15 @@ enum Cmd {
         #[command(flatten)]
         out: Output,
     },
+    /// A parameter study (sweep, Monte Carlo) of an FMU or SSP system on Dask: runs the
+    /// repository's Python package, `python -m robofmu.study STUDY.toml [--workers N]
+    /// [--scheduler ADDRESS] [--out DIR] [--resume]` (see `robofmu study --help`).
+    #[command(disable_help_flag = true)]
+    Study {
+        /// Arguments of `python -m robofmu.study` (STUDY.toml and its options).
+        #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
+        args: Vec<String>,
+    },
     /// The FMUs compiled into the binary (the shipped catalog).
     List,
     /// What an FMU holds: interface, and for a generated robot its joints, frames and masses.
@@ -130,6 +139,38 @@ fn run(cli: Cli) -> Result<(), String> {
             Ok(())
         }
         Cmd::Info { fmu } => info::print(&fmu),
+        Cmd::Study { args } => python_tool("robofmu.study", &args),
+    }
+}
+
+/// The Python that has the repository's `robofmu` package: `$ROBOFMU_PYTHON`, else the
+/// venv that `packaging/setup-env.sh` made in the repository this binary was built from, else
+/// `python3` on the PATH.
+fn python() -> PathBuf {
+    if let Ok(p) = std::env::var("ROBOFMU_PYTHON") {
+        return PathBuf::from(p);
+    }
+    let venv = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(".venv/bin/python");
+    if venv.is_file() {
+        venv
+    } else {
+        PathBuf::from("python3")
+    }
+}
+
+/// Runs `python -m module args…`, passing its exit status on.
+fn python_tool(module: &str, args: &[String]) -> Result<(), String> {
+    let py = python();
+    let status = std::process::Command::new(&py)
+        .arg("-m")
+        .arg(module)
+        .args(args)
+        .status()
+        .map_err(|e| format!("cannot run {} -m {module}: {e} (set ROBOFMU_PYTHON to the Python of the repository's .venv)", py.display()))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{module} failed ({status})"))
     }
 }
 
