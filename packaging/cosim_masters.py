@@ -11,6 +11,13 @@
 - ecos (ecospy.EcosSimulation): fixed-step, models stepped in parallel (Jacobi); parameter
   set chosen by name ("initial"); like libcosim it passes connected values on during
   initialisation (its records equal libcosim's to 1e-14, tests/python/test_control_masters.py).
+- OMSimulator (OpenModelica's master, the prebuilt command-line tool of
+  shared/tools/fmi-checkers beside the repository, or of $ROBOFMU_CHECKERS), driven by a
+  Lua script: imports the SSP (it needs its own `oms-ma` fixed-step annotation on the system,
+  which packaging/systems.rs writes), applies the SSD's parameter bindings itself, solves the
+  connections in initialisation (like libcosim), then steps its fixed-step master ("ma":
+  every FMU steps from the values of the previous communication point, Jacobi) and records
+  every signal at every communication point into a CSV result.
 
 `run(master, ssp, names, stop, step, overrides)` returns {"time": t, "<component>.<variable>":
 values} sampled after every communication step, t = (k + 1) h for k = 0 .. n - 1.
@@ -120,7 +127,80 @@ def run_ecos(ssp, names, stop, step=STEP, overrides=None):
     return out
 
 
-MASTERS = {"fmpy": run_fmpy, "libcosim": run_libcosim, "ecos": run_ecos}
+def checkers_dir():
+    """The prebuilt FMI checkers and OMSimulator: $ROBOFMU_CHECKERS, else
+    shared/tools/fmi-checkers beside the repository."""
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    return os.environ.get("ROBOFMU_CHECKERS",
+                          os.path.join(os.path.dirname(root), "shared", "tools", "fmi-checkers"))
+
+
+def omsimulator_command():
+    exe = os.path.join(checkers_dir(), "omsimulator", "bin", "OMSimulator")
+    if not os.path.exists(exe):
+        raise FileNotFoundError(f"{exe}: no OMSimulator (ROBOFMU_CHECKERS names the folder of the checkers)")
+    return exe
+
+
+def _lua(text):
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def run_omsimulator(ssp, names, stop, step=STEP, overrides=None):
+    import csv
+    import subprocess
+    import tempfile
+
+    from fmpy.ssp.ssd import read_ssd
+
+    system = read_ssd(ssp).system.name
+    n = _steps(stop, step)
+    with tempfile.TemporaryDirectory(prefix="robofmu-oms-") as tmp:
+        result = os.path.join(tmp, "result.csv")
+        lines = [f"model, status = oms_importFile({_lua(os.path.abspath(ssp))})",
+                 "if status ~= 0 then os.exit(2) end",
+                 f"oms_setTempDirectory({_lua(tmp)})",
+                 f"oms_setResultFile(model, {_lua(result)}, 1)",
+                 f"oms_setLoggingInterval(model, {step!r})",
+                 f"oms_setFixedStepSize(model .. {_lua('.' + system)}, {step!r})",
+                 "oms_setStartTime(model, 0.0)",
+                 f"oms_setStopTime(model, {n * step!r})",
+                 "if oms_instantiate(model) ~= 0 then os.exit(3) end"]
+        for name, value in (overrides or {}).items():
+            lines.append(f"if oms_setReal(model .. {_lua('.' + system + '.' + name)}, {float(value)!r}) ~= 0 "
+                         "then os.exit(4) end")
+        lines += ["if oms_initialize(model) ~= 0 then os.exit(5) end",
+                  "if oms_simulate(model) ~= 0 then os.exit(6) end",
+                  "oms_terminate(model)", "oms_delete(model)"]
+        script = os.path.join(tmp, "run.lua")
+        with open(script, "w") as f:
+            f.write("\n".join(lines) + "\n")
+        p = subprocess.run([omsimulator_command(), script], cwd=tmp, capture_output=True, text=True)
+        log = (p.stdout + p.stderr).strip()
+        if p.returncode != 0 or any(l.lstrip().startswith("error:") for l in log.splitlines()):
+            raise RuntimeError(f"OMSimulator on {ssp}: exit {p.returncode}\n{log[-3000:]}")
+        with open(result, newline="") as f:
+            rows = [r for r in csv.reader(f) if r]
+    header = rows[0]
+    data = np.array([[float(v) for v in r] for r in rows[1:]])
+    t = data[:, header.index("time")]
+    # A row at t = 0 (after initialisation), then two per communication point: right after the
+    # step, and after the values were passed on along the connections (inputs updated, the
+    # outputs that depend on them re-evaluated). The second one is kept, as ecos samples.
+    after = np.append(t[1:] != t[:-1], True) & (t > 0.5 * step)
+    out = {"time": (np.arange(n) + 1) * step}
+    if after.sum() != n or np.abs(t[after] - out["time"]).max() > 1e-9:
+        raise RuntimeError(f"OMSimulator on {ssp}: {after.sum()} communication points after t = 0, {n} wanted")
+    for name in names:
+        # Signals are named <model>.<system>.<component>.<variable>.
+        col = next((c for c in header if c.endswith(f".{system}.{name}")), None)
+        if col is None:
+            raise KeyError(f"OMSimulator on {ssp}: no signal {name} in its result")
+        out[name] = data[after, header.index(col)]
+    return out
+
+
+MASTERS = {"fmpy": run_fmpy, "libcosim": run_libcosim, "ecos": run_ecos, "omsimulator": run_omsimulator}
 
 
 def run(master, ssp, names, stop, step=STEP, overrides=None):

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs everything the demo and the tests need on a fresh machine: Debian packages
-# (libtbb12 for ecospy, valgrind), a Python venv in .venv with the pinned packages of
+# (libtbb12 for ecospy, valgrind, libxerces-c3.2 for OMSimulator), a Python venv in .venv with the pinned packages of
 # packaging/requirements.txt. Idempotent: a second run only checks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -8,6 +8,8 @@ cd "$(dirname "$0")/.."
 need_apt=()
 [ -e /usr/lib/x86_64-linux-gnu/libtbb.so.12 ] || need_apt+=(libtbb12)
 command -v valgrind >/dev/null || need_apt+=(valgrind)
+# OMSimulator (the fourth master, in ../shared/tools/fmi-checkers beside the repository).
+[ -e /usr/lib/x86_64-linux-gnu/libxerces-c-3.2.so ] || need_apt+=(libxerces-c3.2)
 if [ ${#need_apt[@]} -gt 0 ]; then
   if [ "$(id -u)" -eq 0 ]; then
     apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need_apt[@]}" >/dev/null

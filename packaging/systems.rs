@@ -16,7 +16,8 @@
 //! `packaging/motor_sizing.py`), then 1 s of hold. Parameter values that differ from the FMU
 //! defaults are bound inline (`ssd:ParameterBindings` with an `ssv:ParameterSet` named
 //! `initial`, which libcosim applies by default and ecos by name). The default experiment
-//! (0 → 2.5 s, OSP fixed-step annotation with 1 ms base step) is what the tests run.
+//! (0 → 2.5 s, OSP fixed-step annotation with 1 ms base step, and OMSimulator's fixed-step
+//! master annotation on the system at the same step) is what the tests run.
 
 use robofmu::fmi2::catalog::FmuEntry;
 use std::io::Write;
@@ -27,6 +28,9 @@ pub const MOVE_END: f64 = std::f64::consts::FRAC_PI_3;
 pub const MOVE_TIME: f64 = 1.5;
 pub const STOP_TIME: f64 = 2.5;
 pub const STEP: f64 = 1e-3;
+/// The relative tolerance OMSimulator is told to pass to the FMUs: their default
+/// `solver.rel_tol`, which applies in the other masters.
+pub const OMS_RELATIVE_TOLERANCE: f64 = 1e-6;
 
 struct Component {
     name: &'static str,
@@ -454,7 +458,7 @@ fn ssd(sys: &System, catalog: &[FmuEntry]) -> Result<String, String> {
     let mut x = String::new();
     x.push_str(&format!(
         r#"<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations" version="1.0" name="{name}" generationTool="robofmu packaging systems">
+<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations" xmlns:oms="https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd" version="1.0" name="{name}" generationTool="robofmu packaging systems">
   <ssd:System name="{name}" description="{desc}">
     <ssd:Elements>
 "#,
@@ -513,8 +517,22 @@ fn ssd(sys: &System, catalog: &[FmuEntry]) -> Result<String, String> {
             "      <ssd:Connection startElement=\"{fc}\" startConnector=\"{fv}\" endElement=\"{tc}\" endConnector=\"{tv}\"/>\n"
         ));
     }
+    // OMSimulator imports a system only with its own master annotation (without it:
+    // "[NewSystem] internal error"); "oms-ma" is its fixed-step master, at the same step. It
+    // passes the annotation's relative tolerance to fmi2SetupExperiment (0 when absent, which
+    // the FMUs refuse): the FMUs' default solver.rel_tol, which the other masters (no tolerance
+    // given) leave in force, so that all integrate alike.
     x.push_str(&format!(
         r#"    </ssd:Connections>
+    <ssd:Annotations>
+      <ssc:Annotation type="org.openmodelica">
+        <oms:Annotations>
+          <oms:SimulationInformation>
+            <oms:FixedStepMaster description="oms-ma" stepSize="{step}" relativeTolerance="{tol}"/>
+          </oms:SimulationInformation>
+        </oms:Annotations>
+      </ssc:Annotation>
+    </ssd:Annotations>
   </ssd:System>
   <ssd:DefaultExperiment startTime="0" stopTime="{stop}">
     <ssd:Annotations>
@@ -526,7 +544,8 @@ fn ssd(sys: &System, catalog: &[FmuEntry]) -> Result<String, String> {
 </ssd:SystemStructureDescription>
 "#,
         stop = num(sys.stop_time),
-        step = num(sys.step)
+        step = num(sys.step),
+        tol = num(OMS_RELATIVE_TOLERANCE)
     ));
     Ok(x)
 }

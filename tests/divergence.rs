@@ -19,6 +19,59 @@ fn is_plant(e: &robofmu::fmi2::catalog::FmuEntry) -> bool {
     e.interface.n_inputs > 0 && e.interface.value_reference("energy.kinetic").is_some()
 }
 
+/// The robots of the catalog, written out: a robot that stops being one (or a new one) fails
+/// the tests until this list is updated.
+const PLANTS: &[&str] = &[
+    "RRRArm",
+    "Zoro1",
+    "GoughStewart",
+    "Quattro",
+    "MobileFlex2",
+    "MobileFlex3",
+];
+
+fn plants() -> Vec<&'static robofmu::fmi2::catalog::FmuEntry> {
+    let found: Vec<&str> = robofmu::catalog()
+        .iter()
+        .filter(|e| is_plant(e))
+        .map(|e| e.interface.model_identifier.as_str())
+        .collect();
+    let (mut a, mut b) = (found.clone(), PLANTS.to_vec());
+    a.sort_unstable();
+    b.sort_unstable();
+    assert_eq!(a, b, "the robots of the catalog are not PLANTS");
+    PLANTS.iter().map(|id| entry(id)).collect()
+}
+
+/// What a load case of the retry test does to a robot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Retry {
+    /// The step budget runs out at h0 and the retried run matches the reference.
+    Exercised,
+    /// The robot leaves its workspace under this load: a discard for a domain reason that its
+    /// own suite tests, not the budget.
+    LeavesDomain,
+    /// The load does not drive the robot hard enough to exhaust the budget at h0.
+    BudgetSuffices,
+}
+
+/// The two load cases, and what each robot is expected to do under them (measured): the
+/// retry loop must be exercised on exactly these robot/case pairs.
+const CASES: [&str; 2] = ["every input at 30", "masses and inertias / 1000"];
+const EXPECTED: &[(&str, [Retry; 2])] = &[
+    ("RRRArm", [Retry::Exercised, Retry::Exercised]),
+    ("Zoro1", [Retry::Exercised, Retry::Exercised]),
+    // Measured: neither load drives it hard enough to exhaust 12 internal steps per 20 ms,
+    // and it stays in its workspace for the 0.2 s.
+    (
+        "GoughStewart",
+        [Retry::BudgetSuffices, Retry::BudgetSuffices],
+    ),
+    ("Quattro", [Retry::LeavesDomain, Retry::LeavesDomain]),
+    ("MobileFlex2", [Retry::Exercised, Retry::Exercised]),
+    ("MobileFlex3", [Retry::Exercised, Retry::Exercised]),
+];
+
 fn bits(v: &[f64]) -> Vec<u64> {
     v.iter().map(|x| x.to_bits()).collect()
 }
@@ -37,7 +90,7 @@ fn discard_logged(s: &Session) -> String {
 fn a_non_finite_blow_up_is_discarded_and_the_master_rolls_back() {
     let fmi = Fmi::load();
     let api = fmi.api();
-    for e in robofmu::catalog() {
+    for e in plants() {
         let s = Session::initialised(
             &api,
             e,
@@ -47,9 +100,6 @@ fn a_non_finite_blow_up_is_discarded_and_the_master_rolls_back() {
             &[("solver.max_steps", 10_000)],
         );
         let u = s.input_vrs();
-        if !is_plant(e) {
-            continue;
-        }
         for k in 0..50 {
             assert_eq!(s.do_step(k as f64 * 1e-3, 1e-3), OK);
         }
@@ -180,27 +230,23 @@ fn a_master_retrying_discarded_steps_smaller_gets_through_a_blow_up() {
     let fmi = Fmi::load();
     let api = fmi.api();
     let (h0, stop, budget) = (0.02, 0.2, 12);
-    let mut exercised = 0;
-    for e in robofmu::catalog() {
-        if !is_plant(e) {
-            continue;
-        }
+    let mut seen = Vec::new();
+    for e in plants() {
         let cases = [
             // Torques far beyond what the step budget can follow at h0 ...
-            ("every input at 30", Vec::new(), 30.0),
+            (Vec::new(), 30.0),
             // ... or moderate torques on an arm a thousand times lighter.
-            ("masses and inertias / 1000", scaled_masses(e, 1e-3), 0.05),
+            (scaled_masses(e, 1e-3), 0.05),
         ];
-        for (what, params, input) in cases {
-            let id = &e.interface.model_identifier;
-            // The same run with an unbounded budget and short steps: the reference. A robot
-            // that leaves its workspace under this load (the parallel robots: a discard for a
-            // domain reason, tested in their own suites) or that the load cannot drive hard
-            // enough to exhaust the budget does not exercise the retry loop: say so and go on.
+        let id = e.interface.model_identifier.as_str();
+        let mut outcome = [Retry::LeavesDomain; 2];
+        for (c, (params, input)) in cases.into_iter().enumerate() {
+            let what = CASES[c];
+            // The same run with an unbounded budget and short steps: the reference.
             let reference = master(&api, e, &params, input, 1_000_000, 1e-3, stop);
             let retried = master(&api, e, &params, input, budget, h0, stop);
             let (Some(reference), Some(retried)) = (reference, retried) else {
-                eprintln!("{id}, {what}: leaves its domain under this load; not a budget case");
+                eprintln!("{id}, {what}: leaves its domain under this load");
                 continue;
             };
             assert_eq!(
@@ -208,12 +254,11 @@ fn a_master_retrying_discarded_steps_smaller_gets_through_a_blow_up() {
                 "{id}, {what}: the unbounded run was discarded"
             );
             if retried.discards == 0 {
-                eprintln!(
-                    "{id}, {what}: the budget of {budget} steps never ran out; not a budget case"
-                );
+                eprintln!("{id}, {what}: the budget of {budget} steps never ran out");
+                outcome[c] = Retry::BudgetSuffices;
                 continue;
             }
-            exercised += 1;
+            outcome[c] = Retry::Exercised;
             let mut worst = 0.0f64;
             for (k, (a, b)) in retried.end.iter().zip(&reference.end).enumerate() {
                 let d = (a - b).abs() / (1.0 + a.abs().max(b.abs()));
@@ -223,21 +268,16 @@ fn a_master_retrying_discarded_steps_smaller_gets_through_a_blow_up() {
                 worst = worst.max(d);
             }
             eprintln!(
-                "{}, {what}: {} discards, smallest retry {:.1e} s, end state within {worst:.1e} of the reference",
-                e.interface.model_identifier, retried.discards, retried.smallest
+                "{id}, {what}: {} discards, smallest retry {:.1e} s, end state within {worst:.1e} of the reference",
+                retried.discards, retried.smallest
             );
             // Both runs integrate to rel_tol 1e-10; measured: 1.6e-9 (RRRArm) to 1.1e-7 (Zoro1).
-            assert!(
-                worst < 1e-5,
-                "{}, {what}: {worst:e}",
-                e.interface.model_identifier
-            );
+            assert!(worst < 1e-5, "{id}, {what}: {worst:e}");
         }
+        seen.push((id, outcome));
     }
-    // Both cases on both serial arms at least (measured: also on MobileFlex2 and MobileFlex3;
-    // the parallel robots leave their workspace first, which their own tests cover).
-    assert!(
-        exercised >= 4,
-        "only {exercised} robot/case pairs exercised the retry loop"
+    assert_eq!(
+        seen, EXPECTED,
+        "robot x load case: expected {EXPECTED:?}, saw {seen:?}"
     );
 }

@@ -172,13 +172,15 @@ fn a_state_of_another_model_or_another_structure_is_refused() {
 const CHILD_FILE: &str = "ROBOFMU_CHILD_STATE_FILE";
 const CHILD_FMU: &str = "ROBOFMU_CHILD_FMU";
 
-/// Not a test of its own: the child process of the test below. It loads the FMU, restores the
-/// state from the file and prints the continuation's bits.
+/// Not a test of its own: the child process of the test below, which runs it with `--ignored`.
+/// It loads the FMU, restores the state from the file and prints the continuation's bits.
 #[test]
+#[ignore = "the child process of a_state_restored_in_a_new_process_continues_bit_for_bit"]
 fn child_restores_a_serialized_state() {
-    let (Ok(file), Ok(id)) = (std::env::var(CHILD_FILE), std::env::var(CHILD_FMU)) else {
-        return;
-    };
+    let (file, id) = (
+        std::env::var(CHILD_FILE).unwrap_or_else(|_| panic!("{CHILD_FILE} is not set")),
+        std::env::var(CHILD_FMU).unwrap_or_else(|_| panic!("{CHILD_FMU} is not set")),
+    );
     let bytes = std::fs::read(&file).unwrap();
     let fmi = Fmi::load();
     let api = fmi.api();
@@ -222,6 +224,7 @@ fn a_state_restored_in_a_new_process_continues_bit_for_bit() {
             .args([
                 "--exact",
                 "child_restores_a_serialized_state",
+                "--ignored",
                 "--nocapture",
                 "--test-threads=1",
             ])

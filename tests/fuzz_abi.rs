@@ -46,6 +46,8 @@ struct Fmu {
     time: Vr,
     max_steps: Vr,
     method: Vr,
+    /// Every value `solver.method` declares.
+    methods: Vec<c_int>,
     n_vars: u32,
 }
 
@@ -71,6 +73,8 @@ struct Stats {
     not_ok: u64,
     steps_ok: u64,
     steps_discarded: u64,
+    /// Accepted steps by the solver.method the instance had (index = method).
+    steps_ok_by_method: [u64; 4],
     instantiations: u64,
     deserialized_ok: u64,
     corrupt_refused: u64,
@@ -128,6 +132,7 @@ impl<'a> Fuzzer<'a> {
                     time: iface.value_reference("time").unwrap(),
                     max_steps: iface.value_reference("solver.max_steps").unwrap(),
                     method: iface.value_reference("solver.method").unwrap(),
+                    methods: solver_methods(e),
                     n_vars: iface.variables.len() as u32,
                 }
             })
@@ -364,7 +369,7 @@ impl<'a> Fuzzer<'a> {
         let st = unsafe { (self.api.enter_init)(c) };
         self.check(Some(i), "fmi2EnterInitializationMode", st);
         let budget = 1 + self.rng.below(2000) as c_int;
-        let method = 1 + self.rng.below(2) as c_int;
+        let method = *self.rng.pick(&self.fmus[fmu].methods);
         let (ms, m) = (self.fmus[fmu].max_steps, self.fmus[fmu].method);
         let st =
             unsafe { (self.api.set_integer)(c, [ms, m].as_ptr(), 2, [budget, method].as_ptr()) };
@@ -428,6 +433,12 @@ impl<'a> Fuzzer<'a> {
         self.check(Some(i), &format!("fmi2DoStep({t}, {h})"), st);
         if st == OK {
             self.stats.steps_ok += 1;
+            let (mut m, mvr) = (0 as c_int, self.fmus[fmu].method);
+            if unsafe { (self.api.get_integer)(c, &mvr, 1, &mut m) } == OK {
+                if let Some(n) = self.stats.steps_ok_by_method.get_mut(m as usize) {
+                    *n += 1;
+                }
+            }
             // Invariant: an accepted step leaves readable, finite outputs.
             let outs = self.fmus[fmu].outputs.clone();
             let mut y = vec![f64::NAN; outs.len()];
@@ -1024,6 +1035,16 @@ fn random_call_sequences_never_crash_and_every_failure_is_logged() {
     // The sequences must reach the interesting places, or the oracle proves little.
     assert!(f.stats.steps_ok > calls / 100, "{:?}", f.stats);
     assert!(f.stats.steps_discarded > 0, "{:?}", f.stats);
+    // Every solver the FMUs declare (dopri45, rk4, sdirk4) takes accepted steps.
+    let methods = solver_methods(&robofmu::catalog()[0]);
+    assert_eq!(methods, [1, 2, 3]);
+    for m in methods {
+        assert!(
+            f.stats.steps_ok_by_method[m as usize] > 0,
+            "solver.method = {m} never stepped: {:?}",
+            f.stats
+        );
+    }
     assert!(
         f.stats.deserialized_ok > 0 && f.stats.corrupt_refused > 0,
         "{:?}",
@@ -1041,7 +1062,7 @@ fn a_step_ending_where_outputs_overflow_is_discarded_to_its_start() {
     let api = fmi.api();
     let mut discards = 0;
     for e in robofmu::catalog() {
-        for method in [1, 2] {
+        for method in solver_methods(e) {
             for k in 0..e.interface.n_inputs {
                 for big in [1e40, 1e60, 3.5e63, 1e100, 1e150, 1e200, 1e300, f64::MAX] {
                     let s = Session::initialised(

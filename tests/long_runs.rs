@@ -1,7 +1,10 @@
-//! Long and odd runs of every catalog FMU: 10^6 communication steps without clock drift, one
-//! long step against many short ones, steps from 1e-9 s to 100 s.
+//! Long and odd runs: 10^6 communication steps without clock drift, one long step against many
+//! short ones, steps from 1e-9 s to 100 s. The FMUs covered are those of `OPEN_LOOP`
+//! (tests/common), every other catalog FMU is named there with the reason; the ones left out for
+//! cost (MobileFlex3) run each test's "fewer steps" variant: 10^4 steps of 10 µs, one 0.1 s
+//! step against 100 of 1 ms, steps from 1e-9 s to 0.1 s.
 //!
-//! The 10^6-step run uses solver.method = rk4 with solver.fixed_step = 1 ms, one internal step
+//! The 10^6-step run uses solver.method = rk4 with solver.fixed_step = h, one internal step
 //! per communication step, so it takes seconds, not minutes (ROBOFMU_LONG_STEPS changes the
 //! count).
 
@@ -15,16 +18,11 @@ fn env() -> usize {
     NEXT_ENV.fetch_add(1, Ordering::SeqCst)
 }
 
-#[test]
-fn a_million_steps_of_one_millisecond_do_not_drift_from_the_master_clock() {
-    let n: u64 = std::env::var("ROBOFMU_LONG_STEPS")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(1_000_000);
+/// `n` steps of `h` (rk4, one internal step each): `time` stays within a rounding of k·h.
+fn no_clock_drift(entries: &[&robofmu::fmi2::catalog::FmuEntry], n: u64, h: f64) {
     let fmi = Fmi::load();
     let api = fmi.api();
-    let h = 1e-3;
-    for e in robofmu::catalog().iter().filter(|e| long_run_candidate(e)) {
+    for e in entries {
         let s = Session::initialised(
             &api,
             e,
@@ -59,11 +57,29 @@ fn a_million_steps_of_one_millisecond_do_not_drift_from_the_master_clock() {
 }
 
 #[test]
-fn one_step_of_ten_seconds_equals_ten_thousand_steps_of_one_millisecond() {
+fn a_million_steps_of_one_millisecond_do_not_drift_from_the_master_clock() {
+    let n: u64 = std::env::var("ROBOFMU_LONG_STEPS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1_000_000);
+    let test = "a_million_steps_of_one_millisecond_do_not_drift_from_the_master_clock";
+    no_clock_drift(&OPEN_LOOP.entries(test), n, 1e-3);
+}
+
+#[test]
+fn fewer_steps_ten_thousand_steps_of_ten_microseconds_do_not_drift_for_the_costly_fmus() {
+    let test =
+        "fewer_steps_ten_thousand_steps_of_ten_microseconds_do_not_drift_for_the_costly_fmus";
+    no_clock_drift(&OPEN_LOOP.fewer_steps_entries(test), 10_000, 1e-5);
+}
+
+/// One step of `n` ms against `n` steps of 1 ms, at relative tolerance 1e-10.
+fn one_long_step_equals_many_short_ones(entries: &[&robofmu::fmi2::catalog::FmuEntry], n: usize) {
     let fmi = Fmi::load();
     let api = fmi.api();
     let tol = 1e-10;
-    for e in robofmu::catalog().iter().filter(|e| long_run_candidate(e)) {
+    let long_step = n as f64 * 1e-3;
+    for e in entries {
         // Joint damping where the FMU has it (`*.viscous`, MODELS.md naming): an undamped arm
         // falling under gravity is chaotic, and two correct integrations part within seconds.
         let damping: Vec<(&str, f64)> = e
@@ -75,8 +91,8 @@ fn one_step_of_ten_seconds_equals_ten_thousand_steps_of_one_millisecond() {
             .collect();
         let long = Session::initialised(&api, e, env(), Some(tol), &damping, &[]);
         let short = Session::initialised(&api, e, env(), Some(tol), &damping, &[]);
-        assert_eq!(long.do_step(0.0, 10.0), OK, "{:?}", long.log());
-        for k in 0..10_000 {
+        assert_eq!(long.do_step(0.0, long_step), OK, "{:?}", long.log());
+        for k in 0..n {
             assert_eq!(short.do_step(k as f64 * 1e-3, 1e-3), OK);
         }
         let (a, b) = (long.observe(), short.observe());
@@ -93,7 +109,7 @@ fn one_step_of_ten_seconds_equals_ten_thousand_steps_of_one_millisecond() {
             }
         }
         eprintln!(
-            "{}: 1 x 10 s against 10,000 x 1 ms at rel_tol {tol}: largest difference {:.2e} ({})",
+            "{}: 1 x {long_step} s against {n} x 1 ms at rel_tol {tol}: largest difference {:.2e} ({})",
             e.interface.model_identifier, worst.0, worst.1
         );
         // Measured: 4.2e-8 (RRRArm, qdd[1]) and 1.9e-8 (Zoro1, qdd[5]).
@@ -108,13 +124,26 @@ fn one_step_of_ten_seconds_equals_ten_thousand_steps_of_one_millisecond() {
 }
 
 #[test]
-fn steps_from_a_nanosecond_to_a_hundred_seconds_are_accepted() {
+fn one_step_of_ten_seconds_equals_ten_thousand_steps_of_one_millisecond() {
+    let test = "one_step_of_ten_seconds_equals_ten_thousand_steps_of_one_millisecond";
+    one_long_step_equals_many_short_ones(&OPEN_LOOP.entries(test), 10_000);
+}
+
+#[test]
+fn fewer_steps_one_step_of_a_tenth_of_a_second_equals_a_hundred_of_one_millisecond_for_the_costly_fmus(
+) {
+    let test = "fewer_steps_one_step_of_a_tenth_of_a_second_equals_a_hundred_of_one_millisecond_for_the_costly_fmus";
+    one_long_step_equals_many_short_ones(&OPEN_LOOP.fewer_steps_entries(test), 100);
+}
+
+/// Steps of every size in `sizes`, in that order, each accepted with finite outputs.
+fn odd_steps_are_accepted(entries: &[&robofmu::fmi2::catalog::FmuEntry], sizes: &[f64]) {
     let fmi = Fmi::load();
     let api = fmi.api();
-    for e in robofmu::catalog().iter().filter(|e| long_run_candidate(e)) {
+    for e in entries {
         let s = Session::initialised(&api, e, env(), None, &[], &[]);
         let mut t = 0.0;
-        for h in [1e-9, 1e-8, 1e-6, 1e-4, 1e-3, 0.1, 1.0, 10.0, 100.0, 1e-9] {
+        for &h in sizes {
             assert_eq!(s.do_step(t, h), OK, "{}, h = {h}: {:?}", s.id(), s.log());
             t += h;
             let y = s.observe();
@@ -122,4 +151,19 @@ fn steps_from_a_nanosecond_to_a_hundred_seconds_are_accepted() {
             assert!(y.iter().all(|v| v.is_finite()), "{}: {y:?}", s.id());
         }
     }
+}
+
+#[test]
+fn steps_from_a_nanosecond_to_a_hundred_seconds_are_accepted() {
+    let test = "steps_from_a_nanosecond_to_a_hundred_seconds_are_accepted";
+    let sizes = [1e-9, 1e-8, 1e-6, 1e-4, 1e-3, 0.1, 1.0, 10.0, 100.0, 1e-9];
+    odd_steps_are_accepted(&OPEN_LOOP.entries(test), &sizes);
+}
+
+#[test]
+fn fewer_steps_steps_from_a_nanosecond_to_a_tenth_of_a_second_are_accepted_for_the_costly_fmus() {
+    let test =
+        "fewer_steps_steps_from_a_nanosecond_to_a_tenth_of_a_second_are_accepted_for_the_costly_fmus";
+    let sizes = [1e-9, 1e-8, 1e-6, 1e-4, 1e-3, 0.01, 0.1, 1e-9];
+    odd_steps_are_accepted(&OPEN_LOOP.fewer_steps_entries(test), &sizes);
 }

@@ -1,6 +1,7 @@
-//! One instance per thread: 8 threads step their own instance of every catalog FMU in
-//! parallel for 10,000 steps each, and every result is bit-identical to the same run made
-//! alone, one after another.
+//! One instance per thread: 8 threads step their own instance of an FMU in parallel for
+//! 10,000 steps each, and every result is bit-identical to the same run made alone, one after
+//! another. The FMUs covered are those of `OPEN_LOOP` (tests/common), every other catalog FMU
+//! is named there with the reason; the ones left out for cost run 200 steps per thread.
 
 mod common;
 
@@ -9,12 +10,13 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 const THREADS: usize = 8;
 const STEPS: usize = 10_000;
+const FEWER_STEPS: usize = 200;
 
 static NEXT_ENV: AtomicUsize = AtomicUsize::new(70_000);
 
 /// Run `k` of an FMU: its own input profile, so that the eight runs differ. Returns every
 /// output and time as raw bits.
-fn run(api: &Api, e: &robofmu::fmi2::catalog::FmuEntry, k: usize) -> Vec<u64> {
+fn run(api: &Api, e: &robofmu::fmi2::catalog::FmuEntry, k: usize, steps: usize) -> Vec<u64> {
     let s = Session::initialised(
         api,
         e,
@@ -25,7 +27,7 @@ fn run(api: &Api, e: &robofmu::fmi2::catalog::FmuEntry, k: usize) -> Vec<u64> {
     );
     let u = s.input_vrs();
     let start = e.interface.start_values().inputs;
-    for n in 0..STEPS {
+    for n in 0..steps {
         let t = n as f64 * 1e-3;
         let vals: Vec<f64> = (0..u.len())
             .map(|i| start[i] + 2e-3 * (k as f64 + 1.0) * ((i + 1) as f64 * t).sin())
@@ -36,17 +38,17 @@ fn run(api: &Api, e: &robofmu::fmi2::catalog::FmuEntry, k: usize) -> Vec<u64> {
     s.observe().iter().map(|v| v.to_bits()).collect()
 }
 
-#[test]
-fn eight_threads_in_parallel_equal_the_same_runs_one_after_another() {
+/// Each FMU's eight runs in threads against the same runs one after another.
+fn threads_equal_sequential(entries: &[&robofmu::fmi2::catalog::FmuEntry], steps: usize) {
     let fmi = Fmi::load();
     let api = fmi.api();
-    for e in robofmu::catalog().iter().filter(|e| long_run_candidate(e)) {
-        let alone: Vec<Vec<u64>> = (0..THREADS).map(|k| run(&api, e, k)).collect();
+    for e in entries {
+        let alone: Vec<Vec<u64>> = (0..THREADS).map(|k| run(&api, e, k, steps)).collect();
         let parallel: Vec<Vec<u64>> = std::thread::scope(|sc| {
             let hs: Vec<_> = (0..THREADS)
                 .map(|k| {
                     let api = &api;
-                    sc.spawn(move || run(api, e, k))
+                    sc.spawn(move || run(api, e, k, steps))
                 })
                 .collect();
             hs.into_iter().map(|h| h.join().unwrap()).collect()
@@ -63,5 +65,21 @@ fn eight_threads_in_parallel_equal_the_same_runs_one_after_another() {
         if e.interface.n_inputs > 0 {
             assert_ne!(alone[0], alone[1], "{}", e.interface.model_identifier);
         }
+        eprintln!(
+            "{}: {THREADS} threads x {steps} steps, bit-identical to the sequential runs",
+            e.interface.model_identifier
+        );
     }
+}
+
+#[test]
+fn eight_threads_in_parallel_equal_the_same_runs_one_after_another() {
+    let test = "eight_threads_in_parallel_equal_the_same_runs_one_after_another";
+    threads_equal_sequential(&OPEN_LOOP.entries(test), STEPS);
+}
+
+#[test]
+fn eight_threads_in_parallel_equal_the_same_runs_fewer_steps_for_the_costly_fmus() {
+    let test = "eight_threads_in_parallel_equal_the_same_runs_fewer_steps_for_the_costly_fmus";
+    threads_equal_sequential(&OPEN_LOOP.fewer_steps_entries(test), FEWER_STEPS);
 }

@@ -37,6 +37,47 @@ const CONTROL: StepControl = StepControl::for_estimate_order(3);
 /// Newton iterations per stage before the step is retried with a fresh Jacobian / smaller h.
 const MAX_NEWTON: usize = 8;
 
+/// Why a trial step failed. Kept as data and formatted only when the integration gives up, so
+/// that a Newton failure the step-size control recovers from allocates nothing.
+#[derive(Debug)]
+enum TrialFailure {
+    Singular {
+        h: f64,
+    },
+    Diverged {
+        t: f64,
+    },
+    Slow {
+        rate: f64,
+        t: f64,
+    },
+    NotConverged {
+        t: f64,
+    },
+    /// The model's right-hand side refused the stage value (its own message).
+    Rhs(String),
+}
+
+impl std::fmt::Display for TrialFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            TrialFailure::Singular { h } => {
+                write!(f, "singular Newton matrix I - gamma h J at h = {h:e}")
+            }
+            TrialFailure::Diverged { t } => write!(f, "Newton iteration diverged at t = {t}"),
+            TrialFailure::Slow { rate, t } => write!(
+                f,
+                "Newton iteration converges too slowly (rate {rate:.2}) at t = {t}"
+            ),
+            TrialFailure::NotConverged { t } => write!(
+                f,
+                "Newton iteration did not converge in {MAX_NEWTON} iterations at t = {t}"
+            ),
+            TrialFailure::Rhs(e) => f.write_str(e),
+        }
+    }
+}
+
 /// Workspace of the SDIRK4 integrator (allocated once).
 pub struct Sdirk4 {
     n: usize,
@@ -144,7 +185,7 @@ impl Sdirk4 {
     }
 
     /// Factors I − γhJ in place (partial pivoting).
-    fn factor(&mut self, h: f64) -> Result<(), String> {
+    fn factor(&mut self, h: f64) -> Result<(), TrialFailure> {
         let n = self.n;
         for i in 0..n {
             for j in 0..n {
@@ -163,7 +204,7 @@ impl Sdirk4 {
             let piv = self.lu[(p, c)];
             if piv == 0.0 || !piv.is_finite() {
                 self.lu_h = 0.0;
-                return Err(format!("singular Newton matrix I - gamma h J at h = {h:e}"));
+                return Err(TrialFailure::Singular { h });
             }
             if p != c {
                 self.lu.swap_rows(p, c);
@@ -192,7 +233,7 @@ impl Sdirk4 {
         x: &[f64],
         o: &Options,
         st: &mut Stats,
-    ) -> Result<f64, String> {
+    ) -> Result<f64, TrialFailure> {
         if self.lu_h != h {
             self.factor(h)?;
         }
@@ -216,7 +257,8 @@ impl Sdirk4 {
             let mut prev_norm = f64::INFINITY;
             let mut converged = false;
             for it in 0..MAX_NEWTON {
-                f.eval(ts, &self.y_stage, &mut self.k[s])?;
+                f.eval(ts, &self.y_stage, &mut self.k[s])
+                    .map_err(TrialFailure::Rhs)?;
                 st.evaluations += 1;
                 // Residual G(Y) = Y − base − γh f(Y); Newton step Δ = −M⁻¹G.
                 for i in 0..n {
@@ -228,13 +270,11 @@ impl Sdirk4 {
                 }
                 let norm = wrms(&self.delta, x, o);
                 if !norm.is_finite() {
-                    return Err(format!("Newton iteration diverged at t = {ts}"));
+                    return Err(TrialFailure::Diverged { t: ts });
                 }
                 let rate = norm / prev_norm;
                 if it > 0 && rate >= 0.9 {
-                    return Err(format!(
-                        "Newton iteration converges too slowly (rate {rate:.2}) at t = {ts}"
-                    ));
+                    return Err(TrialFailure::Slow { rate, t: ts });
                 }
                 // Stop when the estimated remaining error is small (HW II, eq. IV.8.10).
                 let est = if it == 0 {
@@ -249,9 +289,7 @@ impl Sdirk4 {
                 }
             }
             if !converged {
-                return Err(format!(
-                    "Newton iteration did not converge in {MAX_NEWTON} iterations at t = {ts}"
-                ));
+                return Err(TrialFailure::NotConverged { t: ts });
             }
             // The stage slope at the converged stage value: k_s = (Y_s − base)/(γh), exact
             // for the converged implicit equation and without another evaluation.
@@ -299,7 +337,7 @@ impl Sdirk4 {
         }
         let mut need_f0 = true;
         let mut last_rejected = false;
-        let mut last_reason = String::new();
+        let mut last_reason: Option<TrialFailure> = None;
         // A new step starts with the old Jacobian; it is refreshed after a Newton failure.
         self.jac_current = false;
         let mut have_jac = self.lu_h != 0.0;
@@ -349,7 +387,7 @@ impl Sdirk4 {
                 Err(reason) => {
                     // Newton failed: refresh the Jacobian if it is old, else halve the step.
                     st.rejected += 1;
-                    last_reason = reason;
+                    last_reason = Some(reason);
                     if self.jac_current {
                         *h = hs * 0.25;
                     } else {
@@ -360,7 +398,11 @@ impl Sdirk4 {
                 }
             }
             if *h < h_min {
-                return Err(fail(t, underflow(*h, t, &last_reason)));
+                let why = last_reason
+                    .as_ref()
+                    .map(|r| r.to_string())
+                    .unwrap_or_default();
+                return Err(fail(t, underflow(*h, t, &why)));
             }
         }
         Ok(st)

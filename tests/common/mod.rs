@@ -696,38 +696,125 @@ impl Drop for Session<'_> {
     }
 }
 
-/// Long runs (a million steps, 8 threads × 10,000 steps) cost O(states²) per step: they cover
-/// every FMU of at most 30 continuous states. Larger ones (MobileFlex3: 51 states, 5.9 kHz modes that need
-/// sub-millisecond steps) would take hours here; the driver code under test is the same.
-pub fn affordable(e: &robofmu::fmi2::catalog::FmuEntry) -> bool {
-    let mut u = e.instantiate();
-    u.exit_initialization().is_ok() && u.state().x.len() <= 30
+/// Every value of `solver.method` the FMU declares (its enumeration items, from 1): a method
+/// added to the driver is covered by the tests that iterate this.
+pub fn solver_methods(e: &robofmu::fmi2::catalog::FmuEntry) -> Vec<c_int> {
+    let iface = e.interface;
+    let vr = iface
+        .value_reference("solver.method")
+        .unwrap_or_else(|| panic!("{}: no solver.method", iface.model_identifier));
+    match iface.variables[vr as usize].kind {
+        robofmu::cosim::interface::Kind::Enumeration { type_index, .. } => {
+            (1..=iface.enumerations[type_index].items.len() as c_int).collect()
+        }
+        ref k => panic!("{}: solver.method is {k:?}", iface.model_identifier),
+    }
 }
 
-/// FMUs that can run open loop for a long time: affordable (see `affordable`) and staying in
-/// their domain for 20 s at their default inputs. The parallel robots hover at an unstable
-/// equilibrium and leave their workspace within seconds (a discard their own tests check), so
-/// an open-loop run of 10^3 s cannot test the clock on them.
-pub fn long_run_candidate(e: &robofmu::fmi2::catalog::FmuEntry) -> bool {
-    if !affordable(e) {
-        return false;
-    }
-    let mut u = e.instantiate();
-    u.setup_experiment(Some(1e-6), 0.0, None);
-    if u.exit_initialization().is_err() {
-        return false;
-    }
-    let ok = (0..200).all(|k| {
-        matches!(
-            u.do_step(k as f64 * 0.1, 0.1),
-            robofmu::cosim::StepOutcome::Ok
-        )
-    });
-    if !ok {
-        eprintln!(
-            "{}: leaves its domain open loop within 20 s; not a long-run case",
-            e.interface.model_identifier
+/// The scope of a robustness test, written in the test: the FMUs it covers in full, those it
+/// covers only in a cheaper variant (fewer steps) because the full run costs too much, and
+/// every other FMU of the catalog with the reason it is left out. Each catalog FMU must appear
+/// exactly once, so a model added to or removed from the catalog fails the test until its
+/// scope is updated; a covered model that fails to initialise or diverges fails it too.
+pub struct Scope {
+    pub covered: &'static [&'static str],
+    /// (FMU, why the full run is too costly): covered by the test's fewer-steps variant.
+    pub fewer_steps: &'static [(&'static str, &'static str)],
+    pub excluded: &'static [(&'static str, &'static str)],
+}
+
+impl Scope {
+    fn check(&self, test: &str) {
+        let mut named: Vec<&str> = self.covered.to_vec();
+        named.extend(self.fewer_steps.iter().map(|(id, _)| *id));
+        named.extend(self.excluded.iter().map(|(id, _)| *id));
+        let mut sorted = named.clone();
+        sorted.sort_unstable();
+        let mut unique = sorted.clone();
+        unique.dedup();
+        assert_eq!(
+            unique.len(),
+            sorted.len(),
+            "{test}: an FMU is named twice: {named:?}"
+        );
+        let mut catalog: Vec<&str> = robofmu::catalog()
+            .iter()
+            .map(|e| e.interface.model_identifier.as_str())
+            .collect();
+        catalog.sort_unstable();
+        assert_eq!(
+            sorted, catalog,
+            "{test}: the scope must name every catalog FMU exactly once"
         );
     }
-    ok
+
+    /// The fully covered catalog entries, in the order written, after checking the scope
+    /// against the catalog and printing what is left out and why.
+    pub fn entries(&self, test: &str) -> Vec<&'static robofmu::fmi2::catalog::FmuEntry> {
+        self.check(test);
+        for (id, why) in self.fewer_steps {
+            eprintln!("{test}: {id} only in the fewer-steps variant: {why}");
+        }
+        for (id, why) in self.excluded {
+            eprintln!("{test}: {id} excluded: {why}");
+        }
+        self.covered.iter().map(|id| entry(id)).collect()
+    }
+
+    /// The entries of the fewer-steps variant (the ones excluded from the full run for cost).
+    pub fn fewer_steps_entries(
+        &self,
+        test: &str,
+    ) -> Vec<&'static robofmu::fmi2::catalog::FmuEntry> {
+        self.check(test);
+        assert!(!self.fewer_steps.is_empty(), "{test}: nothing to run");
+        self.fewer_steps.iter().map(|(id, _)| entry(id)).collect()
+    }
 }
+
+/// The catalog entry of a model identifier.
+pub fn entry(id: &str) -> &'static robofmu::fmi2::catalog::FmuEntry {
+    robofmu::catalog()
+        .iter()
+        .find(|e| e.interface.model_identifier == id)
+        .unwrap_or_else(|| panic!("{id} is not in the catalog"))
+}
+
+/// The long open-loop runs (threads, long_runs) at the FMUs' default inputs: every FMU of at
+/// most 30 continuous states that stays in its domain open loop (they cost O(states²) per step).
+pub const OPEN_LOOP: Scope = Scope {
+    covered: &[
+        "RRRArm",
+        "Zoro1",
+        "MobileFlex2",
+        "QuinticTrajectory3",
+        "QuinticTrajectory4",
+        "QuinticTrajectory6",
+        "PID3",
+        "PID6",
+        "ComputedTorqueRRR",
+        "ComputedTorqueZoro1",
+        "InverseDynamicsRRR",
+        "InverseDynamicsZoro1",
+        "InverseDynamicsGoughStewart",
+        "InverseDynamicsQuattro",
+        "ComputedTorqueGoughStewart",
+        "ComputedTorqueQuattro",
+        "SensorCTGoughStewart",
+        "SensorCTQuattro",
+    ],
+    fewer_steps: &[(
+        "MobileFlex3",
+        "51 states and 5.9 kHz modes (internal steps of microseconds): the full run takes hours",
+    )],
+    excluded: &[
+        (
+            "GoughStewart",
+            "leaves its workspace open loop (it starts at the unstable balance of its holding forces); its own tests check that discard",
+        ),
+        (
+            "Quattro",
+            "leaves its workspace open loop within a second; its own tests check that discard",
+        ),
+    ],
+};
