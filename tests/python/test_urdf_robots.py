@@ -18,8 +18,9 @@ nothing but the file.
   friction off) through fmpy's CS master (the FMU's own adaptive
   Dormand-Prince at tolerance 1e-11) against scipy's DOP853 on Pinocchio's ABA (rtol 1e-12):
   1e-6 rad / 1e-6 m; energy balance over the same run.
-- Every generated FMU passes fmpy validate and fmutool -check, and runs in libcosim (which
-  passes no resource location: the binary finds its resources itself).
+- Every generated FMU passes fmpy validate, fmutool -check, fmusim validate, VDMCheck2 and the
+  FMI Compliance Checker (CS, 2 s), and runs in libcosim (which passes no resource location:
+  the binary finds its resources itself).
 """
 import json
 import os
@@ -418,7 +419,7 @@ def test_one_second_of_motion_matches_pinocchio_under_dop853(robots, name):
 
 
 @pytest.mark.parametrize("name", [*URDFS, "random_tree"])
-def test_generated_fmus_validate_and_run_in_libcosim(robots, name):
+def test_generated_fmus_validate_and_run_in_libcosim(robots, name, tmp_path):
     _, _, fmu = robots[name]
     problems = validate_fmu(str(fmu))
     assert problems == [], problems
@@ -426,6 +427,11 @@ def test_generated_fmus_validate_and_run_in_libcosim(robots, name):
     r = subprocess.run([str(fmutool), "-input", str(fmu), "-check"], capture_output=True, text=True)
     out = r.stdout + r.stderr
     assert r.returncode == 0 and "No semantic error" in out, out
+    # The checkers of shared/tools/fmi-checkers, with the verdict parsing of test_validators.
+    from test_validators import CHECKS
+    for check in ("fmusim validate", "VDMCheck2", "fmuCheck cs 2 s"):
+        ok, detail = CHECKS[check](str(fmu), str(tmp_path))
+        assert ok, f"{check}: {detail}"
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
