@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GoughStewart" guid="{3430d12f-29ec-5aae-b8b8-b09af20bf520}" description="Gough-Stewart 6-UPS platform (seed 002 §3.1), Cartesian state, leg-force driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T15:02:30Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GoughStewart" guid="{f375915b-9d60-598a-b1fe-b880d1eb2860}" description="Gough-Stewart 6-UPS platform (seed 002 §3.1), Cartesian state, leg-force driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:23:26Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="GoughStewart" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -14,8 +14,17 @@
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
     </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
@@ -174,10 +183,10 @@
     <ScalarVariable name="leg.upper.inertia" valueReference="33" description="transverse inertia of the upper body about its centre (no spin inertia, eq. 9)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="leg.q_min" valueReference="34" description="shortest leg length (stroke); shorter is fmi2Discard" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="leg.q_min" valueReference="34" description="shortest leg length (stroke): the robot's lower stop sits here" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.45"/>
     </ScalarVariable>
-    <ScalarVariable name="leg.q_max" valueReference="35" description="longest leg length (stroke); longer is fmi2Discard" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="leg.q_max" valueReference="35" description="longest leg length (stroke): the robot's upper stop sits here" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.95"/>
     </ScalarVariable>
     <ScalarVariable name="g" valueReference="36" description="gravitational acceleration, along -z of the world frame" causality="parameter" variability="fixed" initial="exact">
@@ -225,296 +234,306 @@
     <ScalarVariable name="condition_limit" valueReference="50" description="largest Frobenius condition number of the inverse kinematic Jacobian; beyond it the pose counts as singular (fmi2Discard); 13.9 at home" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1" start="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="pose0.p[1]" valueReference="51" description="initial platform position x (world)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stop.stiffness" valueReference="51" description="spring of the mechanical stops of every leg's stroke (force k delta beyond leg.q_min or leg.q_max; without them leaving the stroke is fmi2Discard); 0 removes them" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="stop.damping" valueReference="52" description="damper of the stops of every leg's stroke, acting only while pressed into one (the stop pushes, never pulls)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="2000"/>
+    </ScalarVariable>
+    <ScalarVariable name="stop.joint_angle" valueReference="53" description="range of every leg's passive joints: the largest angle between a leg and its direction at home; beyond it the joint presses into its stop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
+    </ScalarVariable>
+    <ScalarVariable name="stop.joint_stiffness" valueReference="54" description="spring of the mechanical stops of the legs' passive joints (torque k delta beyond stop.joint_angle); 0 removes them" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" start="10000"/>
+    </ScalarVariable>
+    <ScalarVariable name="stop.joint_damping" valueReference="55" description="damper of the stops of the legs' passive joints, acting only while pressed into one (the stop pushes, never pulls)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose0.p[1]" valueReference="56" description="initial platform position x (world)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pose0.p[2]" valueReference="52" description="initial platform position y (world)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pose0.p[2]" valueReference="57" description="initial platform position y (world)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pose0.p[3]" valueReference="53" description="initial platform position z (world)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pose0.p[3]" valueReference="58" description="initial platform position z (world)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.6"/>
     </ScalarVariable>
-    <ScalarVariable name="pose0.rpy[1]" valueReference="54" description="initial platform roll (about x), R = Rz(yaw) Ry(pitch) Rx(roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pose0.rpy[1]" valueReference="59" description="initial platform roll (about x), R = Rz(yaw) Ry(pitch) Rx(roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pose0.rpy[2]" valueReference="55" description="initial platform pitch (about y), R = Rz(yaw) Ry(pitch) Rx(roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pose0.rpy[2]" valueReference="60" description="initial platform pitch (about y), R = Rz(yaw) Ry(pitch) Rx(roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pose0.rpy[3]" valueReference="56" description="initial platform yaw (about z), R = Rz(yaw) Ry(pitch) Rx(roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pose0.rpy[3]" valueReference="61" description="initial platform yaw (about z), R = Rz(yaw) Ry(pitch) Rx(roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="twist0.v[1]" valueReference="57" description="initial platform velocity x (world)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="twist0.v[1]" valueReference="62" description="initial platform velocity x (world)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="twist0.v[2]" valueReference="58" description="initial platform velocity y (world)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="twist0.v[2]" valueReference="63" description="initial platform velocity y (world)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="twist0.v[3]" valueReference="59" description="initial platform velocity z (world)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="twist0.v[3]" valueReference="64" description="initial platform velocity z (world)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="twist0.w[1]" valueReference="60" description="initial platform angular velocity x (world)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="twist0.w[1]" valueReference="65" description="initial platform angular velocity x (world)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="twist0.w[2]" valueReference="61" description="initial platform angular velocity y (world)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="twist0.w[2]" valueReference="66" description="initial platform angular velocity y (world)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="twist0.w[3]" valueReference="62" description="initial platform angular velocity z (world)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="twist0.w[3]" valueReference="67" description="initial platform angular velocity z (world)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f[1]" valueReference="63" description="force of prismatic actuator 1 (positive extends the leg); starts at the force that holds the default platform at home" causality="input" variability="continuous">
+    <ScalarVariable name="f[1]" valueReference="68" description="force of prismatic actuator 1 (positive extends the leg); starts at the force that holds the default platform at home" causality="input" variability="continuous">
       <Real unit="N" start="29.438484008704144"/>
     </ScalarVariable>
-    <ScalarVariable name="f[2]" valueReference="64" description="force of prismatic actuator 2 (positive extends the leg); starts at the force that holds the default platform at home" causality="input" variability="continuous">
+    <ScalarVariable name="f[2]" valueReference="69" description="force of prismatic actuator 2 (positive extends the leg); starts at the force that holds the default platform at home" causality="input" variability="continuous">
       <Real unit="N" start="29.438484008704183"/>
     </ScalarVariable>
-    <ScalarVariable name="f[3]" valueReference="65" description="force of prismatic actuator 3 (positive extends the leg); starts at the force that holds the default platform at home" causality="input" variability="continuous">
+    <ScalarVariable name="f[3]" valueReference="70" description="force of prismatic actuator 3 (positive extends the leg); starts at the force that holds the default platform at home" causality="input" variability="continuous">
       <Real unit="N" start="29.438484008704158"/>
     </ScalarVariable>
-    <ScalarVariable name="f[4]" valueReference="66" description="force of prismatic actuator 4 (positive extends the leg); starts at the force that holds the default platform at home" causality="input" variability="continuous">
+    <ScalarVariable name="f[4]" valueReference="71" description="force of prismatic actuator 4 (positive extends the leg); starts at the force that holds the default platform at home" causality="input" variability="continuous">
       <Real unit="N" start="29.43848400870417"/>
     </ScalarVariable>
-    <ScalarVariable name="f[5]" valueReference="67" description="force of prismatic actuator 5 (positive extends the leg); starts at the force that holds the default platform at home" causality="input" variability="continuous">
+    <ScalarVariable name="f[5]" valueReference="72" description="force of prismatic actuator 5 (positive extends the leg); starts at the force that holds the default platform at home" causality="input" variability="continuous">
       <Real unit="N" start="29.438484008704155"/>
     </ScalarVariable>
-    <ScalarVariable name="f[6]" valueReference="68" description="force of prismatic actuator 6 (positive extends the leg); starts at the force that holds the default platform at home" causality="input" variability="continuous">
+    <ScalarVariable name="f[6]" valueReference="73" description="force of prismatic actuator 6 (positive extends the leg); starts at the force that holds the default platform at home" causality="input" variability="continuous">
       <Real unit="N" start="29.43848400870417"/>
     </ScalarVariable>
-    <ScalarVariable name="pose.p[1]" valueReference="69" description="platform position (world) x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pose.p[1]" valueReference="74" description="platform position (world) x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="pose.p[2]" valueReference="70" description="platform position (world) y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pose.p[2]" valueReference="75" description="platform position (world) y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="pose.p[3]" valueReference="71" description="platform position (world) z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pose.p[3]" valueReference="76" description="platform position (world) z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="pose.quat[1]" valueReference="72" description="platform orientation quaternion (platform to world, w &gt;= 0) w" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pose.quat[1]" valueReference="77" description="platform orientation quaternion (platform to world, w &gt;= 0) w" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pose.quat[2]" valueReference="73" description="platform orientation quaternion (platform to world, w &gt;= 0) x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pose.quat[2]" valueReference="78" description="platform orientation quaternion (platform to world, w &gt;= 0) x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pose.quat[3]" valueReference="74" description="platform orientation quaternion (platform to world, w &gt;= 0) y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pose.quat[3]" valueReference="79" description="platform orientation quaternion (platform to world, w &gt;= 0) y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pose.quat[4]" valueReference="75" description="platform orientation quaternion (platform to world, w &gt;= 0) z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pose.quat[4]" valueReference="80" description="platform orientation quaternion (platform to world, w &gt;= 0) z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pose.rpy[1]" valueReference="76" description="platform orientation, R = Rz(yaw) Ry(pitch) Rx(roll): roll (about x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pose.rpy[1]" valueReference="81" description="platform orientation, R = Rz(yaw) Ry(pitch) Rx(roll): roll (about x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pose.rpy[2]" valueReference="77" description="platform orientation, R = Rz(yaw) Ry(pitch) Rx(roll): pitch (about y)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pose.rpy[2]" valueReference="82" description="platform orientation, R = Rz(yaw) Ry(pitch) Rx(roll): pitch (about y)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pose.rpy[3]" valueReference="78" description="platform orientation, R = Rz(yaw) Ry(pitch) Rx(roll): yaw (about z)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pose.rpy[3]" valueReference="83" description="platform orientation, R = Rz(yaw) Ry(pitch) Rx(roll): yaw (about z)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="twist.v[1]" valueReference="79" description="platform velocity (world) x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist.v[1]" valueReference="84" description="platform velocity (world) x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="twist.v[2]" valueReference="80" description="platform velocity (world) y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist.v[2]" valueReference="85" description="platform velocity (world) y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="twist.v[3]" valueReference="81" description="platform velocity (world) z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist.v[3]" valueReference="86" description="platform velocity (world) z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="twist.w[1]" valueReference="82" description="platform angular velocity (world) x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist.w[1]" valueReference="87" description="platform angular velocity (world) x" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="twist.w[2]" valueReference="83" description="platform angular velocity (world) y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist.w[2]" valueReference="88" description="platform angular velocity (world) y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="twist.w[3]" valueReference="84" description="platform angular velocity (world) z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist.w[3]" valueReference="89" description="platform angular velocity (world) z" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="twist_dot.v[1]" valueReference="85" description="platform acceleration (world) x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist_dot.v[1]" valueReference="90" description="platform acceleration (world) x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="twist_dot.v[2]" valueReference="86" description="platform acceleration (world) y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist_dot.v[2]" valueReference="91" description="platform acceleration (world) y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="twist_dot.v[3]" valueReference="87" description="platform acceleration (world) z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist_dot.v[3]" valueReference="92" description="platform acceleration (world) z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="twist_dot.w[1]" valueReference="88" description="platform angular acceleration (world) x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist_dot.w[1]" valueReference="93" description="platform angular acceleration (world) x" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="twist_dot.w[2]" valueReference="89" description="platform angular acceleration (world) y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist_dot.w[2]" valueReference="94" description="platform angular acceleration (world) y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="twist_dot.w[3]" valueReference="90" description="platform angular acceleration (world) z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist_dot.w[3]" valueReference="95" description="platform angular acceleration (world) z" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].q" valueReference="91" description="length q_1 of leg 1 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].q" valueReference="96" description="length q_1 of leg 1 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].q" valueReference="92" description="length q_2 of leg 2 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].q" valueReference="97" description="length q_2 of leg 2 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].q" valueReference="93" description="length q_3 of leg 3 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].q" valueReference="98" description="length q_3 of leg 3 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].q" valueReference="94" description="length q_4 of leg 4 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[4].q" valueReference="99" description="length q_4 of leg 4 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[5].q" valueReference="95" description="length q_5 of leg 5 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[5].q" valueReference="100" description="length q_5 of leg 5 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[6].q" valueReference="96" description="length q_6 of leg 6 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[6].q" valueReference="101" description="length q_6 of leg 6 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].qd" valueReference="97" description="rate of leg length 1 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].qd" valueReference="102" description="rate of leg length 1 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].qd" valueReference="98" description="rate of leg length 2 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].qd" valueReference="103" description="rate of leg length 2 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].qd" valueReference="99" description="rate of leg length 3 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].qd" valueReference="104" description="rate of leg length 3 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].qd" valueReference="100" description="rate of leg length 4 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[4].qd" valueReference="105" description="rate of leg length 4 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[5].qd" valueReference="101" description="rate of leg length 5 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[5].qd" valueReference="106" description="rate of leg length 5 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[6].qd" valueReference="102" description="rate of leg length 6 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[6].qd" valueReference="107" description="rate of leg length 6 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].u[1]" valueReference="103" description="unit direction u_1 of leg 1 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].u[1]" valueReference="108" description="unit direction u_1 of leg 1 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].u[2]" valueReference="104" description="unit direction u_1 of leg 1 (A_i to B_i, world), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].u[2]" valueReference="109" description="unit direction u_1 of leg 1 (A_i to B_i, world), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].u[3]" valueReference="105" description="unit direction u_1 of leg 1 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].u[3]" valueReference="110" description="unit direction u_1 of leg 1 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].u[1]" valueReference="106" description="unit direction u_2 of leg 2 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].u[1]" valueReference="111" description="unit direction u_2 of leg 2 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].u[2]" valueReference="107" description="unit direction u_2 of leg 2 (A_i to B_i, world), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].u[2]" valueReference="112" description="unit direction u_2 of leg 2 (A_i to B_i, world), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].u[3]" valueReference="108" description="unit direction u_2 of leg 2 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].u[3]" valueReference="113" description="unit direction u_2 of leg 2 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].u[1]" valueReference="109" description="unit direction u_3 of leg 3 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].u[1]" valueReference="114" description="unit direction u_3 of leg 3 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].u[2]" valueReference="110" description="unit direction u_3 of leg 3 (A_i to B_i, world), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].u[2]" valueReference="115" description="unit direction u_3 of leg 3 (A_i to B_i, world), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].u[3]" valueReference="111" description="unit direction u_3 of leg 3 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].u[3]" valueReference="116" description="unit direction u_3 of leg 3 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].u[1]" valueReference="112" description="unit direction u_4 of leg 4 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[4].u[1]" valueReference="117" description="unit direction u_4 of leg 4 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].u[2]" valueReference="113" description="unit direction u_4 of leg 4 (A_i to B_i, world), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[4].u[2]" valueReference="118" description="unit direction u_4 of leg 4 (A_i to B_i, world), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].u[3]" valueReference="114" description="unit direction u_4 of leg 4 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[4].u[3]" valueReference="119" description="unit direction u_4 of leg 4 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[5].u[1]" valueReference="115" description="unit direction u_5 of leg 5 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[5].u[1]" valueReference="120" description="unit direction u_5 of leg 5 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[5].u[2]" valueReference="116" description="unit direction u_5 of leg 5 (A_i to B_i, world), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[5].u[2]" valueReference="121" description="unit direction u_5 of leg 5 (A_i to B_i, world), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[5].u[3]" valueReference="117" description="unit direction u_5 of leg 5 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[5].u[3]" valueReference="122" description="unit direction u_5 of leg 5 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[6].u[1]" valueReference="118" description="unit direction u_6 of leg 6 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[6].u[1]" valueReference="123" description="unit direction u_6 of leg 6 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[6].u[2]" valueReference="119" description="unit direction u_6 of leg 6 (A_i to B_i, world), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[6].u[2]" valueReference="124" description="unit direction u_6 of leg 6 (A_i to B_i, world), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[6].u[3]" valueReference="120" description="unit direction u_6 of leg 6 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[6].u[3]" valueReference="125" description="unit direction u_6 of leg 6 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].ud[1]" valueReference="121" description="rate of the direction of leg 1 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].ud[1]" valueReference="126" description="rate of the direction of leg 1 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].ud[2]" valueReference="122" description="rate of the direction of leg 1 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].ud[2]" valueReference="127" description="rate of the direction of leg 1 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].ud[3]" valueReference="123" description="rate of the direction of leg 1 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].ud[3]" valueReference="128" description="rate of the direction of leg 1 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].ud[1]" valueReference="124" description="rate of the direction of leg 2 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].ud[1]" valueReference="129" description="rate of the direction of leg 2 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].ud[2]" valueReference="125" description="rate of the direction of leg 2 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].ud[2]" valueReference="130" description="rate of the direction of leg 2 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].ud[3]" valueReference="126" description="rate of the direction of leg 2 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].ud[3]" valueReference="131" description="rate of the direction of leg 2 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].ud[1]" valueReference="127" description="rate of the direction of leg 3 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].ud[1]" valueReference="132" description="rate of the direction of leg 3 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].ud[2]" valueReference="128" description="rate of the direction of leg 3 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].ud[2]" valueReference="133" description="rate of the direction of leg 3 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].ud[3]" valueReference="129" description="rate of the direction of leg 3 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].ud[3]" valueReference="134" description="rate of the direction of leg 3 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].ud[1]" valueReference="130" description="rate of the direction of leg 4 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[4].ud[1]" valueReference="135" description="rate of the direction of leg 4 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].ud[2]" valueReference="131" description="rate of the direction of leg 4 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[4].ud[2]" valueReference="136" description="rate of the direction of leg 4 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].ud[3]" valueReference="132" description="rate of the direction of leg 4 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[4].ud[3]" valueReference="137" description="rate of the direction of leg 4 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[5].ud[1]" valueReference="133" description="rate of the direction of leg 5 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[5].ud[1]" valueReference="138" description="rate of the direction of leg 5 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[5].ud[2]" valueReference="134" description="rate of the direction of leg 5 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[5].ud[2]" valueReference="139" description="rate of the direction of leg 5 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[5].ud[3]" valueReference="135" description="rate of the direction of leg 5 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[5].ud[3]" valueReference="140" description="rate of the direction of leg 5 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[6].ud[1]" valueReference="136" description="rate of the direction of leg 6 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[6].ud[1]" valueReference="141" description="rate of the direction of leg 6 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[6].ud[2]" valueReference="137" description="rate of the direction of leg 6 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[6].ud[2]" valueReference="142" description="rate of the direction of leg 6 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[6].ud[3]" valueReference="138" description="rate of the direction of leg 6 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[6].ud[3]" valueReference="143" description="rate of the direction of leg 6 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="jacobian.condition" valueReference="139" description="Frobenius condition number of the inverse kinematic Jacobian (checked against condition_limit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="jacobian.condition" valueReference="144" description="Frobenius condition number of the inverse kinematic Jacobian (checked against condition_limit)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="140" description="kinetic energy of platform and legs" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="145" description="kinetic energy of platform and legs" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.potential" valueReference="141" description="gravitational potential energy, zero at z = 0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.potential" valueReference="146" description="gravitational potential energy (zero at z = 0) plus the energy in the stops' springs" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.dissipated" valueReference="142" description="energy dissipated by actuator friction since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.dissipated" valueReference="147" description="energy dissipated by actuator friction and the stops' dampers since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.input" valueReference="143" description="work done by the leg forces since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.input" valueReference="148" description="work done by the leg forces since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="power.input" valueReference="144" description="power of the leg forces, sum f_i qd_i" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.input" valueReference="149" description="power of the leg forces, sum f_i qd_i" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
@@ -526,17 +545,17 @@
       <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies=""/>
       <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="87" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="88" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="89" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="90" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="91" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies="69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="92" dependencies="69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="93" dependencies="69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="95" dependencies="69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="96" dependencies="69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
       <Unknown index="99" dependencies=""/>
@@ -585,14 +604,14 @@
       <Unknown index="142" dependencies=""/>
       <Unknown index="143" dependencies=""/>
       <Unknown index="144" dependencies=""/>
-      <Unknown index="145" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
+      <Unknown index="149" dependencies=""/>
+      <Unknown index="150" dependencies="69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
       <Unknown index="75"/>
       <Unknown index="76"/>
       <Unknown index="77"/>
@@ -664,6 +683,11 @@
       <Unknown index="143"/>
       <Unknown index="144"/>
       <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="InverseDynamicsGoughStewart" guid="{22a65e37-15bc-5e6a-961a-a343b0ea3505}" description="Gough-Stewart inverse dynamics (seed 002 eqs. 1, 13-26): pose, twist, twist rate to leg forces" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T14:52:15Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="InverseDynamicsGoughStewart" guid="{c0ce7516-1afa-5535-ab3a-1f02118b05cd}" description="Gough-Stewart inverse dynamics (seed 002 eqs. 1, 13-26): pose, twist, twist rate to leg forces" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:00:28Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="InverseDynamicsGoughStewart" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -165,10 +165,10 @@
     <ScalarVariable name="leg.upper.inertia" valueReference="33" description="transverse inertia of the upper body about its centre (no spin inertia, eq. 9)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="leg.q_min" valueReference="34" description="shortest leg length (stroke); shorter is fmi2Discard" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="leg.q_min" valueReference="34" description="shortest leg length (stroke): the robot's lower stop sits here" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.45"/>
     </ScalarVariable>
-    <ScalarVariable name="leg.q_max" valueReference="35" description="longest leg length (stroke); longer is fmi2Discard" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="leg.q_max" valueReference="35" description="longest leg length (stroke): the robot's upper stop sits here" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.95"/>
     </ScalarVariable>
     <ScalarVariable name="g" valueReference="36" description="gravitational acceleration, along -z of the world frame" causality="parameter" variability="fixed" initial="exact">

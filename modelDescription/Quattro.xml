@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Quattro" guid="{9b0e36af-cb40-5bad-a00c-aa271295abcc}" description="Quattro 4-RPa parallel robot (seed 002 §3.2), Cartesian state, torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T14:52:15Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Quattro" guid="{08c586af-5121-5811-ab0a-b1a36d0a59ce}" description="Quattro 4-RPa parallel robot (seed 002 §3.2), Cartesian state, torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:22:10Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Quattro" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -16,6 +16,9 @@
     </Unit>
     <Unit name="N.m.s/rad">
       <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
     </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
@@ -207,298 +210,306 @@
     <ScalarVariable name="singularity.parallel_tol" valueReference="42" description="the mechanism is singular (fmi2Discard) when |det| of the leg direction matrix falls below this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="1" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="pose0.p[1]" valueReference="43" description="initial nacelle point t_e, x (world); the default is home (see home.z)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stop.q_min" valueReference="43" description="smallest arm angle (arm raised) of every arm's range: beyond it the arm presses into its stop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.6981317007977318"/>
+    </ScalarVariable>
+    <ScalarVariable name="stop.q_max" valueReference="44" description="largest arm angle (arm lowered) of every arm's range: beyond it the arm presses into its stop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.3962634015954636"/>
+    </ScalarVariable>
+    <ScalarVariable name="stop.stiffness" valueReference="45" description="spring of the mechanical stops of every arm (torque k delta beyond stop.q_min or stop.q_max); 0 removes them" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" start="10000"/>
+    </ScalarVariable>
+    <ScalarVariable name="stop.damping" valueReference="46" description="damper of the stops of every arm, acting only while pressed into one (the stop pushes, never pulls)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="30"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose0.p[1]" valueReference="47" description="initial nacelle point t_e, x (world); the default is home (see home.z)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pose0.p[2]" valueReference="44" description="initial nacelle point t_e, y (world); the default is home (see home.z)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pose0.p[2]" valueReference="48" description="initial nacelle point t_e, y (world); the default is home (see home.z)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pose0.p[3]" valueReference="45" description="initial nacelle point t_e, z (world); the default is home (see home.z)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pose0.p[3]" valueReference="49" description="initial nacelle point t_e, z (world); the default is home (see home.z)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-0.8205342140136693"/>
     </ScalarVariable>
-    <ScalarVariable name="pose0.theta" valueReference="46" description="initial nacelle yaw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pose0.theta" valueReference="50" description="initial nacelle yaw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="twist0.v[1]" valueReference="47" description="initial nacelle velocity x (world)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="twist0.v[1]" valueReference="51" description="initial nacelle velocity x (world)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="twist0.v[2]" valueReference="48" description="initial nacelle velocity y (world)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="twist0.v[2]" valueReference="52" description="initial nacelle velocity y (world)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="twist0.v[3]" valueReference="49" description="initial nacelle velocity z (world)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="twist0.v[3]" valueReference="53" description="initial nacelle velocity z (world)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="twist0.wz" valueReference="50" description="initial nacelle yaw rate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="twist0.wz" valueReference="54" description="initial nacelle yaw rate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="home.z" valueReference="51" description="home height z_h: the nacelle height at which every arm sits at q = 30 deg (theta = 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="home.z" valueReference="55" description="home height z_h: the nacelle height at which every arm sits at q = 30 deg (theta = 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[1]" valueReference="52" description="torque of actuator 1 (positive turns the arm down)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0"/>
+    <ScalarVariable name="tau[1]" valueReference="56" description="torque of actuator 1 (positive turns the arm down); starts at the torque that holds the default robot at home" causality="input" variability="continuous">
+      <Real unit="N.m" start="-5.262709581259758"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[2]" valueReference="53" description="torque of actuator 2 (positive turns the arm down)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0"/>
+    <ScalarVariable name="tau[2]" valueReference="57" description="torque of actuator 2 (positive turns the arm down); starts at the torque that holds the default robot at home" causality="input" variability="continuous">
+      <Real unit="N.m" start="-5.262709581259761"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[3]" valueReference="54" description="torque of actuator 3 (positive turns the arm down)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0"/>
+    <ScalarVariable name="tau[3]" valueReference="58" description="torque of actuator 3 (positive turns the arm down); starts at the torque that holds the default robot at home" causality="input" variability="continuous">
+      <Real unit="N.m" start="-5.2627095812597595"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[4]" valueReference="55" description="torque of actuator 4 (positive turns the arm down)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0"/>
+    <ScalarVariable name="tau[4]" valueReference="59" description="torque of actuator 4 (positive turns the arm down); starts at the torque that holds the default robot at home" causality="input" variability="continuous">
+      <Real unit="N.m" start="-5.262709581259758"/>
     </ScalarVariable>
-    <ScalarVariable name="pose.p[1]" valueReference="56" description="nacelle point t_e (world) x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pose.p[1]" valueReference="60" description="nacelle point t_e (world) x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="pose.p[2]" valueReference="57" description="nacelle point t_e (world) y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pose.p[2]" valueReference="61" description="nacelle point t_e (world) y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="pose.p[3]" valueReference="58" description="nacelle point t_e (world) z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pose.p[3]" valueReference="62" description="nacelle point t_e (world) z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="pose.theta" valueReference="59" description="nacelle yaw theta, x_e = (cos, sin, 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pose.theta" valueReference="63" description="nacelle yaw theta, x_e = (cos, sin, 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="twist.v[1]" valueReference="60" description="nacelle velocity (world) x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist.v[1]" valueReference="64" description="nacelle velocity (world) x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="twist.v[2]" valueReference="61" description="nacelle velocity (world) y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist.v[2]" valueReference="65" description="nacelle velocity (world) y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="twist.v[3]" valueReference="62" description="nacelle velocity (world) z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist.v[3]" valueReference="66" description="nacelle velocity (world) z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="twist.wz" valueReference="63" description="nacelle yaw rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist.wz" valueReference="67" description="nacelle yaw rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="twist_dot.v[1]" valueReference="64" description="nacelle acceleration (world) x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist_dot.v[1]" valueReference="68" description="nacelle acceleration (world) x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="twist_dot.v[2]" valueReference="65" description="nacelle acceleration (world) y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist_dot.v[2]" valueReference="69" description="nacelle acceleration (world) y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="twist_dot.v[3]" valueReference="66" description="nacelle acceleration (world) z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist_dot.v[3]" valueReference="70" description="nacelle acceleration (world) z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="twist_dot.wz" valueReference="67" description="nacelle yaw acceleration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist_dot.wz" valueReference="71" description="nacelle yaw acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="q[1]" valueReference="68" description="angle q_1 of actuated arm 1 (0 horizontal, positive down)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q[1]" valueReference="72" description="angle q_1 of actuated arm 1 (0 horizontal, positive down)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q[2]" valueReference="69" description="angle q_2 of actuated arm 2 (0 horizontal, positive down)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q[2]" valueReference="73" description="angle q_2 of actuated arm 2 (0 horizontal, positive down)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q[3]" valueReference="70" description="angle q_3 of actuated arm 3 (0 horizontal, positive down)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q[3]" valueReference="74" description="angle q_3 of actuated arm 3 (0 horizontal, positive down)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q[4]" valueReference="71" description="angle q_4 of actuated arm 4 (0 horizontal, positive down)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q[4]" valueReference="75" description="angle q_4 of actuated arm 4 (0 horizontal, positive down)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="qd[1]" valueReference="72" description="rate of arm 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd[1]" valueReference="76" description="rate of arm 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd[2]" valueReference="73" description="rate of arm 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd[2]" valueReference="77" description="rate of arm 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd[3]" valueReference="74" description="rate of arm 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd[3]" valueReference="78" description="rate of arm 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd[4]" valueReference="75" description="rate of arm 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd[4]" valueReference="79" description="rate of arm 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[1].x[1]" valueReference="76" description="unit direction x_a1 of forearm 1 (elbow to nacelle, world), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[1].x[1]" valueReference="80" description="unit direction x_a1 of forearm 1 (elbow to nacelle, world), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[1].x[2]" valueReference="77" description="unit direction x_a1 of forearm 1 (elbow to nacelle, world), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[1].x[2]" valueReference="81" description="unit direction x_a1 of forearm 1 (elbow to nacelle, world), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[1].x[3]" valueReference="78" description="unit direction x_a1 of forearm 1 (elbow to nacelle, world), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[1].x[3]" valueReference="82" description="unit direction x_a1 of forearm 1 (elbow to nacelle, world), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[2].x[1]" valueReference="79" description="unit direction x_a2 of forearm 2 (elbow to nacelle, world), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[2].x[1]" valueReference="83" description="unit direction x_a2 of forearm 2 (elbow to nacelle, world), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[2].x[2]" valueReference="80" description="unit direction x_a2 of forearm 2 (elbow to nacelle, world), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[2].x[2]" valueReference="84" description="unit direction x_a2 of forearm 2 (elbow to nacelle, world), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[2].x[3]" valueReference="81" description="unit direction x_a2 of forearm 2 (elbow to nacelle, world), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[2].x[3]" valueReference="85" description="unit direction x_a2 of forearm 2 (elbow to nacelle, world), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[3].x[1]" valueReference="82" description="unit direction x_a3 of forearm 3 (elbow to nacelle, world), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[3].x[1]" valueReference="86" description="unit direction x_a3 of forearm 3 (elbow to nacelle, world), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[3].x[2]" valueReference="83" description="unit direction x_a3 of forearm 3 (elbow to nacelle, world), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[3].x[2]" valueReference="87" description="unit direction x_a3 of forearm 3 (elbow to nacelle, world), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[3].x[3]" valueReference="84" description="unit direction x_a3 of forearm 3 (elbow to nacelle, world), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[3].x[3]" valueReference="88" description="unit direction x_a3 of forearm 3 (elbow to nacelle, world), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[4].x[1]" valueReference="85" description="unit direction x_a4 of forearm 4 (elbow to nacelle, world), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[4].x[1]" valueReference="89" description="unit direction x_a4 of forearm 4 (elbow to nacelle, world), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[4].x[2]" valueReference="86" description="unit direction x_a4 of forearm 4 (elbow to nacelle, world), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[4].x[2]" valueReference="90" description="unit direction x_a4 of forearm 4 (elbow to nacelle, world), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[4].x[3]" valueReference="87" description="unit direction x_a4 of forearm 4 (elbow to nacelle, world), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[4].x[3]" valueReference="91" description="unit direction x_a4 of forearm 4 (elbow to nacelle, world), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[1].xd[1]" valueReference="88" description="rate of the direction of forearm 1 (seed eq. 39), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[1].xd[1]" valueReference="92" description="rate of the direction of forearm 1 (seed eq. 39), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[1].xd[2]" valueReference="89" description="rate of the direction of forearm 1 (seed eq. 39), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[1].xd[2]" valueReference="93" description="rate of the direction of forearm 1 (seed eq. 39), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[1].xd[3]" valueReference="90" description="rate of the direction of forearm 1 (seed eq. 39), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[1].xd[3]" valueReference="94" description="rate of the direction of forearm 1 (seed eq. 39), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[2].xd[1]" valueReference="91" description="rate of the direction of forearm 2 (seed eq. 39), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[2].xd[1]" valueReference="95" description="rate of the direction of forearm 2 (seed eq. 39), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[2].xd[2]" valueReference="92" description="rate of the direction of forearm 2 (seed eq. 39), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[2].xd[2]" valueReference="96" description="rate of the direction of forearm 2 (seed eq. 39), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[2].xd[3]" valueReference="93" description="rate of the direction of forearm 2 (seed eq. 39), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[2].xd[3]" valueReference="97" description="rate of the direction of forearm 2 (seed eq. 39), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[3].xd[1]" valueReference="94" description="rate of the direction of forearm 3 (seed eq. 39), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[3].xd[1]" valueReference="98" description="rate of the direction of forearm 3 (seed eq. 39), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[3].xd[2]" valueReference="95" description="rate of the direction of forearm 3 (seed eq. 39), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[3].xd[2]" valueReference="99" description="rate of the direction of forearm 3 (seed eq. 39), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[3].xd[3]" valueReference="96" description="rate of the direction of forearm 3 (seed eq. 39), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[3].xd[3]" valueReference="100" description="rate of the direction of forearm 3 (seed eq. 39), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[4].xd[1]" valueReference="97" description="rate of the direction of forearm 4 (seed eq. 39), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[4].xd[1]" valueReference="101" description="rate of the direction of forearm 4 (seed eq. 39), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[4].xd[2]" valueReference="98" description="rate of the direction of forearm 4 (seed eq. 39), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[4].xd[2]" valueReference="102" description="rate of the direction of forearm 4 (seed eq. 39), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[4].xd[3]" valueReference="99" description="rate of the direction of forearm 4 (seed eq. 39), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[4].xd[3]" valueReference="103" description="rate of the direction of forearm 4 (seed eq. 39), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[1].x[1]" valueReference="100" description="unit direction x_p1 of arm 1 (pivot to elbow, world), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[1].x[1]" valueReference="104" description="unit direction x_p1 of arm 1 (pivot to elbow, world), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[1].x[2]" valueReference="101" description="unit direction x_p1 of arm 1 (pivot to elbow, world), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[1].x[2]" valueReference="105" description="unit direction x_p1 of arm 1 (pivot to elbow, world), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[1].x[3]" valueReference="102" description="unit direction x_p1 of arm 1 (pivot to elbow, world), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[1].x[3]" valueReference="106" description="unit direction x_p1 of arm 1 (pivot to elbow, world), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[2].x[1]" valueReference="103" description="unit direction x_p2 of arm 2 (pivot to elbow, world), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[2].x[1]" valueReference="107" description="unit direction x_p2 of arm 2 (pivot to elbow, world), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[2].x[2]" valueReference="104" description="unit direction x_p2 of arm 2 (pivot to elbow, world), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[2].x[2]" valueReference="108" description="unit direction x_p2 of arm 2 (pivot to elbow, world), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[2].x[3]" valueReference="105" description="unit direction x_p2 of arm 2 (pivot to elbow, world), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[2].x[3]" valueReference="109" description="unit direction x_p2 of arm 2 (pivot to elbow, world), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[3].x[1]" valueReference="106" description="unit direction x_p3 of arm 3 (pivot to elbow, world), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[3].x[1]" valueReference="110" description="unit direction x_p3 of arm 3 (pivot to elbow, world), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[3].x[2]" valueReference="107" description="unit direction x_p3 of arm 3 (pivot to elbow, world), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[3].x[2]" valueReference="111" description="unit direction x_p3 of arm 3 (pivot to elbow, world), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[3].x[3]" valueReference="108" description="unit direction x_p3 of arm 3 (pivot to elbow, world), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[3].x[3]" valueReference="112" description="unit direction x_p3 of arm 3 (pivot to elbow, world), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[4].x[1]" valueReference="109" description="unit direction x_p4 of arm 4 (pivot to elbow, world), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[4].x[1]" valueReference="113" description="unit direction x_p4 of arm 4 (pivot to elbow, world), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[4].x[2]" valueReference="110" description="unit direction x_p4 of arm 4 (pivot to elbow, world), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[4].x[2]" valueReference="114" description="unit direction x_p4 of arm 4 (pivot to elbow, world), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[4].x[3]" valueReference="111" description="unit direction x_p4 of arm 4 (pivot to elbow, world), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[4].x[3]" valueReference="115" description="unit direction x_p4 of arm 4 (pivot to elbow, world), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[1].xd[1]" valueReference="112" description="rate of the direction of arm 1, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[1].xd[1]" valueReference="116" description="rate of the direction of arm 1, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[1].xd[2]" valueReference="113" description="rate of the direction of arm 1, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[1].xd[2]" valueReference="117" description="rate of the direction of arm 1, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[1].xd[3]" valueReference="114" description="rate of the direction of arm 1, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[1].xd[3]" valueReference="118" description="rate of the direction of arm 1, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[2].xd[1]" valueReference="115" description="rate of the direction of arm 2, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[2].xd[1]" valueReference="119" description="rate of the direction of arm 2, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[2].xd[2]" valueReference="116" description="rate of the direction of arm 2, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[2].xd[2]" valueReference="120" description="rate of the direction of arm 2, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[2].xd[3]" valueReference="117" description="rate of the direction of arm 2, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[2].xd[3]" valueReference="121" description="rate of the direction of arm 2, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[3].xd[1]" valueReference="118" description="rate of the direction of arm 3, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[3].xd[1]" valueReference="122" description="rate of the direction of arm 3, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[3].xd[2]" valueReference="119" description="rate of the direction of arm 3, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[3].xd[2]" valueReference="123" description="rate of the direction of arm 3, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[3].xd[3]" valueReference="120" description="rate of the direction of arm 3, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[3].xd[3]" valueReference="124" description="rate of the direction of arm 3, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[4].xd[1]" valueReference="121" description="rate of the direction of arm 4, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[4].xd[1]" valueReference="125" description="rate of the direction of arm 4, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[4].xd[2]" valueReference="122" description="rate of the direction of arm 4, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[4].xd[2]" valueReference="126" description="rate of the direction of arm 4, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="arm[4].xd[3]" valueReference="123" description="rate of the direction of arm 4, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm[4].xd[3]" valueReference="127" description="rate of the direction of arm 4, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].singularity" valueReference="124" description="y_p . x_a of leg 1 (seed eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].singularity" valueReference="128" description="y_p . x_a of leg 1 (seed eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].singularity" valueReference="125" description="y_p . x_a of leg 2 (seed eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].singularity" valueReference="129" description="y_p . x_a of leg 2 (seed eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].singularity" valueReference="126" description="y_p . x_a of leg 3 (seed eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].singularity" valueReference="130" description="y_p . x_a of leg 3 (seed eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].singularity" valueReference="127" description="y_p . x_a of leg 4 (seed eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[4].singularity" valueReference="131" description="y_p . x_a of leg 4 (seed eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="parallel.singularity" valueReference="128" description="det of the leg direction matrix: 0 at a parallel singularity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="parallel.singularity" valueReference="132" description="det of the leg direction matrix: 0 at a parallel singularity" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="129" description="kinetic energy of arms, forearms and nacelle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="133" description="kinetic energy of arms, forearms and nacelle" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.potential" valueReference="130" description="gravitational potential energy, zero at z = 0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.potential" valueReference="134" description="gravitational potential energy (zero at z = 0) plus the energy in the stops' springs" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.dissipated" valueReference="131" description="energy dissipated by joint friction since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.dissipated" valueReference="135" description="energy dissipated by joint friction and the stops' dampers since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.input" valueReference="132" description="work done by the actuator torques since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.input" valueReference="136" description="work done by the actuator torques since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="power.input" valueReference="133" description="power of the actuator torques, sum tau_i qd_i" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.input" valueReference="137" description="power of the actuator torques, sum tau_i qd_i" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies="53 54 55 56" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="66" dependencies="53 54 55 56" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="67" dependencies="53 54 55 56" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="68" dependencies="53 54 55 56" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies="57 58 59 60" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="57 58 59 60" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="57 58 59 60" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="57 58 59 60" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="73" dependencies=""/>
       <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
@@ -560,14 +571,14 @@
       <Unknown index="131" dependencies=""/>
       <Unknown index="132" dependencies=""/>
       <Unknown index="133" dependencies=""/>
-      <Unknown index="134" dependencies="53 54 55 56" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies="57 58 59 60" dependenciesKind="dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="52"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
+      <Unknown index="56"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
@@ -642,6 +653,10 @@
       <Unknown index="132"/>
       <Unknown index="133"/>
       <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -3,6 +3,7 @@
 //! the robots of the seeds built from them.
 
 pub mod arms;
+pub mod end_stop;
 pub mod flexible;
 pub mod gough_stewart;
 pub mod quattro;

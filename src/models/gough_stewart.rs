@@ -3,9 +3,11 @@
 //! State `[t(3), quat(4: w,x,y,z), v(3), ω(3), E_dissipated, W_input]`: the platform pose
 //! and twist (the seed's Cartesian state, legs from closed-form inverse kinematics) plus two
 //! energy integrals that make `T + V + E_dissipated − W_input = const` observable.
-//! Every accepted solver step renormalises the quaternion and checks the workspace (leg
-//! stroke, condition of the inverse Jacobian); leaving it ends the step with fmi2Discard at
-//! the last good point.
+//! Every leg meets a mechanical stop at both ends of its stroke (`stop.stiffness`,
+//! `stop.damping`), so that a platform left alone comes to rest on them. Every accepted
+//! solver step renormalises the quaternion and checks the pose (condition of the inverse
+//! Jacobian; the stroke too when `stop.stiffness = 0`); a singular pose ends the step with
+//! fmi2Discard at the last good point.
 //!
 //! [`GsRobotParams`] is the one declaration of the robot's parameters, used by this FMU and
 //! by the controller FMUs (`super::parallel_control`).
@@ -15,6 +17,7 @@ use super::ports::{
     declare, declare_array, input_at, inputs, outputs, starting_at, HomeSignals, LegPorts, Port,
     Quantity, Role, RPY, WXYZ, XYZ,
 };
+use super::stop_params::{StopKind, StopParams};
 use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters};
 use crate::cosim::{Model, Sketch};
 use crate::dynamics::gough_stewart::{
@@ -161,13 +164,13 @@ impl GsRobotParams {
         let q_min = len(
             b,
             "leg.q_min",
-            "shortest leg length (stroke); shorter is fmi2Discard",
+            "shortest leg length (stroke): the robot's lower stop sits here",
             d.q_min,
         );
         let q_max = len(
             b,
             "leg.q_max",
-            "longest leg length (stroke); longer is fmi2Discard",
+            "longest leg length (stroke): the robot's upper stop sits here",
             d.q_max,
         );
         let g = b
@@ -264,6 +267,13 @@ impl GsRobotParams {
             upper_inertia: p.real(self.upper_inertia),
             q_min: p.real(self.q_min),
             q_max: p.real(self.q_max),
+            // The stops are the robot FMU's own parameters (`GsLayout`); the controllers'
+            // models act inside the stroke and have none.
+            stop_stiffness: 0.0,
+            stop_damping: 0.0,
+            joint_angle_max: GoughStewartParams::default().joint_angle_max,
+            joint_stop_stiffness: 0.0,
+            joint_stop_damping: 0.0,
             g: p.real(self.g),
             viscous: p.reals(&self.viscous),
             coulomb: p.reals(&self.coulomb),
@@ -278,9 +288,27 @@ impl GsRobotParams {
     }
 }
 
+/// Default spring of the leg stops (N/m): a leg pressed by the whole robot's weight
+/// (about 250 N) goes 0.25 mm into its stop.
+const STOP_STIFFNESS: f64 = 1.0e6;
+/// Default damper of the leg stops (N·s/m): damping ratio about 0.6 for the 2.5 kg leg and
+/// its share of the platform on the 1e6 N/m spring, 2 ζ √(k m).
+const STOP_DAMPING: f64 = 2.0e3;
+
+/// Default range of the legs' passive joints (deg from the home direction; the legs of the
+/// tests' and demos' motions stay within 15°).
+const JOINT_ANGLE_DEG: f64 = 30.0;
+/// Default spring of the joint stops (N·m/rad).
+const JOINT_STOP_STIFFNESS: f64 = 1.0e4;
+/// Default damper of the joint stops (N·m·s/rad).
+const JOINT_STOP_DAMPING: f64 = 200.0;
+
 /// Handles of every variable of the `GoughStewart` FMU.
 pub struct GsLayout {
     robot: GsRobotParams,
+    stops: StopParams,
+    joint_angle: ParamRef,
+    joint_stops: StopParams,
     pose0_p: [ParamRef; 3],
     pose0_rpy: [ParamRef; 3],
     twist0_v: [ParamRef; 3],
@@ -382,6 +410,31 @@ impl Model for GoughStewartFmu {
 
     fn declare(_: &(), b: &mut InterfaceBuilder) -> GsLayout {
         let robot = GsRobotParams::declare(b);
+        let stops = StopParams::declare(
+            b,
+            "stop.",
+            "every leg's stroke",
+            "leg.q_min or leg.q_max; without them leaving the stroke is fmi2Discard",
+            StopKind::Linear,
+            (STOP_STIFFNESS, STOP_DAMPING),
+        );
+        let joint_angle = b
+            .real(
+                "stop.joint_angle",
+                "range of every leg's passive joints: the largest angle between a leg and its \
+                 direction at home; beyond it the joint presses into its stop",
+            )
+            .angle()
+            .start(JOINT_ANGLE_DEG.to_radians())
+            .parameter();
+        let joint_stops = StopParams::declare(
+            b,
+            "stop.joint_",
+            "the legs' passive joints",
+            "stop.joint_angle",
+            StopKind::Rotational,
+            (JOINT_STOP_STIFFNESS, JOINT_STOP_DAMPING),
+        );
         let home = home_pose();
         let pose0_p = std::array::from_fn(|i| {
             b.real(
@@ -518,14 +571,15 @@ impl Model for GoughStewartFmu {
         let potential = b
             .real(
                 "energy.potential",
-                "gravitational potential energy, zero at z = 0",
+                "gravitational potential energy (zero at z = 0) plus the energy in the stops' \
+                 springs",
             )
             .unit("J")
             .output();
         let dissipated = b
             .real(
                 "energy.dissipated",
-                "energy dissipated by actuator friction since the start",
+                "energy dissipated by actuator friction and the stops' dampers since the start",
             )
             .unit("J")
             .output();
@@ -542,6 +596,9 @@ impl Model for GoughStewartFmu {
             .output_fed_by(&f);
         GsLayout {
             robot,
+            stops,
+            joint_angle,
+            joint_stops,
             pose0_p,
             pose0_rpy,
             twist0_v,
@@ -568,7 +625,17 @@ impl Model for GoughStewartFmu {
     }
 
     fn build(_: &'static (), l: &'static GsLayout, p: &Parameters) -> Result<Self, String> {
-        let model = l.robot.build(p)?;
+        let (stop_stiffness, stop_damping) = l.stops.values(p);
+        let (joint_stop_stiffness, joint_stop_damping) = l.joint_stops.values(p);
+        let model = GoughStewart::new(GoughStewartParams {
+            stop_stiffness,
+            stop_damping,
+            joint_angle_max: p.real(l.joint_angle),
+            joint_stop_stiffness,
+            joint_stop_damping,
+            ..l.robot.values(p)
+        })
+        .map_err(|e| e.to_string())?;
         let v3 = |r: &[ParamRef; 3]| Vector3::from(p.reals(r));
         Ok(GoughStewartFmu {
             model,
@@ -586,6 +653,7 @@ impl Model for GoughStewartFmu {
     fn initial_state(&mut self, x: &mut [f64]) -> Result<(), String> {
         self.model
             .inverse_kinematics(&mut self.ws, &self.pose0, &self.twist0)
+            .and_then(|_| self.model.check_within_stroke_of(&self.ws))
             .map_err(|e| {
                 format!("initial pose (pose0.p, pose0.rpy) is outside the workspace: {e}")
             })?;
@@ -605,7 +673,7 @@ impl Model for GoughStewartFmu {
             .derivatives_unchecked(&mut self.ws, &xs, &f, &mut d)
             .map_err(|e| e.to_string())?;
         dx[..STATE_LEN].copy_from_slice(&d);
-        dx[STATE_LEN] = self.model.friction_power(&self.ws);
+        dx[STATE_LEN] = self.model.friction_power(&self.ws) + self.model.stop_dissipation(&self.ws);
         dx[STATE_LEN + 1] = GoughStewart::actuator_power(&self.ws, &f);
         Ok(())
     }

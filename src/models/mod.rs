@@ -12,6 +12,7 @@ pub mod ports;
 pub mod quattro;
 pub mod rrr_arm;
 pub mod serial_arm;
+pub mod stop_params;
 pub mod trajectory;
 pub mod zoro1;
 

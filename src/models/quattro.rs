@@ -3,8 +3,11 @@
 //!
 //! State `[t_e(3), θ, v(3), ω_z, E_dissipated, W_input]`: the nacelle pose and twist (legs
 //! from the closed-form inverse kinematics with the chosen elbow branches) plus two energy
-//! integrals. Every accepted step checks the serial (seed eq. 38) and parallel
-//! singularities; reaching one ends the step with fmi2Discard at the last good point.
+//! integrals. Every arm meets a mechanical stop beyond `[stop.q_min, stop.q_max]`
+//! (`stop.stiffness`, `stop.damping`), so that a robot left alone comes to rest on them; the
+//! actuator inputs start at the torques that hold home. Every accepted step checks the serial
+//! (seed eq. 38) and parallel singularities; reaching one ends the step with fmi2Discard at
+//! the last good point.
 //!
 //! [`QuattroRobotParams`] is the one declaration of the robot's parameters, used by this
 //! FMU and by the controller FMUs (`super::parallel_control`).
@@ -14,6 +17,7 @@ use super::ports::{
     declare, declare_array, input_at, inputs, outputs, starting_at, HomeSignals, LegPorts, Port,
     Quantity, Role, XYZ,
 };
+use super::stop_params::{StopKind, StopParams};
 use crate::cosim::interface::{
     CalcRef, InputRef, IntParamRef, InterfaceBuilder, OutputRef, ParamRef, Parameters,
 };
@@ -301,6 +305,12 @@ impl QuattroRobotParams {
             viscous: p.reals(&self.viscous),
             coulomb: p.reals(&self.coulomb),
             friction_velocity: p.real(self.friction_velocity),
+            // The stops are the robot FMU's own parameters (`QuattroLayout`); the controllers'
+            // models act inside the arm range and have none.
+            stop_lower: QuattroParams::default().stop_lower,
+            stop_upper: QuattroParams::default().stop_upper,
+            stop_stiffness: 0.0,
+            stop_damping: 0.0,
             branch,
             serial_singularity_tol: p.real(self.serial_tol),
             parallel_singularity_tol: p.real(self.parallel_tol),
@@ -372,6 +382,9 @@ pub fn declare_leg_signals<'a>(
 /// Handles of every variable of the `Quattro` FMU.
 pub struct QuattroLayout {
     robot: QuattroRobotParams,
+    stop_lower: ParamRef,
+    stop_upper: ParamRef,
+    stops: StopParams,
     pose0_p: [ParamRef; 3],
     pose0_theta: ParamRef,
     twist0_v: [ParamRef; 3],
@@ -398,6 +411,14 @@ pub struct QuattroLayout {
     input_work: OutputRef,
     power: OutputRef,
 }
+
+/// Default arm range (deg): the stops sit at these arm angles (home is 30°).
+const STOP_LOWER_DEG: f64 = -40.0;
+const STOP_UPPER_DEG: f64 = 80.0;
+/// Default spring of the arm stops (N·m/rad).
+const STOP_STIFFNESS: f64 = 1.0e4;
+/// Default damper of the arm stops (N·m·s/rad).
+const STOP_DAMPING: f64 = 30.0;
 
 /// Serial-singularity tolerance of the model evaluated in trial stages (see `build`).
 const SERIAL_TOL_TRIAL: f64 = 1e-12;
@@ -453,10 +474,48 @@ impl Model for QuattroFmu {
 
     fn declare(_: &(), b: &mut InterfaceBuilder) -> QuattroLayout {
         let robot = QuattroRobotParams::declare(b);
-        let home = Quattro::new(QuattroParams::default())
-            .map(|m| m.home_pose())
-            .map(|p| p.t)
+        let d = QuattroParams::default();
+        let mut arm_limit = |name: &str, what: &str, deg: f64| {
+            b.real(
+                name,
+                format!("{what} of every arm's range: beyond it the arm presses into its stop"),
+            )
+            .angle()
+            .start(deg.to_radians())
+            .parameter()
+        };
+        let stop_lower = arm_limit(
+            "stop.q_min",
+            "smallest arm angle (arm raised)",
+            STOP_LOWER_DEG,
+        );
+        let stop_upper = arm_limit(
+            "stop.q_max",
+            "largest arm angle (arm lowered)",
+            STOP_UPPER_DEG,
+        );
+        let stops = StopParams::declare(
+            b,
+            "stop.",
+            "every arm",
+            "stop.q_min or stop.q_max",
+            StopKind::Rotational,
+            (STOP_STIFFNESS, STOP_DAMPING),
+        );
+        let default_robot = Quattro::new(d).ok();
+        let home = default_robot
+            .as_ref()
+            .map(|m| m.home_pose().t)
             .unwrap_or_default();
+        // Inputs start at the torques that hold the default robot at home, so that an
+        // unconnected robot hovers there before it settles on its stops.
+        let hold = default_robot
+            .as_ref()
+            .and_then(|m| {
+                let mut ws = m.workspace();
+                m.static_torques(&mut ws, &m.home_pose()).ok()
+            })
+            .unwrap_or([0.0; LEGS]);
         let pose0_p = std::array::from_fn(|i| {
             b.real(
                 format!("pose0.p[{}]", i + 1),
@@ -496,9 +555,14 @@ impl Model for QuattroFmu {
         let tau: [InputRef; LEGS] = std::array::from_fn(|i| {
             b.real(
                 format!("tau[{}]", i + 1),
-                format!("torque of actuator {} (positive turns the arm down)", i + 1),
+                format!(
+                    "torque of actuator {} (positive turns the arm down); starts at the torque \
+                     that holds the default robot at home",
+                    i + 1
+                ),
             )
             .unit("N.m")
+            .start(hold[i])
             .input()
         });
         let o = Role::Output;
@@ -604,14 +668,15 @@ impl Model for QuattroFmu {
         let potential = b
             .real(
                 "energy.potential",
-                "gravitational potential energy, zero at z = 0",
+                "gravitational potential energy (zero at z = 0) plus the energy in the stops' \
+                 springs",
             )
             .unit("J")
             .output();
         let dissipated = b
             .real(
                 "energy.dissipated",
-                "energy dissipated by joint friction since the start",
+                "energy dissipated by joint friction and the stops' dampers since the start",
             )
             .unit("J")
             .output();
@@ -631,6 +696,9 @@ impl Model for QuattroFmu {
             .output_fed_by(&tau);
         QuattroLayout {
             robot,
+            stop_lower,
+            stop_upper,
+            stops,
             pose0_p,
             pose0_theta,
             twist0_v,
@@ -660,7 +728,15 @@ impl Model for QuattroFmu {
     }
 
     fn build(_: &'static (), l: &'static QuattroLayout, p: &Parameters) -> Result<Self, String> {
-        let model = l.robot.build(p)?;
+        let (stop_stiffness, stop_damping) = l.stops.values(p);
+        let model = Quattro::new(QuattroParams {
+            stop_lower: p.real(l.stop_lower),
+            stop_upper: p.real(l.stop_upper),
+            stop_stiffness,
+            stop_damping,
+            ..l.robot.values(p)?
+        })
+        .map_err(|e| e.to_string())?;
         // The integrated model refuses only legs that are singular to rounding, so that trial
         // stages near the user's tolerance are evaluated; accept_state applies the tolerance
         // to accepted states (a clean fmi2Discard at the last good point, not a step-size
@@ -701,6 +777,21 @@ impl Model for QuattroFmu {
         self.check_regular(&pose0, &twist0).map_err(|e| {
             format!("initial pose (pose0.p, pose0.theta) is outside the workspace: {e}")
         })?;
+        // An initial pose cannot start pressed into an arm stop.
+        let (lo, hi) = (
+            self.model.params().stop_lower,
+            self.model.params().stop_upper,
+        );
+        for i in 0..LEGS {
+            let q = self.ws.leg(i).q;
+            if !(lo..=hi).contains(&q) {
+                return Err(format!(
+                    "initial pose (pose0.p, pose0.theta) is outside the workspace: arm {} at \
+                     q = {q} rad must lie in its range [stop.q_min, stop.q_max] = [{lo}, {hi}] rad",
+                    i + 1
+                ));
+            }
+        }
         x[..STATE].copy_from_slice(&pose_twist_to_state(&self.pose0, &self.twist0));
         x[STATE] = 0.0;
         x[STATE + 1] = 0.0;
@@ -716,7 +807,7 @@ impl Model for QuattroFmu {
             .derivatives(&mut self.ws, &xs, &tau, &mut d)
             .map_err(|e| e.to_string())?;
         dx[..STATE].copy_from_slice(&d);
-        dx[STATE] = self.friction_power();
+        dx[STATE] = self.friction_power() + self.model.stop_dissipation(&self.ws);
         dx[STATE + 1] = self.model.actuator_power(&self.ws, &tau);
         Ok(())
     }

@@ -66,21 +66,23 @@ def test_energy_is_conserved_with_zero_forces(robot):
 
 @pytest.mark.parametrize("robot", ["GoughStewart", "Quattro"])
 def test_energy_balance_with_gravity_and_constant_forces(robot):
-    # T + V - W_input is constant, W_input = integral of f . qd (the FMU's energy.input).
-    # Constant forces hold no pose stably: a slower start keeps the robot in its workspace.
+    # T + V + E_dissipated - W_input is constant, W_input = integral of f . qd (the FMU's
+    # energy.input). Constant forces hold no pose stably: the robot drifts off and the
+    # stops (whose springs are part of V and whose dampers dissipate) may catch it.
     f = holding(robot)
     slow = {k: 0.5 * v for k, v in TWIST0[robot].items()}
     s = LoggedSlave(robot).init({**f, **slow}, tolerance=1e-9)
     try:
-        k, v, w, _ = s.get(ENERGY)
-        total0 = k + v - w
+        k, v, w, d = s.get(ENERGY[:2] + ["energy.input", "energy.dissipated"])
+        total0 = k + v + d - w
         worst, work = 0.0, 0.0
         for _ in range(100):
             s.step(0.01)
-            k, v, w, _ = s.get(ENERGY)
-            worst = max(worst, abs(k + v - w - total0))
+            k, v, w, d = s.get(ENERGY[:2] + ["energy.input", "energy.dissipated"])
+            worst = max(worst, abs(k + v + d - w - total0))
             work = max(work, abs(w))
-        print(f"{robot}: |Delta(T + V - W)| up to {worst:.2e} J, |W| up to {work:.3f} J")
+        print(f"{robot}: |Delta(T + V + E_d - W)| up to {worst:.2e} J, |W| up to {work:.3f} J, "
+              f"dissipated by the stops {d:.3f} J")
         assert work > 1e-3, "the forces must do work"
         assert worst < 1e-7 * max(abs(v), 1.0)
     finally:
@@ -150,8 +152,35 @@ def discard_step(s, h):
     return s.fmu.getRealStatus(fmi2LastSuccessfulTime)
 
 
-def test_gough_stewart_driven_out_of_its_stroke_is_a_discard():
+def rest_on_stops(s, names, seconds=2.0, h=0.01):
+    """Steps `seconds` (no Discard allowed) and returns the final values of `names` and the
+    kinetic energy over the last 0.5 s."""
+    worst_kinetic = 0.0
+    for k in range(int(round(seconds / h))):
+        s.step(h)
+        if k * h >= seconds - 0.5:
+            worst_kinetic = max(worst_kinetic, s.get1("energy.kinetic"))
+    return s.get(names), worst_kinetic
+
+
+def test_gough_stewart_pushed_past_its_stroke_rests_on_the_stops():
+    # 3000 N on every leg (the robot weighs ~250 N) drives the legs out to q_max, where the
+    # stops take the excess: each leg presses in by about (3000 N - its share of the weight) / k.
     s = LoggedSlave("GoughStewart").init()
+    try:
+        s.set({f"f[{i}]": 3000.0 for i in range(1, 7)})
+        q, kinetic = rest_on_stops(s, [f"leg[{i}].q" for i in range(1, 7)])
+        k = s.get1("stop.stiffness")
+        print(f"legs {[round(v, 6) for v in q]} m, stop.stiffness {k:.0e} N/m, kinetic energy "
+              f"over the last 0.5 s up to {kinetic:.1e} J")
+        assert all(0.95 + 2000.0 / k < v < 0.95 + 3000.0 / k for v in q)
+        assert kinetic < 1e-6
+    finally:
+        s.free()
+
+
+def test_gough_stewart_without_stops_driven_out_of_its_stroke_is_a_discard():
+    s = LoggedSlave("GoughStewart").init({"stop.stiffness": 0.0})
     try:
         s.set({f"f[{i}]": 3000.0 for i in range(1, 7)})
         t_last = discard_step(s, 0.5)
@@ -182,10 +211,29 @@ def test_gough_stewart_driven_into_a_singularity_is_a_discard():
         s.free()
 
 
-def test_quattro_driven_into_a_singularity_is_a_discard():
+@pytest.mark.parametrize("torque,stop", [(-200.0, "stop.q_min"), (0.0, "stop.q_max")])
+def test_quattro_left_alone_or_pulled_up_rests_on_its_arm_stops(torque, stop):
+    # Without torque the nacelle falls and the arms swing down to stop.q_max; -200 N.m lifts
+    # them up to stop.q_min. With all four arms on their stops the robot is rigid.
+    s = LoggedSlave("Quattro").init()
+    try:
+        s.set({f"tau[{i}]": torque for i in range(1, 5)})
+        q, kinetic = rest_on_stops(s, [f"q[{i}]" for i in range(1, 5)])
+        limit, k = s.get1(stop), s.get1("stop.stiffness")
+        print(f"arms {[round(v, 6) for v in q]} rad, {stop} = {limit:.6f} rad, kinetic energy "
+              f"over the last 0.5 s up to {kinetic:.1e} J")
+        # Each arm presses in by its torque over k: a few mrad at most.
+        assert all(abs(v - limit) < 2e-2 for v in q)
+        assert all((v < limit) if stop == "stop.q_min" else (v > limit) for v in q)
+        assert kinetic < 1e-6
+    finally:
+        s.free()
+
+
+def test_quattro_without_stops_driven_into_a_singularity_is_a_discard():
     # Large torques lifting every arm pull the legs straight: arm and forearm align and
     # y_p . x_a -> 0 (seed eq. 38).
-    s = LoggedSlave("Quattro").init()
+    s = LoggedSlave("Quattro").init({"stop.stiffness": 0.0})
     try:
         s.set({f"tau[{i}]": -200.0 for i in range(1, 5)})
         t_last = discard_step(s, 1.0)

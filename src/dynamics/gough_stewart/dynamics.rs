@@ -36,12 +36,28 @@
 //! forces), so the platform equation reads `A τ̇ + b = J_invᵀ (f − φ(q̇))`. The passive
 //! universal and spherical joints stay frictionless: their relative rates are not state
 //! variables of this Cartesian model and the seed gives no data for them.
+//!
+//! # Mechanical stops
+//! With `stop_stiffness > 0` each leg meets a stop at both ends of its stroke: a force
+//! `s_i(q_i, q̇_i)` along the leg ([`crate::dynamics::end_stop::EndStops`]), so the platform
+//! equation becomes `A τ̇ + b = J_invᵀ (f − φ(q̇) + s(q, q̇))`; the stops' springs add
+//! `½ k δ_i²` to the potential energy and their dampers dissipate.
+//!
+//! The passive joints have a range too: with `joint_stop_stiffness > 0`, when the angle
+//! `α_i = acos(n_i·u_i)` between leg i and its home direction n_i exceeds `joint_angle_max`
+//! the joint meets a stop, a generalized force `τ_α(α, α̇)` on α. Its partial velocity with
+//! respect to the leg's speed Ḃ_i is `∂α/∂B = −P n / (q sin α)` (from `u̇ = P Ḃ / q`), so it
+//! adds `τ_α ∂α/∂B` to the force F_i the leg applies to the platform (Kane's generalized
+//! active force, like the weights in eq. 20) and lives in `b`. Without it a platform left
+//! alone under its holding forces turns about z until legs cross each other's paths: the
+//! stroke alone does not stop that motion.
 
 use super::kinematics::{pose_derivative, unpack_state};
 use super::{
-    check_finite_slice, check_twist, GoughStewart, GsError, GsWorkspace, Pose, Twist, LEGS,
-    STATE_LEN,
+    check_finite_slice, check_twist, GoughStewart, GsError, GsWorkspace, LegState, Pose, Twist,
+    LEGS, STATE_LEN,
 };
+use crate::dynamics::end_stop::EndStops;
 use nalgebra::{Matrix3, Vector3, Vector6};
 
 /// Kinetic and potential energy, body by body (J). Potential: gravity, zero at z = 0.
@@ -53,6 +69,8 @@ pub struct Energies {
     pub lower_potential: [f64; LEGS],
     pub upper_kinetic: [f64; LEGS],
     pub upper_potential: [f64; LEGS],
+    /// Energy in the spring of each leg's mechanical stop, `½ k δ²`.
+    pub stop_potential: [f64; LEGS],
 }
 
 impl Energies {
@@ -65,6 +83,7 @@ impl Energies {
         self.platform_potential
             + self.lower_potential.iter().sum::<f64>()
             + self.upper_potential.iter().sum::<f64>()
+            + self.stop_potential.iter().sum::<f64>()
     }
     pub fn total(&self) -> f64 {
         self.kinetic() + self.potential()
@@ -73,6 +92,30 @@ impl Energies {
 
 fn skew(r: &Vector3<f64>) -> Matrix3<f64> {
     r.cross_matrix()
+}
+
+/// Angle α between a leg and its home direction n, and its rate `α̇ = −(n·u̇) / sin α`
+/// (0 at α = 0, where the stop never acts).
+fn joint_angle(leg: &LegState, n: &Vector3<f64>) -> (f64, f64) {
+    let c = n.dot(&leg.u).clamp(-1.0, 1.0);
+    let alpha = c.acos();
+    let s = alpha.sin();
+    let rate = if s > 0.0 { -n.dot(&leg.ud) / s } else { 0.0 };
+    (alpha, rate)
+}
+
+/// Force on the platform at B of the joint stop on the leg's angle to `n`: `τ_α ∂α/∂B`.
+fn joint_stop_force(stops: &EndStops, leg: &LegState, n: &Vector3<f64>) -> Vector3<f64> {
+    if stops.stiffness == 0.0 {
+        return Vector3::zeros();
+    }
+    let (alpha, rate) = joint_angle(leg, n);
+    let tau = stops.force(alpha, rate);
+    if tau == 0.0 {
+        return Vector3::zeros();
+    }
+    let pn = n - leg.u * leg.u.dot(n);
+    pn * (-tau / (leg.q * alpha.sin()))
 }
 
 impl GoughStewart {
@@ -99,7 +142,8 @@ impl GoughStewart {
             ws.bias[k + 3] = gyro[k];
         }
 
-        for leg in &ws.legs {
+        let joint_stop = self.joint_stops();
+        for (leg, n) in ws.legs.iter().zip(&self.neutral_directions) {
             let (q, u, ud, qd, r) = (leg.q, leg.u, leg.ud, leg.qd, leg.r);
             let arm_h = q - lh; // distance A → upper centre
             let i_eq = self.leg_inertia_about_base + mh * arm_h * arm_h;
@@ -113,7 +157,7 @@ impl GoughStewart {
             // Weights projected on the partial velocities, eq. (20).
             let q_g = proj * g * ((mb * lb + mh * arm_h) / q) + u * (mh * u.dot(&g));
             let a_centripetal = w.cross(&w.cross(&r));
-            let f_leg = m_leg * a_centripetal + c - q_g;
+            let f_leg = m_leg * a_centripetal + c - q_g - joint_stop_force(&joint_stop, leg, n);
 
             // J_Biᵀ M J_Bi with J_Bi = (I, −[r]×): Khalil's J_vᵀ (eq. 1).
             let rx = skew(&r);
@@ -177,8 +221,29 @@ impl GoughStewart {
         ws.legs.iter().zip(&phi).map(|(l, f)| f * l.qd).sum()
     }
 
+    /// Forces of the mechanical stops along each leg `s_i(q_i, q̇_i)` (N, positive extends)
+    /// at the kinematics in `ws`; all zero inside the stroke or without stops.
+    pub fn stop_forces(&self, ws: &GsWorkspace) -> [f64; LEGS] {
+        let stops = self.stops();
+        std::array::from_fn(|i| stops.force(ws.legs[i].q, ws.legs[i].qd))
+    }
+
+    /// Power dissipated by the dampers of the leg and joint stops (W, ≥ 0) at the kinematics
+    /// in `ws`.
+    pub fn stop_dissipation(&self, ws: &GsWorkspace) -> f64 {
+        let (stops, joint) = (self.stops(), self.joint_stops());
+        ws.legs
+            .iter()
+            .zip(&self.neutral_directions)
+            .map(|(l, n)| {
+                let (alpha, rate) = joint_angle(l, n);
+                stops.dissipation(l.q, l.qd) + joint.dissipation(alpha, rate)
+            })
+            .sum()
+    }
+
     /// Forward dynamics: `(v̇, ω̇)` from leg forces `f` (N, positive extends), solving
-    /// `A(X) τ̇ = J_invᵀ (f − φ(q̇)) − b` by Cholesky.
+    /// `A(X) τ̇ = J_invᵀ (f − φ(q̇) + s(q, q̇)) − b` by Cholesky.
     pub fn forward_dynamics(
         &self,
         ws: &mut GsWorkspace,
@@ -206,7 +271,7 @@ impl GoughStewart {
         self.accelerations(ws, twist, f)
     }
 
-    /// `A⁻¹ (J_invᵀ (f − φ) − b)` from the kinematics in `ws`.
+    /// `A⁻¹ (J_invᵀ (f − φ + s) − b)` from the kinematics in `ws`.
     fn accelerations(
         &self,
         ws: &mut GsWorkspace,
@@ -215,7 +280,8 @@ impl GoughStewart {
     ) -> Result<Twist, GsError> {
         self.assemble(ws, twist);
         let phi = self.friction_forces(ws);
-        let net: [f64; LEGS] = std::array::from_fn(|i| f[i] - phi[i]);
+        let stop = self.stop_forces(ws);
+        let net: [f64; LEGS] = std::array::from_fn(|i| f[i] - phi[i] + stop[i]);
         let rhs = ws.j_inv.tr_mul(&Vector6::from(net)) - ws.bias;
         let chol = ws.mass.cholesky().ok_or(GsError::SingularMassMatrix)?;
         let acc = chol.solve(&rhs);
@@ -223,7 +289,7 @@ impl GoughStewart {
     }
 
     /// Inverse dynamics: leg forces `f` (N) that produce the twist rate `twist_dot`
-    /// (`(v̇, ω̇)`, world frame), solving `J_invᵀ (f − φ) = A(X) τ̇ + b` by LU.
+    /// (`(v̇, ω̇)`, world frame), solving `J_invᵀ (f − φ + s) = A(X) τ̇ + b` by LU.
     pub fn inverse_dynamics(
         &self,
         ws: &mut GsWorkspace,
@@ -236,8 +302,9 @@ impl GoughStewart {
         let wrench = ws.mass * twist_dot.to_vector() + ws.bias;
         let mut f = self.forces_for_wrench(ws, &wrench)?;
         let phi = self.friction_forces(ws);
-        for (fi, p) in f.iter_mut().zip(phi) {
-            *fi += p;
+        let stop = self.stop_forces(ws);
+        for ((fi, p), s) in f.iter_mut().zip(phi).zip(stop) {
+            *fi += p - s;
         }
         Ok(f)
     }
@@ -260,13 +327,17 @@ impl GoughStewart {
         Ok([f[0], f[1], f[2], f[3], f[4], f[5]])
     }
 
-    /// Static leg forces holding `pose` at rest: `J_invᵀ f = b(X, 0)`, the weight wrench
-    /// of platform and legs reduced to the platform.
+    /// Static leg forces holding `pose` at rest: `J_invᵀ (f + s) = b(X, 0)`, the weight
+    /// wrench of platform and legs reduced to the platform, less what the stops carry.
     pub fn static_forces(&self, ws: &mut GsWorkspace, pose: &Pose) -> Result<[f64; LEGS], GsError> {
         let rest = Twist::zero();
         self.mass_matrix_and_bias(ws, pose, &rest)?;
         let wrench = ws.bias;
-        self.forces_for_wrench(ws, &wrench)
+        let mut f = self.forces_for_wrench(ws, &wrench)?;
+        for (fi, s) in f.iter_mut().zip(self.stop_forces(ws)) {
+            *fi -= s;
+        }
+        Ok(f)
     }
 
     /// Flat-state ODE right-hand side, `x = [t(3), quat(4: w,x,y,z), v(3), ω(3)]`:
@@ -340,7 +411,10 @@ impl GoughStewart {
             platform_potential: -p.platform_mass * g.dot(&pose.position),
             ..Energies::default()
         };
+        let (stops, joint) = (self.stops(), self.joint_stops());
         for (i, leg) in ws.legs.iter().enumerate() {
+            let (alpha, _) = joint_angle(leg, &self.neutral_directions[i]);
+            e.stop_potential[i] = stops.potential(leg.q) + joint.potential(alpha);
             let a = self.base_points[i];
             let omega_leg = leg.u.cross(&leg.ud); // eq. (9)
             let w2 = omega_leg.norm_squared();

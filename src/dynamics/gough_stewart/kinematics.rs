@@ -77,7 +77,28 @@ impl GoughStewart {
         }
     }
 
+    /// Without stops every leg must lie within its stroke; with stops a moving leg may press
+    /// into them, and only a non-finite length is refused.
     fn check_stroke(&self, legs: &[LegState; LEGS]) -> Result<(), GsError> {
+        if self.params.stop_stiffness > 0.0 {
+            return match legs.iter().position(|s| !s.q.is_finite()) {
+                Some(index) => Err(GsError::NonFinite {
+                    what: "leg.q",
+                    index,
+                }),
+                None => Ok(()),
+            };
+        }
+        self.check_within_stroke(legs)
+    }
+
+    /// Every leg of the kinematics in `ws` within its stroke `[q_min, q_max]`, stops or not
+    /// (an initial pose cannot start pressed into a stop).
+    pub fn check_within_stroke_of(&self, ws: &GsWorkspace) -> Result<(), GsError> {
+        self.check_within_stroke(&ws.legs)
+    }
+
+    fn check_within_stroke(&self, legs: &[LegState; LEGS]) -> Result<(), GsError> {
         let (q_min, q_max) = (self.params.q_min, self.params.q_max);
         for (leg, s) in legs.iter().enumerate() {
             // Written so that NaN fails too.

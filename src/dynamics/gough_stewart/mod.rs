@@ -24,6 +24,7 @@
 //! [`GsWorkspace`] is the mutable scratch reused at every call. Nothing on the evaluation
 //! path allocates: every quantity is a fixed-size nalgebra type.
 
+use crate::dynamics::end_stop::EndStops;
 use nalgebra::{Matrix2, Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
 use std::fmt;
 
@@ -224,6 +225,21 @@ pub struct GoughStewartParams {
     pub q_min: f64,
     /// `leg.q_max` (m).
     pub q_max: f64,
+    /// `stop.stiffness` (N/m): spring of the mechanical stops at both ends of every leg's
+    /// stroke `[q_min, q_max]` (see [`crate::dynamics::end_stop`]). 0 = no stops: a leg
+    /// outside its stroke is then an error ([`GsError::LegOutOfStroke`]); with stops a leg
+    /// may press into them and only a singular or non-finite pose is refused.
+    pub stop_stiffness: f64,
+    /// `stop.damping` (N·s/m): damper of the stops, acting only while a leg presses in.
+    pub stop_damping: f64,
+    /// `stop.joint_angle` (rad): range of every leg's passive joints, the largest angle between
+    /// the leg and its direction at home (the neutral axis of its universal joint); beyond it
+    /// the joint meets a stop (a torque about the joint, see `dynamics`).
+    pub joint_angle_max: f64,
+    /// `stop.joint_stiffness` (N·m/rad), 0 = no joint stops.
+    pub joint_stop_stiffness: f64,
+    /// `stop.joint_damping` (N·m·s/rad).
+    pub joint_stop_damping: f64,
     /// `g` (m/s²), gravity along −z.
     pub g: f64,
     /// `joint[i].viscous` (N·s/m): viscous friction of prismatic actuator i, a force
@@ -259,6 +275,11 @@ impl Default for GoughStewartParams {
             upper_inertia: 0.01,
             q_min: 0.45,
             q_max: 0.95,
+            stop_stiffness: 0.0,
+            stop_damping: 0.0,
+            joint_angle_max: std::f64::consts::FRAC_PI_6,
+            joint_stop_stiffness: 0.0,
+            joint_stop_damping: 0.0,
             g: 9.80665,
             viscous: [0.0; LEGS],
             coulomb: [0.0; LEGS],
@@ -372,6 +393,8 @@ pub struct GoughStewart {
     leg_inertia_about_base: f64,
     /// Mean of the B_i (platform frame).
     platform_centroid: Vector3<f64>,
+    /// Leg directions at the home pose: the neutral axes of the joint stops.
+    neutral_directions: [Vector3<f64>; LEGS],
     /// Inverse of `Σ d_i d_iᵀ` over the in-plane parts of `d_i = B_i − B̄` (pose estimator).
     planar_gram_inv: Matrix2<f64>,
     /// Inverse of `Σ (|d_i|² I − d_i d_iᵀ)` (twist estimator), platform frame.
@@ -423,6 +446,10 @@ impl GoughStewart {
             ("leg.upper.com", p.upper_com),
             ("leg.upper.inertia", p.upper_inertia),
             ("g", p.g),
+            ("stop.stiffness", p.stop_stiffness),
+            ("stop.damping", p.stop_damping),
+            ("stop.joint_stiffness", p.joint_stop_stiffness),
+            ("stop.joint_damping", p.joint_stop_damping),
         ];
         for (name, v) in non_negative {
             require(
@@ -437,6 +464,12 @@ impl GoughStewart {
             "leg.q_max",
             p.q_max,
             "must be finite and > leg.q_min",
+        )?;
+        require(
+            p.joint_angle_max > 0.0 && p.joint_angle_max < std::f64::consts::FRAC_PI_2,
+            "stop.joint_angle",
+            p.joint_angle_max,
+            "must lie in (0, pi/2)",
         )?;
         require(
             p.condition_limit > 1.0 && !p.condition_limit.is_nan(),
@@ -547,7 +580,11 @@ impl GoughStewart {
         }
         let nan2 = Matrix2::from_element(f64::NAN);
         let nan3 = Matrix3::from_element(f64::NAN);
+        let home = Vector3::new(0.0, 0.0, HOME_HEIGHT);
+        let neutral_directions =
+            std::array::from_fn(|i| (home + platform_points[i] - base_points[i]).normalize());
         GoughStewart {
+            neutral_directions,
             platform_inertia: inertia_matrix(&params.platform_inertia),
             gravity: Vector3::new(0.0, 0.0, -params.g),
             leg_inertia_about_base: params.lower_mass * params.lower_com.powi(2)
@@ -564,6 +601,27 @@ impl GoughStewart {
 
     pub fn params(&self) -> &GoughStewartParams {
         &self.params
+    }
+    /// The mechanical stops of every leg (stroke `[q_min, q_max]`).
+    pub fn stops(&self) -> EndStops {
+        let p = &self.params;
+        EndStops {
+            lower: p.q_min,
+            upper: p.q_max,
+            stiffness: p.stop_stiffness,
+            damping: p.stop_damping,
+        }
+    }
+    /// The range stops of every leg's passive joints, on the angle between the leg and its
+    /// home direction (`lower` is never reached: the angle is ≥ 0).
+    pub fn joint_stops(&self) -> EndStops {
+        let p = &self.params;
+        EndStops {
+            lower: -1.0,
+            upper: p.joint_angle_max,
+            stiffness: p.joint_stop_stiffness,
+            damping: p.joint_stop_damping,
+        }
     }
     /// A_i (world frame, m).
     pub fn base_points(&self) -> &[Vector3<f64>; LEGS] {

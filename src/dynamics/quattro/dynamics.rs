@@ -31,6 +31,12 @@
 //! `A` is symmetric positive definite for every regular pose (M, I_n > 0), so forward
 //! dynamics needs no invertible J; inverse dynamics solves with Jᵀ and fails at a
 //! parallel singularity.
+//!
+//! Mechanical stops: with `stop_stiffness > 0` every arm meets a stop beyond
+//! `[stop_lower, stop_upper]`, a torque `τ_s(q, q̇)` on its joint
+//! ([`crate::dynamics::end_stop::EndStops`]); the equation becomes
+//! `A Ẍ + b = Jᵀ (τ − τ_f + τ_s)`, the stops' springs add `½ k δ²` to the potential energy and
+//! their dampers dissipate.
 
 use super::kinematics::{check_pose, check_twist, twist_vec, vec_twist, QuattroWorkspace};
 use super::{Pose, Quattro, QuattroError, Twist, EPSILON};
@@ -48,6 +54,8 @@ pub struct Energies {
     pub arm_potential: [f64; 4],
     pub forearm_potential: [f64; 4],
     pub nacelle_potential: f64,
+    /// Energy in the spring of each arm's stop, `½ k δ²`.
+    pub stop_potential: [f64; 4],
 }
 
 impl Energies {
@@ -60,6 +68,7 @@ impl Energies {
         self.arm_potential.iter().sum::<f64>()
             + self.forearm_potential.iter().sum::<f64>()
             + self.nacelle_potential
+            + self.stop_potential.iter().sum::<f64>()
     }
     pub fn total(&self) -> f64 {
         self.kinetic() + self.potential()
@@ -131,6 +140,10 @@ impl Quattro {
             }
             ws.friction[i] = f;
         }
+        let stops = self.stops();
+        for i in 0..4 {
+            ws.stop[i] = stops.force(ws.legs[i].q, ws.legs[i].qd);
+        }
         Ok(())
     }
 
@@ -159,7 +172,7 @@ impl Quattro {
         self.actuator_torques_for(ws, &wrench)
     }
 
-    /// τ with `Jᵀ (τ − τ_f) = wrench`, using the workspace's current terms.
+    /// τ with `Jᵀ (τ − τ_f + τ_s) = wrench`, using the workspace's current terms.
     pub(super) fn actuator_torques_for(
         &self,
         ws: &QuattroWorkspace,
@@ -175,12 +188,12 @@ impl Quattro {
                 measure: ws.parallel_measure,
                 tol: self.p.parallel_singularity_tol,
             })?;
-        let tau = t + ws.friction;
+        let tau = t + ws.friction - ws.stop;
         Ok([tau[0], tau[1], tau[2], tau[3]])
     }
 
     /// Forward dynamics: twist derivative `(v̇, ω̇_z)` under actuator torques τ (N·m):
-    /// `Ẍ = A⁻¹ (Jᵀ (τ − τ_f) − b)` (Cholesky of the SPD A).
+    /// `Ẍ = A⁻¹ (Jᵀ (τ − τ_f + τ_s) − b)` (Cholesky of the SPD A).
     pub fn forward_dynamics(
         &self,
         ws: &mut QuattroWorkspace,
@@ -192,7 +205,7 @@ impl Quattro {
             super::check_finite(t, "tau")?;
         }
         self.dynamics_terms(ws, pose, tw)?;
-        let tau_net = Vector4::from_column_slice(tau) - ws.friction;
+        let tau_net = Vector4::from_column_slice(tau) - ws.friction + ws.stop;
         let rhs = ws.jac.transpose() * tau_net - ws.bias;
         let chol = ws.mass.cholesky().ok_or(QuattroError::IllPosed {
             what: "Cartesian mass matrix is not positive definite",
@@ -245,6 +258,10 @@ impl Quattro {
         e.nacelle_kinetic = 0.5 * self.nacelle_total_mass * tw.v.norm_squared()
             + 0.5 * self.p.nacelle_inertia * tw.wz * tw.wz;
         e.nacelle_potential = self.nacelle_total_mass * g * pose.t.z;
+        let stops = self.stops();
+        for i in 0..4 {
+            e.stop_potential[i] = stops.potential(ws.legs[i].q);
+        }
         Ok(e)
     }
 
@@ -258,6 +275,14 @@ impl Quattro {
         self.dynamics_terms(ws, pose, &Twist::ZERO)?;
         let grav = ws.gravity;
         self.actuator_torques_for(ws, &grav)
+    }
+
+    /// Power dissipated by the stops' dampers (W, ≥ 0) at the workspace's kinematics.
+    pub fn stop_dissipation(&self, ws: &QuattroWorkspace) -> f64 {
+        let stops = self.stops();
+        (0..4)
+            .map(|i| stops.dissipation(ws.legs[i].q, ws.legs[i].qd))
+            .sum()
     }
 
     /// Mechanical power of the actuators `Σ τ_i q̇_i` (W) at the workspace's rates.

@@ -49,6 +49,8 @@ pub struct QuattroWorkspace {
     pub(super) bias: Vector4<f64>,
     pub(super) gravity: Vector4<f64>,
     pub(super) friction: Vector4<f64>,
+    /// Torques of the arms' mechanical stops `τ_s(q, q̇)`: `A Ẍ + b = Jᵀ (τ − τ_f + τ_s)`.
+    pub(super) stop: Vector4<f64>,
 }
 
 impl QuattroWorkspace {
@@ -79,6 +81,10 @@ impl QuattroWorkspace {
     /// Actuator friction torques `τ_f(q̇)` from the last dynamics call.
     pub fn friction(&self) -> &Vector4<f64> {
         &self.friction
+    }
+    /// Torques of the arms' mechanical stops from the last dynamics call.
+    pub fn stop(&self) -> &Vector4<f64> {
+        &self.stop
     }
 }
 

@@ -34,6 +34,7 @@ pub use control::{LegMeasurements, PdGains, Reference, StateEstimate};
 pub use dynamics::{pose_twist_to_state, state_to_pose_twist, Energies};
 pub use kinematics::{LegState, QuattroWorkspace};
 
+use crate::dynamics::end_stop::EndStops;
 use nalgebra::Vector3;
 use std::fmt;
 
@@ -122,6 +123,14 @@ pub struct QuattroParams {
     pub coulomb: [f64; 4],
     /// Regularisation velocity v_eps of the Coulomb term (rad/s).
     pub friction_velocity: f64,
+    /// `stop.q_min`, `stop.q_max` (rad): the range of every arm angle; beyond it the arm
+    /// meets a mechanical stop ([`crate::dynamics::end_stop`]).
+    pub stop_lower: f64,
+    pub stop_upper: f64,
+    /// `stop.stiffness` (N·m/rad), 0 = no stops.
+    pub stop_stiffness: f64,
+    /// `stop.damping` (N·m·s/rad), acting only while an arm presses into its stop.
+    pub stop_damping: f64,
     /// IK branch of each leg.
     pub branch: [ElbowBranch; 4],
     /// A leg is singular (seed eq. 38) when `|y_p·x_a|` is below this (dimensionless).
@@ -153,6 +162,10 @@ impl Default for QuattroParams {
             viscous: [0.0; 4],
             coulomb: [0.0; 4],
             friction_velocity: 1e-3,
+            stop_lower: -40.0 * d,
+            stop_upper: 80.0 * d,
+            stop_stiffness: 0.0,
+            stop_damping: 0.0,
             branch: [ElbowBranch::Out; 4],
             serial_singularity_tol: 1e-3,
             parallel_singularity_tol: 1e-3,
@@ -345,6 +358,19 @@ impl Quattro {
             "must be > 0",
         )?;
         for (name, v) in [
+            ("stop.stiffness", p.stop_stiffness),
+            ("stop.damping", p.stop_damping),
+        ] {
+            check(name, v, v >= 0.0, "must be >= 0")?;
+        }
+        check("stop.q_min", p.stop_lower, true, "must be finite")?;
+        check(
+            "stop.q_max",
+            p.stop_upper,
+            p.stop_upper > p.stop_lower,
+            "must be > stop.q_min",
+        )?;
+        for (name, v) in [
             ("serial_singularity_tol", p.serial_singularity_tol),
             ("parallel_singularity_tol", p.parallel_singularity_tol),
         ] {
@@ -423,6 +449,16 @@ impl Quattro {
 
     pub fn params(&self) -> &QuattroParams {
         &self.p
+    }
+
+    /// The mechanical stops of every arm.
+    pub fn stops(&self) -> EndStops {
+        EndStops {
+            lower: self.p.stop_lower,
+            upper: self.p.stop_upper,
+            stiffness: self.p.stop_stiffness,
+            damping: self.p.stop_damping,
+        }
     }
 
     /// A fresh workspace for this model.
