@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GoughStewart" guid="{f375915b-9d60-598a-b1fe-b880d1eb2860}" description="Gough-Stewart 6-UPS platform (seed 002 §3.1), Cartesian state, leg-force driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:23:26Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GoughStewart" guid="{63ea3585-0e80-56df-ad78-a7b669cc824f}" description="Gough-Stewart 6-UPS platform (seed 002 §3.1), Cartesian state, leg-force driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:43:39Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="GoughStewart" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -14,14 +14,17 @@
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
-    <Unit name="N.m.s/rad">
-      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    <Unit name="N.m.s/rad2">
+      <BaseUnit kg="1" m="2" s="-1" rad="-2"/>
     </Unit>
     <Unit name="N.m/rad">
       <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.s/m2">
+      <BaseUnit kg="1" m="-1" s="-1"/>
     </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
@@ -237,8 +240,8 @@
     <ScalarVariable name="stop.stiffness" valueReference="51" description="spring of the mechanical stops of every leg's stroke (force k delta beyond leg.q_min or leg.q_max; without them leaving the stroke is fmi2Discard); 0 removes them" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="stop.damping" valueReference="52" description="damper of the stops of every leg's stroke, acting only while pressed into one (the stop pushes, never pulls)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="2000"/>
+    <ScalarVariable name="stop.damping" valueReference="52" description="Hunt-Crossley damper of the stops of every leg's stroke: force d delta delta_dot while pressed in by delta (the stop pushes, never pulls)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m2" min="0" start="10000000"/>
     </ScalarVariable>
     <ScalarVariable name="stop.joint_angle" valueReference="53" description="range of every leg's passive joints: the largest angle between a leg and its direction at home; beyond it the joint presses into its stop" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
@@ -246,8 +249,8 @@
     <ScalarVariable name="stop.joint_stiffness" valueReference="54" description="spring of the mechanical stops of the legs' passive joints (torque k delta beyond stop.joint_angle); 0 removes them" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" start="10000"/>
     </ScalarVariable>
-    <ScalarVariable name="stop.joint_damping" valueReference="55" description="damper of the stops of the legs' passive joints, acting only while pressed into one (the stop pushes, never pulls)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" start="200"/>
+    <ScalarVariable name="stop.joint_damping" valueReference="55" description="Hunt-Crossley damper of the stops of the legs' passive joints: torque d delta delta_dot while pressed in by delta (the stop pushes, never pulls)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad2" min="0" start="20000"/>
     </ScalarVariable>
     <ScalarVariable name="pose0.p[1]" valueReference="56" description="initial platform position x (world)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Quattro" guid="{08c586af-5121-5811-ab0a-b1a36d0a59ce}" description="Quattro 4-RPa parallel robot (seed 002 §3.2), Cartesian state, torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:22:10Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Quattro" guid="{35b11fc3-9435-55ff-9b7b-12add3f48b74}" description="Quattro 4-RPa parallel robot (seed 002 §3.2), Cartesian state, torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:43:39Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Quattro" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -16,6 +16,9 @@
     </Unit>
     <Unit name="N.m.s/rad">
       <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad2">
+      <BaseUnit kg="1" m="2" s="-1" rad="-2"/>
     </Unit>
     <Unit name="N.m/rad">
       <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
@@ -219,8 +222,8 @@
     <ScalarVariable name="stop.stiffness" valueReference="45" description="spring of the mechanical stops of every arm (torque k delta beyond stop.q_min or stop.q_max); 0 removes them" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" start="10000"/>
     </ScalarVariable>
-    <ScalarVariable name="stop.damping" valueReference="46" description="damper of the stops of every arm, acting only while pressed into one (the stop pushes, never pulls)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" start="30"/>
+    <ScalarVariable name="stop.damping" valueReference="46" description="Hunt-Crossley damper of the stops of every arm: torque d delta delta_dot while pressed in by delta (the stop pushes, never pulls)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad2" min="0" start="100000"/>
     </ScalarVariable>
     <ScalarVariable name="pose0.p[1]" valueReference="47" description="initial nacelle point t_e, x (world); the default is home (see home.z)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>

@@ -89,7 +89,8 @@ fn a_non_finite_blow_up_is_discarded_and_the_master_rolls_back() {
 }
 
 /// Parameters of an FMU with the physics pushed towards blowing up: every mass and inertia
-/// (unit kg, kg.m2) scaled by `mass_scale`.
+/// (unit kg, kg.m2) scaled by `mass_scale`, and the mechanical stops' springs and dampers with
+/// them, so that the lighter robot's stops ring at the same frequencies.
 fn scaled_masses(
     e: &robofmu::fmi2::catalog::FmuEntry,
     mass_scale: f64,
@@ -99,7 +100,7 @@ fn scaled_masses(
         .iter()
         .filter_map(|v| match v.kind {
             Kind::Real {
-                unit: Some("kg" | "kg.m2"),
+                unit: Some("kg" | "kg.m2" | "N/m" | "N.m/rad" | "N.s/m2" | "N.m.s/rad2"),
                 start: Some(x),
                 ..
             } if v.causality == robofmu::cosim::interface::Causality::Parameter && x > 0.0 => {

@@ -1,16 +1,16 @@
 //! Mechanical end stops of one joint coordinate: a stiff unilateral spring–damper that acts
 //! only while the coordinate is beyond its range `[lower, upper]`, so that a robot left alone
-//! comes to rest on its stops instead of leaving its workspace. It is a Kelvin–Voigt penalty
-//! contact (linear spring and damper) clamped so that it never pulls: the tensile force a
-//! linear damper gives at separation is the flaw Hunt & Crossley point out in "Coefficient of
-//! restitution interpreted as damping in vibroimpact".
+//! comes to rest on its stops instead of leaving its workspace.
 //!
-//! With penetration `δ ≥ 0` (how far the coordinate is beyond the nearer limit) and its rate
-//! `δ̇`, the stop pushes back with `F = max(k δ + d δ̇, 0)`: it never pulls (a released
-//! joint leaves the stop freely). The spring stores `½ k δ²`; the rest of the stop's power,
-//! `(F − k δ) δ̇`, is dissipated and is never negative (it is `d δ̇²` while the damper
-//! pushes and `k δ |δ̇|` while the clamp holds `F` at 0), so
-//! `T + V + ½ k δ² + E_dissipated − W_input` stays constant.
+//! The contact law is Hunt & Crossley's ("Coefficient of restitution interpreted as damping in
+//! vibroimpact") with a linear spring: with penetration `δ ≥ 0` (how far the coordinate is
+//! beyond the nearer limit) and its rate `δ̇`, the stop pushes back with
+//! `F = max(k δ + d δ δ̇, 0)`. The damping grows with the penetration, so the force is
+//! continuous when contact begins (a linear damper `d δ̇` would jump there, which an adaptive
+//! solver can only resolve with ever smaller steps), and the clamp keeps it from pulling at
+//! separation. The spring stores `½ k δ²`; the rest of the stop's power, `(F − k δ) δ̇`, is
+//! dissipated and is never negative (`d δ δ̇²` while the damper pushes, `k δ |δ̇|` while the
+//! clamp holds `F` at 0), so `T + V + ½ k δ² + E_dissipated − W_input` stays constant.
 
 /// The stops of one coordinate. `stiffness = 0` means no stops.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -21,7 +21,8 @@ pub struct EndStops {
     pub upper: f64,
     /// Spring constant k (N/m or N·m/rad), ≥ 0.
     pub stiffness: f64,
-    /// Damping constant d (N·s/m or N·m·s/rad), ≥ 0.
+    /// Hunt–Crossley damping constant d (N·s/m² or N·m·s/rad²), ≥ 0: the damper's force is
+    /// `d δ δ̇`.
     pub damping: f64,
 }
 
@@ -48,7 +49,7 @@ impl EndStops {
             return 0.0;
         }
         let delta_rate = -sign * qd;
-        sign * (self.stiffness * delta + self.damping * delta_rate).max(0.0)
+        sign * (self.stiffness * delta + self.damping * delta * delta_rate).max(0.0)
     }
 
     /// Energy stored in the stop's spring, `½ k δ²`.
@@ -101,13 +102,21 @@ mod tests {
     fn pushes_back_never_pulls_and_dissipates_nothing_negative() {
         // Upper stop, moving in: spring plus damper (δ = 2.01 − 2 to rounding).
         let close = |a: f64, b: f64| (a - b).abs() < 1e-9 * b.abs();
-        assert!(close(STOPS.force(2.01, 0.5), -(1e4 * 0.01 + 50.0 * 0.5)));
+        assert!(close(
+            STOPS.force(2.01, 0.5),
+            -(1e4 * 0.01 + 50.0 * 0.01 * 0.5)
+        ));
         // Lower stop, moving in (qd < 0).
-        assert!(close(STOPS.force(-1.02, -0.1), 1e4 * 0.02 + 50.0 * 0.1));
+        assert!(close(
+            STOPS.force(-1.02, -0.1),
+            1e4 * 0.02 + 50.0 * 0.02 * 0.1
+        ));
+        // Continuous where contact begins, whatever the rate.
+        assert!(STOPS.force(2.0 + 1e-12, 100.0).abs() < 1e-7);
         // Leaving fast: the damper would pull; the force is clamped at 0.
-        assert_eq!(STOPS.force(2.001, -10.0), 0.0);
+        assert_eq!(STOPS.force(2.001, -1e3), 0.0);
         for q in [-1.3, -1.0001, 2.0001, 2.4] {
-            for qd in [-20.0, -0.3, 0.0, 0.3, 20.0] {
+            for qd in [-1e3, -20.0, -0.3, 0.0, 0.3, 20.0] {
                 let d = STOPS.dissipation(q, qd);
                 assert!(d >= 0.0, "dissipation {d} at q = {q}, qd = {qd}");
                 // Power balance: force·qd = −d/dt(½ k δ²) − dissipation.

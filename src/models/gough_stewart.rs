@@ -291,17 +291,18 @@ impl GsRobotParams {
 /// Default spring of the leg stops (N/m): a leg pressed by the whole robot's weight
 /// (about 250 N) goes 0.25 mm into its stop.
 const STOP_STIFFNESS: f64 = 1.0e6;
-/// Default damper of the leg stops (N·s/m): damping ratio about 0.6 for the 2.5 kg leg and
-/// its share of the platform on the 1e6 N/m spring, 2 ζ √(k m).
-const STOP_DAMPING: f64 = 2.0e3;
+/// Default Hunt–Crossley damper of the leg stops (N·s/m²): pressed in by 0.25 mm it damps like
+/// 2500 N·s/m, a damping ratio about 0.8 for the 2.5 kg leg and its share of the platform on
+/// the 1e6 N/m spring (2 ζ √(k m)).
+const STOP_DAMPING: f64 = 1.0e7;
 
 /// Default range of the legs' passive joints (deg from the home direction; the legs of the
 /// tests' and demos' motions stay within 15°).
 const JOINT_ANGLE_DEG: f64 = 30.0;
 /// Default spring of the joint stops (N·m/rad).
 const JOINT_STOP_STIFFNESS: f64 = 1.0e4;
-/// Default damper of the joint stops (N·m·s/rad).
-const JOINT_STOP_DAMPING: f64 = 200.0;
+/// Default Hunt–Crossley damper of the joint stops (N·m·s/rad²): 200 N·m·s/rad at 0.01 rad.
+const JOINT_STOP_DAMPING: f64 = 2.0e4;
 
 /// Handles of every variable of the `GoughStewart` FMU.
 pub struct GsLayout {

@@ -417,8 +417,9 @@ const STOP_LOWER_DEG: f64 = -40.0;
 const STOP_UPPER_DEG: f64 = 80.0;
 /// Default spring of the arm stops (N·m/rad).
 const STOP_STIFFNESS: f64 = 1.0e4;
-/// Default damper of the arm stops (N·m·s/rad).
-const STOP_DAMPING: f64 = 30.0;
+/// Default Hunt–Crossley damper of the arm stops (N·m·s/rad²): 30 N·m·s/rad at 0.3 mrad, the
+/// penetration of an arm carrying its share of the robot's weight (~3 N·m).
+const STOP_DAMPING: f64 = 1.0e5;
 
 /// Serial-singularity tolerance of the model evaluated in trial stages (see `build`).
 const SERIAL_TOL_TRIAL: f64 = 1e-12;

@@ -28,8 +28,8 @@ impl StopParams {
         (k, d): (f64, f64),
     ) -> Self {
         let (spring, damper, push) = match kind {
-            StopKind::Linear => ("N/m", "N.s/m", "force"),
-            StopKind::Rotational => ("N.m/rad", "N.m.s/rad", "torque"),
+            StopKind::Linear => ("N/m", "N.s/m2", "force"),
+            StopKind::Rotational => ("N.m/rad", "N.m.s/rad2", "torque"),
         };
         let stiffness = b
             .real(
@@ -47,8 +47,8 @@ impl StopParams {
             .real(
                 format!("{prefix}damping"),
                 format!(
-                    "damper of the stops of {what}, acting only while pressed into one (the stop \
-                     pushes, never pulls)"
+                    "Hunt-Crossley damper of the stops of {what}: {push} d delta delta_dot while \
+                     pressed in by delta (the stop pushes, never pulls)"
                 ),
             )
             .unit(damper)

@@ -230,7 +230,7 @@ pub struct GoughStewartParams {
     /// outside its stroke is then an error ([`GsError::LegOutOfStroke`]); with stops a leg
     /// may press into them and only a singular or non-finite pose is refused.
     pub stop_stiffness: f64,
-    /// `stop.damping` (N·s/m): damper of the stops, acting only while a leg presses in.
+    /// `stop.damping` (N·s/m²): Hunt–Crossley damper of the stops, force `d δ δ̇`.
     pub stop_damping: f64,
     /// `stop.joint_angle` (rad): range of every leg's passive joints, the largest angle between
     /// the leg and its direction at home (the neutral axis of its universal joint); beyond it
@@ -238,7 +238,7 @@ pub struct GoughStewartParams {
     pub joint_angle_max: f64,
     /// `stop.joint_stiffness` (N·m/rad), 0 = no joint stops.
     pub joint_stop_stiffness: f64,
-    /// `stop.joint_damping` (N·m·s/rad).
+    /// `stop.joint_damping` (N·m·s/rad²), Hunt–Crossley like `stop.damping`.
     pub joint_stop_damping: f64,
     /// `g` (m/s²), gravity along −z.
     pub g: f64,

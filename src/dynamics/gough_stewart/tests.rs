@@ -952,3 +952,75 @@ fn rpy_motion_matches_finite_differences() {
     );
     assert!(worst.0 < 1e-14 && worst.1 < 1e-8 && worst.2 < 1e-6);
 }
+
+#[test]
+fn stop_forces_are_the_gradient_of_the_stops_spring_energy() {
+    // Oracle: virtual work. At rest the dampers do nothing, so the wrench the leg and joint
+    // stops exert on the platform, J_invᵀ s + (b without joint stops − b with them), must be
+    // −∂V_stop/∂X for translations and rotations of the platform (5-point differences of
+    // the stops' spring energy `Energies::stop_potential`). Checks the joint stops' partial
+    // velocity ∂α/∂B = −P n / (q sin α) and the signs of both kinds of stop.
+    let stops = GoughStewartParams {
+        g: 0.0,
+        stop_stiffness: 1e6,
+        stop_damping: 1e7,
+        joint_stop_stiffness: 1e4,
+        joint_stop_damping: 2e4,
+        ..GoughStewartParams::default()
+    };
+    let with = GoughStewart::new(stops.clone()).unwrap();
+    let mut ws = GsWorkspace::new();
+    // Turned by 1.45 rad about z and raised to 0.68 m: legs 4 and 6 press 21 mm and 13 mm
+    // into their upper stops, and the joints of legs 1, 5 are 0.7° and 2.4° beyond their 30°.
+    let pose = Pose::from_rpy(
+        Vector3::new(0.02, -0.01, 0.68),
+        Vector3::new(0.0, 0.0, 1.45),
+    );
+    let potential = |p: &Pose, m: &GoughStewart, ws: &mut GsWorkspace| {
+        m.energies(ws, p, &Twist::zero())
+            .unwrap()
+            .stop_potential
+            .iter()
+            .sum::<f64>()
+    };
+    let leg_only = GoughStewart::new(GoughStewartParams {
+        joint_stop_stiffness: 0.0,
+        ..stops.clone()
+    })
+    .unwrap();
+    let v_legs = potential(&pose, &leg_only, &mut ws);
+    let v_all = potential(&pose, &with, &mut ws);
+    assert!(
+        v_legs > 10.0 && v_all - v_legs > 0.1,
+        "{v_legs} J, {v_all} J"
+    );
+    // b holds the joint stops only (the leg stops act through J_invᵀ s).
+    leg_only
+        .mass_matrix_and_bias(&mut ws, &pose, &Twist::zero())
+        .unwrap();
+    let b_free = *ws.bias();
+    with.mass_matrix_and_bias(&mut ws, &pose, &Twist::zero())
+        .unwrap();
+    let s = with.stop_forces(&ws);
+    let wrench = ws.jacobian_inverse().tr_mul(&Vector6::from(s)) + b_free - ws.bias();
+    let mut worst = 0.0f64;
+    for k in 0..6 {
+        let dv = fd5s(1e-7, |e| {
+            let mut p = pose;
+            if k < 3 {
+                p.position[k] += e;
+            } else {
+                let mut axis = Vector3::zeros();
+                axis[k - 3] = e;
+                p.orientation = UnitQuaternion::from_scaled_axis(axis) * p.orientation;
+            }
+            potential(&p, &with, &mut GsWorkspace::new())
+        });
+        worst = worst.max((wrench[k] + dv).abs() / wrench.amax());
+    }
+    println!(
+        "stops' wrench {:.1} (spring energy {v_all:.3} J): relative error against -dV/dX {worst:.1e}",
+        wrench.amax()
+    );
+    assert!(worst < 1e-6);
+}

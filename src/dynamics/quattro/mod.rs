@@ -129,7 +129,7 @@ pub struct QuattroParams {
     pub stop_upper: f64,
     /// `stop.stiffness` (N·m/rad), 0 = no stops.
     pub stop_stiffness: f64,
-    /// `stop.damping` (N·m·s/rad), acting only while an arm presses into its stop.
+    /// `stop.damping` (N·m·s/rad²): Hunt–Crossley damper of the stops, torque `d δ δ̇`.
     pub stop_damping: f64,
     /// IK branch of each leg.
     pub branch: [ElbowBranch; 4],
