@@ -153,20 +153,30 @@ def discard_step(s, h):
 
 
 def rest_on_stops(s, names, seconds=2.0, h=0.01):
-    """Steps `seconds` (no Discard allowed) and returns the final values of `names` and the
-    kinetic energy over the last 0.5 s."""
-    worst_kinetic = 0.0
+    """Steps `seconds` (no Discard allowed) and returns the final values of `names`, the
+    kinetic energy over the last 0.5 s, and the largest change of T + V + E_d - W (the stops'
+    springs are in V, their dampers in E_d) relative to the energy the stops dissipated."""
+    def balance():
+        k, v, w, d = s.get(ENERGY[:2] + ["energy.input", "energy.dissipated"])
+        return k + v + d - w
+    total0, worst, worst_kinetic = balance(), 0.0, 0.0
     for k in range(int(round(seconds / h))):
         s.step(h)
+        worst = max(worst, abs(balance() - total0))
         if k * h >= seconds - 0.5:
             worst_kinetic = max(worst_kinetic, s.get1("energy.kinetic"))
+    dissipated = s.get1("energy.dissipated")
+    print(f"energy balance closes to {worst:.1e} J with {dissipated:.3f} J dissipated by the stops")
+    assert dissipated > 0.01, "the robot must have hit its stops"
+    # rel_tol 1e-10; a stiff contact costs accuracy: 1e-6 of the dissipated energy.
+    assert worst < 1e-6 * dissipated
     return s.get(names), worst_kinetic
 
 
 def test_gough_stewart_pushed_past_its_stroke_rests_on_the_stops():
     # 3000 N on every leg (the robot weighs ~250 N) drives the legs out to q_max, where the
     # stops take the excess: each leg presses in by about (3000 N - its share of the weight) / k.
-    s = LoggedSlave("GoughStewart").init()
+    s = LoggedSlave("GoughStewart").init(tolerance=1e-10)
     try:
         s.set({f"f[{i}]": 3000.0 for i in range(1, 7)})
         q, kinetic = rest_on_stops(s, [f"leg[{i}].q" for i in range(1, 7)])
@@ -215,7 +225,7 @@ def test_gough_stewart_driven_into_a_singularity_is_a_discard():
 def test_quattro_left_alone_or_pulled_up_rests_on_its_arm_stops(torque, stop):
     # Without torque the nacelle falls and the arms swing down to stop.q_max; -200 N.m lifts
     # them up to stop.q_min. With all four arms on their stops the robot is rigid.
-    s = LoggedSlave("Quattro").init()
+    s = LoggedSlave("Quattro").init(tolerance=1e-10)
     try:
         s.set({f"tau[{i}]": torque for i in range(1, 5)})
         q, kinetic = rest_on_stops(s, [f"q[{i}]" for i in range(1, 5)])
