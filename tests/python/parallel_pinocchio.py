@@ -31,9 +31,14 @@ PROX = dict(accuracy=1e-14, mu=1e-10, max_iter=50)
 
 
 def start_values(md):
-    """{name: float start} of every Real variable with a start value."""
-    return {v.name: float(v.start) for v in md.modelVariables
-            if v.type == "Real" and v.start is not None}
+    """{name: float start} of every Real variable with a start value. Actuator friction is not
+    modelled here: its defaults must be zero."""
+    P = {v.name: float(v.start) for v in md.modelVariables
+         if v.type == "Real" and v.start is not None}
+    friction = {n: x for n, x in P.items()
+                if (n.endswith(".viscous") or n.endswith(".coulomb")) and x != 0.0}
+    assert not friction, f"the Pinocchio models are frictionless: {friction}"
+    return P
 
 
 def frame_z_along(u):
