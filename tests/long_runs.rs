@@ -102,15 +102,33 @@ fn one_long_step_equals_many_short_ones(entries: &[&robofmu::fmi2::catalog::FmuE
             .map(|&vr| e.interface.variables[vr as usize].name.as_str())
             .collect();
         let mut worst = (0.0, "");
+        let mut worst_accel = (0.0, "");
         for ((x, y), n) in a.iter().zip(&b).zip(&names) {
             let d = (x - y).abs() / (1.0 + x.abs().max(y.abs()));
-            if d > worst.0 {
-                worst = (d, n);
+            // A parallel robot's platform acceleration at rest is its stiffness times the
+            // pose difference: Quattro's nacelle yaw (inertia 0.002 kg·m², held by the legs)
+            // turns the two runs' difference within the solver's tolerance (twists 4e-8 apart)
+            // into 1.2e-6 rad/s² (measured).
+            let w = if n.starts_with("twist_dot") {
+                &mut worst_accel
+            } else {
+                &mut worst
+            };
+            if d > w.0 {
+                *w = (d, n);
             }
         }
+        assert!(
+            worst_accel.0 < 1e-5,
+            "{}: {} differs by {:e}",
+            e.interface.model_identifier,
+            worst_accel.1,
+            worst_accel.0
+        );
         eprintln!(
-            "{}: 1 x {long_step} s against {n} x 1 ms at rel_tol {tol}: largest difference {:.2e} ({})",
-            e.interface.model_identifier, worst.0, worst.1
+            "{}: 1 x {long_step} s against {n} x 1 ms at rel_tol {tol}: largest difference {:.2e} ({}), \
+             platform accelerations {:.2e} ({})",
+            e.interface.model_identifier, worst.0, worst.1, worst_accel.0, worst_accel.1
         );
         // Measured: 4.2e-8 (RRRArm, qdd[1]) and 1.9e-8 (Zoro1, qdd[5]).
         assert!(

@@ -803,18 +803,19 @@ pub const OPEN_LOOP: Scope = Scope {
         "SensorCTGoughStewart",
         "SensorCTQuattro",
     ],
-    fewer_steps: &[(
-        "MobileFlex3",
-        "51 states and 5.9 kHz modes (internal steps of microseconds): the full run takes hours",
-    )],
-    excluded: &[
+    fewer_steps: &[
+        (
+            "MobileFlex3",
+            "51 states and 5.9 kHz modes (internal steps of microseconds): the full run takes hours",
+        ),
         (
             "GoughStewart",
-            "leaves its workspace open loop (it starts at the unstable balance of its holding forces); its own tests check that discard",
+            "at its default inputs it sits at the unstable balance of its holding forces, and rounding decides when (about 6 s) it leaves it for its stops, so long runs of two integrations part; the fewer-steps runs stay at home (tests/python/test_parallel_out_of_the_box.py runs its 10 s)",
         ),
         (
             "Quattro",
-            "leaves its workspace open loop within a second; its own tests check that discard",
+            "the parallel robots' open-loop motion is covered by tests/python/test_parallel_out_of_the_box.py (10 s in three importers); here the fewer-steps runs, for cost",
         ),
     ],
+    excluded: &[],
 };
