@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GoughStewart" guid="{3430d12f-29ec-5aae-b8b8-b09af20bf520}" description="Gough-Stewart 6-UPS platform (seed 002 §3.1), Cartesian state, leg-force driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T15:02:30Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GoughStewart" guid="{405b7584-2c6e-5284-9625-3e386f9c014b}" description="Gough-Stewart 6-UPS platform (seed 002 §3.1), Cartesian state, leg-force driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:24:41Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="GoughStewart" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="GoughStewart" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -507,86 +508,193 @@
     <ScalarVariable name="power.input" valueReference="144" description="power of the leg forces, sum f_i qd_i" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
+    <ScalarVariable name="state.p[1]" valueReference="145" description="platform position" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.p[2]" valueReference="146" description="platform position" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.p[3]" valueReference="147" description="platform position" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.quat[1]" valueReference="148" description="platform quaternion" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.quat[2]" valueReference="149" description="platform quaternion" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.quat[3]" valueReference="150" description="platform quaternion" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.quat[4]" valueReference="151" description="platform quaternion" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.v[1]" valueReference="152" description="platform velocity" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.v[2]" valueReference="153" description="platform velocity" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.v[3]" valueReference="154" description="platform velocity" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.w[1]" valueReference="155" description="platform angular velocity" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.w[2]" valueReference="156" description="platform angular velocity" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.w[3]" valueReference="157" description="platform angular velocity" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.energy.dissipated" valueReference="158" description="friction work" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.energy.input" valueReference="159" description="actuator work" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.p[1])" valueReference="160" description="time derivative of state.p[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="146"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.p[2])" valueReference="161" description="time derivative of state.p[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="147"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.p[3])" valueReference="162" description="time derivative of state.p[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="148"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.quat[1])" valueReference="163" description="time derivative of state.quat[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="149"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.quat[2])" valueReference="164" description="time derivative of state.quat[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="150"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.quat[3])" valueReference="165" description="time derivative of state.quat[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="151"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.quat[4])" valueReference="166" description="time derivative of state.quat[4]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="152"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.v[1])" valueReference="167" description="time derivative of state.v[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="153"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.v[2])" valueReference="168" description="time derivative of state.v[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="154"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.v[3])" valueReference="169" description="time derivative of state.v[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="155"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.w[1])" valueReference="170" description="time derivative of state.w[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="156"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.w[2])" valueReference="171" description="time derivative of state.w[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="157"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.w[3])" valueReference="172" description="time derivative of state.w[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="158"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="173" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="159"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.input)" valueReference="174" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="160"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="87" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="88" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="89" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="90" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="91" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
-      <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies=""/>
-      <Unknown index="115" dependencies=""/>
-      <Unknown index="116" dependencies=""/>
-      <Unknown index="117" dependencies=""/>
-      <Unknown index="118" dependencies=""/>
-      <Unknown index="119" dependencies=""/>
-      <Unknown index="120" dependencies=""/>
-      <Unknown index="121" dependencies=""/>
-      <Unknown index="122" dependencies=""/>
-      <Unknown index="123" dependencies=""/>
-      <Unknown index="124" dependencies=""/>
-      <Unknown index="125" dependencies=""/>
-      <Unknown index="126" dependencies=""/>
-      <Unknown index="127" dependencies=""/>
-      <Unknown index="128" dependencies=""/>
-      <Unknown index="129" dependencies=""/>
-      <Unknown index="130" dependencies=""/>
-      <Unknown index="131" dependencies=""/>
-      <Unknown index="132" dependencies=""/>
-      <Unknown index="133" dependencies=""/>
-      <Unknown index="134" dependencies=""/>
-      <Unknown index="135" dependencies=""/>
-      <Unknown index="136" dependencies=""/>
-      <Unknown index="137" dependencies=""/>
-      <Unknown index="138" dependencies=""/>
-      <Unknown index="139" dependencies=""/>
-      <Unknown index="140" dependencies=""/>
-      <Unknown index="141" dependencies=""/>
-      <Unknown index="142" dependencies=""/>
-      <Unknown index="143" dependencies=""/>
-      <Unknown index="144" dependencies=""/>
-      <Unknown index="145" dependencies="64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="86" dependencies="64 65 66 67 68 69 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="64 65 66 67 68 69 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="64 65 66 67 68 69 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="64 65 66 67 68 69 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="90" dependencies="64 65 66 67 68 69 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="64 65 66 67 68 69 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="92" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="93" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="95" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="96" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="97" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="98" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="99" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="100" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="101" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="102" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="103" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="104" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="105" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="106" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="107" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="108" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="109" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="110" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="111" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="112" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="113" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="116" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="122" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="123" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="124" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="128" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="133" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="134" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="135" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="136" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="137" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="138" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="139" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="140" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="141" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="142" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="143" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="144" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="145" dependencies="64 65 66 67 68 69 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="161" dependencies="153" dependenciesKind="dependent"/>
+      <Unknown index="162" dependencies="154" dependenciesKind="dependent"/>
+      <Unknown index="163" dependencies="155" dependenciesKind="dependent"/>
+      <Unknown index="164" dependencies="150 151 152 156 157 158" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="165" dependencies="149 151 152 156 157 158" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="166" dependencies="149 150 152 156 157 158" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="167" dependencies="149 150 151 156 157 158" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="168" dependencies="64 65 66 67 68 69 146 147 148 149 150 151 152 153 154 155 156 157 158" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="169" dependencies="64 65 66 67 68 69 146 147 148 149 150 151 152 153 154 155 156 157 158" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="170" dependencies="64 65 66 67 68 69 146 147 148 149 150 151 152 153 154 155 156 157 158" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="171" dependencies="64 65 66 67 68 69 146 147 148 149 150 151 152 153 154 155 156 157 158" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="172" dependencies="64 65 66 67 68 69 146 147 148 149 150 151 152 153 154 155 156 157 158" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="173" dependencies="64 65 66 67 68 69 146 147 148 149 150 151 152 153 154 155 156 157 158" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="174" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="175" dependencies="64 65 66 67 68 69 146 147 148 149 150 151 152 153 154 155 156 157 158" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="70"/>
       <Unknown index="71"/>
@@ -664,6 +772,36 @@
       <Unknown index="143"/>
       <Unknown index="144"/>
       <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

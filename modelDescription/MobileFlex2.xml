@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MobileFlex2" guid="{ea26b83a-e141-59e7-b010-ecc03512ec1f}" description="2 viscoelastic Timoshenko links (2 assumed modes) on a differential-drive mobile base (seed 001, Gibbs-Appell), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T16:07:17Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MobileFlex2" guid="{af4a1fb2-2be5-5b45-a4d5-1b15ae712f6e}" description="2 viscoelastic Timoshenko links (2 assumed modes) on a differential-drive mobile base (seed 001, Gibbs-Appell), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:24:41Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="MobileFlex2" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="MobileFlex2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -363,51 +364,172 @@
     <ScalarVariable name="power.input" valueReference="93" description="power of the joint and wheel torques, sum tau_i qd_i + tauR wR + tauL wL" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
+    <ScalarVariable name="state.theta[1]" valueReference="94" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="state.theta[2]" valueReference="95" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="state.theta[3]" valueReference="96" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="state.theta[4]" valueReference="97" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="state.base.x" valueReference="98" description="x of A (world)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.base.y" valueReference="99" description="y of A (world)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.base.phi" valueReference="100" description="platform heading" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.wheel.angle[1]" valueReference="101" description="right, left wheel angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.wheel.angle[2]" valueReference="102" description="right, left wheel angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.u[1]" valueReference="103" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="state.u[2]" valueReference="104" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="state.u[3]" valueReference="105" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="state.u[4]" valueReference="106" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="state.u[5]" valueReference="107" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="state.u[6]" valueReference="108" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="state.energy.dissipated" valueReference="109" description="friction work" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.energy.input" valueReference="110" description="actuator work" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.theta[1])" valueReference="111" description="time derivative of state.theta[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="95"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.theta[2])" valueReference="112" description="time derivative of state.theta[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="96"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.theta[3])" valueReference="113" description="time derivative of state.theta[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="97"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.theta[4])" valueReference="114" description="time derivative of state.theta[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="98"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.base.x)" valueReference="115" description="time derivative of state.base.x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="99"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.base.y)" valueReference="116" description="time derivative of state.base.y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.base.phi)" valueReference="117" description="time derivative of state.base.phi" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="101"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.wheel.angle[1])" valueReference="118" description="time derivative of state.wheel.angle[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="102"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.wheel.angle[2])" valueReference="119" description="time derivative of state.wheel.angle[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="103"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.u[1])" valueReference="120" description="time derivative of state.u[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="104"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.u[2])" valueReference="121" description="time derivative of state.u[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="105"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.u[3])" valueReference="122" description="time derivative of state.u[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="106"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.u[4])" valueReference="123" description="time derivative of state.u[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="107"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.u[5])" valueReference="124" description="time derivative of state.u[5]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="108"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.u[6])" valueReference="125" description="time derivative of state.u[6]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="109"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="126" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="110"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.input)" valueReference="127" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="111"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies="54 55 56 57" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="20" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="21" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="35" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="86" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="90" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="92" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="93" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="54 55 56 57 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="112" dependencies="104" dependenciesKind="dependent"/>
+      <Unknown index="113" dependencies="105" dependenciesKind="dependent"/>
+      <Unknown index="114" dependencies="106" dependenciesKind="dependent"/>
+      <Unknown index="115" dependencies="107" dependenciesKind="dependent"/>
+      <Unknown index="116" dependencies="101 108" dependenciesKind="dependent dependent"/>
+      <Unknown index="117" dependencies="101 108" dependenciesKind="dependent dependent"/>
+      <Unknown index="118" dependencies="109" dependenciesKind="dependent"/>
+      <Unknown index="119" dependencies="108 109" dependenciesKind="dependent dependent"/>
+      <Unknown index="120" dependencies="108 109" dependenciesKind="dependent dependent"/>
+      <Unknown index="121" dependencies="54 55 56 57 95 96 97 98 104 105 106 107 108 109" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="122" dependencies="54 55 56 57 95 96 97 98 104 105 106 107 108 109" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="123" dependencies="54 55 56 57 95 96 97 98 104 105 106 107 108 109" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="124" dependencies="54 55 56 57 95 96 97 98 104 105 106 107 108 109" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="54 55 56 57 95 96 97 98 104 105 106 107 108 109" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="54 55 56 57 95 96 97 98 104 105 106 107 108 109" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="105 107" dependenciesKind="dependent dependent"/>
+      <Unknown index="128" dependencies="54 55 56 57 104 106 108 109" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="19"/>
       <Unknown index="20"/>
@@ -452,6 +574,40 @@
       <Unknown index="92"/>
       <Unknown index="93"/>
       <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PID3" guid="{e940aeff-ddf2-5a0a-91fc-dd97ebb8fb7e}" description="3-joint PID under motor torque limits, back-calculation anti-windup, bumpless start; defaults for the R-R-R arm" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T14:32:43Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PID3" guid="{2030bac2-70a8-559d-989b-c31c15183fa7}" description="3-joint PID under motor torque limits, back-calculation anti-windup, bumpless start; defaults for the R-R-R arm" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:07:52Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="PID3" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="PID3" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -13,6 +14,9 @@
     </Unit>
     <Unit name="N.m/rad">
       <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m/s">
+      <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
@@ -184,16 +188,39 @@
     <ScalarVariable name="e[3]" valueReference="45" description="tracking error q_ref - q of joint 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
+    <ScalarVariable name="state.integral[1]" valueReference="46" description="integral term I of joint 1" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.integral[2]" valueReference="47" description="integral term I of joint 2" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.integral[3]" valueReference="48" description="integral term I of joint 3" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.integral[1])" valueReference="49" description="time derivative of state.integral[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m/s" derivative="47"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.integral[2])" valueReference="50" description="time derivative of state.integral[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m/s" derivative="48"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.integral[3])" valueReference="51" description="time derivative of state.integral[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m/s" derivative="49"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="41" dependencies="26 29 32 35 38" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="42" dependencies="27 30 33 36 39" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="43" dependencies="28 31 34 37 40" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="41" dependencies="26 29 32 35 38 47" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="42" dependencies="27 30 33 36 39 48" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="28 31 34 37 40 49" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="44" dependencies="26 32" dependenciesKind="dependent dependent"/>
       <Unknown index="45" dependencies="27 33" dependenciesKind="dependent dependent"/>
       <Unknown index="46" dependencies="28 34" dependenciesKind="dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="50" dependencies="26 29 32 35 38 47" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="27 30 33 36 39 48" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="28 31 34 37 40 49" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="41"/>
       <Unknown index="42"/>
@@ -201,6 +228,12 @@
       <Unknown index="44"/>
       <Unknown index="45"/>
       <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RRRArm" guid="{8e6f4840-b115-5b00-8fdd-4445c58b5fe3}" description="3-DOF R-R-R arm with point masses (seed 003, Lagrange-Euler), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:50:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RRRArm" guid="{8b61fb9a-d662-59ec-b430-e1d9b30272de}" description="3-DOF R-R-R arm with point masses (seed 003, Lagrange-Euler), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:24:41Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="RRRArm" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="RRRArm" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -294,50 +295,108 @@
     <ScalarVariable name="power.input" valueReference="74" description="power of the joint torques, sum tau_i qd_i" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
+    <ScalarVariable name="state.q[1]" valueReference="75" description="joint angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.q[2]" valueReference="76" description="joint angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.q[3]" valueReference="77" description="joint angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.qd[1]" valueReference="78" description="joint rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.qd[2]" valueReference="79" description="joint rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.qd[3]" valueReference="80" description="joint rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.energy.dissipated" valueReference="81" description="friction work" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.energy.input" valueReference="82" description="actuator work" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.q[1])" valueReference="83" description="time derivative of state.q[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="76"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.q[2])" valueReference="84" description="time derivative of state.q[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="77"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.q[3])" valueReference="85" description="time derivative of state.q[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="78"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.qd[1])" valueReference="86" description="time derivative of state.qd[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="79"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.qd[2])" valueReference="87" description="time derivative of state.qd[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="80"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.qd[3])" valueReference="88" description="time derivative of state.qd[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="81"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="89" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="82"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.input)" valueReference="90" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="83"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies="33 34 35" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="43" dependencies="33 34 35" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="44" dependencies="33 34 35" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies="33 34 35" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="36" dependencies="76" dependenciesKind="dependent"/>
+      <Unknown index="37" dependencies="77" dependenciesKind="dependent"/>
+      <Unknown index="38" dependencies="78" dependenciesKind="dependent"/>
+      <Unknown index="39" dependencies="79" dependenciesKind="dependent"/>
+      <Unknown index="40" dependencies="80" dependenciesKind="dependent"/>
+      <Unknown index="41" dependencies="81" dependenciesKind="dependent"/>
+      <Unknown index="42" dependencies="33 34 35 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="33 34 35 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="33 34 35 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="46" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="47" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="48" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="49" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="50" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="51" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="52" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="53" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="54" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="55" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="56" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="57" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="58" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="59" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="60" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="61" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="62" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="63" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="64" dependencies="76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="77 78" dependenciesKind="dependent dependent"/>
+      <Unknown index="71" dependencies="77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="77 78" dependenciesKind="dependent dependent"/>
+      <Unknown index="73" dependencies="82" dependenciesKind="dependent"/>
+      <Unknown index="74" dependencies="83" dependenciesKind="dependent"/>
+      <Unknown index="75" dependencies="33 34 35 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="84" dependencies="79" dependenciesKind="dependent"/>
+      <Unknown index="85" dependencies="80" dependenciesKind="dependent"/>
+      <Unknown index="86" dependencies="81" dependenciesKind="dependent"/>
+      <Unknown index="87" dependencies="33 34 35 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="33 34 35 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="33 34 35 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="90" dependencies="79 80 81" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="91" dependencies="33 34 35 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="36"/>
       <Unknown index="37"/>
@@ -379,6 +438,22 @@
       <Unknown index="73"/>
       <Unknown index="74"/>
       <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

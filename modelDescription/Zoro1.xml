@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Zoro1" guid="{495896ab-78da-57a5-b6eb-a5117241a03d}" description="ZORO-1 6-DOF serial arm, modified DH (seed 004), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-12T13:50:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Zoro1" guid="{ec6609dd-cbe8-52df-9330-88f48927e394}" description="ZORO-1 6-DOF serial arm, modified DH (seed 004), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:24:41Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="Zoro1" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Zoro1" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -603,59 +604,159 @@
     <ScalarVariable name="power.input" valueReference="177" description="power of the joint torques, sum tau_i qd_i" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
+    <ScalarVariable name="state.q[1]" valueReference="178" description="joint angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.q[2]" valueReference="179" description="joint angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.q[3]" valueReference="180" description="joint angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.q[4]" valueReference="181" description="joint angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.q[5]" valueReference="182" description="joint angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.q[6]" valueReference="183" description="joint angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.qd[1]" valueReference="184" description="joint rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.qd[2]" valueReference="185" description="joint rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.qd[3]" valueReference="186" description="joint rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.qd[4]" valueReference="187" description="joint rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.qd[5]" valueReference="188" description="joint rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.qd[6]" valueReference="189" description="joint rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.energy.dissipated" valueReference="190" description="friction work" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.energy.input" valueReference="191" description="actuator work" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.q[1])" valueReference="192" description="time derivative of state.q[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="179"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.q[2])" valueReference="193" description="time derivative of state.q[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="180"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.q[3])" valueReference="194" description="time derivative of state.q[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="181"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.q[4])" valueReference="195" description="time derivative of state.q[4]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="182"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.q[5])" valueReference="196" description="time derivative of state.q[5]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="183"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.q[6])" valueReference="197" description="time derivative of state.q[6]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="184"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.qd[1])" valueReference="198" description="time derivative of state.qd[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="185"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.qd[2])" valueReference="199" description="time derivative of state.qd[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="186"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.qd[3])" valueReference="200" description="time derivative of state.qd[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="187"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.qd[4])" valueReference="201" description="time derivative of state.qd[4]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="188"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.qd[5])" valueReference="202" description="time derivative of state.qd[5]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="189"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.qd[6])" valueReference="203" description="time derivative of state.qd[6]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="190"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="204" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="191"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.input)" valueReference="205" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="192"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="130" dependencies=""/>
-      <Unknown index="131" dependencies=""/>
-      <Unknown index="132" dependencies=""/>
-      <Unknown index="133" dependencies=""/>
-      <Unknown index="134" dependencies=""/>
-      <Unknown index="135" dependencies=""/>
-      <Unknown index="136" dependencies=""/>
-      <Unknown index="137" dependencies=""/>
-      <Unknown index="138" dependencies=""/>
-      <Unknown index="139" dependencies=""/>
-      <Unknown index="140" dependencies=""/>
-      <Unknown index="141" dependencies=""/>
-      <Unknown index="142" dependencies="124 125 126 127 128 129" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="143" dependencies="124 125 126 127 128 129" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="144" dependencies="124 125 126 127 128 129" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="145" dependencies="124 125 126 127 128 129" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="146" dependencies="124 125 126 127 128 129" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="147" dependencies="124 125 126 127 128 129" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="148" dependencies=""/>
-      <Unknown index="149" dependencies=""/>
-      <Unknown index="150" dependencies=""/>
-      <Unknown index="151" dependencies=""/>
-      <Unknown index="152" dependencies=""/>
-      <Unknown index="153" dependencies=""/>
-      <Unknown index="154" dependencies=""/>
-      <Unknown index="155" dependencies=""/>
-      <Unknown index="156" dependencies=""/>
-      <Unknown index="157" dependencies=""/>
-      <Unknown index="158" dependencies=""/>
-      <Unknown index="159" dependencies=""/>
-      <Unknown index="160" dependencies=""/>
-      <Unknown index="161" dependencies=""/>
-      <Unknown index="162" dependencies=""/>
-      <Unknown index="163" dependencies=""/>
-      <Unknown index="164" dependencies=""/>
-      <Unknown index="165" dependencies=""/>
-      <Unknown index="166" dependencies=""/>
-      <Unknown index="167" dependencies=""/>
-      <Unknown index="168" dependencies=""/>
-      <Unknown index="169" dependencies=""/>
-      <Unknown index="170" dependencies=""/>
-      <Unknown index="171" dependencies=""/>
-      <Unknown index="172" dependencies=""/>
-      <Unknown index="173" dependencies=""/>
-      <Unknown index="174" dependencies=""/>
-      <Unknown index="175" dependencies=""/>
-      <Unknown index="176" dependencies=""/>
-      <Unknown index="177" dependencies=""/>
-      <Unknown index="178" dependencies="124 125 126 127 128 129" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="179" dependenciesKind="dependent"/>
+      <Unknown index="131" dependencies="180" dependenciesKind="dependent"/>
+      <Unknown index="132" dependencies="181" dependenciesKind="dependent"/>
+      <Unknown index="133" dependencies="182" dependenciesKind="dependent"/>
+      <Unknown index="134" dependencies="183" dependenciesKind="dependent"/>
+      <Unknown index="135" dependencies="184" dependenciesKind="dependent"/>
+      <Unknown index="136" dependencies="185" dependenciesKind="dependent"/>
+      <Unknown index="137" dependencies="186" dependenciesKind="dependent"/>
+      <Unknown index="138" dependencies="187" dependenciesKind="dependent"/>
+      <Unknown index="139" dependencies="188" dependenciesKind="dependent"/>
+      <Unknown index="140" dependencies="189" dependenciesKind="dependent"/>
+      <Unknown index="141" dependencies="190" dependenciesKind="dependent"/>
+      <Unknown index="142" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="143" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="144" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="145" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="146" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="147" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="148" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="149" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="150" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="151" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="152" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="153" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="154" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="155" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="156" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="157" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="158" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="159" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="160" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="161" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="162" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="163" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="164" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="165" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="166" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="167" dependencies="179 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="168" dependencies="179 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="169" dependencies="179 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="170" dependencies="179 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="171" dependencies="179 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="172" dependencies="179 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="173" dependencies="180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="174" dependencies="180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="175" dependencies="180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="176" dependencies="191" dependenciesKind="dependent"/>
+      <Unknown index="177" dependencies="192" dependenciesKind="dependent"/>
+      <Unknown index="178" dependencies="124 125 126 127 128 129 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="193" dependencies="185" dependenciesKind="dependent"/>
+      <Unknown index="194" dependencies="186" dependenciesKind="dependent"/>
+      <Unknown index="195" dependencies="187" dependenciesKind="dependent"/>
+      <Unknown index="196" dependencies="188" dependenciesKind="dependent"/>
+      <Unknown index="197" dependencies="189" dependenciesKind="dependent"/>
+      <Unknown index="198" dependencies="190" dependenciesKind="dependent"/>
+      <Unknown index="199" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="200" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="201" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="202" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="203" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="204" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="205" dependencies="185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="206" dependencies="124 125 126 127 128 129 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="130"/>
       <Unknown index="131"/>
@@ -706,6 +807,34 @@
       <Unknown index="176"/>
       <Unknown index="177"/>
       <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -46,6 +46,7 @@ pub fn page(e: &FmuEntry, xml: &str) -> String {
             Causality::Input => "input",
             Causality::Output => "output",
             Causality::Independent => "independent",
+            Causality::Local => "local (continuous state or derivative)",
         };
         rows.push_str(&format!(
             "<tr><td><code>{}</code></td><td>{vr}</td><td>{causality}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
@@ -72,6 +73,10 @@ Every parameter is fixed at <code>fmi2ExitInitializationMode</code>; the ODE is 
 Dormand–Prince 5(4) by default, relative tolerance from <code>fmi2SetupExperiment</code> or
 <code>solver.rel_tol</code>); a step that cannot be completed returns <code>fmi2Discard</code> with
 the state kept at the last good point (<code>fmi2GetRealStatus(fmi2LastSuccessfulTime)</code>).
+The same binary is also an FMI 2.0 Model Exchange FMU: its continuous states are the
+<code>state.*</code> variables with their derivatives <code>der(state.*)</code>, integrated by the
+importer's solver (the <code>solver.*</code> parameters then do nothing); see the README
+section on Model Exchange for how a state projection is reported.
 Units are SI; the world frame has z up.</p>
 {body}
 <h2>Variables</h2>

@@ -1,4 +1,4 @@
-//! robofmu: robot dynamics as FMI 2.0 Co-Simulation FMUs.
+//! robofmu: robot dynamics as FMI 2.0 Co-Simulation and Model Exchange FMUs.
 //!
 //! Layers, each knowing only the one below: [`fmi2`] (C ABI, state machine, XML) →
 //! [`cosim`] (driver, solvers, variables) → [`models`] (one module per FMU) →

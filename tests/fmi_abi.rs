@@ -139,11 +139,11 @@ fn wrong_guid_and_wrong_fmu_type_are_refused_with_a_log_line() {
     assert!(take_log(e)
         .iter()
         .any(|l| l.status == ERROR && l.message.contains("does not match")));
-    let c = fmi.instantiate("x", 0, &m.guid, None, &cb);
+    let c = fmi.instantiate("x", 2, &m.guid, None, &cb);
     assert!(c.is_null());
     assert!(take_log(e)
         .iter()
-        .any(|l| l.message.contains("only co-simulation")));
+        .any(|l| l.message.contains("fmuType = 2 is neither")));
 }
 
 #[test]

@@ -305,7 +305,7 @@ impl<'a> Fuzzer<'a> {
         };
         let name_p = if r == 2 { null() } else { name.as_ptr() };
         let fmu_type = if r == 3 {
-            0
+            2
         } else if r == 4 {
             7
         } else {

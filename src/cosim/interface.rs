@@ -15,6 +15,8 @@ pub enum Causality {
     Input,
     Output,
     Independent,
+    /// A continuous state or its derivative (FMI 2.0 Model Exchange exposes both).
+    Local,
 }
 
 /// FMI variability of a variable.
@@ -70,6 +72,10 @@ pub enum Slot {
     Input(usize),
     Output(usize),
     Calculated(usize),
+    /// Continuous state `i`.
+    State(usize),
+    /// Time derivative of continuous state `i`.
+    Derivative(usize),
 }
 
 /// What an output depends on directly (without going through the state).
@@ -91,8 +97,13 @@ pub struct Variable {
     pub initial: Option<Initial>,
     pub kind: Kind,
     pub slot: Slot,
-    /// Only for outputs.
+    /// Only for outputs and state derivatives: the inputs they depend on directly.
     pub feedthrough: Feedthrough,
+    /// Only for outputs and state derivatives: the states (indices into the state vector)
+    /// they depend on; `None` is every state.
+    pub state_deps: Option<Vec<usize>>,
+    /// Only for a state derivative: the value reference of its state.
+    pub derivative_of: Option<usize>,
 }
 
 /// A named unit with its SI decomposition, for the `UnitDefinitions` of the XML.
@@ -143,6 +154,10 @@ handle!(
     /// A calculated parameter: index into the calculated-parameter array.
     CalcRef
 );
+handle!(
+    /// A continuous state: index into the state vector.
+    StateRef
+);
 
 /// The complete, immutable interface of a unit.
 #[derive(Debug, Clone)]
@@ -159,6 +174,8 @@ pub struct Interface {
     pub n_inputs: usize,
     pub n_outputs: usize,
     pub n_calculated: usize,
+    /// Continuous states; their variables follow every other variable.
+    pub n_states: usize,
     by_name: HashMap<String, usize>,
 }
 
@@ -221,6 +238,18 @@ impl Interface {
         self.variables.iter().position(|v| v.slot == Slot::Input(i))
     }
 
+    /// Variable index of continuous state `i`.
+    pub fn state_variable(&self, i: usize) -> Option<usize> {
+        self.variables.iter().position(|v| v.slot == Slot::State(i))
+    }
+
+    /// Variable index of the derivative of continuous state `i`.
+    pub fn derivative_variable(&self, i: usize) -> Option<usize> {
+        self.variables
+            .iter()
+            .position(|v| v.slot == Slot::Derivative(i))
+    }
+
     /// Checks FMI's structural rules (FMI 2.0 §2.2.7, Table of causality/variability/initial):
     /// unique names, legal combinations, start values where `initial` requires them, finite
     /// bounds that contain the start value. Returns every violation found.
@@ -251,6 +280,7 @@ impl Interface {
                         Some(Initial::Calculated | Initial::Exact)
                     )
                     | (C::Independent, V::Continuous, None)
+                    | (C::Local, V::Continuous, Some(Initial::Calculated))
             );
             if !legal {
                 errs.push(format!(
@@ -289,9 +319,15 @@ impl Interface {
                     _ => errs.push(format!("{}: enumeration start out of range", v.name)),
                 }
             }
+            let has_deps = v.causality == C::Output || matches!(v.slot, Slot::Derivative(_));
             if let Feedthrough::Inputs(list) = &v.feedthrough {
-                if v.causality != C::Output || list.iter().any(|&i| i >= self.n_inputs) {
+                if !has_deps || list.iter().any(|&i| i >= self.n_inputs) {
                     errs.push(format!("{}: bad feedthrough list", v.name));
+                }
+            }
+            if let Some(list) = &v.state_deps {
+                if !has_deps || list.iter().any(|&i| i >= self.n_states) {
+                    errs.push(format!("{}: bad state dependency list", v.name));
                 }
             }
         }
@@ -337,6 +373,18 @@ impl Parameters<'_> {
 /// Declares the variables of one unit, in the order that fixes their value references.
 pub struct InterfaceBuilder {
     iface: Interface,
+    states: Vec<StateDecl>,
+}
+
+/// A continuous state as declared; its two variables are added by `finish`, after every
+/// other variable, so that declaring states moves no existing value reference.
+struct StateDecl {
+    name: String,
+    description: String,
+    unit: Option<&'static str>,
+    derivative_unit: Option<&'static str>,
+    /// States and inputs its derivative depends on; `None` is every state and input.
+    depends: Option<(Vec<usize>, Vec<usize>)>,
 }
 
 /// A real variable under construction; finish it with `.parameter()`, `.input()`, `.output()`
@@ -353,9 +401,15 @@ pub struct RealDecl<'a> {
     start: Option<f64>,
     tunable: bool,
     discrete: bool,
+    state_deps: Option<Vec<usize>>,
 }
 
 impl RealDecl<'_> {
+    /// An output that depends on these states only (the default is every state).
+    pub fn of_states(mut self, states: &[StateRef]) -> Self {
+        self.state_deps = Some(states.iter().map(|s| s.0).collect());
+        self
+    }
     pub fn unit(mut self, u: &'static str) -> Self {
         self.unit = Some(u);
         self
@@ -417,6 +471,8 @@ impl RealDecl<'_> {
             kind,
             slot,
             feedthrough,
+            state_deps: self.state_deps,
+            derivative_of: None,
         });
     }
 
@@ -523,8 +579,10 @@ impl InterfaceBuilder {
                 n_inputs: 0,
                 n_outputs: 0,
                 n_calculated: 0,
+                n_states: 0,
                 by_name: HashMap::new(),
             },
+            states: Vec::new(),
         };
         b.push(Variable {
             name: "time".into(),
@@ -541,8 +599,38 @@ impl InterfaceBuilder {
             },
             slot: Slot::Time,
             feedthrough: Feedthrough::None,
+            state_deps: None,
+            derivative_of: None,
         });
         b
+    }
+
+    /// Declares continuous state number `n_states` (the model's state vector order): the
+    /// variable `state.{name}` and its derivative `der(state.{name})`. Its derivative depends
+    /// on every state and input unless [`Self::derivative_depends`] says less.
+    pub fn state(
+        &mut self,
+        name: &str,
+        description: impl Into<String>,
+        unit: Option<&'static str>,
+        derivative_unit: Option<&'static str>,
+    ) -> StateRef {
+        self.states.push(StateDecl {
+            name: format!("state.{name}"),
+            description: description.into(),
+            unit,
+            derivative_unit,
+            depends: None,
+        });
+        StateRef(self.states.len() - 1)
+    }
+
+    /// The states and inputs the derivative of `s` depends on (its ModelStructure entry).
+    pub fn derivative_depends(&mut self, s: StateRef, states: &[StateRef], inputs: &[InputRef]) {
+        self.states[s.0].depends = Some((
+            states.iter().map(|r| r.0).collect(),
+            inputs.iter().map(|r| r.0).collect(),
+        ));
     }
 
     fn push(&mut self, v: Variable) {
@@ -567,6 +655,7 @@ impl InterfaceBuilder {
             start: None,
             tunable: false,
             discrete: false,
+            state_deps: None,
         }
     }
 
@@ -602,6 +691,8 @@ impl InterfaceBuilder {
             kind: Kind::Integer { min, max, start },
             slot: Slot::IntParam(i),
             feedthrough: Feedthrough::None,
+            state_deps: None,
+            derivative_of: None,
         });
         IntParamRef(i)
     }
@@ -623,6 +714,8 @@ impl InterfaceBuilder {
             kind: Kind::Boolean { start },
             slot: Slot::BoolParam(i),
             feedthrough: Feedthrough::None,
+            state_deps: None,
+            derivative_of: None,
         });
         BoolParamRef(i)
     }
@@ -665,6 +758,8 @@ impl InterfaceBuilder {
             kind: Kind::Enumeration { type_index, start },
             slot: Slot::IntParam(i),
             feedthrough: Feedthrough::None,
+            state_deps: None,
+            derivative_of: None,
         });
         IntParamRef(i)
     }
@@ -674,7 +769,57 @@ impl InterfaceBuilder {
         self.iface.default_experiment.step_size = step_size;
     }
 
-    pub fn finish(self) -> Interface {
+    pub fn finish(mut self) -> Interface {
+        let states = std::mem::take(&mut self.states);
+        let first = self.iface.variables.len();
+        let n = states.len();
+        self.iface.n_states = n;
+        let variable = |name: String, description: String, unit, slot| Variable {
+            name,
+            description,
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            initial: Some(Initial::Calculated),
+            kind: Kind::Real {
+                unit,
+                display_unit: None,
+                min: None,
+                max: None,
+                start: None,
+            },
+            slot,
+            feedthrough: Feedthrough::None,
+            state_deps: None,
+            derivative_of: None,
+        };
+        for (i, s) in states.iter().enumerate() {
+            let v = variable(
+                s.name.clone(),
+                s.description.clone(),
+                s.unit,
+                Slot::State(i),
+            );
+            self.push(v);
+        }
+        for (i, s) in states.into_iter().enumerate() {
+            let mut v = variable(
+                format!("der({})", s.name),
+                format!("time derivative of {}", s.name),
+                s.derivative_unit,
+                Slot::Derivative(i),
+            );
+            let (st, inputs) = s
+                .depends
+                .unwrap_or_else(|| ((0..n).collect(), (0..self.iface.n_inputs).collect()));
+            v.state_deps = Some(st);
+            v.feedthrough = if inputs.is_empty() {
+                Feedthrough::None
+            } else {
+                Feedthrough::Inputs(inputs)
+            };
+            v.derivative_of = Some(first + i);
+            self.push(v);
+        }
         self.iface
     }
 }

@@ -9,4 +9,4 @@ pub mod unit;
 
 pub use interface::{Interface, InterfaceBuilder, Parameters};
 pub use model::{Model, Sketch};
-pub use unit::{Described, Driven, StepOutcome, Unit, UnitState};
+pub use unit::{Described, Driven, StepOutcome, Unit, UnitState, PROJECTION_EVENT_TOLERANCE};

@@ -66,7 +66,29 @@ pub trait Unit: Send {
     fn last_successful_time(&self) -> f64;
     /// The model drawn at its current (or initial) state.
     fn sketch(&mut self) -> Result<Sketch, String>;
+
+    // Model Exchange: the importer integrates `x' = f(t, x, u)` itself.
+
+    /// Sets the time at which the next evaluations happen (inputs are held, not extrapolated).
+    fn set_time(&mut self, t: f64);
+    /// The continuous states (before initialisation: the initial state).
+    fn continuous_states(&mut self, out: &mut [f64]) -> Result<(), String>;
+    /// Replaces the continuous states; every value must be finite (checked by the caller).
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String>;
+    /// `f(t, x, u)` at the current time, states and inputs.
+    fn state_derivatives(&mut self, dx: &mut [f64]) -> Result<(), String>;
+    /// After an accepted integrator step: refuses a state outside the model's domain, and
+    /// returns whether its projection onto the model's manifold moves it by more than
+    /// [`PROJECTION_EVENT_TOLERANCE`], so that an event should apply it.
+    fn completed_integrator_step(&mut self) -> Result<bool, String>;
+    /// In an event: projects the state onto its manifold; returns whether it changed.
+    fn project_state(&mut self) -> Result<bool, String>;
 }
+
+/// Largest change (absolute, per state component) that projecting the state of a Model
+/// Exchange instance (unit quaternions) may make before the FMU asks for an event to apply
+/// it: the drift bound of the non-minimal state an ME importer integrates.
+pub const PROJECTION_EVENT_TOLERANCE: f64 = 1e-9;
 
 /// The interface of a model with the driver's own parameters, built once per FMU.
 pub struct Described<M: Model> {
@@ -266,6 +288,12 @@ impl<M: Model> Driven<M> {
         }
         let mut m = M::build(&self.d.config, &self.d.layout, &self.params())?;
         let n = m.state_len();
+        if n != self.d.interface.n_states {
+            return Err(format!(
+                "internal error: the model has {n} states but declares {} state variables",
+                self.d.interface.n_states
+            ));
+        }
         if !self.initialized {
             self.x = vec![0.0; n];
             m.initial_state(&mut self.x)?;
@@ -326,13 +354,21 @@ impl<M: Model> Driven<M> {
         Ok(())
     }
 
+    /// The model built and, before initialisation, the initial state set from the inputs.
+    fn ensure_state(&mut self) -> Result<(), String> {
+        self.ensure_model()?;
+        let m = self.model.as_mut().expect("built");
+        if !self.initialized {
+            m.initial_state_from_inputs(self.time, &self.values.inputs, &mut self.x)?;
+        }
+        Ok(())
+    }
+
     fn ensure_outputs(&mut self) -> Result<(), String> {
         self.ensure_model()?;
         if !self.outputs_valid {
+            self.ensure_state()?;
             let m = self.model.as_mut().expect("built");
-            if !self.initialized {
-                m.initial_state_from_inputs(self.time, &self.values.inputs, &mut self.x)?;
-            }
             m.outputs(self.time, &self.x, &self.values.inputs, &mut self.y)?;
             if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
                 let name = self.output_name(i);
@@ -459,6 +495,18 @@ impl<M: Model> Unit for Driven<M> {
             Slot::Calculated(i) => {
                 self.ensure_model()?;
                 self.c[i]
+            }
+            Slot::State(i) => {
+                self.ensure_state()?;
+                self.x[i]
+            }
+            Slot::Derivative(i) => {
+                let mut dx = std::mem::take(&mut self.dx_scratch);
+                let r = self.state_derivatives(&mut dx);
+                let v = dx.get(i).copied();
+                self.dx_scratch = dx;
+                r?;
+                v.ok_or_else(|| format!("state {i} does not exist"))?
             }
             s => return Err(format!("slot {s:?} is not real")),
         })
@@ -792,5 +840,64 @@ impl<M: Model> Unit for Driven<M> {
         self.ensure_model()?;
         let m = self.model.as_mut().expect("built");
         Ok(m.sketch(&self.x))
+    }
+
+    fn set_time(&mut self, t: f64) {
+        if t != self.time {
+            self.time = t;
+            self.outputs_valid = false;
+        }
+    }
+
+    fn continuous_states(&mut self, out: &mut [f64]) -> Result<(), String> {
+        self.ensure_state()?;
+        out.copy_from_slice(&self.x);
+        Ok(())
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+        self.ensure_model()?;
+        self.x.copy_from_slice(x);
+        self.outputs_valid = false;
+        Ok(())
+    }
+
+    fn state_derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
+        self.ensure_state()?;
+        let m = self.model.as_mut().expect("built");
+        m.derivatives(self.time, &self.x, &self.values.inputs, dx)?;
+        if let Some(k) = dx.iter().position(|v| !v.is_finite()) {
+            return Err(format!(
+                "derivative of state {k} is not finite at t = {}",
+                self.time
+            ));
+        }
+        Ok(())
+    }
+
+    fn completed_integrator_step(&mut self) -> Result<bool, String> {
+        self.ensure_model()?;
+        let m = self.model.as_mut().expect("built");
+        let mut projected = std::mem::take(&mut self.x_scratch);
+        projected.copy_from_slice(&self.x);
+        let r = m.accept_state(&mut projected);
+        let drift = projected
+            .iter()
+            .zip(&self.x)
+            .map(|(p, x)| (p - x).abs())
+            .fold(0.0, f64::max);
+        self.x_scratch = projected;
+        r?;
+        Ok(drift > PROJECTION_EVENT_TOLERANCE)
+    }
+
+    fn project_state(&mut self) -> Result<bool, String> {
+        self.ensure_model()?;
+        let m = self.model.as_mut().expect("built");
+        let changed = m.accept_state(&mut self.x)?;
+        if changed {
+            self.outputs_valid = false;
+        }
+        Ok(changed)
     }
 }

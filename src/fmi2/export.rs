@@ -1,10 +1,10 @@
-//! The `extern "C"` entry points of FMI 2.0 Co-Simulation. Each one converts raw arguments to
+//! The `extern "C"` entry points of FMI 2.0 Co-Simulation and Model Exchange. Each one converts raw arguments to
 //! slices (refusing null pointers where the standard forbids them), catches panics, and
 //! forwards to [`Instance`]; a non-OK status is always accompanied by a log message.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
 use super::catalog;
-use super::instance::{allowed, Instance, Machine, Outcome, SavedState};
+use super::instance::{allowed, FmuKind, Instance, Machine, Outcome, SavedState};
 use super::logger::{log_without_instance, Logger, CALLS};
 use super::types::*;
 use std::ffi::{c_char, CStr};
@@ -140,11 +140,15 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let Some(name) = name else {
             return fail("instanceName is a null pointer or not UTF-8");
         };
-        if fmuType != fmi2CoSimulation {
-            return fail(&format!(
-                "fmuType = {fmuType}: this FMU supports only co-simulation (fmi2CoSimulation = 1)"
-            ));
-        }
+        let kind = match fmuType {
+            fmi2CoSimulation => FmuKind::CoSimulation,
+            fmi2ModelExchange => FmuKind::ModelExchange,
+            t => {
+                return fail(&format!(
+                    "fmuType = {t} is neither fmi2ModelExchange = 0 nor fmi2CoSimulation = 1"
+                ))
+            }
+        };
         let Some(guid) = c_str(fmuGUID) else {
             return fail("fmuGUID is a null pointer or not UTF-8");
         };
@@ -161,7 +165,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             ));
         };
         let logger = Logger::new(*cb, name, loggingOn != fmi2False);
-        let inst = Box::new(Instance::new(logger, entry.instantiate(), entry.guid));
+        let inst = Box::new(Instance::new(logger, entry.instantiate(), entry.guid, kind));
         Box::into_raw(inst) as fmi2Component
     });
     r.unwrap_or(ptr::null_mut())
@@ -590,6 +594,122 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
                 "status kind {s}: no asynchronous step is pending, so there is no string status"
             ),
         ))
+    })
+}
+
+// ---- Model Exchange (FMI 2.0 §3.2.2) ----
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+    guard(c, "fmi2EnterEventMode", |i| i.enter_event_mode())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: fmi2Component,
+    eventInfo: *mut fmi2EventInfo,
+) -> fmi2Status {
+    guard(c, "fmi2NewDiscreteStates", |inst| {
+        if eventInfo.is_null() {
+            return null_error("fmi2EventInfo*");
+        }
+        *eventInfo = inst.new_discrete_states()?;
+        Ok(fmi2OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+    guard(c, "fmi2EnterContinuousTimeMode", |i| {
+        i.enter_continuous_time_mode()
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: fmi2Component,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    enterEventMode: *mut fmi2Boolean,
+    terminateSimulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    guard(c, "fmi2CompletedIntegratorStep", |inst| {
+        if enterEventMode.is_null() || terminateSimulation.is_null() {
+            return null_error("enterEventMode or terminateSimulation");
+        }
+        let r = inst.completed_integrator_step()?;
+        let b = |v: bool| if v { fmi2True } else { fmi2False };
+        *enterEventMode = b(r.enter_event_mode);
+        *terminateSimulation = b(r.terminate_simulation);
+        Ok(if r.terminate_simulation {
+            fmi2Warning
+        } else {
+            fmi2OK
+        })
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    guard(c, "fmi2SetTime", |i| i.set_time(time))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    guard(c, "fmi2SetContinuousStates", |inst| {
+        let x = slice(x, nx, "x")?;
+        inst.set_continuous_states(x)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDerivatives(
+    c: fmi2Component,
+    derivatives: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    guard(c, "fmi2GetDerivatives", |inst| {
+        let out = slice_mut(derivatives, nx, "derivatives")?;
+        inst.get_derivatives(out)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetEventIndicators(
+    c: fmi2Component,
+    eventIndicators: *mut fmi2Real,
+    ni: usize,
+) -> fmi2Status {
+    guard(c, "fmi2GetEventIndicators", |inst| {
+        slice_mut(eventIndicators, ni, "eventIndicators")?;
+        inst.get_event_indicators(ni)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetContinuousStates(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    guard(c, "fmi2GetContinuousStates", |inst| {
+        let out = slice_mut(x, nx, "x")?;
+        inst.get_continuous_states(out)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: fmi2Component,
+    x_nominal: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    guard(c, "fmi2GetNominalsOfContinuousStates", |inst| {
+        let out = slice_mut(x_nominal, nx, "x_nominal")?;
+        inst.get_nominals(out)
     })
 }
 

@@ -1,5 +1,5 @@
-//! One FMU instance: the state machine of FMI 2.0 Co-Simulation (§4.2.4) around a generic
-//! co-simulation [`Unit`], with every argument checked before anything changes.
+//! One FMU instance: the state machines of FMI 2.0 Co-Simulation (§4.2.4) and Model Exchange
+//! (§3.2.3) around a generic [`Unit`], with every argument checked before anything changes.
 //!
 //! Conventions: an argument that is wrong (unknown value reference, non-finite value, a call
 //! the current state does not allow) returns fmi2Error with a log line and leaves the instance
@@ -13,7 +13,16 @@ use super::types::*;
 use crate::cosim::interface::{Causality, Kind, Variability};
 use crate::cosim::{StepOutcome, Unit, UnitState};
 
-/// States of the FMI 2.0 Co-Simulation state machine that a synchronous slave can be in.
+/// Which interface an instance was instantiated for (`fmuType` of fmi2Instantiate).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FmuKind {
+    ModelExchange,
+    CoSimulation,
+}
+
+/// States of the FMI 2.0 state machines: those of a synchronous Co-Simulation slave, and
+/// Event Mode and Continuous-Time Mode of Model Exchange. (The numbers are the byte of a
+/// serialized FMU state.)
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Machine {
     Instantiated = 0,
@@ -23,6 +32,8 @@ pub enum Machine {
     Terminated = 4,
     Error = 5,
     Fatal = 6,
+    EventMode = 7,
+    ContinuousTimeMode = 8,
 }
 
 impl Machine {
@@ -36,24 +47,40 @@ impl Machine {
             Terminated,
             Error,
             Fatal,
+            EventMode,
+            ContinuousTimeMode,
         ]
         .get(v as usize)
         .copied()
     }
+
+    /// Can an instance of `kind` be in this state?
+    pub fn belongs_to(self, kind: FmuKind) -> bool {
+        use Machine::*;
+        match self {
+            StepComplete | StepFailed => kind == FmuKind::CoSimulation,
+            EventMode | ContinuousTimeMode => kind == FmuKind::ModelExchange,
+            _ => true,
+        }
+    }
 }
 
-/// Which states allow a call, per the table of FMI 2.0 §4.2.4.
+/// Which states allow a call, per the tables of FMI 2.0 §4.2.4 (Co-Simulation) and §3.2.3
+/// (Model Exchange). An instance of one kind never reaches the other kind's own states, so
+/// one list serves both; functions of only one kind are refused by [`Instance::require_kind`].
 pub mod allowed {
     use super::Machine::{self, *};
     pub const SETUP: &[Machine] = &[Instantiated];
     pub const ENTER_INIT: &[Machine] = &[Instantiated];
     pub const EXIT_INIT: &[Machine] = &[InitializationMode];
-    pub const TERMINATE: &[Machine] = &[StepComplete, StepFailed];
+    pub const TERMINATE: &[Machine] = &[StepComplete, StepFailed, EventMode, ContinuousTimeMode];
     pub const RESET: &[Machine] = &[
         Instantiated,
         InitializationMode,
         StepComplete,
         StepFailed,
+        EventMode,
+        ContinuousTimeMode,
         Terminated,
         Error,
     ];
@@ -61,10 +88,18 @@ pub mod allowed {
         InitializationMode,
         StepComplete,
         StepFailed,
+        EventMode,
+        ContinuousTimeMode,
         Terminated,
         Error,
     ];
-    pub const SET: &[Machine] = &[Instantiated, InitializationMode, StepComplete];
+    pub const SET: &[Machine] = &[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        EventMode,
+        ContinuousTimeMode,
+    ];
     pub const FMU_STATE: &[Machine] = RESET;
     pub const INPUT_DERIVATIVES: &[Machine] = &[Instantiated, InitializationMode, StepComplete];
     pub const OUTPUT_DERIVATIVES: &[Machine] = &[StepComplete, StepFailed, Terminated, Error];
@@ -72,6 +107,29 @@ pub mod allowed {
     pub const STATUS: &[Machine] = &[StepComplete, StepFailed, Terminated];
     pub const DEBUG_LOGGING: &[Machine] = RESET;
     pub const DIRECTIONAL: &[Machine] = GET;
+    // Model Exchange only.
+    pub const ENTER_EVENT_MODE: &[Machine] = &[EventMode, ContinuousTimeMode];
+    pub const NEW_DISCRETE_STATES: &[Machine] = &[EventMode];
+    pub const ENTER_CONTINUOUS_TIME_MODE: &[Machine] = &[EventMode];
+    pub const COMPLETED_INTEGRATOR_STEP: &[Machine] = &[ContinuousTimeMode];
+    pub const SET_TIME: &[Machine] = &[EventMode, ContinuousTimeMode];
+    pub const SET_CONTINUOUS_STATES: &[Machine] = &[ContinuousTimeMode];
+    pub const GET_CONTINUOUS_STATES: &[Machine] = &[
+        InitializationMode,
+        EventMode,
+        ContinuousTimeMode,
+        Terminated,
+        Error,
+    ];
+    pub const EVENT_INDICATORS: &[Machine] = GET_CONTINUOUS_STATES;
+    pub const DERIVATIVES: &[Machine] = &[EventMode, ContinuousTimeMode, Terminated, Error];
+    pub const NOMINALS: &[Machine] = &[
+        Instantiated,
+        EventMode,
+        ContinuousTimeMode,
+        Terminated,
+        Error,
+    ];
 }
 
 /// A stored FMU state (fmi2GetFMUstate): the unit's state plus the machine state.
@@ -108,8 +166,15 @@ pub struct Instance {
     unit: Box<dyn Unit>,
     guid: &'static str,
     pub machine: Machine,
+    kind: FmuKind,
     /// Why the last step was discarded, for fmi2GetBooleanStatus(fmi2Terminated).
     discard_is_terminal: bool,
+}
+
+/// What fmi2CompletedIntegratorStep reports.
+pub struct StepReport {
+    pub enter_event_mode: bool,
+    pub terminate_simulation: bool,
 }
 
 /// Outcome of an operation: the status and, for anything but OK, the message to log.
@@ -120,15 +185,37 @@ fn err<T>(msg: impl Into<String>) -> Result<T, (fmi2Status, String)> {
 }
 
 impl Instance {
-    pub fn new(logger: Logger, unit: Box<dyn Unit>, guid: &'static str) -> Self {
+    pub fn new(logger: Logger, unit: Box<dyn Unit>, guid: &'static str, kind: FmuKind) -> Self {
         Instance {
             magic: INSTANCE_MAGIC,
             logger,
             unit,
             guid,
             machine: Machine::Instantiated,
+            kind,
             discard_is_terminal: false,
         }
+    }
+
+    pub fn kind(&self) -> FmuKind {
+        self.kind
+    }
+
+    /// Refuses a function of the other interface (fmi2DoStep on a Model Exchange instance,
+    /// fmi2GetDerivatives on a Co-Simulation one).
+    pub fn require_kind(&self, function: &str, kind: FmuKind) -> Result<(), (fmi2Status, String)> {
+        if self.kind == kind {
+            return Ok(());
+        }
+        let name = |k: FmuKind| match k {
+            FmuKind::ModelExchange => "Model Exchange (fmi2ModelExchange)",
+            FmuKind::CoSimulation => "Co-Simulation (fmi2CoSimulation)",
+        };
+        err(format!(
+            "{function} is a {} function; this instance was instantiated for {}",
+            name(kind),
+            name(self.kind)
+        ))
     }
 
     pub fn is_valid(&self) -> bool {
@@ -196,10 +283,17 @@ impl Instance {
     /// initialisation mode also; at communication points only inputs and tunable parameters.
     fn check_settable(&self, vr: fmi2ValueReference) -> Result<(), (fmi2Status, String)> {
         let v = self.variable(vr)?;
+        let before_init = matches!(
+            self.machine,
+            Machine::Instantiated | Machine::InitializationMode
+        );
         let ok = match v.causality {
             Causality::Input => true,
+            // FMI 2.0 §3.2.3: tunable parameters change in Event Mode, not while integrating.
             Causality::Parameter => {
-                self.machine != Machine::StepComplete || v.variability == Variability::Tunable
+                before_init
+                    || (v.variability == Variability::Tunable
+                        && self.machine != Machine::ContinuousTimeMode)
             }
             _ => false,
         };
@@ -207,6 +301,10 @@ impl Instance {
             return Ok(());
         }
         let why = match v.causality {
+            Causality::Parameter if v.variability == Variability::Tunable => format!(
+                "{} is a tunable parameter: set it in Event Mode, not in Continuous-Time Mode",
+                v.name
+            ),
             Causality::Parameter => format!(
                 "{} is a fixed parameter: set it before fmi2ExitInitializationMode",
                 v.name
@@ -251,7 +349,10 @@ impl Instance {
         self.require("fmi2ExitInitializationMode", allowed::EXIT_INIT)?;
         match self.unit.exit_initialization() {
             Ok(()) => {
-                self.machine = Machine::StepComplete;
+                self.machine = match self.kind {
+                    FmuKind::CoSimulation => Machine::StepComplete,
+                    FmuKind::ModelExchange => Machine::EventMode,
+                };
                 Ok(fmi2OK)
             }
             Err(e) => {
@@ -383,6 +484,7 @@ impl Instance {
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Outcome {
+        self.require_kind("fmi2DoStep", FmuKind::CoSimulation)?;
         self.require("fmi2DoStep", allowed::DO_STEP)?;
         if !t.is_finite() || !h.is_finite() {
             return err(format!(
@@ -434,6 +536,12 @@ impl Instance {
         if s.machine == Machine::Fatal {
             return err("cannot restore a state taken in the fatal state");
         }
+        if !s.machine.belongs_to(self.kind) {
+            return err(format!(
+                "the FMU state was taken in state {:?}, which a {:?} instance cannot be in",
+                s.machine, self.kind
+            ));
+        }
         self.unit
             .set_state(&s.unit)
             .map_err(Self::unit_err(fmi2Error))?;
@@ -463,6 +571,7 @@ impl Instance {
         orders: &[fmi2Integer],
         values: &[f64],
     ) -> Outcome {
+        self.require_kind("fmi2SetRealInputDerivatives", FmuKind::CoSimulation)?;
         self.require("fmi2SetRealInputDerivatives", allowed::INPUT_DERIVATIVES)?;
         for &vr in vrs {
             let v = self.variable(vr)?;
@@ -484,6 +593,7 @@ impl Instance {
         orders: &[fmi2Integer],
         out: &mut [f64],
     ) -> Outcome {
+        self.require_kind("fmi2GetRealOutputDerivatives", FmuKind::CoSimulation)?;
         self.require("fmi2GetRealOutputDerivatives", allowed::OUTPUT_DERIVATIVES)?;
         for &vr in vrs {
             let v = self.variable(vr)?;
@@ -518,5 +628,143 @@ impl Instance {
 
     pub fn interface(&self) -> &crate::cosim::Interface {
         self.unit.interface()
+    }
+
+    // ---- Model Exchange (FMI 2.0 §3.2) ----
+
+    fn require_me(&self, function: &str, states: &[Machine]) -> Result<(), (fmi2Status, String)> {
+        self.require_kind(function, FmuKind::ModelExchange)?;
+        self.require(function, states)
+    }
+
+    /// Refuses an array whose length is not the number of continuous states.
+    fn check_nx(&self, function: &str, nx: usize) -> Result<(), (fmi2Status, String)> {
+        let n = self.unit.interface().n_states;
+        if nx != n {
+            return err(format!(
+                "{function}: nx = {nx}, but this FMU has {n} continuous states"
+            ));
+        }
+        Ok(())
+    }
+
+    pub fn enter_event_mode(&mut self) -> Outcome {
+        self.require_me("fmi2EnterEventMode", allowed::ENTER_EVENT_MODE)?;
+        self.machine = Machine::EventMode;
+        Ok(fmi2OK)
+    }
+
+    /// No discrete states: the only event action is projecting the continuous state.
+    pub fn new_discrete_states(&mut self) -> Result<fmi2EventInfo, (fmi2Status, String)> {
+        self.require_me("fmi2NewDiscreteStates", allowed::NEW_DISCRETE_STATES)?;
+        let changed = self
+            .unit
+            .project_state()
+            .map_err(|e| (fmi2Error, format!("the state cannot be projected: {e}")))?;
+        Ok(fmi2EventInfo {
+            valuesOfContinuousStatesChanged: if changed { fmi2True } else { fmi2False },
+            ..fmi2EventInfo::default()
+        })
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Outcome {
+        self.require_me(
+            "fmi2EnterContinuousTimeMode",
+            allowed::ENTER_CONTINUOUS_TIME_MODE,
+        )?;
+        self.machine = Machine::ContinuousTimeMode;
+        Ok(fmi2OK)
+    }
+
+    /// A state outside the model's domain (leg stroke, singularity) asks the importer to
+    /// terminate, with a warning saying why.
+    pub fn completed_integrator_step(&mut self) -> Result<StepReport, (fmi2Status, String)> {
+        self.require_me(
+            "fmi2CompletedIntegratorStep",
+            allowed::COMPLETED_INTEGRATOR_STEP,
+        )?;
+        match self.unit.completed_integrator_step() {
+            Ok(enter_event_mode) => Ok(StepReport {
+                enter_event_mode,
+                terminate_simulation: false,
+            }),
+            Err(why) => {
+                let t = self.unit.time();
+                self.logger.warning(&format!(
+                    "fmi2CompletedIntegratorStep: terminateSimulation at t = {t}: {why}"
+                ));
+                Ok(StepReport {
+                    enter_event_mode: false,
+                    terminate_simulation: true,
+                })
+            }
+        }
+    }
+
+    pub fn set_time(&mut self, t: f64) -> Outcome {
+        self.require_me("fmi2SetTime", allowed::SET_TIME)?;
+        if !t.is_finite() {
+            return err(format!("time = {t} must be finite"));
+        }
+        self.unit.set_time(t);
+        Ok(fmi2OK)
+    }
+
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Outcome {
+        self.require_me("fmi2SetContinuousStates", allowed::SET_CONTINUOUS_STATES)?;
+        self.check_nx("fmi2SetContinuousStates", x.len())?;
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            return err(format!(
+                "x[{k}] = {} must be finite; the states are unchanged",
+                x[k]
+            ));
+        }
+        self.unit
+            .set_continuous_states(x)
+            .map_err(Self::unit_err(fmi2Error))?;
+        Ok(fmi2OK)
+    }
+
+    pub fn get_continuous_states(&mut self, out: &mut [f64]) -> Outcome {
+        self.require_me("fmi2GetContinuousStates", allowed::GET_CONTINUOUS_STATES)?;
+        self.check_nx("fmi2GetContinuousStates", out.len())?;
+        self.unit
+            .continuous_states(out)
+            .map_err(Self::unit_err(fmi2Error))?;
+        Ok(fmi2OK)
+    }
+
+    /// A model that cannot evaluate `f` at the state (singularity, out of its domain) returns
+    /// fmi2Discard, which FMI 2.0 §2.1.3 tells an ME importer to answer with a smaller step.
+    pub fn get_derivatives(&mut self, out: &mut [f64]) -> Outcome {
+        self.require_me("fmi2GetDerivatives", allowed::DERIVATIVES)?;
+        self.check_nx("fmi2GetDerivatives", out.len())?;
+        let t = self.unit.time();
+        self.unit.state_derivatives(out).map_err(|e| {
+            (
+                fmi2Discard,
+                format!("the derivatives cannot be evaluated at t = {t}: {e}"),
+            )
+        })?;
+        Ok(fmi2OK)
+    }
+
+    /// Nominal values 1, FMI's default: the importer scales its tolerances by them.
+    pub fn get_nominals(&mut self, out: &mut [f64]) -> Outcome {
+        self.require_me("fmi2GetNominalsOfContinuousStates", allowed::NOMINALS)?;
+        self.check_nx("fmi2GetNominalsOfContinuousStates", out.len())?;
+        out.fill(1.0);
+        Ok(fmi2OK)
+    }
+
+    /// No model has state events (numberOfEventIndicators = 0).
+    pub fn get_event_indicators(&mut self, ni: usize) -> Outcome {
+        self.require_me("fmi2GetEventIndicators", allowed::EVENT_INDICATORS)?;
+        if ni != 0 {
+            return err(format!(
+                "ni = {ni}, but this FMU has no event indicators (numberOfEventIndicators = 0)"
+            ));
+        }
+        Ok(fmi2OK)
     }
 }

@@ -1,6 +1,6 @@
-//! FMI 2.0 Co-Simulation: the C types of the standard, one generic export layer for every
-//! model (state machine, logging, value-reference dispatch, FMU state), and the
-//! modelDescription.xml writer. Knows nothing of robots: it serves any [`crate::cosim::Unit`].
+//! FMI 2.0 Co-Simulation and Model Exchange: the C types of the standard, one generic export
+//! layer for every model (state machines, logging, value-reference dispatch, FMU state), and
+//! the modelDescription.xml writer. Knows nothing of robots: it serves any [`crate::cosim::Unit`].
 #![allow(non_upper_case_globals)]
 
 pub mod catalog;

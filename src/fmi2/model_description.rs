@@ -5,7 +5,9 @@
 //! attribute name appears once in the code.
 
 use super::logger::CATEGORIES;
-use crate::cosim::interface::{Causality, Feedthrough, Initial, Interface, Kind, Variability};
+use crate::cosim::interface::{
+    Causality, Feedthrough, Initial, Interface, Kind, Slot, Variability,
+};
 use serde::Serialize;
 
 /// Fixed text of `generationTool`.
@@ -36,6 +38,8 @@ struct Fmd<'a> {
     naming: &'a str,
     #[serde(rename = "@numberOfEventIndicators")]
     event_indicators: u32,
+    #[serde(rename = "ModelExchange")]
+    model_exchange: ModelExchange<'a>,
     #[serde(rename = "CoSimulation")]
     co_simulation: CoSimulation<'a>,
     #[serde(rename = "UnitDefinitions")]
@@ -53,6 +57,28 @@ struct Fmd<'a> {
     model_variables: ModelVariables,
     #[serde(rename = "ModelStructure")]
     model_structure: ModelStructure,
+}
+
+/// FMI 2.0 §3.3: the same binary and modelIdentifier serve both interfaces.
+#[derive(Serialize)]
+struct ModelExchange<'a> {
+    #[serde(rename = "@modelIdentifier")]
+    model_identifier: &'a str,
+    #[serde(rename = "@needsExecutionTool")]
+    needs_execution_tool: bool,
+    /// Needed: it checks the state's domain and asks for the event that projects it.
+    #[serde(rename = "@completedIntegratorStepNotNeeded")]
+    completed_step_not_needed: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    once_per_process: bool,
+    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
+    no_memory_management: bool,
+    #[serde(rename = "@canGetAndSetFMUstate")]
+    get_set_state: bool,
+    #[serde(rename = "@canSerializeFMUstate")]
+    serialize_state: bool,
+    #[serde(rename = "@providesDirectionalDerivative")]
+    directional_derivative: bool,
 }
 
 #[derive(Serialize)]
@@ -224,6 +250,9 @@ enum KindXml {
         max: Option<String>,
         #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
         start: Option<String>,
+        /// 1-based index of the state this variable is the derivative of.
+        #[serde(rename = "@derivative", skip_serializing_if = "Option::is_none")]
+        derivative: Option<usize>,
     },
     Integer {
         #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
@@ -249,6 +278,8 @@ enum KindXml {
 struct ModelStructure {
     #[serde(rename = "Outputs")]
     outputs: Unknowns,
+    #[serde(rename = "Derivatives", skip_serializing_if = "Unknowns::is_empty")]
+    derivatives: Unknowns,
     #[serde(rename = "InitialUnknowns", skip_serializing_if = "Unknowns::is_empty")]
     initial_unknowns: Unknowns,
 }
@@ -298,6 +329,7 @@ fn unit_table(name: &str) -> Option<UnitSpec> {
         "m/s2" => ([0, 1, -2, 0, 0, 0, 0, 0], vec![]),
         "N" => ([1, 1, -2, 0, 0, 0, 0, 0], vec![]),
         "N.m" => ([1, 2, -2, 0, 0, 0, 0, 0], vec![]),
+        "N.m/s" => ([1, 2, -3, 0, 0, 0, 0, 0], vec![]),
         "N.m.s/rad" => ([1, 2, -1, 0, 0, 0, 0, -1], vec![]),
         "N.m/rad" => ([1, 2, -2, 0, 0, 0, 0, -1], vec![]),
         "N.m/(rad.s)" => ([1, 2, -3, 0, 0, 0, 0, -1], vec![]),
@@ -388,6 +420,7 @@ pub fn render(iface: &Interface, guid: &str, date: &str) -> Result<String, Strin
                 Causality::Input => "input",
                 Causality::Output => "output",
                 Causality::Independent => "independent",
+                Causality::Local => "local",
             },
             variability: match v.variability {
                 Variability::Constant => "constant",
@@ -414,6 +447,7 @@ pub fn render(iface: &Interface, guid: &str, date: &str) -> Result<String, Strin
                     min: min.map(num),
                     max: max.map(num),
                     start: start.map(num),
+                    derivative: v.derivative_of.map(|vr| vr + 1),
                 },
                 Kind::Integer { min, max, start } => KindXml::Integer {
                     min: *min,
@@ -429,43 +463,55 @@ pub fn render(iface: &Interface, guid: &str, date: &str) -> Result<String, Strin
         })
         .collect();
 
-    // ModelStructure: outputs in variable order with their direct dependencies on inputs, so
-    // that masters see which outputs close algebraic loops (FMI 2.0 §2.2.8).
+    // ModelStructure (FMI 2.0 §2.2.8): outputs and state derivatives in variable order with
+    // the states and inputs they depend on directly, so that masters see which outputs close
+    // algebraic loops and Model Exchange importers get the Jacobian's sparsity.
+    let state_index = |i: usize| iface.state_variable(i).map(|vi| vi + 1);
     let input_index = |i: usize| iface.input_variable(i).map(|vi| vi + 1);
+    let unknown = |vi: usize, v: &crate::cosim::interface::Variable| {
+        let mut deps: Vec<usize> = match &v.state_deps {
+            None => (0..iface.n_states).filter_map(state_index).collect(),
+            Some(list) => list.iter().filter_map(|&i| state_index(i)).collect(),
+        };
+        if let Feedthrough::Inputs(list) = &v.feedthrough {
+            deps.extend(list.iter().filter_map(|&i| input_index(i)));
+        }
+        deps.sort_unstable();
+        deps.dedup();
+        let kinds = vec!["dependent"; deps.len()];
+        Unknown {
+            index: vi + 1,
+            dependencies: Some(
+                deps.iter()
+                    .map(|d| d.to_string())
+                    .collect::<Vec<_>>()
+                    .join(" "),
+            ),
+            dependencies_kind: (!kinds.is_empty()).then(|| kinds.join(" ")),
+        }
+    };
     let mut outputs = Vec::new();
+    let mut derivatives = Vec::new();
     let mut initial = Vec::new();
     for (vi, v) in iface.variables.iter().enumerate() {
-        match v.causality {
-            Causality::Output => {
-                let deps: Vec<usize> = match &v.feedthrough {
-                    Feedthrough::None => vec![],
-                    Feedthrough::Inputs(list) => {
-                        list.iter().filter_map(|&i| input_index(i)).collect()
-                    }
-                };
-                let kinds = vec!["dependent"; deps.len()];
-                outputs.push(Unknown {
-                    index: vi + 1,
-                    dependencies: Some(
-                        deps.iter()
-                            .map(|d| d.to_string())
-                            .collect::<Vec<_>>()
-                            .join(" "),
-                    ),
-                    dependencies_kind: (!kinds.is_empty()).then(|| kinds.join(" ")),
-                });
-                initial.push(Unknown {
-                    index: vi + 1,
-                    dependencies: None,
-                    dependencies_kind: None,
-                });
-            }
-            Causality::CalculatedParameter => initial.push(Unknown {
+        match (v.causality, v.slot) {
+            (Causality::Output, _) => outputs.push(unknown(vi, v)),
+            (_, Slot::Derivative(_)) => derivatives.push(unknown(vi, v)),
+            _ => {}
+        }
+        // Outputs, calculated parameters, states and derivatives are all computed at
+        // initialisation from the parameters (and the inputs): no dependency list, i.e. all.
+        let calculated = matches!(
+            (v.causality, v.slot),
+            (Causality::Output | Causality::CalculatedParameter, _)
+                | (_, Slot::State(_) | Slot::Derivative(_))
+        );
+        if calculated {
+            initial.push(Unknown {
                 index: vi + 1,
                 dependencies: None,
                 dependencies_kind: None,
-            }),
-            _ => {}
+            });
         }
     }
 
@@ -482,6 +528,16 @@ pub fn render(iface: &Interface, guid: &str, date: &str) -> Result<String, Strin
         generation_date_and_time: date,
         naming: "structured",
         event_indicators: 0,
+        model_exchange: ModelExchange {
+            model_identifier: &iface.model_identifier,
+            needs_execution_tool: false,
+            completed_step_not_needed: false,
+            once_per_process: false,
+            no_memory_management: true,
+            get_set_state: true,
+            serialize_state: true,
+            directional_derivative: false,
+        },
         co_simulation: CoSimulation {
             model_identifier: &iface.model_identifier,
             needs_execution_tool: false,
@@ -532,6 +588,9 @@ pub fn render(iface: &Interface, guid: &str, date: &str) -> Result<String, Strin
         model_variables: ModelVariables { variables },
         model_structure: ModelStructure {
             outputs: Unknowns { unknowns: outputs },
+            derivatives: Unknowns {
+                unknowns: derivatives,
+            },
             initial_unknowns: Unknowns { unknowns: initial },
         },
     };

@@ -15,7 +15,9 @@ use super::ports::{
     declare, declare_array, input_at, inputs, outputs, starting_at, HomeSignals, LegPorts, Port,
     Quantity, Role, RPY, WXYZ, XYZ,
 };
-use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters};
+use crate::cosim::interface::{
+    InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
+};
 use crate::cosim::{Model, Sketch};
 use crate::dynamics::gough_stewart::{
     home_pose, pack_state, renormalise, rpy_motion, unpack_state, GoughStewart, GoughStewartParams,
@@ -445,6 +447,34 @@ impl Model for GoughStewartFmu {
             .start(hold[i])
             .input()
         });
+        // Model Exchange state [p, quat(w,x,y,z), v, w, energies]: p' = v,
+        // quat' = ½ (0, w) ⊗ quat, and the twist rate from the whole pose and twist.
+        let sp = super::states(b, "p", 3, "platform position", "m", "m/s");
+        let squat = super::states(b, "quat", 4, "platform quaternion", "1", "1/s");
+        let sv = super::states(b, "v", 3, "platform velocity", "m/s", "m/s2");
+        let sw = super::states(b, "w", 3, "platform angular velocity", "rad/s", "rad/s2");
+        let all: Vec<StateRef> = [&sp, &squat, &sv, &sw]
+            .into_iter()
+            .flatten()
+            .copied()
+            .collect();
+        for i in 0..3 {
+            b.derivative_depends(sp[i], &[sv[i]], &[]);
+        }
+        // (0, w) ⊗ quat: each component's rate is bilinear in w and the other three.
+        for &s in &squat {
+            let deps: Vec<StateRef> = squat
+                .iter()
+                .filter(|&&o| o != s)
+                .chain(&sw)
+                .copied()
+                .collect();
+            b.derivative_depends(s, &deps, &[]);
+        }
+        for &s in sv.iter().chain(&sw) {
+            b.derivative_depends(s, &all, &f);
+        }
+        super::energy_states(b, &all, &all, &f);
         let o = Role::Output;
         let pose_p = outputs(declare_array(
             b,

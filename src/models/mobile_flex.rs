@@ -8,7 +8,7 @@
 //! T + V + E_dissipated − W_input is constant up to the solver tolerance.
 
 use crate::cosim::interface::{
-    CalcRef, InputRef, IntParamRef, InterfaceBuilder, OutputRef, ParamRef, Parameters,
+    CalcRef, InputRef, IntParamRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
 };
 use crate::cosim::{Model, Sketch};
 use crate::dynamics::flexible::link_modes::ModeKind;
@@ -158,6 +158,82 @@ impl FlexConfig {
     pub fn total_modes(&self) -> usize {
         self.links.iter().map(ModeCounts::total).sum()
     }
+}
+
+/// The Model Exchange state in the dynamics' order `[Θ | x_A, y_A, φ | θ_R, θ_L | u]` plus
+/// the two energies, with the structure of Gibbs–Appell's equations: Θ' = u_Θ, the platform
+/// pose and wheel angles follow from (v_A, φ̇) and φ, and the quasi-accelerations
+/// I(Θ)⁻¹ Re(Θ, u, τ) depend on neither the platform pose nor the wheel angles (the ground
+/// is flat and level).
+fn declare_flex_states(
+    b: &mut InterfaceBuilder,
+    modes: &[usize],
+    tau: &[InputRef],
+    tau_r: InputRef,
+    tau_l: InputRef,
+) {
+    let n_theta = modes.len() + modes.iter().sum::<usize>();
+    let theta: Vec<StateRef> = (1..=n_theta)
+        .map(|k| {
+            b.state(
+                &format!("theta[{k}]"),
+                "joint angle or modal amplitude",
+                None,
+                None,
+            )
+        })
+        .collect();
+    let pose = [
+        b.state("base.x", "x of A (world)", Some("m"), Some("m/s")),
+        b.state("base.y", "y of A (world)", Some("m"), Some("m/s")),
+        b.state("base.phi", "platform heading", Some("rad"), Some("rad/s")),
+    ];
+    let wheels = super::states(
+        b,
+        "wheel.angle",
+        2,
+        "right, left wheel angle",
+        "rad",
+        "rad/s",
+    );
+    let u: Vec<StateRef> = (1..=n_theta + 2)
+        .map(|k| {
+            b.state(
+                &format!("u[{k}]"),
+                "quasi-velocity (Θ', v_A, φ')",
+                None,
+                None,
+            )
+        })
+        .collect();
+    let (va, phid) = (u[n_theta], u[n_theta + 1]);
+    for (t, v) in theta.iter().zip(&u) {
+        b.derivative_depends(*t, &[*v], &[]);
+    }
+    b.derivative_depends(pose[0], &[va, pose[2]], &[]);
+    b.derivative_depends(pose[1], &[va, pose[2]], &[]);
+    b.derivative_depends(pose[2], &[phid], &[]);
+    for &w in &wheels {
+        b.derivative_depends(w, &[va, phid], &[]);
+    }
+    let dynamic: Vec<StateRef> = theta.iter().chain(&u).copied().collect();
+    let inputs: Vec<InputRef> = tau.iter().copied().chain([tau_r, tau_l]).collect();
+    for &k in &u {
+        b.derivative_depends(k, &dynamic, &inputs);
+    }
+    // Θ holds each link's joint angle followed by its modal amplitudes: the dissipation
+    // Σ δ̇ᵀDδ̇ is a function of the modal rates, the input power Σ τ q̇ + τ_R θ̇_R + τ_L θ̇_L
+    // of the joint rates, v_A and φ̇.
+    let mut modal = Vec::new();
+    let mut driven = Vec::new();
+    let mut k = 0;
+    for &m in modes {
+        driven.push(u[k]);
+        modal.extend_from_slice(&u[k + 1..k + 1 + m]);
+        k += 1 + m;
+    }
+    driven.extend([va, phid]);
+    super::energy_states(b, &modal, &driven, &inputs);
 }
 
 /// Handles of one link's variables.
@@ -624,6 +700,8 @@ impl Model for MobileFlex {
             )
             .unit("N.m")
             .input();
+        let modes: Vec<usize> = cfg.links.iter().map(ModeCounts::total).collect();
+        declare_flex_states(b, &modes, &tau, tau_r, tau_l);
         let q = (1..=n)
             .map(|i| {
                 b.real(format!("q[{i}]"), format!("angle of joint {i}"))

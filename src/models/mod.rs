@@ -203,3 +203,41 @@ pub fn all() -> Vec<FmuEntry> {
     }
     v
 }
+
+/// Declares `n` continuous states `state.{name}[1..n]` (in state-vector order) with the unit
+/// of the state and of its derivative.
+pub(crate) fn states(
+    b: &mut crate::cosim::InterfaceBuilder,
+    name: &str,
+    n: usize,
+    what: &str,
+    unit: &'static str,
+    derivative_unit: &'static str,
+) -> Vec<crate::cosim::interface::StateRef> {
+    (1..=n)
+        .map(|i| {
+            b.state(
+                &format!("{name}[{i}]"),
+                what,
+                Some(unit),
+                Some(derivative_unit),
+            )
+        })
+        .collect()
+}
+
+/// The last two states of every robot FMU, `energy.dissipated` and `energy.input`, whose
+/// rates are the friction power (depending on `friction_deps`) and the actuator power
+/// (depending on `work_deps` and the actuator inputs).
+pub(crate) fn energy_states(
+    b: &mut crate::cosim::InterfaceBuilder,
+    friction_deps: &[crate::cosim::interface::StateRef],
+    work_deps: &[crate::cosim::interface::StateRef],
+    actuators: &[crate::cosim::interface::InputRef],
+) -> [crate::cosim::interface::StateRef; 2] {
+    let diss = b.state("energy.dissipated", "friction work", Some("J"), Some("W"));
+    let work = b.state("energy.input", "actuator work", Some("J"), Some("W"));
+    b.derivative_depends(diss, friction_deps, &[]);
+    b.derivative_depends(work, work_deps, actuators);
+    [diss, work]
+}

@@ -5,7 +5,9 @@
 use super::joint_io::joint_inputs;
 use crate::control::pid::{design_inertias, JointPid, PidGains};
 use crate::control::DEFAULT_BANDWIDTH;
-use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters};
+use crate::cosim::interface::{
+    InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
+};
 use crate::cosim::Model;
 use crate::dynamics::serial_chain::SerialChain;
 
@@ -129,6 +131,14 @@ impl<const N: usize> Model for Pid<N> {
             .unit("N.m")
             .input()
         });
+        // The integrator state of each joint; its rate depends on that joint's signals only.
+        let integral: [StateRef; N] = std::array::from_fn(|i| {
+            let name = format!("integral[{}]", i + 1);
+            let what = format!("integral term I of joint {}", i + 1);
+            let s = b.state(&name, what, Some("N.m"), Some("N.m/s"));
+            b.derivative_depends(s, &[s], &[q_ref[i], qd_ref[i], q[i], qd[i], tau_ff[i]]);
+            s
+        });
         // Joint i's torque depends on joint i's inputs only: no false algebraic loops
         // between joints.
         let tau = std::array::from_fn(|i| {
@@ -140,6 +150,7 @@ impl<const N: usize> Model for Pid<N> {
                 ),
             )
             .unit("N.m")
+            .of_states(&[integral[i]])
             .output_fed_by(&[q_ref[i], qd_ref[i], q[i], qd[i], tau_ff[i]])
         });
         let e = std::array::from_fn(|i| {
@@ -148,6 +159,7 @@ impl<const N: usize> Model for Pid<N> {
                 format!("tracking error q_ref - q of joint {}", i + 1),
             )
             .angle()
+            .of_states(&[])
             .output_fed_by(&[q_ref[i], q[i]])
         });
         b.default_experiment(2.0, 1e-3);

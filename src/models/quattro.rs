@@ -15,7 +15,7 @@ use super::ports::{
     Quantity, Role, XYZ,
 };
 use crate::cosim::interface::{
-    CalcRef, InputRef, IntParamRef, InterfaceBuilder, OutputRef, ParamRef, Parameters,
+    CalcRef, InputRef, IntParamRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
 };
 use crate::cosim::{Model, Sketch};
 use crate::dynamics::quattro::{
@@ -501,6 +501,22 @@ impl Model for QuattroFmu {
             .unit("N.m")
             .input()
         });
+        // Model Exchange state [t, theta, v, thetad, energies]: t' = v, theta' = thetad, and
+        // the accelerations from the whole pose and twist.
+        let st = super::states(b, "t", 3, "nacelle point", "m", "m/s");
+        let stheta = super::states(b, "theta", 1, "nacelle rotation", "rad", "rad/s");
+        let sv = super::states(b, "v", 3, "nacelle velocity", "m/s", "m/s2");
+        let sthetad = super::states(b, "thetad", 1, "nacelle rotation rate", "rad/s", "rad/s2");
+        let all: Vec<StateRef> = [&st, &stheta, &sv, &sthetad]
+            .into_iter()
+            .flatten()
+            .copied()
+            .collect();
+        for (p, v) in st.iter().chain(&stheta).zip(sv.iter().chain(&sthetad)) {
+            b.derivative_depends(*p, &[*v], &[]);
+            b.derivative_depends(*v, &all, &tau);
+        }
+        super::energy_states(b, &all, &all, &tau);
         let o = Role::Output;
         let fed = Role::OutputFedBy(&tau);
         let pose_p = outputs(declare_array(

@@ -5,7 +5,9 @@
 //! State: `[q(N), qd(N), E_dissipated, W_input]`. The two energy integrals make the energy
 //! balance `T + V + E_dissipated − W_input = const` observable from outside the FMU.
 
-use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters};
+use crate::cosim::interface::{
+    InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
+};
 use crate::cosim::{Model, Sketch};
 use crate::dynamics::serial_chain::{ChainData, JointDrive, SerialChain};
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector};
@@ -195,15 +197,32 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
             .unit("N.m")
             .input()
         });
+        // The state vector [q, qd, E_dissipated, W_input] for Model Exchange, with the true
+        // structure of f: q' = qd, qd' = ABA(q, qd, tau), E' = friction(qd)·qd, W' = tau·qd.
+        let sq = super::states(b, "q", N, "joint angle", "rad", "rad/s");
+        let sqd = super::states(b, "qd", N, "joint rate", "rad/s", "rad/s2");
+        let sx: Vec<StateRef> = sq.iter().chain(&sqd).copied().collect();
+        // Joint 1 of every arm turns about the world vertical (DH z0), the axis of gravity:
+        // M, C, g and friction are invariant under q1, which enters only world-frame poses
+        // and twists. tests/me_abi.rs checks each declared (in)dependence on the binary.
+        let invariant: Vec<StateRef> = sx.iter().copied().filter(|s| *s != sq[0]).collect();
+        for i in 0..N {
+            b.derivative_depends(sq[i], &[sqd[i]], &[]);
+            b.derivative_depends(sqd[i], &invariant, &tau);
+        }
+        // Joint friction is a function of each joint's own rate.
+        let [s_diss, s_work] = super::energy_states(b, &sqd, &sqd, &tau);
         let q = std::array::from_fn(|i| {
             b.real(format!("q[{}]", i + 1), format!("angle of joint {}", i + 1))
                 .angle()
+                .of_states(&[sq[i]])
                 .output()
         });
         let qd = std::array::from_fn(|i| {
             b.real(format!("qd[{}]", i + 1), format!("rate of joint {}", i + 1))
                 .unit("rad/s")
                 .display("deg/s")
+                .of_states(&[sqd[i]])
                 .output()
         });
         let qdd = std::array::from_fn(|i| {
@@ -213,6 +232,7 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
             )
             .unit("rad/s2")
             .display("deg/s2")
+            .of_states(&invariant)
             .output_fed_by(&tau)
         });
         let xyz = ["x", "y", "z"];
@@ -222,6 +242,7 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
                 format!("end-effector position {} (world)", xyz[i]),
             )
             .unit("m")
+            .of_states(&sq)
             .output()
         });
         let wxyz = ["w", "x", "y", "z"];
@@ -231,6 +252,7 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
                 format!("end-effector orientation quaternion {} (w >= 0)", wxyz[i]),
             )
             .unit("1")
+            .of_states(&sq)
             .output()
         });
         let ee_r = std::array::from_fn(|k| {
@@ -240,6 +262,7 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
                 format!("end-effector rotation matrix, row {r} column {c} (world from tool)"),
             )
             .unit("1")
+            .of_states(&sq)
             .output()
         });
         let rpy = ["roll (about x)", "pitch (about y)", "yaw (about z)"];
@@ -249,6 +272,7 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
                 format!("end-effector {}, R = Rz(yaw) Ry(pitch) Rx(roll)", rpy[i]),
             )
             .angle()
+            .of_states(&sq)
             .output()
         });
         let ee_v = std::array::from_fn(|i| {
@@ -257,6 +281,7 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
                 format!("end-effector linear velocity {} (world)", xyz[i]),
             )
             .unit("m/s")
+            .of_states(&sx)
             .output()
         });
         let ee_w = std::array::from_fn(|i| {
@@ -265,6 +290,7 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
                 format!("end-effector angular velocity {} (world)", xyz[i]),
             )
             .unit("rad/s")
+            .of_states(&sx)
             .output()
         });
         let manipulability = b
@@ -272,14 +298,17 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
                 "manipulability",
                 "Yoshikawa measure sqrt(det(J^T J)) of the geometric Jacobian: 0 at a singularity",
             )
+            .of_states(&invariant[..N - 1])
             .output();
         let kinetic = b
             .real("energy.kinetic", "kinetic energy, rotors included")
             .unit("J")
+            .of_states(&invariant)
             .output();
         let potential = b
             .real("energy.potential", "gravitational potential energy")
             .unit("J")
+            .of_states(&invariant[..N - 1])
             .output();
         let dissipated = b
             .real(
@@ -287,6 +316,7 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
                 "energy dissipated by joint friction since the start",
             )
             .unit("J")
+            .of_states(&[s_diss])
             .output();
         let input_work = b
             .real(
@@ -294,10 +324,12 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
                 "work done by the joint torques since the start",
             )
             .unit("J")
+            .of_states(&[s_work])
             .output();
         let power = b
             .real("power.input", "power of the joint torques, sum tau_i qd_i")
             .unit("W")
+            .of_states(&sqd)
             .output_fed_by(&tau);
         ArmLayout {
             params,

@@ -1,0 +1,584 @@
+//! FMI 2.0 Model Exchange through the C ABI of the shipped binary, as an ME importer calls it:
+//! the state machine of §3.2.3 as strictly as Co-Simulation's (wrong order, NaN states, wrong
+//! array lengths, unknown value references are fmi2Error with a log line and change nothing),
+//! FMU states in ME, and the ModelStructure's dependencies against the binary's behaviour.
+
+mod common;
+
+use common::*;
+use robofmu::cosim::interface::{Feedthrough, Kind, Slot};
+use std::ffi::{c_int, c_void};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+static NEXT_ENV: AtomicUsize = AtomicUsize::new(50_000);
+
+const ME: c_int = 0;
+const ROUNDING: f64 = 1e-10;
+const NOISE: f64 = 0.2;
+const CS: c_int = 1;
+
+#[repr(C)]
+#[derive(Debug, Default, Clone, Copy)]
+struct EventInfo {
+    new_discrete_states_needed: c_int,
+    terminate_simulation: c_int,
+    nominals_changed: c_int,
+    values_changed: c_int,
+    next_event_time_defined: c_int,
+    next_event_time: f64,
+}
+
+type Arr = unsafe extern "C" fn(Component, *mut f64, usize) -> Status;
+type ArrIn = unsafe extern "C" fn(Component, *const f64, usize) -> Status;
+
+/// One instance of one FMU, ME or CS, with the ME entry points resolved.
+struct Me {
+    fmi: Fmi,
+    m: Model,
+    env: usize,
+    _cb: Box<Callbacks>,
+    c: Component,
+    nx: usize,
+}
+
+impl Me {
+    fn new(id: &str, fmu_type: c_int) -> Me {
+        let fmi = Fmi::load();
+        let m = Model::get(id);
+        let env = NEXT_ENV.fetch_add(1, Ordering::SeqCst);
+        let cb = callbacks(env);
+        let c = fmi.instantiate(id, fmu_type, &m.guid, None, &cb);
+        assert!(!c.is_null(), "{:?}", take_log(env));
+        let nx = m.iface.n_states;
+        Me {
+            fmi,
+            m,
+            env,
+            _cb: cb,
+            c,
+            nx,
+        }
+    }
+
+    /// Instantiated for ME, initialised with `params`, in Continuous-Time Mode.
+    fn continuous(id: &str, params: &[(&str, f64)]) -> Me {
+        let me = Me::new(id, ME);
+        assert_eq!(me.fmi.setup(me.c, Some(1e-8), 0.0), OK);
+        assert_eq!(me.fmi.enter_init(me.c), OK);
+        for (n, v) in params {
+            assert_eq!(me.fmi.set_real(me.c, &[me.m.vr(n)], &[*v]), OK, "{n}");
+        }
+        assert_eq!(me.fmi.exit_init(me.c), OK, "{:?}", me.log());
+        let mut info = EventInfo::default();
+        assert_eq!(me.new_discrete_states(&mut info), OK);
+        assert_eq!(me.call0("fmi2EnterContinuousTimeMode"), OK);
+        me
+    }
+
+    fn log(&self) -> Vec<LogLine> {
+        take_log(self.env)
+    }
+
+    /// The last call was refused: a log line with status Error names every word.
+    fn expect_error_logged(&self, words: &[&str]) {
+        let log = self.log();
+        assert!(
+            log.iter()
+                .any(|l| l.status == ERROR && words.iter().all(|w| l.message.contains(w))),
+            "no error line with {words:?} in {log:#?}"
+        );
+    }
+
+    fn call0(&self, name: &str) -> Status {
+        self.fmi.call0(name, self.c)
+    }
+
+    fn arr(&self, name: &str, out: &mut [f64], n: usize) -> Status {
+        let f = *unsafe { self.fmi.lib.get::<Arr>(name.as_bytes()) }.unwrap();
+        assert!(n <= out.len());
+        unsafe { f(self.c, out.as_mut_ptr(), n) }
+    }
+
+    fn states(&self) -> Vec<f64> {
+        let mut x = vec![f64::NAN; self.nx];
+        assert_eq!(
+            self.arr("fmi2GetContinuousStates", &mut x, self.nx),
+            OK,
+            "{:?}",
+            self.log()
+        );
+        x
+    }
+
+    fn derivatives(&self) -> (Status, Vec<f64>) {
+        let mut dx = vec![f64::NAN; self.nx];
+        let s = self.arr("fmi2GetDerivatives", &mut dx, self.nx);
+        (s, dx)
+    }
+
+    fn set_states(&self, x: &[f64], n: usize) -> Status {
+        let f = *unsafe { self.fmi.lib.get::<ArrIn>(b"fmi2SetContinuousStates") }.unwrap();
+        unsafe { f(self.c, x.as_ptr(), n) }
+    }
+
+    fn set_time(&self, t: f64) -> Status {
+        let f = *unsafe {
+            self.fmi
+                .lib
+                .get::<unsafe extern "C" fn(Component, f64) -> Status>(b"fmi2SetTime")
+        }
+        .unwrap();
+        unsafe { f(self.c, t) }
+    }
+
+    fn new_discrete_states(&self, info: &mut EventInfo) -> Status {
+        let f = *unsafe {
+            self.fmi
+                .lib
+                .get::<unsafe extern "C" fn(Component, *mut EventInfo) -> Status>(
+                    b"fmi2NewDiscreteStates",
+                )
+        }
+        .unwrap();
+        unsafe { f(self.c, info) }
+    }
+
+    /// (status, enterEventMode, terminateSimulation)
+    fn completed_step(&self) -> (Status, bool, bool) {
+        let f = *unsafe {
+            self.fmi
+                .lib
+                .get::<unsafe extern "C" fn(Component, c_int, *mut c_int, *mut c_int) -> Status>(
+                    b"fmi2CompletedIntegratorStep",
+                )
+        }
+        .unwrap();
+        let (mut ev, mut term) = (-1, -1);
+        let s = unsafe { f(self.c, 1, &mut ev, &mut term) };
+        (s, ev == 1, term == 1)
+    }
+
+    fn get(&self, vrs: &[Vr]) -> Vec<f64> {
+        let (s, v) = self.fmi.get_real(self.c, vrs);
+        assert_eq!(s, OK, "{:?}", self.log());
+        v
+    }
+}
+
+impl Drop for Me {
+    fn drop(&mut self) {
+        self.fmi.free_instance(self.c);
+    }
+}
+
+/// Every FMU of the catalog instantiates for ME, and an ME instance reports exactly the
+/// states its modelDescription declares; the `der(state.*)` variables read through
+/// fmi2GetReal equal fmi2GetDerivatives bit for bit, and the `state.*` variables equal
+/// fmi2GetContinuousStates.
+#[test]
+fn every_fmu_has_model_exchange_with_its_declared_states() {
+    for e in robofmu::catalog() {
+        let id = e.interface.model_identifier.as_str();
+        let me = Me::continuous(id, &[]);
+        let (s, dx) = me.derivatives();
+        assert_eq!(s, OK, "{id}: {:?}", me.log());
+        let x = me.states();
+        let state_vrs: Vec<Vr> = (0..me.nx)
+            .map(|i| e.interface.state_variable(i).unwrap() as Vr)
+            .collect();
+        let der_vrs: Vec<Vr> = (0..me.nx)
+            .map(|i| e.interface.derivative_variable(i).unwrap() as Vr)
+            .collect();
+        assert_eq!(me.get(&state_vrs), x, "{id}");
+        assert_eq!(me.get(&der_vrs), dx, "{id}");
+        // Zero event indicators: ni = 0 is fine, anything else an error.
+        let mut z = [0.0; 1];
+        assert_eq!(me.arr("fmi2GetEventIndicators", &mut z, 0), OK, "{id}");
+        assert_eq!(me.arr("fmi2GetEventIndicators", &mut z, 1), ERROR, "{id}");
+        me.expect_error_logged(&["ni = 1", "no event indicators"]);
+        let mut nom = vec![0.0; me.nx];
+        assert_eq!(
+            me.arr("fmi2GetNominalsOfContinuousStates", &mut nom, me.nx),
+            OK
+        );
+        assert!(nom.iter().all(|&v| v == 1.0), "{id}");
+    }
+}
+
+/// Calls in the wrong state, and functions of the other interface, are refused with a log
+/// line naming the call and the states that allow it; the instance goes on unharmed.
+#[test]
+fn wrong_order_is_an_error_with_a_message() {
+    let me = Me::new("RRRArm", ME);
+    let mut dx = [0.0; 8];
+    assert_eq!(me.arr("fmi2GetDerivatives", &mut dx, 8), ERROR);
+    me.expect_error_logged(&["fmi2GetDerivatives", "not allowed in state Instantiated"]);
+    assert_eq!(me.call0("fmi2EnterContinuousTimeMode"), ERROR);
+    me.expect_error_logged(&["fmi2EnterContinuousTimeMode", "EventMode"]);
+    assert_eq!(me.fmi.setup(me.c, None, 0.0), OK);
+    assert_eq!(me.fmi.enter_init(me.c), OK);
+    assert_eq!(me.set_states(&[0.0; 8], 8), ERROR);
+    me.expect_error_logged(&["fmi2SetContinuousStates", "InitializationMode"]);
+    assert_eq!(me.fmi.exit_init(me.c), OK);
+    // Event Mode after initialisation: no states may be set, no integrator step completed.
+    assert_eq!(me.set_states(&[0.0; 8], 8), ERROR);
+    me.expect_error_logged(&["fmi2SetContinuousStates", "EventMode"]);
+    assert_eq!(me.completed_step().0, ERROR);
+    me.expect_error_logged(&["fmi2CompletedIntegratorStep", "EventMode"]);
+    // A Co-Simulation function on an ME instance.
+    assert_eq!(me.fmi.do_step(me.c, 0.0, 1e-3), ERROR);
+    me.expect_error_logged(&[
+        "fmi2DoStep",
+        "is a Co-Simulation",
+        "instantiated for Model Exchange",
+    ]);
+    assert_eq!(me.call0("fmi2EnterContinuousTimeMode"), OK);
+    let mut info = EventInfo::default();
+    assert_eq!(me.new_discrete_states(&mut info), ERROR);
+    me.expect_error_logged(&["fmi2NewDiscreteStates", "ContinuousTimeMode"]);
+    assert_eq!(me.call0("fmi2EnterEventMode"), OK);
+    assert_eq!(me.new_discrete_states(&mut info), OK);
+    assert_eq!(info.values_changed, 0, "the RRR arm projects nothing");
+    assert_eq!(me.call0("fmi2EnterContinuousTimeMode"), OK);
+    assert_eq!(me.derivatives().0, OK);
+    assert_eq!(me.fmi.terminate(me.c), OK);
+    assert_eq!(me.set_time(1.0), ERROR);
+    me.expect_error_logged(&["fmi2SetTime", "Terminated"]);
+    // fmi2Reset goes back to Instantiated, where ME starts again.
+    assert_eq!(me.fmi.reset(me.c), OK);
+    assert_eq!(me.fmi.enter_init(me.c), OK);
+    assert_eq!(me.fmi.exit_init(me.c), OK);
+
+    // An ME function on a CS instance.
+    let cs = Me::new("RRRArm", CS);
+    assert_eq!(cs.fmi.enter_init(cs.c), OK);
+    assert_eq!(cs.fmi.exit_init(cs.c), OK);
+    let mut x = [0.0; 8];
+    assert_eq!(cs.arr("fmi2GetContinuousStates", &mut x, 8), ERROR);
+    cs.expect_error_logged(&[
+        "fmi2GetContinuousStates",
+        "is a Model Exchange",
+        "instantiated for Co-Simulation",
+    ]);
+    assert_eq!(cs.set_time(0.5), ERROR);
+    cs.expect_error_logged(&["fmi2SetTime", "is a Model Exchange"]);
+    assert_eq!(cs.fmi.do_step(cs.c, 0.0, 1e-3), OK);
+}
+
+/// NaN/Inf states, wrong nx and null pointers are errors that change nothing; NaN time too.
+#[test]
+fn bad_states_wrong_lengths_and_null_pointers_are_refused() {
+    let me = Me::continuous("Zoro1", &[("q0[2]", 0.4)]);
+    assert_eq!(me.nx, 14);
+    let x0 = me.states();
+    let (_, dx0) = me.derivatives();
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        let mut x = x0.clone();
+        x[3] = bad;
+        assert_eq!(me.set_states(&x, 14), ERROR);
+        me.expect_error_logged(&["x[3]", "must be finite", "unchanged"]);
+        assert_eq!(me.states(), x0);
+    }
+    assert_eq!(me.set_states(&x0, 13), ERROR);
+    me.expect_error_logged(&["nx = 13", "14 continuous states"]);
+    let mut big = vec![0.0; 15];
+    assert_eq!(me.arr("fmi2GetDerivatives", &mut big, 15), ERROR);
+    me.expect_error_logged(&["fmi2GetDerivatives", "nx = 15"]);
+    assert_eq!(me.arr("fmi2GetContinuousStates", &mut big, 0), ERROR);
+    me.expect_error_logged(&["nx = 0"]);
+    assert_eq!(
+        me.arr("fmi2GetNominalsOfContinuousStates", &mut big, 3),
+        ERROR
+    );
+    me.expect_error_logged(&["nx = 3"]);
+    let f = *unsafe { me.fmi.lib.get::<Arr>(b"fmi2GetDerivatives") }.unwrap();
+    assert_eq!(unsafe { f(me.c, std::ptr::null_mut(), 14) }, ERROR);
+    me.expect_error_logged(&["derivatives is a null pointer"]);
+    let f = *unsafe { me.fmi.lib.get::<ArrIn>(b"fmi2SetContinuousStates") }.unwrap();
+    assert_eq!(unsafe { f(me.c, std::ptr::null(), 14) }, ERROR);
+    me.expect_error_logged(&["x is a null pointer"]);
+    assert_eq!(me.set_time(f64::NAN), ERROR);
+    me.expect_error_logged(&["time = NaN must be finite"]);
+    let (_, dx) = me.derivatives();
+    assert_eq!(dx, dx0, "nothing changed");
+    assert_eq!(me.states(), x0);
+    // Unknown value references, and a state variable, which only fmi2SetContinuousStates sets.
+    let n = me.m.iface.variables.len() as Vr;
+    let (s, _) = me.fmi.get_real(me.c, &[n]);
+    assert_eq!(s, ERROR);
+    me.expect_error_logged(&["unknown value reference"]);
+    assert_eq!(me.fmi.set_real(me.c, &[n + 7], &[1.0]), ERROR);
+    me.expect_error_logged(&["unknown value reference"]);
+    assert_eq!(
+        me.fmi.set_real(me.c, &[me.m.vr("state.q[1]")], &[1.0]),
+        ERROR
+    );
+    me.expect_error_logged(&["state.q[1]", "cannot be set"]);
+    // A fixed parameter after initialisation, a tunable one only in Event Mode.
+    assert_eq!(me.fmi.set_real(me.c, &[me.m.vr("q0[1]")], &[1.0]), ERROR);
+    me.expect_error_logged(&["q0[1] is a fixed parameter"]);
+    let mut null_info: *mut EventInfo = std::ptr::null_mut();
+    assert_eq!(me.call0("fmi2EnterEventMode"), OK);
+    let f = *unsafe {
+        me.fmi
+            .lib
+            .get::<unsafe extern "C" fn(Component, *mut EventInfo) -> Status>(
+                b"fmi2NewDiscreteStates",
+            )
+    }
+    .unwrap();
+    assert_eq!(unsafe { f(me.c, null_info) }, ERROR);
+    me.expect_error_logged(&["fmi2EventInfo* is a null pointer"]);
+    null_info = &mut EventInfo::default();
+    assert_eq!(unsafe { f(me.c, null_info) }, OK);
+}
+
+/// ME importers integrate through fmi2SetTime/fmi2SetContinuousStates; the derivatives then
+/// follow the new point, and an FMU state taken in Continuous-Time Mode restores the time,
+/// the states and the machine state, also after serialisation. A CS state is refused.
+#[test]
+fn fmu_state_in_model_exchange_round_trips() {
+    let me = Me::continuous("Zoro1", &[("q0[2]", 0.4), ("qd0[3]", 1.0)]);
+    let x0 = me.states();
+    let (_, dx0) = me.derivatives();
+    let mut saved: *mut c_void = std::ptr::null_mut();
+    assert_eq!(me.fmi.get_state(me.c, &mut saved), OK);
+    let (st, bytes) = me.fmi.serialize(me.c, saved);
+    assert_eq!(st, OK);
+    // Move: explicit Euler by 1 ms.
+    let x1: Vec<f64> = x0.iter().zip(&dx0).map(|(x, d)| x + 1e-3 * d).collect();
+    assert_eq!(me.set_time(1e-3), OK);
+    assert_eq!(me.set_states(&x1, me.nx), OK);
+    assert_eq!(me.states(), x1);
+    let (_, dx1) = me.derivatives();
+    assert_ne!(dx1, dx0);
+    // der(q) = qd exactly.
+    assert_eq!(&dx1[..6], &x1[6..12]);
+    let (s, ev, term) = me.completed_step();
+    assert_eq!((s, ev, term), (OK, false, false));
+    assert_eq!(me.fmi.set_state(me.c, saved), OK);
+    assert_eq!(me.states(), x0);
+    assert_eq!(me.derivatives().1, dx0);
+    assert_eq!(me.get(&[me.m.vr("time")]), vec![0.0]);
+    // Still in Continuous-Time Mode: states can be set.
+    assert_eq!(me.set_states(&x1, me.nx), OK);
+    let mut restored: *mut c_void = std::ptr::null_mut();
+    assert_eq!(me.fmi.deserialize(me.c, &bytes, &mut restored), OK);
+    assert_eq!(me.fmi.set_state(me.c, restored), OK);
+    assert_eq!(me.states(), x0);
+    // A state of a CS instance of the same FMU (machine state StepComplete).
+    let cs = Me::new("Zoro1", CS);
+    assert_eq!(cs.fmi.enter_init(cs.c), OK);
+    assert_eq!(cs.fmi.exit_init(cs.c), OK);
+    let mut cs_state: *mut c_void = std::ptr::null_mut();
+    assert_eq!(cs.fmi.get_state(cs.c, &mut cs_state), OK);
+    let (_, cs_bytes) = cs.fmi.serialize(cs.c, cs_state);
+    let mut foreign: *mut c_void = std::ptr::null_mut();
+    assert_eq!(me.fmi.deserialize(me.c, &cs_bytes, &mut foreign), OK);
+    assert_eq!(me.fmi.set_state(me.c, foreign), ERROR);
+    me.expect_error_logged(&["StepComplete", "ModelExchange"]);
+    assert_eq!(me.states(), x0);
+    for mut s in [saved, restored, foreign] {
+        assert_eq!(me.fmi.free_state(me.c, &mut s), OK);
+    }
+    assert_eq!(cs.fmi.free_state(cs.c, &mut cs_state), OK);
+}
+
+/// The Gough–Stewart platform's quaternion is a non-minimal state: an ME importer integrates
+/// it freely, fmi2CompletedIntegratorStep asks for an event once the projection onto the unit
+/// sphere would move it by more than PROJECTION_EVENT_TOLERANCE, and fmi2NewDiscreteStates
+/// then applies it (valuesOfContinuousStatesChanged). A state outside the workspace asks
+/// the importer to terminate, with a warning.
+#[test]
+fn quaternion_drift_triggers_a_projection_event_and_leaving_the_workspace_terminates() {
+    let me = Me::continuous("GoughStewart", &[]);
+    let x0 = me.states();
+    let q = 3..7;
+    let norm = |x: &[f64]| x[q.clone()].iter().map(|v| v * v).sum::<f64>().sqrt();
+    assert!((norm(&x0) - 1.0).abs() < 1e-15);
+    let tol = robofmu::cosim::PROJECTION_EVENT_TOLERANCE;
+    // Drift below the bound: no event.
+    let mut x = x0.clone();
+    x[3] *= 1.0 + 0.5 * tol;
+    assert_eq!(me.set_states(&x, me.nx), OK);
+    assert_eq!(me.completed_step(), (OK, false, false));
+    // Above it: an event, which projects.
+    x[3] = x0[3] * (1.0 + 1e-6);
+    assert_eq!(me.set_states(&x, me.nx), OK);
+    assert_eq!(me.completed_step(), (OK, true, false));
+    assert_eq!(me.call0("fmi2EnterEventMode"), OK);
+    let mut info = EventInfo::default();
+    assert_eq!(me.new_discrete_states(&mut info), OK);
+    assert_eq!(info.values_changed, 1);
+    assert_eq!(info.terminate_simulation, 0);
+    let projected = me.states();
+    assert!((norm(&projected) - 1.0).abs() < 1e-15);
+    assert_eq!(me.call0("fmi2EnterContinuousTimeMode"), OK);
+    // Far outside the leg stroke: terminateSimulation with a warning that says why.
+    let mut far = projected.clone();
+    far[2] += 5.0;
+    assert_eq!(me.set_states(&far, me.nx), OK);
+    assert_eq!(me.completed_step(), (WARNING, false, true));
+    let log = me.log();
+    assert!(
+        log.iter().any(|l| l.status == WARNING
+            && l.message.contains("terminateSimulation")
+            && l.message.contains("workspace")),
+        "{log:#?}"
+    );
+}
+
+/// The ModelStructure is the true sparsity of f and g: for every FMU with states, at random
+/// states and inputs around its initial point, perturbing a state or input (by 1e-3 resp.
+/// 1e-2, relative) that an output or derivative does not list leaves it unchanged to
+/// rounding (ROUNDING, relative: the determinant behind `manipulability` moves by 1e-13
+/// under a change it does not depend on), and each derivative's listed dependencies are all
+/// seen to act at some probe (the lists are not "everything"). A dependency so weak that a
+/// 1e-3 change moves its unknown by less than ROUNDING would go unseen. One declared superset
+/// is exempt from the second check: the flexible manipulators' quasi-accelerations list every
+/// quasi-velocity and input (some modes of MobileFlex3 decouple from the wheel torques and
+/// some velocity products vanish, which the declaration does not work out); their
+/// dependence on Θ is checked.
+#[test]
+fn model_structure_dependencies_match_the_binary() {
+    for e in robofmu::catalog() {
+        let iface = e.interface;
+        if iface.n_states == 0 {
+            continue;
+        }
+        let id = iface.model_identifier.as_str();
+        // Generic parameters, so that every term the structure declares is active: friction
+        // on, no centre of mass on a joint axis by symmetry (the defaults put ZORO-1's last
+        // one on the axis of joint 6, where q6 then moves no acceleration), and a PID that
+        // starts saturated (only then does its anti-windup make dI/dt depend on I, the rates
+        // and the feed-forward; unsaturated, dI/dt = ki e) with a tracking time other than
+        // kp/ki (with which the error's two terms in dI/dt cancel when saturated).
+        let generic: Vec<(&str, f64)> = iface
+            .variables
+            .iter()
+            .filter_map(|v| {
+                let n = v.name.as_str();
+                let zero = matches!(v.kind, Kind::Real { start: Some(s), .. } if s == 0.0);
+                let friction = n.ends_with(".viscous") || n.ends_with(".coulomb");
+                let com = n.starts_with("link[") && n.ends_with(".com[1]") && zero;
+                match (friction, com, n.split('[').next()) {
+                    (true, _, _) => Some((n, 0.5)),
+                    (_, true, _) => Some((n, 0.01)),
+                    (_, _, Some("tau0")) => Some((n, 1e4)),
+                    (_, _, Some("tracking_time")) => Some((n, 0.0123)),
+                    _ => None,
+                }
+            })
+            .collect();
+        let me = Me::continuous(id, &generic);
+        let x0 = me.states();
+        let inputs: Vec<Vr> = iface.inputs().map(|(i, _)| i as Vr).collect();
+        let u0 = me.get(&inputs);
+        let unknowns: Vec<(usize, Vec<usize>, Vec<usize>)> = iface
+            .variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| {
+                v.causality == robofmu::cosim::interface::Causality::Output
+                    || matches!(v.slot, Slot::Derivative(_))
+            })
+            .map(|(vr, v)| {
+                let states = v
+                    .state_deps
+                    .clone()
+                    .unwrap_or((0..iface.n_states).collect());
+                let ins = match &v.feedthrough {
+                    Feedthrough::None => vec![],
+                    Feedthrough::Inputs(l) => l.clone(),
+                };
+                (vr, states, ins)
+            })
+            .collect();
+        let vrs: Vec<Vr> = unknowns.iter().map(|u| u.0 as Vr).collect();
+        let mut seen = vec![(vec![false; iface.n_states], vec![false; inputs.len()]); vrs.len()];
+        let mut rng = Rng(0x5eed ^ vrs.len() as u64);
+        let probes = 3;
+        for _ in 0..probes {
+            // A random point near the initial one (small, to stay in every workspace).
+            let x: Vec<f64> = x0.iter().map(|v| v + NOISE * (rng.unit() - 0.5)).collect();
+            let u: Vec<f64> = u0.iter().map(|v| v + 1e-2 * (rng.unit() - 0.5)).collect();
+            assert_eq!(me.set_states(&x, me.nx), OK, "{id}");
+            assert_eq!(me.fmi.set_real(me.c, &inputs, &u), OK, "{id}");
+            let y0 = me.get(&vrs);
+            let scale: Vec<f64> = y0.iter().map(|v| v.abs().max(1.0)).collect();
+            let mut check = |which: usize, is_state: bool, y: &[f64]| {
+                for (k, (&a, &b)) in y.iter().zip(&y0).enumerate() {
+                    let moved = (a - b).abs() > ROUNDING * scale[k];
+                    let (states, ins) = (&unknowns[k].1, &unknowns[k].2);
+                    let declared = if is_state {
+                        states.contains(&which)
+                    } else {
+                        ins.contains(&which)
+                    };
+                    let name = &iface.variables[unknowns[k].0].name;
+                    assert!(
+                        declared || !moved,
+                        "{id}: {name} moved by {} when {} {which} changed, but does not list it",
+                        a - b,
+                        if is_state { "state" } else { "input" }
+                    );
+                    if moved {
+                        if is_state {
+                            seen[k].0[which] = true;
+                        } else {
+                            seen[k].1[which] = true;
+                        }
+                    }
+                }
+            };
+            for j in 0..me.nx {
+                let mut xp = x.clone();
+                xp[j] += 1e-3 * x[j].abs().max(1.0);
+                assert_eq!(me.set_states(&xp, me.nx), OK);
+                check(j, true, &me.get(&vrs));
+            }
+            assert_eq!(me.set_states(&x, me.nx), OK);
+            for j in 0..inputs.len() {
+                let mut up = u.clone();
+                up[j] += 1e-2 * u[j].abs().max(1.0);
+                assert_eq!(me.fmi.set_real(me.c, &inputs, &up), OK);
+                check(j, false, &me.get(&vrs));
+            }
+            assert_eq!(me.fmi.set_real(me.c, &inputs, &u), OK);
+        }
+        for (k, (vr, states, ins)) in unknowns.iter().enumerate() {
+            let v = &iface.variables[*vr];
+            if !matches!(v.slot, Slot::Derivative(_)) {
+                continue;
+            }
+            let flex_row = id.starts_with("MobileFlex") && v.name.starts_with("der(state.u[");
+            let superset = |s: usize| {
+                let state = &iface.variables[iface.state_variable(s).unwrap()].name;
+                flex_row && state.starts_with("state.u[")
+            };
+            let unseen: Vec<String> = states
+                .iter()
+                .filter(|&&s| !seen[k].0[s] && !superset(s))
+                .map(|&s| {
+                    iface.variables[iface.state_variable(s).unwrap()]
+                        .name
+                        .clone()
+                })
+                .chain(
+                    ins.iter()
+                        .filter(|&&i| !seen[k].1[i] && !flex_row)
+                        .map(|&i| {
+                            iface.variables[iface.input_variable(i).unwrap()]
+                                .name
+                                .clone()
+                        }),
+                )
+                .collect();
+            assert!(
+                unseen.is_empty(),
+                "{id}: {} lists {unseen:?} but never moved with them",
+                v.name
+            );
+        }
+    }
+}
