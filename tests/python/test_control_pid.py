@@ -86,7 +86,9 @@ def outputs_with_dependencies(md_path):
 def test_direct_feedthrough_is_declared():
     pid = outputs_with_dependencies(fmu_path("PID6"))
     for i in range(1, 7):
-        assert pid[f"tau[{i}]"] == sorted(f"{v}[{i}]" for v in ("q_ref", "qd_ref", "q", "qd", "tau_ff"))
+        # Its own joint's signals and, through the integrator, its own state (Model Exchange).
+        assert pid[f"tau[{i}]"] == sorted(
+            f"{v}[{i}]" for v in ("q_ref", "qd_ref", "q", "qd", "tau_ff", "state.integral"))
         assert pid[f"e[{i}]"] == sorted([f"q_ref[{i}]", f"q[{i}]"])
     ct = outputs_with_dependencies(fmu_path("ComputedTorqueZoro1"))
     all_ct = sorted(f"{v}[{i}]" for v in ("q_ref", "qd_ref", "qdd_ref", "q", "qd") for i in range(1, 7))
