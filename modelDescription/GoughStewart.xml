@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GoughStewart" guid="{63ea3585-0e80-56df-ad78-a7b669cc824f}" description="Gough-Stewart 6-UPS platform (seed 002 §3.1), Cartesian state, leg-force driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:43:39Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GoughStewart" guid="{52159abe-a5a0-52e6-88cb-95003561a5e4}" description="Gough-Stewart 6-UPS platform (seed 002 §3.1), Cartesian state, leg-force driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T20:43:33Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="GoughStewart" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="GoughStewart" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -534,86 +535,193 @@
     <ScalarVariable name="power.input" valueReference="149" description="power of the leg forces, sum f_i qd_i" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
+    <ScalarVariable name="state.p[1]" valueReference="150" description="platform position" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.p[2]" valueReference="151" description="platform position" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.p[3]" valueReference="152" description="platform position" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.quat[1]" valueReference="153" description="platform quaternion" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.quat[2]" valueReference="154" description="platform quaternion" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.quat[3]" valueReference="155" description="platform quaternion" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.quat[4]" valueReference="156" description="platform quaternion" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.v[1]" valueReference="157" description="platform velocity" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.v[2]" valueReference="158" description="platform velocity" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.v[3]" valueReference="159" description="platform velocity" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.w[1]" valueReference="160" description="platform angular velocity" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.w[2]" valueReference="161" description="platform angular velocity" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.w[3]" valueReference="162" description="platform angular velocity" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.energy.dissipated" valueReference="163" description="friction work" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.energy.input" valueReference="164" description="actuator work" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.p[1])" valueReference="165" description="time derivative of state.p[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="151"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.p[2])" valueReference="166" description="time derivative of state.p[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="152"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.p[3])" valueReference="167" description="time derivative of state.p[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="153"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.quat[1])" valueReference="168" description="time derivative of state.quat[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="154"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.quat[2])" valueReference="169" description="time derivative of state.quat[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="155"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.quat[3])" valueReference="170" description="time derivative of state.quat[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="156"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.quat[4])" valueReference="171" description="time derivative of state.quat[4]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="157"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.v[1])" valueReference="172" description="time derivative of state.v[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="158"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.v[2])" valueReference="173" description="time derivative of state.v[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="159"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.v[3])" valueReference="174" description="time derivative of state.v[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="160"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.w[1])" valueReference="175" description="time derivative of state.w[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="161"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.w[2])" valueReference="176" description="time derivative of state.w[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="162"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.w[3])" valueReference="177" description="time derivative of state.w[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="163"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="178" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="164"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.input)" valueReference="179" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="165"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies="69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="92" dependencies="69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="93" dependencies="69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="94" dependencies="69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="95" dependencies="69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="96" dependencies="69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
-      <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies=""/>
-      <Unknown index="115" dependencies=""/>
-      <Unknown index="116" dependencies=""/>
-      <Unknown index="117" dependencies=""/>
-      <Unknown index="118" dependencies=""/>
-      <Unknown index="119" dependencies=""/>
-      <Unknown index="120" dependencies=""/>
-      <Unknown index="121" dependencies=""/>
-      <Unknown index="122" dependencies=""/>
-      <Unknown index="123" dependencies=""/>
-      <Unknown index="124" dependencies=""/>
-      <Unknown index="125" dependencies=""/>
-      <Unknown index="126" dependencies=""/>
-      <Unknown index="127" dependencies=""/>
-      <Unknown index="128" dependencies=""/>
-      <Unknown index="129" dependencies=""/>
-      <Unknown index="130" dependencies=""/>
-      <Unknown index="131" dependencies=""/>
-      <Unknown index="132" dependencies=""/>
-      <Unknown index="133" dependencies=""/>
-      <Unknown index="134" dependencies=""/>
-      <Unknown index="135" dependencies=""/>
-      <Unknown index="136" dependencies=""/>
-      <Unknown index="137" dependencies=""/>
-      <Unknown index="138" dependencies=""/>
-      <Unknown index="139" dependencies=""/>
-      <Unknown index="140" dependencies=""/>
-      <Unknown index="141" dependencies=""/>
-      <Unknown index="142" dependencies=""/>
-      <Unknown index="143" dependencies=""/>
-      <Unknown index="144" dependencies=""/>
-      <Unknown index="145" dependencies=""/>
-      <Unknown index="146" dependencies=""/>
-      <Unknown index="147" dependencies=""/>
-      <Unknown index="148" dependencies=""/>
-      <Unknown index="149" dependencies=""/>
-      <Unknown index="150" dependencies="69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="86" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="90" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="92" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="93" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="95" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="96" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="97" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="98" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="99" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="100" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="101" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="102" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="103" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="104" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="105" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="106" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="107" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="108" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="109" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="110" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="111" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="112" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="113" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="116" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="122" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="123" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="124" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="128" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="133" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="134" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="135" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="136" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="137" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="138" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="139" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="140" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="141" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="142" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="143" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="144" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="145" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="146" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="147" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="148" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="149" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="150" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="166" dependencies="158" dependenciesKind="dependent"/>
+      <Unknown index="167" dependencies="159" dependenciesKind="dependent"/>
+      <Unknown index="168" dependencies="160" dependenciesKind="dependent"/>
+      <Unknown index="169" dependencies="155 156 157 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="170" dependencies="154 156 157 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="171" dependencies="154 155 157 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="172" dependencies="154 155 156 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="173" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="174" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="175" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="176" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="177" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="178" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="179" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="180" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="75"/>
       <Unknown index="76"/>
@@ -691,6 +799,36 @@
       <Unknown index="148"/>
       <Unknown index="149"/>
       <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Quattro" guid="{35b11fc3-9435-55ff-9b7b-12add3f48b74}" description="Quattro 4-RPa parallel robot (seed 002 §3.2), Cartesian state, torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:43:39Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Quattro" guid="{4707e1b3-0506-5e59-98b7-1c945ea68972}" description="Quattro 4-RPa parallel robot (seed 002 §3.2), Cartesian state, torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T20:43:33Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="Quattro" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Quattro" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -498,88 +499,160 @@
     <ScalarVariable name="power.input" valueReference="137" description="power of the actuator torques, sum tau_i qd_i" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
+    <ScalarVariable name="state.t[1]" valueReference="138" description="nacelle point" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.t[2]" valueReference="139" description="nacelle point" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.t[3]" valueReference="140" description="nacelle point" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.theta[1]" valueReference="141" description="nacelle rotation" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.v[1]" valueReference="142" description="nacelle velocity" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.v[2]" valueReference="143" description="nacelle velocity" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.v[3]" valueReference="144" description="nacelle velocity" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.thetad[1]" valueReference="145" description="nacelle rotation rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.energy.dissipated" valueReference="146" description="friction work" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.energy.input" valueReference="147" description="actuator work" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.t[1])" valueReference="148" description="time derivative of state.t[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="139"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.t[2])" valueReference="149" description="time derivative of state.t[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="140"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.t[3])" valueReference="150" description="time derivative of state.t[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="141"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.theta[1])" valueReference="151" description="time derivative of state.theta[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="142"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.v[1])" valueReference="152" description="time derivative of state.v[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="143"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.v[2])" valueReference="153" description="time derivative of state.v[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="144"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.v[3])" valueReference="154" description="time derivative of state.v[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="145"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.thetad[1])" valueReference="155" description="time derivative of state.thetad[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="146"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="156" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="147"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.input)" valueReference="157" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="148"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies="57 58 59 60" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="57 58 59 60" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="71" dependencies="57 58 59 60" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="72" dependencies="57 58 59 60" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
-      <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies=""/>
-      <Unknown index="115" dependencies=""/>
-      <Unknown index="116" dependencies=""/>
-      <Unknown index="117" dependencies=""/>
-      <Unknown index="118" dependencies=""/>
-      <Unknown index="119" dependencies=""/>
-      <Unknown index="120" dependencies=""/>
-      <Unknown index="121" dependencies=""/>
-      <Unknown index="122" dependencies=""/>
-      <Unknown index="123" dependencies=""/>
-      <Unknown index="124" dependencies=""/>
-      <Unknown index="125" dependencies=""/>
-      <Unknown index="126" dependencies=""/>
-      <Unknown index="127" dependencies=""/>
-      <Unknown index="128" dependencies=""/>
-      <Unknown index="129" dependencies=""/>
-      <Unknown index="130" dependencies=""/>
-      <Unknown index="131" dependencies=""/>
-      <Unknown index="132" dependencies=""/>
-      <Unknown index="133" dependencies=""/>
-      <Unknown index="134" dependencies=""/>
-      <Unknown index="135" dependencies=""/>
-      <Unknown index="136" dependencies=""/>
-      <Unknown index="137" dependencies=""/>
-      <Unknown index="138" dependencies="57 58 59 60" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="57 58 59 60 139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="57 58 59 60 139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="57 58 59 60 139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="57 58 59 60 139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="86" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="90" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="92" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="93" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="95" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="96" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="97" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="98" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="99" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="100" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="101" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="102" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="103" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="104" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="105" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="106" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="107" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="108" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="109" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="110" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="111" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="112" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="113" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="116" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="122" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="123" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="124" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="128" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="133" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="134" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="135" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="136" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="137" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="138" dependencies="57 58 59 60 139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="149" dependencies="143" dependenciesKind="dependent"/>
+      <Unknown index="150" dependencies="144" dependenciesKind="dependent"/>
+      <Unknown index="151" dependencies="145" dependenciesKind="dependent"/>
+      <Unknown index="152" dependencies="146" dependenciesKind="dependent"/>
+      <Unknown index="153" dependencies="57 58 59 60 139 140 141 142 143 144 145 146" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="154" dependencies="57 58 59 60 139 140 141 142 143 144 145 146" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="155" dependencies="57 58 59 60 139 140 141 142 143 144 145 146" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="156" dependencies="57 58 59 60 139 140 141 142 143 144 145 146" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="157" dependencies="139 140 141 142 143 144 145 146" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="158" dependencies="57 58 59 60 139 140 141 142 143 144 145 146" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="56"/>
       <Unknown index="61"/>
@@ -660,6 +733,26 @@
       <Unknown index="136"/>
       <Unknown index="137"/>
       <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,7 +2,7 @@
 //! (positions, quaternions, twists): one place that spells their names, units and
 //! descriptions, so that a robot's outputs and a controller's inputs match by name.
 
-use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, RealDecl};
+use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, RealDecl, StateRef};
 
 pub const XYZ: [&str; 3] = ["x", "y", "z"];
 pub const WXYZ: [&str; 4] = ["w", "x", "y", "z"];
@@ -169,6 +169,16 @@ pub fn input_at<'a>(role: Role<'a>, home: &'a [f64]) -> Role<'a> {
     }
 }
 
+/// The states each energy output depends on (its ModelStructure entry): the coordinates
+/// and rates the kinetic and potential energies are functions of, and the two integral
+/// states.
+pub struct EnergyStates<'a> {
+    pub kinetic: &'a [StateRef],
+    pub potential: &'a [StateRef],
+    pub dissipated: StateRef,
+    pub input: StateRef,
+}
+
 /// The energy-balance outputs of a joint-driven robot: `kinetic + potential + dissipated −
 /// input` stays constant, which makes the balance observable from outside the FMU.
 pub struct EnergyOutputs {
@@ -179,18 +189,30 @@ pub struct EnergyOutputs {
 }
 
 impl EnergyOutputs {
-    pub fn declare(b: &mut InterfaceBuilder) -> Self {
-        let mut energy = |name: &str, what: &str| b.real(name, what).unit("J").output();
+    pub fn declare(b: &mut InterfaceBuilder, of: EnergyStates) -> Self {
+        let mut energy = |name: &str, what: &str, states: &[StateRef]| {
+            b.real(name, what).unit("J").of_states(states).output()
+        };
         EnergyOutputs {
-            kinetic: energy("energy.kinetic", "kinetic energy, rotors included"),
-            potential: energy("energy.potential", "gravitational potential energy"),
+            kinetic: energy(
+                "energy.kinetic",
+                "kinetic energy, rotors included",
+                of.kinetic,
+            ),
+            potential: energy(
+                "energy.potential",
+                "gravitational potential energy",
+                of.potential,
+            ),
             dissipated: energy(
                 "energy.dissipated",
                 "energy dissipated by joint friction since the start",
+                &[of.dissipated],
             ),
             input: energy(
                 "energy.input",
                 "work done by the joint torques since the start",
+                &[of.input],
             ),
         }
     }

@@ -10,7 +10,7 @@
 //! quaternion is a non-minimal coordinate, renormalised on every accepted step.
 
 use crate::cosim::interface::{
-    InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, RealDecl,
+    InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, RealDecl, StateRef,
 };
 use crate::cosim::{Model, Sketch};
 use crate::dynamics::kinematic_tree::description::{
@@ -19,7 +19,7 @@ use crate::dynamics::kinematic_tree::description::{
 use crate::dynamics::kinematic_tree::{KinematicTree, TreeData};
 use crate::dynamics::serial_chain::JointDrive;
 use crate::fmi2::catalog::FmuEntry;
-use crate::models::ports::{EnergyOutputs, WXYZ, XYZ};
+use crate::models::ports::{EnergyOutputs, EnergyStates, WXYZ, XYZ};
 use crate::robot_import::urdf::check_inertia;
 use std::collections::HashSet;
 
@@ -197,6 +197,144 @@ fn joint_unit(kind: JointKind) -> (&'static str, &'static str, &'static str, &'s
     match kind {
         JointKind::Prismatic => ("m", "m/s", "m/s2", "N"),
         _ => ("rad", "rad/s", "rad/s2", "N.m"),
+    }
+}
+
+/// The continuous states of a tree robot for Model Exchange, in state-vector order
+/// `[root p, root quat, q, root v, root w, qd, E_dissipated, W_input]` (root parts only for a
+/// free root).
+struct States {
+    root_p: Vec<StateRef>,
+    root_quat: Vec<StateRef>,
+    q: Vec<StateRef>,
+    root_v: Vec<StateRef>,
+    root_w: Vec<StateRef>,
+    qd: Vec<StateRef>,
+    /// Every velocity state (root twist, then joint rates).
+    v: Vec<StateRef>,
+    /// What the accelerations depend on: the root attitude (gravity in the body frame), the
+    /// joint positions and every velocity; not the root position.
+    dynamics: Vec<StateRef>,
+    dissipated: StateRef,
+    input: StateRef,
+}
+
+impl States {
+    /// The states a link's world pose depends on: the root pose and the joints on its path
+    /// from the root.
+    fn pose_of(&self, cfg: &TreeConfig, link: usize) -> Vec<StateRef> {
+        let robot = &cfg.robot;
+        let mut deps: Vec<StateRef> = self.root_p.iter().chain(&self.root_quat).copied().collect();
+        let mut l = link;
+        while let Some(j) = robot.joints.iter().position(|j| j.child == l) {
+            if let Some(i) = cfg.joints.iter().position(|&k| k == j) {
+                deps.push(self.q[i]);
+            }
+            l = robot.joints[j].parent;
+        }
+        deps
+    }
+}
+
+/// Declares the states and the structure of their derivatives: `q' = qd`; for a free root
+/// `p' = R(quat)·v` and `quat' = ½ quat ⊗ (0, w)` (each component independent of itself);
+/// `v' = ABA(attitude, q, v, tau)`; `E_dissipated' = friction(qd)·qd`, `W_input' = tau·qd`.
+fn declare_states(cfg: &TreeConfig, b: &mut InterfaceBuilder, tau: &[InputRef]) -> States {
+    let robot = &cfg.robot;
+    let joint = |i: usize| &robot.joints[cfg.joints[i]];
+    let free = robot.root == RootJoint::Free;
+    let n = cfg.joints.len();
+    let vector = |b: &mut InterfaceBuilder,
+                  name: &str,
+                  k: usize,
+                  what: &str,
+                  u: &'static str,
+                  du: &'static str| {
+        (0..if free { k } else { 0 })
+            .map(|c| b.state(&format!("{name}[{}]", c + 1), what, Some(u), Some(du)))
+            .collect::<Vec<_>>()
+    };
+    let root_p = vector(b, "root.p", 3, "root position (world)", "m", "m/s");
+    let root_quat = vector(
+        b,
+        "root.quat",
+        4,
+        "root attitude quaternion (w, x, y, z)",
+        "1",
+        "1/s",
+    );
+    let q: Vec<StateRef> = (0..n)
+        .map(|i| {
+            let (u, du, ..) = joint_unit(joint(i).kind);
+            b.state(
+                &format!("q[{}]", i + 1),
+                format!("position of joint {}", i + 1),
+                Some(u),
+                Some(du),
+            )
+        })
+        .collect();
+    let root_v = vector(
+        b,
+        "root.v",
+        3,
+        "root linear velocity (root body frame)",
+        "m/s",
+        "m/s2",
+    );
+    let root_w = vector(
+        b,
+        "root.w",
+        3,
+        "root angular velocity (root body frame)",
+        "rad/s",
+        "rad/s2",
+    );
+    let qd: Vec<StateRef> = (0..n)
+        .map(|i| {
+            let (_, u, du, _) = joint_unit(joint(i).kind);
+            b.state(
+                &format!("qd[{}]", i + 1),
+                format!("rate of joint {}", i + 1),
+                Some(u),
+                Some(du),
+            )
+        })
+        .collect();
+    let v: Vec<StateRef> = root_v.iter().chain(&root_w).chain(&qd).copied().collect();
+    let dynamics: Vec<StateRef> = root_quat.iter().chain(&q).chain(&v).copied().collect();
+    let attitude_and_v: Vec<StateRef> = root_quat.iter().chain(&root_v).copied().collect();
+    for &s in &root_p {
+        b.derivative_depends(s, &attitude_and_v, &[]);
+    }
+    for (c, &s) in root_quat.iter().enumerate() {
+        let others: Vec<StateRef> = root_quat
+            .iter()
+            .enumerate()
+            .filter(|(k, _)| *k != c)
+            .map(|(_, r)| *r)
+            .chain(root_w.iter().copied())
+            .collect();
+        b.derivative_depends(s, &others, &[]);
+    }
+    for i in 0..n {
+        b.derivative_depends(q[i], &[qd[i]], &[]);
+    }
+    for &s in &v {
+        b.derivative_depends(s, &dynamics, tau);
+    }
+    let [dissipated, input] = super::energy_states(b, &qd, &qd, tau);
+    States {
+        root_p,
+        root_quat,
+        q,
+        root_v,
+        root_w,
+        qd,
+        v,
+        dynamics,
+        dissipated,
+        input,
     }
 }
 
@@ -414,6 +552,7 @@ impl Model for TreeRobot {
                 .input()
             })
             .collect();
+        let st = declare_states(cfg, b, &tau);
         let q = (0..n)
             .map(|i| {
                 let (u, ..) = joint_unit(joint(i).kind);
@@ -423,6 +562,7 @@ impl Model for TreeRobot {
                     format!("position of {}", label(i)),
                     u,
                 )
+                .of_states(&[st.q[i]])
                 .output()
             })
             .collect();
@@ -435,6 +575,7 @@ impl Model for TreeRobot {
                     format!("rate of {}", label(i)),
                     u,
                 )
+                .of_states(&[st.qd[i]])
                 .output()
             })
             .collect();
@@ -446,6 +587,7 @@ impl Model for TreeRobot {
                     format!("acceleration of {}", label(i)),
                 )
                 .unit(u)
+                .of_states(&st.dynamics)
                 .output_fed_by(&tau)
             })
             .collect();
@@ -456,6 +598,7 @@ impl Model for TreeRobot {
                     format!("root position {} (world)", XYZ[c]),
                 )
                 .unit("m")
+                .of_states(&[st.root_p[c]])
                 .output()
             });
             r.quat = std::array::from_fn(|c| {
@@ -464,6 +607,7 @@ impl Model for TreeRobot {
                     format!("root attitude quaternion {} (root to world)", WXYZ[c]),
                 )
                 .unit("1")
+                .of_states(&[st.root_quat[c]])
                 .output()
             });
             r.v = std::array::from_fn(|c| {
@@ -472,6 +616,7 @@ impl Model for TreeRobot {
                     format!("root linear velocity {} (root body frame)", XYZ[c]),
                 )
                 .unit("m/s")
+                .of_states(&[st.root_v[c]])
                 .output()
             });
             r.w = std::array::from_fn(|c| {
@@ -480,6 +625,7 @@ impl Model for TreeRobot {
                     format!("root angular velocity {} (root body frame)", XYZ[c]),
                 )
                 .unit("rad/s")
+                .of_states(&[st.root_w[c]])
                 .output()
             });
             r
@@ -497,6 +643,7 @@ impl Model for TreeRobot {
                             format!("origin of link '{name}', {} (world)", XYZ[c]),
                         )
                         .unit("m")
+                        .of_states(&st.pose_of(cfg, *link))
                         .output()
                     }),
                     quat: std::array::from_fn(|c| {
@@ -508,15 +655,33 @@ impl Model for TreeRobot {
                             ),
                         )
                         .unit("1")
+                        .of_states(&st.pose_of(cfg, *link))
                         .output()
                     }),
                 }
             })
             .collect();
-        let energy = EnergyOutputs::declare(b);
+        let kinetic: Vec<StateRef> = st.q.iter().chain(&st.v).copied().collect();
+        let potential: Vec<StateRef> = st
+            .root_p
+            .iter()
+            .chain(&st.root_quat)
+            .chain(&st.q)
+            .copied()
+            .collect();
+        let energy = EnergyOutputs::declare(
+            b,
+            EnergyStates {
+                kinetic: &kinetic,
+                potential: &potential,
+                dissipated: st.dissipated,
+                input: st.input,
+            },
+        );
         let power = b
             .real("power.input", "power of the joint efforts, sum tau_i qd_i")
             .unit("W")
+            .of_states(&st.qd)
             .output_fed_by(&tau);
         b.default_experiment(2.0, 1e-3);
         TreeLayout {
