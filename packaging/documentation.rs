@@ -74,7 +74,7 @@ Dormand–Prince 5(4) by default, relative tolerance from <code>fmi2SetupExperim
 the state kept at the last good point (<code>fmi2GetRealStatus(fmi2LastSuccessfulTime)</code>).
 Units are SI; the world frame has z up.</p>
 {body}
-<h2>Variables</h2>
+{view}<h2>Variables</h2>
 <table><tr><th>name</th><th>vr</th><th>causality</th><th>unit</th><th>start</th><th>description</th></tr>
 {rows}</table>
 </body></html>
@@ -84,5 +84,6 @@ Units are SI; the world frame has z up.</p>
         tool = robofmu::fmi2::model_description::GENERATION_TOOL,
         guid = e.guid,
         body = e.documentation,
+        view = robofmu::view::documentation_fragment(e).unwrap_or_default(),
     )
 }

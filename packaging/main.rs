@@ -99,6 +99,28 @@ enum Cmd {
         #[arg(long, default_value = "simulation.csv")]
         out: PathBuf,
     },
+    /// Write a self-contained 3D animation (one HTML file, opens offline) of a recorded run
+    /// of a robot FMU: the CSV of fmpy, `packaging simulate` or a study; the FMU supplies the
+    /// model (by GUID), its geometry and the variable names.
+    View {
+        /// The run: header `time,<variable names>`, one row per sample.
+        csv: PathBuf,
+        /// The FMU the run is of.
+        #[arg(long)]
+        fmu: PathBuf,
+        /// Output HTML file.
+        #[arg(short = 'o', long = "out")]
+        out: PathBuf,
+        /// A recorded column shown as text beside the time (default: the FMU's first output).
+        #[arg(long)]
+        output: Option<String>,
+        /// Parameter settings `name=value` of the run (default: the FMU's start values).
+        #[arg(long = "set")]
+        set: Vec<String>,
+        /// At most this many samples become frames.
+        #[arg(long, default_value_t = 3000)]
+        max_frames: usize,
+    },
     /// Write the SSP co-simulation systems of the control FMUs (packaging/systems/*.ssp)
     /// from the FMUs in dist/.
     Systems {
@@ -196,6 +218,24 @@ fn write_fmu(
     Ok(path)
 }
 
+/// Writes `bytes` to a temporary file beside `path`, then renames it: a failure leaves no
+/// half-written file.
+fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), String> {
+    let name = path
+        .file_name()
+        .ok_or_else(|| format!("{}: not a file name", path.display()))?;
+    let tmp = path.with_file_name(format!(
+        ".{}.tmp{}",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
+    let result = std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path));
+    result.map_err(|e| {
+        std::fs::remove_file(&tmp).ok();
+        format!("{}: {e}", path.display())
+    })
+}
+
 fn run(cli: Cli) -> Result<(), String> {
     if let Cmd::Simulate {
         model,
@@ -257,6 +297,39 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         return Ok(());
     }
+    if let Cmd::View {
+        csv,
+        fmu,
+        out,
+        output,
+        set,
+        max_frames,
+    } = &cli.command
+    {
+        let text = std::fs::read_to_string(csv).map_err(|e| format!("{}: {e}", csv.display()))?;
+        let set = set
+            .iter()
+            .map(|s| {
+                let (n, v) = s
+                    .split_once('=')
+                    .ok_or_else(|| format!("--set {s}: expected name=value"))?;
+                let v: f64 = v
+                    .trim()
+                    .parse()
+                    .map_err(|_| format!("--set {s}: '{v}' is not a number"))?;
+                Ok((n.trim().to_string(), v))
+            })
+            .collect::<Result<Vec<_>, String>>()?;
+        let opts = robofmu::view::ViewOptions {
+            output: output.clone(),
+            set,
+            max_frames: *max_frames,
+        };
+        let html = robofmu::view::page(fmu, &text, &opts).map_err(|e| e.to_string())?;
+        write_atomically(out, html.as_bytes())?;
+        println!("wrote {}", out.display());
+        return Ok(());
+    }
     if let Cmd::OpCount { out } = &cli.command {
         print!("{}", op_count::run(out)?);
         println!("wrote {}", out.display());
@@ -298,7 +371,10 @@ fn run(cli: Cli) -> Result<(), String> {
                 }
             }
         }
-        Cmd::Simulate { .. } | Cmd::DynamicsProbe { .. } | Cmd::OpCount { .. } => {
+        Cmd::Simulate { .. }
+        | Cmd::DynamicsProbe { .. }
+        | Cmd::OpCount { .. }
+        | Cmd::View { .. } => {
             unreachable!("handled above")
         }
         Cmd::Systems { dist, out } => {

@@ -116,7 +116,15 @@ pub fn simulate(
         outputs.to_vec()
     };
     let out_vr: Vec<usize> = names.iter().map(|n| vr(n)).collect::<Result<_, _>>()?;
-    let mut csv = format!("time,{}\n", names.join(","));
+    // RFC 4180 quoting: names like `ee.R[1,2]` hold a comma.
+    let quoted: Vec<String> = names
+        .iter()
+        .map(|n| match n.contains([',', '"']) {
+            true => format!("\"{}\"", n.replace('"', "\"\"")),
+            false => n.clone(),
+        })
+        .collect();
+    let mut csv = format!("time,{}\n", quoted.join(","));
     let n = (stop / step).round() as usize;
     let mut row = |u: &mut Box<dyn Unit>, t: f64| -> Result<(), String> {
         let vals: Vec<String> = out_vr

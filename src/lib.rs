@@ -2,13 +2,14 @@
 //!
 //! Layers, each knowing only the one below: [`fmi2`] (C ABI, state machine, XML) →
 //! [`cosim`] (driver, solvers, variables) → [`models`] (one module per FMU) →
-//! [`dynamics`] (robotics).
+//! [`dynamics`] (robotics); [`view`] (3D pages of runs) sits above the models and the catalog.
 
 pub mod control;
 pub mod cosim;
 pub mod dynamics;
 pub mod fmi2;
 pub mod models;
+pub mod view;
 
 use std::sync::OnceLock;
 

@@ -4,9 +4,11 @@
 pub mod implicit;
 pub mod interface;
 pub mod model;
+pub mod scene;
 pub mod solver;
 pub mod unit;
 
 pub use interface::{Interface, InterfaceBuilder, Parameters};
 pub use model::{Model, Sketch};
+pub use scene::{Part, Scene, Shape};
 pub use unit::{Described, Driven, StepOutcome, Unit, UnitState};

@@ -2,6 +2,7 @@
 //! `x' = f(t, x, u)`, `y = g(t, x, u)`, with parameters fixed at initialisation.
 
 use super::interface::{InterfaceBuilder, Parameters};
+use super::scene::Scene;
 
 /// A continuous-time model, as the co-simulation driver sees it. It knows nothing of FMI: it
 /// declares named variables, builds itself from parameter values and evaluates its equations.
@@ -73,6 +74,27 @@ pub trait Model: Send + Sized + 'static {
     /// Geometry for the FMU's `model.png`: polylines in the world frame at state `x`.
     fn sketch(&mut self, _x: &[f64]) -> Sketch {
         Sketch::default()
+    }
+
+    /// 3D drawing at state `x` (world frame, z up): links, joints along their axes, frames.
+    /// The parts must be the same, in the same order, at every state (a viewer moves them).
+    /// The default draws the sketch.
+    fn scene(&mut self, x: &[f64]) -> Scene {
+        Scene::from_sketch(&self.sketch(x))
+    }
+
+    /// Which outputs (indices into `y` of `outputs`) `state_from_outputs` reads. A run's
+    /// record (fmpy's CSV, `packaging simulate`'s) holds outputs, not states, so this is how
+    /// a viewer draws it: outputs → state → `scene`. Empty for a model whose drawing does not
+    /// move (controllers draw the robot they were designed for at home).
+    fn scene_outputs(&self) -> Vec<usize> {
+        Vec::new()
+    }
+
+    /// Sets in `x` (which holds the initial state) the part of the state `scene` draws, from
+    /// the outputs `y` of one sample; only the entries `scene_outputs` names are meaningful.
+    fn state_from_outputs(&mut self, _y: &[f64], _x: &mut [f64]) -> Result<(), String> {
+        Ok(())
     }
 }
 

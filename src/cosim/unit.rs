@@ -8,6 +8,7 @@ use super::interface::{
     IntParamRef, Interface, InterfaceBuilder, Kind, ParamRef, Parameters, Slot, StartValues,
 };
 use super::model::{Model, Sketch};
+use super::scene::Scene;
 use super::solver::{DormandPrince, Options, Rhs, RungeKutta4};
 use serde::{Deserialize, Serialize};
 
@@ -66,6 +67,12 @@ pub trait Unit: Send {
     fn last_successful_time(&self) -> f64;
     /// The model drawn at its current (or initial) state.
     fn sketch(&mut self) -> Result<Sketch, String>;
+    /// The model in 3D at its current (or initial) state.
+    fn scene(&mut self) -> Result<Scene, String>;
+    /// The outputs (indices in output order) a drawing of a recorded sample needs.
+    fn scene_outputs(&mut self) -> Result<Vec<usize>, String>;
+    /// The model in 3D at the state of a recorded sample with outputs `y` (output order).
+    fn scene_from_outputs(&mut self, y: &[f64]) -> Result<Scene, String>;
 }
 
 /// The interface of a model with the driver's own parameters, built once per FMU.
@@ -792,5 +799,24 @@ impl<M: Model> Unit for Driven<M> {
         self.ensure_model()?;
         let m = self.model.as_mut().expect("built");
         Ok(m.sketch(&self.x))
+    }
+
+    fn scene(&mut self) -> Result<Scene, String> {
+        self.ensure_model()?;
+        let m = self.model.as_mut().expect("built");
+        Ok(m.scene(&self.x))
+    }
+
+    fn scene_outputs(&mut self) -> Result<Vec<usize>, String> {
+        self.ensure_model()?;
+        Ok(self.model.as_ref().expect("built").scene_outputs())
+    }
+
+    fn scene_from_outputs(&mut self, y: &[f64]) -> Result<Scene, String> {
+        self.ensure_model()?;
+        let m = self.model.as_mut().expect("built");
+        let mut x = self.x.clone();
+        m.state_from_outputs(y, &mut x)?;
+        Ok(m.scene(&x))
     }
 }

@@ -797,6 +797,12 @@ impl<const N: usize> ChainData<N> {
         }
     }
 
+    /// World pose of the frame joint i (0-based) moves in, its z axis the joint axis, from
+    /// the last `forward_kinematics`; None if i >= N.
+    pub fn joint_frame(&self, i: usize) -> Option<&Frame> {
+        self.joint_world.get(i)
+    }
+
     /// World pose of the tool frame from the last `forward_kinematics`.
     pub fn tool(&self) -> &Frame {
         &self.tool_world

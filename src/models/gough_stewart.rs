@@ -16,7 +16,8 @@ use super::ports::{
     Quantity, Role, RPY, WXYZ, XYZ,
 };
 use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters};
-use crate::cosim::{Model, Sketch};
+use crate::cosim::scene::{colors, Part};
+use crate::cosim::{Model, Scene, Shape, Sketch};
 use crate::dynamics::gough_stewart::{
     home_pose, pack_state, renormalise, rpy_motion, unpack_state, GoughStewart, GoughStewartParams,
     GsWorkspace, Pose, Twist, LEGS, STATE_LEN,
@@ -685,6 +686,83 @@ impl Model for GoughStewartFmu {
             Err(_) => Sketch::default(),
         }
     }
+
+    fn scene(&mut self, x: &[f64]) -> Scene {
+        // A state whose quaternion is not unit (never one the FMU reached) is drawn unit.
+        let xs = split(x);
+        let q = nalgebra::Quaternion::new(xs[3], xs[4], xs[5], xs[6]);
+        let pose = Pose::new(
+            Vector3::new(xs[0], xs[1], xs[2]),
+            nalgebra::UnitQuaternion::try_new(q, 1e-12)
+                .unwrap_or_else(nalgebra::UnitQuaternion::identity),
+        );
+        scene_platform(&self.model, &pose)
+    }
+
+    fn scene_outputs(&self) -> Vec<usize> {
+        let l = self.l;
+        l.pose_p.iter().chain(&l.pose_quat).map(|r| r.0).collect()
+    }
+
+    fn state_from_outputs(&mut self, y: &[f64], x: &mut [f64]) -> Result<(), String> {
+        for (k, r) in self.scene_outputs().into_iter().enumerate() {
+            x[k] = y[r];
+        }
+        Ok(())
+    }
+}
+
+/// Base and platform plates, each leg as a cylinder (fixed length) with its piston sliding
+/// out of it, universal joints at the base and spherical joints at the platform, and the
+/// platform frame's axes.
+fn scene_platform(model: &GoughStewart, pose: &Pose) -> Scene {
+    let rot = pose.orientation.to_rotation_matrix().into_inner();
+    let a = model.base_points();
+    let b_local = model.platform_points();
+    let b: Vec<Vector3<f64>> = b_local.iter().map(|p| rot * p + pose.position).collect();
+    let home = home_pose();
+    let home_rot = home.orientation.to_rotation_matrix();
+    let home_leg = (0..LEGS)
+        .map(|i| (home_rot * b_local[i] + home.position - a[i]).norm())
+        .fold(f64::MAX, f64::min);
+    let plate = |pts: &[Vector3<f64>]| {
+        let c = pts.iter().sum::<Vector3<f64>>() / pts.len() as f64;
+        let r = pts.iter().map(|p| (p - c).norm()).fold(0.0, f64::max);
+        (c, r)
+    };
+    let (ca, ra) = plate(a);
+    let (cb, rb) = plate(b_local);
+    let t = 0.04 * ra.max(rb);
+    let mut scene = Scene::default();
+    scene.parts.push(Part::placed(
+        Shape::Cylinder,
+        ca - Vector3::z() * t,
+        &nalgebra::Matrix3::identity(),
+        [2.2 * ra, 2.2 * ra, t],
+        colors::BASE,
+    ));
+    scene.parts.push(Part::placed(
+        Shape::Cylinder,
+        rot * (cb + Vector3::z() * t) + pose.position,
+        &rot,
+        [2.2 * rb, 2.2 * rb, t],
+        colors::PLATFORM,
+    ));
+    let r = 0.03 * ra;
+    for i in 0..LEGS {
+        let dir = (b[i] - a[i]).normalize();
+        let sleeve_end = a[i] + dir * (0.55 * home_leg);
+        scene
+            .parts
+            .push(Part::rod(a[i], sleeve_end, 1.6 * r, colors::LEG));
+        scene.parts.push(Part::rod(a[i], b[i], r, colors::BASE));
+        scene.parts.push(Part::sphere(a[i], 2.0 * r, colors::JOINT));
+        scene.parts.push(Part::sphere(b[i], 2.0 * r, colors::JOINT));
+    }
+    scene
+        .parts
+        .push(Part::axes(pose.position, &rot, 0.6 * rb.max(1e-3)));
+    scene
 }
 
 /// Base and platform hexagons and the six legs at `pose` (the FMUs' `model.png`).

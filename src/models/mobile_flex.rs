@@ -10,12 +10,14 @@
 use crate::cosim::interface::{
     CalcRef, InputRef, IntParamRef, InterfaceBuilder, OutputRef, ParamRef, Parameters,
 };
-use crate::cosim::{Model, Sketch};
+use crate::cosim::scene::{colors, Part};
+use crate::cosim::{Model, Scene, Shape, Sketch};
 use crate::dynamics::flexible::link_modes::ModeKind;
 use crate::dynamics::flexible::section::SectionShape;
 use crate::dynamics::flexible::{
     LinkParams, MobileManipulator, MobileManipulatorParams, ModeCounts, PlatformParams, Workspace,
 };
+use nalgebra::Vector3;
 
 /// Mode kinds in the order the dynamics store them inside a link, with their variable names.
 const KINDS: [(ModeKind, &str, &str); 4] = [
@@ -227,6 +229,9 @@ const SECTIONS: &[(&str, &str)] = &[
         "solid rectangle, link[i].width along the link's y axis, link[i].height along z",
     ),
 ];
+
+/// How much the 3D view magnifies link deflections (they are millimetres on metre links).
+pub const DEFLECTION_MAGNIFY: f64 = 20.0;
 
 /// The FMU model: dynamics (immutable), workspace, initial state, torque scratch.
 pub struct MobileFlex {
@@ -962,6 +967,111 @@ impl Model for MobileFlex {
             dots: arm[1..].to_vec(),
             polylines: vec![outline, wheel(1.0), wheel(-1.0), arm],
         }
+    }
+
+    /// The platform as a box on its two wheels (each with a spoke, so that its angle shows),
+    /// joints as cylinders along their axes, and every link along its deflected centre line
+    /// with the modal coordinates magnified by [`DEFLECTION_MAGNIFY`] (a note says so).
+    fn scene(&mut self, x: &[f64]) -> Scene {
+        let nd = self.n_dyn;
+        let lay = self.mm.layout();
+        let pf = self.mm.params().platform;
+        let links = match self
+            .mm
+            .deflected_links(&mut self.ws, &x[..nd], 12, DEFLECTION_MAGNIFY)
+        {
+            Ok(l) => l,
+            Err(_) => return Scene::default(),
+        };
+        let (xa, ya, phi) = (x[lay.pose], x[lay.pose + 1], x[lay.pose + 2]);
+        let yaw = nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), phi).into_inner();
+        let a = Vector3::new(xa, ya, 0.0);
+        let (fwd, left) = (yaw.column(0).into_owned(), yaw.column(1).into_owned());
+        let (b, r) = (pf.half_track, pf.wheel_radius);
+        let d = pf.com_offset.abs().max(0.05);
+        let h = pf.base_height.max(0.2 * r);
+        let mut scene = Scene::default();
+        scene.parts.push(Part::placed(
+            Shape::Box,
+            a + fwd * (0.5 * d) + Vector3::z() * (0.5 * h),
+            &yaw,
+            [3.0 * d, 1.6 * b, h],
+            colors::PLATFORM,
+        ));
+        let wheel_angles = [x[lay.wheels], x[lay.wheels + 1]];
+        for (side, angle) in [1.0, -1.0].into_iter().zip(wheel_angles) {
+            let c = a + left * (side * b);
+            scene
+                .parts
+                .push(Part::joint(c, left, r, 0.25 * r).with_color(colors::WHEEL));
+            // The spoke turns with the wheel about its axle (the wheel's y axis).
+            let spin = nalgebra::Rotation3::from_axis_angle(&Vector3::y_axis(), angle).into_inner();
+            scene.parts.push(Part::placed(
+                Shape::Box,
+                c + left * (side * 0.15 * r),
+                &(yaw * spin),
+                [1.8 * r, 0.05 * r, 0.15 * r],
+                colors::JOINT,
+            ));
+        }
+        let total: f64 = self.mm.links().iter().map(|l| l.length()).sum();
+        let rod = 0.02 * total;
+        if let Some(first) = links.first().and_then(|l| l.points.first()) {
+            // The column from the platform top to the first joint.
+            let top = Vector3::new(first.x, first.y, h.min(first.z));
+            scene.parts.push(Part::rod(top, *first, rod, colors::BASE));
+        }
+        for link in &links {
+            scene.parts.push(Part::joint(
+                link.points[0],
+                link.joint_axis,
+                1.8 * rod,
+                5.0 * rod,
+            ));
+            scene.tube(&link.points, rod, colors::LINK);
+        }
+        if let Some(tip) = links.last().and_then(|l| l.points.last()) {
+            scene
+                .parts
+                .push(Part::sphere(*tip, 1.6 * rod, colors::TOOL));
+        }
+        scene.parts.push(Part::axes(a, &yaw, 2.0 * b));
+        scene.notes.push(format!(
+            "link deflections drawn {DEFLECTION_MAGNIFY}\u{d7} magnified"
+        ));
+        scene
+    }
+
+    fn scene_outputs(&self) -> Vec<usize> {
+        let l = self.l;
+        let mut v: Vec<usize> = l
+            .links
+            .iter()
+            .flat_map(|h| h.delta.iter().map(|r| r.0))
+            .collect();
+        v.extend(l.q.iter().map(|r| r.0));
+        v.extend(l.base[..3].iter().map(|r| r.0));
+        v.extend(l.wheels[..2].iter().map(|r| r.0));
+        v
+    }
+
+    fn state_from_outputs(&mut self, y: &[f64], x: &mut [f64]) -> Result<(), String> {
+        let l = self.l;
+        let lay = self.mm.layout();
+        for (k, (lm, h)) in self.mm.links().iter().zip(&l.links).enumerate() {
+            let o = lm.offset();
+            x[o] = y[l.q[k].0];
+            for (j, r) in h.delta.iter().enumerate() {
+                x[o + 1 + j] = y[r.0];
+            }
+        }
+        for i in 0..3 {
+            x[lay.pose + i] = y[l.base[i].0];
+        }
+        for i in 0..2 {
+            x[lay.wheels + i] = y[l.wheels[i].0];
+        }
+        Ok(())
     }
 }
 

@@ -17,7 +17,8 @@ use super::ports::{
 use crate::cosim::interface::{
     CalcRef, InputRef, IntParamRef, InterfaceBuilder, OutputRef, ParamRef, Parameters,
 };
-use crate::cosim::{Model, Sketch};
+use crate::cosim::scene::{colors, Part};
+use crate::cosim::{Model, Scene, Shape, Sketch};
 use crate::dynamics::quattro::{
     pose_twist_to_state, state_to_pose_twist, ElbowBranch, LegMeasurements, Pose, Quattro,
     QuattroError, QuattroParams, QuattroWorkspace, Twist,
@@ -773,6 +774,83 @@ impl Model for QuattroFmu {
         let (pose, twist) = split(x);
         sketch_quattro(&self.model, &mut self.ws, &pose, &twist)
     }
+
+    fn scene(&mut self, x: &[f64]) -> Scene {
+        let (pose, _) = split(x);
+        scene_quattro(&self.model, &mut self.ws, &pose)
+    }
+
+    fn scene_outputs(&self) -> Vec<usize> {
+        let l = self.l;
+        l.pose_p
+            .iter()
+            .chain(std::iter::once(&l.pose_theta))
+            .map(|r| r.0)
+            .collect()
+    }
+
+    fn state_from_outputs(&mut self, y: &[f64], x: &mut [f64]) -> Result<(), String> {
+        for (k, r) in self.scene_outputs().into_iter().enumerate() {
+            x[k] = y[r];
+        }
+        Ok(())
+    }
+}
+
+/// Base plate, each actuator as a cylinder along its axis with its arm, each forearm as the
+/// two bars of its parallelogram, the nacelle through its four joints and its frame's axes.
+/// A pose outside the workspace draws the arms at rest along their pivots (same parts).
+fn scene_quattro(model: &Quattro, ws: &mut QuattroWorkspace, pose: &Pose) -> Scene {
+    let p = model.params();
+    let reachable = model.inverse_kinematics(ws, pose).is_ok();
+    let pivots: Vec<Vector3<f64>> = (0..LEGS).map(|i| model.base_pivot(i)).collect();
+    let c = pivots.iter().sum::<Vector3<f64>>() / LEGS as f64;
+    let rad = pivots.iter().map(|q| (q - c).norm()).fold(0.0, f64::max);
+    let r = 0.02 * p.arm_length.max(p.forearm_length);
+    let mut scene = Scene::default();
+    scene.parts.push(Part::placed(
+        Shape::Cylinder,
+        c + Vector3::z() * (2.0 * r),
+        &nalgebra::Matrix3::identity(),
+        [2.4 * rad, 2.4 * rad, 2.0 * r],
+        colors::BASE,
+    ));
+    let mut joints = Vec::new();
+    for (i, &pivot) in pivots.iter().enumerate() {
+        let axis = model.actuator_axis(i);
+        let (elbow, b) = if reachable {
+            let leg = ws.leg(i);
+            (pivot + leg.arm_dir * p.arm_length, leg.nacelle_joint)
+        } else {
+            (pivot, pivot)
+        };
+        joints.push(b);
+        scene.parts.push(Part::joint(pivot, axis, 2.0 * r, 5.0 * r));
+        scene.parts.push(Part::rod(pivot, elbow, r, colors::LINK));
+        scene
+            .parts
+            .push(Part::sphere(elbow, 1.5 * r, colors::JOINT));
+        let w = axis * (2.0 * r);
+        for side in [-1.0, 1.0] {
+            scene.parts.push(Part::rod(
+                elbow + side * w,
+                b + side * w,
+                0.6 * r,
+                colors::LEG,
+            ));
+        }
+    }
+    let order = [0, 1, 2, 3, 0];
+    let outline: Vec<Vector3<f64>> = order.iter().map(|&k| joints[k]).collect();
+    scene.tube(&outline, 1.5 * r, colors::PLATFORM);
+    let rot = nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), pose.theta).into_inner();
+    scene
+        .parts
+        .push(Part::sphere(pose.t, 2.0 * r, colors::TOOL));
+    scene
+        .parts
+        .push(Part::axes(pose.t, &rot, 0.5 * p.arm_length));
+    scene
 }
 
 /// Base, arms, forearms and nacelle at (pose, twist) (the FMUs' `model.png`).

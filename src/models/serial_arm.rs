@@ -6,7 +6,8 @@
 //! balance `T + V + E_dissipated − W_input = const` observable from outside the FMU.
 
 use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters};
-use crate::cosim::{Model, Sketch};
+use crate::cosim::scene::{colors, Part};
+use crate::cosim::{Model, Scene, Sketch};
 use crate::dynamics::serial_chain::{ChainData, JointDrive, SerialChain};
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector};
 use std::marker::PhantomData;
@@ -423,6 +424,69 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
             dots: line[1..].to_vec(),
             polylines: vec![line],
         }
+    }
+
+    /// Joint cylinders along their axes, links between consecutive joint origins, the axes of
+    /// the base, of every joint frame and of the tool; sizes from the arm's reach.
+    fn scene(&mut self, x: &[f64]) -> Scene {
+        let (q, _) = split::<N>(x);
+        self.chain.forward_kinematics(&q, &mut self.data);
+        let mut path = vec![nalgebra::Vector3::zeros()];
+        path.extend((0..N).filter_map(|i| self.data.joint_frame(i).map(|f| f.pos)));
+        path.push(self.data.tool().pos);
+        // Distances between joint origins are fixed by the DH table: the same segments are
+        // skipped (zero length) at every state, so the parts stay the same.
+        let reach: f64 = path.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        let reach = reach.max(1e-3);
+        let mut scene = Scene::default();
+        for w in path.windows(2) {
+            if (w[1] - w[0]).norm() > 1e-6 * reach {
+                scene
+                    .parts
+                    .push(Part::rod(w[0], w[1], 0.025 * reach, colors::LINK));
+            }
+        }
+        let identity = nalgebra::Matrix3::identity();
+        scene.parts.push(Part::placed(
+            crate::cosim::Shape::Cylinder,
+            nalgebra::Vector3::new(0.0, 0.0, -0.02 * reach),
+            &identity,
+            [0.25 * reach, 0.25 * reach, 0.04 * reach],
+            colors::BASE,
+        ));
+        scene.parts.push(Part::axes(
+            nalgebra::Vector3::zeros(),
+            &identity,
+            0.15 * reach,
+        ));
+        for i in 0..N {
+            if let Some(f) = self.data.joint_frame(i) {
+                let axis = f.rot.column(2).into_owned();
+                scene
+                    .parts
+                    .push(Part::joint(f.pos, axis, 0.045 * reach, 0.11 * reach));
+                scene.parts.push(Part::axes(f.pos, &f.rot, 0.08 * reach));
+            }
+        }
+        let tool = *self.data.tool();
+        scene
+            .parts
+            .push(Part::sphere(tool.pos, 0.03 * reach, colors::TOOL));
+        scene
+            .parts
+            .push(Part::axes(tool.pos, &tool.rot, 0.12 * reach));
+        scene
+    }
+
+    fn scene_outputs(&self) -> Vec<usize> {
+        self.l.q.iter().map(|r| r.0).collect()
+    }
+
+    fn state_from_outputs(&mut self, y: &[f64], x: &mut [f64]) -> Result<(), String> {
+        for (i, r) in self.l.q.iter().enumerate() {
+            x[i] = y[r.0];
+        }
+        Ok(())
     }
 }
 

@@ -231,6 +231,15 @@ pub struct StateLayout {
     pub len: usize,
 }
 
+/// One link as drawn by [`MobileManipulator::deflected_links`] (world frame, z up).
+#[derive(Clone, Debug, PartialEq)]
+pub struct DeflectedLink {
+    /// Centre line from the joint to the tip.
+    pub points: Vec<Vector3<f64>>,
+    /// Axis of the joint at the link's start.
+    pub joint_axis: Vector3<f64>,
+}
+
 /// End-effector pose in the world frame (z up).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pose {
@@ -739,6 +748,54 @@ impl MobileManipulator {
         let last = &ws.links[self.links.len() - 1];
         pts.push(p * (last.o_abs + last.r_abs * last.p));
         Ok(pts)
+    }
+
+    /// World points (z up) along every link's centre line, `stations` (>= 2) per link from
+    /// its joint to its tip, each displaced by the assumed-mode field Σ_j δ_ij r_ij(η) with
+    /// every δ multiplied by `magnify` (1 draws the true shape). The chain is placed with the
+    /// magnified δ too, so each link starts at the drawn tip of the one before.
+    pub fn deflected_links(
+        &self,
+        ws: &mut Workspace,
+        x: &[f64],
+        stations: usize,
+        magnify: f64,
+    ) -> Result<Vec<DeflectedLink>, FlexError> {
+        let l = self.layout;
+        check_len("x", x, l.len)?;
+        check_finite("x", x)?;
+        let mut theta = x[..l.theta].to_vec();
+        for lm in &self.links {
+            for d in &mut theta[lm.offset + 1..lm.offset + 1 + lm.modes.len()] {
+                *d *= magnify;
+            }
+        }
+        self.kernel.configure(ws, &theta);
+        self.forward_positions(ws, x[l.pose], x[l.pose + 1], x[l.pose + 2], &theta);
+        let p = paper_to_world();
+        let n = stations.max(2);
+        Ok(self
+            .links
+            .iter()
+            .zip(&ws.links)
+            .map(|(lm, w)| {
+                let d = &theta[lm.offset + 1..lm.offset + 1 + lm.modes.len()];
+                let points = (0..n)
+                    .map(|k| {
+                        let eta = lm.length * k as f64 / (n - 1) as f64;
+                        let mut r = X * eta;
+                        for (mode, dj) in lm.modes.iter().zip(d) {
+                            r += mode.sample(eta).r * *dj;
+                        }
+                        p * (w.o_abs + w.r_abs * r)
+                    })
+                    .collect();
+                DeflectedLink {
+                    points,
+                    joint_axis: p * w.r_abs.column(2),
+                }
+            })
+            .collect())
     }
 
     /// End-effector position of the rigid counterpart (same q and platform pose, all δ = 0).
