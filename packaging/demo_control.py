@@ -16,6 +16,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cosim_masters  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from robofmu.view import view  # noqa: E402
+
 LIMITS = np.array([40.0, 40.0, 20.0, 5.0, 5.0, 2.0])
 
 
@@ -24,6 +27,7 @@ def main():
     ap.add_argument("--ssp", default="packaging/systems/Zoro1_PID.ssp")
     ap.add_argument("--master", default="fmpy", choices=list(cosim_masters.MASTERS))
     ap.add_argument("--out", default="out")
+    ap.add_argument("--dist", default="dist", help="folder of the robot FMU (for its 3D view)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     n = 6
@@ -49,6 +53,9 @@ def main():
     fig.tight_layout()
     png = os.path.join(a.out, "demo_zoro1_pid.png")
     fig.savefig(png, dpi=110)
+    page = os.path.join(a.out, "demo_zoro1_pid.html")
+    view(r, os.path.join(a.dist, "Zoro1.fmu"), page, output="q[2]", prefix="robot.")
+    print(f"wrote {page}")
     e = np.abs(q_ref - q)
     print(f"wrote {png}: {a.master}, {len(t)} steps of 1 ms; max tracking error {e.max():.3g} rad, "
           f"final {e[:, -1].max():.2g} rad; peak torque {np.abs(tau / LIMITS[:, None]).max():.1%} of the limit")

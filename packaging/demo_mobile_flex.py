@@ -17,6 +17,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cosim_masters  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from robofmu.view import view  # noqa: E402
+
 STEP = 1e-4  # packaging/systems.rs MOBILE_FLEX_STEP: why 0.1 ms, see there
 
 
@@ -25,10 +28,13 @@ def main():
     ap.add_argument("--ssp", default="packaging/systems/MobileFlex2_PID.ssp")
     ap.add_argument("--master", default="libcosim", choices=list(cosim_masters.MASTERS))
     ap.add_argument("--out", default="out")
+    ap.add_argument("--dist", default="dist", help="folder of the robot FMU (for its 3D view)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     names = [f"robot.q[{i}]" for i in (1, 2)] + [f"controller.q_ref[{i}]" for i in (1, 2)]
     names += ["robot.base.x", "robot.base.y", "robot.ee.p[3]", "robot.ee.p_rigid[3]"]
+    names += [f"robot.link[{i}].bending_y.delta[1]" for i in (1, 2)]
+    names += ["robot.base.phi", "robot.wheelR.angle", "robot.wheelL.angle"]
     r = cosim_masters.run(a.master, a.ssp, names, 3.0, step=STEP)
     t = r["time"]
     fig, ax = plt.subplots(1, 3, figsize=(15, 4.5))
@@ -49,6 +55,9 @@ def main():
     fig.tight_layout()
     png = os.path.join(a.out, "demo_mobile_flex_pid.png")
     fig.savefig(png, dpi=110)
+    page = os.path.join(a.out, "demo_mobile_flex_pid.html")
+    view(r, os.path.join(a.dist, "MobileFlex2.fmu"), page, output="ee.p[3]", prefix="robot.")
+    print(f"wrote {page}")
     e = max(np.abs(r[f"robot.q[{i}]"] - r[f"controller.q_ref[{i}]"]).max() for i in (1, 2))
     dz = r["robot.ee.p[3]"] - r["robot.ee.p_rigid[3]"]
     print(f"wrote {png}: {a.master}, {len(t)} steps of {STEP * 1e3:g} ms; max tracking error "

@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # Installs everything the demo and the tests need on a fresh machine: Debian packages
-# (libtbb12 for ecospy, valgrind), a Python venv in .venv with the pinned packages of
-# packaging/requirements.txt. Idempotent: a second run only checks.
+# (libtbb12 for ecospy, valgrind, chromium for the browser tests of the 3D views), a Python
+# venv in .venv with the pinned packages of packaging/requirements.txt. Idempotent: a second
+# run only checks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 need_apt=()
 [ -e /usr/lib/x86_64-linux-gnu/libtbb.so.12 ] || need_apt+=(libtbb12)
 command -v valgrind >/dev/null || need_apt+=(valgrind)
+command -v chromium >/dev/null || need_apt+=(chromium)
 if [ ${#need_apt[@]} -gt 0 ]; then
   if [ "$(id -u)" -eq 0 ]; then
     apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need_apt[@]}" >/dev/null

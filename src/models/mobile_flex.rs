@@ -231,7 +231,7 @@ const SECTIONS: &[(&str, &str)] = &[
 ];
 
 /// How much the 3D view magnifies link deflections (they are millimetres on metre links).
-pub const DEFLECTION_MAGNIFY: f64 = 20.0;
+pub const DEFLECTION_MAGNIFY: f64 = 100.0;
 
 /// The FMU model: dynamics (immutable), workspace, initial state, torque scratch.
 pub struct MobileFlex {

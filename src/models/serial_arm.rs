@@ -464,7 +464,7 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
                 let axis = f.rot.column(2).into_owned();
                 scene
                     .parts
-                    .push(Part::joint(f.pos, axis, 0.045 * reach, 0.11 * reach));
+                    .push(Part::joint(f.pos, axis, 0.035 * reach, 0.09 * reach));
                 scene.parts.push(Part::axes(f.pos, &f.rot, 0.08 * reach));
             }
         }

@@ -139,8 +139,15 @@ function tick(now) {
   requestAnimationFrame(tick);
 }
 
-// `?t=end`, `?t=0` or `?t=<seconds>` freezes the view at that time (screenshots, tests).
-const frozen = new URLSearchParams(location.search).get('t');
+// `?t=end`, `?t=0` or `?t=<seconds>` freezes the view at that time (screenshots, tests);
+// `&w=<px>&h=<px>` fixes the canvas size, so that pages laid out in windows of different
+// heights (a screenshot's, a DOM dump's) draw the same picture.
+const query = new URLSearchParams(location.search);
+const frozen = query.get('t');
+if (query.get('w') && query.get('h')) {
+  canvas.style.width = `${Number(query.get('w'))}px`;
+  canvas.style.height = `${Number(query.get('h'))}px`;
+}
 window.addEventListener('resize', () => { resize(); show(current); });
 resize();
 if (frozen !== null) {
@@ -151,7 +158,16 @@ if (frozen !== null) {
   if (times.length > 1) setPlaying(true);
 }
 if (times.length < 2) document.getElementById('controls').style.display = 'none';
+// For tests: the shown frame and every part's centre in canvas pixels (x right, y down).
+const v = new THREE.Vector3();
+const onScreen = objects.map((o) => {
+  v.copy(o.position).project(camera);
+  return [Math.round((v.x + 1) / 2 * canvas.clientWidth), Math.round((1 - v.y) / 2 * canvas.clientHeight)];
+});
 document.body.dataset.frame = String(current);
+document.body.dataset.canvas = `${canvas.clientWidth}x${canvas.clientHeight}`;
+document.body.dataset.screen = JSON.stringify(onScreen);
+document.body.dataset.loadMs = performance.now().toFixed(1); // navigation start to drawn
 document.body.dataset.ready = '1';
 window.robofmuView = { show, frameAt, frames: times.length };
 requestAnimationFrame(tick);
