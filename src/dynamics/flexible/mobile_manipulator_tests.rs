@@ -936,3 +936,63 @@ fn evaluation_time_per_derivative_call() {
         }
     }
 }
+
+/// The drawn centre lines of `deflected_links` are the independent kinematics' points at the
+/// same stations (`snapshot`), with the true δ (magnify 1) and with δ scaled (magnify 50, the
+/// snapshot taken at the scaled δ): within 1e-12 m.
+#[test]
+fn deflected_links_follow_the_independent_kinematics() {
+    for (name, model) in models_under_test() {
+        let l = model.layout();
+        let mut ws = model.workspace();
+        let mut x = vec![0.0; l.len];
+        for (k, v) in x[..l.theta + 3].iter_mut().enumerate() {
+            *v = 0.3 * ((k as f64) * 1.7 + 0.4).sin();
+        }
+        for lm in model.links() {
+            for j in 0..lm.modes().len() {
+                x[lm.offset() + 1 + j] = 2e-3 * (j as f64 + 1.0);
+            }
+        }
+        let stations = 7;
+        for magnify in [1.0, 50.0] {
+            let drawn = model
+                .deflected_links(&mut ws, &x, stations, magnify)
+                .unwrap();
+            let mut xi = vec![0.0; n_xi(&model)];
+            xi[..l.theta].copy_from_slice(&x[..l.theta]);
+            for lm in model.links() {
+                for j in 0..lm.modes().len() {
+                    xi[lm.offset() + 1 + j] *= magnify;
+                }
+            }
+            xi[l.theta] = x[l.pose];
+            xi[l.theta + 1] = -x[l.pose + 1];
+            xi[l.theta + 2] = x[l.pose + 2];
+            let pts: Vec<(usize, f64, f64)> = model
+                .links()
+                .iter()
+                .enumerate()
+                .flat_map(|(i, lm)| {
+                    (0..stations)
+                        .map(move |k| (i, lm.length() * k as f64 / (stations - 1) as f64, 0.0))
+                })
+                .collect();
+            let snap = snapshot(&model, &pts, &xi);
+            let p = paper_to_world();
+            let ours = drawn.iter().flat_map(|d| d.points.iter());
+            for (k, (a, b)) in ours.zip(&snap.points).enumerate() {
+                assert!(
+                    (a - p * b).norm() < 1e-12,
+                    "{name} x{magnify} point {k}: {a} {b}"
+                );
+            }
+            let tip = drawn.last().unwrap().points.last().unwrap();
+            assert!((tip - p * snap.tip).norm() < 1e-12, "{name} x{magnify} tip");
+            for (i, d) in drawn.iter().enumerate() {
+                let axis = p * snap.frames[i].column(2);
+                assert!((d.joint_axis - axis).norm() < 1e-12, "{name} joint {i}");
+            }
+        }
+    }
+}
