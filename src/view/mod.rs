@@ -266,7 +266,8 @@ impl FmuFile {
         let guid = guid_attribute(&xml).ok_or_else(|| {
             ViewError::Fmu(format!("{}: modelDescription.xml has no guid", self.path))
         })?;
-        find(crate::catalog(), &guid).ok_or_else(|| {
+        let found = find(crate::catalog(), &guid).or_else(|| generated_mobile_flex(&xml, &guid));
+        found.ok_or_else(|| {
             ViewError::Fmu(format!(
                 "{}: GUID {guid} is no FMU of this robofmu (built by another version?)",
                 self.path
@@ -275,25 +276,90 @@ impl FmuFile {
     }
 }
 
-/// The `guid` attribute of the root element `fmiModelDescription`.
-fn guid_attribute(xml: &str) -> Option<String> {
+/// The attribute `attr` of the first element `element` (values here need no unescaping:
+/// GUIDs, identifiers).
+fn attribute(xml: &str, element: &str, attr: &str) -> Option<String> {
     let mut reader = quick_xml::Reader::from_str(xml);
     loop {
         match reader.read_event().ok()? {
             quick_xml::events::Event::Start(e) | quick_xml::events::Event::Empty(e)
-                if e.name().as_ref() == "fmiModelDescription" =>
+                if e.name().as_ref() == element =>
             {
-                // GUIDs are `{hex-hex…}`: nothing to unescape.
                 return e
                     .attributes()
                     .flatten()
-                    .find(|a| a.key.as_ref() == "guid")
+                    .find(|a| a.key.as_ref() == attr)
                     .map(|a| a.value.to_string());
             }
             quick_xml::events::Event::Eof => return None,
             _ => {}
         }
     }
+}
+
+fn guid_attribute(xml: &str) -> Option<String> {
+    attribute(xml, "fmiModelDescription", "guid")
+}
+
+/// Names of every ScalarVariable.
+fn variable_names(xml: &str) -> Vec<String> {
+    let mut reader = quick_xml::Reader::from_str(xml);
+    let mut names = Vec::new();
+    while let Ok(ev) = reader.read_event() {
+        match ev {
+            quick_xml::events::Event::Start(e) | quick_xml::events::Event::Empty(e)
+                if e.name().as_ref() == "ScalarVariable" =>
+            {
+                let name = e.attributes().flatten().find(|a| a.key.as_ref() == "name");
+                names.extend(name.map(|a| a.value.to_string()));
+            }
+            quick_xml::events::Event::Eof => break,
+            _ => {}
+        }
+    }
+    names
+}
+
+/// A generated mobile-manipulator FMU (`packaging generate-mobile-flex`) is no catalog entry
+/// of this binary: its configuration is read back from its variable names (the mode counts
+/// of `link[i].<kind>.delta[j]`), and the entry it makes is taken only if it has the file's
+/// GUID (so the interface is the same to the last attribute).
+fn generated_mobile_flex(xml: &str, guid: &str) -> Option<&'static FmuEntry> {
+    let id = attribute(xml, "CoSimulation", "modelIdentifier")?;
+    let names = variable_names(xml);
+    let links = (1..)
+        .take_while(|i| names.contains(&format!("link[{i}].length")))
+        .count();
+    if links == 0 {
+        return None;
+    }
+    let kinds = [
+        ("by", "bending_y"),
+        ("bz", "bending_z"),
+        ("ax", "axial"),
+        ("tor", "torsion"),
+    ];
+    let spec: Vec<String> = kinds
+        .iter()
+        .map(|(key, kind)| {
+            let counts: Vec<String> = (1..=links)
+                .map(|i| {
+                    let prefix = format!("link[{i}].{kind}.delta[");
+                    names
+                        .iter()
+                        .filter(|n| n.starts_with(&prefix))
+                        .count()
+                        .to_string()
+                })
+                .collect();
+            format!("{key}={}", counts.join(","))
+        })
+        .collect();
+    let (id, cfg) =
+        crate::models::parse_mobile_flex_spec(&format!("{id}:{}", spec.join(";"))).ok()?;
+    let e = crate::models::mobile_flex_entry(&id, cfg);
+    // One entry per view: leaked like the catalog's, which lives as long as the process.
+    (e.guid == guid).then(|| &*Box::leak(Box::new(e)))
 }
 
 #[derive(Serialize)]

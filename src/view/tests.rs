@@ -140,7 +140,11 @@ fn serial_arm_tool_is_at_the_end_effector_output() {
 
 /// Writes a minimal FMU file (its modelDescription.xml only) of `id` into `dir`.
 fn fmu_file(dir: &Path, id: &str) -> std::path::PathBuf {
-    let e = entry(id);
+    fmu_file_of(dir, entry(id))
+}
+
+fn fmu_file_of(dir: &Path, e: &FmuEntry) -> std::path::PathBuf {
+    let id = &e.interface.model_identifier;
     let path = dir.join(format!("{id}.fmu"));
     let mut z = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
     z.start_file(
@@ -154,7 +158,11 @@ fn fmu_file(dir: &Path, id: &str) -> std::path::PathBuf {
 }
 
 fn csv_of(id: &str, steps: usize) -> String {
-    let e = entry(id);
+    csv_of_entry(entry(id), steps)
+}
+
+/// A run of `steps` steps of 1 ms as fmpy writes it (every output, names quoted).
+fn csv_of_entry(e: &FmuEntry, steps: usize) -> String {
     let mut unit = e.instantiate();
     let rows = record(unit.as_mut(), steps, 1e-3, 0.0);
     let names: Vec<String> = output_names(e).iter().map(|n| format!("\"{n}\"")).collect();
@@ -255,4 +263,20 @@ fn documentation_views_exist_for_the_robots_only() {
         let frag = documentation_fragment(e).unwrap();
         assert_eq!(!frag.is_empty(), ROBOTS.contains(&id.as_str()), "{id}");
     }
+}
+
+/// A generated mobile manipulator (not in the catalog) is recognised from its variables, and
+/// its run drawn: four links with bending, axial and torsion modes.
+#[test]
+fn generated_mobile_manipulators_are_viewed_too() {
+    let dir = tmp_dir("generated");
+    let spec = "MobileFlex4_9:by=2,1,1,1;bz=0,1,0,0;ax=0,0,1,0;tor=0,0,0,1";
+    let (id, cfg) = crate::models::parse_mobile_flex_spec(spec).unwrap();
+    let e: &'static FmuEntry = Box::leak(Box::new(crate::models::mobile_flex_entry(&id, cfg)));
+    assert!(find(crate::catalog(), e.guid).is_none());
+    let fmu = fmu_file_of(&dir, e);
+    let csv = csv_of_entry(e, 3);
+    let html = page(&fmu, &csv, &ViewOptions::default()).unwrap();
+    assert!(html.contains("MobileFlex4_9: 4 samples"));
+    std::fs::remove_dir_all(dir).ok();
 }
