@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs everything the demo and the tests need on a fresh machine: Debian packages
-# (libtbb12 for ecospy, valgrind, libxerces-c3.2 for OMSimulator), a Python venv in .venv with
-# the pinned packages of packaging/requirements.txt and the repo's own Python package `robofmu`
-# (python/, editable, so `python -m robofmu.study` runs this checkout). Idempotent: a second
+# (libtbb12 for ecospy, valgrind, libxerces-c3.2 for OMSimulator, chromium for the browser
+# tests of the 3D views), a Python venv in .venv with the pinned packages of
+# packaging/requirements.txt and the repo's own Python package `robofmu` (python/, editable, so
+# `python -m robofmu.study` runs this checkout). Idempotent: a second
 # run only checks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,6 +13,7 @@ need_apt=()
 command -v valgrind >/dev/null || need_apt+=(valgrind)
 # OMSimulator (the fourth master, in ../shared/tools/fmi-checkers beside the repository).
 [ -e /usr/lib/x86_64-linux-gnu/libxerces-c-3.2.so ] || need_apt+=(libxerces-c3.2)
+command -v chromium >/dev/null || need_apt+=(chromium)
 if [ ${#need_apt[@]} -gt 0 ]; then
   if [ "$(id -u)" -eq 0 ]; then
     apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need_apt[@]}" >/dev/null

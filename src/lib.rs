@@ -2,7 +2,7 @@
 //!
 //! Layers, each knowing only the one below: [`fmi2`] (C ABI, state machine, XML) →
 //! [`cosim`] (driver, solvers, variables) → [`models`] (one module per FMU) →
-//! [`dynamics`] (robotics).
+//! [`dynamics`] (robotics); [`view`] (3D pages of runs) sits above the models and the catalog.
 
 pub mod control;
 pub mod cosim;
@@ -11,6 +11,7 @@ pub mod fmi2;
 pub mod fmu_archive;
 pub mod models;
 pub mod robot_import;
+pub mod view;
 
 use std::sync::OnceLock;
 

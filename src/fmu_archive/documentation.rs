@@ -79,7 +79,7 @@ importer's solver (the <code>solver.*</code> parameters then do nothing); see th
 section on Model Exchange for how a state projection is reported.
 Units are SI; the world frame has z up.</p>
 {body}
-<h2>Variables</h2>
+{view}<h2>Variables</h2>
 <table><tr><th>name</th><th>vr</th><th>causality</th><th>unit</th><th>start</th><th>description</th></tr>
 {rows}</table>
 </body></html>
@@ -89,5 +89,6 @@ Units are SI; the world frame has z up.</p>
         tool = crate::fmi2::model_description::GENERATION_TOOL,
         guid = e.guid,
         body = e.documentation,
+        view = crate::view::documentation_fragment(e).unwrap_or_default(),
     )
 }

@@ -877,6 +877,35 @@ impl Model for TreeRobot {
         Ok(true)
     }
 
+    fn scene_outputs(&self) -> Vec<usize> {
+        let l = self.l;
+        let mut v: Vec<usize> = l.q.iter().map(|o| o.0).collect();
+        if let Some(r) = &l.root {
+            v.extend(r.p.iter().chain(&r.quat).map(|o| o.0));
+        }
+        v
+    }
+
+    fn state_from_outputs(&mut self, y: &[f64], x: &mut [f64]) -> Result<(), String> {
+        let l = self.l;
+        let jq = match &l.root {
+            Some(r) => {
+                for c in 0..3 {
+                    x[c] = y[r.p[c].0];
+                }
+                for c in 0..4 {
+                    x[3 + c] = y[r.quat[c].0];
+                }
+                7
+            }
+            None => 0,
+        };
+        for (i, o) in l.q.iter().enumerate() {
+            x[jq + i] = y[o.0];
+        }
+        Ok(())
+    }
+
     fn sketch(&mut self, x: &[f64]) -> Sketch {
         let q = &x[..self.cfg.nq()];
         self.tree.forward_kinematics(q, &mut self.data);

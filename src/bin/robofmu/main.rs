@@ -84,6 +84,28 @@ enum Cmd {
         #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
         args: Vec<String>,
     },
+    /// A self-contained 3D animation (one HTML file that opens offline) of a recorded run of
+    /// a robot FMU: the CSV of fmpy, `packaging simulate` or a study; the FMU supplies the
+    /// model, its geometry and the variable names.
+    View {
+        /// The run: header `time,<variable names>`, one row per sample.
+        csv: PathBuf,
+        /// The FMU the run is of.
+        #[arg(long)]
+        fmu: PathBuf,
+        /// Output HTML file (written to a temporary file and renamed).
+        #[arg(short, long)]
+        output: PathBuf,
+        /// A recorded column shown as text beside the time (default: the FMU's first output).
+        #[arg(long)]
+        show: Option<String>,
+        /// Parameter settings `name=value` of the run (default: the FMU's start values).
+        #[arg(long = "set")]
+        set: Vec<String>,
+        /// At most this many samples become frames.
+        #[arg(long, default_value_t = 3000)]
+        max_frames: usize,
+    },
     /// The FMUs compiled into the binary (the shipped catalog).
     List,
     /// What an FMU holds: interface, and for a generated robot its joints, frames and masses.
@@ -140,7 +162,62 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         Cmd::Info { fmu } => info::print(&fmu),
         Cmd::Study { args } => python_tool("robofmu.study", &args),
+        Cmd::View {
+            csv,
+            fmu,
+            output,
+            show,
+            set,
+            max_frames,
+        } => view(&csv, &fmu, &output, show, &set, max_frames),
     }
+}
+
+fn view(
+    csv: &std::path::Path,
+    fmu: &std::path::Path,
+    output: &std::path::Path,
+    show: Option<String>,
+    set: &[String],
+    max_frames: usize,
+) -> Result<(), String> {
+    let text =
+        std::fs::read_to_string(csv).map_err(|e| format!("cannot read {}: {e}", csv.display()))?;
+    let set = set
+        .iter()
+        .map(|s| {
+            let (n, v) = s
+                .split_once('=')
+                .ok_or_else(|| format!("--set {s}: expected name=value"))?;
+            let v: f64 = v
+                .trim()
+                .parse()
+                .map_err(|_| format!("--set {s}: '{v}' is not a number"))?;
+            Ok((n.trim().to_string(), v))
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let opts = robofmu::view::ViewOptions {
+        output: show,
+        set,
+        max_frames,
+    };
+    let html = robofmu::view::page(fmu, &text, &opts).map_err(|e| e.to_string())?;
+    let name = output
+        .file_name()
+        .ok_or_else(|| format!("-o {}: not a file name", output.display()))?;
+    let tmp = output.with_file_name(format!(
+        ".{}.tmp{}",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
+    std::fs::write(&tmp, html.as_bytes())
+        .and_then(|()| std::fs::rename(&tmp, output))
+        .map_err(|e| {
+            std::fs::remove_file(&tmp).ok();
+            format!("{}: {e}", output.display())
+        })?;
+    println!("wrote {}", output.display());
+    Ok(())
 }
 
 /// The Python that has the repository's `robofmu` package: `$ROBOFMU_PYTHON`, else the
