@@ -15,4 +15,4 @@ mod tests;
 
 pub use crate::dynamics::spatial::Real;
 pub use algorithms::TreeData;
-pub use model::{pose_frame, BodyMotion, KinematicTree, TreeError, ROOT_JOINT_NAME};
+pub use model::{pose_frame, rotation_rpy, BodyMotion, KinematicTree, TreeError, ROOT_JOINT_NAME};

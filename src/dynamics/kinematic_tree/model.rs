@@ -234,6 +234,27 @@ pub fn pose_frame(p: &Pose) -> Frame {
     Frame::new(rot, Vector3::from(p.xyz))
 }
 
+/// Roll-pitch-yaw (URDF order, `R = Rz(yaw)·Ry(pitch)·Rx(roll)`) of a rotation matrix: the
+/// inverse of [`pose_frame`]'s rotation; at gimbal lock (pitch = ±90°) the yaw is folded
+/// into the roll.
+pub fn rotation_rpy(r: &Matrix3<f64>) -> [f64; 3] {
+    let sp = (-r[(2, 0)]).clamp(-1.0, 1.0);
+    if sp.abs() > 1.0 - 1e-12 {
+        // R = Ry(±90°)·Rx(roll): R01 = ±sin(roll), R11 = cos(roll).
+        [
+            (sp.signum() * r[(0, 1)]).atan2(r[(1, 1)]),
+            sp.signum() * std::f64::consts::FRAC_PI_2,
+            0.0,
+        ]
+    } else {
+        [
+            r[(2, 1)].atan2(r[(2, 2)]),
+            sp.asin(),
+            r[(1, 0)].atan2(r[(0, 0)]),
+        ]
+    }
+}
+
 /// Snaps entries within 1e-15 of 0 or ±1 to them, so that URDF angles of multiples of 90°
 /// (cos(π/2) evaluates to 6e-17) give exact signed permutations, which the evaluations
 /// then skip or apply exactly; the change is below double precision of any result.

@@ -14,23 +14,9 @@ use nalgebra::{DVector, Matrix3, Vector3};
 use num_dual::Dual64;
 use std::f64::consts::{FRAC_PI_2, PI};
 
-/// Roll-pitch-yaw of a rotation, inverse of `pose_frame` (R = Rz(y)·Ry(p)·Rx(r)).
+/// `rotation_rpy`, checked: its angles give the rotation back.
 fn rpy_of(r: &Matrix3<f64>) -> [f64; 3] {
-    let sp = (-r[(2, 0)]).clamp(-1.0, 1.0);
-    let rpy = if sp.abs() > 1.0 - 1e-12 {
-        // Gimbal lock: yaw folded into roll.
-        [
-            (sp * r[(0, 1)]).atan2(r[(1, 1)]),
-            sp.signum() * FRAC_PI_2,
-            0.0,
-        ]
-    } else {
-        [
-            r[(2, 1)].atan2(r[(2, 2)]),
-            sp.asin(),
-            r[(1, 0)].atan2(r[(0, 0)]),
-        ]
-    };
+    let rpy = rotation_rpy(r);
     let back = pose_frame(&Pose { xyz: [0.0; 3], rpy }).rot;
     assert!(
         (back - r).amax() < 1e-14,
