@@ -7,7 +7,9 @@
 //! `cargo bench --bench fmu_step` (release build of the cdylib first:
 //! `cargo build --release --lib`; `ROBOFMU_LIB=path` loads another build, and
 //! `ROBOFMU_LIB_BEFORE=path` a second one whose doStep is timed in the same rounds, for
-//! before/after comparisons). Prints a table; asserts nothing about time.
+//! before/after comparisons; `ROBOFMU_GENERATED_FMU=folder` times only the doStep of the
+//! generated FMU unzipped in that folder, with its own binary). Prints a table; asserts
+//! nothing about time.
 
 use libloading::Library;
 use nalgebra::SVector;
@@ -16,6 +18,8 @@ use robofmu::cosim::solver::{DormandPrince, Options, Rhs};
 use robofmu::cosim::{Described, Model, Parameters};
 use robofmu::dynamics::arms::{rrr_arm, zoro1, zoro1_default, RrrParams};
 use robofmu::dynamics::serial_chain::{ChainData, SerialChain};
+use robofmu::fmi2::catalog::FmuEntry;
+use robofmu::models::generated::{self, MANIFEST};
 use robofmu::models::rrr_arm::RrrArm;
 use robofmu::models::zoro1::Zoro1;
 use std::ffi::{c_char, c_int, c_void, CString};
@@ -118,6 +122,13 @@ impl Stepper {
             .iter()
             .find(|e| e.interface.model_identifier == id)
             .expect("model in catalog");
+        Self::of_entry(lib, e, n_joints, None)
+    }
+
+    /// An instance of the FMU `e` describes; `resources` is the fmuResourceLocation URI of a
+    /// generated FMU (its resources/model.json).
+    fn of_entry(lib: &Library, e: &FmuEntry, n_joints: usize, resources: Option<&str>) -> Self {
+        let id = &e.interface.model_identifier;
         type Inst = unsafe extern "C" fn(
             *const c_char,
             c_int,
@@ -145,7 +156,9 @@ impl Stepper {
             let name = CString::new("bench").unwrap();
             // Both libraries of a before/after run carry the same interface, hence GUID.
             let guid = CString::new(e.guid).unwrap();
-            let c = inst(name.as_ptr(), 1, guid.as_ptr(), std::ptr::null(), &cb, 0, 0);
+            let location = resources.map(|r| CString::new(r).unwrap());
+            let location_ptr = location.as_ref().map_or(std::ptr::null(), |l| l.as_ptr());
+            let c = inst(name.as_ptr(), 1, guid.as_ptr(), location_ptr, &cb, 0, 0);
             assert!(
                 !c.is_null(),
                 "{id}: fmi2Instantiate failed (GUID of another build?)"
@@ -378,7 +391,50 @@ fn do_step_rows<M: Model<Config = ()>>(
     );
 }
 
+/// One 1 ms fmi2DoStep through the C ABI of a generated FMU unzipped in `folder`: its own
+/// binary, its resources/model.json found through fmuResourceLocation.
+fn generated_do_step_row(folder: &std::path::Path) {
+    let folder = folder
+        .canonicalize()
+        .unwrap_or_else(|e| panic!("{}: {e}", folder.display()));
+    let manifest = folder.join("resources").join(MANIFEST);
+    let bytes = std::fs::read(&manifest).unwrap_or_else(|e| panic!("{}: {e}", manifest.display()));
+    let e = generated::entry(&bytes).unwrap_or_else(|e| panic!("{}: {e}", manifest.display()));
+    let id = e.interface.model_identifier.clone();
+    let binary = folder.join(format!("binaries/linux64/{id}.so"));
+    let lib = unsafe { Library::new(&binary) }
+        .unwrap_or_else(|err| panic!("{}: {err}", binary.display()));
+    let n_joints = (1..)
+        .take_while(|i| e.interface.value_reference(&format!("tau[{i}]")).is_some())
+        .count();
+    let path = folder.join("resources");
+    let path = path.to_str().expect("UTF-8 path");
+    // fmuResourceLocation is a file: URI (FMI 2.0 §2.1.6): escape what a URI path cannot hold.
+    let mut uri = String::from("file://");
+    for b in path.bytes() {
+        if b.is_ascii_alphanumeric() || b"/-._~".contains(&b) {
+            uri.push(b as char);
+        } else {
+            uri.push_str(&format!("%{b:02X}"));
+        }
+    }
+    let mut stepper = Stepper::of_entry(&lib, &e, n_joints, Some(&uri));
+    let t = interleaved(41, 1000, &mut [&mut || stepper.step()]);
+    println!(
+        "{id:<8} one 1 ms fmi2DoStep through the C ABI (set tau, step, get q; {n_joints} joints, \
+         generated FMU): {:6.2} µs ({:.0}x real time)",
+        t[0] / 1e3,
+        1e6 / t[0]
+    );
+}
+
 fn main() {
+    // A generated FMU alone (packaging/bench-vs-pinocchio.sh): ROBOFMU_GENERATED_FMU names the
+    // folder it is unzipped in.
+    if let Ok(folder) = std::env::var("ROBOFMU_GENERATED_FMU") {
+        generated_do_step_row(std::path::Path::new(&folder));
+        return;
+    }
     let rrr = rrr_arm(&RrrParams::default()).unwrap();
     let z = zoro1(&zoro1_default()).unwrap();
     dynamics_row("RRRArm", &rrr);

@@ -1,25 +1,32 @@
 #!/usr/bin/env bash
-# Forward dynamics of ZORO-1: our ABA against Pinocchio's C++ ABA, side by side in one run, on
-# the same model and the same random states.
+# Forward dynamics: our ABA against Pinocchio's C++ ABA, side by side in one run, on the same
+# model and the same random states; then the 1 ms fmi2DoStep of a generated UR5 FMU.
 #
 #   bash packaging/bench-vs-pinocchio.sh [ROUNDS]
 #
-# The model is the chain the Zoro1 FMU builds from its start values, written as numbers by
+# ZORO-1: the chain the Zoro1 FMU builds from its start values, written as numbers by
 # `packaging dynamics-probe Zoro1 --write-model`; the C++ side (benches/pinocchio, header-only
 # Pinocchio of the `pin` wheel, -O3) builds its pinocchio::Model from that file. Both sides
 # time 100 sweeps over the same 64 states per round and print the median over ROUNDS rounds.
-# The two measurements alternate (Rust, C++, Rust, C++) so that a load change on the shared
-# machine hits both; the ratio uses the better of each side's runs. Not part of the test suite.
+# URDF robots (UR5, Panda, Talos reduced; example-robot-data, fixed base): `robofmu urdf`
+# generates the FMU, `packaging tree-probe` runs the engine that FMU runs on its
+# resources/model.json, and the C++ side gets its model from Pinocchio's own URDF parser
+# (pinocchio::urdf::buildModel) reading the same file; one sweep over the same 1000 states per
+# round, median over ROUNDS rounds. Accelerations are compared before anything is timed.
+# The measurements alternate (Rust, C++, Rust, C++) so that a load change on the shared
+# machine hits both; each ratio uses the better of each side's runs. Not part of the test suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rounds="${1:-31}"
 bash packaging/setup-env.sh
 prefix="$(.venv/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')/cmeel.prefix"
-# Pinocchio's headers need Eigen's; the pin wheel does not bring them (cmeel-eigen does, pinned
-# in packaging/requirements.txt).
+# Pinocchio's headers need Eigen's and its URDF parser urdfdom's; the pin wheel brings neither
+# (cmeel-eigen, cmeel-urdfdom and cmeel-urdfdom-headers do, pinned in packaging/requirements.txt).
 [ -d "$prefix/include/eigen3" ] || { echo "no Eigen headers in $prefix (cmeel-eigen)" >&2; exit 1; }
+[ -f "$prefix/include/urdfdom_headers/urdf_model/model.h" ] ||
+  { echo "no urdfdom headers in $prefix (cmeel-urdfdom-headers)" >&2; exit 1; }
 export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}"
-cargo build -q --release --bin packaging
+cargo build -q --release --lib --bin packaging --bin robofmu
 PATH="$PWD/.venv/bin:$PATH" cmake -S benches/pinocchio -B target/pinocchio-bench \
   -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release -Wno-author -Wno-deprecated >/dev/null
 PATH="$PWD/.venv/bin:$PATH" cmake --build target/pinocchio-bench >/dev/null
@@ -80,3 +87,80 @@ print(f"  Pinocchio aba, Convention::LOCAL      {local:8.1f} ns")
 print(f"  Pinocchio aba, Convention::WORLD      {world:8.1f} ns")
 print(f"  ratio robofmu / Pinocchio (faster)    {rust / pin_best:8.2f}")
 EOF
+
+# URDF robots, fixed base.
+robots="$prefix/share/example-robot-data/robots"
+urdf_rows=()
+for spec in UR5:ur_description/urdf/ur5_robot.urdf Panda:panda_description/urdf/panda.urdf \
+  Talos_reduced:talos_data/robots/talos_reduced.urdf; do
+  name=${spec%%:*} urdf="$robots/${spec#*:}"
+  fmu="$dir/$name.fmu"
+  ./target/release/robofmu urdf "$urdf" -o "$fmu" --root fixed >/dev/null
+  # Same random states for both sides; prints nv and the gravity the FMU carries; refuses
+  # nq != nv.
+  nv_g=$(.venv/bin/python - "$urdf" "$fmu" "$dir/$name-states.csv" <<'EOF'
+import json
+import sys
+import zipfile
+import numpy as np
+import pinocchio as pin
+urdf, fmu, out = sys.argv[1:]
+m = pin.buildModelFromUrdf(urdf)
+if m.nq != m.nv:
+    sys.exit(f"{urdf}: nq = {m.nq} != nv = {m.nv} (continuous joints): q would not mean the same")
+robot = json.loads(zipfile.ZipFile(fmu).read("resources/model.json"))["robot"]
+rng = np.random.default_rng(7)
+n, nv = 1000, m.nv
+x = np.hstack([rng.uniform(-np.pi, np.pi, (n, nv)), rng.uniform(-3, 3, (n, nv)),
+               rng.uniform(-5, 5, (n, nv)), np.zeros((n, nv))])
+np.savetxt(out, x, delimiter=",", fmt="%.17g")
+print(nv, repr(float(robot["gravity"])))
+EOF
+  )
+  read -r nv g <<<"$nv_g"
+  # Same accelerations first: the timed code (both sides) is the checked code.
+  ./target/release/packaging tree-probe "$fmu" --states "$dir/$name-states.csv" >"$dir/$name-ours.csv"
+  "$dir/urdf_aba_bench" "$urdf" "$dir/$name-states.csv" 1 "$g" "$dir/$name-pin.csv" >/dev/null
+  .venv/bin/python - "$name" "$dir/$name-ours.csv" "$dir/$name-pin.csv" <<'EOF'
+import sys
+import numpy as np
+name, ours, theirs = sys.argv[1:]
+theirs = np.loadtxt(theirs, delimiter=",", ndmin=2)
+ours = np.loadtxt(ours, delimiter=",", ndmin=2)[:, -theirs.shape[1]:]
+assert ours.shape == theirs.shape, (ours.shape, theirs.shape)
+err = max(np.max(np.abs(a - b)) / np.max(np.abs(b)) for a, b in zip(ours, theirs))
+print(f"{name}: ABA agreement with Pinocchio's C++ ABA on its own URDF model, benchmark "
+      f"states: max relative difference {err:.1e}")
+assert err < 1e-10
+EOF
+  best_ours=inf best_local=inf best_world=inf
+  for _ in 1 2; do
+    r=$(./target/release/packaging tree-probe "$fmu" --states "$dir/$name-states.csv" \
+      --time-rounds "$rounds")
+    p=$("$dir/urdf_aba_bench" "$urdf" "$dir/$name-states.csv" "$rounds" "$g" "$dir/$name-pin.csv")
+    read -r r _ <<<"$r"
+    read -r pl pw _ <<<"$p"
+    best_ours=$(python3 -c "print(min(float('$best_ours'), $r))")
+    best_local=$(python3 -c "print(min(float('$best_local'), $pl))")
+    best_world=$(python3 -c "print(min(float('$best_world'), $pw))")
+  done
+  urdf_rows+=("$name $nv $best_ours $best_local $best_world")
+done
+python3 - "${urdf_rows[@]}" <<'EOF'
+import sys
+print("URDF robots (fixed base), forward dynamics, ns per call (median of rounds, best of 2 runs):")
+print(f"  {'robot':<14} {'nv':>3} {'robofmu tree ABA':>17} {'Pinocchio LOCAL':>16} "
+      f"{'Pinocchio WORLD':>16} {'ratio robofmu/Pinocchio':>24}")
+for row in sys.argv[1:]:
+    name, nv, ours, local, world = row.split()
+    ours, local, world = float(ours), float(local), float(world)
+    print(f"  {name:<14} {nv:>3} {ours:14.1f} ns {local:13.1f} ns {world:13.1f} ns "
+          f"{ours / min(local, world):24.2f}")
+EOF
+
+# One 1 ms fmi2DoStep of the generated UR5 FMU through the C ABI (benches/fmu_step.rs), unzipped
+# with its resources: fmi2Instantiate reads resources/model.json through fmuResourceLocation.
+rm -rf "$dir/UR5"
+.venv/bin/python -c "import sys, zipfile; zipfile.ZipFile(sys.argv[1]).extractall(sys.argv[2])" \
+  "$dir/UR5.fmu" "$dir/UR5"
+ROBOFMU_GENERATED_FMU="$dir/UR5" cargo bench -q --bench fmu_step
