@@ -12,15 +12,17 @@
 use crate::cosim::interface::{
     InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, RealDecl, StateRef,
 };
-use crate::cosim::{Model, Sketch};
+use crate::cosim::scene::{colors, Part};
+use crate::cosim::{Model, Scene, Shape, Sketch};
 use crate::dynamics::kinematic_tree::description::{
-    inertia_matrix, Inertial, JointKind, RobotDescription, RootJoint,
+    inertia_matrix, Geometry, Inertial, JointKind, RobotDescription, RootJoint,
 };
 use crate::dynamics::kinematic_tree::{KinematicTree, TreeData};
 use crate::dynamics::serial_chain::JointDrive;
 use crate::fmi2::catalog::FmuEntry;
 use crate::models::ports::{EnergyOutputs, EnergyStates, WXYZ, XYZ};
-use crate::robot_import::urdf::check_inertia;
+use crate::robot_import::urdf::{check_inertia, rpy_matrix};
+use nalgebra::{Matrix3, Vector3};
 use std::collections::HashSet;
 
 /// Regularisation velocity of the Coulomb friction (rad/s or m/s), as the serial arms use.
@@ -875,6 +877,74 @@ impl Model for TreeRobot {
             *c /= norm;
         }
         Ok(true)
+    }
+
+    /// The skeleton (a rod from each link's origin to each child's), every moving joint as a
+    /// cylinder along its axis, the URDF's primitive visuals and STL meshes (kept under
+    /// `resources/meshes/`), and the axes of the output frames.
+    fn scene(&mut self, x: &[f64]) -> Scene {
+        let q = &x[..self.cfg.nq()];
+        self.tree.forward_kinematics(q, &mut self.data);
+        let robot = &self.cfg.robot;
+        let poses: Vec<(Matrix3<f64>, Vector3<f64>)> = (0..robot.links.len())
+            .map(|l| self.tree.link_pose(&self.data, l))
+            .collect();
+        // Sizes of the drawn joints follow the robot's size: the sum of the joint offsets,
+        // the same at every state (a viewer moves the parts, it does not resize them).
+        let extent = robot
+            .joints
+            .iter()
+            .map(|j| Vector3::from(j.origin.xyz).norm())
+            .sum::<f64>()
+            .max(0.05);
+        let r = 0.006 * extent;
+        let mut scene = Scene::default();
+        for j in &robot.joints {
+            scene.parts.push(Part::rod(
+                poses[j.parent].1,
+                poses[j.child].1,
+                r,
+                colors::LINK,
+            ));
+        }
+        for &ji in &self.cfg.joints {
+            let j = &robot.joints[ji];
+            let (rot, pos) = &poses[j.child];
+            let axis = rot * Vector3::from(j.axis);
+            scene.parts.push(Part::joint(*pos, axis, 2.5 * r, 6.0 * r));
+        }
+        for (l, link) in robot.links.iter().enumerate() {
+            let (rot, pos) = &poses[l];
+            for v in &link.visuals {
+                let vr = rot * rpy_matrix(v.origin.rpy);
+                let vp = pos + rot * Vector3::from(v.origin.xyz);
+                let (shape, size) = match &v.geometry {
+                    Geometry::Box { size } => (Shape::Box, *size),
+                    Geometry::Cylinder { radius, length } => {
+                        (Shape::Cylinder, [2.0 * radius, 2.0 * radius, *length])
+                    }
+                    Geometry::Sphere { radius } => (Shape::Sphere, [2.0 * radius; 3]),
+                    // The viewer reads binary and ASCII STL; other mesh formats (DAE) are
+                    // drawn as the skeleton only.
+                    Geometry::Mesh { file, scale }
+                        if file.to_ascii_lowercase().ends_with(".stl") =>
+                    {
+                        (Shape::Mesh(file.clone()), *scale)
+                    }
+                    Geometry::Mesh { .. } => continue,
+                };
+                let color = v
+                    .rgba
+                    .map(|c| [0, 1, 2].map(|k| (c[k].clamp(0.0, 1.0) * 255.0).round() as u8))
+                    .unwrap_or([170, 170, 180]);
+                scene.parts.push(Part::placed(shape, vp, &vr, size, color));
+            }
+        }
+        for (l, _) in &self.cfg.frames {
+            let (rot, pos) = &poses[*l];
+            scene.parts.push(Part::axes(*pos, rot, 10.0 * r));
+        }
+        scene
     }
 
     fn scene_outputs(&self) -> Vec<usize> {

@@ -572,3 +572,24 @@ def test_missing_file_and_bad_dh_table_are_refused(tmp_path):
     r = run_tool("dh", table, "-o", tmp_path / "a.fmu", check=False)
     assert r.returncode != 0 and "masss" in r.stderr and "arm.toml:8:" in r.stderr, r.stderr
     assert not (tmp_path / "a.fmu").exists()
+
+
+@pytest.mark.parametrize("name", ["ur5", "solo12"])
+def test_a_run_of_a_generated_robot_is_viewed_in_3d(robots, name):
+    """`robofmu view` draws a generated robot from its own resources: one frame per sample,
+    the drawing moves with the run, and a run without the joint columns is refused by name."""
+    import sys
+    sys.path.insert(0, str(ROOT / "python"))
+    from robofmu.view import view
+    _, root, fmu = robots[name]
+    res = fmpy.simulate_fmu(str(fmu), stop_time=0.5, output_interval=0.01)
+    page = view(res, fmu, max_frames=51)
+    block = page.split('<script type="application/json" id="robofmu-data">')[1].split("</script>")[0]
+    data = json.loads(block.replace("<\\/", "</"))
+    assert len(data["times"]) == 51 and len(data["parts"]) > 0
+    import base64
+    placements = np.frombuffer(base64.b64decode(data["frames"]), dtype="<f4").reshape(51, -1)
+    assert np.max(np.abs(placements[-1] - placements[0])) > 1e-3, "the robot moves in the view"
+    q_only = {n: res[n] for n in res.dtype.names if not n.startswith("q[")}
+    with pytest.raises(RuntimeError, match=r"q\[1\]"):
+        view(q_only, fmu)

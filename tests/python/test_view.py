@@ -110,7 +110,7 @@ def test_load_time_of_a_30000_sample_run_is_reported(tmp_path):
     csv = tmp_path / "run.csv"
     names = ["q[1]", "q[2]", "link[1].bending_y.delta[1]", "link[2].bending_y.delta[1]",
              "base.x", "base.y", "base.phi", "wheelR.angle", "wheelL.angle", "ee.p[3]"]
-    subprocess.run([tool()[0], "simulate", "MobileFlex2", "--stop", "3", "--step", "1e-4",
+    subprocess.run([str(ROOT / "target" / "release" / "packaging"), "simulate", "MobileFlex2", "--stop", "3", "--step", "1e-4",
                     "--set", "qd0[1]=1", "--out", str(csv)] + sum([["--output", n] for n in names], []),
                    check=True, capture_output=True)
     report = []
