@@ -265,16 +265,31 @@ fn documentation_views_exist_for_the_robots_only() {
     }
 }
 
-/// A generated mobile manipulator (not in the catalog) is recognised from its variables, and
-/// its run drawn: four links with bending, axial and torsion modes.
+/// A generated mobile manipulator (not in the catalog, as `robofmu flex` writes it) is found
+/// from its resources, and its run drawn: four links with bending, axial and torsion modes.
 #[test]
 fn generated_mobile_manipulators_are_viewed_too() {
+    use crate::models::generated::{GeneratedModel, Manifest, MANIFEST, MANIFEST_FORMAT};
     let dir = tmp_dir("generated");
-    let spec = "MobileFlex4_9:by=2,1,1,1;bz=0,1,0,0;ax=0,0,1,0;tor=0,0,0,1";
-    let (id, cfg) = crate::models::parse_mobile_flex_spec(spec).unwrap();
-    let e: &'static FmuEntry = Box::leak(Box::new(crate::models::mobile_flex_entry(&id, cfg)));
+    let manifest = Manifest {
+        format: MANIFEST_FORMAT,
+        model_identifier: "MobileFlex4_9".into(),
+        model: GeneratedModel::MobileFlex {
+            spec: "by=2,1,1,1;bz=0,1,0,0;ax=0,0,1,0;tor=0,0,0,1".into(),
+        },
+    };
+    let bytes = manifest.to_bytes();
+    let e: &'static FmuEntry =
+        Box::leak(Box::new(crate::models::generated::entry(&bytes).unwrap()));
     assert!(find(crate::catalog(), e.guid).is_none());
-    let fmu = fmu_file_of(&dir, e);
+    let fmu = dir.join("MobileFlex4_9.fmu");
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
+    let opts = zip::write::SimpleFileOptions::default();
+    z.start_file("modelDescription.xml", opts).unwrap();
+    z.write_all(generated(e, "").unwrap().as_bytes()).unwrap();
+    z.start_file(format!("resources/{MANIFEST}"), opts).unwrap();
+    z.write_all(&bytes).unwrap();
+    z.finish().unwrap();
     let csv = csv_of_entry(e, 3);
     let html = page(&fmu, &csv, &ViewOptions::default()).unwrap();
     assert!(html.contains("MobileFlex4_9: 4 samples"));
