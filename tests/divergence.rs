@@ -67,7 +67,10 @@ const EXPECTED: &[(&str, [Retry; 2])] = &[
         "GoughStewart",
         [Retry::BudgetSuffices, Retry::BudgetSuffices],
     ),
-    ("Quattro", [Retry::LeavesDomain, Retry::LeavesDomain]),
+    // Measured: its arm-range stops hold it in its workspace under both loads, so the budget
+    // runs out and the retried run matches the reference (52 and 61 discards, end states
+    // within 1.7e-6 and 1.3e-6).
+    ("Quattro", [Retry::Exercised, Retry::Exercised]),
     ("MobileFlex2", [Retry::Exercised, Retry::Exercised]),
     ("MobileFlex3", [Retry::Exercised, Retry::Exercised]),
 ];
