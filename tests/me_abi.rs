@@ -388,10 +388,11 @@ fn fmu_state_in_model_exchange_round_trips() {
 /// it freely, fmi2CompletedIntegratorStep asks for an event once the projection onto the unit
 /// sphere would move it by more than PROJECTION_EVENT_TOLERANCE, and fmi2NewDiscreteStates
 /// then applies it (valuesOfContinuousStatesChanged). A state outside the workspace asks
-/// the importer to terminate, with a warning.
+/// the importer to terminate, with a warning (leg strokes without their stops, whose
+/// `stop.stiffness = 0` makes the stroke the workspace's edge again).
 #[test]
 fn quaternion_drift_triggers_a_projection_event_and_leaving_the_workspace_terminates() {
-    let me = Me::continuous("GoughStewart", &[]);
+    let me = Me::continuous("GoughStewart", &[("stop.stiffness", 0.0)]);
     let x0 = me.states();
     let q = 3..7;
     let norm = |x: &[f64]| x[q.clone()].iter().map(|v| v * v).sum::<f64>().sqrt();

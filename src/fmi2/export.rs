@@ -165,7 +165,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                     Ok(e) => e,
                     Err(why) => {
                         return fail(&format!(
-                            "fmuGUID {guid} is not a shipped FMU of this binary ({}), and its resources do not describe it: {why}",
+                            "fmuGUID {guid} does not match a shipped FMU of this binary ({}), and its resources do not describe it: {why}",
                             crate::catalog()
                                 .iter()
                                 .map(|e| e.interface.model_identifier.as_str())
