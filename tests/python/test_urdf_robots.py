@@ -136,26 +136,43 @@ def manifest(fmu):
         return json.loads(z.read("resources/model.json"))["robot"]
 
 
+def moving_joints(desc):
+    """Number of moving joints (the FMU's joints 1..n) of a description."""
+    return sum(j["kind"] != "fixed" for j in desc["joints"])
+
+
+class InitialOutputs:
+    """An FMU unzipped once, whose outputs are read at the end of initialisation for given
+    start values (a fresh instance each call)."""
+
+    def __init__(self, fmu):
+        self.md = fmpy.read_model_description(str(fmu))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.dir = fmpy.extract(str(fmu))
+
+    def __call__(self, values, names):
+        s = fmpy.fmi2.FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
+                                modelIdentifier=self.md.coSimulation.modelIdentifier,
+                                instanceName="probe")
+        s.instantiate()
+        s.setupExperiment()
+        s.enterInitializationMode()
+        s.setReal([self.vr[k] for k in values], [float(x) for x in values.values()])
+        s.exitInitializationMode()
+        out = np.array(s.getReal([self.vr[n] for n in names]))
+        s.terminate()
+        s.freeInstance()
+        return out
+
+    def close(self):
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+
 def to_pin_q(q, root):
     """Our free-root configuration [p, (w, x, y, z), joints] in Pinocchio's [p, (x, y, z, w), ...]."""
     if root != "free":
         return q
     return np.concatenate([q[:3], q[4:7], q[3:4], q[7:]])
-
-
-def random_q(model, rng, root):
-    q = rng.uniform(-np.pi, np.pi, model.nq)
-    lo, hi = model.lowerPositionLimit, model.upperPositionLimit
-    for j in range(1, model.njoints):
-        jm = model.joints[j]
-        i, nq = jm.idx_q, jm.nq
-        if jm.shortname() == "JointModelFreeFlyer":
-            continue
-        if nq == 2:  # continuous joint: (cos, sin) in Pinocchio; our angle
-            continue
-        if np.all(np.isfinite(lo[i:i + nq])) and np.all(hi[i:i + nq] > lo[i:i + nq]):
-            q[i:i + nq] = rng.uniform(lo[i:i + nq], hi[i:i + nq])
-    return q
 
 
 def ours_and_pin_configs(model, rng, root, n_ours):
@@ -210,7 +227,7 @@ def test_dynamics_match_pinocchio_at_1000_random_states(robots, name, tmp_path):
     model = pin_model(urdf, root)
     data = model.createData()
     desc = manifest(fmu)
-    n = sum(j["kind"] != "fixed" for j in desc["joints"])
+    n = moving_joints(desc)
     nq_ours = n + (7 if root == "free" else 0)
     nv = model.nv
     rng = np.random.default_rng(hash(name) % 2**32)
@@ -270,7 +287,7 @@ def friction(desc, v, root, coulomb=True):
 
 def params_of(desc, q, v, root):
     """FMU parameters that set a state q (our parametrisation), v."""
-    n = sum(j["kind"] != "fixed" for j in desc["joints"])
+    n = moving_joints(desc)
     p = {}
     k = 0
     if root == "free":
@@ -293,37 +310,25 @@ def test_fmu_accelerations_with_friction_match_pinocchio(robots, name):
     model = pin_model(urdf, root)
     data = model.createData()
     desc = manifest(fmu)
-    n = sum(j["kind"] != "fixed" for j in desc["joints"])
+    n = moving_joints(desc)
     nq_ours = n + (7 if root == "free" else 0)
     rng = np.random.default_rng(7)
     worst = 0.0
-    md = fmpy.read_model_description(str(fmu))
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    unzipped = fmpy.extract(str(fmu))
+    outputs_at = InitialOutputs(fmu)
     try:
-        for k in range(20):
-            slave = fmpy.fmi2.FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
-                                        modelIdentifier=md.coSimulation.modelIdentifier,
-                                        instanceName=f"i{k}")
-            slave.instantiate()
+        for _ in range(20):
             q, qp = ours_and_pin_configs(model, rng, root, nq_ours)
             v = rng.uniform(-1, 1, model.nv)
             tau = rng.uniform(-3, 3, n)
-            slave.setupExperiment()
-            slave.enterInitializationMode()
             p = params_of(desc, q, v, root)
             p.update({f"tau[{i + 1}]": tau[i] for i in range(n)})
-            slave.setReal([vr[x] for x in p], list(p.values()))
-            slave.exitInitializationMode()
-            qdd = np.array(slave.getReal([vr[f"qdd[{i + 1}]"] for i in range(n)]))
-            slave.terminate()
-            slave.freeInstance()
+            qdd = outputs_at(p, [f"qdd[{i + 1}]" for i in range(n)])
             full_tau = np.zeros(model.nv)
             full_tau[model.nv - n:] = tau
             ref = pin.aba(model, data, qp, v, full_tau - friction(desc, v, root))[model.nv - n:]
             worst = max(worst, rel_err(qdd, ref))
     finally:
-        shutil.rmtree(unzipped, ignore_errors=True)
+        outputs_at.close()
     print(f"{name}: FMU qdd vs Pinocchio ABA with friction: {worst:.1e}")
     assert worst < REL
 
@@ -344,7 +349,7 @@ def test_one_second_of_motion_matches_pinocchio_under_dop853(robots, name):
     model = pin_model(urdf, root)
     data = model.createData()
     desc = manifest(fmu)
-    n = sum(j["kind"] != "fixed" for j in desc["joints"])
+    n = moving_joints(desc)
     rng = np.random.default_rng(11)
     nf = model.nv - n
 
@@ -460,34 +465,21 @@ def test_zoro1_from_its_dh_table_equals_the_zoro1_fmu(tmp_path):
     zoro = fmu_path("Zoro1")
     rng = np.random.default_rng(3)
 
-    def qdd_and_tool(path, q, qd, tau, tool_names):
-        md = fmpy.read_model_description(str(path))
-        vr = {v.name: v.valueReference for v in md.modelVariables}
-        d = fmpy.extract(str(path))
-        try:
-            s = fmpy.fmi2.FMU2Slave(guid=md.guid, unzipDirectory=d,
-                                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="z")
-            s.instantiate()
-            s.setupExperiment()
-            s.enterInitializationMode()
+    shipped, from_table = InitialOutputs(zoro), InitialOutputs(dh_fmu)
+    qdd = [f"qdd[{i + 1}]" for i in range(6)]
+    worst = 0.0
+    try:
+        for _ in range(20):
+            q, qd, tau = rng.uniform(-np.pi, np.pi, 6), rng.uniform(-2, 2, 6), rng.uniform(-5, 5, 6)
             p = {f"q0[{i + 1}]": q[i] for i in range(6)}
             p.update({f"qd0[{i + 1}]": qd[i] for i in range(6)})
             p.update({f"tau[{i + 1}]": tau[i] for i in range(6)})
-            s.setReal([vr[k] for k in p], list(p.values()))
-            s.exitInitializationMode()
-            out = np.array(s.getReal([vr[f"qdd[{i + 1}]"] for i in range(6)] + [vr[t] for t in tool_names]))
-            s.terminate()
-            s.freeInstance()
-            return out
-        finally:
-            shutil.rmtree(d, ignore_errors=True)
-
-    worst = 0.0
-    for _ in range(20):
-        q, qd, tau = rng.uniform(-np.pi, np.pi, 6), rng.uniform(-2, 2, 6), rng.uniform(-5, 5, 6)
-        a = qdd_and_tool(zoro, q, qd, tau, [f"ee.p[{c}]" for c in (1, 2, 3)])
-        b = qdd_and_tool(dh_fmu, q, qd, tau, [f"frame.tool.p[{c}]" for c in (1, 2, 3)])
-        worst = max(worst, rel_err(b, a))
+            a = shipped(p, qdd + [f"ee.p[{c}]" for c in (1, 2, 3)])
+            b = from_table(p, qdd + [f"frame.tool.p[{c}]" for c in (1, 2, 3)])
+            worst = max(worst, rel_err(b, a))
+    finally:
+        shipped.close()
+        from_table.close()
     print(f"Zoro1 vs Zoro1DH: qdd and tool position at 20 random states agree to {worst:.1e}")
     assert worst < 1e-12
     tau = {f"tau[{i + 1}]": v for i, v in enumerate([2.0, -3.0, 1.0, 0.3, -0.2, 0.1])}
