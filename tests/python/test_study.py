@@ -300,7 +300,10 @@ def test_ctrl_c_then_resume_gives_every_row_once(tmp_path, reference):
     exit 130, whole part files only; a rerun without --resume is refused; --resume runs the
     remaining runs only and the result equals the uninterrupted study."""
     st, ref, _ = reference
-    path = monte_carlo(tmp_path, 24)
+    # Enough runs that the study is still going when its first part file is flushed (after
+    # FLUSH_SECONDS; a run takes some 30 ms here, 24 runs could all finish before it).
+    runs = 300
+    path = monte_carlo(tmp_path, runs)
     out = tmp_path / "out"
     parts = out / "mc.parts"
     proc = subprocess.Popen([PY, "-m", "robofmu.study", path, "--workers", "1", "--out", str(out), "--quiet"],
@@ -316,18 +319,18 @@ def test_ctrl_c_then_resume_gives_every_row_once(tmp_path, reference):
     assert "continue with --resume" in err
     assert not (out / "mc.parquet").exists()
     done = pq.read_table(parts).column("run").to_pylist()
-    assert 0 < len(done) < 24 and len(set(done)) == len(done)
+    assert 0 < len(done) < runs and len(set(done)) == len(done)
     assert not list(parts.glob("*.tmp"))
 
     assert main([path, "--out", str(out), "--quiet"]) == 2, "an interrupted study is not overwritten"
     assert main([path, "--out", str(out), "--workers", "2", "--resume", "--quiet"]) == 0
     table = pq.read_table(out / "mc.parquet")
     assert not parts.exists()
-    assert table.column("run").to_pylist() == list(range(24))
+    assert table.column("run").to_pylist() == list(range(runs))
     rows = without_wall_time(table)
     # The first 12 runs are the reference study's (same seed, values from the index).
     assert rows.slice(0, 12).equals(without_wall_time(ref))
-    print(f"interrupted after {len(done)} of 24 runs, resumed to 24")
+    print(f"interrupted after {len(done)} of {runs} runs, resumed to {runs}")
 
 
 BAD = {

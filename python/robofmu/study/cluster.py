@@ -7,8 +7,11 @@ bookkeeping, nothing is retried here); each finished row is written once, in par
 that --resume reads back.
 """
 import os
+import signal
+import threading
 import time
 import warnings
+from contextlib import contextmanager
 
 from dask.distributed import Client, LocalCluster, as_completed
 from tqdm import tqdm
@@ -23,9 +26,26 @@ class Interrupted(Exception):
     """Ctrl-C during a study: the rows so far are written, --resume continues."""
 
 
+@contextmanager
+def _sigint_ignored():
+    """SIGINT ignored in this block (main thread only; elsewhere Python cannot set handlers)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
+
+
 def local_cluster(workers):
-    return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                        dashboard_address=":0", silence_logs=40)
+    """Worker processes that ignore SIGINT: a terminal's Ctrl-C goes to the whole process group,
+    and it is this process that stops the study; a worker killed by it mid-run would turn its
+    run into an error row. Ignored signals stay ignored across the nanny's exec of the worker."""
+    with _sigint_ignored():
+        return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                            dashboard_address=":0", silence_logs=40)
 
 
 def _archive(client, study):
@@ -94,10 +114,12 @@ def execute(study, out, workers=None, scheduler=None, client=None, resume=False,
         raise
     finally:
         bar.close()
-        if own_client is not None:
-            own_client.close()
-        if own_cluster is not None:
-            own_cluster.close()
+        # A second Ctrl-C must not break the shutdown half-way (workers left running).
+        with _sigint_ignored():
+            if own_client is not None:
+                own_client.close()
+            if own_cluster is not None:
+                own_cluster.close()
     table = store.finish()
     plot.summary(study, table, os.path.join(out, f"{study.name}.png"))
     return table
