@@ -1,4 +1,4 @@
-//! Speed of the mobile-manipulator FMUs (seed 001): µs per evaluation of the equations of
+//! Speed of the mobile-manipulator FMUs (Korayem & Shafei): µs per evaluation of the equations of
 //! motion (x' = f(x, u), the dynamics alone) and µs per 1 ms communication step of the FMU
 //! unit (solver + model, in process: the C ABI adds a few hundred ns, see `fmu_step`), with
 //! the explicit (dopri45) and the implicit (sdirk4) solver, and the real-time factor

@@ -1,4 +1,4 @@
-//! Evaluates the f64 equations of motion of seed 001 K times for the paper's case (n links with
+//! Evaluates the f64 equations of motion of Korayem & Shafei K times for the paper's case (n links with
 //! m bending modes each, mobile base): the driver of the machine-independent count
 //! `packaging/callgrind-op-count.sh`, which runs it under valgrind --tool=callgrind for two K
 //! and differences the instruction counts, so that building the model (mode shapes, mode

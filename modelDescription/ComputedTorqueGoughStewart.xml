@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ComputedTorqueGoughStewart" guid="{327c0417-2517-566b-b3be-479b025b0618}" description="Gough-Stewart Cartesian computed-torque controller with pose feedback (seed 002 eq. 53)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T20:43:33Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ComputedTorqueGoughStewart" guid="{fd980d34-865d-54bd-90aa-7b9cdb06737f}" description="Gough-Stewart Cartesian computed-torque controller with pose feedback (the parallel-manipulator paper, eq. 53)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:19:36Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="ComputedTorqueGoughStewart" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ComputedTorqueGoughStewart" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -151,7 +151,7 @@
     <ScalarVariable name="leg.lower.mass" valueReference="28" description="mass m_b of the lower (cylinder) body of each leg" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="leg.lower.com" valueReference="29" description="l_b: centre of the lower body at A_i + l_b u_i (seed eq. 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="leg.lower.com" valueReference="29" description="l_b: centre of the lower body at A_i + l_b u_i (the parallel-manipulator paper, eq. 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.25"/>
     </ScalarVariable>
     <ScalarVariable name="leg.lower.inertia" valueReference="30" description="transverse inertia of the lower body about its centre (no spin inertia, eq. 9)" causality="parameter" variability="fixed" initial="exact">
@@ -160,7 +160,7 @@
     <ScalarVariable name="leg.upper.mass" valueReference="31" description="mass m_h of the upper (rod) body of each leg" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg.upper.com" valueReference="32" description="l_h: centre of the upper body at B_i - l_h u_i (seed eq. 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="leg.upper.com" valueReference="32" description="l_h: centre of the upper body at B_i - l_h u_i (the parallel-manipulator paper, eq. 3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="leg.upper.inertia" valueReference="33" description="transverse inertia of the upper body about its centre (no spin inertia, eq. 9)" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GoughStewart" guid="{52159abe-a5a0-52e6-88cb-95003561a5e4}" description="Gough-Stewart 6-UPS platform (seed 002 §3.1), Cartesian state, leg-force driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T20:43:33Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GoughStewart" guid="{0549969a-10fb-572d-8ad2-2435c1c0fb04}" description="Gough-Stewart 6-UPS platform (the parallel-manipulator paper, §3.1), Cartesian state, leg-force driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:19:36Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="GoughStewart" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="GoughStewart" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -172,7 +172,7 @@
     <ScalarVariable name="leg.lower.mass" valueReference="28" description="mass m_b of the lower (cylinder) body of each leg" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="leg.lower.com" valueReference="29" description="l_b: centre of the lower body at A_i + l_b u_i (seed eq. 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="leg.lower.com" valueReference="29" description="l_b: centre of the lower body at A_i + l_b u_i (the parallel-manipulator paper, eq. 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.25"/>
     </ScalarVariable>
     <ScalarVariable name="leg.lower.inertia" valueReference="30" description="transverse inertia of the lower body about its centre (no spin inertia, eq. 9)" causality="parameter" variability="fixed" initial="exact">
@@ -181,7 +181,7 @@
     <ScalarVariable name="leg.upper.mass" valueReference="31" description="mass m_h of the upper (rod) body of each leg" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg.upper.com" valueReference="32" description="l_h: centre of the upper body at B_i - l_h u_i (seed eq. 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="leg.upper.com" valueReference="32" description="l_h: centre of the upper body at B_i - l_h u_i (the parallel-manipulator paper, eq. 3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="leg.upper.inertia" valueReference="33" description="transverse inertia of the upper body about its centre (no spin inertia, eq. 9)" causality="parameter" variability="fixed" initial="exact">
@@ -391,22 +391,22 @@
     <ScalarVariable name="leg[6].q" valueReference="101" description="length q_6 of leg 6 (A_i to B_i)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].qd" valueReference="102" description="rate of leg length 1 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].qd" valueReference="102" description="rate of leg length 1 (the parallel-manipulator paper, eq. 16)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].qd" valueReference="103" description="rate of leg length 2 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].qd" valueReference="103" description="rate of leg length 2 (the parallel-manipulator paper, eq. 16)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].qd" valueReference="104" description="rate of leg length 3 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].qd" valueReference="104" description="rate of leg length 3 (the parallel-manipulator paper, eq. 16)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].qd" valueReference="105" description="rate of leg length 4 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[4].qd" valueReference="105" description="rate of leg length 4 (the parallel-manipulator paper, eq. 16)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[5].qd" valueReference="106" description="rate of leg length 5 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[5].qd" valueReference="106" description="rate of leg length 5 (the parallel-manipulator paper, eq. 16)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[6].qd" valueReference="107" description="rate of leg length 6 (seed eq. 16)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[6].qd" valueReference="107" description="rate of leg length 6 (the parallel-manipulator paper, eq. 16)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="leg[1].u[1]" valueReference="108" description="unit direction u_1 of leg 1 (A_i to B_i, world), x" causality="output" variability="continuous" initial="calculated">
@@ -463,58 +463,58 @@
     <ScalarVariable name="leg[6].u[3]" valueReference="125" description="unit direction u_6 of leg 6 (A_i to B_i, world), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].ud[1]" valueReference="126" description="rate of the direction of leg 1 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].ud[1]" valueReference="126" description="rate of the direction of leg 1 (the parallel-manipulator paper, eq. 17), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].ud[2]" valueReference="127" description="rate of the direction of leg 1 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].ud[2]" valueReference="127" description="rate of the direction of leg 1 (the parallel-manipulator paper, eq. 17), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].ud[3]" valueReference="128" description="rate of the direction of leg 1 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].ud[3]" valueReference="128" description="rate of the direction of leg 1 (the parallel-manipulator paper, eq. 17), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].ud[1]" valueReference="129" description="rate of the direction of leg 2 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].ud[1]" valueReference="129" description="rate of the direction of leg 2 (the parallel-manipulator paper, eq. 17), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].ud[2]" valueReference="130" description="rate of the direction of leg 2 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].ud[2]" valueReference="130" description="rate of the direction of leg 2 (the parallel-manipulator paper, eq. 17), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].ud[3]" valueReference="131" description="rate of the direction of leg 2 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].ud[3]" valueReference="131" description="rate of the direction of leg 2 (the parallel-manipulator paper, eq. 17), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].ud[1]" valueReference="132" description="rate of the direction of leg 3 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].ud[1]" valueReference="132" description="rate of the direction of leg 3 (the parallel-manipulator paper, eq. 17), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].ud[2]" valueReference="133" description="rate of the direction of leg 3 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].ud[2]" valueReference="133" description="rate of the direction of leg 3 (the parallel-manipulator paper, eq. 17), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].ud[3]" valueReference="134" description="rate of the direction of leg 3 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].ud[3]" valueReference="134" description="rate of the direction of leg 3 (the parallel-manipulator paper, eq. 17), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].ud[1]" valueReference="135" description="rate of the direction of leg 4 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[4].ud[1]" valueReference="135" description="rate of the direction of leg 4 (the parallel-manipulator paper, eq. 17), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].ud[2]" valueReference="136" description="rate of the direction of leg 4 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[4].ud[2]" valueReference="136" description="rate of the direction of leg 4 (the parallel-manipulator paper, eq. 17), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].ud[3]" valueReference="137" description="rate of the direction of leg 4 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[4].ud[3]" valueReference="137" description="rate of the direction of leg 4 (the parallel-manipulator paper, eq. 17), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[5].ud[1]" valueReference="138" description="rate of the direction of leg 5 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[5].ud[1]" valueReference="138" description="rate of the direction of leg 5 (the parallel-manipulator paper, eq. 17), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[5].ud[2]" valueReference="139" description="rate of the direction of leg 5 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[5].ud[2]" valueReference="139" description="rate of the direction of leg 5 (the parallel-manipulator paper, eq. 17), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[5].ud[3]" valueReference="140" description="rate of the direction of leg 5 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[5].ud[3]" valueReference="140" description="rate of the direction of leg 5 (the parallel-manipulator paper, eq. 17), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[6].ud[1]" valueReference="141" description="rate of the direction of leg 6 (seed eq. 17), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[6].ud[1]" valueReference="141" description="rate of the direction of leg 6 (the parallel-manipulator paper, eq. 17), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[6].ud[2]" valueReference="142" description="rate of the direction of leg 6 (seed eq. 17), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[6].ud[2]" valueReference="142" description="rate of the direction of leg 6 (the parallel-manipulator paper, eq. 17), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[6].ud[3]" valueReference="143" description="rate of the direction of leg 6 (seed eq. 17), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[6].ud[3]" valueReference="143" description="rate of the direction of leg 6 (the parallel-manipulator paper, eq. 17), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
     <ScalarVariable name="jacobian.condition" valueReference="144" description="Frobenius condition number of the inverse kinematic Jacobian (checked against condition_limit)" causality="output" variability="continuous" initial="calculated">

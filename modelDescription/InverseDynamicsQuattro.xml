@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="InverseDynamicsQuattro" guid="{cb6f0e85-8d03-5b93-9541-8fdfaa3c049d}" description="Quattro inverse dynamics (seed 002 eqs. 27-49): pose, twist, twist rate to actuator torques" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:07:52Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="InverseDynamicsQuattro" guid="{f1c495c0-1929-551e-946d-555160aeb647}" description="Quattro inverse dynamics (the parallel-manipulator paper, eqs. 27-49): pose, twist, twist rate to actuator torques" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:19:36Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="InverseDynamicsQuattro" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="InverseDynamicsQuattro" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -193,7 +193,7 @@
     <ScalarVariable name="leg[4].elbow" valueReference="40" description="inverse kinematic branch of leg 4" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="ElbowBranch" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="singularity.serial_tol" valueReference="41" description="a leg is singular (seed eq. 38, fmi2Discard) when |y_p . x_a| falls below this" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="singularity.serial_tol" valueReference="41" description="a leg is singular (the parallel-manipulator paper, eq. 38, fmi2Discard) when |y_p . x_a| falls below this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="1" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="singularity.parallel_tol" valueReference="42" description="the mechanism is singular (fmi2Discard) when |det| of the leg direction matrix falls below this" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MobileFlex3" guid="{3396fd0e-0f9b-51d2-850a-6accde95786f}" description="3 viscoelastic Timoshenko links (18 assumed modes) on a differential-drive mobile base (seed 001, Gibbs-Appell), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:24:41Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MobileFlex3" guid="{3e7faab3-271a-5b69-8dde-28811beaa6b0}" description="3 viscoelastic Timoshenko links (18 assumed modes) on a differential-drive mobile base (Korayem &amp; Shafei, Gibbs-Appell), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:19:36Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="MobileFlex3" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="MobileFlex3" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -124,10 +124,10 @@
     <ScalarVariable name="link[1].height" valueReference="13" description="height along the link's z axis of a rectangle section of link 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="link[1].gamma" valueReference="14" description="air damping gamma per unit length on the transverse velocities (seed eq. 44) of link 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="link[1].gamma" valueReference="14" description="air damping gamma per unit length on the transverse velocities (Korayem &amp; Shafei, eq. 44) of link 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.s" min="0" start="0.025"/>
     </ScalarVariable>
-    <ScalarVariable name="link[1].kv" valueReference="15" description="Kelvin-Voigt coefficient K_v: sigma = E eps + K_v d(eps)/dt on the bending curvature (seed eq. 44), axial strain and twist (retardation time K_v/E) of link 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="link[1].kv" valueReference="15" description="Kelvin-Voigt coefficient K_v: sigma = E eps + K_v d(eps)/dt on the bending curvature (Korayem &amp; Shafei, eq. 44), axial strain and twist (retardation time K_v/E) of link 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.s" min="0" start="125"/>
     </ScalarVariable>
     <ScalarVariable name="link[1].nu" valueReference="16" description="Poisson ratio of link 1: G = E/(2(1+nu)), Cowper shear factor" causality="parameter" variability="fixed" initial="exact">
@@ -211,10 +211,10 @@
     <ScalarVariable name="link[2].height" valueReference="42" description="height along the link's z axis of a rectangle section of link 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="link[2].gamma" valueReference="43" description="air damping gamma per unit length on the transverse velocities (seed eq. 44) of link 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="link[2].gamma" valueReference="43" description="air damping gamma per unit length on the transverse velocities (Korayem &amp; Shafei, eq. 44) of link 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.s" min="0" start="0.025"/>
     </ScalarVariable>
-    <ScalarVariable name="link[2].kv" valueReference="44" description="Kelvin-Voigt coefficient K_v: sigma = E eps + K_v d(eps)/dt on the bending curvature (seed eq. 44), axial strain and twist (retardation time K_v/E) of link 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="link[2].kv" valueReference="44" description="Kelvin-Voigt coefficient K_v: sigma = E eps + K_v d(eps)/dt on the bending curvature (Korayem &amp; Shafei, eq. 44), axial strain and twist (retardation time K_v/E) of link 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.s" min="0" start="125"/>
     </ScalarVariable>
     <ScalarVariable name="link[2].nu" valueReference="45" description="Poisson ratio of link 2: G = E/(2(1+nu)), Cowper shear factor" causality="parameter" variability="fixed" initial="exact">
@@ -298,10 +298,10 @@
     <ScalarVariable name="link[3].height" valueReference="71" description="height along the link's z axis of a rectangle section of link 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="link[3].gamma" valueReference="72" description="air damping gamma per unit length on the transverse velocities (seed eq. 44) of link 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="link[3].gamma" valueReference="72" description="air damping gamma per unit length on the transverse velocities (Korayem &amp; Shafei, eq. 44) of link 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.s" min="0" start="0.025"/>
     </ScalarVariable>
-    <ScalarVariable name="link[3].kv" valueReference="73" description="Kelvin-Voigt coefficient K_v: sigma = E eps + K_v d(eps)/dt on the bending curvature (seed eq. 44), axial strain and twist (retardation time K_v/E) of link 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="link[3].kv" valueReference="73" description="Kelvin-Voigt coefficient K_v: sigma = E eps + K_v d(eps)/dt on the bending curvature (Korayem &amp; Shafei, eq. 44), axial strain and twist (retardation time K_v/E) of link 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.s" min="0" start="125"/>
     </ScalarVariable>
     <ScalarVariable name="link[3].nu" valueReference="74" description="Poisson ratio of link 3: G = E/(2(1+nu)), Cowper shear factor" causality="parameter" variability="fixed" initial="exact">

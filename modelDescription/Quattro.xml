@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Quattro" guid="{4707e1b3-0506-5e59-98b7-1c945ea68972}" description="Quattro 4-RPa parallel robot (seed 002 §3.2), Cartesian state, torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T20:43:33Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Quattro" guid="{981f4622-80a7-5f50-bd63-d2e072ed9cd6}" description="Quattro 4-RPa parallel robot (the parallel-manipulator paper, §3.2), Cartesian state, torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:19:36Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="Quattro" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Quattro" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -208,7 +208,7 @@
     <ScalarVariable name="leg[4].elbow" valueReference="40" description="inverse kinematic branch of leg 4" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="ElbowBranch" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="singularity.serial_tol" valueReference="41" description="a leg is singular (seed eq. 38, fmi2Discard) when |y_p . x_a| falls below this" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="singularity.serial_tol" valueReference="41" description="a leg is singular (the parallel-manipulator paper, eq. 38, fmi2Discard) when |y_p . x_a| falls below this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="1" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="singularity.parallel_tol" valueReference="42" description="the mechanism is singular (fmi2Discard) when |det| of the leg direction matrix falls below this" causality="parameter" variability="fixed" initial="exact">
@@ -361,40 +361,40 @@
     <ScalarVariable name="forearm[4].x[3]" valueReference="91" description="unit direction x_a4 of forearm 4 (elbow to nacelle, world), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[1].xd[1]" valueReference="92" description="rate of the direction of forearm 1 (seed eq. 39), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[1].xd[1]" valueReference="92" description="rate of the direction of forearm 1 (the parallel-manipulator paper, eq. 39), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[1].xd[2]" valueReference="93" description="rate of the direction of forearm 1 (seed eq. 39), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[1].xd[2]" valueReference="93" description="rate of the direction of forearm 1 (the parallel-manipulator paper, eq. 39), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[1].xd[3]" valueReference="94" description="rate of the direction of forearm 1 (seed eq. 39), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[1].xd[3]" valueReference="94" description="rate of the direction of forearm 1 (the parallel-manipulator paper, eq. 39), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[2].xd[1]" valueReference="95" description="rate of the direction of forearm 2 (seed eq. 39), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[2].xd[1]" valueReference="95" description="rate of the direction of forearm 2 (the parallel-manipulator paper, eq. 39), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[2].xd[2]" valueReference="96" description="rate of the direction of forearm 2 (seed eq. 39), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[2].xd[2]" valueReference="96" description="rate of the direction of forearm 2 (the parallel-manipulator paper, eq. 39), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[2].xd[3]" valueReference="97" description="rate of the direction of forearm 2 (seed eq. 39), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[2].xd[3]" valueReference="97" description="rate of the direction of forearm 2 (the parallel-manipulator paper, eq. 39), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[3].xd[1]" valueReference="98" description="rate of the direction of forearm 3 (seed eq. 39), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[3].xd[1]" valueReference="98" description="rate of the direction of forearm 3 (the parallel-manipulator paper, eq. 39), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[3].xd[2]" valueReference="99" description="rate of the direction of forearm 3 (seed eq. 39), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[3].xd[2]" valueReference="99" description="rate of the direction of forearm 3 (the parallel-manipulator paper, eq. 39), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[3].xd[3]" valueReference="100" description="rate of the direction of forearm 3 (seed eq. 39), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[3].xd[3]" valueReference="100" description="rate of the direction of forearm 3 (the parallel-manipulator paper, eq. 39), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[4].xd[1]" valueReference="101" description="rate of the direction of forearm 4 (seed eq. 39), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[4].xd[1]" valueReference="101" description="rate of the direction of forearm 4 (the parallel-manipulator paper, eq. 39), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[4].xd[2]" valueReference="102" description="rate of the direction of forearm 4 (seed eq. 39), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[4].xd[2]" valueReference="102" description="rate of the direction of forearm 4 (the parallel-manipulator paper, eq. 39), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[4].xd[3]" valueReference="103" description="rate of the direction of forearm 4 (seed eq. 39), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="forearm[4].xd[3]" valueReference="103" description="rate of the direction of forearm 4 (the parallel-manipulator paper, eq. 39), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
     <ScalarVariable name="arm[1].x[1]" valueReference="104" description="unit direction x_p1 of arm 1 (pivot to elbow, world), x" causality="output" variability="continuous" initial="calculated">
@@ -469,16 +469,16 @@
     <ScalarVariable name="arm[4].xd[3]" valueReference="127" description="rate of the direction of arm 4, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].singularity" valueReference="128" description="y_p . x_a of leg 1 (seed eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[1].singularity" valueReference="128" description="y_p . x_a of leg 1 (the parallel-manipulator paper, eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].singularity" valueReference="129" description="y_p . x_a of leg 2 (seed eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[2].singularity" valueReference="129" description="y_p . x_a of leg 2 (the parallel-manipulator paper, eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].singularity" valueReference="130" description="y_p . x_a of leg 3 (seed eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[3].singularity" valueReference="130" description="y_p . x_a of leg 3 (the parallel-manipulator paper, eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].singularity" valueReference="131" description="y_p . x_a of leg 4 (seed eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="leg[4].singularity" valueReference="131" description="y_p . x_a of leg 4 (the parallel-manipulator paper, eq. 38): 0 at a serial singularity" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="parallel.singularity" valueReference="132" description="det of the leg direction matrix: 0 at a parallel singularity" causality="output" variability="continuous" initial="calculated">

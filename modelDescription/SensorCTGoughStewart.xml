@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SensorCTGoughStewart" guid="{4535341c-1134-54aa-82ef-ebe8eaf69448}" description="Gough-Stewart sensor-based computed torque on leg directions and lengths (seed 002 eqs. 54, 56)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T20:43:33Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SensorCTGoughStewart" guid="{1bb29009-144b-53d5-8ec0-53b9b1dfa85b}" description="Gough-Stewart sensor-based computed torque on leg directions and lengths (the parallel-manipulator paper, eqs. 54, 56)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:19:36Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="SensorCTGoughStewart" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="SensorCTGoughStewart" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -154,7 +154,7 @@
     <ScalarVariable name="leg.lower.mass" valueReference="28" description="mass m_b of the lower (cylinder) body of each leg" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="leg.lower.com" valueReference="29" description="l_b: centre of the lower body at A_i + l_b u_i (seed eq. 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="leg.lower.com" valueReference="29" description="l_b: centre of the lower body at A_i + l_b u_i (the parallel-manipulator paper, eq. 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.25"/>
     </ScalarVariable>
     <ScalarVariable name="leg.lower.inertia" valueReference="30" description="transverse inertia of the lower body about its centre (no spin inertia, eq. 9)" causality="parameter" variability="fixed" initial="exact">
@@ -163,7 +163,7 @@
     <ScalarVariable name="leg.upper.mass" valueReference="31" description="mass m_h of the upper (rod) body of each leg" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="leg.upper.com" valueReference="32" description="l_h: centre of the upper body at B_i - l_h u_i (seed eq. 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="leg.upper.com" valueReference="32" description="l_h: centre of the upper body at B_i - l_h u_i (the parallel-manipulator paper, eq. 3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="leg.upper.inertia" valueReference="33" description="transverse inertia of the upper body about its centre (no spin inertia, eq. 9)" causality="parameter" variability="fixed" initial="exact">
@@ -328,22 +328,22 @@
     <ScalarVariable name="leg[6].q" valueReference="86" description="length q_6 of leg 6 (A_i to B_i)" causality="input" variability="continuous">
       <Real unit="m" start="0.6634699532493301"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].qd" valueReference="87" description="rate of leg length 1 (seed eq. 16)" causality="input" variability="continuous">
+    <ScalarVariable name="leg[1].qd" valueReference="87" description="rate of leg length 1 (the parallel-manipulator paper, eq. 16)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].qd" valueReference="88" description="rate of leg length 2 (seed eq. 16)" causality="input" variability="continuous">
+    <ScalarVariable name="leg[2].qd" valueReference="88" description="rate of leg length 2 (the parallel-manipulator paper, eq. 16)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].qd" valueReference="89" description="rate of leg length 3 (seed eq. 16)" causality="input" variability="continuous">
+    <ScalarVariable name="leg[3].qd" valueReference="89" description="rate of leg length 3 (the parallel-manipulator paper, eq. 16)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].qd" valueReference="90" description="rate of leg length 4 (seed eq. 16)" causality="input" variability="continuous">
+    <ScalarVariable name="leg[4].qd" valueReference="90" description="rate of leg length 4 (the parallel-manipulator paper, eq. 16)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[5].qd" valueReference="91" description="rate of leg length 5 (seed eq. 16)" causality="input" variability="continuous">
+    <ScalarVariable name="leg[5].qd" valueReference="91" description="rate of leg length 5 (the parallel-manipulator paper, eq. 16)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[6].qd" valueReference="92" description="rate of leg length 6 (seed eq. 16)" causality="input" variability="continuous">
+    <ScalarVariable name="leg[6].qd" valueReference="92" description="rate of leg length 6 (the parallel-manipulator paper, eq. 16)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="leg[1].u[1]" valueReference="93" description="unit direction u_1 of leg 1 (A_i to B_i, world), x" causality="input" variability="continuous">
@@ -400,58 +400,58 @@
     <ScalarVariable name="leg[6].u[3]" valueReference="110" description="unit direction u_6 of leg 6 (A_i to B_i, world), z" causality="input" variability="continuous">
       <Real unit="1" start="0.9043363562456938"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].ud[1]" valueReference="111" description="rate of the direction of leg 1 (seed eq. 17), x" causality="input" variability="continuous">
+    <ScalarVariable name="leg[1].ud[1]" valueReference="111" description="rate of the direction of leg 1 (the parallel-manipulator paper, eq. 17), x" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].ud[2]" valueReference="112" description="rate of the direction of leg 1 (seed eq. 17), y" causality="input" variability="continuous">
+    <ScalarVariable name="leg[1].ud[2]" valueReference="112" description="rate of the direction of leg 1 (the parallel-manipulator paper, eq. 17), y" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[1].ud[3]" valueReference="113" description="rate of the direction of leg 1 (seed eq. 17), z" causality="input" variability="continuous">
+    <ScalarVariable name="leg[1].ud[3]" valueReference="113" description="rate of the direction of leg 1 (the parallel-manipulator paper, eq. 17), z" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].ud[1]" valueReference="114" description="rate of the direction of leg 2 (seed eq. 17), x" causality="input" variability="continuous">
+    <ScalarVariable name="leg[2].ud[1]" valueReference="114" description="rate of the direction of leg 2 (the parallel-manipulator paper, eq. 17), x" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].ud[2]" valueReference="115" description="rate of the direction of leg 2 (seed eq. 17), y" causality="input" variability="continuous">
+    <ScalarVariable name="leg[2].ud[2]" valueReference="115" description="rate of the direction of leg 2 (the parallel-manipulator paper, eq. 17), y" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[2].ud[3]" valueReference="116" description="rate of the direction of leg 2 (seed eq. 17), z" causality="input" variability="continuous">
+    <ScalarVariable name="leg[2].ud[3]" valueReference="116" description="rate of the direction of leg 2 (the parallel-manipulator paper, eq. 17), z" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].ud[1]" valueReference="117" description="rate of the direction of leg 3 (seed eq. 17), x" causality="input" variability="continuous">
+    <ScalarVariable name="leg[3].ud[1]" valueReference="117" description="rate of the direction of leg 3 (the parallel-manipulator paper, eq. 17), x" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].ud[2]" valueReference="118" description="rate of the direction of leg 3 (seed eq. 17), y" causality="input" variability="continuous">
+    <ScalarVariable name="leg[3].ud[2]" valueReference="118" description="rate of the direction of leg 3 (the parallel-manipulator paper, eq. 17), y" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[3].ud[3]" valueReference="119" description="rate of the direction of leg 3 (seed eq. 17), z" causality="input" variability="continuous">
+    <ScalarVariable name="leg[3].ud[3]" valueReference="119" description="rate of the direction of leg 3 (the parallel-manipulator paper, eq. 17), z" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].ud[1]" valueReference="120" description="rate of the direction of leg 4 (seed eq. 17), x" causality="input" variability="continuous">
+    <ScalarVariable name="leg[4].ud[1]" valueReference="120" description="rate of the direction of leg 4 (the parallel-manipulator paper, eq. 17), x" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].ud[2]" valueReference="121" description="rate of the direction of leg 4 (seed eq. 17), y" causality="input" variability="continuous">
+    <ScalarVariable name="leg[4].ud[2]" valueReference="121" description="rate of the direction of leg 4 (the parallel-manipulator paper, eq. 17), y" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[4].ud[3]" valueReference="122" description="rate of the direction of leg 4 (seed eq. 17), z" causality="input" variability="continuous">
+    <ScalarVariable name="leg[4].ud[3]" valueReference="122" description="rate of the direction of leg 4 (the parallel-manipulator paper, eq. 17), z" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[5].ud[1]" valueReference="123" description="rate of the direction of leg 5 (seed eq. 17), x" causality="input" variability="continuous">
+    <ScalarVariable name="leg[5].ud[1]" valueReference="123" description="rate of the direction of leg 5 (the parallel-manipulator paper, eq. 17), x" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[5].ud[2]" valueReference="124" description="rate of the direction of leg 5 (seed eq. 17), y" causality="input" variability="continuous">
+    <ScalarVariable name="leg[5].ud[2]" valueReference="124" description="rate of the direction of leg 5 (the parallel-manipulator paper, eq. 17), y" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[5].ud[3]" valueReference="125" description="rate of the direction of leg 5 (seed eq. 17), z" causality="input" variability="continuous">
+    <ScalarVariable name="leg[5].ud[3]" valueReference="125" description="rate of the direction of leg 5 (the parallel-manipulator paper, eq. 17), z" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[6].ud[1]" valueReference="126" description="rate of the direction of leg 6 (seed eq. 17), x" causality="input" variability="continuous">
+    <ScalarVariable name="leg[6].ud[1]" valueReference="126" description="rate of the direction of leg 6 (the parallel-manipulator paper, eq. 17), x" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[6].ud[2]" valueReference="127" description="rate of the direction of leg 6 (seed eq. 17), y" causality="input" variability="continuous">
+    <ScalarVariable name="leg[6].ud[2]" valueReference="127" description="rate of the direction of leg 6 (the parallel-manipulator paper, eq. 17), y" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg[6].ud[3]" valueReference="128" description="rate of the direction of leg 6 (seed eq. 17), z" causality="input" variability="continuous">
+    <ScalarVariable name="leg[6].ud[3]" valueReference="128" description="rate of the direction of leg 6 (the parallel-manipulator paper, eq. 17), z" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="est.pose.p[1]" valueReference="129" description="platform position (world) x" causality="output" variability="continuous" initial="calculated">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SensorCTQuattro" guid="{3803c611-9d03-5747-bd66-e0734182b92c}" description="Quattro sensor-based computed torque on forearm directions and arm angles (seed 002 eqs. 54, 56)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:07:52Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SensorCTQuattro" guid="{15c179b7-9d99-5644-9bb8-f09bbb513dff}" description="Quattro sensor-based computed torque on forearm directions and arm angles (the parallel-manipulator paper, eqs. 54, 56)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:19:36Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="SensorCTQuattro" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="SensorCTQuattro" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -196,7 +196,7 @@
     <ScalarVariable name="leg[4].elbow" valueReference="40" description="inverse kinematic branch of leg 4" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="ElbowBranch" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="singularity.serial_tol" valueReference="41" description="a leg is singular (seed eq. 38, fmi2Discard) when |y_p . x_a| falls below this" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="singularity.serial_tol" valueReference="41" description="a leg is singular (the parallel-manipulator paper, eq. 38, fmi2Discard) when |y_p . x_a| falls below this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="1" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="singularity.parallel_tol" valueReference="42" description="the mechanism is singular (fmi2Discard) when |det| of the leg direction matrix falls below this" causality="parameter" variability="fixed" initial="exact">
@@ -322,40 +322,40 @@
     <ScalarVariable name="forearm[4].x[3]" valueReference="82" description="unit direction x_a4 of forearm 4 (elbow to nacelle, world), z" causality="input" variability="continuous">
       <Real unit="1" start="-0.7673141988044477"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[1].xd[1]" valueReference="83" description="rate of the direction of forearm 1 (seed eq. 39), x" causality="input" variability="continuous">
+    <ScalarVariable name="forearm[1].xd[1]" valueReference="83" description="rate of the direction of forearm 1 (the parallel-manipulator paper, eq. 39), x" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[1].xd[2]" valueReference="84" description="rate of the direction of forearm 1 (seed eq. 39), y" causality="input" variability="continuous">
+    <ScalarVariable name="forearm[1].xd[2]" valueReference="84" description="rate of the direction of forearm 1 (the parallel-manipulator paper, eq. 39), y" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[1].xd[3]" valueReference="85" description="rate of the direction of forearm 1 (seed eq. 39), z" causality="input" variability="continuous">
+    <ScalarVariable name="forearm[1].xd[3]" valueReference="85" description="rate of the direction of forearm 1 (the parallel-manipulator paper, eq. 39), z" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[2].xd[1]" valueReference="86" description="rate of the direction of forearm 2 (seed eq. 39), x" causality="input" variability="continuous">
+    <ScalarVariable name="forearm[2].xd[1]" valueReference="86" description="rate of the direction of forearm 2 (the parallel-manipulator paper, eq. 39), x" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[2].xd[2]" valueReference="87" description="rate of the direction of forearm 2 (seed eq. 39), y" causality="input" variability="continuous">
+    <ScalarVariable name="forearm[2].xd[2]" valueReference="87" description="rate of the direction of forearm 2 (the parallel-manipulator paper, eq. 39), y" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[2].xd[3]" valueReference="88" description="rate of the direction of forearm 2 (seed eq. 39), z" causality="input" variability="continuous">
+    <ScalarVariable name="forearm[2].xd[3]" valueReference="88" description="rate of the direction of forearm 2 (the parallel-manipulator paper, eq. 39), z" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[3].xd[1]" valueReference="89" description="rate of the direction of forearm 3 (seed eq. 39), x" causality="input" variability="continuous">
+    <ScalarVariable name="forearm[3].xd[1]" valueReference="89" description="rate of the direction of forearm 3 (the parallel-manipulator paper, eq. 39), x" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[3].xd[2]" valueReference="90" description="rate of the direction of forearm 3 (seed eq. 39), y" causality="input" variability="continuous">
+    <ScalarVariable name="forearm[3].xd[2]" valueReference="90" description="rate of the direction of forearm 3 (the parallel-manipulator paper, eq. 39), y" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[3].xd[3]" valueReference="91" description="rate of the direction of forearm 3 (seed eq. 39), z" causality="input" variability="continuous">
+    <ScalarVariable name="forearm[3].xd[3]" valueReference="91" description="rate of the direction of forearm 3 (the parallel-manipulator paper, eq. 39), z" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[4].xd[1]" valueReference="92" description="rate of the direction of forearm 4 (seed eq. 39), x" causality="input" variability="continuous">
+    <ScalarVariable name="forearm[4].xd[1]" valueReference="92" description="rate of the direction of forearm 4 (the parallel-manipulator paper, eq. 39), x" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[4].xd[2]" valueReference="93" description="rate of the direction of forearm 4 (seed eq. 39), y" causality="input" variability="continuous">
+    <ScalarVariable name="forearm[4].xd[2]" valueReference="93" description="rate of the direction of forearm 4 (the parallel-manipulator paper, eq. 39), y" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="forearm[4].xd[3]" valueReference="94" description="rate of the direction of forearm 4 (seed eq. 39), z" causality="input" variability="continuous">
+    <ScalarVariable name="forearm[4].xd[3]" valueReference="94" description="rate of the direction of forearm 4 (the parallel-manipulator paper, eq. 39), z" causality="input" variability="continuous">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="est.pose.p[1]" valueReference="95" description="nacelle point t_e (world) x" causality="output" variability="continuous" initial="calculated">

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Machine-independent cost of one evaluation of the seed-001 equations of motion: instructions
+# Machine-independent cost of one evaluation of Korayem & Shafei's equations of motion: instructions
 # counted by valgrind --tool=callgrind for the paper's case (n links, m bending modes each,
-# mobile base) at the four (n, m) of the seed's Table 1 comparison. Each point runs
+# mobile base) at the four (n, m) of their Table 1 comparison. Each point runs
 # examples/eom_eval.rs with K1 and K2 evaluations and prints (Ir(K2) − Ir(K1)) / (K2 − K1), so
 # that building the model cancels; "rem" is the remainder of that division (0: every
 # evaluation executes the same instructions).

@@ -46,7 +46,7 @@ def main():
         ax[2].plot(t, tau[i] / LIMITS[i], label=f"tau[{i + 1}] / {LIMITS[i]:g} N.m")
     ax[0].set(xlabel="time (s)", ylabel="angle (deg)", title="ZORO-1 under PID6: q (solid), q_ref (dashed)")
     ax[1].set(xlabel="time (s)", ylabel="q_ref - q (mrad)", title="tracking error")
-    ax[2].set(xlabel="time (s)", ylabel="torque / motor limit", title="motor torques (seed 004 limits)")
+    ax[2].set(xlabel="time (s)", ylabel="torque / motor limit", title="motor torques (the ZORO-1 paper's limits)")
     for x in ax:
         x.grid(True)
         x.legend(fontsize=7)

@@ -1,8 +1,8 @@
-"""Demo co-simulation of the flexible mobile manipulator (seed 001):
+"""Demo co-simulation of the flexible mobile manipulator (Korayem & Shafei):
 packaging/systems/MobileFlex2_PID.ssp (QuinticTrajectory3 -> PID3 -> MobileFlex2, constant wheel
 torques) in libcosim (the Open Simulation Platform's master) at 0.1 ms communication steps.
 Writes a PNG with the joint angles against their references, the platform's path, and the
-end-effector height of the flexible arm against its rigid counterpart (the seed's Fig. 6).
+end-effector height of the flexible arm against its rigid counterpart (Korayem & Shafei's Fig. 6).
 """
 import argparse
 import os
@@ -48,7 +48,7 @@ def main():
     ax[1].axis("equal")
     ax[2].plot(t, 1e3 * (r["robot.ee.p[3]"] - r["robot.ee.p_rigid[3]"]))
     ax[2].set(xlabel="time (s)", ylabel="z flexible - z rigid (mm)",
-              title="end-effector height: flexible about rigid (seed Fig. 6)")
+              title="end-effector height: flexible about rigid (Korayem & Shafei, Fig. 6)")
     for x in ax:
         x.grid(True)
     ax[0].legend(fontsize=8)

@@ -112,10 +112,10 @@ enum Cmd {
         #[arg(long)]
         out: Option<PathBuf>,
     },
-    /// Count the arithmetic of one evaluation of the seed-001 equations of motion (n links, m
+    /// Count the arithmetic of one evaluation of Korayem & Shafei's equations of motion (n links, m
     /// bending modes each, mobile base) at n = 1..6 for m = 1..3 and m = 1..6 for n = 2, 3,
-    /// print it against the seed's Table 1 with the fitted growth, and write the figure
-    /// (products against m and against n, like the seed's Figs. 3–4).
+    /// print it against their Table 1 with the fitted growth, and write the figure
+    /// (products against m and against n, like their Figs. 3–4).
     OpCount {
         #[arg(long, default_value = "doc/op_count_growth.svg")]
         out: PathBuf,

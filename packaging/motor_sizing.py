@@ -1,6 +1,6 @@
-"""Motor sizing along a quintic move (seed 004 §3.1, its Fig. 7 for our parameters).
+"""Motor sizing along a quintic move (the ZORO-1 paper, §3.1, its Fig. 7 for our parameters).
 
-The move: every joint 0 -> 60 deg in 1.5 s, rest to rest (QuinticTrajectory FMU). Seed 004's
+The move: every joint 0 -> 60 deg in 1.5 s, rest to rest (QuinticTrajectory FMU). The ZORO-1 paper's
 own trajectories (its Figs. 4-6) did not survive extraction; this move drives all joints at
 once through configurations where the gravity loads change (upper arm tilted 60 deg forward,
 forearm and wrist pitched), at a pick-and-place pace (peak 1.31 rad/s, 2.69 rad/s^2), and it
@@ -31,7 +31,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 ARMS = {
     # name: (joints, trajectory FMU, inverse-dynamics FMU, motor limits N.m, what the limits are)
     "zoro1": (6, "QuinticTrajectory6", "InverseDynamicsZoro1", [40.0, 40.0, 20.0, 5.0, 5.0, 2.0],
-              "seed 004 motor limits (MODELS.md §2)"),
+              "the ZORO-1 paper's motor limits (doc/models.md §2)"),
     "rrr": (3, "QuinticTrajectory3", "InverseDynamicsRRR", [3.0, 30.0, 5.0],
             "ours: 2 x max(peak of this move, worst holding torque), rounded up to one significant digit"),
 }

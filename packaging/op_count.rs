@@ -1,6 +1,6 @@
 //! `packaging op-count`: the operation count of one evaluation of the equations of motion of
-//! seed 001 over the growth grid (table, fit against Table 1) and the figure
-//! `doc/op_count_growth.svg`, two panels like the seed's Figs. 3–4: non-trivial products
+//! Korayem & Shafei over the growth grid (table, fit against Table 1) and the figure
+//! `doc/op_count_growth.svg`, two panels like Korayem & Shafei's Figs. 3–4: non-trivial products
 //! against m at n = 2, 3 and against n at m = 1, 2, 3, ours (solid) and Table 1 (dashed).
 
 use robofmu::dynamics::flexible::op_count::{self, GrowthRow, TABLE1_PRODUCTS};
@@ -181,7 +181,7 @@ pub fn figure(rows: &[GrowthRow]) -> String {
         &mut svg,
         80.0,
         40.0,
-        "constant n (seed Fig. 3), mobile base",
+        "constant n (Korayem & Shafei, Fig. 3), mobile base",
         "m (bending modes per link)",
         &by_m,
     );
@@ -190,7 +190,7 @@ pub fn figure(rows: &[GrowthRow]) -> String {
         &mut svg,
         520.0,
         40.0,
-        "constant m (seed Fig. 4), mobile base",
+        "constant m (Korayem & Shafei, Fig. 4), mobile base",
         "n (flexible links)",
         &by_n,
     );

@@ -6,7 +6,7 @@
 //! - `Zoro1_ComputedTorque.ssp`: QuinticTrajectory6 → ComputedTorqueZoro1 → Zoro1 → back;
 //! - `RRR_PID.ssp`, `RRR_ComputedTorque.ssp`: the same with the 3-joint FMUs;
 //! - `GoughStewart_SensorCT.ssp`, `Quattro_SensorCT.ssp`: a Cartesian quintic move →
-//!   sensor-based computed torque (seed 002 eq. 54) → robot, the leg variables fed back;
+//!   sensor-based computed torque (the parallel-manipulator paper, eq. 54) → robot, the leg variables fed back;
 //!   `GoughStewart_ComputedTorque.ssp`, `Quattro_ComputedTorque.ssp`: the same with exact
 //!   pose feedback (eq. 53). 1.5 s (1 s move, 0.5 s hold);
 //! - `MobileFlex2_PID.ssp`: QuinticTrajectory3 → PID3 → MobileFlex2 (joints 1, 2) with
@@ -119,7 +119,7 @@ fn closed_loop(
     }
 }
 
-/// The parallel-robot systems (seed 002 §4): a Cartesian quintic move
+/// The parallel-robot systems (the parallel-manipulator paper, §4): a Cartesian quintic move
 /// (QuinticTrajectory6 for the Gough–Stewart's p + rpy, QuinticTrajectory4 for the Quattro's
 /// p + θ) → controller → robot, with the robot's leg variables (SensorCT…, eq. 54) or its
 /// exact pose and twist (ComputedTorque…, eq. 53) fed back.
@@ -276,7 +276,7 @@ fn parallel_loop(
     }
 }
 
-/// The flexible mobile manipulator (seed 001) under joint PID: reference move of joints 1
+/// The flexible mobile manipulator (Korayem & Shafei) under joint PID: reference move of joints 1
 /// and 2 (rad) in `MOVE_TIME`, constant wheel torques (N·m), stop time (s).
 pub const MOBILE_FLEX_Q_END: [f64; 2] = [0.5, 0.4];
 pub const MOBILE_FLEX_WHEEL_TORQUE: f64 = 0.2;
@@ -359,7 +359,7 @@ fn mobile_flex_pid() -> Result<System, String> {
     observed.extend((1..=2).map(|k| ("robot", format!("link[{k}].bending_y.delta[1]"))));
     Ok(System {
         name: "MobileFlex2_PID",
-        description: "Two viscoelastic links on a differential-drive base (seed 001) under joint PID: joints 1 and 2 follow a quintic move to 0.5 and 0.4 rad in 1.5 s while constant wheel torques of 0.2 N.m drive the base",
+        description: "Two viscoelastic links on a differential-drive base (Korayem & Shafei) under joint PID: joints 1 and 2 follow a quintic move to 0.5 and 0.4 rad in 1.5 s while constant wheel torques of 0.2 N.m drive the base",
         stop_time: MOBILE_FLEX_STOP_TIME,
         step: MOBILE_FLEX_STEP,
         components: vec![
@@ -394,29 +394,29 @@ fn systems() -> Result<Vec<System>, String> {
             "GoughStewart",
             "SensorCTGoughStewart",
             true,
-            "Gough-Stewart platform tracking a Cartesian quintic move (3-4 cm, 3-5 deg in 1 s) under sensor-based computed torque on leg directions and lengths (seed 002, eqs. 54, 56)",
+            "Gough-Stewart platform tracking a Cartesian quintic move (3-4 cm, 3-5 deg in 1 s) under sensor-based computed torque on leg directions and lengths (the parallel-manipulator paper, eqs. 54, 56)",
         ),
         parallel_loop(
             "GoughStewart",
             "ComputedTorqueGoughStewart",
             false,
-            "Gough-Stewart platform tracking a Cartesian quintic move (3-4 cm, 3-5 deg in 1 s) under Cartesian computed torque with exact pose feedback (seed 002, eq. 53)",
+            "Gough-Stewart platform tracking a Cartesian quintic move (3-4 cm, 3-5 deg in 1 s) under Cartesian computed torque with exact pose feedback (the parallel-manipulator paper, eq. 53)",
         ),
         parallel_loop(
             "Quattro",
             "SensorCTQuattro",
             true,
-            "Quattro tracking a Cartesian quintic move (4-5 cm, 17 deg of yaw in 1 s) under sensor-based computed torque on forearm directions and arm angles (seed 002, eqs. 54, 56)",
+            "Quattro tracking a Cartesian quintic move (4-5 cm, 17 deg of yaw in 1 s) under sensor-based computed torque on forearm directions and arm angles (the parallel-manipulator paper, eqs. 54, 56)",
         ),
         parallel_loop(
             "Quattro",
             "ComputedTorqueQuattro",
             false,
-            "Quattro tracking a Cartesian quintic move (4-5 cm, 17 deg of yaw in 1 s) under Cartesian computed torque with exact pose feedback (seed 002, eq. 53)",
+            "Quattro tracking a Cartesian quintic move (4-5 cm, 17 deg of yaw in 1 s) under Cartesian computed torque with exact pose feedback (the parallel-manipulator paper, eq. 53)",
         ),
         closed_loop(
             "Zoro1_PID",
-            "ZORO-1 tracking a quintic move of every joint (0 to 60 deg in 1.5 s) under independent-joint PID with the seed-004 torque limits",
+            "ZORO-1 tracking a quintic move of every joint (0 to 60 deg in 1.5 s) under independent-joint PID with the ZORO-1 paper's torque limits",
             6,
             "PID6",
             "Zoro1",
@@ -424,7 +424,7 @@ fn systems() -> Result<Vec<System>, String> {
         ),
         closed_loop(
             "Zoro1_ComputedTorque",
-            "ZORO-1 tracking a quintic move of every joint (0 to 60 deg in 1.5 s) under joint-space computed torque (seed 002, eqs. 50-52)",
+            "ZORO-1 tracking a quintic move of every joint (0 to 60 deg in 1.5 s) under joint-space computed torque (the parallel-manipulator paper, eqs. 50-52)",
             6,
             "ComputedTorqueZoro1",
             "Zoro1",
@@ -440,7 +440,7 @@ fn systems() -> Result<Vec<System>, String> {
         ),
         closed_loop(
             "RRR_ComputedTorque",
-            "R-R-R arm tracking a quintic move of every joint (0 to 60 deg in 1.5 s) under joint-space computed torque (seed 002, eqs. 50-52)",
+            "R-R-R arm tracking a quintic move of every joint (0 to 60 deg in 1.5 s) under joint-space computed torque (the parallel-manipulator paper, eqs. 50-52)",
             3,
             "ComputedTorqueRRR",
             "RRRArm",

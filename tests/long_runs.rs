@@ -80,7 +80,7 @@ fn one_long_step_equals_many_short_ones(entries: &[&robofmu::fmi2::catalog::FmuE
     let tol = 1e-10;
     let long_step = n as f64 * 1e-3;
     for e in entries {
-        // Joint damping where the FMU has it (`*.viscous`, MODELS.md naming): an undamped arm
+        // Joint damping where the FMU has it (`*.viscous`, doc/models.md naming): an undamped arm
         // falling under gravity is chaotic, and two correct integrations part within seconds.
         let damping: Vec<(&str, f64)> = e
             .interface

@@ -1,4 +1,4 @@
-//! Joint-space computed-torque control of a serial chain, seed 002 eqs. (50)–(52).
+//! Joint-space computed-torque control of a serial chain, the parallel-manipulator paper, eqs. (50)–(52).
 //!
 //! With the inverse dynamic model Γ = A(q) q̈ + h(q, q̇) (eq. 50) and estimates Â, ĥ built from
 //! the controller's own parameters, the control Γ = Â u + ĥ (eq. 51) with the PD +

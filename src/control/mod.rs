@@ -1,6 +1,6 @@
-//! Robot control, knowing nothing of FMI: quintic reference trajectories (seed 004 §2.4),
-//! joint PID under motor torque limits (seed 004 §3.2), and computed-torque control on a
-//! serial chain (seed 002 eqs. (50)–(52)). Inverse dynamics itself is
+//! Robot control, knowing nothing of FMI: quintic reference trajectories (the ZORO-1 paper, §2.4),
+//! joint PID under motor torque limits (the ZORO-1 paper, §3.2), and computed-torque control on a
+//! serial chain (the parallel-manipulator paper, eqs. (50)–(52)). Inverse dynamics itself is
 //! [`SerialChain::rnea`](crate::dynamics::serial_chain::SerialChain::rnea).
 
 pub mod computed_torque;

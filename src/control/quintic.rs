@@ -1,4 +1,4 @@
-//! Quintic (fifth-order polynomial) point-to-point trajectories, seed 004 §2.4.
+//! Quintic (fifth-order polynomial) point-to-point trajectories, the ZORO-1 paper, §2.4.
 //!
 //! One segment per channel: θ(τ) = s0 + s1 τ + … + s5 τ⁵ for τ = t − t_start in [0, T],
 //! meeting position, rate and acceleration at both ends. Before `t_start` the segment holds
@@ -6,7 +6,7 @@
 //! (the rate and acceleration held are the boundary values given, zero for a rest-to-rest
 //! move).
 //!
-//! The seed prints the coefficients with extraction typos. Written out (h = θf − θ0,
+//! The ZORO-1 paper prints the coefficients with extraction typos. Written out (h = θf − θ0,
 //! T = t_f, v = θ̇, a = θ̈), the six boundary conditions give s0 = θ0, s1 = v0, s2 = a0/2
 //! (s2 is missing from the print) and the 3×3 system
 //!

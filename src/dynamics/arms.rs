@@ -1,27 +1,27 @@
-//! The serial arms of the seeds as `SerialChain`s, built from FMU-style parameter sets:
-//! the R-R-R arm of seed 003 (MODELS.md §1, standard DH) and the ZORO-1 6-DOF arm of
-//! seed 004 (MODELS.md §2, modified DH). Defaults are the MODELS.md values.
+//! The serial arms of the papers as `SerialChain`s, built from FMU-style parameter sets:
+//! the R-R-R arm of Parekh (doc/models.md §1, standard DH) and the ZORO-1 6-DOF arm of
+//! the ZORO-1 paper (doc/models.md §2, modified DH). Defaults are the doc/models.md values.
 
 use crate::dynamics::rigid_body::{Frame, RigidBody};
 use crate::dynamics::serial_chain::{ChainError, DhConvention, DhJoint, JointDrive, SerialChain};
 use nalgebra::{Matrix3, Vector3};
 use std::f64::consts::FRAC_PI_2;
 
-/// Standard gravity (m/s²); seed 003 prints 9.0892, a typo (MODELS.md).
+/// Standard gravity (m/s²); Parekh prints 9.0892, a typo (doc/models.md).
 pub const STANDARD_GRAVITY: f64 = 9.80665;
 
-/// ZORO-1 motor torque limits (N·m), joints 1..6: seed 004 §3.2 ("limitations in motor
-/// torques"), values of MODELS.md §2. The controller FMUs default to them.
+/// ZORO-1 motor torque limits (N·m), joints 1..6: the ZORO-1 paper, §3.2 ("limitations in motor
+/// torques"), values of doc/models.md §2. The controller FMUs default to them.
 pub const ZORO1_TORQUE_LIMITS: [f64; 6] = [40.0, 40.0, 20.0, 5.0, 5.0, 2.0];
 
-/// R-R-R motor torque limits (N·m), joints 1..3. Seed 003 sizes no motors; these are ours:
+/// R-R-R motor torque limits (N·m), joints 1..3. Parekh sizes no motors; these are ours:
 /// twice the larger of the peak inverse-dynamics torque of the reference move (every joint
 /// 0 → 60° in 1.5 s, quintic, default parameters: 1.2, 11.8, 1.2 N·m) and the worst static
 /// gravity torque over the workspace (0, 12.0, 2.2 N·m), rounded up to one significant digit
 /// (`packaging/motor_sizing.py` recomputes both).
 pub const RRR_TORQUE_LIMITS: [f64; 3] = [3.0, 30.0, 5.0];
 
-/// Parameters of the R-R-R arm (seed 003, MODELS.md §1). FMI names in brackets.
+/// Parameters of the R-R-R arm (Parekh, doc/models.md §1). FMI names in brackets.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RrrParams {
     /// Link lengths L1..L4 (m) [`L[1..4]`]: d1 = L1, d2 = L2, d3 = L3, tool a4 = L4.
@@ -56,7 +56,7 @@ fn check(name: String, value: f64, ok: bool, rule: &'static str) -> Result<(), C
     }
 }
 
-/// The R-R-R arm, standard DH (MODELS.md §1):
+/// The R-R-R arm, standard DH (doc/models.md §1):
 ///
 /// | i | θ_i | d_i | a_i | α_i |
 /// |---|---|---|---|---|
@@ -130,7 +130,7 @@ pub fn rrr_arm(params: &RrrParams) -> Result<SerialChain<3>, ChainError> {
     )
 }
 
-/// Parameters of an all-revolute DH arm (ZORO-1 and later ones), MODELS.md naming.
+/// Parameters of an all-revolute DH arm (ZORO-1 and later ones), doc/models.md naming.
 /// Row i: `alpha[i]`, `a[i]` (α_{i−1}, a_{i−1} for a modified table), `d[i]`,
 /// `theta_offset[i]` [`dh[i].*`]; link i: `mass[i]` (kg), `com[i]` (m) and
 /// `inertia[i]` = (xx, yy, zz, xy, xz, yz) (kg·m², tensor entries, about the centre of mass,
@@ -151,7 +151,7 @@ pub struct DhArmParams<const N: usize> {
     pub drives: [JointDrive; N],
 }
 
-/// ZORO-1 defaults (MODELS.md §2): modified DH table, link masses/com/inertias, 0.5 kg
+/// ZORO-1 defaults (doc/models.md §2): modified DH table, link masses/com/inertias, 0.5 kg
 /// payload, g = 9.80665.
 pub fn zoro1_default() -> DhArmParams<6> {
     let deg = std::f64::consts::PI / 180.0;
@@ -234,7 +234,7 @@ pub fn revolute_dh_arm<const N: usize>(
     )
 }
 
-/// The ZORO-1 arm (seed 004, MODELS.md §2): modified (Craig) DH, end effector = frame 6.
+/// The ZORO-1 arm (the ZORO-1 paper, doc/models.md §2): modified (Craig) DH, end effector = frame 6.
 pub fn zoro1(params: &DhArmParams<6>) -> Result<SerialChain<6>, ChainError> {
     revolute_dh_arm(DhConvention::Modified, params)
 }
@@ -256,8 +256,8 @@ mod tests {
         }
     }
 
-    // Seed 003's mass matrix, checked against MODELS.md §1 (a4 = +L4 along x3; C2 = cos q2
-    // with θ2 = q2 − 90°, as the seed's own table column "Cθ2 = S2, Sθ2 = −C2" says).
+    // Parekh's mass matrix, checked against doc/models.md §1 (a4 = +L4 along x3; C2 = cos q2
+    // with θ2 = q2 − 90°, as Parekh's own table column "Cθ2 = S2, Sθ2 = −C2" says).
     //
     // Derivation (point masses, M = Σ m Jᵀ J). With frame axes, in frame-1-rotated
     // coordinates (q1 = 0 without loss): z1 = (0, 1, 0), o2 = (0, L2, L1),
@@ -270,10 +270,10 @@ mod tests {
     //   with y3 = −S3 x2 + C3 y2, hence M23 = +m4 L3 L4 S3.
     // - Likewise M12 = m3 L2 L3 S2 + m4 (L2 − L4 S3)(L3 S2 − L4 C2 C3) and
     //   M13 = m4 L4 (L2 S2 S3 − L3 C2 C3 − L4 S2).
-    // The seed prints M11's m4 term as (L4 S2 C3 − L3 C2)² + (L4 S3 + L2)² (in τ1; the M11
+    // Parekh prints M11's m4 term as (L4 S2 C3 − L3 C2)² + (L4 S3 + L2)² (in τ1; the M11
     // line itself also has m2 for m3 and drops the last square: typesetting), M23 =
     // −m4 L3 L4 S3, and M12, M13 as the expressions above with L4 → −L4. All four printed
-    // entries are exactly those of a tool at −L4 along x3, which is what the seed's printed
+    // entries are exactly those of a tool at −L4 along x3, which is what Parekh's printed
     // matrix A4 = T³₄ (translation −L4) says, against its own Table 1 (a4 = L4); M22, M33 are
     // even in L4 and agree either way. `seed_003_printed_entries_are_exact_for_tool_at_minus_l4`
     // checks that reading. The angle convention is not the cause: C2 = cos q2 throughout.
@@ -321,11 +321,11 @@ mod tests {
             let printed = m2 * l2 * l2 + m3 * (l2 * l2 + l3 * l3 * c2 * c2);
             worst = worst.max((m_no_tool[(0, 0)] - printed).abs());
         }
-        eprintln!("R-R-R M vs seed 003 (corrected): {worst:e}");
+        eprintln!("R-R-R M vs Parekh (corrected): {worst:e}");
         assert!(worst < 1e-12, "max |M - M_seed| = {worst:e}");
     }
 
-    /// The seed's printed M11 (τ1 form), M12, M13, M23 hold exactly for a tool at −L4.
+    /// Parekh's printed M11 (τ1 form), M12, M13, M23 hold exactly for a tool at −L4.
     #[test]
     fn seed_003_printed_entries_are_exact_for_tool_at_minus_l4() {
         let mut rng = Rng(32);
@@ -379,11 +379,11 @@ mod tests {
             let mp = plus.mass_matrix(&q, &mut ChainData::new());
             assert!((mp[(1, 2)] + m[(1, 2)]).abs() < 1e-12);
         }
-        eprintln!("seed 003 printed entries, tool at -L4: {worst:e}");
+        eprintln!("Parekh's printed entries, tool at -L4: {worst:e}");
         assert!(worst < 1e-12, "{worst:e}");
     }
 
-    /// Seed 004 eq. (3): ⁰₆T(1,4), (3,4) and (3,3) as printed, and (2,4) with the term
+    /// The ZORO-1 paper, eq. (3): ⁰₆T(1,4), (3,4) and (3,3) as printed, and (2,4) with the term
     /// + d6 s1 c23 c5 that the extraction dropped (s_i = sin q_i, θ2 = q2 − 90°).
     #[test]
     fn zoro1_forward_kinematics_matches_seed_004_closed_form() {
@@ -409,7 +409,7 @@ mod tests {
                 .max((t.pos - Vector3::new(px, py, pz)).amax())
                 .max((t.rot[(2, 2)] - r33).abs());
         }
-        eprintln!("ZORO-1 FK vs seed 004 eq. (3): {worst:e}");
+        eprintln!("ZORO-1 FK vs the ZORO-1 paper, eq. (3): {worst:e}");
         assert!(worst < 1e-14, "{worst:e}");
     }
 

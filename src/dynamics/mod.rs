@@ -1,6 +1,6 @@
 //! Robotics, knowing nothing of FMI: rigid bodies and frames, serial chains from DH tables,
-//! the parallel robots of seed 002, flexible Timoshenko links on a mobile base (seed 001), and
-//! the robots of the seeds built from them.
+//! the parallel robots of the parallel-manipulator paper, flexible Timoshenko links on a mobile base (Korayem & Shafei), and
+//! the robots of the papers built from them.
 
 pub mod arms;
 pub mod end_stop;

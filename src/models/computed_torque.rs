@@ -1,5 +1,5 @@
 //! `ComputedTorqueRRR`, `ComputedTorqueZoro1`: joint-space computed-torque controllers
-//! (seed 002 eqs. (50)–(52); the law: [`crate::control::computed_torque`]). Each carries its
+//! (the parallel-manipulator paper, eqs. (50)–(52); the law: [`crate::control::computed_torque`]). Each carries its
 //! own model of the arm, declared by the same [`ArmParameters`] as the robot FMU (same names
 //! and defaults), so the controller's estimate Â, ĥ can be set apart from the robot it
 //! drives. No continuous state.

@@ -1,7 +1,7 @@
-//! `GoughStewart`: the 6-UPS platform of seed 002 §3.1 (MODELS.md §3), driven by leg forces.
+//! `GoughStewart`: the 6-UPS platform of the parallel-manipulator paper, §3.1 (doc/models.md §3), driven by leg forces.
 //!
 //! State `[t(3), quat(4: w,x,y,z), v(3), ω(3), E_dissipated, W_input]`: the platform pose
-//! and twist (the seed's Cartesian state, legs from closed-form inverse kinematics) plus two
+//! and twist (the parallel-manipulator paper's Cartesian state, legs from closed-form inverse kinematics) plus two
 //! energy integrals that make `T + V + E_dissipated − W_input = const` observable.
 //! Every leg meets a mechanical stop at both ends of its stroke (`stop.stiffness`,
 //! `stop.damping`), so that a platform left alone comes to rest on them. Every accepted
@@ -29,7 +29,7 @@ use crate::dynamics::gough_stewart::{
 };
 use nalgebra::Vector3;
 
-/// Handles of the robot parameters (MODELS.md §3 names).
+/// Handles of the robot parameters (doc/models.md §3 names).
 pub struct GsRobotParams {
     base_radius: ParamRef,
     platform_radius: ParamRef,
@@ -55,7 +55,7 @@ pub struct GsRobotParams {
 const INERTIA: [&str; 6] = ["xx", "yy", "zz", "xy", "xz", "yz"];
 
 impl GsRobotParams {
-    /// Declares the robot parameters with the MODELS.md §3 defaults.
+    /// Declares the robot parameters with the doc/models.md §3 defaults.
     pub fn declare(b: &mut InterfaceBuilder) -> Self {
         let d = GoughStewartParams::default();
         let len = |b: &mut InterfaceBuilder, name: &str, what: &str, v: f64| {
@@ -137,7 +137,7 @@ impl GsRobotParams {
         let lower_com = len(
             b,
             "leg.lower.com",
-            "l_b: centre of the lower body at A_i + l_b u_i (seed eq. 2)",
+            "l_b: centre of the lower body at A_i + l_b u_i (the parallel-manipulator paper, eq. 2)",
             d.lower_com,
         );
         let lower_inertia = inertia(
@@ -155,7 +155,7 @@ impl GsRobotParams {
         let upper_com = len(
             b,
             "leg.upper.com",
-            "l_h: centre of the upper body at B_i - l_h u_i (seed eq. 3)",
+            "l_h: centre of the upper body at B_i - l_h u_i (the parallel-manipulator paper, eq. 3)",
             d.upper_com,
         );
         let upper_inertia = inertia(
@@ -357,7 +357,10 @@ pub fn declare_leg_signals<'a>(
         declare(
             b,
             format!("leg[{}].qd", i + 1),
-            format!("rate of leg length {} (seed eq. 16)", i + 1),
+            format!(
+                "rate of leg length {} (the parallel-manipulator paper, eq. 16)",
+                i + 1
+            ),
             Quantity::Velocity,
             starting_at(role, home, LEGS + i),
         )
@@ -380,7 +383,10 @@ pub fn declare_leg_signals<'a>(
         declare_array(
             b,
             &format!("leg[{}].ud", i + 1),
-            &format!("rate of the direction of leg {} (seed eq. 17),", i + 1),
+            &format!(
+                "rate of the direction of leg {} (the parallel-manipulator paper, eq. 17),",
+                i + 1
+            ),
             XYZ,
             Quantity::PerSecond,
             starting_at(role, home, 5 * LEGS + 3 * i),
@@ -1123,7 +1129,7 @@ impl CartesianRobot for GsController {
         };
         let u: [Vector3<f64>; LEGS] = std::array::from_fn(|i| vec(2 * LEGS, i));
         let ud: [Vector3<f64>; LEGS] = std::array::from_fn(|i| vec(5 * LEGS, i));
-        // seed eq. (56): pose from the leg pairs, then its time derivative for the twist.
+        // the parallel-manipulator paper, eq. (56): pose from the leg pairs, then its time derivative for the twist.
         let p = self
             .model
             .estimate_pose_from_legs(&u, &q)

@@ -1,6 +1,6 @@
 //! `InverseDynamicsRRR`, `InverseDynamicsZoro1`: the joint torques that produce a given
 //! motion, τ = M(q) q̈ + h(q, q̇) by recursive Newton–Euler (friction and armature included),
-//! and the gravity part g(q) — seed 004 §3.1 uses this for motor sizing, seed 003 for
+//! and the gravity part g(q) — the ZORO-1 paper, §3.1 uses this for motor sizing, Parekh for
 //! feed-forward. The arm parameters are declared by the same [`ArmParameters`] as the robot
 //! FMU. No continuous state.
 

@@ -1,5 +1,5 @@
 //! `MobileFlex2`, `MobileFlex3` and any generated `MobileFlex<n>`: n viscoelastic Timoshenko
-//! links on a differential-drive platform (seed 001, MODELS.md §5), one generic adapter over
+//! links on a differential-drive platform (Korayem & Shafei, doc/models.md §5), one generic adapter over
 //! the structural configuration (link count and mode counts per link).
 //!
 //! State: the dynamics' `[Θ | x_A, y_A, φ | θ_R, θ_L | u]` followed by
@@ -407,7 +407,7 @@ impl MobileFlex {
         (u[self.l.tau_r.0], u[self.l.tau_l.0])
     }
 
-    /// Input power Σ τ_i q̇_i + τ_R θ̇_R + τ_L θ̇_L (equal to Q·u, seed eq. 49).
+    /// Input power Σ τ_i q̇_i + τ_R θ̇_R + τ_L θ̇_L (equal to Q·u, Korayem & Shafei, eq. 49).
     fn input_power(&self, x: &[f64], tau_r: f64, tau_l: f64) -> f64 {
         let lay = self.mm.layout();
         let u = &x[lay.velocities..self.n_dyn];
@@ -472,14 +472,14 @@ fn declare_link(b: &mut InterfaceBuilder, i: usize, modes: &ModeCounts) -> LinkH
     );
     let air_damping = real(
         "gamma",
-        "air damping gamma per unit length on the transverse velocities (seed eq. 44)",
+        "air damping gamma per unit length on the transverse velocities (Korayem & Shafei, eq. 44)",
         "Pa.s",
         def.air_damping,
         0.0,
     );
     let kelvin_voigt = real(
         "kv",
-        "Kelvin-Voigt coefficient K_v: sigma = E eps + K_v d(eps)/dt on the bending curvature (seed eq. 44), axial strain and twist (retardation time K_v/E)",
+        "Kelvin-Voigt coefficient K_v: sigma = E eps + K_v d(eps)/dt on the bending curvature (Korayem & Shafei, eq. 44), axial strain and twist (retardation time K_v/E)",
         "Pa.s",
         def.kelvin_voigt,
         0.0,

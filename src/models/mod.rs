@@ -42,7 +42,7 @@ pub fn mobile_flex_entry_with_identity(
     let n = cfg.links.len();
     let description = format!(
         "{n} viscoelastic Timoshenko links ({} assumed modes) on a differential-drive mobile \
-         base (seed 001, Gibbs-Appell), torque-driven",
+         base (Korayem & Shafei, Gibbs-Appell), torque-driven",
         cfg.total_modes()
     );
     FmuEntry::with_identity::<mobile_flex::MobileFlex>(
@@ -100,31 +100,31 @@ pub fn all() -> Vec<FmuEntry> {
         FmuEntry::new::<rrr_arm::RrrArm>(
             (),
             "RRRArm",
-            "3-DOF R-R-R arm with point masses (seed 003, Lagrange-Euler), torque-driven",
+            "3-DOF R-R-R arm with point masses (Parekh, Lagrange-Euler), torque-driven",
             include_str!("doc/rrr_arm.html"),
         ),
         FmuEntry::new::<zoro1::Zoro1>(
             (),
             "Zoro1",
-            "ZORO-1 6-DOF serial arm, modified DH (seed 004), torque-driven",
+            "ZORO-1 6-DOF serial arm, modified DH (the ZORO-1 paper), torque-driven",
             include_str!("doc/zoro1.html"),
         ),
         FmuEntry::new::<trajectory::QuinticTrajectory<3>>(
             (),
             "QuinticTrajectory3",
-            "quintic point-to-point reference for 3 channels (seed 004 section 2.4)",
+            "quintic point-to-point reference for 3 channels (the ZORO-1 paper, section 2.4)",
             trajectory_doc,
         ),
         FmuEntry::new::<trajectory::QuinticTrajectory<4>>(
             (),
             "QuinticTrajectory4",
-            "quintic point-to-point reference for 4 channels (seed 004 section 2.4)",
+            "quintic point-to-point reference for 4 channels (the ZORO-1 paper, section 2.4)",
             trajectory_doc,
         ),
         FmuEntry::new::<trajectory::QuinticTrajectory<6>>(
             (),
             "QuinticTrajectory6",
-            "quintic point-to-point reference for 6 channels (seed 004 section 2.4)",
+            "quintic point-to-point reference for 6 channels (the ZORO-1 paper, section 2.4)",
             trajectory_doc,
         ),
         FmuEntry::new::<pid::Pid<3>>(
@@ -142,13 +142,13 @@ pub fn all() -> Vec<FmuEntry> {
         FmuEntry::new::<computed_torque::ComputedTorqueController<rrr_arm::Rrr, 3>>(
             (),
             "ComputedTorqueRRR",
-            "joint-space computed-torque controller of the R-R-R arm with its own arm model (seed 002, eqs. 50-52)",
+            "joint-space computed-torque controller of the R-R-R arm with its own arm model (the parallel-manipulator paper, eqs. 50-52)",
             include_str!("doc/computed_torque.html"),
         ),
         FmuEntry::new::<computed_torque::ComputedTorqueController<zoro1::Zoro, 6>>(
             (),
             "ComputedTorqueZoro1",
-            "joint-space computed-torque controller of ZORO-1 with its own arm model (seed 002, eqs. 50-52)",
+            "joint-space computed-torque controller of ZORO-1 with its own arm model (the parallel-manipulator paper, eqs. 50-52)",
             include_str!("doc/computed_torque.html"),
         ),
         FmuEntry::new::<inverse_dynamics::InverseDynamics<rrr_arm::Rrr, 3>>(
@@ -166,49 +166,49 @@ pub fn all() -> Vec<FmuEntry> {
         FmuEntry::new::<gough_stewart::GoughStewartFmu>(
             (),
             "GoughStewart",
-            "Gough-Stewart 6-UPS platform (seed 002 §3.1), Cartesian state, leg-force driven",
+            "Gough-Stewart 6-UPS platform (the parallel-manipulator paper, §3.1), Cartesian state, leg-force driven",
             include_str!("doc/gough_stewart.html"),
         ),
         FmuEntry::new::<quattro::QuattroFmu>(
             (),
             "Quattro",
-            "Quattro 4-RPa parallel robot (seed 002 §3.2), Cartesian state, torque-driven",
+            "Quattro 4-RPa parallel robot (the parallel-manipulator paper, §3.2), Cartesian state, torque-driven",
             include_str!("doc/quattro.html"),
         ),
         FmuEntry::new::<InverseDynamics<gough_stewart::GsController>>(
             (),
             "InverseDynamicsGoughStewart",
-            "Gough-Stewart inverse dynamics (seed 002 eqs. 1, 13-26): pose, twist, twist rate to leg forces",
+            "Gough-Stewart inverse dynamics (the parallel-manipulator paper, eqs. 1, 13-26): pose, twist, twist rate to leg forces",
             include_str!("doc/parallel_control.html"),
         ),
         FmuEntry::new::<ComputedTorque<gough_stewart::GsController>>(
             Feedback::ExactPose,
             "ComputedTorqueGoughStewart",
-            "Gough-Stewart Cartesian computed-torque controller with pose feedback (seed 002 eq. 53)",
+            "Gough-Stewart Cartesian computed-torque controller with pose feedback (the parallel-manipulator paper, eq. 53)",
             include_str!("doc/parallel_control.html"),
         ),
         FmuEntry::new::<ComputedTorque<gough_stewart::GsController>>(
             Feedback::LegSensors,
             "SensorCTGoughStewart",
-            "Gough-Stewart sensor-based computed torque on leg directions and lengths (seed 002 eqs. 54, 56)",
+            "Gough-Stewart sensor-based computed torque on leg directions and lengths (the parallel-manipulator paper, eqs. 54, 56)",
             include_str!("doc/parallel_control.html"),
         ),
         FmuEntry::new::<InverseDynamics<quattro::QuattroController>>(
             (),
             "InverseDynamicsQuattro",
-            "Quattro inverse dynamics (seed 002 eqs. 27-49): pose, twist, twist rate to actuator torques",
+            "Quattro inverse dynamics (the parallel-manipulator paper, eqs. 27-49): pose, twist, twist rate to actuator torques",
             include_str!("doc/parallel_control.html"),
         ),
         FmuEntry::new::<ComputedTorque<quattro::QuattroController>>(
             Feedback::ExactPose,
             "ComputedTorqueQuattro",
-            "Quattro Cartesian computed-torque controller with pose feedback (seed 002 eq. 53)",
+            "Quattro Cartesian computed-torque controller with pose feedback (the parallel-manipulator paper, eq. 53)",
             include_str!("doc/parallel_control.html"),
         ),
         FmuEntry::new::<ComputedTorque<quattro::QuattroController>>(
             Feedback::LegSensors,
             "SensorCTQuattro",
-            "Quattro sensor-based computed torque on forearm directions and arm angles (seed 002 eqs. 54, 56)",
+            "Quattro sensor-based computed torque on forearm directions and arm angles (the parallel-manipulator paper, eqs. 54, 56)",
             include_str!("doc/parallel_control.html"),
         ),
         mobile_flex_entry("MobileFlex2", mobile_flex::FlexConfig::mobile_flex2()),

@@ -1,4 +1,4 @@
-//! Controller FMUs for the parallel robots (seed 002 §4), written once for any robot that
+//! Controller FMUs for the parallel robots (the parallel-manipulator paper, §4), written once for any robot that
 //! implements [`CartesianRobot`]:
 //!
 //! - [`InverseDynamics`]: pose, twist, twist rate in → actuator forces out, `Γ = J⁻ᵀ(A ẍ + b)`
@@ -6,7 +6,7 @@
 //! - [`ComputedTorque`] with [`Feedback::ExactPose`]: Cartesian computed torque (eq. 53)
 //!   `Γ = Â(X) u + ĥ(X, Ẋ)` with `u = ẍ_d + K_d (ẋ_d − ẋ) + K_p e(X_d, X)` and the measured
 //!   pose and twist as inputs.
-//! - [`ComputedTorque`] with [`Feedback::LegSensors`]: the seed's sensor-based computed torque
+//! - [`ComputedTorque`] with [`Feedback::LegSensors`]: the parallel-manipulator paper's sensor-based computed torque
 //!   (eq. 54): the redundant leg variables are the measurement, pose and twist follow from the
 //!   eq. (56) estimators by linear algebra, then the same law.
 //!
@@ -58,7 +58,7 @@ pub trait CartesianRobot: Sized + Send + 'static {
     ) -> Result<(), String>;
     /// The robot at its home pose, for the controller's `model.png`.
     fn sketch(&mut self) -> Sketch;
-    /// Pose and twist from the leg signals (seed eq. 56 and its time derivative).
+    /// Pose and twist from the leg signals (the parallel-manipulator paper, eq. 56 and its time derivative).
     fn estimate(&mut self, legs: &[f64], pose: &mut [f64], twist: &mut [f64])
         -> Result<(), String>;
     /// Desired pose, twist and twist rate from reference coordinates and their rates.
@@ -443,7 +443,7 @@ impl<R: CartesianRobot> Model for ComputedTorque<R> {
             }
         }
         R::pose_error(&s.pose_d, &s.pose, &mut s.err);
-        // seed eq. (51)-(52): u = ẍ_d + K_d (ẋ_d − ẋ) + K_p e, a PD + feed-forward on the
+        // the parallel-manipulator paper, eq. (51)-(52): u = ẍ_d + K_d (ẋ_d − ẋ) + K_p e, a PD + feed-forward on the
         // linearised, decoupled closed loop ẍ = u.
         for k in 0..R::DOF {
             s.accel[k] =

@@ -1,4 +1,4 @@
-//! `Quattro`: the 4-RPa parallel robot of seed 002 §3.2 (MODELS.md §4), driven by actuator
+//! `Quattro`: the 4-RPa parallel robot of the parallel-manipulator paper, §3.2 (doc/models.md §4), driven by actuator
 //! torques.
 //!
 //! State `[t_e(3), θ, v(3), ω_z, E_dissipated, W_input]`: the nacelle pose and twist (legs
@@ -6,7 +6,7 @@
 //! integrals. Every arm meets a mechanical stop beyond `[stop.q_min, stop.q_max]`
 //! (`stop.stiffness`, `stop.damping`), so that a robot left alone comes to rest on them; the
 //! actuator inputs start at the torques that hold home. Every accepted step checks the serial
-//! (seed eq. 38) and parallel singularities; reaching one ends the step with fmi2Discard at
+//! (the parallel-manipulator paper, eq. 38) and parallel singularities; reaching one ends the step with fmi2Discard at
 //! the last good point.
 //!
 //! [`QuattroRobotParams`] is the one declaration of the robot's parameters, used by this
@@ -40,7 +40,7 @@ const ELBOW: &[(&str, &str)] = &[
     ("in", "elbow folded inwards, y_p . x_a < 0"),
 ];
 
-/// Handles of the robot parameters (MODELS.md §4 names).
+/// Handles of the robot parameters (doc/models.md §4 names).
 pub struct QuattroRobotParams {
     base_radius: ParamRef,
     base_angle: [ParamRef; LEGS],
@@ -66,7 +66,7 @@ pub struct QuattroRobotParams {
 }
 
 impl QuattroRobotParams {
-    /// Declares the robot parameters with the MODELS.md §4 defaults.
+    /// Declares the robot parameters with the doc/models.md §4 defaults.
     pub fn declare(b: &mut InterfaceBuilder) -> Self {
         let d = QuattroParams::default();
         let len = |b: &mut InterfaceBuilder, name: &str, what: &str, v: f64| {
@@ -230,7 +230,7 @@ impl QuattroRobotParams {
         let serial_tol = b
             .real(
                 "singularity.serial_tol",
-                "a leg is singular (seed eq. 38, fmi2Discard) when |y_p . x_a| falls below this",
+                "a leg is singular (the parallel-manipulator paper, eq. 38, fmi2Discard) when |y_p . x_a| falls below this",
             )
             .unit("1")
             .min(0.0)
@@ -371,7 +371,10 @@ pub fn declare_leg_signals<'a>(
         declare_array(
             b,
             &format!("forearm[{}].xd", i + 1),
-            &format!("rate of the direction of forearm {} (seed eq. 39),", i + 1),
+            &format!(
+                "rate of the direction of forearm {} (the parallel-manipulator paper, eq. 39),",
+                i + 1
+            ),
             XYZ,
             Quantity::PerSecond,
             starting_at(role, home, 5 * LEGS + 3 * i),
@@ -446,7 +449,7 @@ impl QuattroFmu {
         std::array::from_fn(|i| u[self.l.tau[i].0])
     }
 
-    /// Inverse kinematics at (pose, twist) with the user's serial tolerance (seed eq. 38) and
+    /// Inverse kinematics at (pose, twist) with the user's serial tolerance (the parallel-manipulator paper, eq. 38) and
     /// the parallel-singularity check.
     fn check_regular(&mut self, pose: &Pose, twist: &Twist) -> Result<(), QuattroError> {
         self.model.velocity_kinematics(&mut self.ws, pose, twist)?;
@@ -662,7 +665,7 @@ impl Model for QuattroFmu {
             b.real(
                 format!("leg[{}].singularity", i + 1),
                 format!(
-                    "y_p . x_a of leg {} (seed eq. 38): 0 at a serial singularity",
+                    "y_p . x_a of leg {} (the parallel-manipulator paper, eq. 38): 0 at a serial singularity",
                     i + 1
                 ),
             )
@@ -1216,7 +1219,7 @@ impl CartesianRobot for QuattroController {
             forearm_dir: std::array::from_fn(|i| vec(2 * LEGS, i)),
             forearm_dir_rate: std::array::from_fn(|i| vec(5 * LEGS, i)),
         };
-        // seed eq. (56) and its time derivative, linear least squares.
+        // the parallel-manipulator paper, eq. (56) and its time derivative, linear least squares.
         let est = self
             .model
             .estimate_state(&meas)

@@ -1,4 +1,4 @@
-//! `RRRArm`: the 3-DOF R-R-R arm of seed 003 with point masses (MODELS.md §1).
+//! `RRRArm`: the 3-DOF R-R-R arm of Parekh with point masses (doc/models.md §1).
 
 use super::serial_arm::{ArmKind, SerialArm};
 use crate::cosim::interface::{InterfaceBuilder, ParamRef, Parameters};

@@ -1,5 +1,5 @@
 //! `QuinticTrajectory3`, `QuinticTrajectory4`, `QuinticTrajectory6`: quintic point-to-point
-//! references for N channels (seed 004 §2.4), a function of time only, so the FMU has no
+//! references for N channels (the ZORO-1 paper, §2.4), a function of time only, so the FMU has no
 //! continuous state. Channels are joint angles (rad) for serial arms; Cartesian users (the
 //! parallel robots' platform poses) feed metres into the same variables.
 

@@ -1,4 +1,4 @@
-//! `Zoro1`: the ZORO-1 6-DOF arm of seed 004, modified DH table (MODELS.md §2).
+//! `Zoro1`: the ZORO-1 6-DOF arm of the ZORO-1 paper, modified DH table (doc/models.md §2).
 
 use super::serial_arm::{ArmKind, SerialArm};
 use crate::cosim::interface::{InterfaceBuilder, ParamRef, Parameters};
@@ -22,7 +22,7 @@ pub struct DhHandles<const N: usize> {
 const INERTIA: [&str; 6] = ["xx", "yy", "zz", "xy", "xz", "yz"];
 
 /// Declares the `dh[i].*`, `link[i].*`, `payload.mass` and `g` parameters of a modified-DH
-/// arm with defaults `def` (MODELS.md naming).
+/// arm with defaults `def` (doc/models.md naming).
 pub fn declare_dh_arm<const N: usize>(
     b: &mut InterfaceBuilder,
     def: &DhArmParams<N>,

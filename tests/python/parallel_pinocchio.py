@@ -20,7 +20,7 @@ The simplifications of the FMUs' models are reproduced, not added:
   I_n about z; giving each plate a mass m_pl and the bar M - 2 m_pl and I_n - 2 m_pl (h/2)^2 has
   exactly that kinetic and potential energy (the cross terms of the two plates cancel), so the
   split is the same model, not a change of it. Plates and bar stay horizontal by their joints
-  (the seed's eq. 37), as in the FMU.
+  (the parallel-manipulator paper's eq. 37), as in the FMU.
 """
 import numpy as np
 import pinocchio as pin

@@ -1,5 +1,5 @@
 """InverseDynamicsZoro1 / InverseDynamicsRRR: against Pinocchio's RNEA built independently
-from the MODELS.md tables, and fed open-loop to the robot FMUs.
+from the doc/models.md tables, and fed open-loop to the robot FMUs.
 """
 import numpy as np
 import pinocchio as pin
@@ -24,7 +24,7 @@ def xform(rx=0.0, tx=0.0, rz=0.0, tz=0.0):
 
 
 def zoro1_pinocchio(payload=0.5):
-    """MODELS.md §2: modified DH rows (alpha_{i-1}, a_{i-1}, d_i, theta_offset_i), link
+    """doc/models.md §2: modified DH rows (alpha_{i-1}, a_{i-1}, d_i, theta_offset_i), link
     masses, centres and diagonal inertias in link frame i, payload at the origin of frame 6."""
     rows = [(0, 0, 0.32, 0), (-90, 0, 0, -90), (0, 0.19, 0, 0), (-90, 0, 0.23, 0), (90, 0, 0, 0), (-90, 0, 0.11, 0)]
     mass = [2.0, 1.6, 1.2, 0.8, 0.4, 0.3]
@@ -44,7 +44,7 @@ def zoro1_pinocchio(payload=0.5):
 
 
 def rrr_pinocchio(payload=0.5):
-    """MODELS.md §1: standard DH, point masses m_i at the origin of frame i, m4 + payload at
+    """doc/models.md §1: standard DH, point masses m_i at the origin of frame i, m4 + payload at
     the tool (L4 along x3). Joint i turns about z_{i-1}; frame i = joint frame i ·
     Trans_z(d_i) Rot_x(alpha_i), the next joint adds its theta offset."""
     L1, L2, L3, L4 = 0.30, 0.10, 0.40, 0.15
@@ -66,7 +66,7 @@ def rrr_pinocchio(payload=0.5):
                                              ("RRR", "InverseDynamicsRRR", rrr_pinocchio, 3)])
 def test_inverse_dynamics_matches_pinocchio(arm, fmu, build, n):
     """tau and tau_gravity at 50 random states equal pinocchio.rnea and
-    computeGeneralizedGravity of a model built here from the MODELS.md tables, to 1e-12 N.m
+    computeGeneralizedGravity of a model built here from the doc/models.md tables, to 1e-12 N.m
     (both are O(N) recursions in double precision on torques of O(10) N.m)."""
     model = build()
     data = model.createData()

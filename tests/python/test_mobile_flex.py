@@ -1,4 +1,4 @@
-"""MobileFlex2 / MobileFlex3 (seed 001, n viscoelastic links on a differential-drive base)
+"""MobileFlex2 / MobileFlex3 (Korayem & Shafei, n viscoelastic links on a differential-drive base)
 through fmpy and libcosim: energy balance with and without damping, the nonholonomic base, the
 flexible end-effector path about the rigid one, explicit against implicit solver, natural
 frequencies against Euler-Bernoulli, and a PID joint loop in two masters.
@@ -29,7 +29,7 @@ def test_first_bending_frequency_is_timoshenko_just_below_euler_bernoulli():
     s = Slave("MobileFlex2").init()
     f = s.get(["link[1].bending_y.freq[1]"])[0]
     s.free()
-    # Euler-Bernoulli clamped-free: ω = (βL)² sqrt(EI/(ρA))/L², βL = 1.87510 (MODELS.md §5).
+    # Euler-Bernoulli clamped-free: ω = (βL)² sqrt(EI/(ρA))/L², βL = 1.87510 (doc/models.md §5).
     E, rho, r, L = 70e9, 2700.0, 0.01, 0.5
     I, A = np.pi * r**4 / 4, np.pi * r**2
     f_eb = 1.87510**2 * np.sqrt(E * I / (rho * A)) / L**2 / (2 * np.pi)
@@ -97,7 +97,7 @@ def test_equal_wheel_torques_drive_a_symmetric_system_straight():
 def test_opposite_wheel_torques_turn_the_base_in_place_without_side_slip():
     # No gravity, so the folded arm stays at rest relative to the platform unless the turn
     # moves it. From rest, φ̇ = α t; A is pushed only by the centripetal d·φ̇² of the offset
-    # centre of mass (seed eq. 34), so v_A ∝ t³: second order, A turns in place.
+    # centre of mass (Korayem & Shafei, eq. 34), so v_A ∝ t³: second order, A turns in place.
     sv = {"q0[2]": 2.5, "g": 0.0}
     r = sim("MobileFlex2", 1.0, step=1e-3, tol=1e-10, start_values=sv,
             inputs=np.array([(0.0, 0.3, -0.3)], dtype=[("time", float), ("tauR", float),
@@ -113,7 +113,7 @@ def test_opposite_wheel_torques_turn_the_base_in_place_without_side_slip():
     assert np.all(np.diff(phi) > 0)
     assert abs(order - 3.0) < 0.05, order
     assert np.max(moved) < 0.1 * 0.2 * phi[-1]  # measured 0.073 of the wheel travel b·φ
-    # No side slip (seed eq. 7): the velocity of A lies along the heading.
+    # No side slip (Korayem & Shafei, eq. 7): the velocity of A lies along the heading.
     vx, vy = np.gradient(x, t), np.gradient(y, t)
     side = -vx * np.sin(phi) + vy * np.cos(phi)
     assert np.max(np.abs(side)) < 1e-3 * np.max(np.abs(v)) + 1e-9

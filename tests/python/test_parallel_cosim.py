@@ -1,4 +1,4 @@
-"""Each parallel robot tracks a Cartesian quintic move under the seed's sensor-based computed
+"""Each parallel robot tracks a Cartesian quintic move under the parallel-manipulator paper's sensor-based computed
 torque (eq. 54: pose and twist estimated from the legs by eq. 56), co-simulated in fmpy (a
 Python master here) and in libcosim (Jacobi ordering); the result must equal the one with
 exact pose feedback (eq. 53)."""

@@ -242,7 +242,7 @@ def test_quattro_left_alone_or_pulled_up_rests_on_its_arm_stops(torque, stop):
 
 def test_quattro_without_stops_driven_into_a_singularity_is_a_discard():
     # Large torques lifting every arm pull the legs straight: arm and forearm align and
-    # y_p . x_a -> 0 (seed eq. 38).
+    # y_p . x_a -> 0 (the parallel-manipulator paper, eq. 38).
     s = LoggedSlave("Quattro").init({"stop.stiffness": 0.0})
     try:
         s.set({f"tau[{i}]": -200.0 for i in range(1, 5)})
@@ -250,7 +250,7 @@ def test_quattro_without_stops_driven_into_a_singularity_is_a_discard():
         print(s.text())
         assert 0.0 < t_last < 1.0
         assert "the nacelle reached a singularity or left the workspace: leg " in s.text()
-        assert "near singularity: |y_p·x_a| = " in s.text() and "(seed eq. 38)" in s.text()
+        assert "near singularity: |y_p·x_a| = " in s.text() and "(the parallel-manipulator paper, eq. 38)" in s.text()
         assert all(abs(v) >= 1e-3 for v in s.get([f"leg[{i}].singularity" for i in range(1, 5)]))
     finally:
         s.free()

@@ -1,6 +1,6 @@
 """The parallel-robot SSP systems of packaging/systems/ (trajectory → controller → robot, leg
 variables or exact pose fed back) in every master of packaging/cosim_masters.py: each robot
-reaches the end of its Cartesian quintic move, and the sensor-based controller (seed 002 eq.
+reaches the end of its Cartesian quintic move, and the sensor-based controller (the parallel-manipulator paper, eq.
 54, pose from the legs by eq. 56) reproduces exact pose feedback (eq. 53)."""
 import math
 

@@ -40,7 +40,7 @@ def dh(theta, d, a, alpha):
 
 
 def mass_positions(q):
-    """World positions of the four point masses (MODELS.md §1), written independently of the
+    """World positions of the four point masses (doc/models.md §1), written independently of the
     Rust chain; works with complex q for complex-step derivatives."""
     rows = [(q[0], L[0], 0.0, -np.pi / 2), (q[1] - np.pi / 2, L[1], 0.0, -np.pi / 2),
             (q[2], L[2], 0.0, 0.0), (0.0 * q[0], 0.0, L[3], 0.0)]

@@ -178,7 +178,7 @@ def test_two_seconds_of_free_motion_match_pinocchio_aba_integrated_by_dop853(par
 
 
 def test_seed_end_effector_position_eq3_is_reproduced_by_ee_p(params, fmu_instance):
-    """Seed 004, eq. (3): ⁰₆T(1..3, 4). s_i = sin q_i with the joint variable q_i (the −90° of
+    """The ZORO-1 paper, eq. (3): ⁰₆T(1..3, 4). s_i = sin q_i with the joint variable q_i (the −90° of
     joint 2 is folded into the printed ¹₂T), s23 = sin(q2 + q3). The printed (2,4) entry has
     lost the term +d6·s1·c23·c5: it is the y image of the term −(−c1·c23·c5)·d6 of (1,4) under
     the base rotation by q1 (x → y takes c1 → s1 and −s1 → c1, as the a3 and d4 terms of both

@@ -1,6 +1,6 @@
-//! The Gibbs–Appell recursion of seed 001 in quasi-velocities u = (q̇_1, δ̇_11.., …, v_A, φ̇):
+//! The Gibbs–Appell recursion of Korayem & Shafei in quasi-velocities u = (q̇_1, δ̇_11.., …, v_A, φ̇):
 //! inverse dynamics ∂S/∂u̇ + ∂D/∂u + ∂V_e/∂Θ (eqs. 50–53) as a forward kinematic pass
-//! (eqs. 57–62, split into quasi-acceleration and velocity parts as the seed does) and a
+//! (eqs. 57–62, split into quasi-acceleration and velocity parts as Korayem & Shafei do) and a
 //! backward pass accumulating the force Φ and moment χ of the outboard links (eqs. 93–95,
 //! 98, 100, 102); the forward form I(Θ) u̇ = Re (eqs. 54–56) with Re from the velocity pass
 //! and I(Θ) column by column from unit quasi-accelerations through the acceleration pass.

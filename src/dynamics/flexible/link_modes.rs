@@ -1,10 +1,10 @@
-//! The assumed modes of one link as 3D fields (seed 001, eqs. 2 and 5): for mode j the
+//! The assumed modes of one link as 3D fields (Korayem & Shafei, eqs. 2 and 5): for mode j the
 //! displacement field r_ij(η) = (x_ij, y_ij, z_ij) and the section-rotation field
 //! θ_ij(η) = (θx_ij, θy_ij, θz_ij), in the link frame (x along the undeformed link).
 //!
 //! Mode order inside a link: bending along y (in the plane the link's own joint drives),
-//! bending along z, axial, torsional. Bending along y: y = W, θz = Ψ (seed eq. 4,
-//! ∂v/∂η = θz + φz). Bending along z: z = W, θy = −Ψ (seed eq. 3, −∂w/∂η = θy + φy).
+//! bending along z, axial, torsional. Bending along y: y = W, θz = Ψ (Korayem & Shafei, eq. 4,
+//! ∂v/∂η = θz + φz). Bending along z: z = W, θy = −Ψ (Korayem & Shafei, eq. 3, −∂w/∂η = θy + φy).
 //! Axial: x = sin((2k−1)πη/2L). Torsion: θx = sin((2k−1)πη/2L).
 
 use super::rod::RodMode;
@@ -67,7 +67,7 @@ pub struct ModeSample {
     pub r: Vector3<f64>,
     /// ∂r_ij/∂η.
     pub dr: Vector3<f64>,
-    /// ∂²r_ij/∂η² (enters the Kelvin–Voigt term, seed eq. 46).
+    /// ∂²r_ij/∂η² (enters the Kelvin–Voigt term, Korayem & Shafei, eq. 46).
     pub d2r: Vector3<f64>,
     /// θ_ij(η).
     pub theta: Vector3<f64>,

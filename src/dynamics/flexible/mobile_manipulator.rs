@@ -1,12 +1,12 @@
 //! n viscoelastic Timoshenko links on a differential-drive platform: the Gibbs–Appell
-//! equations in quasi-velocities (seed 001, eqs. 6–9, 34–65, 90–102).
+//! equations in quasi-velocities (Korayem & Shafei, eqs. 6–9, 34–65, 90–102).
 //!
 //! # Frames (the paper's, kept inside)
 //! Frame 0 is fixed to the platform: x0 forward (heading), y0 vertical up, z0 = x0 × y0
 //! (to the platform's right). Point A is the mid-point of the driving-wheel axle, G (centre of
 //! mass of platform + wheels) lies at d·x0 from A, the arm base O1 at height h above G. The
 //! right wheel is at +b·z0, the left at −b·z0. Yaw φ turns about y0 (positive to the left).
-//! Gravity enters as the fictitious upward acceleration g·y0 of the base (seed eq. 60).
+//! Gravity enters as the fictitious upward acceleration g·y0 of the base (Korayem & Shafei, eq. 60).
 //!
 //! Link i: frame i at joint i, x_i along the undeformed link, joint axis z_i. Its deformed
 //! tip carries the frame x̂_i ŷ_i ẑ_i rotated by E′_i = Rz(θz) Ry(θy) Rx(θx) (eq. 65, exact)
@@ -24,7 +24,7 @@
 //! T = ½M_pw|v_G|² + ½I_pw φ̇² + ½I_w(θ̇_R² + θ̇_L²) plus, for every link,
 //! ∫ ½μ_i |v_Q|² + ½(ω_i + θ̇_i(η))ᵀ J_i (ω_i + θ̇_i(η)) dη, where
 //! μ_i = ρA (+ tip point mass on the last link), J_i = ρ diag(I_p, I_y, I_z) constant in
-//! frame i. The seed keeps only ½θ̇ᵀJθ̇ (C7); keeping the whole ½(ω+θ̇)ᵀJ(ω+θ̇) gives the
+//! frame i. Korayem & Shafei keep only ½θ̇ᵀJθ̇ (C7); keeping the whole ½(ω+θ̇)ᵀJ(ω+θ̇) gives the
 //! rigid limit the full rod inertia and costs two integrals (J0, Jθ). The tip-frame angular
 //! velocity is the exact one of E′ (ω_E = Jac(θ) θ̇ with Jac the ZYX rate matrix), not the
 //! linearised θ̇ that eq. (61) writes: with the exact E′ of eq. (65) only this keeps the
@@ -32,7 +32,7 @@
 //! Strain: V_e = ½Σ δᵢᵀ K_i δᵢ (eq. 40–41). Dissipation: D = ½Σ δ̇ᵢᵀ D_i δ̇ᵢ (eq. 45–46):
 //! air damping γ on the transverse velocities and Kelvin–Voigt K_v on the rates of the
 //! second derivatives of the transverse deflections (I_z ∂³v/∂η²∂t, I_y ∂³w/∂η²∂t), exactly
-//! as eq. (44). The seed has bending modes only; on the axial and torsional modes we apply
+//! as eq. (44). Korayem & Shafei have bending modes only; on the axial and torsional modes we apply
 //! the same material law (σ = Eε + K_v ε̇, one retardation time K_v/E): A (∂²u/∂η∂t)² and
 //! (G/E) J (∂²θx/∂η∂t)², so that every strain of a viscoelastic link is damped.
 
@@ -50,7 +50,7 @@ use super::{require_non_negative, require_positive, FlexError};
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 use std::f64::consts::FRAC_PI_2;
 
-/// Platform and driving wheels (MODELS.md §5).
+/// Platform and driving wheels (doc/models.md §5).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlatformParams {
     /// M_pw: mass of platform and wheels (kg).
@@ -95,16 +95,16 @@ pub struct LinkParams {
     pub poisson_ratio: f64,
     /// ρ (kg/m³).
     pub density: f64,
-    /// γ, air damping per unit length (N·s/m²), seed eq. (44).
+    /// γ, air damping per unit length (N·s/m²), Korayem & Shafei, eq. (44).
     pub air_damping: f64,
-    /// K_v, Kelvin–Voigt coefficient (Pa·s), seed eq. (44).
+    /// K_v, Kelvin–Voigt coefficient (Pa·s), Korayem & Shafei, eq. (44).
     pub kelvin_voigt: f64,
     /// Numbers of assumed modes (structural).
     pub modes: ModeCounts,
 }
 
 impl LinkParams {
-    /// Aluminium rod of MODELS.md §5: E = 70 GPa, ν = 0.33, ρ = 2700, r = 0.01, L = 0.5,
+    /// Aluminium rod of doc/models.md §5: E = 70 GPa, ν = 0.33, ρ = 2700, r = 0.01, L = 0.5,
     /// γ = 0.025, K_v = 125.
     pub fn aluminium_rod(modes: ModeCounts) -> Self {
         Self {

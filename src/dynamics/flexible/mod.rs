@@ -1,4 +1,4 @@
-//! n viscoelastic Timoshenko links on a differential-drive mobile base (seed 001,
+//! n viscoelastic Timoshenko links on a differential-drive mobile base (Korayem & Shafei,
 //! Korayem & Shafei): clamped-free Timoshenko modes, their integrals, and the Gibbs–Appell
 //! recursion in quasi-velocities (q̇_i, δ̇_ij, v_A, φ̇).
 //!

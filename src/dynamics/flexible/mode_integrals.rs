@@ -1,9 +1,9 @@
-//! Mode integrals of one link (seed 001, eqs. 12, 23–33, 41, 46), by composite
+//! Mode integrals of one link (Korayem & Shafei, eqs. 12, 23–33, 41, 46), by composite
 //! Gauss–Legendre quadrature, computed once at construction.
 //!
 //! Mass distribution μ(η) = ρA plus, on the last link, the tip point mass m_tip δ(η − L):
 //! every μ-weighted integral gets m_tip f(L). Section rotary inertia per unit length
-//! J = ρ diag(I_p, I_y, I_z) (link frame). Beyond the seed (which keeps only C7, the relative
+//! J = ρ diag(I_p, I_y, I_z) (link frame). Beyond Korayem & Shafei (who keep only C7, the relative
 //! rotary inertia) we also integrate J0 = ∫J dη and Jθ_j = ∫J θ_j dη, so that the kinetic
 //! energy of a section is ½(ω_i + θ̇)ᵀ J (ω_i + θ̇) (see mobile_manipulator.rs).
 
@@ -32,9 +32,9 @@ pub struct LinkIntegralInput<'a> {
     pub length: f64,
     /// Point mass at η = L (0 except on the last link).
     pub tip_mass: f64,
-    /// Air damping γ (N·s/m²), seed eq. (44).
+    /// Air damping γ (N·s/m²), Korayem & Shafei, eq. (44).
     pub air_damping: f64,
-    /// Kelvin–Voigt coefficient K_v (Pa·s), seed eq. (44).
+    /// Kelvin–Voigt coefficient K_v (Pa·s), Korayem & Shafei, eq. (44).
     pub kelvin_voigt: f64,
 }
 
@@ -173,7 +173,7 @@ impl LinkIntegrals {
                             + axial_twist);
                     // eq. (46), bending; the same Kelvin–Voigt law σ = Eε + K_v ε̇ on the
                     // axial strain and (with the same retardation time K_v/E) on the twist,
-                    // which the seed has no modes for: D = (K_v/E)·K on those modes.
+                    // which Korayem & Shafei have no modes for: D = (K_v/E)·K on those modes.
                     out.damping[(j, k)] += w
                         * (input.air_damping * (sj.r.y * sk.r.y + sj.r.z * sk.r.z)
                             + input.kelvin_voigt

@@ -1,6 +1,6 @@
 //! Operation count of one evaluation of the equations of motion, by running the generic
-//! Gibbs–Appell kernel on a counting number, against the seed's Table 1 (mobile base) and its
-//! growth in n and m (the seed's Figs. 3–4). Used by the tests (`op_count_tests.rs`) and by
+//! Gibbs–Appell kernel on a counting number, against Korayem & Shafei's Table 1 (mobile base) and its
+//! growth in n and m (Korayem & Shafei's Figs. 3–4). Used by the tests (`op_count_tests.rs`) and by
 //! `packaging op-count` (table and figure).
 //!
 //! Two counts: "raw" (every arithmetic operation executed, including those nalgebra's generic
@@ -248,7 +248,7 @@ impl KernelScalar for Counted {
     }
 }
 
-/// Exponents (of n, of m) of the monomials of the seed's Table 1, in its order.
+/// Exponents (of n, of m) of the monomials of Korayem & Shafei's Table 1, in its order.
 pub const BASIS: [(i32, i32); 9] = [
     (2, 2),
     (2, 1),
@@ -264,10 +264,10 @@ pub const BASIS: [(i32, i32); 9] = [
 /// Names of the [`BASIS`] monomials.
 pub const BASIS_NAMES: [&str; 9] = ["n²m²", "n²m", "nm²", "nm", "m²", "m", "n²", "n", "1"];
 
-/// Table 1 of seed 001, mobile base, products in the [`BASIS`] (n_f = n: every link flexible).
+/// Table 1 of Korayem & Shafei, mobile base, products in the [`BASIS`] (n_f = n: every link flexible).
 pub const TABLE1_PRODUCTS: [f64; 9] = [42.0, 30.0, -36.0, 69.0, -6.0, -42.0, 475.5, -340.5, 27.0];
 
-/// Table 1 of seed 001, mobile base, sums in the [`BASIS`].
+/// Table 1 of Korayem & Shafei, mobile base, sums in the [`BASIS`].
 pub const TABLE1_SUMS: [f64; 9] = [53.5, 52.5, -53.5, 49.5, 1.0, -49.0, 351.0, -180.0, -47.0];
 
 /// Value at (n, m) of a polynomial with coefficients in the [`BASIS`].
@@ -338,7 +338,7 @@ pub fn count(model: &MobileManipulator) -> (Counts, Counts) {
     (equations, full)
 }
 
-/// The (n, m) points of the growth study: n = 1..6 at m = 1, 2, 3 (Fig. 4 of the seed holds m
+/// The (n, m) points of the growth study: n = 1..6 at m = 1, 2, 3 (Fig. 4 of Korayem & Shafei holds m
 /// constant) and m = 1..6 at n = 2, 3 (Fig. 3 holds n constant), sorted by (n, m).
 pub fn growth_grid() -> Vec<(usize, usize)> {
     let mut g: Vec<(usize, usize)> = (1..=6)

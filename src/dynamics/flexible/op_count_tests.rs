@@ -1,5 +1,5 @@
-//! Operation count of one evaluation of the equations of motion against the seed's Table 1
-//! (mobile base) and its growth in n and m (the seed's Figs. 3–4); the counting number and the
+//! Operation count of one evaluation of the equations of motion against Korayem & Shafei's Table 1
+//! (mobile base) and its growth in n and m (Korayem & Shafei's Figs. 3–4); the counting number and the
 //! fit are in `op_count.rs`.
 
 use super::op_count::*;
@@ -15,7 +15,7 @@ fn operation_counts_against_seed_table_1() {
         );
         eprintln!(
             "(n, m) = ({n}, {m}): equations raw {} products {} sums; non-trivial {} products \
-             {} sums; {} div, {} sin_cos/sqrt | seed Table 1: {tp} products {ts} sums | \
+             {} sums; {} div, {} sin_cos/sqrt | Korayem & Shafei, Table 1: {tp} products {ts} sums | \
              with Cholesky solve (non-trivial): {} products {} sums {} div {} sqrt+sin_cos",
             eq.mul,
             eq.add,
@@ -50,7 +50,7 @@ fn operation_counts_against_seed_table_1() {
     }
 }
 
-/// The growth of the count (the seed's Figs. 3–4): exactly a polynomial of Table 1's form
+/// The growth of the count (Korayem & Shafei's Figs. 3–4): exactly a polynomial of Table 1's form
 /// from n = 3 on (see `POLYNOMIAL_FROM_N`), checked on the grid and predicted off it.
 #[test]
 fn operation_count_growth_is_polynomial_of_table_1_form() {

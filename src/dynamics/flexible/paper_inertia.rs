@@ -1,4 +1,4 @@
-//! The inertia matrix I(Θ) of seed 001 in the paper's own closed form (section 4.1,
+//! The inertia matrix I(Θ) of Korayem & Shafei in the paper's own closed form (section 4.1,
 //! Exp. (I)–(IV), eqs. 66–89): every entry is written directly as a sum over links of the
 //! composite matrices σ, ψ, ξ, γ, U, λ, V, W (eqs. 73–88) of the configuration, contracted
 //! with the partial-acceleration directions z_j, θ_jf(l_j), r_jf(l_j), x0, y0, z0 of eqs.
@@ -17,9 +17,9 @@
 //! Per link i: B0 = ∫μ, B3 = s̃ with s = ∫μρ (eq. 15), B9 (eq. 21), α_if (eq. 32), C1_if,
 //! C3 + C7 (modal mass).
 //!
-//! Where the model keeps more than the seed, the terms are added here explicitly:
+//! Where the model keeps more than Korayem & Shafei, the terms are added here explicitly:
 //! - B9 includes J0 = ∫J dη and α_if includes Jθ_if = ∫Jθ_if dη: the model keeps the whole
-//!   section rotary inertia ½(ω+θ̇)ᵀJ(ω+θ̇), the seed only ½θ̇ᵀJθ̇ (C7).
+//!   section rotary inertia ½(ω+θ̇)ᵀJ(ω+θ̇), Korayem & Shafei only ½θ̇ᵀJθ̇ (C7).
 //! - θ_jf(l_j) of eqs. (68)–(69) is the tip angular-velocity direction of the exact E′ of
 //!   eq. (65), Jac(θ_j(l_j)) θ_jf(l_j) (Jac the ZYX rate matrix): eq. (61) writes the
 //!   linearised θ̈(l_j). With bending about z only (MobileFlex2) Jac θ_jf = θ_jf exactly.
@@ -27,7 +27,7 @@
 //!   O_0 := O_1, i.e. the yaw rotation about y0 through O_1 with the offset d of G carried by
 //!   separate −d z0 terms, exactly as the φ̈ column of Exp. (I) does.
 //!
-//! What is printed and what is reconstructed (the extraction of the seed garbled parts):
+//! What is printed and what is reconstructed (the extraction of Korayem & Shafei garbled parts):
 //! - Exp. (I), joint rows: the v̇_A and φ̈ columns are printed and used as printed; the q̈_k
 //!   column is printed in part (σ − ψ, the U sum) and its sign checked; the δ̈_kt column is
 //!   printed except for the sign of the U_k+ term (−, from eq. 69) and the limits of the own
@@ -130,13 +130,13 @@ impl Config {
             let m = li.m;
             let off = lm.offset();
             let d = &theta[off + 1..off + 1 + m];
-            // seed 001, eqs. (63)–(64): 0R_i = 0R_{i−1} E′_{i−1} A′_i, A′_i = Rx(α_i) Rz(q_i).
+            // Korayem & Shafei, eqs. (63)–(64): 0R_i = 0R_{i−1} E′_{i−1} A′_i, A′_i = Rx(α_i) Rz(q_i).
             r = r * lm.twist() * rot_z(theta[off]);
             r0[idx + 1] = r;
             o[idx + 1] = pos;
-            // seed 001, eq. (15): B3 = C2 + Σ δ C̃1 (the skew matrix of s = ∫μρ).
+            // Korayem & Shafei, eq. (15): B3 = C2 + Σ δ C̃1 (the skew matrix of s = ∫μρ).
             let mut s = Vector3::new(li.first_moment, 0.0, 0.0);
-            // seed 001, eq. (21) with β of eq. (33), plus J0 (model: full rotary inertia).
+            // Korayem & Shafei, eq. (21) with β of eq. (33), plus J0 (model: full rotary inertia).
             let mut b9 = li.c5 + li.j0;
             let mut p = Vector3::new(lm.length(), 0.0, 0.0);
             let mut th = Vector3::zeros();
@@ -150,7 +150,7 @@ impl Config {
                 p += li.tip_r[j] * d[j];
                 th += li.tip_theta[j] * d[j];
             }
-            // seed 001, eq. (32), plus Jθ (model: full rotary inertia).
+            // Korayem & Shafei, eq. (32), plus Jθ (model: full rotary inertia).
             let alpha = (0..m)
                 .map(|f| {
                     let mut a = li.c8[f] + li.j_theta[f];
@@ -160,7 +160,7 @@ impl Config {
                     a
                 })
                 .collect();
-            // seed 001, eq. (65), E′ = Rz Ry Rx composed by products; its rate matrix has the
+            // Korayem & Shafei, eq. (65), E′ = Rz Ry Rx composed by products; its rate matrix has the
             // columns Rz Ry x, Rz y, z.
             let (rz, rzy) = (rot_z(th.z), rot_z(th.z) * rot_y(th.y));
             let e = rzy * rot_x(th.x);
@@ -230,43 +230,43 @@ impl Config {
         })
     }
 
-    // seed 001, eq. (73)
+    // Korayem & Shafei, eq. (73)
     fn sigma(&self, j: usize, k: usize) -> Matrix3<f64> {
         self.sigma_from(j, k, k.max(j))
     }
-    // seed 001, eq. (76)
+    // Korayem & Shafei, eq. (76)
     fn sigma_p(&self, j: usize, k: usize) -> Matrix3<f64> {
         self.sigma_from(j, k, (k + 1).max(j))
     }
-    // seed 001, eq. (81)
+    // Korayem & Shafei, eq. (81)
     fn sigma_pp(&self, j: usize, k: usize) -> Matrix3<f64> {
         self.sigma_from(j, k, (k + 1).max(j + 1))
     }
-    // seed 001, eq. (74)
+    // Korayem & Shafei, eq. (74)
     fn psi(&self, j: usize, k: usize) -> Matrix3<f64> {
         self.psi_from(j, k, k.max(j + 1), j)
     }
-    // seed 001, eq. (77)
+    // Korayem & Shafei, eq. (77)
     fn psi_p(&self, j: usize, k: usize) -> Matrix3<f64> {
         self.psi_from(j, k, (k + 1).max(j + 1), j)
     }
-    // seed 001, eq. (84)
+    // Korayem & Shafei, eq. (84)
     fn psi_pp(&self, j: usize, k: usize) -> Matrix3<f64> {
         self.psi_from(j, k, (k + 1).max(j + 2), j + 1)
     }
-    // seed 001, eq. (79)
+    // Korayem & Shafei, eq. (79)
     fn xi_p(&self, j: usize, k: usize) -> Matrix3<f64> {
         self.xi_from(j, k, (k + 1).max(j))
     }
-    // seed 001, eq. (82)
+    // Korayem & Shafei, eq. (82)
     fn xi_pp(&self, j: usize, k: usize) -> Matrix3<f64> {
         self.xi_from(j, k, (k + 1).max(j + 1))
     }
-    // seed 001, eq. (80)
+    // Korayem & Shafei, eq. (80)
     fn gamma(&self, j: usize, t: usize) -> Matrix3<f64> {
         self.gamma_from(j, t, (t + 1).max(j + 1), j)
     }
-    // seed 001, eq. (85)
+    // Korayem & Shafei, eq. (85)
     fn gamma_pp(&self, j: usize, t: usize) -> Matrix3<f64> {
         self.gamma_from(j, t, (t + 1).max(j + 2), j + 1)
     }
@@ -274,28 +274,28 @@ impl Config {
     fn chain(&self, k: usize, from: usize, c: impl Fn(usize) -> Matrix3<f64>) -> Matrix3<f64> {
         self.sum(from..self.n, |t| c(t) * self.l(t).p_tilde * self.rot(t, k))
     }
-    // seed 001, eq. (75)
+    // Korayem & Shafei, eq. (75)
     fn u(&self, j: usize, k: usize) -> Matrix3<f64> {
         self.chain(k, k, |t| self.gamma(j, t) + self.xi_p(j, t))
     }
-    // seed 001, eq. (78)
+    // Korayem & Shafei, eq. (78)
     fn u_p(&self, j: usize, k: usize) -> Matrix3<f64> {
         self.chain(k, k + 1, |t| self.gamma(j, t) + self.xi_p(j, t))
     }
-    // seed 001, eq. (87)
+    // Korayem & Shafei, eq. (87)
     fn u_pp(&self, j: usize, k: usize) -> Matrix3<f64> {
         self.chain(k, k + 1, |t| self.gamma_pp(j, t) + self.xi_pp(j, t))
     }
-    // seed 001, eq. (88)
+    // Korayem & Shafei, eq. (88)
     fn lambda(&self, j: usize, k: usize) -> Matrix3<f64> {
         let mass: f64 = ((k + 1).max(j + 1)..=self.n).map(|i| self.l(i).b0).sum();
         self.rot(j, k) * mass
     }
-    // seed 001, eq. (83)
+    // Korayem & Shafei, eq. (83)
     fn v(&self, j: usize, k: usize) -> Matrix3<f64> {
         self.chain(k, k + 1, |t| self.lambda(j, t))
     }
-    // seed 001, eq. (86): the sum stops at t = j − 1 (inboard of link j).
+    // Korayem & Shafei, eq. (86): the sum stops at t = j − 1 (inboard of link j).
     fn w(&self, j: usize, k: usize) -> Matrix3<f64> {
         self.sum(k + 1..j, |t| {
             self.rot(j, t) * self.l(t).p_tilde * self.rot(t, k)
@@ -388,7 +388,7 @@ impl Config {
             - rj.dot(&((self.v(j, 0) + xi) * Y))
     }
 
-    /// seed 001, eq. (89): M_tot.
+    /// Korayem & Shafei, eq. (89): M_tot.
     fn total_mass(&self) -> f64 {
         self.links.iter().map(|l| l.b0).sum()
     }

@@ -2,7 +2,7 @@
 //! Cowper's shear correction factor (G. R. Cowper, "The shear coefficient in Timoshenko's beam
 //! theory", J. Appl. Mech. 33, 1966, Table 1).
 //!
-//! Link frame convention (seed 001): x along the link, y and z transverse. `iy = ∫ z² dA`
+//! Link frame convention (Korayem & Shafei): x along the link, y and z transverse. `iy = ∫ z² dA`
 //! governs bending with deflection along z, `iz = ∫ y² dA` bending with deflection along y.
 
 use super::{require_positive, FlexError};

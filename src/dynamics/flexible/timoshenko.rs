@@ -1,10 +1,10 @@
 //! Clamped-free Timoshenko beam eigenfunctions, deflection W and bending rotation Ψ
-//! independent (seed 001, eqs. 1–5, 103–104), from EI, κGA, ρA, ρI and L.
+//! independent (Korayem & Shafei, eqs. 1–5, 103–104), from EI, κGA, ρA, ρI and L.
 //!
 //! Free vibration: κGA (W'' − Ψ') + ρAω² W = 0, EI Ψ'' + κGA (W' − Ψ) + ρIω² Ψ = 0.
 //! With W ∝ e^{λη}, s = λ² solves s² + B s + C = 0, B = a + ρIω²/EI, C = a(ρIω² − κGA)/EI,
 //! a = ρAω²/κGA. Below the cut-off ω_c = √(κGA/ρI) one root is positive (cosh/sinh) and one
-//! negative (cos/sin, seed eq. 103); above it both are negative. Instead of switching bases we
+//! negative (cos/sin, Korayem & Shafei, eq. 103); above it both are negative. Instead of switching bases we
 //! use the entire functions c(s,η) = cosh(√s η) and S(s,η) = sinh(√s η)/√s (cos and sin/k for
 //! s < 0), so that one formula covers both regimes and the cut-off itself. For each root s_r
 //! the two solutions are

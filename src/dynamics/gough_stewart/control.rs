@@ -1,4 +1,4 @@
-//! Computed-torque control support (seed 002 §4.1, eqs. 50–54), in Cartesian space
+//! Computed-torque control support (the parallel-manipulator paper, §4.1, eqs. 50–54), in Cartesian space
 //! (eq. 53) and sensor-based on the leg variables (eq. 54).
 
 use super::{GoughStewart, GsError, GsWorkspace, Pose, Twist, LEGS};

@@ -1,4 +1,4 @@
-//! Dynamics: each leg by Kane's method with vector generalized speeds (seed 002,
+//! Dynamics: each leg by Kane's method with vector generalized speeds (the parallel-manipulator paper,
 //! eqs. 18–26), gathered on the platform by Khalil's balance (eq. 1), arranged as
 //! `A(X) [v̇; ω̇] + b(X, τ) = J_invᵀ f`.
 //!
@@ -6,7 +6,7 @@
 //! Lower body: mass m_b, centre `A + l_b u` (eq. 2); upper body: mass m_h, centre
 //! `A + (q − l_h) u` (eq. 3); both turn with `ω_i = u × u̇` (eqs. 8–9) and have transverse
 //! inertias I_b, I_h and no spin inertia. With the attachment point `B = A + q u` as the
-//! leg's vector generalized speed (`Ḃ = q̇ u + q u̇`, equivalent to the seed's `{q̇, u̇}`),
+//! leg's vector generalized speed (`Ḃ = q̇ u + q u̇`, equivalent to the parallel-manipulator paper's `{q̇, u̇}`),
 //! the partial velocities (21) become `∂Ṡ_b/∂Ḃ = (l_b/q) P`,
 //! `∂Ṡ_h/∂Ḃ = u uᵀ + ((q − l_h)/q) P`, `∂ω_i/∂Ḃ = [u]× / q` with `P = I − u uᵀ`.
 //! Projecting the forces (23)–(26) on them (eqs. 19–20) gives the force that leg i
@@ -32,10 +32,10 @@
 //!
 //! # Actuator friction
 //! Each prismatic actuator loses `φ_i = viscous_i q̇_i + coulomb_i tanh(q̇_i / v_eps)` of
-//! its force (the seed notes after eq. 26 that friction is easy to add to the active
+//! its force (the parallel-manipulator paper notes after eq. 26 that friction is easy to add to the active
 //! forces), so the platform equation reads `A τ̇ + b = J_invᵀ (f − φ(q̇))`. The passive
 //! universal and spherical joints stay frictionless: their relative rates are not state
-//! variables of this Cartesian model and the seed gives no data for them.
+//! variables of this Cartesian model and the parallel-manipulator paper gives no data for them.
 //!
 //! # Mechanical stops
 //! With `stop_stiffness > 0` each leg meets a stop at both ends of its stroke: a force

@@ -1,4 +1,4 @@
-//! Inverse kinematics in vector form (seed 002, eqs. 13–17), the inverse kinematic
+//! Inverse kinematics in vector form (the parallel-manipulator paper, eqs. 13–17), the inverse kinematic
 //! Jacobian and its condition number, forward kinematics by Newton on leg lengths, and the
 //! flat-state helpers (quaternion derivative, renormalisation).
 
@@ -53,7 +53,7 @@ pub(super) fn condition_number_2(j: &Matrix6<f64>) -> f64 {
 }
 
 impl GoughStewart {
-    /// Leg lengths and directions for a pose, seed eq. (13): `q_i u_i = R B_i + t − A_i`.
+    /// Leg lengths and directions for a pose, the parallel-manipulator paper, eq. (13): `q_i u_i = R B_i + t − A_i`.
     /// No stroke check (used inside Newton, where iterates may wander).
     fn leg_geometry(&self, rot: &Matrix3<f64>, t: &Vector3<f64>, legs: &mut [LegState; LEGS]) {
         for (i, leg) in legs.iter_mut().enumerate() {
@@ -114,7 +114,7 @@ impl GoughStewart {
         Ok(())
     }
 
-    /// Inverse kinematics at (pose, twist), seed eqs. (13)–(17). Fills `ws` with, per leg,
+    /// Inverse kinematics at (pose, twist), the parallel-manipulator paper, eqs. (13)–(17). Fills `ws` with, per leg,
     /// `q_i`, `u_i`, `R B_i`, `q̇_i = u_iᵀ J_Bi τ`, `u̇_i = (I − u_i u_iᵀ) J_Bi τ / q_i`, and
     /// `J_inv` with its Frobenius-norm condition number.
     ///
@@ -145,7 +145,7 @@ impl GoughStewart {
         ws.rot = rotation_of(pose);
         self.leg_geometry(&ws.rot, &pose.position, &mut ws.legs);
         for leg in ws.legs.iter_mut() {
-            // seed eq. (14): velocity of B_i = J_Bi τ = v + ω × R B_i
+            // the parallel-manipulator paper, eq. (14): velocity of B_i = J_Bi τ = v + ω × R B_i
             let b_dot = twist.v + twist.w.cross(&leg.r);
             leg.qd = leg.u.dot(&b_dot); // eq. (16)
             leg.ud = (b_dot - leg.u * leg.qd) / leg.q; // eq. (17)

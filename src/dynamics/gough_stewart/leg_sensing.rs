@@ -1,5 +1,5 @@
 //! Pose and twist from the "redundant variables" — leg directions u_i and lengths q_i and
-//! their rates (seed 002 §4.2) — with linear algebra only, from the leg-pair relations
+//! their rates (the parallel-manipulator paper, §4.2) — with linear algebra only, from the leg-pair relations
 //! (eq. 56) `q_i u_i − q_j u_j = R (B_i − B_j) − (A_i − A_j)` and their time derivative.
 //!
 //! Least squares over all 15 pairs equals least squares over the centred points, by the
@@ -80,7 +80,7 @@ impl GoughStewart {
 
     /// Pose and leg lengths from leg directions alone: eq. (13) for all legs,
     /// `q_i u_i − [R e_x, R e_y] (B_i,x, B_i,y) − t = −A_i`, is linear in the 15 unknowns
-    /// (q, the two columns of R, t) — the seed's remark that eq. (56) is linear in
+    /// (q, the two columns of R, t) — the parallel-manipulator paper's remark that eq. (56) is linear in
     /// `{q_i, q_j, R}`. Solved by Householder QR (18×15); R is then orthonormalised and t, q
     /// re-fitted for that R: `t = −(Σ P_i)⁻¹ Σ P_i (R B_i − A_i)`, `q_i = u_iᵀ (R B_i + t − A_i)`,
     /// `P_i = I − u_i u_iᵀ`.

@@ -1,12 +1,12 @@
 //! Gough–Stewart 6-UPS platform: kinematics, dynamics and leg sensing
-//! (seed 002 §3.1 and §4; defaults and names from MODELS.md §3).
+//! (the parallel-manipulator paper, §3.1 and §4; defaults and names from doc/models.md §3).
 //!
 //! # Conventions
 //! - World (base) frame: z up, gravity `(0, 0, −g)`. Base attachment points
 //!   `A_i = Rb (cos a_i, sin a_i, 0)`; platform attachment points in the platform frame
 //!   `B_i = Rp (cos b_i, sin b_i, 0)`. Leg index `i` is 0-based in code, 1-based (`leg[i]`)
 //!   in error messages, as in the FMI names.
-//! - Pose: `t` = position of the platform frame origin (also its centre of mass, seed 002)
+//! - Pose: `t` = position of the platform frame origin (also its centre of mass, the parallel-manipulator paper)
 //!   in the world frame; `R` = rotation platform → world, stored as a unit quaternion
 //!   (w, x, y, z).
 //! - Twist: `v` = velocity of the platform frame origin, `w` = angular velocity, both in the
@@ -149,7 +149,7 @@ impl Pose {
         }
     }
 
-    /// Roll–pitch–yaw `(φ, θ, ψ)` (rad): `R = Rz(ψ) Ry(θ) Rx(φ)` (MODELS.md `pose0.rpy`).
+    /// Roll–pitch–yaw `(φ, θ, ψ)` (rad): `R = Rz(ψ) Ry(θ) Rx(φ)` (doc/models.md `pose0.rpy`).
     pub fn from_rpy(position: Vector3<f64>, rpy: Vector3<f64>) -> Self {
         Pose::new(
             position,
@@ -193,7 +193,7 @@ impl Twist {
     }
 }
 
-/// Parameters (SI units, angles in rad). `Default` = MODELS.md §3; FMI names in comments.
+/// Parameters (SI units, angles in rad). `Default` = doc/models.md §3; FMI names in comments.
 #[derive(Clone, Debug, PartialEq)]
 pub struct GoughStewartParams {
     /// `base.radius` Rb (m).
@@ -204,7 +204,7 @@ pub struct GoughStewartParams {
     pub base_angles: [f64; LEGS],
     /// `platform.angle[1..6]` b_i (rad).
     pub platform_angles: [f64; LEGS],
-    /// `platform.mass` (kg); its centre of mass is the platform frame origin (seed 002).
+    /// `platform.mass` (kg); its centre of mass is the platform frame origin (the parallel-manipulator paper).
     pub platform_mass: f64,
     /// `platform.inertia[1..6]` = (xx, yy, zz, xy, xz, yz) about the centre of mass, platform
     /// frame (kg·m²).
@@ -243,7 +243,7 @@ pub struct GoughStewartParams {
     /// `g` (m/s²), gravity along −z.
     pub g: f64,
     /// `joint[i].viscous` (N·s/m): viscous friction of prismatic actuator i, a force
-    /// `−viscous·q̇_i` along the leg (seed 002 after eq. 26: "easy to include the friction").
+    /// `−viscous·q̇_i` along the leg (the parallel-manipulator paper after eq. 26: "easy to include the friction").
     pub viscous: [f64; LEGS],
     /// `joint[i].coulomb` (N): Coulomb friction of prismatic actuator i, applied as
     /// `coulomb·tanh(q̇_i / friction_velocity)` (regularised like the serial chain's
@@ -252,7 +252,7 @@ pub struct GoughStewartParams {
     /// Regularisation velocity v_eps of the Coulomb term (m/s).
     pub friction_velocity: f64,
     /// Largest accepted Frobenius-norm condition number `‖J_inv‖_F ‖J_inv⁻¹‖_F` (not in
-    /// MODELS.md; ours). At home it is 13.9 (2-norm: 8.0);
+    /// doc/models.md; ours). At home it is 13.9 (2-norm: 8.0);
     /// over ±8 cm, ±10° about home it stays below 16.
     pub condition_limit: f64,
 }
@@ -289,7 +289,7 @@ impl Default for GoughStewartParams {
     }
 }
 
-/// Home height of the platform (m), MODELS.md §3 (`pose0.p` default `(0, 0, 0.6)`).
+/// Home height of the platform (m), doc/models.md §3 (`pose0.p` default `(0, 0, 0.6)`).
 pub const HOME_HEIGHT: f64 = 0.6;
 
 /// Home pose `t = (0, 0, 0.6)`, `R = I`.
@@ -310,9 +310,9 @@ pub struct LegState {
     pub u: Vector3<f64>,
     /// `R B_i` (m), platform attachment point relative to the platform origin, world frame.
     pub r: Vector3<f64>,
-    /// Rate q̇_i (m/s), seed eq. (16).
+    /// Rate q̇_i (m/s), the parallel-manipulator paper, eq. (16).
     pub qd: f64,
-    /// Rate u̇_i (1/s), seed eq. (17).
+    /// Rate u̇_i (1/s), the parallel-manipulator paper, eq. (17).
     pub ud: Vector3<f64>,
 }
 

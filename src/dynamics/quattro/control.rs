@@ -1,4 +1,4 @@
-//! Sensor-based control helpers for the Quattro (seed 002, §4, eqs. 50–56).
+//! Sensor-based control helpers for the Quattro (the parallel-manipulator paper, §4, eqs. 50–56).
 //!
 //! State estimation from the legs' "redundant variables": measured forearm directions
 //! `x_ai`, `ẋ_ai` (e.g. by vision) and the actuator encoders `q_i`, `q̇_i`. The closure
@@ -117,7 +117,7 @@ impl Quattro {
     }
 
     /// Pose and twist from the leg sensors by linear least squares (the Quattro
-    /// counterpart of seed eq. 56 and its time derivative; see the module comment).
+    /// counterpart of the parallel-manipulator paper, eq. 56 and its time derivative; see the module comment).
     pub fn estimate_state(&self, meas: &LegMeasurements) -> Result<StateEstimate, QuattroError> {
         for i in 0..4 {
             check_finite(meas.q[i], "measured q")?;

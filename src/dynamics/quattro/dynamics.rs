@@ -1,8 +1,8 @@
-//! Quattro dynamics (seed 002, eqs. 41–49) in the Cartesian coordinates of the nacelle.
+//! Quattro dynamics (the parallel-manipulator paper, eqs. 41–49) in the Cartesian coordinates of the nacelle.
 //!
 //! Bodies and how they are modelled:
 //! - arm i: rigid body turning about the fixed actuator axis `z_pi` (`ω_p = q̇ z_p`,
-//!   seed eq. 32), mass `m_p` at ℓ/2 (eq. 27), inertia `I_p` about its centre along
+//!   the parallel-manipulator paper, eq. 32), mass `m_p` at ℓ/2 (eq. 27), inertia `I_p` about its centre along
 //!   `z_p`, plus rotor armature; together the inertia `I_ax = I_p + m_p ℓ²/4 + J_rot`
 //!   about the actuator axis.
 //! - forearm i (the parallelogram): its two bars keep the direction `x_a` and are
@@ -11,13 +11,13 @@
 //!   transverse inertia `I_a`, `Ī_a = I_a (I₃ − x_a x_aᵀ)`, with `ω_a = x_a × ẋ_a`
 //!   (eq. 32). The bars' spin about their own axis (free at the ball joints) carries
 //!   no inertia, so it is not a degree of freedom of the model.
-//! - nacelle: the seed's eqs. (29)–(30), (49) carry four nacelle bodies `S_ni`, two
+//! - nacelle: the parallel-manipulator paper's eqs. (29)–(30), (49) carry four nacelle bodies `S_ni`, two
 //!   translating (δ = 0) and two rotating parts offset by `δ (h/2) x_e`, δ = ∓1. For
 //!   equal rotating parts the cross terms in δ cancel pairwise and what remains is a
-//!   translating mass at `t_e` plus a rotating inertia about z; MODELS.md §4 gives that
+//!   translating mass at `t_e` plus a rotating inertia about z; doc/models.md §4 gives that
 //!   lumped equivalent directly: `m_n + m_payload` at `t_e`, `I_n` about z.
 //!
-//! Assembly (Khalil's scheme, seed eq. 1, with Kane's partial velocities, eqs. 41–43,
+//! Assembly (Khalil's scheme, the parallel-manipulator paper, eq. 1, with Kane's partial velocities, eqs. 41–43,
 //! written as Jacobians of each body with respect to `Ẋ = (v, ω_z)`): each leg's body
 //! velocities are linear in Ẋ through `q̇ = J_i Ẋ` and `ẋ_a = K_ai Ẋ` (eqs. 38–40), so
 //! the legs' inertia and weight forces map onto the nacelle through the transposed

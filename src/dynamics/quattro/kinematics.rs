@@ -1,4 +1,4 @@
-//! Quattro kinematics: closed-form IK per leg (seed 002, eqs. 27–40), velocities,
+//! Quattro kinematics: closed-form IK per leg (the parallel-manipulator paper, eqs. 27–40), velocities,
 //! the inverse kinematic Jacobian and Newton forward kinematics.
 
 use super::{
@@ -18,17 +18,17 @@ pub struct LegState {
     pub arm_dir_dq: Vector3<f64>,
     /// Forearm direction `x_ai` (unit, arm tip → `B_i`).
     pub forearm_dir: Vector3<f64>,
-    /// `ẋ_pi = q̇_i y_pi` and `ẋ_ai` (1/s), seed eq. (39).
+    /// `ẋ_pi = q̇_i y_pi` and `ẋ_ai` (1/s), the parallel-manipulator paper, eq. (39).
     pub arm_dir_rate: Vector3<f64>,
     pub forearm_dir_rate: Vector3<f64>,
     /// Nacelle joint `B_i` (m).
     pub nacelle_joint: Vector3<f64>,
-    /// Singularity measure of seed eq. (38): `y_pi·x_ai` (dimensionless).
+    /// Singularity measure of the parallel-manipulator paper, eq. (38): `y_pi·x_ai` (dimensionless).
     pub singularity_measure: f64,
-    /// Row i of the inverse kinematic Jacobian, `q̇_i = jac_row·(v, ω_z)`, seed eq. (40):
+    /// Row i of the inverse kinematic Jacobian, `q̇_i = jac_row·(v, ω_z)`, the parallel-manipulator paper, eq. (40):
     /// `x_aᵀ J_vi / (ℓ y_p·x_a)` with `J_vi = [I₃, −ε_i (h/2) y_e]`.
     pub jac_row: Vector4<f64>,
-    /// `ẋ_ai = forearm_rate_jac·(v, ω_z)`, seed eq. (39): `(J_vi − ℓ y_p jac_row) / L`.
+    /// `ẋ_ai = forearm_rate_jac·(v, ω_z)`, the parallel-manipulator paper, eq. (39): `(J_vi − ℓ y_p jac_row) / L`.
     pub forearm_rate_jac: Matrix3x4<f64>,
 }
 
@@ -124,7 +124,7 @@ pub(super) fn vec_twist(x: &Vector4<f64>) -> Twist {
 }
 
 impl Quattro {
-    /// Closed-form IK of one leg (seed eq. 35 solved for q_i):
+    /// Closed-form IK of one leg (the parallel-manipulator paper, eq. 35 solved for q_i):
     /// `|B_i − P_i − ℓ x_p(q)| = L`  ⇔  `d·x_p(q) = K`, `K = (|d|² + ℓ² − L²)/(2ℓ)`,
     /// `d = B_i − P_i`. With `d·x_p = a cos q + b sin q = r cos(q − φ)`,
     /// `a = d·u_i`, `b = −d_z`: `q = φ ∓ acos(K/r)` (branch).
@@ -160,7 +160,7 @@ impl Quattro {
         let y_p = -sq * self.radial[i] - cq * Vector3::z();
         let x_a = (d - l * x_p) / big_l;
         let measure = y_p.dot(&x_a);
-        // seed eq. (38): the leg Jacobian carries 1/(y_p·x_a).
+        // the parallel-manipulator paper, eq. (38): the leg Jacobian carries 1/(y_p·x_a).
         if measure.abs() < self.p.serial_singularity_tol {
             return Err(QuattroError::SerialSingularity {
                 leg: i + 1,
@@ -198,13 +198,13 @@ impl Quattro {
             self.leg_position(i, pose, &mut leg)?;
             let x_a = leg.forearm_dir;
             let xa_ye = x_a.dot(&ws.y_e);
-            // seed eq. (38)/(40): J_vi = [I₃, −ε_i (h/2) y_e] (from eqs. 36–37).
+            // the parallel-manipulator paper, eq. (38)/(40): J_vi = [I₃, −ε_i (h/2) y_e] (from eqs. 36–37).
             let row = Vector4::new(x_a.x, x_a.y, x_a.z, -EPSILON[i] * hh * xa_ye);
             leg.jac_row = row / (l * leg.singularity_measure);
             let mut jv = Matrix3x4::zeros();
             jv.fixed_view_mut::<3, 3>(0, 0).fill_with_identity();
             jv.set_column(3, &(-EPSILON[i] * hh * ws.y_e));
-            // seed eq. (39): ẋ_a = (J_v − ℓ y_p D_e^inv) τ_r / L.
+            // the parallel-manipulator paper, eq. (39): ẋ_a = (J_v − ℓ y_p D_e^inv) τ_r / L.
             leg.forearm_rate_jac = (jv - l * leg.arm_dir_dq * leg.jac_row.transpose()) / big_l;
             ws.jac.set_row(i, &leg.jac_row.transpose());
             dirs.set_row(
@@ -218,7 +218,7 @@ impl Quattro {
         Ok(q)
     }
 
-    /// Inverse kinematic Jacobian J at `pose`: `q̇ = J (v, ω_z)` (rows: seed eq. 40).
+    /// Inverse kinematic Jacobian J at `pose`: `q̇ = J (v, ω_z)` (rows: the parallel-manipulator paper, eq. 40).
     pub fn inverse_jacobian(
         &self,
         ws: &mut QuattroWorkspace,
@@ -239,7 +239,7 @@ impl Quattro {
             let leg = &mut ws.legs[i];
             leg.qd = leg.jac_row.dot(&xd);
             leg.arm_dir_rate = leg.qd * leg.arm_dir_dq;
-            // seed eq. (36)–(37): ℓ ẋ_p + L ẋ_a = v − ε (h/2) ω_z y_e.
+            // the parallel-manipulator paper, eq. (36)–(37): ℓ ẋ_p + L ẋ_a = v − ε (h/2) ω_z y_e.
             let b_dot = tw.v - EPSILON[i] * hh * tw.wz * ws.y_e;
             leg.forearm_dir_rate = (b_dot - l * leg.arm_dir_rate) / big_l;
         }

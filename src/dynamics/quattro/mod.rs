@@ -1,9 +1,9 @@
-//! Quattro 4-RPa parallel robot (seed 002, §3.2 and §4; MODELS.md §4).
+//! Quattro 4-RPa parallel robot (the parallel-manipulator paper, §3.2 and §4; doc/models.md §4).
 //!
 //! Four legs, each an actuated revolute joint at a base pivot `P_i` followed by a
 //! passive spatial parallelogram, join on an articulated nacelle that translates
 //! (`t_e`) and turns about the vertical axis (`θ`). The nacelle stays horizontal
-//! (seed eq. 37), so the pose is `X = (t_e, θ)` and the twist `Ẋ = (v, ω_z)`.
+//! (the parallel-manipulator paper, eq. 37), so the pose is `X = (t_e, θ)` and the twist `Ẋ = (v, ω_z)`.
 //!
 //! Frames and conventions (world frame, z up, gravity along −z, SI units):
 //! - base pivots `P_i = Rb (cos ψ_i, sin ψ_i, 0)`, actuator axes
@@ -38,13 +38,13 @@ use crate::dynamics::end_stop::EndStops;
 use nalgebra::Vector3;
 use std::fmt;
 
-/// Nacelle side of each leg, seed eq. (35): legs 1, 2 on +x, legs 3, 4 on −x.
+/// Nacelle side of each leg, the parallel-manipulator paper, eq. (35): legs 1, 2 on +x, legs 3, 4 on −x.
 pub const EPSILON: [f64; 4] = [-1.0, -1.0, 1.0, 1.0];
 /// Sign of the lateral offset `c_i = (0, s_i w, 0)` of each leg's nacelle joint.
 pub const LATERAL_SIGN: [f64; 4] = [1.0, -1.0, -1.0, 1.0];
-/// Arm angle that defines the home pose (MODELS.md §4: every arm at q ≈ 30°).
+/// Arm angle that defines the home pose (doc/models.md §4: every arm at q ≈ 30°).
 pub const HOME_ARM_ANGLE: f64 = std::f64::consts::FRAC_PI_6;
-/// Standard gravity (MODELS.md preamble).
+/// Standard gravity (doc/models.md preamble).
 pub const STANDARD_GRAVITY: f64 = 9.80665;
 
 /// End-effector pose: point `t` (m, world) and nacelle yaw `theta` (rad about +z).
@@ -73,14 +73,14 @@ impl Twist {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum ElbowBranch {
     /// Elbow (arm tip) outside: `q = φ − acos(K/r)`, `y_p·x_a > 0`. Gives the home
-    /// configuration of MODELS.md (q = 30°).
+    /// configuration of doc/models.md (q = 30°).
     #[default]
     Out,
     /// Elbow folded inwards: `q = φ + acos(K/r)`, `y_p·x_a < 0`.
     In,
 }
 
-/// Tunable parameters; `Default` gives the MODELS.md §4 values.
+/// Tunable parameters; `Default` gives the doc/models.md §4 values.
 #[derive(Debug, Clone, PartialEq)]
 pub struct QuattroParams {
     /// `base.radius` Rb (m).
@@ -133,7 +133,7 @@ pub struct QuattroParams {
     pub stop_damping: f64,
     /// IK branch of each leg.
     pub branch: [ElbowBranch; 4],
-    /// A leg is singular (seed eq. 38) when `|y_p·x_a|` is below this (dimensionless).
+    /// A leg is singular (the parallel-manipulator paper, eq. 38) when `|y_p·x_a|` is below this (dimensionless).
     pub serial_singularity_tol: f64,
     /// The mechanism is singular (forward-kinematic / type 2) when the determinant of
     /// the dimensionless direction matrix with rows `(x_aᵀ, −ε x_a·y_e)` is below this.
@@ -187,7 +187,7 @@ pub enum QuattroError {
     /// Leg `leg` (1-based) cannot reach its nacelle joint: `|K/r| > 1` in the
     /// closed-form IK (`ratio` = K/r), or the joint lies on the actuator axis.
     Unreachable { leg: usize, ratio: f64 },
-    /// Leg `leg` (1-based) is near the singularity of seed eq. (38): `|y_p·x_a| < tol`.
+    /// Leg `leg` (1-based) is near the singularity of the parallel-manipulator paper, eq. (38): `|y_p·x_a| < tol`.
     SerialSingularity { leg: usize, measure: f64, tol: f64 },
     /// The 4×4 inverse kinematic Jacobian is (nearly) rank deficient.
     ParallelSingularity { measure: f64, tol: f64 },
@@ -210,7 +210,7 @@ impl fmt::Display for QuattroError {
             ),
             QuattroError::SerialSingularity { leg, measure, tol } => write!(
                 f,
-                "leg {leg} near singularity: |y_p·x_a| = {measure} must be >= {tol} (seed eq. 38)"
+                "leg {leg} near singularity: |y_p·x_a| = {measure} must be >= {tol} (the parallel-manipulator paper, eq. 38)"
             ),
             QuattroError::ParallelSingularity { measure, tol } => write!(
                 f,
@@ -392,7 +392,7 @@ impl Quattro {
                 p.arm_inertia + 0.25 * p.arm_mass * p.arm_length * p.arm_length + p.armature[i];
         }
 
-        // Home height (MODELS.md §4). With θ = 0 and t_e = (0, 0, z), leg i's arm tip
+        // Home height (doc/models.md §4). With θ = 0 and t_e = (0, 0, z), leg i's arm tip
         // at q = 30° is A_i = P_i + ℓ x_p(30°) and its nacelle joint B_i has a fixed
         // horizontal position; |B_i − A_i| = L gives
         //   z_i = A_i,z − sqrt(L² − D_i²),  D_i = |(B_i − A_i)_xy|,

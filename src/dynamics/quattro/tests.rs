@@ -76,7 +76,7 @@ fn tw4(t: &Twist) -> [f64; 4] {
     [t.v.x, t.v.y, t.v.z, t.wz]
 }
 
-// ---------- independent geometry, written from MODELS.md §4 ----------
+// ---------- independent geometry, written from doc/models.md §4 ----------
 
 struct TestGeo {
     p: QuattroParams,
@@ -822,7 +822,7 @@ fn near_serial_singularity_is_an_error() {
     let m = model();
     let mut ws = m.workspace();
     // Bisect the lowest reachable height below home: there the legs stretch out and
-    // y_p·x_a → 0 (seed eq. 38).
+    // y_p·x_a → 0 (the parallel-manipulator paper, eq. 38).
     let ok = |z: f64, ws: &mut QuattroWorkspace| {
         let p = Pose {
             t: V3::new(0.0, 0.0, z),
