@@ -4,6 +4,7 @@
 pub mod implicit;
 pub mod interface;
 pub mod model;
+pub mod param_table;
 pub mod scene;
 pub mod solver;
 pub mod unit;

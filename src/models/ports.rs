@@ -2,7 +2,10 @@
 //! (positions, quaternions, twists): one place that spells their names, units and
 //! descriptions, so that a robot's outputs and a controller's inputs match by name.
 
-use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, RealDecl, StateRef};
+use crate::cosim::interface::{
+    InputRef, InterfaceBuilder, OutputRef, ParamRef, RealDecl, StateRef,
+};
+use crate::cosim::param_table::ParamTable;
 
 pub const XYZ: [&str; 3] = ["x", "y", "z"];
 pub const WXYZ: [&str; 4] = ["w", "x", "y", "z"];
@@ -216,4 +219,19 @@ impl EnergyOutputs {
             ),
         }
     }
+}
+
+/// The gravity parameter `g` (m/s², along −z of the world frame) of a robot's parameter table.
+pub fn gravity<P: Default + Send + Sync + 'static>(
+    t: &mut ParamTable<P>,
+    b: &mut InterfaceBuilder,
+    field: fn(&mut P) -> &mut f64,
+) -> ParamRef {
+    t.real(
+        b,
+        "g",
+        "gravitational acceleration, along -z of the world frame",
+        |d| d.unit("m/s2").min(0.0),
+        field,
+    )
 }
