@@ -145,6 +145,49 @@ pub fn outputs<const N: usize>(p: [Port; N]) -> [OutputRef; N] {
 /// directions).
 pub type LegPorts<const N: usize> = ([Port; N], [Port; N], [[Port; 3]; N], [[Port; 3]; N]);
 
+/// How a parallel robot names its leg signals: per leg a length or an angle `q`, its rate
+/// `qd`, a unit direction and its rate. Each is (name, description); `{}` in either stands for
+/// the 1-based leg number.
+pub struct LegSignals<const N: usize> {
+    pub q: (&'static str, &'static str, Quantity),
+    pub qd: (&'static str, &'static str, Quantity),
+    pub direction: (&'static str, &'static str),
+    pub direction_rate: (&'static str, &'static str),
+}
+
+/// Declares the leg signals of `N` legs (outputs of the robot, inputs of the sensor-based
+/// controller, which start at `home` when it is given: q, qd, directions, their rates).
+pub fn declare_leg_signals<'a, const N: usize>(
+    b: &mut InterfaceBuilder,
+    signals: &LegSignals<N>,
+    role: Role<'a>,
+    home: Option<&'a [f64]>,
+) -> LegPorts<N> {
+    let leg = |pattern: &str, i: usize| pattern.replace("{}", &(i + 1).to_string());
+    let scalar = |b: &mut InterfaceBuilder, (name, what, kind): (&str, &str, Quantity), at| {
+        std::array::from_fn(|i| {
+            declare(
+                b,
+                leg(name, i),
+                leg(what, i),
+                kind,
+                starting_at(role, home, at + i),
+            )
+        })
+    };
+    let vector = |b: &mut InterfaceBuilder, (name, what): (&str, &str), kind, at| {
+        std::array::from_fn(|i| {
+            let role = starting_at(role, home, at + 3 * i);
+            declare_array(b, &leg(name, i), &leg(what, i), XYZ, kind, role)
+        })
+    };
+    let q = scalar(b, signals.q, 0);
+    let qd = scalar(b, signals.qd, N);
+    let u = vector(b, signals.direction, Quantity::Dimensionless, 2 * N);
+    let ud = vector(b, signals.direction_rate, Quantity::PerSecond, 5 * N);
+    (q, qd, u, ud)
+}
+
 /// `role`, or an input starting at `home[offset..]` when the home signals are given.
 pub fn starting_at<'a>(role: Role<'a>, home: Option<&'a [f64]>, offset: usize) -> Role<'a> {
     match home {

@@ -1,7 +1,7 @@
 //! The Gough–Stewart platform as the generic Cartesian controllers see it
 //! (`crate::models::parallel_control`).
 
-use super::params::{declare_leg_signals, GsRobotParams};
+use super::params::{GsRobotParams, LEG_SIGNALS};
 use super::plant::sketch_platform;
 use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, Parameters};
 use crate::cosim::Sketch;
@@ -10,7 +10,8 @@ use crate::dynamics::gough_stewart::{
 };
 use crate::models::parallel_control::CartesianRobot;
 use crate::models::ports::{
-    declare_array, input_at, inputs, HomeSignals, Port, Quantity, Role, RPY, WXYZ, XYZ,
+    declare_array, declare_leg_signals, input_at, inputs, HomeSignals, Port, Quantity, Role, RPY,
+    WXYZ, XYZ,
 };
 use nalgebra::Vector3;
 
@@ -185,7 +186,8 @@ impl CartesianRobot for GsController {
     }
 
     fn declare_leg_inputs(b: &mut InterfaceBuilder) -> Vec<InputRef> {
-        let (q, qd, u, ud) = declare_leg_signals(b, Role::Input, Some(&HOME_SIGNALS.legs));
+        let (q, qd, u, ud) =
+            declare_leg_signals(b, &LEG_SIGNALS, Role::Input, Some(&HOME_SIGNALS.legs));
         q.iter()
             .chain(&qd)
             .chain(u.iter().flatten())

@@ -5,9 +5,7 @@ use crate::cosim::interface::{InterfaceBuilder, Parameters};
 use crate::cosim::param_table::kind::{angle, inertia, length, mass};
 use crate::cosim::param_table::ParamTable;
 use crate::dynamics::gough_stewart::{GoughStewart, GoughStewartParams, LEGS};
-use crate::models::ports::{
-    declare, declare_array, gravity, starting_at, LegPorts, Quantity, Role, XYZ,
-};
+use crate::models::ports::{gravity, LegSignals, Quantity};
 
 /// The robot parameters (doc/models.md §3 names), each declared once from the field of
 /// [`GoughStewartParams`] that holds it.
@@ -195,60 +193,25 @@ impl GsRobotParams {
     }
 }
 
-/// Declares the leg sensor signals `leg[i].q`, `leg[i].qd`, `leg[i].u[1..3]`,
-/// `leg[i].ud[1..3]` (outputs of the robot, inputs of the sensor-based controller).
-pub fn declare_leg_signals<'a>(
-    b: &mut InterfaceBuilder,
-    role: Role<'a>,
-    home: Option<&'a [f64]>,
-) -> LegPorts<LEGS> {
-    let q = std::array::from_fn(|i| {
-        declare(
-            b,
-            format!("leg[{}].q", i + 1),
-            format!("length q_{} of leg {} (A_i to B_i)", i + 1, i + 1),
-            Quantity::Length,
-            starting_at(role, home, i),
-        )
-    });
-    let qd = std::array::from_fn(|i| {
-        declare(
-            b,
-            format!("leg[{}].qd", i + 1),
-            format!(
-                "rate of leg length {} (the parallel-manipulator paper, eq. 16)",
-                i + 1
-            ),
-            Quantity::Velocity,
-            starting_at(role, home, LEGS + i),
-        )
-    });
-    let u = std::array::from_fn(|i| {
-        declare_array(
-            b,
-            &format!("leg[{}].u", i + 1),
-            &format!(
-                "unit direction u_{} of leg {} (A_i to B_i, world),",
-                i + 1,
-                i + 1
-            ),
-            XYZ,
-            Quantity::Dimensionless,
-            starting_at(role, home, 2 * LEGS + 3 * i),
-        )
-    });
-    let ud = std::array::from_fn(|i| {
-        declare_array(
-            b,
-            &format!("leg[{}].ud", i + 1),
-            &format!(
-                "rate of the direction of leg {} (the parallel-manipulator paper, eq. 17),",
-                i + 1
-            ),
-            XYZ,
-            Quantity::PerSecond,
-            starting_at(role, home, 5 * LEGS + 3 * i),
-        )
-    });
-    (q, qd, u, ud)
-}
+/// The leg sensor signals `leg[i].q`, `leg[i].qd`, `leg[i].u[1..3]`, `leg[i].ud[1..3]`
+/// (outputs of the robot, inputs of the sensor-based controller).
+pub const LEG_SIGNALS: LegSignals<LEGS> = LegSignals {
+    q: (
+        "leg[{}].q",
+        "length q_{} of leg {} (A_i to B_i)",
+        Quantity::Length,
+    ),
+    qd: (
+        "leg[{}].qd",
+        "rate of leg length {} (the parallel-manipulator paper, eq. 16)",
+        Quantity::Velocity,
+    ),
+    direction: (
+        "leg[{}].u",
+        "unit direction u_{} of leg {} (A_i to B_i, world),",
+    ),
+    direction_rate: (
+        "leg[{}].ud",
+        "rate of the direction of leg {} (the parallel-manipulator paper, eq. 17),",
+    ),
+};

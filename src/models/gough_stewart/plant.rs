@@ -1,6 +1,6 @@
 //! The `GoughStewart` FMU: the platform's state, inputs, outputs and drawing.
 
-use super::params::{declare_leg_signals, GsRobotParams};
+use super::params::{GsRobotParams, LEG_SIGNALS};
 use crate::cosim::interface::{
     InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
 };
@@ -10,7 +10,9 @@ use crate::dynamics::gough_stewart::{
     home_pose, pack_state, renormalise, unpack_state, GoughStewart, GoughStewartParams,
     GsWorkspace, Pose, Twist, LEGS, STATE_LEN,
 };
-use crate::models::ports::{declare_array, outputs, Quantity, Role, RPY, WXYZ, XYZ};
+use crate::models::ports::{
+    declare_array, declare_leg_signals, outputs, Quantity, Role, RPY, WXYZ, XYZ,
+};
 use crate::models::stop_params::{StopKind, StopParams};
 use nalgebra::Vector3;
 
@@ -259,7 +261,7 @@ impl Model for GoughStewartFmu {
             Quantity::AngularAcceleration,
             fed,
         ));
-        let (q, qd, u, ud) = declare_leg_signals(b, o, None);
+        let (q, qd, u, ud) = declare_leg_signals(b, &LEG_SIGNALS, o, None);
         let condition = b
             .real(
                 "jacobian.condition",

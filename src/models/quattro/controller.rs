@@ -1,7 +1,7 @@
 //! The Quattro as the generic Cartesian controllers see it
 //! (`crate::models::parallel_control`).
 
-use super::params::{declare_leg_signals, QuattroRobotParams, LEGS};
+use super::params::{QuattroRobotParams, LEGS, LEG_SIGNALS};
 use super::plant::sketch_quattro;
 use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, Parameters};
 use crate::cosim::Sketch;
@@ -10,7 +10,8 @@ use crate::dynamics::quattro::{
 };
 use crate::models::parallel_control::CartesianRobot;
 use crate::models::ports::{
-    declare, declare_array, input_at, inputs, HomeSignals, Port, Quantity, Role, XYZ,
+    declare, declare_array, declare_leg_signals, input_at, inputs, HomeSignals, Port, Quantity,
+    Role, XYZ,
 };
 use nalgebra::Vector3;
 
@@ -169,7 +170,8 @@ impl CartesianRobot for QuattroController {
     }
 
     fn declare_leg_inputs(b: &mut InterfaceBuilder) -> Vec<InputRef> {
-        let (q, qd, x, xd) = declare_leg_signals(b, Role::Input, Some(&HOME_SIGNALS.legs));
+        let (q, qd, x, xd) =
+            declare_leg_signals(b, &LEG_SIGNALS, Role::Input, Some(&HOME_SIGNALS.legs));
         q.iter()
             .chain(&qd)
             .chain(x.iter().flatten())

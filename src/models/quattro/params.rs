@@ -5,9 +5,7 @@ use crate::cosim::interface::{IntParamRef, InterfaceBuilder, Parameters, RealDec
 use crate::cosim::param_table::kind::{angle, inertia, mass};
 use crate::cosim::param_table::ParamTable;
 use crate::dynamics::quattro::{ElbowBranch, Quattro, QuattroParams};
-use crate::models::ports::{
-    declare, declare_array, gravity, starting_at, LegPorts, Quantity, Role, XYZ,
-};
+use crate::models::ports::{gravity, LegSignals, Quantity};
 
 pub(super) const LEGS: usize = 4;
 pub(super) const STATE: usize = 8;
@@ -219,61 +217,21 @@ impl QuattroRobotParams {
     }
 }
 
-/// Declares the leg sensor signals `q[i]`, `qd[i]`, `forearm[i].x[1..3]`,
-/// `forearm[i].xd[1..3]` (outputs of the robot, inputs of the sensor-based controller).
-pub fn declare_leg_signals<'a>(
-    b: &mut InterfaceBuilder,
-    role: Role<'a>,
-    home: Option<&'a [f64]>,
-) -> LegPorts<LEGS> {
-    let q = std::array::from_fn(|i| {
-        declare(
-            b,
-            format!("q[{}]", i + 1),
-            format!(
-                "angle q_{} of actuated arm {} (0 horizontal, positive down)",
-                i + 1,
-                i + 1
-            ),
-            Quantity::Angle,
-            starting_at(role, home, i),
-        )
-    });
-    let qd = std::array::from_fn(|i| {
-        declare(
-            b,
-            format!("qd[{}]", i + 1),
-            format!("rate of arm {}", i + 1),
-            Quantity::AngularVelocity,
-            starting_at(role, home, LEGS + i),
-        )
-    });
-    let x = std::array::from_fn(|i| {
-        declare_array(
-            b,
-            &format!("forearm[{}].x", i + 1),
-            &format!(
-                "unit direction x_a{} of forearm {} (elbow to nacelle, world),",
-                i + 1,
-                i + 1
-            ),
-            XYZ,
-            Quantity::Dimensionless,
-            starting_at(role, home, 2 * LEGS + 3 * i),
-        )
-    });
-    let xd = std::array::from_fn(|i| {
-        declare_array(
-            b,
-            &format!("forearm[{}].xd", i + 1),
-            &format!(
-                "rate of the direction of forearm {} (the parallel-manipulator paper, eq. 39),",
-                i + 1
-            ),
-            XYZ,
-            Quantity::PerSecond,
-            starting_at(role, home, 5 * LEGS + 3 * i),
-        )
-    });
-    (q, qd, x, xd)
-}
+/// The leg sensor signals `q[i]`, `qd[i]`, `forearm[i].x[1..3]`, `forearm[i].xd[1..3]`
+/// (outputs of the robot, inputs of the sensor-based controller).
+pub const LEG_SIGNALS: LegSignals<LEGS> = LegSignals {
+    q: (
+        "q[{}]",
+        "angle q_{} of actuated arm {} (0 horizontal, positive down)",
+        Quantity::Angle,
+    ),
+    qd: ("qd[{}]", "rate of arm {}", Quantity::AngularVelocity),
+    direction: (
+        "forearm[{}].x",
+        "unit direction x_a{} of forearm {} (elbow to nacelle, world),",
+    ),
+    direction_rate: (
+        "forearm[{}].xd",
+        "rate of the direction of forearm {} (the parallel-manipulator paper, eq. 39),",
+    ),
+};

@@ -1,6 +1,6 @@
 //! The `Quattro` FMU: the robot's state, inputs, outputs and drawing.
 
-use super::params::{declare_leg_signals, QuattroRobotParams, LEGS, STATE};
+use super::params::{QuattroRobotParams, LEGS, LEG_SIGNALS, STATE};
 use crate::cosim::interface::{
     CalcRef, InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
 };
@@ -10,7 +10,9 @@ use crate::dynamics::quattro::{
     pose_twist_to_state, state_to_pose_twist, Pose, Quattro, QuattroError, QuattroParams,
     QuattroWorkspace, Twist,
 };
-use crate::models::ports::{declare, declare_array, outputs, Quantity, Role, XYZ};
+use crate::models::ports::{
+    declare, declare_array, declare_leg_signals, outputs, Quantity, Role, XYZ,
+};
 use crate::models::stop_params::{StopKind, StopParams};
 use nalgebra::Vector3;
 
@@ -268,7 +270,7 @@ impl Model for QuattroFmu {
             fed,
         )
         .output();
-        let (q, qd, fx, fxd) = declare_leg_signals(b, o, None);
+        let (q, qd, fx, fxd) = declare_leg_signals(b, &LEG_SIGNALS, o, None);
         let arm_x = std::array::from_fn(|i| {
             outputs(declare_array(
                 b,
