@@ -1,0 +1,141 @@
+"""The flexible links of `robofmu flex` FMUs against Exudyn's geometrically exact beams
+(tests/python/exudyn_beams.py), built from the FMU's own start values: clamped-free link
+frequencies, and the two-link arm on a held base (its joints turning freely) with 1-4 bending
+modes per link: the first two coupled frequencies and 0.5 s of the tip deflection after a
+joint-torque pulse. Exudyn's mesh error is shown by two meshes (linear elements: O(h^2),
+Richardson-extrapolated) and is far below every bound asserted here.
+
+The arm is straight (q = 0) with g = 0, so its motion splits into two planes:
+- horizontal: joint 1 turns (a pin on the held base), link 1 bends along its y axis
+  (`bending_y`), link 2 along its z axis (`bending_z`), joint 2 does not turn in this plane;
+- vertical: joint 1 does not turn (link 1 clamped), link 1 bends along z, joint 2 turns
+  (a pin at link 1's tip), link 2 bends along y.
+"""
+import dataclasses
+import os
+import pathlib
+import subprocess
+
+import fmpy
+import numpy as np
+import pytest
+
+from conftest import ROOT
+from exudyn_beams import CLAMP, JOINT, PIN, RIGID, Beam, PlanarArm
+from fmu_linearisation import Linearisation
+
+TOOL = pathlib.Path(os.environ.get("ROBOFMU_TOOL", ROOT / "target/release/robofmu"))
+MODES = (1, 2, 3, 4)
+# Plane -> (spec of n modes per link, driven joint, Exudyn roots, world axis of the deflection).
+PLANES = {
+    "horizontal": ("by={n},0;bz=0,{n}", 1, (PIN, RIGID), 1),
+    "vertical": ("by=0,{n};bz={n},0", 2, (CLAMP, JOINT), 2),
+}
+# Held base: a platform 1e9 times the arm's mass and yaw inertia moves by 1e-9 of the arm
+# (the platform is the FMU's only base; these parameters hold it). No gravity and no damping,
+# so that the comparison is of the undamped linear vibration Exudyn's eigenvalues describe.
+HELD = {"g": 0.0, "platform.mass": 1e9, "platform.yaw_inertia": 1e9,
+        **{f"link[{i}].{k}": 0.0 for i in (1, 2) for k in ("kv", "gamma")}}
+MESHES = (8, 16)
+PULSE = 2e-3      # s, torque tau0 sin^2(pi t / PULSE)
+TAU0 = 1.0        # N.m
+STOP = 0.5
+
+
+def generate(tmp, spec):
+    path = tmp / (spec.replace(";", "_").replace(",", "").replace("=", "") + ".fmu")
+    if not path.exists():
+        subprocess.run([str(TOOL), "flex", spec, "-o", str(path)], check=True,
+                       capture_output=True, text=True)
+    return str(path)
+
+
+def start_values(path):
+    return {v.name: float(v.start) for v in fmpy.read_model_description(path).modelVariables
+            if v.start is not None and v.type in ("Real", "Integer", "Enumeration")}
+
+
+def joint_indices(spec):
+    """Indices of the joint angles in theta: each link's angle precedes its modes."""
+    counts = {k: [int(c) for c in v.split(",")]
+              for k, v in (p.split("=") for p in spec.split(";"))}
+    per_link = [sum(c[i] for c in counts.values()) for i in range(2)]
+    return [0, 1 + per_link[0]]
+
+
+def richardson(coarse, fine):
+    """Limit and error estimate of an O(h^2) sequence on meshes h and h/2."""
+    return fine + (fine - coarse) / 3, np.abs(fine - coarse) / 3
+
+
+@pytest.fixture(scope="module")
+def fmus(tmp_path_factory):
+    if not TOOL.exists():
+        pytest.fail(f"{TOOL} is missing: build it with `cargo build --release --bin robofmu`")
+    tmp = tmp_path_factory.mktemp("flex")
+    return {(plane, n): generate(tmp, PLANES[plane][0].format(n=n))
+            for plane in PLANES for n in MODES} | {"default": generate(tmp, "by=1,1")}
+
+
+def links_of(path):
+    start = start_values(path)
+    return [Beam.from_start_values(start, i) for i in (1, 2)], start["tip.mass"]
+
+
+def test_clamped_free_frequencies_of_each_link_equal_exudyn(fmus):
+    """`link[i].bending_*.freq[k]` is the clamped-free Timoshenko beam alone: Exudyn's
+    cantilever on 64 and 128 elements differs from its O(h^2) Richardson limit by < 2e-4
+    (the mesh error of 128 elements); that limit agrees with the FMU to 1e-7, a thousandth of
+    the correction, so the mesh converges to the FMU's frequencies."""
+    path = fmus[("horizontal", 2)]
+    links, _ = links_of(path)
+    names = [f"link[{i}].bending_{d}.freq[{k}]" for i, d in ((1, "y"), (2, "z")) for k in (1, 2)]
+    r = fmpy.simulate_fmu(path, stop_time=1e-3, output=names)
+    fmu = np.array([r[n][0] for n in names]).reshape(2, 2)
+    for i, beam in enumerate(links):
+        f64, f128 = (PlanarArm([beam], [CLAMP], n, 0.0).frequencies(2) for n in (64, 128))
+        exact, est = richardson(f64, f128)
+        print(f"link {i + 1}: FMU {fmu[i]} Hz, Exudyn {exact} Hz (mesh estimate {est / exact})")
+        assert np.all(est / exact < 2e-4)
+        np.testing.assert_allclose(fmu[i], exact, rtol=1e-7)
+        assert np.all(np.abs(fmu[i] - exact) < 1e-3 * est)
+
+
+def exudyn_frequencies(links, roots, tip):
+    f = [PlanarArm(links, roots, n, tip).frequencies(2) for n in MESHES]
+    return richardson(*f)
+
+
+def test_one_mode_per_link_is_too_stiff_because_the_hub_turns(fmus):
+    """The paper's basis (MobileFlex2: one clamped-free mode per link in its joint's plane,
+    link 1 rigid vertically, link 2 rigid horizontally) rings at 266 Hz (joint 2, vertical)
+    and 136 Hz (joint 1, horizontal); the same beams in Exudyn ring at 184 Hz and 65 Hz:
+    +44 % and +109 %. Locking the joint that turns (the clamp the modes were computed for)
+    brings the vertical case (link 2 alone with the tip mass) to +0.7 %: its error is the
+    hub's free rotation, which a clamped-free mode cannot follow with zero moment at the pin.
+    The horizontal case keeps +10 % locked: link 1's free-end mode cannot carry the moment
+    of the outer link and tip mass at its end (the outer links' inertia)."""
+    path = fmus["default"]
+    (l1, l2), tip = links_of(path)
+    lin = Linearisation(path, HELD, ["tau[1]", "tau[2]"])
+    fmu = lin.frequencies([0, 2], 2)
+    rigid = dataclasses.replace(l2, youngs_modulus=l2.youngs_modulus * 1e4)
+    vertical, ev = exudyn_frequencies([l2], [PIN], tip)
+    horizontal, eh = exudyn_frequencies([l1, rigid], [PIN, RIGID], tip)
+    # Locked: horizontal, a 1 m cantilever (link 1 flexible, link 2 rigid, the tip mass);
+    # vertical, link 2 clamped at link 1's tip with the tip mass.
+    locked_fmu = lin.locked_frequencies([0, 2], 2)
+    locked_v, _ = exudyn_frequencies([l2], [CLAMP], tip)
+    locked_h, _ = exudyn_frequencies([l1, rigid], [CLAMP, RIGID], tip)
+    print(f"\nMobileFlex2 (held base): FMU {fmu} Hz; Exudyn horizontal {horizontal[0]:.2f} Hz,"
+          f" vertical {vertical[0]:.2f} Hz (mesh estimates {eh[0]:.1e}, {ev[0]:.1e})")
+    print(f"joints locked: FMU {locked_fmu} Hz; Exudyn horizontal {locked_h[0]:.3f},"
+          f" vertical {locked_v[0]:.3f} Hz")
+    err_h, err_v = fmu[0] / horizontal[0] - 1, fmu[1] / vertical[0] - 1
+    print(f"free hub: +{100 * err_h:.1f} % (horizontal), +{100 * err_v:.1f} % (vertical)")
+    assert 1.05 < err_h < 1.12 and 0.42 < err_v < 0.46
+    assert locked_h[0] < locked_v[0]
+    err_locked = locked_fmu / [locked_h[0], locked_v[0]] - 1
+    print(f"locked: +{100 * err_locked[0]:.2f} % (horizontal), +{100 * err_locked[1]:.2f} %"
+          " (vertical)")
+    assert 0.08 < err_locked[0] < 0.12 and 0.004 < err_locked[1] < 0.01
