@@ -146,14 +146,19 @@ impl FlexConfig {
         // The dynamics refuse too many modes at build time; refuse them here, before a
         // compiler run, with the same rule.
         let cfg = FlexConfig { links };
+        MobileManipulator::new(cfg.default_params()).map_err(|e| e.to_string())?;
+        Ok(cfg)
+    }
+
+    /// The dynamics' parameters of this configuration at the FMU's start values.
+    pub fn default_params(&self) -> MobileManipulatorParams {
         let mut p = MobileManipulatorParams::mobile_flex2();
-        p.links = cfg
+        p.links = self
             .links
             .iter()
             .map(|&m| LinkParams::aluminium_rod(m))
             .collect();
-        MobileManipulator::new(p).map_err(|e| e.to_string())?;
-        Ok(cfg)
+        p
     }
 
     /// Total number of modes.

@@ -52,11 +52,9 @@ CLAMP, PIN, RIGID, JOINT = "clamp", "pin", "rigid", "joint"
 class PlanarArm:
     """Links along +X (Y is the plane's other axis), each with its root condition
     (`CLAMP`/`PIN` to the ground for the first link, `RIGID`/`JOINT` to the previous tip),
-    `elements` beam elements per link and `tip_mass` at the last tip. `torque(t)` (N·m), if
-    given, acts on the joint of the link `driven` (0-based): on that link's root rotation and,
-    for a joint between links, opposite on the previous tip."""
+    `elements` beam elements per link and `tip_mass` at the last tip."""
 
-    def __init__(self, links, roots, elements, tip_mass, torque=None, driven=0):
+    def __init__(self, links, roots, elements, tip_mass):
         self.sc = exu.SystemContainer()
         mbs = self.sc.AddSystem()
         self.mbs = mbs
@@ -101,17 +99,6 @@ class PlanarArm:
             x0 += beam.length
         if tip_mass > 0:
             mbs.AddObject(ei.ObjectRigidBody2D(mass=tip_mass, inertia=0.0, nodeNumber=prev_tip))
-        if torque is not None:
-            def load(mbs_, t, _load, sign):
-                return sign * torque(t)
-            pairs = [(self.roots[driven], 1.0)]
-            if roots[driven] == JOINT:
-                pairs.append((self.tips[driven - 1], -1.0))
-            for node, sign in pairs:
-                m = mbs.AddMarker(ei.MarkerNodeCoordinate(nodeNumber=node, coordinate=2))
-                mbs.AddLoad(ei.LoadCoordinate(
-                    markerNumber=m, load=0.0,
-                    loadUserFunction=lambda mbs_, t, l, s=sign: load(mbs_, t, l, s)))
         self.links = links
         self.root_kinds = roots
         mbs.Assemble()
@@ -126,43 +113,3 @@ class PlanarArm:
         if free and f[free - 1] > 1e-3 * f[free]:
             raise AssertionError(f"rigid-body modes {f[:free]} Hz are not zero")
         return f[free:free + count]
-
-    def tip_deflection(self, stop, step, sample):
-        """Time (s) and the transverse (Y) tip deflection from the arm's rigid counterpart
-        at the same joint angles (the relative cross-section rotations at the joints, as an
-        encoder reads them), sampled every `sample` s over [0, stop]."""
-        mbs = self.mbs
-        nodes = self.roots + self.tips
-        sensors = [mbs.AddSensor(ei.SensorNode(nodeNumber=n, storeInternal=True,
-                                               outputVariableType=exu.OutputVariableType.Coordinates))
-                   for n in nodes]
-        mbs.Assemble()
-        s = exu.SimulationSettings()
-        s.timeIntegration.numberOfSteps = int(round(stop / step))
-        s.timeIntegration.endTime = stop
-        s.timeIntegration.verboseMode = 0
-        s.timeIntegration.generalizedAlpha.spectralRadius = 1.0
-        s.timeIntegration.newton.relativeTolerance = 1e-12
-        s.timeIntegration.newton.absoluteTolerance = 1e-14
-        s.solutionSettings.writeSolutionToFile = False
-        s.solutionSettings.sensorsWritePeriod = sample
-        s.displayComputationTime = False
-        mbs.SolveDynamic(s)
-        data = [mbs.GetSensorStoredData(k) for k in sensors]
-        n = len(self.roots)
-        t = data[0][:, 0]
-        ref_x = [mbs.GetNodeParameter(k, "referenceCoordinates") for k in nodes]
-        pos = [np.stack([d[:, 1] + r[0], d[:, 2] + r[1]], axis=1) for d, r in zip(data, ref_x)]
-        rot = [d[:, 3] for d in data]
-        # The rigid counterpart: every link straight, each joint turned by the recorded
-        # relative rotation, a rigid connection by none.
-        angle = np.zeros_like(t)
-        point = np.zeros((len(t), 2))
-        for k in range(n):
-            kind = self.root_kinds[k]
-            if kind == PIN:
-                angle = rot[k]
-            elif kind == JOINT:
-                angle = angle + rot[k] - rot[n + k - 1]
-            point = point + self.links[k].length * np.stack([np.cos(angle), np.sin(angle)], axis=1)
-        return t, pos[2 * n - 1][:, 1] - point[:, 1]

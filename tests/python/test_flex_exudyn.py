@@ -1,8 +1,7 @@
 """The flexible links of `robofmu flex` FMUs against Exudyn's geometrically exact beams
 (tests/python/exudyn_beams.py), built from the FMU's own start values: clamped-free link
 frequencies, and the two-link arm on a held base (its joints turning freely) with 1-4 bending
-modes per link: the first two coupled frequencies and 0.5 s of the tip deflection after a
-joint-torque pulse. Exudyn's mesh error is shown by two meshes (linear elements: O(h^2),
+modes per link: the first two coupled frequencies. Exudyn's mesh error is shown by two meshes (linear elements: O(h^2),
 Richardson-extrapolated) and is far below every bound asserted here.
 
 The arm is straight (q = 0) with g = 0, so its motion splits into two planes:
@@ -37,9 +36,6 @@ PLANES = {
 HELD = {"g": 0.0, "platform.mass": 1e9, "platform.yaw_inertia": 1e9,
         **{f"link[{i}].{k}": 0.0 for i in (1, 2) for k in ("kv", "gamma")}}
 MESHES = (8, 16)
-PULSE = 2e-3      # s, torque tau0 sin^2(pi t / PULSE)
-TAU0 = 1.0        # N.m
-STOP = 0.5
 
 
 def generate(tmp, spec):
@@ -139,3 +135,45 @@ def test_one_mode_per_link_is_too_stiff_because_the_hub_turns(fmus):
     print(f"locked: +{100 * err_locked[0]:.2f} % (horizontal), +{100 * err_locked[1]:.2f} %"
           " (vertical)")
     assert 0.08 < err_locked[0] < 0.12 and 0.004 < err_locked[1] < 0.01
+
+
+def test_coupled_frequencies_converge_to_exudyn_and_robofmu_estimates_the_limit(fmus):
+    """The held two-link arm, both links flexible in the plane of the joint that turns, with
+    1-4 bending modes per link: the FMU's first two coupled frequencies (its linearisation
+    through Model Exchange) against Exudyn (16 and 32 elements per link, extrapolated). The
+    assumed-mode model is a Rayleigh-Ritz model on nested bases: too stiff, less with every
+    mode. `robofmu flex` prints the first coupled frequency and its converged estimate from
+    the model alone (modes 4-6 extrapolated; default, mobile base: +0.1 % against the held
+    one) and warns above 10 %: the estimate lies within 1 % of Exudyn, and the warning comes
+    exactly where Exudyn's error exceeds 10 %."""
+    rows = []
+    for plane, (spec, joint, roots, _) in PLANES.items():
+        links, tip = links_of(fmus[(plane, 1)])
+        fe = [PlanarArm(links, roots, n, tip).frequencies(2) for n in (16, 32)]
+        exact, est = richardson(*fe)
+        errors = []
+        for n in MODES:
+            s = spec.format(n=n)
+            f = Linearisation(fmus[(plane, n)], HELD, ["tau[1]", "tau[2]"]).frequencies(
+                joint_indices(s), 2)
+            errors.append(f / exact - 1)
+            out = subprocess.run([str(TOOL), "flex", s, "-o", os.devnull + ".fmu"],
+                                 capture_output=True, text=True).stderr
+            converged = float(out.split("converged estimate ")[1].split(" Hz")[0])
+            warned = "warning: these modes leave" in out
+            rows.append((plane, n, f, exact, errors[-1], converged, warned))
+            assert abs(converged / exact[0] - 1) < 0.01, out
+            assert warned == (errors[-1][0] > 0.10), out
+        errors = np.array(errors)
+        print(f"\n{plane}: Exudyn {exact} Hz (16 -> 32 elements moved it by {3 * est / exact})")
+        assert np.all(errors > 0)
+        assert np.all(np.diff(errors, axis=0) < 0)
+        # The extrapolated limit is left with the O(h^4) part of the mesh error, a thousandth
+        # of the O(h^2) correction on the cantilever (first test); the FMU's errors are above
+        # a twentieth of the correction, so their sign and order are Exudyn-proof.
+        assert np.all(0.05 * 3 * est[0] / exact[0] < errors[:, 0])
+    print("| plane | modes/link | f1 FMU | f1 Exudyn | f1 error | f2 FMU | f2 Exudyn | f2 error |"
+          " robofmu estimate of f1 | warns |")
+    for plane, n, f, exact, e, conv, warned in rows:
+        print(f"| {plane} | {n} | {f[0]:.2f} | {exact[0]:.2f} | {100 * e[0]:+.2f} % | {f[1]:.1f} |"
+              f" {exact[1]:.1f} | {100 * e[1]:+.2f} % | {conv:.2f} | {'yes' if warned else 'no'} |")

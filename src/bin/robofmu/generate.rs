@@ -290,10 +290,40 @@ pub fn flex(
         cfg.total_modes(),
         cfg.spec()
     );
+    warn_truncation(&cfg)?;
     let manifest = Manifest {
         format: MANIFEST_FORMAT,
         model_identifier: id,
         model: GeneratedModel::MobileFlex { spec: cfg.spec() },
     };
     write(manifest, vec![], output, binary, started)
+}
+
+/// Largest error of the first coupled frequency `robofmu flex` accepts without a warning.
+const TRUNCATION_WARNING: f64 = 0.10;
+
+/// Prints the first coupled frequency of the configuration (default parameters, at rest)
+/// with its modes and its converged estimate (the model's own, see
+/// `robofmu::dynamics::flexible::natural_frequencies`), and warns above 10 %.
+fn warn_truncation(cfg: &robofmu::models::mobile_flex::FlexConfig) -> Result<(), String> {
+    use robofmu::dynamics::flexible::natural_frequencies::truncation_estimate;
+    if cfg.total_modes() == 0 {
+        return Ok(());
+    }
+    let est = truncation_estimate(&cfg.default_params()).map_err(|e| e.to_string())?;
+    eprintln!(
+        "robofmu: first coupled frequency {:.2} Hz, converged estimate {:.2} Hz ({:+.1} %)",
+        est.chosen,
+        est.converged,
+        100.0 * est.error()
+    );
+    if est.error() > TRUNCATION_WARNING {
+        eprintln!(
+            "robofmu: warning: these modes leave the first coupled frequency {:.0} % too high \
+             (more than {:.0} %): add bending modes",
+            100.0 * est.error(),
+            100.0 * TRUNCATION_WARNING
+        );
+    }
+    Ok(())
 }

@@ -10,6 +10,7 @@ pub mod gibbs_appell;
 pub mod link_modes;
 pub mod mobile_manipulator;
 pub mod mode_integrals;
+pub mod natural_frequencies;
 pub mod op_count;
 pub mod quadrature;
 pub mod rod;
