@@ -24,6 +24,7 @@ class Beam:
     poisson_ratio: float
     density: float
     radius: float
+    kelvin_voigt: float = 0.0
 
     @staticmethod
     def from_start_values(start, i):
@@ -31,7 +32,7 @@ class Beam:
         if int(start[f"link[{i}].section"]) != 1:
             raise ValueError(f"link[{i}].section is not solid_circle")
         return Beam(start[f"link[{i}].length"], start[f"link[{i}].E"], start[f"link[{i}].nu"],
-                    start[f"link[{i}].rho"], start[f"link[{i}].radius"])
+                    start[f"link[{i}].rho"], start[f"link[{i}].radius"], start[f"link[{i}].kv"])
 
     def template(self, elements):
         a = np.pi * self.radius**2
@@ -43,7 +44,10 @@ class Beam:
         return ei.ObjectBeamGeometricallyExact2D(
             length=self.length / elements, massPerLength=self.density * a,
             crossSectionInertia=self.density * i, bendingStiffness=self.youngs_modulus * i,
-            axialStiffness=self.youngs_modulus * a, shearStiffness=k * g * a)
+            axialStiffness=self.youngs_modulus * a, shearStiffness=k * g * a,
+            # Kelvin-Voigt on the curvature, sigma = E eps + K_v eps' (Korayem & Shafei's
+            # material law, the FMU's link[i].kv): bending moment EI kappa + K_v I kappa'.
+            bendingDamping=self.kelvin_voigt * i)
 
 
 CLAMP, PIN, RIGID, JOINT = "clamp", "pin", "rigid", "joint"
@@ -52,9 +56,11 @@ CLAMP, PIN, RIGID, JOINT = "clamp", "pin", "rigid", "joint"
 class PlanarArm:
     """Links along +X (Y is the plane's other axis), each with its root condition
     (`CLAMP`/`PIN` to the ground for the first link, `RIGID`/`JOINT` to the previous tip),
-    `elements` beam elements per link and `tip_mass` at the last tip."""
+    `elements` beam elements per link and `tip_mass` at the last tip. `torque(t)` (N·m), if
+    given, acts on the joint of the link `driven` (0-based): on that link's root rotation and,
+    for a joint between links, opposite on the previous tip."""
 
-    def __init__(self, links, roots, elements, tip_mass):
+    def __init__(self, links, roots, elements, tip_mass, torque=None, driven=0):
         self.sc = exu.SystemContainer()
         mbs = self.sc.AddSystem()
         self.mbs = mbs
@@ -99,6 +105,22 @@ class PlanarArm:
             x0 += beam.length
         if tip_mass > 0:
             mbs.AddObject(ei.ObjectRigidBody2D(mass=tip_mass, inertia=0.0, nodeNumber=prev_tip))
+        self.loads = []
+        if torque is not None:
+            pairs = [(self.roots[driven], 1.0)]
+            if roots[driven] == JOINT:
+                pairs.append((self.tips[driven - 1], -1.0))
+            for node, sign in pairs:
+                m = mbs.AddMarker(ei.MarkerNodeCoordinate(nodeNumber=node, coordinate=2))
+                self.loads.append((mbs.AddLoad(ei.LoadCoordinate(markerNumber=m, load=0.0)), sign))
+
+            # Set once per step at its mid-point (a load user function would be called back
+            # into Python at every Newton iteration).
+            def pre_step(mbs_, t):
+                for load, sign in self.loads:
+                    mbs_.SetLoadParameter(load, "load", sign * torque(t + self.step / 2))
+                return True
+            mbs.SetPreStepUserFunction(pre_step)
         self.links = links
         self.root_kinds = roots
         mbs.Assemble()
@@ -113,3 +135,51 @@ class PlanarArm:
         if free and f[free - 1] > 1e-3 * f[free]:
             raise AssertionError(f"rigid-body modes {f[:free]} Hz are not zero")
         return f[free:free + count]
+
+    def tip_deflection(self, stop, step, sample):
+        """Time (s) and the transverse (Y) tip deflection from the arm's rigid counterpart
+        at the same joint angles (the relative cross-section rotations at the joints, as an
+        encoder reads them), sampled every `sample` s over [0, stop]; trapezoidal rule
+        (generalised-alpha with spectral radius 1: no numerical damping, period error
+        (omega h)^2 / 12)."""
+        mbs = self.mbs
+        nodes = self.roots + self.tips
+        sensors = [mbs.AddSensor(ei.SensorNode(
+            nodeNumber=n, storeInternal=True, outputVariableType=exu.OutputVariableType.Coordinates))
+            for n in nodes]
+        mbs.Assemble()
+        self.step = step
+        s = exu.SimulationSettings()
+        s.timeIntegration.numberOfSteps = int(round(stop / step))
+        s.timeIntegration.endTime = stop
+        s.timeIntegration.verboseMode = 0
+        s.timeIntegration.generalizedAlpha.spectralRadius = 1.0
+        # Newton's residual stalls at the rounding of the axial forces (EA = 2e7 N times
+        # 1e-16), above its default tolerances: it would halve the step endlessly. 1e-7 N
+        # per coordinate is 1e-7 of the tip's elastic force in these runs.
+        s.timeIntegration.newton.relativeTolerance = 1e-5
+        s.timeIntegration.newton.absoluteTolerance = 1e-7
+        s.solution.file.write = False
+        # Every step is recorded and interpolated onto the sample times: the solver's
+        # adaptive steps (where Newton stalls) move the recorded times off the grid.
+        s.solution.sensors.writePeriod = step
+        mbs.SolveDynamic(s)
+        data = [mbs.GetSensorStoredData(k) for k in sensors]
+        n = len(self.roots)
+        t = data[0][:, 0]
+        ref = [mbs.GetNodeParameter(k, "referenceCoordinates") for k in nodes]
+        pos = [np.stack([d[:, 1] + r[0], d[:, 2] + r[1]], axis=1) for d, r in zip(data, ref)]
+        rot = [d[:, 3] for d in data]
+        # The rigid counterpart: every link straight, each joint turned by the recorded
+        # relative rotation, a rigid connection by none.
+        angle = np.zeros_like(t)
+        point = np.zeros((len(t), 2))
+        for k in range(n):
+            kind = self.root_kinds[k]
+            if kind == PIN:
+                angle = rot[k]
+            elif kind == JOINT:
+                angle = angle + rot[k] - rot[n + k - 1]
+            point = point + self.links[k].length * np.stack([np.cos(angle), np.sin(angle)], axis=1)
+        grid = np.arange(int(round(stop / sample)) + 1) * sample
+        return grid, np.interp(grid, t, pos[2 * n - 1][:, 1] - point[:, 1])

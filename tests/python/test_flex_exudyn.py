@@ -1,7 +1,8 @@
 """The flexible links of `robofmu flex` FMUs against Exudyn's geometrically exact beams
 (tests/python/exudyn_beams.py), built from the FMU's own start values: clamped-free link
 frequencies, and the two-link arm on a held base (its joints turning freely) with 1-4 bending
-modes per link: the first two coupled frequencies. Exudyn's mesh error is shown by two meshes (linear elements: O(h^2),
+modes per link: the first two coupled frequencies, and 0.5 s of the tip deflection after a
+joint-torque pulse. Exudyn's mesh error is shown by two meshes (linear elements: O(h^2),
 Richardson-extrapolated) and is far below every bound asserted here.
 
 The arm is straight (q = 0) with g = 0, so its motion splits into two planes:
@@ -27,8 +28,8 @@ TOOL = pathlib.Path(os.environ.get("ROBOFMU_TOOL", ROOT / "target/release/robofm
 MODES = (1, 2, 3, 4)
 # Plane -> (spec of n modes per link, driven joint, Exudyn roots, world axis of the deflection).
 PLANES = {
-    "horizontal": ("by={n},0;bz=0,{n}", 1, (PIN, RIGID), 1),
-    "vertical": ("by=0,{n};bz={n},0", 2, (CLAMP, JOINT), 2),
+    "horizontal": ("by={n},0;bz=0,{n}", 1, (PIN, RIGID), 2),
+    "vertical": ("by=0,{n};bz={n},0", 2, (CLAMP, JOINT), 3),
 }
 # Held base: a platform 1e9 times the arm's mass and yaw inertia moves by 1e-9 of the arm
 # (the platform is the FMU's only base; these parameters hold it). No gravity and no damping,
@@ -177,3 +178,105 @@ def test_coupled_frequencies_converge_to_exudyn_and_robofmu_estimates_the_limit(
     for plane, n, f, exact, e, conv, warned in rows:
         print(f"| {plane} | {n} | {f[0]:.2f} | {exact[0]:.2f} | {100 * e[0]:+.2f} % | {f[1]:.1f} |"
               f" {exact[1]:.1f} | {100 * e[1]:+.2f} % | {conv:.2f} | {'yes' if warned else 'no'} |")
+
+
+# The tip response: Kelvin-Voigt K_v = 7e6 Pa.s on both links in both codes (zeta = 1.2 % on
+# the vertical first coupled mode, growing with frequency), so that after the pulse the
+# response is the decaying first coupled vibration and not the phase of undamped modes at
+# kilohertz that no mesh of a fixed size resolves over 0.5 s; no air damping (Exudyn's beam
+# has none).
+DAMPED = {**HELD, **{f"link[{i}].kv": 7e6 for i in (1, 2)}}
+PULSE = 2e-3      # s: joint torque TAU0 sin^2(pi t / PULSE), then free
+TAU0 = 10.0       # N.m
+STOP = 0.5        # s
+FORCED = 0.02     # s: the pulse and the ringing of the higher modes it excites
+
+
+def pulse(t):
+    return TAU0 * np.sin(np.pi * t / PULSE) ** 2 if t < PULSE else 0.0
+
+
+def fmu_tip_deflection(path, joint, axis, pulse_step=2e-5, step=1e-4):
+    """Co-simulation of the held arm under the torque pulse on `joint` (sampled at the
+    midpoint of each communication step, O(h^2)); the tip deflection ee.p - ee.p_rigid along
+    world `axis` every `step`."""
+    md = fmpy.read_model_description(path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = fmpy.instantiate_fmu(fmpy.extract(path), md, fmi_type="CoSimulation")
+    start = {**DAMPED, "solver.rel_tol": 1e-10, "solver.abs_tol": 1e-14}
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.setReal([vr[k] for k in start], list(start.values()))
+    fmu.exitInitializationMode()
+    out = [vr[f"ee.p[{axis}]"], vr[f"ee.p_rigid[{axis}]"]]
+    k, ys = 0, [0.0]
+    pulse_steps = int(round(PULSE / pulse_step))
+    sample = int(round(step / pulse_step))
+    while k < pulse_steps:
+        t = k * pulse_step
+        fmu.setReal([vr[f"tau[{joint}]"]], [pulse(t + pulse_step / 2)])
+        fmu.doStep(currentCommunicationPoint=t, communicationStepSize=pulse_step)
+        k += 1
+        if k % sample == 0:
+            p, pr = fmu.getReal(out)
+            ys.append(p - pr)
+    fmu.setReal([vr[f"tau[{joint}]"]], [0.0])
+    for j in range(int(round(PULSE / step)), int(round(STOP / step))):
+        fmu.doStep(currentCommunicationPoint=j * step, communicationStepSize=step)
+        p, pr = fmu.getReal(out)
+        ys.append(p - pr)
+    fmu.terminate()
+    fmu.freeInstance()
+    return np.arange(len(ys)) * step, np.array(ys)
+
+
+def test_tip_response_to_a_joint_torque_pulse_converges_to_exudyn(fmus):
+    """0.5 s of the tip deflection after a 2 ms joint-torque pulse, 1-4 modes per link,
+    against Exudyn (8 elements at 2e-5 s and 16 at 1e-5 s: their difference bounds its
+    error). Two windows: the forced part (the pulse and 20 ms after, where the deflection
+    under a moment at the pin needs the higher modes) and the free vibration after it."""
+    print()
+    rows = []
+    for plane, (spec, joint, roots, axis) in PLANES.items():
+        links, tip = links_of(fmus[(plane, 1)])
+        links = [dataclasses.replace(b, kelvin_voigt=7e6) for b in links]
+        runs = [PlanarArm(links, roots, n, tip, torque=pulse, driven=joint - 1)
+                .tip_deflection(STOP, h, 1e-4) for n, h in ((8, 2e-5), (16, 1e-5))]
+        t, exudyn = runs[1]
+        forced = t <= FORCED
+        scale = np.max(np.abs(exudyn))
+
+        def errors(y):
+            e = np.abs(y - exudyn) / scale
+            return e[forced].max(), e[~forced].max()
+
+        mesh = errors(runs[0][1])
+        errs = []
+        for n in MODES:
+            tf, y = fmu_tip_deflection(fmus[(plane, n)], joint, axis)
+            assert len(tf) == len(t) and np.allclose(tf, t, atol=1e-9)
+            errs.append(errors(y))
+            rows.append((plane, n, *errs[-1]))
+        errs = np.array(errs)
+        print(f"{plane}: tip peak {scale:.3e} m; Exudyn 8 -> 16 elements: forced"
+              f" {100 * mesh[0]:.1f} %, free {100 * mesh[1]:.1f} %")
+        for n, (ef, ev) in zip(MODES, errs):
+            print(f"  {n} modes/link: forced {100 * ef:5.1f} %, free {100 * ev:5.1f} %")
+        # Exudyn converges (linear elements and the trapezoidal rule: O(h^2), so the fine
+        # run's error is about a third of the change) and the FMU's error falls with every mode.
+        assert np.all(np.array(mesh) < 0.08)
+        assert np.all(np.diff(errs, axis=0) < 0)
+        # The forced part needs the higher modes everywhere: above Exudyn's error for all N.
+        assert np.all(errs[:, 0] > mesh[0])
+        if plane == "horizontal":
+            # The free vibration carries the first frequency's +5.8 % (4 modes) over 25
+            # periods: a phase error that only more modes remove.
+            assert np.all(errs[:, 1] > mesh[1])
+            assert errs[-1, 0] < 0.2 and 0.4 < errs[-1, 1] < 0.6
+        else:
+            # One mode is 12 % off; from two on the FMU is within Exudyn's own mesh change.
+            assert errs[0, 1] > 3 * mesh[1] and np.all(errs[1:, 1] < mesh[1])
+            assert errs[-1, 0] < 0.15
+    print("| plane | modes/link | tip error, first 20 ms | tip error, 20 ms - 0.5 s |")
+    for plane, n, ef, ev in rows:
+        print(f"| {plane} | {n} | {100 * ef:.1f} % | {100 * ev:.1f} % |")
