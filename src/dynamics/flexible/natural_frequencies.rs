@@ -65,7 +65,8 @@ impl TruncationEstimate {
 /// The first coupled frequency of `params` at rest (q = 0, g = 0) and its limit when every
 /// mode kind a link has is refined (the kinds left at 0 stay rigid: that is a modelling
 /// choice, not a truncation): f(N) for N = 4, 5, 6 modes per refined kind, fitted with
-/// f∞ + C N^-p (three values, three unknowns).
+/// f∞ + C N^-p (three values, three unknowns). The platform keeps its default parameters:
+/// against a held base it moves the first frequency by 0.1 % (MobileFlex2).
 pub fn truncation_estimate(
     params: &MobileManipulatorParams,
 ) -> Result<TruncationEstimate, FlexError> {
@@ -80,7 +81,8 @@ pub fn truncation_estimate(
     let refined = |n: usize| {
         let mut p = params.clone();
         for l in &mut p.links {
-            let r = |c: usize| if c > 0 { n } else { 0 };
+            // A kind chosen beyond n (axial, torsion: up to 20) keeps its count.
+            let r = |c: usize| if c > 0 { c.max(n) } else { 0 };
             l.modes = ModeCounts {
                 bending_y: r(l.modes.bending_y),
                 bending_z: r(l.modes.bending_z),
