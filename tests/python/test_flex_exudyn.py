@@ -1,0 +1,282 @@
+"""The flexible links of `robofmu flex` FMUs against Exudyn's geometrically exact beams
+(tests/python/exudyn_beams.py), built from the FMU's own start values: clamped-free link
+frequencies, and the two-link arm on a held base (its joints turning freely) with 1-4 bending
+modes per link: the first two coupled frequencies, and 0.5 s of the tip deflection after a
+joint-torque pulse. Exudyn's mesh error is shown by two meshes (linear elements: O(h^2),
+Richardson-extrapolated) and is far below every bound asserted here.
+
+The arm is straight (q = 0) with g = 0, so its motion splits into two planes:
+- horizontal: joint 1 turns (a pin on the held base), link 1 bends along its y axis
+  (`bending_y`), link 2 along its z axis (`bending_z`), joint 2 does not turn in this plane;
+- vertical: joint 1 does not turn (link 1 clamped), link 1 bends along z, joint 2 turns
+  (a pin at link 1's tip), link 2 bends along y.
+"""
+import dataclasses
+import os
+import pathlib
+import subprocess
+
+import fmpy
+import numpy as np
+import pytest
+
+from conftest import ROOT
+from exudyn_beams import CLAMP, JOINT, PIN, RIGID, Beam, PlanarArm
+from fmu_linearisation import Linearisation
+
+TOOL = pathlib.Path(os.environ.get("ROBOFMU_TOOL", ROOT / "target/release/robofmu"))
+MODES = (1, 2, 3, 4)
+# Plane -> (spec of n modes per link, driven joint, Exudyn roots, world axis of the deflection).
+PLANES = {
+    "horizontal": ("by={n},0;bz=0,{n}", 1, (PIN, RIGID), 2),
+    "vertical": ("by=0,{n};bz={n},0", 2, (CLAMP, JOINT), 3),
+}
+# Held base: a platform 1e9 times the arm's mass and yaw inertia moves by 1e-9 of the arm
+# (the platform is the FMU's only base; these parameters hold it). No gravity and no damping,
+# so that the comparison is of the undamped linear vibration Exudyn's eigenvalues describe.
+HELD = {"g": 0.0, "platform.mass": 1e9, "platform.yaw_inertia": 1e9,
+        **{f"link[{i}].{k}": 0.0 for i in (1, 2) for k in ("kv", "gamma")}}
+MESHES = (8, 16)
+
+
+def generate(tmp, spec):
+    path = tmp / (spec.replace(";", "_").replace(",", "").replace("=", "") + ".fmu")
+    if not path.exists():
+        subprocess.run([str(TOOL), "flex", spec, "-o", str(path)], check=True,
+                       capture_output=True, text=True)
+    return str(path)
+
+
+def start_values(path):
+    return {v.name: float(v.start) for v in fmpy.read_model_description(path).modelVariables
+            if v.start is not None and v.type in ("Real", "Integer", "Enumeration")}
+
+
+def joint_indices(spec):
+    """Indices of the joint angles in theta: each link's angle precedes its modes."""
+    counts = {k: [int(c) for c in v.split(",")]
+              for k, v in (p.split("=") for p in spec.split(";"))}
+    per_link = [sum(c[i] for c in counts.values()) for i in range(2)]
+    return [0, 1 + per_link[0]]
+
+
+def richardson(coarse, fine):
+    """Limit and error estimate of an O(h^2) sequence on meshes h and h/2."""
+    return fine + (fine - coarse) / 3, np.abs(fine - coarse) / 3
+
+
+@pytest.fixture(scope="module")
+def fmus(tmp_path_factory):
+    if not TOOL.exists():
+        pytest.fail(f"{TOOL} is missing: build it with `cargo build --release --bin robofmu`")
+    tmp = tmp_path_factory.mktemp("flex")
+    return {(plane, n): generate(tmp, PLANES[plane][0].format(n=n))
+            for plane in PLANES for n in MODES} | {"default": generate(tmp, "by=1,1")}
+
+
+def links_of(path):
+    start = start_values(path)
+    return [Beam.from_start_values(start, i) for i in (1, 2)], start["tip.mass"]
+
+
+def test_clamped_free_frequencies_of_each_link_equal_exudyn(fmus):
+    """`link[i].bending_*.freq[k]` is the clamped-free Timoshenko beam alone: Exudyn's
+    cantilever on 64 and 128 elements differs from its O(h^2) Richardson limit by < 2e-4
+    (the mesh error of 128 elements); that limit agrees with the FMU to 1e-7, a thousandth of
+    the correction, so the mesh converges to the FMU's frequencies."""
+    path = fmus[("horizontal", 2)]
+    links, _ = links_of(path)
+    names = [f"link[{i}].bending_{d}.freq[{k}]" for i, d in ((1, "y"), (2, "z")) for k in (1, 2)]
+    r = fmpy.simulate_fmu(path, stop_time=1e-3, output=names)
+    fmu = np.array([r[n][0] for n in names]).reshape(2, 2)
+    for i, beam in enumerate(links):
+        f64, f128 = (PlanarArm([beam], [CLAMP], n, 0.0).frequencies(2) for n in (64, 128))
+        exact, est = richardson(f64, f128)
+        print(f"link {i + 1}: FMU {fmu[i]} Hz, Exudyn {exact} Hz (mesh estimate {est / exact})")
+        assert np.all(est / exact < 2e-4)
+        np.testing.assert_allclose(fmu[i], exact, rtol=1e-7)
+        assert np.all(np.abs(fmu[i] - exact) < 1e-3 * est)
+
+
+def exudyn_frequencies(links, roots, tip):
+    f = [PlanarArm(links, roots, n, tip).frequencies(2) for n in MESHES]
+    return richardson(*f)
+
+
+def test_one_mode_per_link_is_too_stiff_because_the_hub_turns(fmus):
+    """The paper's basis (MobileFlex2: one clamped-free mode per link in its joint's plane,
+    link 1 rigid vertically, link 2 rigid horizontally) rings at 266 Hz (joint 2, vertical)
+    and 136 Hz (joint 1, horizontal); the same beams in Exudyn ring at 184 Hz and 65 Hz:
+    +44 % and +109 %. Locking the joint that turns (the clamp the modes were computed for)
+    brings the vertical case (link 2 alone with the tip mass) to +0.7 %: its error is the
+    hub's free rotation, which a clamped-free mode cannot follow with zero moment at the pin.
+    The horizontal case keeps +10 % locked: link 1's free-end mode cannot carry the moment
+    of the outer link and tip mass at its end (the outer links' inertia)."""
+    path = fmus["default"]
+    (l1, l2), tip = links_of(path)
+    lin = Linearisation(path, HELD, ["tau[1]", "tau[2]"])
+    fmu = lin.frequencies([0, 2], 2)
+    rigid = dataclasses.replace(l2, youngs_modulus=l2.youngs_modulus * 1e4)
+    vertical, ev = exudyn_frequencies([l2], [PIN], tip)
+    horizontal, eh = exudyn_frequencies([l1, rigid], [PIN, RIGID], tip)
+    # Locked: horizontal, a 1 m cantilever (link 1 flexible, link 2 rigid, the tip mass);
+    # vertical, link 2 clamped at link 1's tip with the tip mass.
+    locked_fmu = lin.locked_frequencies([0, 2], 2)
+    locked_v, _ = exudyn_frequencies([l2], [CLAMP], tip)
+    locked_h, _ = exudyn_frequencies([l1, rigid], [CLAMP, RIGID], tip)
+    print(f"\nMobileFlex2 (held base): FMU {fmu} Hz; Exudyn horizontal {horizontal[0]:.2f} Hz,"
+          f" vertical {vertical[0]:.2f} Hz (mesh estimates {eh[0]:.1e}, {ev[0]:.1e})")
+    print(f"joints locked: FMU {locked_fmu} Hz; Exudyn horizontal {locked_h[0]:.3f},"
+          f" vertical {locked_v[0]:.3f} Hz")
+    err_h, err_v = fmu[0] / horizontal[0] - 1, fmu[1] / vertical[0] - 1
+    print(f"free hub: +{100 * err_h:.1f} % (horizontal), +{100 * err_v:.1f} % (vertical)")
+    assert 1.05 < err_h < 1.12 and 0.42 < err_v < 0.46
+    assert locked_h[0] < locked_v[0]
+    err_locked = locked_fmu / [locked_h[0], locked_v[0]] - 1
+    print(f"locked: +{100 * err_locked[0]:.2f} % (horizontal), +{100 * err_locked[1]:.2f} %"
+          " (vertical)")
+    assert 0.08 < err_locked[0] < 0.12 and 0.004 < err_locked[1] < 0.01
+
+
+def test_coupled_frequencies_converge_to_exudyn_and_robofmu_estimates_the_limit(fmus):
+    """The held two-link arm, both links flexible in the plane of the joint that turns, with
+    1-4 bending modes per link: the FMU's first two coupled frequencies (its linearisation
+    through Model Exchange) against Exudyn (16 and 32 elements per link, extrapolated). The
+    assumed-mode model is a Rayleigh-Ritz model on nested bases: too stiff, less with every
+    mode. `robofmu flex` prints the first coupled frequency and its converged estimate from
+    the model alone (modes 4-6 extrapolated; default, mobile base: +0.1 % against the held
+    one) and warns above 10 %: the estimate lies within 1 % of Exudyn, and the warning comes
+    exactly where Exudyn's error exceeds 10 %."""
+    rows = []
+    for plane, (spec, joint, roots, _) in PLANES.items():
+        links, tip = links_of(fmus[(plane, 1)])
+        fe = [PlanarArm(links, roots, n, tip).frequencies(2) for n in (16, 32)]
+        exact, est = richardson(*fe)
+        errors = []
+        for n in MODES:
+            s = spec.format(n=n)
+            f = Linearisation(fmus[(plane, n)], HELD, ["tau[1]", "tau[2]"]).frequencies(
+                joint_indices(s), 2)
+            errors.append(f / exact - 1)
+            out = subprocess.run([str(TOOL), "flex", s, "-o", os.devnull + ".fmu"],
+                                 capture_output=True, text=True).stderr
+            converged = float(out.split("converged estimate ")[1].split(" Hz")[0])
+            warned = "warning: these modes leave" in out
+            rows.append((plane, n, f, exact, errors[-1], converged, warned))
+            assert abs(converged / exact[0] - 1) < 0.01, out
+            assert warned == (errors[-1][0] > 0.10), out
+        errors = np.array(errors)
+        print(f"\n{plane}: Exudyn {exact} Hz (16 -> 32 elements moved it by {3 * est / exact})")
+        assert np.all(errors > 0)
+        assert np.all(np.diff(errors, axis=0) < 0)
+        # The extrapolated limit is left with the O(h^4) part of the mesh error, a thousandth
+        # of the O(h^2) correction on the cantilever (first test); the FMU's errors are above
+        # a twentieth of the correction, so their sign and order are Exudyn-proof.
+        assert np.all(0.05 * 3 * est[0] / exact[0] < errors[:, 0])
+    print("| plane | modes/link | f1 FMU | f1 Exudyn | f1 error | f2 FMU | f2 Exudyn | f2 error |"
+          " robofmu estimate of f1 | warns |")
+    for plane, n, f, exact, e, conv, warned in rows:
+        print(f"| {plane} | {n} | {f[0]:.2f} | {exact[0]:.2f} | {100 * e[0]:+.2f} % | {f[1]:.1f} |"
+              f" {exact[1]:.1f} | {100 * e[1]:+.2f} % | {conv:.2f} | {'yes' if warned else 'no'} |")
+
+
+# The tip response: Kelvin-Voigt K_v = 7e6 Pa.s on both links in both codes (zeta = 1.2 % on
+# the vertical first coupled mode, growing with frequency), so that after the pulse the
+# response is the decaying first coupled vibration and not the phase of undamped modes at
+# kilohertz that no mesh of a fixed size resolves over 0.5 s; no air damping (Exudyn's beam
+# has none).
+DAMPED = {**HELD, **{f"link[{i}].kv": 7e6 for i in (1, 2)}}
+PULSE = 2e-3      # s: joint torque TAU0 sin^2(pi t / PULSE), then free
+TAU0 = 10.0       # N.m
+STOP = 0.5        # s
+FORCED = 0.02     # s: the pulse and the ringing of the higher modes it excites
+
+
+def pulse(t):
+    return TAU0 * np.sin(np.pi * t / PULSE) ** 2 if t < PULSE else 0.0
+
+
+def fmu_tip_deflection(path, joint, axis, pulse_step=2e-5, step=1e-4):
+    """Co-simulation of the held arm under the torque pulse on `joint` (sampled at the
+    midpoint of each communication step, O(h^2)); the tip deflection ee.p - ee.p_rigid along
+    world `axis` every `step`."""
+    md = fmpy.read_model_description(path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = fmpy.instantiate_fmu(fmpy.extract(path), md, fmi_type="CoSimulation")
+    start = {**DAMPED, "solver.rel_tol": 1e-10, "solver.abs_tol": 1e-14}
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.setReal([vr[k] for k in start], list(start.values()))
+    fmu.exitInitializationMode()
+    out = [vr[f"ee.p[{axis}]"], vr[f"ee.p_rigid[{axis}]"]]
+    k, ys = 0, [0.0]
+    pulse_steps = int(round(PULSE / pulse_step))
+    sample = int(round(step / pulse_step))
+    while k < pulse_steps:
+        t = k * pulse_step
+        fmu.setReal([vr[f"tau[{joint}]"]], [pulse(t + pulse_step / 2)])
+        fmu.doStep(currentCommunicationPoint=t, communicationStepSize=pulse_step)
+        k += 1
+        if k % sample == 0:
+            p, pr = fmu.getReal(out)
+            ys.append(p - pr)
+    fmu.setReal([vr[f"tau[{joint}]"]], [0.0])
+    for j in range(int(round(PULSE / step)), int(round(STOP / step))):
+        fmu.doStep(currentCommunicationPoint=j * step, communicationStepSize=step)
+        p, pr = fmu.getReal(out)
+        ys.append(p - pr)
+    fmu.terminate()
+    fmu.freeInstance()
+    return np.arange(len(ys)) * step, np.array(ys)
+
+
+def test_tip_response_to_a_joint_torque_pulse_converges_to_exudyn(fmus):
+    """0.5 s of the tip deflection after a 2 ms joint-torque pulse, 1-4 modes per link,
+    against Exudyn (8 elements at 2e-5 s and 16 at 1e-5 s: their difference bounds its
+    error). Two windows: the forced part (the pulse and 20 ms after, where the deflection
+    under a moment at the pin needs the higher modes) and the free vibration after it."""
+    print()
+    rows = []
+    for plane, (spec, joint, roots, axis) in PLANES.items():
+        links, tip = links_of(fmus[(plane, 1)])
+        links = [dataclasses.replace(b, kelvin_voigt=7e6) for b in links]
+        runs = [PlanarArm(links, roots, n, tip, torque=pulse, driven=joint - 1)
+                .tip_deflection(STOP, h, 1e-4) for n, h in ((8, 2e-5), (16, 1e-5))]
+        t, exudyn = runs[1]
+        forced = t <= FORCED
+        scale = np.max(np.abs(exudyn))
+
+        def errors(y):
+            e = np.abs(y - exudyn) / scale
+            return e[forced].max(), e[~forced].max()
+
+        mesh = errors(runs[0][1])
+        errs = []
+        for n in MODES:
+            tf, y = fmu_tip_deflection(fmus[(plane, n)], joint, axis)
+            assert len(tf) == len(t) and np.allclose(tf, t, atol=1e-9)
+            errs.append(errors(y))
+            rows.append((plane, n, *errs[-1]))
+        errs = np.array(errs)
+        print(f"{plane}: tip peak {scale:.3e} m; Exudyn 8 -> 16 elements: forced"
+              f" {100 * mesh[0]:.1f} %, free {100 * mesh[1]:.1f} %")
+        for n, (ef, ev) in zip(MODES, errs):
+            print(f"  {n} modes/link: forced {100 * ef:5.1f} %, free {100 * ev:5.1f} %")
+        # Exudyn converges (linear elements and the trapezoidal rule: O(h^2), so the fine
+        # run's error is about a third of the change) and the FMU's error falls with every mode.
+        assert np.all(np.array(mesh) < 0.08)
+        assert np.all(np.diff(errs, axis=0) < 0)
+        # The forced part needs the higher modes everywhere: above Exudyn's error for all N.
+        assert np.all(errs[:, 0] > mesh[0])
+        if plane == "horizontal":
+            # The free vibration carries the first frequency's +5.8 % (4 modes) over 25
+            # periods: a phase error that only more modes remove.
+            assert np.all(errs[:, 1] > mesh[1])
+            assert errs[-1, 0] < 0.2 and 0.4 < errs[-1, 1] < 0.6
+        else:
+            # One mode is 12 % off; from two on the FMU is within Exudyn's own mesh change.
+            assert errs[0, 1] > 3 * mesh[1] and np.all(errs[1:, 1] < mesh[1])
+            assert errs[-1, 0] < 0.15
+    print("| plane | modes/link | tip error, first 20 ms | tip error, 20 ms - 0.5 s |")
+    for plane, n, ef, ev in rows:
+        print(f"| {plane} | {n} | {100 * ef:.1f} % | {100 * ev:.1f} % |")
