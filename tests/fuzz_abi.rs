@@ -878,18 +878,39 @@ impl<'a> Fuzzer<'a> {
                 }
                 5 => (self.api.cancel_step)(c),
                 6 => {
-                    let vr = [1 as Vr];
-                    let dv = [1.0];
-                    let mut out = [0.0];
-                    (self.api.directional)(
+                    // Outputs w.r.t. inputs (valid for an FMU that provides them), mixed
+                    // with unknown and wrong-kind references, special seeds, null arrays.
+                    let fmu = self.slots[i].fmu;
+                    let (outputs, inputs) = (
+                        self.fmus[fmu].outputs.clone(),
+                        self.fmus[fmu].inputs.clone(),
+                    );
+                    let unknown = self.vrs(fmu, &outputs);
+                    let known = self.vrs(fmu, &inputs);
+                    let dv: Vec<f64> = (0..known.len()).map(|_| self.value(0.5)).collect();
+                    let mut out = vec![f64::NAN; unknown.len()];
+                    let null = self.rng.chance(0.1);
+                    let st = (self.api.directional)(
                         c,
-                        vr.as_ptr(),
-                        1,
-                        vr.as_ptr(),
-                        1,
+                        if null {
+                            std::ptr::null()
+                        } else {
+                            unknown.as_ptr()
+                        },
+                        unknown.len(),
+                        known.as_ptr(),
+                        known.len(),
                         dv.as_ptr(),
                         out.as_mut_ptr(),
-                    )
+                    );
+                    if st == OK && dv.iter().all(|v| v.abs() < 1e100) {
+                        assert!(
+                            out.iter().all(|v| v.is_finite()),
+                            "fmi2GetDirectionalDerivative: OK with {out:?}\n{:#?}",
+                            self.trace
+                        );
+                    }
+                    st
                 }
                 _ => {
                     assert!(!(self.api.get_types_platform)().is_null());

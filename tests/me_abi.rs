@@ -1,7 +1,9 @@
 //! FMI 2.0 Model Exchange through the C ABI of the shipped binary, as an ME importer calls it:
 //! the state machine of §3.2.3 as strictly as Co-Simulation's (wrong order, NaN states, wrong
 //! array lengths, unknown value references are fmi2Error with a log line and change nothing),
-//! FMU states in ME, and the ModelStructure's dependencies against the binary's behaviour.
+//! FMU states in ME, the ModelStructure's dependencies against the binary's behaviour, and
+//! fmi2GetDirectionalDerivative (exact Jacobian columns against central differences of the
+//! binary, the declared sparsity, and its abuse).
 
 mod common;
 
@@ -29,6 +31,15 @@ struct EventInfo {
 }
 
 type Arr = unsafe extern "C" fn(Component, *mut f64, usize) -> Status;
+type Directional = unsafe extern "C" fn(
+    Component,
+    *const Vr,
+    usize,
+    *const Vr,
+    usize,
+    *const f64,
+    *mut f64,
+) -> Status;
 type ArrIn = unsafe extern "C" fn(Component, *const f64, usize) -> Status;
 
 /// One instance of one FMU, ME or CS, with the ME entry points resolved.
@@ -156,6 +167,39 @@ impl Me {
         let (mut ev, mut term) = (-1, -1);
         let s = unsafe { f(self.c, 1, &mut ev, &mut term) };
         (s, ev == 1, term == 1)
+    }
+
+    /// fmi2GetDirectionalDerivative on raw pointers (null where the caller asks for it).
+    fn directional_raw(
+        &self,
+        unknown: *const Vr,
+        n_unknown: usize,
+        known: *const Vr,
+        n_known: usize,
+        dv: *const f64,
+        out: *mut f64,
+    ) -> Status {
+        let f = *unsafe {
+            self.fmi
+                .lib
+                .get::<Directional>(b"fmi2GetDirectionalDerivative")
+        }
+        .unwrap();
+        unsafe { f(self.c, unknown, n_unknown, known, n_known, dv, out) }
+    }
+
+    fn directional(&self, unknown: &[Vr], known: &[Vr], dv: &[f64]) -> (Status, Vec<f64>) {
+        assert_eq!(known.len(), dv.len());
+        let mut out = vec![f64::NAN; unknown.len()];
+        let s = self.directional_raw(
+            unknown.as_ptr(),
+            unknown.len(),
+            known.as_ptr(),
+            known.len(),
+            dv.as_ptr(),
+            out.as_mut_ptr(),
+        );
+        (s, out)
     }
 
     fn get(&self, vrs: &[Vr]) -> Vec<f64> {
@@ -473,29 +517,9 @@ fn model_structure_dependencies_match_the_binary() {
             .collect();
         let me = Me::continuous(id, &generic);
         let x0 = me.states();
-        let inputs: Vec<Vr> = iface.inputs().map(|(i, _)| i as Vr).collect();
+        let (unknowns, _, inputs) = jacobian_layout(iface);
         let u0 = me.get(&inputs);
-        let unknowns: Vec<(usize, Vec<usize>, Vec<usize>)> = iface
-            .variables
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| {
-                v.causality == robofmu::cosim::interface::Causality::Output
-                    || matches!(v.slot, Slot::Derivative(_))
-            })
-            .map(|(vr, v)| {
-                let states = v
-                    .state_deps
-                    .clone()
-                    .unwrap_or((0..iface.n_states).collect());
-                let ins = match &v.feedthrough {
-                    Feedthrough::None => vec![],
-                    Feedthrough::Inputs(l) => l.clone(),
-                };
-                (vr, states, ins)
-            })
-            .collect();
-        let vrs: Vec<Vr> = unknowns.iter().map(|u| u.0 as Vr).collect();
+        let vrs: Vec<Vr> = unknowns.iter().map(|u| u.0).collect();
         let mut seen = vec![(vec![false; iface.n_states], vec![false; inputs.len()]); vrs.len()];
         let mut rng = Rng(0x5eed ^ vrs.len() as u64);
         let probes = 3;
@@ -516,7 +540,7 @@ fn model_structure_dependencies_match_the_binary() {
                     } else {
                         ins.contains(&which)
                     };
-                    let name = &iface.variables[unknowns[k].0].name;
+                    let name = &iface.variables[unknowns[k].0 as usize].name;
                     assert!(
                         declared || !moved,
                         "{id}: {name} moved by {} when {} {which} changed, but does not list it",
@@ -548,7 +572,7 @@ fn model_structure_dependencies_match_the_binary() {
             assert_eq!(me.fmi.set_real(me.c, &inputs, &u), OK);
         }
         for (k, (vr, states, ins)) in unknowns.iter().enumerate() {
-            let v = &iface.variables[*vr];
+            let v = &iface.variables[*vr as usize];
             if !matches!(v.slot, Slot::Derivative(_)) {
                 continue;
             }
@@ -582,4 +606,226 @@ fn model_structure_dependencies_match_the_binary() {
             );
         }
     }
+}
+
+/// The unknowns of fmi2GetDirectionalDerivative (state derivatives, outputs) with their
+/// declared dependencies (states, inputs), and the knowns (states, inputs), as value references.
+type JacobianLayout = (Vec<(Vr, Vec<usize>, Vec<usize>)>, Vec<Vr>, Vec<Vr>);
+
+fn jacobian_layout(iface: &robofmu::cosim::Interface) -> JacobianLayout {
+    let unknowns = iface
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| matches!(v.slot, Slot::Derivative(_) | Slot::Output(_)))
+        .map(|(vr, v)| {
+            let states = v
+                .state_deps
+                .clone()
+                .unwrap_or((0..iface.n_states).collect());
+            let ins = match &v.feedthrough {
+                Feedthrough::None => vec![],
+                Feedthrough::Inputs(l) => l.clone(),
+            };
+            (vr as Vr, states, ins)
+        })
+        .collect();
+    let states = (0..iface.n_states)
+        .map(|s| iface.state_variable(s).unwrap() as Vr)
+        .collect();
+    let inputs = iface.inputs().map(|(i, _)| i as Vr).collect();
+    (unknowns, states, inputs)
+}
+
+/// Every FMU of the catalog that declares providesDirectionalDerivative: each Jacobian
+/// column (one state or input seeded) equals the central difference of the binary's own
+/// fmi2GetReal, step h = 1e-6 of the known's size (at least 1e-6), to 1e-7 of the
+/// column's scale plus the difference's rounding 4ε|y|/h (the PID laws are piecewise
+/// linear, so away from a saturation kink there is no truncation error), in ME and in CS
+/// alike (bit for bit); every entry ModelStructure declares independent is exactly 0. An FMU that does not declare it refuses the call with a message.
+/// (The generated robots are checked against Pinocchio in tests/python/test_linearization.py.)
+#[test]
+fn directional_derivatives_equal_central_differences_of_the_binary() {
+    const H: f64 = 1e-6;
+    const TOL: f64 = 1e-7;
+    // Joint 1 starts saturated (tau0 beyond its limit), the others not, so that both
+    // branches of the saturation are differentiated.
+    let params = [("tau0[1]", 1e4), ("tracking_time[1]", 0.0123)];
+    let mut providing = 0;
+    for e in robofmu::catalog() {
+        let iface = e.interface;
+        let id = iface.model_identifier.as_str();
+        if !iface.provides_directional_derivative {
+            let me = Me::new(id, ME);
+            assert_eq!(me.fmi.setup(me.c, None, 0.0), OK);
+            assert_eq!(me.fmi.enter_init(me.c), OK);
+            let (s, _) = me.directional(&[], &[], &[]);
+            assert_eq!(s, ERROR, "{id}");
+            me.expect_error_logged(&["providesDirectionalDerivative = false"]);
+            continue;
+        }
+        providing += 1;
+        let me = Me::continuous(id, &params);
+        let (unknowns, states, inputs) = jacobian_layout(iface);
+        let vrs: Vec<Vr> = unknowns.iter().map(|u| u.0).collect();
+        let x = me.states();
+        let mut rng = Rng(7);
+        let u: Vec<f64> = inputs.iter().map(|_| 0.1 * (rng.unit() - 0.5)).collect();
+        assert_eq!(me.fmi.set_real(me.c, &inputs, &u), OK);
+        let cs = Me::new(id, CS);
+        assert_eq!(cs.fmi.setup(cs.c, None, 0.0), OK);
+        assert_eq!(cs.fmi.enter_init(cs.c), OK);
+        for (n, v) in params {
+            assert_eq!(cs.fmi.set_real(cs.c, &[cs.m.vr(n)], &[v]), OK);
+        }
+        assert_eq!(cs.fmi.exit_init(cs.c), OK, "{:?}", cs.log());
+        assert_eq!(cs.fmi.set_real(cs.c, &inputs, &u), OK);
+        let knowns = states
+            .iter()
+            .map(|&v| (v, true))
+            .chain(inputs.iter().map(|&v| (v, false)));
+        for (j, (known, is_state)) in knowns.enumerate() {
+            let (s, col) = me.directional(&vrs, &[known], &[1.0]);
+            assert_eq!(s, OK, "{id}: {:?}", me.log());
+            let (s, col_cs) = cs.directional(&vrs, &[known], &[1.0]);
+            assert_eq!(s, OK, "{id} CS: {:?}", cs.log());
+            assert_eq!(col, col_cs, "{id}: ME and CS differ");
+            // The step, relative to the known's size; `at` returns the step actually taken.
+            let h = H * if is_state { x[j] } else { u[j - states.len()] }
+                .abs()
+                .max(1.0);
+            let at = |d: f64| {
+                if is_state {
+                    let mut xp = x.clone();
+                    xp[j] += d;
+                    assert_eq!(me.set_states(&xp, me.nx), OK);
+                } else {
+                    let mut up = u.clone();
+                    up[j - states.len()] += d;
+                    assert_eq!(me.fmi.set_real(me.c, &inputs, &up), OK);
+                }
+                me.get(&vrs)
+            };
+            let (plus, minus) = (at(h), at(-h));
+            assert_eq!(me.set_states(&x, me.nx), OK);
+            assert_eq!(me.fmi.set_real(me.c, &inputs, &u), OK);
+            let scale = col.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
+            let mut nonzero = 0;
+            for (k, (vr, sdeps, ideps)) in unknowns.iter().enumerate() {
+                let name = &iface.variables[*vr as usize].name;
+                let fd = (plus[k] - minus[k]) / (2.0 * h);
+                // Truncation (none: piecewise linear) and the difference's rounding, ε|y|/h.
+                let rounding = 4.0 * f64::EPSILON * plus[k].abs().max(minus[k].abs()) / h;
+                assert!(
+                    (col[k] - fd).abs() <= TOL * scale + rounding,
+                    "{id}: d {name} / d vr {known} = {} but central difference {fd}",
+                    col[k]
+                );
+                let declared = if is_state {
+                    sdeps.contains(&j)
+                } else {
+                    ideps.contains(&(j - states.len()))
+                };
+                assert!(
+                    declared || col[k] == 0.0,
+                    "{id}: {name} is declared independent of vr {known}, derivative {}",
+                    col[k]
+                );
+                nonzero += (col[k] != 0.0) as usize;
+            }
+            assert!(nonzero > 0, "{id}: vr {known} moves nothing");
+        }
+    }
+    assert!(
+        providing >= 2,
+        "PID3 and PID6 provide directional derivatives"
+    );
+}
+
+/// Abuse of fmi2GetDirectionalDerivative: the wrong state, unknown value references, a
+/// parameter or an input as the wrong kind of variable, NaN seeds, a known listed twice, null
+/// arrays with n > 0: fmi2Error with a message naming the argument, and the instance goes on.
+/// A direction with several knowns is the sum of their columns (linearity).
+#[test]
+fn directional_derivative_abuse_is_an_error_with_a_message() {
+    let id = "PID3";
+    let m = Model::get(id);
+    let fresh = Me::new(id, ME);
+    let (s, _) = fresh.directional(&[m.vr("tau[1]")], &[m.vr("q[1]")], &[1.0]);
+    assert_eq!(s, ERROR);
+    fresh.expect_error_logged(&[
+        "fmi2GetDirectionalDerivative",
+        "not allowed in state Instantiated",
+    ]);
+    let me = Me::continuous(id, &[]);
+    let n = m.iface.variables.len() as Vr;
+    let (tau1, q1, state1) = (m.vr("tau[1]"), m.vr("q[1]"), m.vr("state.integral[1]"));
+    let neither_known = "neither a continuous state nor an input";
+    let neither_unknown = "neither a state derivative nor an output";
+    type Case<'a> = (&'a [Vr], &'a [Vr], &'a [f64], &'a [&'a str]);
+    let cases: [Case; 7] = [
+        (&[tau1], &[n], &[1.0], &["unknown value reference"]),
+        (&[n + 3], &[q1], &[1.0], &["unknown value reference"]),
+        (
+            &[tau1],
+            &[m.vr("kp[1]")],
+            &[1.0],
+            &["vKnown_ref[0]", "kp[1]", neither_known],
+        ),
+        (&[tau1], &[tau1], &[1.0], &["tau[1]", neither_known]),
+        (
+            &[q1],
+            &[q1],
+            &[1.0],
+            &["vUnknown_ref[0]", "q[1]", neither_unknown],
+        ),
+        (
+            &[state1],
+            &[q1],
+            &[1.0],
+            &["state.integral[1]", neither_unknown],
+        ),
+        (
+            &[tau1],
+            &[q1, q1],
+            &[1.0, 2.0],
+            &["vKnown_ref[1]", "listed twice"],
+        ),
+    ];
+    for (unknown, known, dv, words) in cases {
+        let (s, _) = me.directional(unknown, known, dv);
+        assert_eq!(s, ERROR, "{words:?}");
+        me.expect_error_logged(words);
+    }
+    for bad in [f64::NAN, f64::INFINITY] {
+        let (s, _) = me.directional(&[tau1], &[q1], &[bad]);
+        assert_eq!(s, ERROR);
+        me.expect_error_logged(&["dvKnown[0]", "must be finite"]);
+    }
+    let (vr, mut out, dv) = ([tau1], [0.0], [1.0]);
+    let (v, d, o) = (vr.as_ptr(), dv.as_ptr(), out.as_mut_ptr());
+    let (nv, nd, no) = (std::ptr::null(), std::ptr::null(), std::ptr::null_mut());
+    let null_cases = [
+        (nv, v, d, o, "vUnknown_ref is a null pointer"),
+        (v, nv, d, o, "vKnown_ref is a null pointer"),
+        (v, v, nd, o, "dvKnown is a null pointer"),
+        (v, v, d, no, "dvUnknown is a null pointer"),
+    ];
+    for (u, k, d, o, words) in null_cases {
+        assert_eq!(me.directional_raw(u, 1, k, 1, d, o), ERROR);
+        me.expect_error_logged(&[words]);
+    }
+    // Zero-length arrays may be null; the instance still works and is linear in the seed.
+    assert_eq!(me.directional_raw(nv, 0, nv, 0, nd, no), OK);
+    let (qd1, e1) = (m.vr("qd[1]"), m.vr("e[1]"));
+    let (_, a) = me.directional(&[tau1, e1], &[q1], &[1.0]);
+    let (_, b) = me.directional(&[tau1, e1], &[qd1], &[1.0]);
+    let (s, ab) = me.directional(&[tau1, e1], &[q1, qd1], &[2.0, -3.0]);
+    assert_eq!(s, OK);
+    for k in 0..2 {
+        assert!((ab[k] - (2.0 * a[k] - 3.0 * b[k])).abs() <= 1e-12 * a[k].abs().max(1.0));
+    }
+    // The PID law at rest (unsaturated): tau = kp e + kd ė + I, e = q_ref - q.
+    let kp = me.get(&[m.vr("kp[1]")])[0];
+    assert_eq!(a, vec![-kp, -1.0]);
 }

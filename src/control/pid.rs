@@ -26,6 +26,7 @@
 
 use super::{require, InvalidParameter};
 use crate::dynamics::serial_chain::{ChainData, SerialChain};
+use crate::dynamics::spatial::{cst, Real};
 use nalgebra::SVector;
 
 /// Gains, limit and anti-windup time of one joint (SI: N·m/rad, N·m/(rad·s), N·m·s/rad,
@@ -138,20 +139,28 @@ impl JointPid {
 
     /// Unsaturated command v = kp e + kd ė + I + τ_ff.
     #[inline]
-    pub fn command(&self, e: f64, ed: f64, integral: f64, feedforward: f64) -> f64 {
-        self.g.kp * e + self.g.kd * ed + integral + feedforward
+    pub fn command<T: Real>(&self, e: T, ed: T, integral: T, feedforward: T) -> T {
+        e * cst::<T>(self.g.kp) + ed * cst::<T>(self.g.kd) + integral + feedforward
     }
 
-    /// The motor torque: v clamped to ±tau_max.
+    /// The motor torque: v clamped to ±tau_max (its derivative is the active branch's:
+    /// 1 inside the limits, 0 at a limit).
     #[inline]
-    pub fn saturate(&self, v: f64) -> f64 {
-        v.clamp(-self.g.tau_max, self.g.tau_max)
+    pub fn saturate<T: Real>(&self, v: T) -> T {
+        let m = cst::<T>(self.g.tau_max);
+        if v > m {
+            m
+        } else if v < -m {
+            -m
+        } else {
+            v
+        }
     }
 
     /// dI/dt = ki e + (sat(v) − v)/T_t (back-calculation).
     #[inline]
-    pub fn integral_rate(&self, e: f64, v: f64) -> f64 {
-        self.g.ki * e + (self.saturate(v) - v) / self.g.tracking_time
+    pub fn integral_rate<T: Real>(&self, e: T, v: T) -> T {
+        e * cst::<T>(self.g.ki) + (self.saturate(v) - v) / cst::<T>(self.g.tracking_time)
     }
 
     /// I0 such that the first feedback torque kp e0 + kd ė0 + I0 equals `tau0`.
@@ -181,12 +190,12 @@ mod tests {
     #[test]
     fn saturation_and_back_calculation() {
         let p = pid();
-        let v = p.command(0.1, -0.2, 1.0, 0.5);
+        let v = p.command(0.1_f64, -0.2, 1.0, 0.5);
         assert!((v - (10.0 - 2.0 + 1.0 + 0.5)).abs() < 1e-15);
         assert_eq!(p.saturate(v), 5.0);
         assert_eq!(p.saturate(-v), -5.0);
         // Inside the limit: plain integration; beyond it, pulled back by (τ − v)/T_t.
-        assert!((p.integral_rate(0.01, 1.0) - 0.5).abs() < 1e-15);
+        assert!((p.integral_rate(0.01_f64, 1.0) - 0.5).abs() < 1e-15);
         assert!((p.integral_rate(0.1, v) - (5.0 + (5.0 - v) / 0.1)).abs() < 1e-12);
     }
 

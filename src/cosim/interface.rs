@@ -176,6 +176,8 @@ pub struct Interface {
     pub n_calculated: usize,
     /// Continuous states; their variables follow every other variable.
     pub n_states: usize,
+    /// The model evaluates exact directional derivatives (`Model::directional_derivative`).
+    pub provides_directional_derivative: bool,
     by_name: HashMap<String, usize>,
 }
 
@@ -580,6 +582,7 @@ impl InterfaceBuilder {
                 n_outputs: 0,
                 n_calculated: 0,
                 n_states: 0,
+                provides_directional_derivative: false,
                 by_name: HashMap::new(),
             },
             states: Vec::new(),

@@ -3,6 +3,7 @@
 
 use super::interface::{InterfaceBuilder, Parameters};
 use super::scene::Scene;
+use num_dual::Dual64;
 
 /// A continuous-time model, as the co-simulation driver sees it. It knows nothing of FMI: it
 /// declares named variables, builds itself from parameter values and evaluates its equations.
@@ -61,6 +62,32 @@ pub trait Model: Send + Sized + 'static {
     /// `y = g(t, x, u)`, every output in declaration order.
     fn outputs(&mut self, t: f64, x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String>;
 
+    /// Whether the model implements [`Model::directional_derivative`] for this
+    /// configuration (`providesDirectionalDerivative` of the model description).
+    fn provides_directional_derivative(_config: &Self::Config) -> bool {
+        false
+    }
+
+    /// The exact directional derivative of `f` and `g` at `(t, x, u)` along the direction
+    /// `(sx, su)`: `dx = ∂f/∂x·sx + ∂f/∂u·su`, `dy = ∂g/∂x·sx + ∂g/∂u·su` (every output in
+    /// declaration order). Exact means forward-mode automatic differentiation (the
+    /// equations evaluated once in dual numbers seeded with the direction), not finite
+    /// differences. Where a function is piecewise (a saturation), the derivative is the one
+    /// of the branch that is active at the point.
+    #[allow(clippy::too_many_arguments)]
+    fn directional_derivative(
+        &mut self,
+        _t: f64,
+        _x: &[f64],
+        _u: &[f64],
+        _sx: &[f64],
+        _su: &[f64],
+        _dx: &mut [f64],
+        _dy: &mut [f64],
+    ) -> Result<(), String> {
+        Err("this model provides no directional derivatives".into())
+    }
+
     /// Calculated parameters, in declaration order, after `build`.
     fn calculated(&self, _c: &mut [f64]) {}
 
@@ -96,6 +123,31 @@ pub trait Model: Send + Sized + 'static {
     fn state_from_outputs(&mut self, _y: &[f64], _x: &mut [f64]) -> Result<(), String> {
         Ok(())
     }
+}
+
+/// `Model::directional_derivative` of a model whose `f` and `g` are written generic in the
+/// scalar: `eval(x, u, dx, dy)` runs once on `x + ε·sx`, `u + ε·su` in dual numbers, and the
+/// ε parts of its results are the exact directional derivatives (forward-mode AD).
+#[allow(clippy::too_many_arguments)]
+pub fn forward_mode(
+    x: &[f64],
+    u: &[f64],
+    sx: &[f64],
+    su: &[f64],
+    dx: &mut [f64],
+    dy: &mut [f64],
+    eval: impl FnOnce(&[Dual64], &[Dual64], &mut [Dual64], &mut [Dual64]) -> Result<(), String>,
+) -> Result<(), String> {
+    let seeded = |v: &[f64], s: &[f64]| -> Vec<Dual64> {
+        v.iter().zip(s).map(|(&a, &b)| Dual64::new(a, b)).collect()
+    };
+    let mut fx = vec![Dual64::from(0.0); dx.len()];
+    let mut gy = vec![Dual64::from(0.0); dy.len()];
+    eval(&seeded(x, sx), &seeded(u, su), &mut fx, &mut gy)?;
+    for (d, v) in dx.iter_mut().zip(&fx).chain(dy.iter_mut().zip(&gy)) {
+        *d = v.eps;
+    }
+    Ok(())
 }
 
 /// The default state methods are right only for a model without states: a model that

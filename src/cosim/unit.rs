@@ -78,6 +78,16 @@ pub trait Unit: Send {
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String>;
     /// `f(t, x, u)` at the current time, states and inputs.
     fn state_derivatives(&mut self, dx: &mut [f64]) -> Result<(), String>;
+    /// The exact directional derivative of the state derivatives (`dx`) and the outputs
+    /// (`dy`) along the direction `(sx, su)` of the states and inputs, at the current time,
+    /// state and inputs (see `Model::directional_derivative`).
+    fn directional_derivative(
+        &mut self,
+        sx: &[f64],
+        su: &[f64],
+        dx: &mut [f64],
+        dy: &mut [f64],
+    ) -> Result<(), String>;
     /// After an accepted integrator step: refuses a state outside the model's domain, and
     /// returns whether its projection onto the model's manifold moves it by more than
     /// [`PROJECTION_EVENT_TOLERANCE`], so that an event should apply it.
@@ -189,7 +199,8 @@ impl<M: Model> Described<M> {
             ),
         };
         let layout = M::declare(&config, &mut b);
-        let interface = b.finish();
+        let mut interface = b.finish();
+        interface.provides_directional_derivative = M::provides_directional_derivative(&config);
         Described {
             interface,
             config,
@@ -877,6 +888,32 @@ impl<M: Model> Unit for Driven<M> {
         if let Some(k) = dx.iter().position(|v| !v.is_finite()) {
             return Err(format!(
                 "derivative of state {k} is not finite at t = {}",
+                self.time
+            ));
+        }
+        Ok(())
+    }
+
+    fn directional_derivative(
+        &mut self,
+        sx: &[f64],
+        su: &[f64],
+        dx: &mut [f64],
+        dy: &mut [f64],
+    ) -> Result<(), String> {
+        self.ensure_state()?;
+        let m = self.model.as_mut().expect("built");
+        m.directional_derivative(self.time, &self.x, &self.values.inputs, sx, su, dx, dy)?;
+        if let Some(k) = dx.iter().position(|v| !v.is_finite()) {
+            return Err(format!(
+                "the derivative of the derivative of state {k} is not finite at t = {}",
+                self.time
+            ));
+        }
+        if let Some(i) = dy.iter().position(|v| !v.is_finite()) {
+            let name = self.output_name(i);
+            return Err(format!(
+                "the derivative of output {name} is not finite at t = {}",
                 self.time
             ));
         }

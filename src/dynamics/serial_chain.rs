@@ -43,8 +43,8 @@
 
 use crate::dynamics::rigid_body::{BodyError, Frame, RigidBody};
 use crate::dynamics::spatial::{
-    force_to_parent, inertia_to_parent, motion_to_child, rot_mat, rot_sym, rot_vec, rot_vec_t,
-    shift_inertia_along, sym_rank1_sub, BodyInertia, Inertia6,
+    cst, force_to_parent, inertia_to_parent, motion_to_child, rot_mat, rot_sym, rot_vec, rot_vec_t,
+    shift_inertia_along, sym_rank1_sub, BodyInertia, Inertia6, Real,
 };
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use std::fmt;
@@ -139,11 +139,11 @@ pub struct JointDrive {
 impl JointDrive {
     /// Friction torque at joint rate `qd` with regularisation velocity `v_eps`.
     #[inline]
-    pub fn friction(&self, qd: f64, v_eps: f64) -> f64 {
-        let mut t = self.viscous * qd;
+    pub fn friction<T: Real>(&self, qd: T, v_eps: f64) -> T {
+        let mut t = qd * cst::<T>(self.viscous);
         // tanh costs ~20 ns; skip it for the common frictionless joint.
         if self.coulomb != 0.0 {
-            t += self.coulomb * (qd / v_eps).tanh();
+            t += (qd / cst::<T>(v_eps)).tanh() * cst::<T>(self.coulomb);
         }
         t
     }

@@ -456,19 +456,19 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
     guard(c, "fmi2GetDirectionalDerivative", |inst| {
-        inst.require("fmi2GetDirectionalDerivative", allowed::DIRECTIONAL)?;
-        Err((
-            fmi2Error,
-            "not provided by this FMU (providesDirectionalDerivative = false)".into(),
-        ))
+        let unknown = slice(vUnknown_ref, nUnknown, "vUnknown_ref")?;
+        let known = slice(vKnown_ref, nKnown, "vKnown_ref")?;
+        let dv_known = slice(dvKnown, nKnown, "dvKnown")?;
+        let dv_unknown = slice_mut(dvUnknown, nUnknown, "dvUnknown")?;
+        inst.get_directional_derivative(unknown, known, dv_known, dv_unknown)
     })
 }
 

@@ -10,7 +10,7 @@
 use super::logger::Logger;
 use super::state_format;
 use super::types::*;
-use crate::cosim::interface::{Causality, Kind, Variability};
+use crate::cosim::interface::{Causality, Kind, Slot, Variability};
 use crate::cosim::{StepOutcome, Unit, UnitState};
 
 /// Which interface an instance was instantiated for (`fmuType` of fmi2Instantiate).
@@ -746,6 +746,83 @@ impl Instance {
                 format!("the derivatives cannot be evaluated at t = {t}: {e}"),
             )
         })?;
+        Ok(fmi2OK)
+    }
+
+    /// fmi2GetDirectionalDerivative (FMI 2.0 §2.1.9): `dvUnknown = J · dvKnown` with J the
+    /// Jacobian of the unknowns (state derivatives, outputs) with respect to the knowns
+    /// (continuous states, inputs), exact, at the current time, states and inputs. The
+    /// knowns become one seeded direction; the model evaluates its equations once along it.
+    pub fn get_directional_derivative(
+        &mut self,
+        unknown: &[fmi2ValueReference],
+        known: &[fmi2ValueReference],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Outcome {
+        const F: &str = "fmi2GetDirectionalDerivative";
+        self.require(F, allowed::DIRECTIONAL)?;
+        let iface = self.unit.interface();
+        if !iface.provides_directional_derivative {
+            return err("not provided by this FMU (providesDirectionalDerivative = false)");
+        }
+        let mut sx = vec![0.0; iface.n_states];
+        let mut su = vec![0.0; iface.n_inputs];
+        let mut seeded = vec![false; iface.variables.len()];
+        for (k, (&vr, &dv)) in known.iter().zip(dv_known).enumerate() {
+            let v = self.variable(vr)?;
+            let slot = match v.slot {
+                Slot::State(i) => &mut sx[i],
+                Slot::Input(i) => &mut su[i],
+                _ => {
+                    return err(format!(
+                        "vKnown_ref[{k}] = {vr} ({}) is neither a continuous state nor an input",
+                        v.name
+                    ))
+                }
+            };
+            if !dv.is_finite() {
+                return err(format!(
+                    "dvKnown[{k}] = {dv} (for {}) must be finite",
+                    v.name
+                ));
+            }
+            if std::mem::replace(&mut seeded[vr as usize], true) {
+                return err(format!(
+                    "vKnown_ref[{k}] = {vr} ({}) is listed twice",
+                    v.name
+                ));
+            }
+            *slot = dv;
+        }
+        let mut take = Vec::with_capacity(unknown.len());
+        for (k, &vr) in unknown.iter().enumerate() {
+            let v = self.variable(vr)?;
+            take.push(match v.slot {
+                Slot::Derivative(i) => (true, i),
+                Slot::Output(i) => (false, i),
+                _ => {
+                    return err(format!(
+                        "vUnknown_ref[{k}] = {vr} ({}) is neither a state derivative nor an output",
+                        v.name
+                    ))
+                }
+            });
+        }
+        let mut dx = vec![0.0; iface.n_states];
+        let mut dy = vec![0.0; iface.n_outputs];
+        let t = self.unit.time();
+        self.unit
+            .directional_derivative(&sx, &su, &mut dx, &mut dy)
+            .map_err(|e| {
+                (
+                    fmi2Error,
+                    format!("the derivatives cannot be evaluated at t = {t}: {e}"),
+                )
+            })?;
+        for (o, &(is_derivative, i)) in dv_unknown.iter_mut().zip(&take) {
+            *o = if is_derivative { dx[i] } else { dy[i] };
+        }
         Ok(fmi2OK)
     }
 

@@ -539,7 +539,7 @@ pub fn render(iface: &Interface, guid: &str, date: &str) -> Result<String, Strin
             no_memory_management: true,
             get_set_state: true,
             serialize_state: true,
-            directional_derivative: false,
+            directional_derivative: iface.provides_directional_derivative,
         },
         co_simulation: CoSimulation {
             model_identifier: &iface.model_identifier,
@@ -552,7 +552,7 @@ pub fn render(iface: &Interface, guid: &str, date: &str) -> Result<String, Strin
             no_memory_management: true,
             get_set_state: true,
             serialize_state: true,
-            directional_derivative: false,
+            directional_derivative: iface.provides_directional_derivative,
         },
         units: UnitDefinitions { units },
         types: TypeDefinitions {

@@ -21,6 +21,7 @@ pub mod zoro1;
 use crate::dynamics::arms::{
     rrr_arm, zoro1, zoro1_default, RrrParams, RRR_TORQUE_LIMITS, ZORO1_TORQUE_LIMITS,
 };
+use crate::dynamics::spatial::Real;
 use crate::fmi2::catalog::FmuEntry;
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion};
 
@@ -78,10 +79,10 @@ pub fn check_model_identifier(id: &str) -> Result<(), String> {
 }
 
 /// Unit quaternion (w, x, y, z) with w >= 0 of a rotation matrix.
-pub(crate) fn quaternion_wxyz(rot: &Matrix3<f64>) -> [f64; 4] {
+pub(crate) fn quaternion_wxyz<T: Real>(rot: &Matrix3<T>) -> [T; 4] {
     let r3 = Rotation3::from_matrix_unchecked(*rot);
     let mut quat = UnitQuaternion::from_rotation_matrix(&r3);
-    if quat.w < 0.0 {
+    if quat.w < T::zero() {
         quat = UnitQuaternion::new_unchecked(-quat.into_inner());
     }
     let q = quat.into_inner();

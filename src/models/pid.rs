@@ -8,8 +8,10 @@ use crate::control::DEFAULT_BANDWIDTH;
 use crate::cosim::interface::{
     InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
 };
+use crate::cosim::model::forward_mode;
 use crate::cosim::Model;
 use crate::dynamics::serial_chain::SerialChain;
+use crate::dynamics::spatial::Real;
 
 /// Handles of the PID FMU's variables.
 pub struct PidLayout<const N: usize> {
@@ -44,7 +46,7 @@ pub fn default_gains<const N: usize>(chain: &SerialChain<N>, tau_max: [f64; N]) 
 }
 
 impl<const N: usize> Pid<N> {
-    fn errors(&self, u: &[f64], i: usize) -> (f64, f64) {
+    fn errors<T: Real>(&self, u: &[T], i: usize) -> (T, T) {
         let l = self.l;
         (
             u[l.q_ref[i].0] - u[l.q[i].0],
@@ -52,8 +54,25 @@ impl<const N: usize> Pid<N> {
         )
     }
 
+    /// `f`: the integrators' rates.
+    fn rates<T: Real>(&self, x: &[T], u: &[T], dx: &mut [T]) {
+        for i in 0..N {
+            let (e, v) = self.command(u, x[i], i);
+            dx[i] = self.joints[i].integral_rate(e, v);
+        }
+    }
+
+    /// `g`: the saturated torques and the tracking errors.
+    fn torques<T: Real>(&self, x: &[T], u: &[T], y: &mut [T]) {
+        for i in 0..N {
+            let (e, v) = self.command(u, x[i], i);
+            y[self.l.tau[i].0] = self.joints[i].saturate(v);
+            y[self.l.e[i].0] = e;
+        }
+    }
+
     /// Unsaturated command of joint i.
-    fn command(&self, u: &[f64], integral: f64, i: usize) -> (f64, f64) {
+    fn command<T: Real>(&self, u: &[T], integral: T, i: usize) -> (T, T) {
         let (e, ed) = self.errors(u, i);
         (
             e,
@@ -226,20 +245,34 @@ impl<const N: usize> Model for Pid<N> {
     }
 
     fn derivatives(&mut self, _t: f64, x: &[f64], u: &[f64], dx: &mut [f64]) -> Result<(), String> {
-        for i in 0..N {
-            let (e, v) = self.command(u, x[i], i);
-            dx[i] = self.joints[i].integral_rate(e, v);
-        }
+        self.rates(x, u, dx);
         Ok(())
     }
 
     fn outputs(&mut self, _t: f64, x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
-        for i in 0..N {
-            let (e, v) = self.command(u, x[i], i);
-            y[self.l.tau[i].0] = self.joints[i].saturate(v);
-            y[self.l.e[i].0] = e;
-        }
+        self.torques(x, u, y);
         Ok(())
+    }
+
+    fn provides_directional_derivative(_: &[PidGains; N]) -> bool {
+        true
+    }
+
+    fn directional_derivative(
+        &mut self,
+        _t: f64,
+        x: &[f64],
+        u: &[f64],
+        sx: &[f64],
+        su: &[f64],
+        dx: &mut [f64],
+        dy: &mut [f64],
+    ) -> Result<(), String> {
+        forward_mode(x, u, sx, su, dx, dy, |x, u, fx, gy| {
+            self.rates(x, u, fx);
+            self.torques(x, u, gy);
+            Ok(())
+        })
     }
 }
 

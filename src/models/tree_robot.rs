@@ -12,6 +12,7 @@
 use crate::cosim::interface::{
     InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, RealDecl, StateRef,
 };
+use crate::cosim::model::forward_mode;
 use crate::cosim::scene::{colors, Part};
 use crate::cosim::{Model, Scene, Shape, Sketch};
 use crate::dynamics::kinematic_tree::description::{
@@ -19,10 +20,12 @@ use crate::dynamics::kinematic_tree::description::{
 };
 use crate::dynamics::kinematic_tree::{KinematicTree, TreeData};
 use crate::dynamics::serial_chain::JointDrive;
+use crate::dynamics::spatial::Real;
 use crate::fmi2::catalog::FmuEntry;
 use crate::models::ports::{EnergyOutputs, EnergyStates, WXYZ, XYZ};
 use crate::robot_import::urdf::{check_inertia, rpy_matrix};
 use nalgebra::{Matrix3, Vector3};
+use num_dual::Dual64;
 use std::collections::HashSet;
 
 /// Regularisation velocity of the Coulomb friction (rad/s or m/s), as the serial arms use.
@@ -179,17 +182,25 @@ pub struct TreeLayout {
     power: OutputRef,
 }
 
-/// The tree-robot model: engine (immutable), workspace, drives, initial state.
+/// The tree-robot model: the engine in f64 (simulation) and in dual numbers (exact
+/// directional derivatives), drives, initial state.
 pub struct TreeRobot {
-    tree: KinematicTree,
-    data: TreeData<f64>,
+    f: Engine<f64>,
+    dual: Engine<Dual64>,
     cfg: &'static TreeConfig,
     l: &'static TreeLayout,
     drives: Vec<JointDrive>,
     x0: Vec<f64>,
-    /// Scratch: joint torques after friction, accelerations, dq/dt (sized once).
-    tau: Vec<f64>,
-    qdot: Vec<f64>,
+}
+
+/// The tree engine over the scalar `T` (immutable) with its workspace; `f` and `g` of the
+/// model are written once, generic in `T`.
+struct Engine<T: Real> {
+    tree: KinematicTree<T>,
+    data: TreeData<T>,
+    /// Scratch: joint torques after friction, dq/dt (sized once).
+    tau: Vec<T>,
+    qdot: Vec<T>,
 }
 
 const INERTIA: [&str; 6] = ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"];
@@ -750,7 +761,6 @@ impl Model for TreeRobot {
             });
         }
         let tree = KinematicTree::new(&robot).map_err(|e| e.to_string())?;
-        let data = TreeData::new(&tree);
         let (nq, nv) = (cfg.nq(), cfg.nv());
         let mut x0 = vec![0.0; nq + nv + 2];
         let (jq, jv) = match &l.root {
@@ -777,14 +787,12 @@ impl Model for TreeRobot {
             x0[jv + i] = p.real(l.qd0[i]);
         }
         Ok(TreeRobot {
-            tree,
-            data,
+            dual: Engine::new(tree.cast()),
+            f: Engine::new(tree),
             cfg,
             l,
             drives,
             x0,
-            tau: vec![0.0; nv],
-            qdot: vec![0.0; nq],
         })
     }
 
@@ -798,66 +806,32 @@ impl Model for TreeRobot {
     }
 
     fn derivatives(&mut self, _t: f64, x: &[f64], u: &[f64], dx: &mut [f64]) -> Result<(), String> {
-        let (nq, nv) = (self.cfg.nq(), self.cfg.nv());
-        let (q, rest) = x.split_at(nq);
-        let v = &rest[..nv];
-        let (dissipated, work) = self.efforts(v, u);
-        let qdd = self
-            .tree
-            .aba(q, v, &self.tau, &mut self.data)
-            .map_err(|e| e.to_string())?;
-        dx[nq..nq + nv].copy_from_slice(qdd);
-        self.tree.q_dot(q, v, &mut self.qdot);
-        dx[..nq].copy_from_slice(&self.qdot);
-        dx[nq + nv] = dissipated;
-        dx[nq + nv + 1] = work;
-        Ok(())
+        self.f.derivatives(self.cfg, self.l, &self.drives, x, u, dx)
     }
 
     fn outputs(&mut self, _t: f64, x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
-        let (nq, nv) = (self.cfg.nq(), self.cfg.nv());
-        let l = self.l;
-        let (q, rest) = x.split_at(nq);
-        let v = &rest[..nv];
-        let (_, power) = self.efforts(v, u);
-        let (jq, jv) = if l.root.is_some() { (7, 6) } else { (0, 0) };
-        {
-            let qdd = self
-                .tree
-                .aba(q, v, &self.tau, &mut self.data)
-                .map_err(|e| e.to_string())?;
-            for i in 0..self.cfg.joints.len() {
-                y[l.q[i].0] = q[jq + i];
-                y[l.qd[i].0] = v[jv + i];
-                y[l.qdd[i].0] = qdd[jv + i];
-            }
-        }
-        if let Some(r) = &l.root {
-            for c in 0..3 {
-                y[r.p[c].0] = q[c];
-                y[r.v[c].0] = v[c];
-                y[r.w[c].0] = v[3 + c];
-            }
-            for c in 0..4 {
-                y[r.quat[c].0] = q[3 + c];
-            }
-        }
-        self.tree.forward_kinematics(q, &mut self.data);
-        for f in &l.frames {
-            let (rot, pos) = self.tree.link_pose(&self.data, f.link);
-            for c in 0..3 {
-                y[f.p[c].0] = pos[c];
-            }
-            for (c, val) in super::quaternion_wxyz(&rot).into_iter().enumerate() {
-                y[f.quat[c].0] = val;
-            }
-        }
-        y[l.energy.kinetic.0] = self.tree.kinetic_energy(q, v, &mut self.data);
-        y[l.energy.potential.0] = self.tree.potential_energy(q, &mut self.data);
-        y[l.energy.dissipated.0] = x[nq + nv];
-        y[l.energy.input.0] = x[nq + nv + 1];
-        y[l.power.0] = power;
-        Ok(())
+        self.f.outputs(self.cfg, self.l, &self.drives, x, u, y)
+    }
+
+    fn provides_directional_derivative(_: &TreeConfig) -> bool {
+        true
+    }
+
+    fn directional_derivative(
+        &mut self,
+        _t: f64,
+        x: &[f64],
+        u: &[f64],
+        sx: &[f64],
+        su: &[f64],
+        dx: &mut [f64],
+        dy: &mut [f64],
+    ) -> Result<(), String> {
+        let (e, cfg, l, drives) = (&mut self.dual, self.cfg, self.l, &self.drives);
+        forward_mode(x, u, sx, su, dx, dy, |x, u, fx, gy| {
+            e.derivatives(cfg, l, drives, x, u, fx)?;
+            e.outputs(cfg, l, drives, x, u, gy)
+        })
     }
 
     fn accept_state(&mut self, x: &mut [f64]) -> Result<bool, String> {
@@ -884,10 +858,10 @@ impl Model for TreeRobot {
     /// `resources/meshes/`), and the axes of the output frames.
     fn scene(&mut self, x: &[f64]) -> Scene {
         let q = &x[..self.cfg.nq()];
-        self.tree.forward_kinematics(q, &mut self.data);
+        self.f.tree.forward_kinematics(q, &mut self.f.data);
         let robot = &self.cfg.robot;
         let poses: Vec<(Matrix3<f64>, Vector3<f64>)> = (0..robot.links.len())
-            .map(|l| self.tree.link_pose(&self.data, l))
+            .map(|l| self.f.tree.link_pose(&self.f.data, l))
             .collect();
         // Sizes of the drawn joints follow the robot's size: the sum of the joint offsets,
         // the same at every state (a viewer moves the parts, it does not resize them).
@@ -978,12 +952,12 @@ impl Model for TreeRobot {
 
     fn sketch(&mut self, x: &[f64]) -> Sketch {
         let q = &x[..self.cfg.nq()];
-        self.tree.forward_kinematics(q, &mut self.data);
+        self.f.tree.forward_kinematics(q, &mut self.f.data);
         let robot = &self.cfg.robot;
         let mut sketch = Sketch::default();
         for j in &robot.joints {
-            let (_, a) = self.tree.link_pose(&self.data, j.parent);
-            let (_, b) = self.tree.link_pose(&self.data, j.child);
+            let (_, a) = self.f.tree.link_pose(&self.f.data, j.parent);
+            let (_, b) = self.f.tree.link_pose(&self.f.data, j.child);
             sketch.polylines.push(vec![a.into(), b.into()]);
             sketch.dots.push(b.into());
         }
@@ -991,16 +965,105 @@ impl Model for TreeRobot {
     }
 }
 
-impl TreeRobot {
+impl<T: Real> Engine<T> {
+    fn new(tree: KinematicTree<T>) -> Self {
+        Engine {
+            data: TreeData::new(&tree),
+            tau: vec![T::zero(); tree.nv()],
+            qdot: vec![T::zero(); tree.nq()],
+            tree,
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn derivatives(
+        &mut self,
+        cfg: &TreeConfig,
+        l: &TreeLayout,
+        drives: &[JointDrive],
+        x: &[T],
+        u: &[T],
+        dx: &mut [T],
+    ) -> Result<(), String> {
+        let (nq, nv) = (cfg.nq(), cfg.nv());
+        let (q, rest) = x.split_at(nq);
+        let v = &rest[..nv];
+        let (dissipated, work) = self.efforts(drives, l, v, u);
+        let qdd = self
+            .tree
+            .aba(q, v, &self.tau, &mut self.data)
+            .map_err(|e| e.to_string())?;
+        dx[nq..nq + nv].copy_from_slice(qdd);
+        self.tree.q_dot(q, v, &mut self.qdot);
+        dx[..nq].copy_from_slice(&self.qdot);
+        dx[nq + nv] = dissipated;
+        dx[nq + nv + 1] = work;
+        Ok(())
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn outputs(
+        &mut self,
+        cfg: &TreeConfig,
+        l: &TreeLayout,
+        drives: &[JointDrive],
+        x: &[T],
+        u: &[T],
+        y: &mut [T],
+    ) -> Result<(), String> {
+        let (nq, nv) = (cfg.nq(), cfg.nv());
+        let (q, rest) = x.split_at(nq);
+        let v = &rest[..nv];
+        let (_, power) = self.efforts(drives, l, v, u);
+        let (jq, jv) = if l.root.is_some() { (7, 6) } else { (0, 0) };
+        {
+            let qdd = self
+                .tree
+                .aba(q, v, &self.tau, &mut self.data)
+                .map_err(|e| e.to_string())?;
+            for i in 0..cfg.joints.len() {
+                y[l.q[i].0] = q[jq + i];
+                y[l.qd[i].0] = v[jv + i];
+                y[l.qdd[i].0] = qdd[jv + i];
+            }
+        }
+        if let Some(r) = &l.root {
+            for c in 0..3 {
+                y[r.p[c].0] = q[c];
+                y[r.v[c].0] = v[c];
+                y[r.w[c].0] = v[3 + c];
+            }
+            for c in 0..4 {
+                y[r.quat[c].0] = q[3 + c];
+            }
+        }
+        self.tree.forward_kinematics(q, &mut self.data);
+        for f in &l.frames {
+            let (rot, pos) = self.tree.link_pose(&self.data, f.link);
+            for c in 0..3 {
+                y[f.p[c].0] = pos[c];
+            }
+            for (c, val) in super::quaternion_wxyz(&rot).into_iter().enumerate() {
+                y[f.quat[c].0] = val;
+            }
+        }
+        y[l.energy.kinetic.0] = self.tree.kinetic_energy(q, v, &mut self.data);
+        y[l.energy.potential.0] = self.tree.potential_energy(q, &mut self.data);
+        y[l.energy.dissipated.0] = x[nq + nv];
+        y[l.energy.input.0] = x[nq + nv + 1];
+        y[l.power.0] = power;
+        Ok(())
+    }
+
     /// Fills `self.tau` with the joint efforts after friction (zero for the free root) and
     /// returns (friction power, input power).
-    fn efforts(&mut self, v: &[f64], u: &[f64]) -> (f64, f64) {
-        let jv = if self.l.root.is_some() { 6 } else { 0 };
-        self.tau[..jv].fill(0.0);
-        let (mut dissipated, mut work) = (0.0, 0.0);
-        for (i, d) in self.drives.iter().enumerate() {
+    fn efforts(&mut self, drives: &[JointDrive], l: &TreeLayout, v: &[T], u: &[T]) -> (T, T) {
+        let jv = if l.root.is_some() { 6 } else { 0 };
+        self.tau[..jv].fill(T::zero());
+        let (mut dissipated, mut work) = (T::zero(), T::zero());
+        for (i, d) in drives.iter().enumerate() {
             let qd = v[jv + i];
-            let t = u[self.l.tau[i].0];
+            let t = u[l.tau[i].0];
             let f = d.friction(qd, FRICTION_VELOCITY);
             self.tau[jv + i] = t - f;
             dissipated += f * qd;
