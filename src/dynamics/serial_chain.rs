@@ -143,7 +143,19 @@ impl JointDrive {
         let mut t = qd * cst::<T>(self.viscous);
         // tanh costs ~20 ns; skip it for the common frictionless joint.
         if self.coulomb != 0.0 {
-            t += (qd / cst::<T>(v_eps)).tanh() * cst::<T>(self.coulomb);
+            // tanh is ±1 in double precision beyond |z| = 19.1, so clamping at 20 changes no
+            // f64 result; it keeps dual numbers finite, whose tanh (num-dual: sinh/cosh)
+            // overflows beyond |z| ≈ 710, and drops a slope below 2e-17 of coulomb/v_eps.
+            let limit = cst::<T>(20.0);
+            let z = qd / cst::<T>(v_eps);
+            let z = if z > limit {
+                limit
+            } else if z < -limit {
+                -limit
+            } else {
+                z
+            };
+            t += z.tanh() * cst::<T>(self.coulomb);
         }
         t
     }

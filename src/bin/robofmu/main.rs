@@ -84,6 +84,15 @@ enum Cmd {
         #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
         args: Vec<String>,
     },
+    /// A, B, C, D of an FMU at an operating point from its exact directional derivatives:
+    /// runs `python -m robofmu.linearize X.fmu --at NAME=VALUE,... -o LIN.json` (see
+    /// `robofmu linearize --help`).
+    #[command(disable_help_flag = true)]
+    Linearize {
+        /// Arguments of `python -m robofmu.linearize` (X.fmu and its options).
+        #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
+        args: Vec<String>,
+    },
     /// A self-contained 3D animation (one HTML file that opens offline) of a recorded run of
     /// a robot FMU: the CSV of fmpy, `packaging simulate` or a study; the FMU supplies the
     /// model, its geometry and the variable names.
@@ -162,6 +171,7 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         Cmd::Info { fmu } => info::print(&fmu),
         Cmd::Study { args } => python_tool("robofmu.study", &args),
+        Cmd::Linearize { args } => python_tool("robofmu.linearize", &args),
         Cmd::View {
             csv,
             fmu,
@@ -244,10 +254,12 @@ fn python_tool(module: &str, args: &[String]) -> Result<(), String> {
         .args(args)
         .status()
         .map_err(|e| format!("cannot run {} -m {module}: {e} (set ROBOFMU_PYTHON to the Python of the repository's .venv)", py.display()))?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!("{module} failed ({status})"))
+    match status.code() {
+        Some(0) => Ok(()),
+        // The module has said what is wrong; its exit status (2: bad input, 130:
+        // interrupted) is the tool's.
+        Some(code) => std::process::exit(code),
+        None => Err(format!("{module} failed ({status})")),
     }
 }
 
