@@ -77,6 +77,7 @@ The same binary is also an FMI 2.0 Model Exchange FMU: its continuous states are
 <code>state.*</code> variables with their derivatives <code>der(state.*)</code>, integrated by the
 importer's solver (the <code>solver.*</code> parameters then do nothing); see the README
 section on Model Exchange for how a state projection is reported.
+{directional}
 Units are SI; the world frame has z up.</p>
 {body}
 {view}<h2>Variables</h2>
@@ -89,6 +90,17 @@ Units are SI; the world frame has z up.</p>
         tool = crate::fmi2::model_description::GENERATION_TOOL,
         guid = e.guid,
         body = e.documentation,
+        directional = if i.provides_directional_derivative {
+            "Directional derivatives: <b>provided</b> (<code>providesDirectionalDerivative=\"true\"</code>), exact \
+             (the equations evaluated once in forward-mode dual numbers, not finite differences): \
+             <code>fmi2GetDirectionalDerivative</code> gives the derivatives of <code>der(state.*)</code> and of \
+             every output with respect to the states and inputs, in Model Exchange and Co-Simulation; \
+             <code>robofmu linearize</code> builds A, B, C, D from them."
+        } else {
+            "Directional derivatives: <b>not provided</b> (<code>providesDirectionalDerivative=\"false\"</code>; \
+             <code>fmi2GetDirectionalDerivative</code> returns <code>fmi2Error</code>): this model's equations \
+             are not yet written generic in the scalar type."
+        },
         view = crate::view::documentation_fragment(e).unwrap_or_default(),
     )
 }
