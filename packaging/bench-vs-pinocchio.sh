@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Forward dynamics: our ABA against Pinocchio's C++ ABA, side by side in one run, on the same
-# model and the same random states; then the 1 ms fmi2DoStep of a generated UR5 FMU.
+# model and the same random states; the full Jacobian of ABA w.r.t. (q, v, tau) by our dual
+# numbers against Pinocchio's computeABADerivatives; then the 1 ms fmi2DoStep of a generated
+# UR5 FMU.
 #
 #   bash packaging/bench-vs-pinocchio.sh [ROUNDS]
 #
@@ -156,6 +158,64 @@ for row in sys.argv[1:]:
     ours, local, world = float(ours), float(local), float(world)
     print(f"  {name:<14} {nv:>3} {ours:14.1f} ns {local:13.1f} ns {world:13.1f} ns "
           f"{ours / min(local, world):24.2f}")
+EOF
+
+# Jacobians ∂q̈/∂(q, v, τ): our dual numbers (one dual ABA per column, 3 nv columns, as
+# fmi2GetDirectionalDerivative computes them; `packaging tree-probe --jacobian`) against
+# Pinocchio's analytical computeABADerivatives, on the same models and states as above. ZORO-1
+# as the FMU that `robofmu dh examples/dh/zoro1.toml` makes (the tree engine; the shipped Zoro1
+# runs the DH chain, which has no dual-number path yet) against the C++ model of the chain.
+# Agreement first, then timing alternated as above.
+./target/release/robofmu dh examples/dh/zoro1.toml -o "$dir/ZORO1.fmu" >/dev/null
+cp "$dir/states.csv" "$dir/ZORO1-states.csv"
+jac_rows=()
+for name in ZORO1 UR5 Panda; do
+  if [ "$name" = ZORO1 ]; then
+    model=(dh "$dir/zoro1_model.txt")
+  else
+    g=$(.venv/bin/python -c "import json, sys, zipfile; print(repr(float(json.loads(zipfile.ZipFile(sys.argv[1]).read('resources/model.json'))['robot']['gravity'])))" "$dir/$name.fmu")
+    urdf=$robots/ur_description/urdf/ur5_robot.urdf
+    [ "$name" = Panda ] && urdf=$robots/panda_description/urdf/panda.urdf
+    model=(urdf "$urdf" "$g")
+  fi
+  ./target/release/packaging tree-probe "$dir/$name.fmu" --states "$dir/$name-states.csv" \
+    --jacobian >"$dir/$name-jac-ours.csv"
+  "$dir/aba_derivatives_bench" "${model[@]}" "$dir/$name-states.csv" 1 "$dir/$name-jac-pin.csv" >/dev/null
+  .venv/bin/python - "$name" "$dir/$name-jac-ours.csv" "$dir/$name-jac-pin.csv" <<'EOF'
+import sys
+import numpy as np
+name, ours, theirs = sys.argv[1:]
+ours, theirs = (np.loadtxt(f, delimiter=",", ndmin=2) for f in (ours, theirs))
+assert ours.shape == theirs.shape, (ours.shape, theirs.shape)
+nn = ours.shape[1] // 3
+err = max(np.max(np.abs(a[k * nn:(k + 1) * nn] - b[k * nn:(k + 1) * nn]))
+          / max(1.0, np.max(np.abs(b[k * nn:(k + 1) * nn])))
+          for a, b in zip(ours, theirs) for k in range(3))
+print(f"{name}: Jacobian of ABA (dual numbers) vs Pinocchio computeABADerivatives, benchmark "
+      f"states: max relative difference {err:.1e}")
+assert err < 1e-9
+EOF
+  best_ours=inf best_pin=inf
+  for _ in 1 2; do
+    r=$(./target/release/packaging tree-probe "$dir/$name.fmu" --states "$dir/$name-states.csv" \
+      --jacobian --time-rounds "$rounds")
+    p=$("$dir/aba_derivatives_bench" "${model[@]}" "$dir/$name-states.csv" "$rounds" "$dir/$name-jac-pin.csv")
+    read -r r _ <<<"$r"
+    best_ours=$(python3 -c "print(min(float('$best_ours'), $r))")
+    best_pin=$(python3 -c "print(min(float('$best_pin'), $p))")
+  done
+  nv=$(head -1 "$dir/$name-states.csv" | awk -F, '{print NF / 4}')
+  jac_rows+=("$name $nv $best_ours $best_pin")
+done
+python3 - "${jac_rows[@]}" <<'EOF'
+import sys
+print("Full Jacobian of ABA w.r.t. (q, v, tau), ns per Jacobian (median of rounds, best of 2 runs):")
+print(f"  {'robot':<8} {'nv':>3} {'robofmu duals (3 nv ABA)':>25} "
+      f"{'Pinocchio computeABADerivatives':>32} {'ratio':>7}")
+for row in sys.argv[1:]:
+    name, nv, ours, pin = row.split()
+    print(f"  {name:<8} {nv:>3} {float(ours):22.1f} ns {float(pin):29.1f} ns "
+          f"{float(ours) / float(pin):7.2f}")
 EOF
 
 # One 1 ms fmi2DoStep of the generated UR5 FMU through the C ABI (benches/fmu_step.rs), unzipped

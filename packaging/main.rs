@@ -76,6 +76,10 @@ enum Cmd {
         /// Instead of evaluating, print the median ns per ABA call over this many rounds.
         #[arg(long)]
         time_rounds: Option<usize>,
+        /// Instead of the dynamics, ∂qdd/∂(q, v, tau) by dual numbers per state (with
+        /// --time-rounds: ns per full Jacobian).
+        #[arg(long)]
+        jacobian: bool,
         /// Output file (default: standard output).
         #[arg(long)]
         out: Option<PathBuf>,
@@ -205,12 +209,17 @@ fn run(cli: Cli) -> Result<(), String> {
         fmu,
         states,
         time_rounds,
+        jacobian,
         out,
     } = &cli.command
     {
         let text =
             std::fs::read_to_string(states).map_err(|e| format!("{}: {e}", states.display()))?;
-        let result = tree_probe::run(fmu, &text, *time_rounds)?;
+        let result = if *jacobian {
+            tree_probe::run_jacobian(fmu, &text, *time_rounds)?
+        } else {
+            tree_probe::run(fmu, &text, *time_rounds)?
+        };
         match out {
             Some(p) => std::fs::write(p, result).map_err(|e| format!("{}: {e}", p.display()))?,
             None => print!("{result}"),

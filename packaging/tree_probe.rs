@@ -3,6 +3,7 @@
 //! carries (`resources/model.json`), for oracles outside Rust (tests/python/test_urdf_robots.py
 //! compares them with Pinocchio) and for the benchmark against Pinocchio.
 
+use num_dual::Dual64;
 use robofmu::dynamics::kinematic_tree::description::RobotDescription;
 use robofmu::dynamics::kinematic_tree::{KinematicTree, TreeData};
 use robofmu::models::generated::{GeneratedModel, Manifest, MANIFEST};
@@ -53,6 +54,94 @@ fn rows(text: &str, width: usize) -> Result<Vec<Vec<f64>>, String> {
     Ok(out)
 }
 
+/// "<median ns> ns per <what> …": `f` over every row, `rounds` times; the median over rounds
+/// of the mean time per row. The sum of what `f` returns is printed, so that nothing is
+/// optimised away.
+fn timed(
+    rows: &[Vec<f64>],
+    rounds: usize,
+    what: &str,
+    mut f: impl FnMut(&[f64]) -> Result<f64, String>,
+) -> Result<String, String> {
+    let mut times = Vec::with_capacity(rounds);
+    let mut sink = 0.0;
+    for _ in 0..rounds {
+        let t = Instant::now();
+        for r in rows {
+            sink += f(r)?;
+        }
+        times.push(t.elapsed().as_nanos() as f64 / rows.len() as f64);
+    }
+    times.sort_by(f64::total_cmp);
+    Ok(format!(
+        "{:.1} ns per {what} ({} states, {rounds} rounds; checksum {sink:e})\n",
+        times[rounds / 2],
+        rows.len()
+    ))
+}
+
+/// The Jacobian of ABA with respect to `x = [q, v, tau]` by forward-mode dual numbers, one
+/// ABA evaluation in `Dual64` per column (as fmi2GetDirectionalDerivative computes each
+/// column): `jac[i * x.len() + j] = ∂q̈_i/∂x_j`. `seeded` is scratch of the length of `x`.
+fn aba_jacobian(
+    tree: &KinematicTree<Dual64>,
+    data: &mut TreeData<Dual64>,
+    x: &[f64],
+    seeded: &mut [Dual64],
+    jac: &mut [f64],
+) -> Result<(), String> {
+    let (nq, nv) = (tree.nq(), tree.nv());
+    for (s, &v) in seeded.iter_mut().zip(x) {
+        *s = Dual64::from(v);
+    }
+    for j in 0..x.len() {
+        seeded[j].eps = 1.0;
+        let (q, rest) = seeded.split_at(nq);
+        let a = tree
+            .aba(q, &rest[..nv], &rest[nv..2 * nv], data)
+            .map_err(|e| e.to_string())?;
+        for (i, ai) in a.iter().enumerate() {
+            jac[i * x.len() + j] = ai.eps;
+        }
+        seeded[j].eps = 0.0;
+    }
+    Ok(())
+}
+
+/// `--jacobian`: per state row, ∂q̈/∂q (nv × nq), ∂q̈/∂v, ∂q̈/∂tau, each row-major; with
+/// `rounds`, instead the median ns per full Jacobian (nq + 2 nv dual ABA evaluations).
+pub fn run_jacobian(fmu: &Path, states: &str, rounds: Option<usize>) -> Result<String, String> {
+    let robot = description(fmu)?;
+    let tree = KinematicTree::new(&robot)
+        .map_err(|e| e.to_string())?
+        .cast::<Dual64>();
+    let mut data = TreeData::new(&tree);
+    let (nq, nv) = (tree.nq(), tree.nv());
+    let rows = rows(states, nq + 3 * nv)?;
+    let width = nq + 2 * nv;
+    let mut seeded = vec![Dual64::from(0.0); width];
+    let mut jac = vec![0.0; nv * width];
+    if let Some(rounds) = rounds {
+        return timed(&rows, rounds, "Jacobian of aba", |r| {
+            aba_jacobian(&tree, &mut data, &r[..width], &mut seeded, &mut jac)?;
+            Ok(jac[jac.len() - 1])
+        });
+    }
+    let mut out = String::new();
+    for r in &rows {
+        aba_jacobian(&tree, &mut data, &r[..width], &mut seeded, &mut jac)?;
+        let mut vals: Vec<f64> = Vec::with_capacity(nv * width);
+        for (start, len) in [(0, nq), (nq, nv), (nq + nv, nv)] {
+            for i in 0..nv {
+                vals.extend(&jac[i * width + start..i * width + start + len]);
+            }
+        }
+        let line: Vec<String> = vals.iter().map(|x| format!("{x:e}")).collect();
+        writeln!(out, "{}", line.join(",")).expect("write to string");
+    }
+    Ok(out)
+}
+
 /// Per state row `q(nq), v(nv), tau(nv), a(nv)`: the world pose of every link (description
 /// order; position, then quaternion w, x, y, z), RNEA(q, v, a), M(q) row by row, ABA(q, v,
 /// tau). With `rounds`, instead the median ns per ABA call.
@@ -63,25 +152,13 @@ pub fn run(fmu: &Path, states: &str, rounds: Option<usize>) -> Result<String, St
     let (nq, nv) = (tree.nq(), tree.nv());
     let rows = rows(states, nq + 3 * nv)?;
     if let Some(rounds) = rounds {
-        let mut times = Vec::with_capacity(rounds);
-        let mut sink = 0.0;
-        for _ in 0..rounds {
-            let t = Instant::now();
-            for r in &rows {
-                let (q, rest) = r.split_at(nq);
-                let a = tree
-                    .aba(q, &rest[..nv], &rest[nv..2 * nv], &mut data)
-                    .map_err(|e| e.to_string())?;
-                sink += a[0];
-            }
-            times.push(t.elapsed().as_nanos() as f64 / rows.len() as f64);
-        }
-        times.sort_by(f64::total_cmp);
-        return Ok(format!(
-            "{:.1} ns per aba ({} states, {rounds} rounds; checksum {sink:e})\n",
-            times[rounds / 2],
-            rows.len()
-        ));
+        return timed(&rows, rounds, "aba", |r| {
+            let (q, rest) = r.split_at(nq);
+            let a = tree
+                .aba(q, &rest[..nv], &rest[nv..2 * nv], &mut data)
+                .map_err(|e| e.to_string())?;
+            Ok(a[0])
+        });
     }
     let mut out = String::new();
     for r in &rows {

@@ -15,3 +15,6 @@ target_link_libraries(aba_bench PRIVATE pinocchio::pinocchio_headers)
 # Pinocchio's own URDF parser (libpinocchio_parsers of the wheel, urdfdom of cmeel-urdfdom).
 add_executable(urdf_aba_bench urdf_aba_bench.cpp)
 target_link_libraries(urdf_aba_bench PRIVATE pinocchio::pinocchio_parsers)
+# Pinocchio's analytical ABA derivatives against the FMU engine's dual numbers.
+add_executable(aba_derivatives_bench aba_derivatives_bench.cpp)
+target_link_libraries(aba_derivatives_bench PRIVATE pinocchio::pinocchio_parsers)
