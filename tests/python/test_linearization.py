@@ -24,7 +24,9 @@
   it, exit status 2, no file.
 """
 import json
+import os
 import subprocess
+import sys
 
 import fmpy
 import numpy as np
@@ -36,7 +38,11 @@ from conftest import ROOT, fmu_path
 from test_urdf_robots import ROBOTS_DIR, TOOL, URDFS, ours_and_pin_configs, pin_model, run_tool
 from test_zoro1_pinocchio import pinocchio_model
 
-import robofmu.linearize as lz
+sys.path.insert(0, str(ROOT / "python"))
+import robofmu.linearize as lz  # noqa: E402 - this repository's package, as test_view does
+
+# `robofmu linearize` runs `python -m robofmu.linearize`: this repository's package too.
+TOOL_ENV = {**os.environ, "PYTHONPATH": str(ROOT / "python")}
 
 SAMPLES = 1000
 REL = 1e-9
@@ -256,7 +262,7 @@ def test_the_command_line_writes_the_linearisation_and_refuses_bad_input(fmus, t
     fmu, _ = fmus["ur5"]
     out = tmp_path / "lin.json"
     r = subprocess.run([str(TOOL), "linearize", str(fmu), "--at", "q0[2]=-0.7,tau[1]=1.5",
-                        "-o", str(out)], capture_output=True, text=True)
+                        "-o", str(out)], capture_output=True, text=True, env=TOOL_ENV)
     assert r.returncode == 0, r.stderr
     doc = json.loads(out.read_text())
     ref = lz.linearize(fmu, {"q0[2]": -0.7, "tau[1]": 1.5})
@@ -276,7 +282,7 @@ def test_the_command_line_writes_the_linearisation_and_refuses_bad_input(fmus, t
     for args, message in bad:
         target = tmp_path / "bad.json"
         r = subprocess.run([str(TOOL), "linearize", *args, "-o", str(target)],
-                           capture_output=True, text=True)
+                           capture_output=True, text=True, env=TOOL_ENV)
         assert r.returncode == 2, (args, r.stderr)
         assert message in r.stderr, (message, r.stderr)
         assert not target.exists() and not list(tmp_path.glob("bad.json*"))
