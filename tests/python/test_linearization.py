@@ -19,6 +19,8 @@
   of every joint back by a factor 1,000 within 1.5 s (measured: 27,000) and follows the
   discrete linear model's prediction to 2 % of the perturbation (measured: 0.4 %; the
   neglected terms are second order in it).
+- dist/PID6 (CS and ME): the PID law's derivatives in closed form on each branch of the
+  saturation (unsaturated: the gains; saturated: zero, and the anti-windup's -1/T_t), 1e-12.
 - The command line: `robofmu linearize` writes the JSON (names, A, B, C, D); an unknown
   variable, a non-numeric value, a missing file, an FMU without derivatives: a message naming
   it, exit status 2, no file.
@@ -286,3 +288,36 @@ def test_the_command_line_writes_the_linearisation_and_refuses_bad_input(fmus, t
         assert r.returncode == 2, (args, r.stderr)
         assert message in r.stderr, (message, r.stderr)
         assert not target.exists() and not list(tmp_path.glob("bad.json*"))
+
+
+def test_pid_fmu_of_dist_has_the_law_s_derivatives_on_each_branch():
+    """dist/PID6 in CS (FMU2Slave) and through `linearize` in ME: tau = sat(kp e + kd ė + I +
+    tau_ff), dI/dt = ki e + (sat(v) - v)/T_t. Unsaturated joints: ∂tau/∂(q_ref, qd_ref, q, qd,
+    tau_ff, I) = (kp, kd, -kp, -kd, 1, 1), ∂(dI/dt)/∂q_ref = ki; a joint started beyond its
+    limit (tau0 = 1e4): the saturated branch, ∂tau/∂· = 0 and ∂(dI/dt)/∂I = -1/T_t. Exact
+    (the law is linear on each branch): equality to rounding, 1e-12."""
+    fmu = fmu_path("PID6")
+    at = {"tau0[2]": 1e4}
+    lin = lz.linearize(fmu, at)
+    md = fmpy.read_model_description(fmu)
+    start = {v.name: float(v.start) for v in md.modelVariables if v.start is not None}
+    s, vr = initialised_slave(fmu, at)
+    col = {k: i for i, k in enumerate(lin["inputs"])}
+    row = {k: i for i, k in enumerate(lin["outputs"])}
+    for j in (1, 2):
+        kp, kd, ki, tt = (start[f"{g}[{j}]"] for g in ("kp", "kd", "ki", "tracking_time"))
+        saturated = j == 2
+        expect = {"q_ref": kp, "qd_ref": kd, "q": -kp, "qd": -kd, "tau_ff": 1.0}
+        for name, d in expect.items():
+            got = lin["D"][row[f"tau[{j}]"], col[f"{name}[{j}]"]]
+            cs = s.getDirectionalDerivative([vr[f"tau[{j}]"]], [vr[f"{name}[{j}]"]], [1.0])[0]
+            want = 0.0 if saturated else d
+            assert abs(got - want) <= 1e-12 * max(1.0, abs(d)) and cs == got, (j, name, got)
+        i = lin["states"].index(f"state.integral[{j}]")
+        assert lin["C"][row[f"tau[{j}]"], i] == (0.0 if saturated else 1.0)
+        assert abs(lin["A"][i, i] - (-1.0 / tt if saturated else 0.0)) <= 1e-12 / tt
+        d_rate = lin["B"][i, col[f"q_ref[{j}]"]]
+        want = ki - (kp / tt if saturated else 0.0)
+        assert abs(d_rate - want) <= 1e-12 * max(1.0, abs(want)), (j, d_rate, want)
+    s.terminate()
+    s.freeInstance()
