@@ -15,6 +15,7 @@ use crate::cosim::interface::{
 use crate::cosim::model::forward_mode;
 use crate::cosim::scene::{colors, Part};
 use crate::cosim::{Model, Scene, Shape, Sketch};
+use crate::dynamics::end_stop::EndStops;
 use crate::dynamics::kinematic_tree::description::{
     inertia_matrix, Geometry, Inertial, JointKind, RobotDescription, RootJoint,
 };
@@ -23,6 +24,7 @@ use crate::dynamics::serial_chain::JointDrive;
 use crate::dynamics::spatial::Real;
 use crate::fmi2::catalog::FmuEntry;
 use crate::models::ports::{EnergyOutputs, EnergyStates, WXYZ, XYZ};
+use crate::models::stop_params::{StopKind, StopParams};
 use crate::robot_import::urdf::{check_inertia, rpy_matrix};
 use nalgebra::{Matrix3, Vector3};
 use num_dual::Dual64;
@@ -171,6 +173,12 @@ pub struct TreeLayout {
     viscous: Vec<ParamRef>,
     coulomb: Vec<ParamRef>,
     armature: Vec<ParamRef>,
+    /// `joint[i].q_min`, `joint[i].q_max` of the joints with a URDF range.
+    range: Vec<Option<[ParamRef; 2]>>,
+    /// Stops of the revolute joints and of the prismatic ones (where the robot has such
+    /// joints with a range); off (stiffness 0) by default.
+    stops: Option<StopParams>,
+    linear_stops: Option<StopParams>,
     bodies: Vec<BodyParams>,
     root: Option<RootHandles>,
     tau: Vec<InputRef>,
@@ -190,6 +198,8 @@ pub struct TreeRobot {
     cfg: &'static TreeConfig,
     l: &'static TreeLayout,
     drives: Vec<JointDrive>,
+    /// The joint-range stops, one per moving joint (stiffness 0: none).
+    stops: Vec<EndStops>,
     x0: Vec<f64>,
 }
 
@@ -204,6 +214,18 @@ struct Engine<T: Real> {
 }
 
 const INERTIA: [&str; 6] = ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"];
+
+/// The URDF position range of moving joint `i`, for the joints that can have stops: revolute
+/// and prismatic joints whose `<limit>` gives `lower < upper` (continuous joints have none).
+fn joint_range(cfg: &TreeConfig, i: usize) -> Option<(f64, f64)> {
+    let j = &cfg.robot.joints[cfg.joints[i]];
+    match (j.kind, j.limit) {
+        (JointKind::Revolute | JointKind::Prismatic, Some(l)) if l.lower < l.upper => {
+            Some((l.lower, l.upper))
+        }
+        _ => None,
+    }
+}
 
 fn joint_unit(kind: JointKind) -> (&'static str, &'static str, &'static str, &'static str) {
     // (position, rate, acceleration, effort)
@@ -336,7 +358,17 @@ fn declare_states(cfg: &TreeConfig, b: &mut InterfaceBuilder, tau: &[InputRef]) 
     for &s in &v {
         b.derivative_depends(s, &dynamics, tau);
     }
-    let [dissipated, input] = super::energy_states(b, &qd, &qd, tau);
+    // Friction and the stops' dampers: the rates, and the positions of joints with stops.
+    let lossy: Vec<StateRef> = qd
+        .iter()
+        .copied()
+        .chain(
+            (0..n)
+                .filter(|&i| joint_range(cfg, i).is_some())
+                .map(|i| q[i]),
+        )
+        .collect();
+    let [dissipated, input] = super::energy_states(b, &lossy, &qd, tau);
     States {
         root_p,
         root_quat,
@@ -464,6 +496,50 @@ impl Model for TreeRobot {
             "rotor inertia reflected to the joint",
             &|i| joint(i).armature,
         );
+        let range = (0..n)
+            .map(|i| {
+                let (lower, upper) = joint_range(cfg, i)?;
+                let (u, ..) = joint_unit(joint(i).kind);
+                let end = |b: &mut InterfaceBuilder, name: &str, what: &str, v: f64| {
+                    joint_real(
+                        b,
+                        format!("joint[{}].{name}", i + 1),
+                        format!(
+                            "{what} of the range of {} (URDF limit; stops act beyond it)",
+                            label(i)
+                        ),
+                        u,
+                    )
+                    .start(v)
+                    .parameter()
+                };
+                Some([
+                    end(b, "q_min", "lower end", lower),
+                    end(b, "q_max", "upper end", upper),
+                ])
+            })
+            .collect::<Vec<_>>();
+        let has = |kind: JointKind| (0..n).any(|i| joint(i).kind == kind && range[i].is_some());
+        let stops = has(JointKind::Revolute).then(|| {
+            StopParams::declare(
+                b,
+                "stop.",
+                "the revolute joints",
+                "[joint[i].q_min, joint[i].q_max]; off by default",
+                StopKind::Rotational,
+                (0.0, 0.0),
+            )
+        });
+        let linear_stops = has(JointKind::Prismatic).then(|| {
+            StopParams::declare(
+                b,
+                "stop.linear.",
+                "the prismatic joints",
+                "[joint[i].q_min, joint[i].q_max]; off by default",
+                StopKind::Linear,
+                (0.0, 0.0),
+            )
+        });
         let bodies = cfg
             .bodies
             .iter()
@@ -704,6 +780,9 @@ impl Model for TreeRobot {
             viscous,
             coulomb,
             armature,
+            range,
+            stops,
+            linear_stops,
             bodies,
             root,
             tau,
@@ -744,6 +823,27 @@ impl Model for TreeRobot {
             j.friction = d.coulomb;
             j.armature = d.armature;
             drives.push(d);
+        }
+        let mut stops = Vec::with_capacity(cfg.joints.len());
+        for (i, range) in l.range.iter().enumerate() {
+            let family = match cfg.robot.joints[cfg.joints[i]].kind {
+                JointKind::Prismatic => &l.linear_stops,
+                _ => &l.stops,
+            };
+            let (stiffness, damping) = family.as_ref().map_or((0.0, 0.0), |f| f.values(p));
+            let (lower, upper) = range.map_or((0.0, 0.0), |[lo, hi]| (p.real(lo), p.real(hi)));
+            if range.is_some() && (lower >= upper || lower.is_nan() || upper.is_nan()) {
+                return Err(format!(
+                    "joint[{0}].q_min = {lower} must be below joint[{0}].q_max = {upper}",
+                    i + 1
+                ));
+            }
+            stops.push(EndStops {
+                lower,
+                upper,
+                stiffness: if range.is_some() { stiffness } else { 0.0 },
+                damping,
+            });
         }
         for (k, (&li, h)) in cfg.bodies.iter().zip(&l.bodies).enumerate() {
             let mass = p.real(h.mass);
@@ -792,6 +892,7 @@ impl Model for TreeRobot {
             cfg,
             l,
             drives,
+            stops,
             x0,
         })
     }
@@ -806,11 +907,13 @@ impl Model for TreeRobot {
     }
 
     fn derivatives(&mut self, _t: f64, x: &[f64], u: &[f64], dx: &mut [f64]) -> Result<(), String> {
-        self.f.derivatives(self.cfg, self.l, &self.drives, x, u, dx)
+        self.f
+            .derivatives(self.cfg, self.l, &self.drives, &self.stops, x, u, dx)
     }
 
     fn outputs(&mut self, _t: f64, x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
-        self.f.outputs(self.cfg, self.l, &self.drives, x, u, y)
+        self.f
+            .outputs(self.cfg, self.l, &self.drives, &self.stops, x, u, y)
     }
 
     fn provides_directional_derivative(_: &TreeConfig) -> bool {
@@ -827,10 +930,11 @@ impl Model for TreeRobot {
         dx: &mut [f64],
         dy: &mut [f64],
     ) -> Result<(), String> {
-        let (e, cfg, l, drives) = (&mut self.dual, self.cfg, self.l, &self.drives);
+        let (e, cfg, l, drives, stops) =
+            (&mut self.dual, self.cfg, self.l, &self.drives, &self.stops);
         forward_mode(x, u, sx, su, dx, dy, |x, u, fx, gy| {
-            e.derivatives(cfg, l, drives, x, u, fx)?;
-            e.outputs(cfg, l, drives, x, u, gy)
+            e.derivatives(cfg, l, drives, stops, x, u, fx)?;
+            e.outputs(cfg, l, drives, stops, x, u, gy)
         })
     }
 
@@ -981,6 +1085,7 @@ impl<T: Real> Engine<T> {
         cfg: &TreeConfig,
         l: &TreeLayout,
         drives: &[JointDrive],
+        stops: &[EndStops],
         x: &[T],
         u: &[T],
         dx: &mut [T],
@@ -988,7 +1093,7 @@ impl<T: Real> Engine<T> {
         let (nq, nv) = (cfg.nq(), cfg.nv());
         let (q, rest) = x.split_at(nq);
         let v = &rest[..nv];
-        let (dissipated, work) = self.efforts(drives, l, v, u);
+        let (dissipated, work) = self.efforts(drives, stops, l, q, v, u);
         let qdd = self
             .tree
             .aba(q, v, &self.tau, &mut self.data)
@@ -1007,6 +1112,7 @@ impl<T: Real> Engine<T> {
         cfg: &TreeConfig,
         l: &TreeLayout,
         drives: &[JointDrive],
+        stops: &[EndStops],
         x: &[T],
         u: &[T],
         y: &mut [T],
@@ -1014,7 +1120,7 @@ impl<T: Real> Engine<T> {
         let (nq, nv) = (cfg.nq(), cfg.nv());
         let (q, rest) = x.split_at(nq);
         let v = &rest[..nv];
-        let (_, power) = self.efforts(drives, l, v, u);
+        let (_, power) = self.efforts(drives, stops, l, q, v, u);
         let (jq, jv) = if l.root.is_some() { (7, 6) } else { (0, 0) };
         {
             let qdd = self
@@ -1048,25 +1154,42 @@ impl<T: Real> Engine<T> {
             }
         }
         y[l.energy.kinetic.0] = self.tree.kinetic_energy(q, v, &mut self.data);
-        y[l.energy.potential.0] = self.tree.potential_energy(q, &mut self.data);
+        let jq = if l.root.is_some() { 7 } else { 0 };
+        let springs = stops
+            .iter()
+            .enumerate()
+            .fold(T::zero(), |e, (i, s)| e + s.potential(q[jq + i]));
+        y[l.energy.potential.0] = self.tree.potential_energy(q, &mut self.data) + springs;
         y[l.energy.dissipated.0] = x[nq + nv];
         y[l.energy.input.0] = x[nq + nv + 1];
         y[l.power.0] = power;
         Ok(())
     }
 
-    /// Fills `self.tau` with the joint efforts after friction (zero for the free root) and
-    /// returns (friction power, input power).
-    fn efforts(&mut self, drives: &[JointDrive], l: &TreeLayout, v: &[T], u: &[T]) -> (T, T) {
-        let jv = if l.root.is_some() { 6 } else { 0 };
+    /// Fills `self.tau` with the joint efforts after friction and the range stops (zero for
+    /// the free root) and returns (dissipated power, input power).
+    fn efforts(
+        &mut self,
+        drives: &[JointDrive],
+        stops: &[EndStops],
+        l: &TreeLayout,
+        q: &[T],
+        v: &[T],
+        u: &[T],
+    ) -> (T, T) {
+        let (jq, jv) = if l.root.is_some() { (7, 6) } else { (0, 0) };
         self.tau[..jv].fill(T::zero());
         let (mut dissipated, mut work) = (T::zero(), T::zero());
-        for (i, d) in drives.iter().enumerate() {
-            let qd = v[jv + i];
+        for (i, (d, stop)) in drives.iter().zip(stops).enumerate() {
+            let (qi, qd) = (q[jq + i], v[jv + i]);
             let t = u[l.tau[i].0];
             let f = d.friction(qd, FRICTION_VELOCITY);
             self.tau[jv + i] = t - f;
             dissipated += f * qd;
+            if stop.stiffness != 0.0 {
+                self.tau[jv + i] += stop.force(qi, qd);
+                dissipated += stop.dissipation(qi, qd);
+            }
             work += t * qd;
         }
         (dissipated, work)
@@ -1151,10 +1274,16 @@ merged into their parent body as Pinocchio does; joints are numbered in Pinocchi
 <p>{root}</p>
 <p>Joint efforts <code>tau[i]</code> (N·m, N for prismatic joints) drive the joints against friction
 <code>joint[i].viscous·qd + joint[i].coulomb·tanh(qd/0.001)</code>; <code>joint[i].armature</code> adds rotor
-inertia. Gravity <code>g</code> acts along world −z. Position limits are listed below and are <b>not</b> modelled
-as stops, so that the free dynamics equal Pinocchio's; effort limits are only reported, not applied: saturate in
-the controller. Energy balance: <code>energy.kinetic + energy.potential + energy.dissipated − energy.input</code>
-stays constant.</p>
+inertia. Gravity <code>g</code> acts along world −z. Position limits are listed below; each revolute or prismatic
+joint with a range has parameters <code>joint[i].q_min</code>, <code>joint[i].q_max</code> (start: the URDF
+limits) and mechanical stops beyond them — a Hunt–Crossley spring–damper, torque
+<code>max(k δ + d δ δ̇, 0)</code> for a penetration δ — with <code>stop.stiffness</code>,
+<code>stop.damping</code> (revolute joints) and <code>stop.linear.stiffness</code>, <code>stop.linear.damping</code>
+(prismatic joints). The stops are <b>off by default</b> (stiffness 0), so that the free dynamics equal
+Pinocchio's; set a stiffness to turn them on (e.g. 1e4 N·m/rad with 1e5 N·m·s/rad² for an arm of a few kg).
+Effort limits are only reported, not applied: saturate in the controller. Energy balance:
+<code>energy.kinetic + energy.potential + energy.dissipated − energy.input</code> stays constant (the stops'
+springs count in <code>energy.potential</code>, their dampers in <code>energy.dissipated</code>).</p>
 <h3>Joints</h3>
 <table><tr><th>i</th><th>joint</th><th>type</th><th>axis (joint frame)</th><th>parent</th><th>child</th><th>limits</th></tr>
 {joints}</table>
