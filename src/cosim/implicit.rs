@@ -5,17 +5,15 @@
 //! `(I − γhJ)⁻¹` (ibid. §IV.8) so that stiff components do not force tiny steps.
 //!
 //! Written here for the reasons `solver.rs` gives (no allocation per step, state owned by
-//! the FMU, the accept hook). The Jacobian and the LU factors are dense nalgebra matrices
-//! allocated once in [`Sdirk4::new`]; the factorisation is done in place (nalgebra's `LU`
-//! takes its matrix by value and allocates its permutation), so a step allocates nothing.
+//! the FMU, the accept hook); the Jacobian and the LU factors are an [`IterationMatrix`].
 //! The Jacobian is kept across steps and recomputed only when Newton converges badly.
 // The kernels index several arrays with one loop variable.
 #![allow(clippy::needless_range_loop)]
 
+use super::iteration_matrix::IterationMatrix;
 use super::solver::{
     budget_exhausted, trial_step, underflow, Failure, Options, Rhs, Stats, StepControl,
 };
-use nalgebra::DMatrix;
 
 const GAMMA: f64 = 0.25;
 const STAGES: usize = 5;
@@ -81,12 +79,8 @@ impl std::fmt::Display for TrialFailure {
 /// Workspace of the SDIRK4 integrator (allocated once).
 pub struct Sdirk4 {
     n: usize,
-    jac: DMatrix<f64>,
-    /// LU factors of I − γhJ (in place), row permutation in `perm`.
-    lu: DMatrix<f64>,
-    perm: Vec<usize>,
-    /// h for which `lu` holds the factors (0: none).
-    lu_h: f64,
+    /// J and the factors of I − γhJ.
+    m: IterationMatrix,
     jac_current: bool,
     k: [Vec<f64>; STAGES],
     f0: Vec<f64>,
@@ -94,7 +88,6 @@ pub struct Sdirk4 {
     base: Vec<f64>,
     delta: Vec<f64>,
     err: Vec<f64>,
-    scratch: Vec<f64>,
     y_new: Vec<f64>,
 }
 
@@ -108,37 +101,11 @@ fn wrms(v: &[f64], x: &[f64], o: &Options) -> f64 {
     (s / v.len().max(1) as f64).sqrt()
 }
 
-/// Solves (LU) z = v in place, `lu` and `perm` from [`Sdirk4::factor`].
-fn lu_solve(lu: &DMatrix<f64>, perm: &[usize], v: &mut [f64], tmp: &mut [f64]) {
-    let n = perm.len();
-    for i in 0..n {
-        tmp[i] = v[perm[i]];
-    }
-    for i in 0..n {
-        let mut s = tmp[i];
-        for k in 0..i {
-            s -= lu[(i, k)] * tmp[k];
-        }
-        tmp[i] = s;
-    }
-    for i in (0..n).rev() {
-        let mut s = tmp[i];
-        for k in i + 1..n {
-            s -= lu[(i, k)] * tmp[k];
-        }
-        tmp[i] = s / lu[(i, i)];
-    }
-    v.copy_from_slice(tmp);
-}
-
 impl Sdirk4 {
     pub fn new(n: usize) -> Self {
         Sdirk4 {
             n,
-            jac: DMatrix::zeros(n, n),
-            lu: DMatrix::zeros(n, n),
-            perm: vec![0; n],
-            lu_h: 0.0,
+            m: IterationMatrix::new(n),
             jac_current: false,
             k: std::array::from_fn(|_| vec![0.0; n]),
             f0: vec![0.0; n],
@@ -146,7 +113,6 @@ impl Sdirk4 {
             base: vec![0.0; n],
             delta: vec![0.0; n],
             err: vec![0.0; n],
-            scratch: vec![0.0; n],
             y_new: vec![0.0; n],
         }
     }
@@ -159,71 +125,6 @@ impl Sdirk4 {
         self.n == 0
     }
 
-    /// Forward-difference Jacobian at (t, x) with f(t, x) = `f0` (Hairer's increment
-    /// sqrt(ε·max(1e-5, |x_j|)), as in RADAU5).
-    fn jacobian<F: Rhs>(
-        &mut self,
-        f: &mut F,
-        t: f64,
-        x: &[f64],
-        st: &mut Stats,
-    ) -> Result<(), String> {
-        self.y_stage.copy_from_slice(x);
-        for j in 0..self.n {
-            let d = (f64::EPSILON * x[j].abs().max(1e-5)).sqrt();
-            self.y_stage[j] = x[j] + d;
-            f.eval(t, &self.y_stage, &mut self.scratch)?;
-            st.evaluations += 1;
-            for i in 0..self.n {
-                self.jac[(i, j)] = (self.scratch[i] - self.f0[i]) / d;
-            }
-            self.y_stage[j] = x[j];
-        }
-        self.jac_current = true;
-        self.lu_h = 0.0;
-        Ok(())
-    }
-
-    /// Factors I − γhJ in place (partial pivoting).
-    fn factor(&mut self, h: f64) -> Result<(), TrialFailure> {
-        let n = self.n;
-        for i in 0..n {
-            for j in 0..n {
-                self.lu[(i, j)] = -GAMMA * h * self.jac[(i, j)];
-            }
-            self.lu[(i, i)] += 1.0;
-            self.perm[i] = i;
-        }
-        for c in 0..n {
-            let mut p = c;
-            for r in c + 1..n {
-                if self.lu[(r, c)].abs() > self.lu[(p, c)].abs() {
-                    p = r;
-                }
-            }
-            let piv = self.lu[(p, c)];
-            if piv == 0.0 || !piv.is_finite() {
-                self.lu_h = 0.0;
-                return Err(TrialFailure::Singular { h });
-            }
-            if p != c {
-                self.lu.swap_rows(p, c);
-                self.perm.swap(p, c);
-            }
-            for r in c + 1..n {
-                let m = self.lu[(r, c)] / piv;
-                self.lu[(r, c)] = m;
-                if m != 0.0 {
-                    for k in c + 1..n {
-                        self.lu[(r, k)] -= m * self.lu[(c, k)];
-                    }
-                }
-            }
-        }
-        self.lu_h = h;
-        Ok(())
-    }
-
     /// One trial step: Ok(error norm), or Err if Newton failed (the caller retries).
     fn attempt<F: Rhs>(
         &mut self,
@@ -234,8 +135,10 @@ impl Sdirk4 {
         o: &Options,
         st: &mut Stats,
     ) -> Result<f64, TrialFailure> {
-        if self.lu_h != h {
-            self.factor(h)?;
+        if self.m.factored_for != GAMMA * h {
+            self.m
+                .factor(GAMMA * h)
+                .map_err(|()| TrialFailure::Singular { h })?;
         }
         let n = self.n;
         // Newton tolerance on the stage increments, a fraction of the error tolerance.
@@ -264,7 +167,7 @@ impl Sdirk4 {
                 for i in 0..n {
                     self.delta[i] = -(self.y_stage[i] - self.base[i] - GAMMA * h * self.k[s][i]);
                 }
-                lu_solve(&self.lu, &self.perm, &mut self.delta, &mut self.scratch);
+                self.m.solve(&mut self.delta);
                 for i in 0..n {
                     self.y_stage[i] += self.delta[i];
                 }
@@ -306,7 +209,7 @@ impl Sdirk4 {
             }
             self.err[i] = h * e;
         }
-        lu_solve(&self.lu, &self.perm, &mut self.err, &mut self.scratch);
+        self.m.solve(&mut self.err);
         let mut s = 0.0;
         for i in 0..n {
             let sc = o.abs_tol + o.rel_tol * x[i].abs().max(self.y_new[i].abs());
@@ -340,7 +243,7 @@ impl Sdirk4 {
         let mut last_reason: Option<TrialFailure> = None;
         // A new step starts with the old Jacobian; it is refreshed after a Newton failure.
         self.jac_current = false;
-        let mut have_jac = self.lu_h != 0.0;
+        let mut have_jac = self.m.factored_for != 0.0;
         while t < t1 {
             if st.accepted + st.rejected >= o.max_steps {
                 return Err(fail(t, budget_exhausted(o, t, t1)));
@@ -353,9 +256,10 @@ impl Sdirk4 {
                 need_f0 = false;
             }
             if !have_jac {
-                if let Err(e) = self.jacobian(f, t, x, &mut st) {
+                if let Err(e) = self.m.jacobian(f, t, x, &self.f0, &mut st) {
                     return Err(fail(t, format!("Jacobian failed at t = {t}: {e}")));
                 }
+                self.jac_current = true;
                 have_jac = true;
             }
             let (hs, remaining, h_min) = trial_step(h, t, t1, o);
@@ -410,7 +314,7 @@ impl Sdirk4 {
 
     /// Forgets the Jacobian (e.g. after the state was set from outside).
     pub fn invalidate(&mut self) {
-        self.lu_h = 0.0;
+        self.m.factored_for = 0.0;
         self.jac_current = false;
     }
 }

@@ -3,7 +3,9 @@
 
 pub mod implicit;
 pub mod interface;
+mod iteration_matrix;
 pub mod model;
+pub mod rosenbrock;
 pub mod scene;
 pub mod solver;
 pub mod unit;

@@ -8,6 +8,7 @@ use super::interface::{
     IntParamRef, Interface, InterfaceBuilder, Kind, ParamRef, Parameters, Slot, StartValues,
 };
 use super::model::{Model, Sketch};
+use super::rosenbrock::RosenbrockW;
 use super::scene::Scene;
 use super::solver::{DormandPrince, Options, Rhs, RungeKutta4};
 use serde::{Deserialize, Serialize};
@@ -104,6 +105,8 @@ pub struct Described<M: Model> {
     pub config: M::Config,
     pub layout: M::Layout,
     solver: SolverParams,
+    /// The Integer twin of `solver.method` for masters that cannot set Enumerations.
+    method_index: IntParamRef,
 }
 
 struct SolverParams {
@@ -121,6 +124,7 @@ pub enum Method {
     DormandPrince45 = 1,
     RungeKutta4 = 2,
     Sdirk4 = 3,
+    RosenbrockW = 4,
 }
 
 const METHODS: &[(&str, &str)] = &[
@@ -132,6 +136,10 @@ const METHODS: &[(&str, &str)] = &[
     (
         "sdirk4",
         "adaptive implicit L-stable SDIRK 4(3) with a numerical Jacobian, for stiff models (many flexible modes); same tolerances as dopri45",
+    ),
+    (
+        "rosw",
+        "fixed-cost real time: L-stable Rosenbrock-W ROS34PW2 (order 3), numerical Jacobian once per fmi2DoStep, equal substeps of at most solver.fixed_step, no error control: the same number of evaluations in every step",
     ),
 ];
 
@@ -189,12 +197,23 @@ impl<M: Model> Described<M> {
             ),
         };
         let layout = M::declare(&config, &mut b);
+        // Declared after the model's variables so that theirs keep their value references.
+        let method_index = b.integer_parameter(
+            "solver.method_index",
+            "Integer twin of solver.method for masters without Enumeration support (libcosim): \
+             0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a \
+             default solver.method; both set to different methods is an error at initialisation",
+            0,
+            Some(0),
+            Some(METHODS.len() as i64),
+        );
         let interface = b.finish();
         Described {
             interface,
             config,
             layout,
             solver,
+            method_index,
         }
     }
 }
@@ -203,6 +222,7 @@ enum Integrator {
     Adaptive(DormandPrince),
     Fixed(RungeKutta4),
     Implicit(Sdirk4),
+    FixedCost(RosenbrockW),
 }
 
 /// The generic unit: a [`Model`] plus parameters, inputs, state and solver.
@@ -321,13 +341,28 @@ impl<M: Model> Driven<M> {
 
     fn configure_solver(&mut self, n: usize) -> Result<(), String> {
         let p = &self.d.solver;
-        self.method = match self.values.int[p.method.0] {
+        let (by_enum, by_index) = (
+            self.values.int[p.method.0],
+            self.values.int[self.d.method_index.0],
+        );
+        let chosen = match (by_enum, by_index) {
+            (e, 0) => e,
+            (e, i) if e == i || e == Method::DormandPrince45 as i64 => i,
+            (e, i) => {
+                return Err(format!(
+                    "solver.method = {e} and solver.method_index = {i} name different solvers; \
+                     set one of them (solver.method_index = 0 follows solver.method)"
+                ))
+            }
+        };
+        self.method = match chosen {
             1 => Method::DormandPrince45,
             2 => Method::RungeKutta4,
             3 => Method::Sdirk4,
+            4 => Method::RosenbrockW,
             v => {
                 return Err(format!(
-                    "solver.method = {v} is not one of 1 (dopri45), 2 (rk4), 3 (sdirk4)"
+                    "solver.method = {v} is not one of 1 (dopri45), 2 (rk4), 3 (sdirk4), 4 (rosw)"
                 ))
             }
         };
@@ -346,7 +381,7 @@ impl<M: Model> Driven<M> {
                 s.invalidate();
                 self.method == Method::Sdirk4 && s.len() == n
             }
-            Some(Integrator::Fixed(_)) => false,
+            Some(Integrator::Fixed(_)) | Some(Integrator::FixedCost(_)) => false,
             None => false,
         };
         if !fits {
@@ -354,6 +389,7 @@ impl<M: Model> Driven<M> {
                 Method::DormandPrince45 => Integrator::Adaptive(DormandPrince::new(n)),
                 Method::RungeKutta4 => Integrator::Fixed(RungeKutta4::new(n)),
                 Method::Sdirk4 => Integrator::Implicit(Sdirk4::new(n)),
+                Method::RosenbrockW => Integrator::FixedCost(RosenbrockW::new(n)),
             });
         }
         self.x_scratch = vec![0.0; n];
@@ -662,6 +698,14 @@ impl<M: Model> Unit for Driven<M> {
                 &self.options,
             ),
             Integrator::Fixed(s) => s.integrate(
+                &mut rhs,
+                t,
+                t1,
+                &mut self.x,
+                self.fixed_step,
+                self.options.max_steps,
+            ),
+            Integrator::FixedCost(s) => s.integrate(
                 &mut rhs,
                 t,
                 t1,

@@ -1,0 +1,273 @@
+//! The flexible mobile manipulator (Korayem & Shafei) in real time: for MobileFlex2,
+//! MobileFlex3 and generated (4, 2) and (6, 3) configurations, every solver option on the
+//! same motion in one run: median and worst µs per 1 ms communication step (each step timed
+//! on its own), the real-time factor 1 ms / median, the right-hand-side evaluations per step,
+//! and the accuracy against a tight-tolerance reference (dopri45 at rel 1e-10, abs 1e-13):
+//! the largest deviation of the end-effector position (m) and of the joint angles (rad) at
+//! the 1 ms points. The reference's own uncertainty (against rel 1e-9, abs 1e-12) is printed
+//! with it.
+//!
+//! The motion is a torque program fed open loop, the one of `benches/mobile_flex.rs`: from
+//! q0[2] = 0.3 rad, q̇0[1] = 0.5 rad/s, constant τ1 = 0.2, τ2 = 1.5 N·m, wheel torques
+//! 0.3 / 0.2 N·m (the other joints unactuated), default parameters.
+//!
+//! `cargo bench --profile fmu-dev --bench real_time` (in process: the C ABI adds a few hundred
+//! ns per step, see `fmu_step`). Asserts nothing about time.
+
+use robofmu::cosim::{StepOutcome, Unit};
+use robofmu::fmi2::catalog::FmuEntry;
+use robofmu::models::mobile_flex::FlexConfig;
+use std::hint::black_box;
+use std::time::Instant;
+
+const H: f64 = 1e-3;
+
+/// A solver option: `solver.method`, the tolerance (adaptive ones), `solver.fixed_step`.
+struct Solver {
+    name: &'static str,
+    method: i64,
+    rel_tol: f64,
+    abs_tol: f64,
+    fixed_step: f64,
+}
+
+const fn adaptive(name: &'static str, method: i64, rel_tol: f64, abs_tol: f64) -> Solver {
+    Solver {
+        name,
+        method,
+        rel_tol,
+        abs_tol,
+        fixed_step: 1e-4,
+    }
+}
+
+const fn fixed(name: &'static str, method: i64, fixed_step: f64) -> Solver {
+    Solver {
+        name,
+        method,
+        rel_tol: 1e-6,
+        abs_tol: 1e-9,
+        fixed_step,
+    }
+}
+
+/// One recorded run: seconds per step and (ee.p, q) after every step.
+struct Run {
+    seconds: Vec<f64>,
+    ee: Vec<[f64; 3]>,
+    q: Vec<Vec<f64>>,
+    evaluations: Option<usize>,
+    failure: Option<String>,
+}
+
+fn run(e: &FmuEntry, s: &Solver, steps: usize) -> Run {
+    let vr = |n: &str| {
+        e.interface
+            .value_reference(n)
+            .unwrap_or_else(|| panic!("{n}")) as usize
+    };
+    let joints = (1..)
+        .take_while(|i| e.interface.value_reference(&format!("q[{i}]")).is_some())
+        .count();
+    let mut u: Box<dyn Unit> = e.instantiate();
+    u.setup_experiment(Some(s.rel_tol), 0.0, None);
+    for (name, v) in [
+        ("solver.abs_tol", s.abs_tol),
+        ("solver.fixed_step", s.fixed_step),
+        ("qd0[1]", 0.5),
+        ("q0[2]", 0.3),
+    ] {
+        u.set_real(vr(name), v).unwrap();
+    }
+    u.set_integer(vr("solver.method"), s.method).unwrap();
+    u.set_integer(vr("solver.max_steps"), 100_000_000).unwrap();
+    u.exit_initialization().unwrap();
+    for (name, v) in [
+        ("tau[1]", 0.2),
+        ("tau[2]", 1.5),
+        ("tauR", 0.3),
+        ("tauL", 0.2),
+    ] {
+        u.set_real(vr(name), v).unwrap();
+    }
+    let ee_vr: Vec<usize> = (1..=3).map(|k| vr(&format!("ee.p[{k}]"))).collect();
+    let q_vr: Vec<usize> = (1..=joints).map(|k| vr(&format!("q[{k}]"))).collect();
+    let mut r = Run {
+        seconds: Vec::with_capacity(steps),
+        ee: Vec::with_capacity(steps),
+        q: Vec::with_capacity(steps),
+        evaluations: None,
+        failure: None,
+    };
+    for k in 0..steps {
+        let t = k as f64 * H;
+        let start = Instant::now();
+        let outcome = u.do_step(t, H);
+        let z = u.get_real(ee_vr[2]).unwrap();
+        r.seconds.push(start.elapsed().as_secs_f64());
+        black_box(z);
+        if let StepOutcome::Discard { reason, .. } = outcome {
+            r.failure = Some(format!("Discard at t = {t}: {reason}"));
+            break;
+        }
+        r.ee.push(std::array::from_fn(|i| u.get_real(ee_vr[i]).unwrap()));
+        r.q.push(q_vr.iter().map(|&v| u.get_real(v).unwrap()).collect());
+    }
+    if s.method == 4 {
+        let n = e.interface.n_states;
+        let substeps = robofmu::cosim::rosenbrock::RosenbrockW::substeps(H, s.fixed_step);
+        r.evaluations = Some(
+            robofmu::cosim::rosenbrock::RosenbrockW::evaluations_per_call(n, substeps as usize),
+        );
+    }
+    r
+}
+
+/// Largest deviation (ee position in m, joint angles in rad) of `a` from `b` over their
+/// common steps.
+fn deviation(a: &Run, b: &Run) -> (f64, f64) {
+    let mut ee: f64 = 0.0;
+    let mut q: f64 = 0.0;
+    for k in 0..a.ee.len().min(b.ee.len()) {
+        for i in 0..3 {
+            ee = ee.max((a.ee[k][i] - b.ee[k][i]).abs());
+        }
+        for (x, y) in a.q[k].iter().zip(&b.q[k]) {
+            q = q.max((x - y).abs());
+        }
+    }
+    (ee, q)
+}
+
+fn median_worst(v: &[f64]) -> (f64, f64) {
+    let mut s = v.to_vec();
+    s.sort_by(f64::total_cmp);
+    (s[s.len() / 2], s[s.len() - 1])
+}
+
+/// A configuration, the steps of its reference (the accuracy horizon) and, per solver, the
+/// steps timed (fewer for the slow ones).
+struct Case {
+    label: String,
+    entry: &'static FmuEntry,
+    reference_steps: usize,
+    solvers: Vec<(Solver, usize)>,
+}
+
+fn shipped(id: &str) -> &'static FmuEntry {
+    robofmu::catalog()
+        .iter()
+        .find(|e| e.interface.model_identifier == id)
+        .expect("model in catalog")
+}
+
+fn generated(links: usize, modes: usize) -> &'static FmuEntry {
+    let list = |m: usize| vec![m.to_string(); links].join(",");
+    let spec = format!(
+        "by={};bz={};ax={};tor={}",
+        list(modes),
+        list(modes),
+        list(1),
+        list(1)
+    );
+    let cfg = FlexConfig::parse(&spec).expect("spec");
+    let id = format!("MobileFlex_{links}x{modes}");
+    Box::leak(Box::new(robofmu::models::mobile_flex_entry(&id, cfg)))
+}
+
+fn main() {
+    let long = 10_000;
+    let every = |dopri: usize, sdirk: usize| {
+        vec![
+            (adaptive("dopri45 1e-6", 1, 1e-6, 1e-9), dopri),
+            (adaptive("dopri45 1e-4", 1, 1e-4, 1e-7), dopri),
+            (adaptive("sdirk4 1e-6", 3, 1e-6, 1e-9), sdirk),
+            (fixed("rk4 h=1e-4", 2, 1e-4), dopri),
+            (fixed("rosw h=1e-3", 4, 1e-3), long),
+            (fixed("rosw h=5e-4", 4, 5e-4), long),
+            (fixed("rosw h=2.5e-4", 4, 2.5e-4), long),
+        ]
+    };
+    let cases = [
+        Case {
+            label: "MobileFlex2".into(),
+            entry: shipped("MobileFlex2"),
+            reference_steps: 3000,
+            solvers: every(long, 3000),
+        },
+        Case {
+            label: "MobileFlex3".into(),
+            entry: shipped("MobileFlex3"),
+            reference_steps: 3000,
+            solvers: every(1000, 100),
+        },
+        Case {
+            label: "(4,2)".into(),
+            entry: generated(4, 2),
+            reference_steps: 1000,
+            solvers: every(300, 30),
+        },
+        Case {
+            label: "(6,3)".into(),
+            entry: generated(6, 3),
+            reference_steps: 300,
+            solvers: every(100, 10),
+        },
+    ];
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    println!("load average at start: {}", load.trim());
+    println!(
+        "{:<12} {:<14} {:>6} {:>11} {:>11} {:>9} {:>6} {:>11} {:>11} {:>7}",
+        "config",
+        "solver",
+        "steps",
+        "median µs",
+        "worst µs",
+        "RTF",
+        "evals",
+        "ee err m",
+        "q err rad",
+        "over s"
+    );
+    for c in &cases {
+        let reference = run(
+            c.entry,
+            &adaptive("ref", 1, 1e-10, 1e-13),
+            c.reference_steps,
+        );
+        let check = run(c.entry, &adaptive("ref", 1, 1e-9, 1e-12), c.reference_steps);
+        let (ree, rq) = deviation(&check, &reference);
+        println!(
+            "{:<12} {} states; reference dopri45 rel 1e-10 over {} s; its uncertainty (rel 1e-9 against it): ee {ree:.1e} m, q {rq:.1e} rad{}",
+            c.label,
+            c.entry.interface.n_states,
+            c.reference_steps as f64 * H,
+            reference.failure.as_deref().map(|f| format!(" REFERENCE FAILED: {f}")).unwrap_or_default()
+        );
+        for (s, steps) in &c.solvers {
+            let r = run(c.entry, s, *steps);
+            let (med, worst) = median_worst(&r.seconds);
+            let (ee, q) = deviation(&r, &reference);
+            let over = r.ee.len().min(reference.ee.len()) as f64 * H;
+            println!(
+                "{:<12} {:<14} {:>6} {:>11.1} {:>11.1} {:>9.2} {:>6} {:>11.2e} {:>11.2e} {:>7.3}{}",
+                c.label,
+                s.name,
+                r.seconds.len(),
+                med * 1e6,
+                worst * 1e6,
+                H / med,
+                r.evaluations.map_or("-".into(), |n| n.to_string()),
+                ee,
+                q,
+                over,
+                r.failure
+                    .as_deref()
+                    .map(|f| format!("  {f}"))
+                    .unwrap_or_default()
+            );
+        }
+    }
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    println!("load average at end: {}", load.trim());
+}

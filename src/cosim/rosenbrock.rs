@@ -1,0 +1,376 @@
+//! Fixed-cost linearly implicit integrator for real time: the Rosenbrock-W method ROS34PW2
+//! of Rang & Angermann, "New Rosenbrock W-methods of order 3 for partial differential
+//! algebraic equations of index 1" (BIT Numerical Mathematics 45, 2005): four stages, order 3
+//! for any approximation W of the Jacobian, L-stable (γ = 0.4358665215), stiffly accurate.
+//!
+//! Why this method: the axial and torsional modes of a flexible link ring at kHz and are
+//! barely damped, so an explicit method is held at its stability limit and an error-controlled
+//! implicit one must resolve them. L-stability damps every mode far above the step frequency
+//! instead; a W-method keeps its order with a Jacobian taken once per communication step and
+//! reused over the substeps, and no Newton iteration means no convergence test and no step
+//! rejection. Every call with the same number of substeps therefore costs the same: one
+//! evaluation of f at the start, one per state for the forward-difference Jacobian, one for
+//! ∂f/∂t, then four per substep minus the first stage of the first one
+//! ([`RosenbrockW::evaluations_per_call`]); one LU factorisation.
+//!
+//! The step (HW II §IV.7, eq. 7.4, with t as an extra state so that ∂f/∂t enters as the
+//! Jacobian's last column, which a W-method may also take at the start of the step):
+//! `(I − γhJ) k_i = h f(t + α_i h, x + Σ_{j<i} α_ij k_j) + hJ Σ_{j<i} γ_ij k_j + γ_i h² ∂f/∂t`,
+//! `x_1 = x + Σ b_i k_i`. There is no error estimate: accuracy is the caller's choice of
+//! substep, measured in `benches/mobile_flex.rs`.
+// The kernels index several arrays with one loop variable.
+#![allow(clippy::needless_range_loop)]
+
+use super::iteration_matrix::IterationMatrix;
+use super::solver::{Failure, Rhs, Stats};
+
+const STAGES: usize = 4;
+const GAMMA: f64 = 4.358_665_215_084_590e-1;
+/// α_ij (strictly lower).
+const ALPHA: [[f64; 3]; STAGES] = [
+    [0.0, 0.0, 0.0],
+    [8.717_330_430_169_180e-1, 0.0, 0.0],
+    [8.445_706_001_536_942e-1, -1.129_906_423_648_418e-1, 0.0],
+    [0.0, 0.0, 1.0],
+];
+/// γ_ij (strictly lower; the diagonal is γ).
+const GAMMA_LOWER: [[f64; 3]; STAGES] = [
+    [0.0, 0.0, 0.0],
+    [-8.717_330_430_169_180e-1, 0.0, 0.0],
+    [-9.033_805_701_304_408e-1, 5.418_067_238_809_533e-2, 0.0],
+    [
+        2.421_238_070_609_535e-1,
+        -1.223_250_583_904_515,
+        5.452_602_553_351_021e-1,
+    ],
+];
+const B: [f64; STAGES] = [
+    2.421_238_070_609_535e-1,
+    -1.223_250_583_904_515,
+    1.545_260_255_335_102,
+    4.358_665_215_084_590e-1,
+];
+
+/// Workspace of the fixed-cost Rosenbrock-W integrator (allocated once).
+pub struct RosenbrockW {
+    m: IterationMatrix,
+    k: [Vec<f64>; STAGES],
+    f0: Vec<f64>,
+    dfdt: Vec<f64>,
+    stage_x: Vec<f64>,
+    stage_f: Vec<f64>,
+    coupling: Vec<f64>,
+    j_coupling: Vec<f64>,
+    x_new: Vec<f64>,
+}
+
+impl RosenbrockW {
+    pub fn new(n: usize) -> Self {
+        let v = || vec![0.0; n];
+        RosenbrockW {
+            m: IterationMatrix::new(n),
+            k: std::array::from_fn(|_| v()),
+            f0: v(),
+            dfdt: v(),
+            stage_x: v(),
+            stage_f: v(),
+            coupling: v(),
+            j_coupling: v(),
+            x_new: v(),
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.m.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.m.len() == 0
+    }
+
+    /// Substeps of one call over `span` with substeps of at most `h_max`.
+    pub fn substeps(span: f64, h_max: f64) -> f64 {
+        (span / h_max - 1e-9).ceil().max(1.0)
+    }
+
+    /// Right-hand-side evaluations of one call with `substeps` substeps on `n` states.
+    pub fn evaluations_per_call(n: usize, substeps: usize) -> usize {
+        1 + n + 1 + STAGES * substeps - 1
+    }
+
+    /// Integrates from `t0` to `t1` in equal substeps no larger than `h_max`. On failure `x`
+    /// holds the last accepted substep's state.
+    pub fn integrate<F: Rhs>(
+        &mut self,
+        f: &mut F,
+        t0: f64,
+        t1: f64,
+        x: &mut [f64],
+        h_max: f64,
+        max_steps: usize,
+    ) -> Result<Stats, Failure> {
+        let span = t1 - t0;
+        let n_sub = Self::substeps(span, h_max);
+        if n_sub > max_steps as f64 {
+            return Err(Failure {
+                t_reached: t0,
+                reason: format!(
+                    "a step of {span} s needs {n_sub} substeps of at most {h_max} s, more than \
+                     solver.max_steps = {max_steps}"
+                ),
+            });
+        }
+        let n_sub = n_sub as usize;
+        let h = span / n_sub as f64;
+        let mut st = Stats::default();
+        let fail = |t: f64, reason: String| Failure {
+            t_reached: t,
+            reason,
+        };
+        self.linearise(f, t0, x, h, &mut st)
+            .map_err(|e| fail(t0, e))?;
+        for s in 0..n_sub {
+            let t = t0 + s as f64 * h;
+            let t_next = if s + 1 == n_sub { t1 } else { t + h };
+            self.substep(f, t, h, x, s == 0, &mut st)
+                .and_then(|()| f.accept(t_next, &mut self.x_new).map(|_| ()))
+                .map_err(|e| fail(t, e))?;
+            x.copy_from_slice(&self.x_new);
+            st.accepted += 1;
+        }
+        Ok(st)
+    }
+
+    /// f(t0, x), the forward-difference Jacobian, ∂f/∂t and the factors of I − γhJ.
+    fn linearise<F: Rhs>(
+        &mut self,
+        f: &mut F,
+        t0: f64,
+        x: &[f64],
+        h: f64,
+        st: &mut Stats,
+    ) -> Result<(), String> {
+        st.evaluations += 1;
+        f.eval(t0, x, &mut self.f0)
+            .map_err(|e| format!("right-hand side failed at t = {t0}: {e}"))?;
+        if self.f0.iter().any(|v| !v.is_finite()) {
+            return Err(format!("non-finite derivative at t = {t0}"));
+        }
+        self.m
+            .jacobian(f, t0, x, &self.f0, st)
+            .map_err(|e| format!("Jacobian failed at t = {t0}: {e}"))?;
+        // ∂f/∂t (inputs extrapolated over the step), forward difference as for the columns.
+        let dt = (f64::EPSILON * t0.abs().max(1e-5)).sqrt();
+        st.evaluations += 1;
+        f.eval(t0 + dt, x, &mut self.dfdt)
+            .map_err(|e| format!("right-hand side failed at t = {}: {e}", t0 + dt))?;
+        for i in 0..x.len() {
+            self.dfdt[i] = (self.dfdt[i] - self.f0[i]) / dt;
+        }
+        self.m.factor(GAMMA * h).map_err(|()| {
+            format!(
+                "singular matrix I - gamma h J at h = {h:e}, t = {t0}: the Jacobian is not finite"
+            )
+        })
+    }
+
+    /// One substep from (t, x) into `x_new`; `first` reuses f(t0, x) for the first stage.
+    fn substep<F: Rhs>(
+        &mut self,
+        f: &mut F,
+        t: f64,
+        h: f64,
+        x: &[f64],
+        first: bool,
+        st: &mut Stats,
+    ) -> Result<(), String> {
+        let n = x.len();
+        for s in 0..STAGES {
+            let mut alpha_s = 0.0;
+            let mut gamma_s = GAMMA;
+            for i in 0..n {
+                let (mut dx, mut c) = (0.0, 0.0);
+                for j in 0..s {
+                    dx += ALPHA[s][j] * self.k[j][i];
+                    c += GAMMA_LOWER[s][j] * self.k[j][i];
+                }
+                self.stage_x[i] = x[i] + dx;
+                self.coupling[i] = c;
+            }
+            for j in 0..s {
+                alpha_s += ALPHA[s][j];
+                gamma_s += GAMMA_LOWER[s][j];
+            }
+            if s == 0 && first {
+                self.stage_f.copy_from_slice(&self.f0);
+            } else {
+                st.evaluations += 1;
+                f.eval(t + alpha_s * h, &self.stage_x, &mut self.stage_f)?;
+            }
+            self.m.jac_times(&self.coupling, &mut self.j_coupling);
+            let rhs = &mut self.k[s];
+            for i in 0..n {
+                rhs[i] =
+                    h * (self.stage_f[i] + self.j_coupling[i]) + gamma_s * h * h * self.dfdt[i];
+            }
+            self.m.solve(rhs);
+        }
+        for i in 0..n {
+            let mut acc = 0.0;
+            for s in 0..STAGES {
+                acc += B[s] * self.k[s][i];
+            }
+            self.x_new[i] = x[i] + acc;
+        }
+        if self.x_new.iter().any(|v| !v.is_finite()) {
+            return Err(format!("non-finite state after the substep at t = {t}"));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Harmonic oscillator x'' = −ω² x.
+    struct Oscillator(f64);
+    impl Rhs for Oscillator {
+        fn eval(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), String> {
+            dx[0] = x[1];
+            dx[1] = -self.0 * self.0 * x[0];
+            Ok(())
+        }
+    }
+
+    /// x' = −λ(x − cos t) − sin t: solution cos t whatever λ (Prothero & Robinson), with
+    /// explicit time dependence (∂f/∂t enters the method).
+    struct ProtheroRobinson(f64);
+    impl Rhs for ProtheroRobinson {
+        fn eval(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), String> {
+            dx[0] = -self.0 * (x[0] - t.cos()) - t.sin();
+            Ok(())
+        }
+    }
+
+    /// Runs `t1 / h` calls of one substep each (a fresh Jacobian per call).
+    fn run<F: Rhs>(f: &mut F, x0: &[f64], t1: f64, h: f64) -> (Vec<f64>, Vec<usize>) {
+        let mut s = RosenbrockW::new(x0.len());
+        let mut x = x0.to_vec();
+        let n = (t1 / h).round() as usize;
+        let mut evals = Vec::new();
+        for i in 0..n {
+            let t = i as f64 * h;
+            let st = s.integrate(f, t, t + h, &mut x, h, 10).unwrap();
+            evals.push(st.evaluations);
+        }
+        (x, evals)
+    }
+
+    #[test]
+    fn ros34pw2_converges_at_third_order() {
+        let err = |h: f64| {
+            let (x, _) = run(&mut Oscillator(1.0), &[1.0, 0.0], 2.0, h);
+            (x[0] - 2f64.cos()).abs() + (x[1] + 2f64.sin()).abs()
+        };
+        let (e1, e2, e3) = (err(0.04), err(0.02), err(0.01));
+        let (p1, p2) = ((e1 / e2).log2(), (e2 / e3).log2());
+        eprintln!(
+            "ROS34PW2 oscillator errors {e1:e} {e2:e} {e3:e}, observed orders {p1:.3} {p2:.3}"
+        );
+        assert!((p2 - 3.0).abs() < 0.2, "observed order {p2}");
+        assert!((p1 - 3.0).abs() < 0.3, "observed order {p1}");
+    }
+
+    #[test]
+    fn ros34pw2_keeps_its_order_with_the_jacobian_of_the_step_start() {
+        // Ten substeps per call reuse the Jacobian of the call's start (a W-method's W):
+        // order 3 must hold on a problem whose Jacobian varies (Van der Pol, μ = 1).
+        struct Vdp;
+        impl Rhs for Vdp {
+            fn eval(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), String> {
+                dx[0] = x[1];
+                dx[1] = (1.0 - x[0] * x[0]) * x[1] - x[0];
+                Ok(())
+            }
+        }
+        let solve = |calls: usize, substeps: usize| {
+            let mut s = RosenbrockW::new(2);
+            let mut x = [2.0, 0.0];
+            let big = 1.0 / calls as f64;
+            for i in 0..calls {
+                let t = i as f64 * big;
+                s.integrate(&mut Vdp, t, t + big, &mut x, big / substeps as f64, 100)
+                    .unwrap();
+            }
+            x
+        };
+        // Reference: 1000 calls of 100 substeps (h = 1e-5; error ~1e-15).
+        let r = solve(1000, 100);
+        let e = |calls: usize| {
+            let x = solve(calls, 10);
+            (x[0] - r[0]).abs() + (x[1] - r[1]).abs()
+        };
+        let (e1, e2) = (e(10), e(20));
+        let p = (e1 / e2).log2();
+        eprintln!("ROS34PW2 Van der Pol, stale Jacobian: errors {e1:e} {e2:e}, order {p:.3}");
+        assert!((p - 3.0).abs() < 0.35, "observed order {p}");
+    }
+
+    #[test]
+    fn ros34pw2_is_l_stable_and_exact_in_the_limit_on_prothero_robinson() {
+        // λ = 1e8, h = 1e-2: hλ = 1e6. L-stability damps the transient in one step and the
+        // error stays at the method's error on the smooth solution cos t.
+        let (x, _) = run(&mut ProtheroRobinson(1e8), &[1.5], 1.0, 1e-2);
+        let err = (x[0] - 1f64.cos()).abs();
+        eprintln!("ROS34PW2 Prothero-Robinson λ = 1e8, h = 1e-2: error {err:e}");
+        assert!(err < 1e-6, "error {err}");
+    }
+
+    #[test]
+    fn ros34pw2_damps_an_unresolved_undamped_mode() {
+        // ω h = 37 (a 5.9 kHz mode at 1 ms): the amplitude must decay, not grow.
+        let w = 3.7e4;
+        let (x, _) = run(&mut Oscillator(w), &[1.0, 0.0], 0.05, 1e-3);
+        let amp = (x[0] * x[0] + (x[1] / w).powi(2)).sqrt();
+        eprintln!("ROS34PW2 ω h = 37: amplitude after 50 steps {amp:e}");
+        assert!(amp < 1e-3, "amplitude {amp}");
+    }
+
+    #[test]
+    fn every_call_costs_the_same_evaluations() {
+        for substeps in [1, 3] {
+            let mut s = RosenbrockW::new(2);
+            let mut x = [1.0, 0.0];
+            for i in 0..100 {
+                let t = i as f64 * 1e-3;
+                let st = s
+                    .integrate(
+                        &mut Oscillator(50.0),
+                        t,
+                        t + 1e-3,
+                        &mut x,
+                        1e-3 / substeps as f64,
+                        10,
+                    )
+                    .unwrap();
+                assert_eq!(
+                    st.evaluations,
+                    RosenbrockW::evaluations_per_call(2, substeps)
+                );
+                assert_eq!((st.accepted, st.rejected), (substeps, 0));
+            }
+        }
+    }
+
+    #[test]
+    fn too_many_substeps_is_a_failure_at_the_start() {
+        let mut s = RosenbrockW::new(2);
+        let mut x = [1.0, 0.0];
+        let e = s
+            .integrate(&mut Oscillator(1.0), 0.0, 1.0, &mut x, 1e-3, 10)
+            .unwrap_err();
+        assert!(e.reason.contains("max_steps"), "{}", e.reason);
+        assert_eq!((e.t_reached, x), (0.0, [1.0, 0.0]));
+    }
+}

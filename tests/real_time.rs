@@ -1,0 +1,250 @@
+//! The fixed-cost real-time mode (`solver.method = rosw`, src/cosim/rosenbrock.rs) on the
+//! flexible mobile manipulator (Korayem & Shafei): the same number of right-hand-side
+//! evaluations in every communication step (counted in the model), the accuracy against a
+//! tight-tolerance Dormand–Prince reference, the energy balance, and the Integer twin
+//! `solver.method_index` that masters without Enumeration support (libcosim) set.
+//! `cargo test --profile fmu-dev --test real_time` (about 1 min).
+
+use robofmu::cosim::rosenbrock::RosenbrockW;
+use robofmu::cosim::solver::Rhs;
+use robofmu::cosim::{StepOutcome, Unit};
+use robofmu::dynamics::flexible::{MobileManipulator, MobileManipulatorParams, Workspace};
+use robofmu::fmi2::catalog::FmuEntry;
+
+/// The equations of motion under constant torques, counting its evaluations.
+struct Counted {
+    mm: MobileManipulator,
+    ws: Workspace,
+    tau: Vec<f64>,
+    calls: usize,
+}
+
+impl Counted {
+    fn new(p: MobileManipulatorParams) -> Self {
+        let mm = MobileManipulator::new(p).unwrap();
+        let ws = mm.workspace();
+        let mut tau = vec![0.0; mm.links().len()];
+        tau[0] = 0.2;
+        tau[1] = 1.5;
+        Counted {
+            mm,
+            ws,
+            tau,
+            calls: 0,
+        }
+    }
+    fn start(&self) -> Vec<f64> {
+        let l = self.mm.layout();
+        let mut x = vec![0.0; l.len];
+        x[self.mm.links()[1].offset()] = 0.3;
+        x[l.velocities] = 0.5;
+        x
+    }
+}
+
+impl Rhs for Counted {
+    fn eval(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), String> {
+        self.calls += 1;
+        self.mm
+            .derivatives(&mut self.ws, x, &self.tau, 0.3, 0.2, dx)
+            .map_err(|e| e.to_string())
+    }
+}
+
+#[test]
+fn the_fixed_cost_mode_evaluates_the_same_number_of_times_every_step() {
+    for substeps in [1, 10] {
+        let mut f = Counted::new(MobileManipulatorParams::mobile_flex3());
+        let mut x = f.start();
+        let n = x.len();
+        let mut s = RosenbrockW::new(n);
+        let expected = RosenbrockW::evaluations_per_call(n, substeps);
+        // One evaluation at the start, one per state for the Jacobian, one for ∂f/∂t, four
+        // per substep less the first stage of the first.
+        assert_eq!(expected, n + 1 + 4 * substeps);
+        for k in 0..300 {
+            let t = k as f64 * 1e-3;
+            let before = f.calls;
+            let st = s
+                .integrate(&mut f, t, t + 1e-3, &mut x, 1e-3 / substeps as f64, 100)
+                .unwrap();
+            assert_eq!(f.calls - before, expected, "step {k}, {substeps} substeps");
+            assert_eq!(st.evaluations, expected);
+            assert_eq!((st.accepted, st.rejected), (substeps, 0));
+        }
+        assert!(x.iter().all(|v| v.is_finite()));
+    }
+}
+
+/// Outputs after every 1 ms step of a unit started as `benches/real_time.rs` starts it:
+/// (ee.p, q, energy balance E_kin + E_pot + E_dissipated − E_input).
+struct Record {
+    ee: Vec<[f64; 3]>,
+    q: Vec<Vec<f64>>,
+    balance: Vec<f64>,
+    kinetic_peak: f64,
+}
+
+fn shipped(id: &str) -> &'static FmuEntry {
+    robofmu::catalog()
+        .iter()
+        .find(|e| e.interface.model_identifier == id)
+        .unwrap()
+}
+
+fn record(e: &FmuEntry, ints: &[(&str, i64)], reals: &[(&str, f64)], steps: usize) -> Record {
+    let vr = |n: &str| e.interface.value_reference(n).unwrap() as usize;
+    let mut u: Box<dyn Unit> = e.instantiate();
+    u.setup_experiment(Some(1e-10), 0.0, None);
+    for &(n, v) in reals.iter().chain(&[("qd0[1]", 0.5), ("q0[2]", 0.3)]) {
+        u.set_real(vr(n), v).unwrap();
+    }
+    for &(n, v) in ints {
+        u.set_integer(vr(n), v).unwrap();
+    }
+    u.exit_initialization().unwrap();
+    for (n, v) in [
+        ("tau[1]", 0.2),
+        ("tau[2]", 1.5),
+        ("tauR", 0.3),
+        ("tauL", 0.2),
+    ] {
+        u.set_real(vr(n), v).unwrap();
+    }
+    let joints = (1..)
+        .take_while(|i| e.interface.value_reference(&format!("q[{i}]")).is_some())
+        .count();
+    let mut r = Record {
+        ee: Vec::new(),
+        q: Vec::new(),
+        balance: Vec::new(),
+        kinetic_peak: 0.0,
+    };
+    for k in 0..steps {
+        assert_eq!(
+            u.do_step(k as f64 * 1e-3, 1e-3),
+            StepOutcome::Ok,
+            "step {k}"
+        );
+        let mut get = |n: &str| u.get_real(vr(n)).unwrap();
+        r.ee.push(std::array::from_fn(|i| get(&format!("ee.p[{}]", i + 1))));
+        r.q.push((1..=joints).map(|j| get(&format!("q[{j}]"))).collect());
+        let kin = get("energy.kinetic");
+        r.kinetic_peak = r.kinetic_peak.max(kin);
+        r.balance
+            .push(kin + get("energy.potential") + get("energy.dissipated") - get("energy.input"));
+    }
+    r
+}
+
+/// Largest deviation of the end effector (m) and of the joint angles (rad).
+fn deviation(a: &Record, b: &Record) -> (f64, f64) {
+    let mut ee: f64 = 0.0;
+    let mut q: f64 = 0.0;
+    for k in 0..a.ee.len() {
+        for i in 0..3 {
+            ee = ee.max((a.ee[k][i] - b.ee[k][i]).abs());
+        }
+        for (x, y) in a.q[k].iter().zip(&b.q[k]) {
+            q = q.max((x - y).abs());
+        }
+    }
+    (ee, q)
+}
+
+/// Largest change of the energy balance from its start.
+fn balance_drift(r: &Record) -> f64 {
+    r.balance
+        .iter()
+        .map(|b| (b - r.balance[0]).abs())
+        .fold(0.0, f64::max)
+}
+
+const ROSW: i64 = 4;
+/// (FMU, substep, steps of 1 ms, bound on ee (m), bound on q (rad)) against dopri45 at
+/// rel 1e-10, abs 1e-13 (its own error: 3e-11 m). The bounds are the measured errors with a
+/// margin of 3 (2.2e-6 m, 6.4e-5 rad; 1.1e-5 m, 2.0e-4 rad): order 3 at ωh = 0.05 on the
+/// 75 Hz bending mode of MobileFlex2, and on MobileFlex3 the amplitude of the 2.5–5.9 kHz
+/// axial and torsional ringing that the L-stable method damps and the reference resolves
+/// (halving the substep changes it by 13 % only). MobileFlex3 over 0.3 s: its reference costs
+/// ~40 ms per step.
+const CASES: [(&str, f64, usize, f64, f64); 2] = [
+    ("MobileFlex2", 1e-4, 3000, 7e-6, 2e-4),
+    ("MobileFlex3", 1e-4, 300, 3.5e-5, 6e-4),
+];
+/// The energy balance E_kin + E_pot + E_dissipated − E_input stays within this fraction of
+/// the peak kinetic energy (measured 1.5e-5 and 8.3e-5: the energy of the damped fast modes,
+/// which the method takes out without booking it as dissipated; the reference closes it to
+/// 1e-10).
+const ENERGY_BOUND: f64 = 3e-4;
+
+#[test]
+fn rosw_follows_the_reference_and_closes_the_energy_balance() {
+    for (id, h, steps, ee_bound, q_bound) in CASES {
+        let e = shipped(id);
+        let reference = record(e, &[], &[("solver.abs_tol", 1e-13)], steps);
+        let run = record(
+            e,
+            &[("solver.method", ROSW)],
+            &[("solver.fixed_step", h)],
+            steps,
+        );
+        let (ee, q) = deviation(&run, &reference);
+        let (drift, drift_ref) = (balance_drift(&run), balance_drift(&reference));
+        eprintln!(
+            "{id} rosw h = {h:e}, {steps} ms: ee {ee:.2e} m, q {q:.2e} rad; energy balance drift \
+             {drift:.2e} J (reference {drift_ref:.2e} J, peak kinetic {:.2e} J)",
+            run.kinetic_peak
+        );
+        assert!(ee < ee_bound && q < q_bound, "{id}: ee {ee:e}, q {q:e}");
+        assert!(
+            drift < ENERGY_BOUND * run.kinetic_peak,
+            "{id}: drift {drift:e}"
+        );
+    }
+}
+
+#[test]
+fn the_integer_twin_selects_the_same_solver_and_refuses_a_disagreement() {
+    let e = shipped("MobileFlex2");
+    let by_enum = record(
+        e,
+        &[("solver.method", ROSW)],
+        &[("solver.fixed_step", 5e-4)],
+        50,
+    );
+    let by_index = record(
+        e,
+        &[("solver.method_index", ROSW)],
+        &[("solver.fixed_step", 5e-4)],
+        50,
+    );
+    let both = record(
+        e,
+        &[("solver.method", ROSW), ("solver.method_index", ROSW)],
+        &[("solver.fixed_step", 5e-4)],
+        50,
+    );
+    let default = record(e, &[], &[("solver.fixed_step", 5e-4)], 50);
+    let bits = |r: &Record| -> Vec<u64> { r.ee.iter().flatten().map(|v| v.to_bits()).collect() };
+    assert_eq!(bits(&by_enum), bits(&by_index));
+    assert_eq!(bits(&by_enum), bits(&both));
+    assert_ne!(
+        bits(&by_enum),
+        bits(&default),
+        "rosw and dopri45 gave the same bits"
+    );
+    // Both set, to different solvers: refused at initialisation with both names.
+    let vr = |n: &str| e.interface.value_reference(n).unwrap() as usize;
+    let mut u = e.instantiate();
+    u.set_integer(vr("solver.method"), 3).unwrap();
+    u.set_integer(vr("solver.method_index"), ROSW).unwrap();
+    let err = u.exit_initialization().unwrap_err();
+    assert!(
+        err.contains("solver.method = 3") && err.contains("solver.method_index = 4"),
+        "{err}"
+    );
+    // Out of range: refused when set.
+    assert!(u.set_integer(vr("solver.method_index"), 5).is_err());
+    assert!(u.set_integer(vr("solver.method_index"), -1).is_err());
+}
