@@ -4,7 +4,10 @@
 //! on its own), the real-time factor 1 ms / median, the right-hand-side evaluations per step,
 //! and the accuracy against a tight-tolerance reference (dopri45 at rel 1e-10, abs 1e-13):
 //! the largest deviation of the end-effector position (m) and of the joint angles (rad) at
-//! the 1 ms points. The reference's own uncertainty (against rel 1e-9, abs 1e-12) is printed
+//! the 1 ms points. Steps timed: 10,000 for the fast rows, fewer for the slow ones (the
+//! `steps` column); the accuracy is over the reference's horizon (`over s`: 3 s for
+//! MobileFlex2, 1 s for MobileFlex3, 0.3 and 0.1 s for the generated ones, whose references
+//! cost up to 0.1 s per step) or the run, whichever is shorter. The reference's own uncertainty (against rel 1e-9, abs 1e-12) is printed
 //! with it.
 //!
 //! The motion is a torque program fed open loop, the one of `benches/mobile_flex.rs`: from
@@ -139,10 +142,11 @@ fn deviation(a: &Run, b: &Run) -> (f64, f64) {
     (ee, q)
 }
 
-fn median_worst(v: &[f64]) -> (f64, f64) {
+/// Median, 99.9th percentile and worst of the step times.
+fn percentiles(v: &[f64]) -> (f64, f64, f64) {
     let mut s = v.to_vec();
     s.sort_by(f64::total_cmp);
-    (s[s.len() / 2], s[s.len() - 1])
+    (s[s.len() / 2], s[s.len() * 999 / 1000], s[s.len() - 1])
 }
 
 /// A configuration, the steps of its reference (the accuracy horizon) and, per solver, the
@@ -176,16 +180,15 @@ fn generated(links: usize, modes: usize) -> &'static FmuEntry {
 }
 
 fn main() {
-    let long = 10_000;
-    let every = |dopri: usize, sdirk: usize| {
+    let every = |dopri: usize, sdirk: usize, long: usize| {
         vec![
             (adaptive("dopri45 1e-6", 1, 1e-6, 1e-9), dopri),
             (adaptive("dopri45 1e-4", 1, 1e-4, 1e-7), dopri),
             (adaptive("sdirk4 1e-6", 3, 1e-6, 1e-9), sdirk),
             (fixed("rk4 h=1e-4", 2, 1e-4), dopri),
             (fixed("rosw h=1e-3", 4, 1e-3), long),
-            (fixed("rosw h=5e-4", 4, 5e-4), long),
             (fixed("rosw h=2.5e-4", 4, 2.5e-4), long),
+            (fixed("rosw h=1e-4", 4, 1e-4), long),
         ]
     };
     let cases = [
@@ -193,25 +196,25 @@ fn main() {
             label: "MobileFlex2".into(),
             entry: shipped("MobileFlex2"),
             reference_steps: 3000,
-            solvers: every(long, 3000),
+            solvers: every(10_000, 3000, 10_000),
         },
         Case {
             label: "MobileFlex3".into(),
             entry: shipped("MobileFlex3"),
-            reference_steps: 3000,
-            solvers: every(1000, 100),
+            reference_steps: 1000,
+            solvers: every(300, 50, 10_000),
         },
         Case {
             label: "(4,2)".into(),
             entry: generated(4, 2),
-            reference_steps: 1000,
-            solvers: every(300, 30),
+            reference_steps: 300,
+            solvers: every(100, 20, 2000),
         },
         Case {
             label: "(6,3)".into(),
             entry: generated(6, 3),
-            reference_steps: 300,
-            solvers: every(100, 10),
+            reference_steps: 100,
+            solvers: every(50, 10, 500),
         },
     ];
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
@@ -246,15 +249,16 @@ fn main() {
         );
         for (s, steps) in &c.solvers {
             let r = run(c.entry, s, *steps);
-            let (med, worst) = median_worst(&r.seconds);
+            let (med, p999, worst) = percentiles(&r.seconds);
             let (ee, q) = deviation(&r, &reference);
             let over = r.ee.len().min(reference.ee.len()) as f64 * H;
             println!(
-                "{:<12} {:<14} {:>6} {:>11.1} {:>11.1} {:>9.2} {:>6} {:>11.2e} {:>11.2e} {:>7.3}{}",
+                "{:<12} {:<14} {:>6} {:>11.1} {:>11.1} {:>11.1} {:>9.2} {:>6} {:>11.2e} {:>11.2e} {:>7.3}{}",
                 c.label,
                 s.name,
                 r.seconds.len(),
                 med * 1e6,
+                p999 * 1e6,
                 worst * 1e6,
                 H / med,
                 r.evaluations.map_or("-".into(), |n| n.to_string()),

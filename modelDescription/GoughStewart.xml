@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GoughStewart" guid="{0549969a-10fb-572d-8ad2-2435c1c0fb04}" description="Gough-Stewart 6-UPS platform (the parallel-manipulator paper, §3.1), Cartesian state, leg-force driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:19:36Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GoughStewart" guid="{7345bebb-5f35-52d4-be9e-aa56b986444c}" description="Gough-Stewart 6-UPS platform (the parallel-manipulator paper, §3.1), Cartesian state, leg-force driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:54:58Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="GoughStewart" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="GoughStewart" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -72,6 +72,7 @@
         <Item name="dopri45" value="1" description="adaptive explicit Dormand-Prince 5(4), relative tolerance from fmi2SetupExperiment or solver.rel_tol"/>
         <Item name="rk4" value="2" description="fixed-step classical Runge-Kutta 4 with step solver.fixed_step"/>
         <Item name="sdirk4" value="3" description="adaptive implicit L-stable SDIRK 4(3) with a numerical Jacobian, for stiff models (many flexible modes); same tolerances as dopri45"/>
+        <Item name="rosw" value="4" description="fixed-cost real time: L-stable Rosenbrock-W ROS34PW2 (order 3), numerical Jacobian once per fmi2DoStep, equal substeps of at most solver.fixed_step, no error control: the same number of evaluations in every step"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -535,192 +536,195 @@
     <ScalarVariable name="power.input" valueReference="149" description="power of the leg forces, sum f_i qd_i" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="state.p[1]" valueReference="150" description="platform position" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="solver.method_index" valueReference="150" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.p[1]" valueReference="151" description="platform position" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.p[2]" valueReference="151" description="platform position" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.p[2]" valueReference="152" description="platform position" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.p[3]" valueReference="152" description="platform position" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.p[3]" valueReference="153" description="platform position" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.quat[1]" valueReference="153" description="platform quaternion" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.quat[1]" valueReference="154" description="platform quaternion" causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="state.quat[2]" valueReference="154" description="platform quaternion" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.quat[2]" valueReference="155" description="platform quaternion" causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="state.quat[3]" valueReference="155" description="platform quaternion" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.quat[3]" valueReference="156" description="platform quaternion" causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="state.quat[4]" valueReference="156" description="platform quaternion" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.quat[4]" valueReference="157" description="platform quaternion" causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="state.v[1]" valueReference="157" description="platform velocity" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.v[1]" valueReference="158" description="platform velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.v[2]" valueReference="158" description="platform velocity" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.v[2]" valueReference="159" description="platform velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.v[3]" valueReference="159" description="platform velocity" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.v[3]" valueReference="160" description="platform velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.w[1]" valueReference="160" description="platform angular velocity" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.w[1]" valueReference="161" description="platform angular velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.w[2]" valueReference="161" description="platform angular velocity" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.w[2]" valueReference="162" description="platform angular velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.w[3]" valueReference="162" description="platform angular velocity" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.w[3]" valueReference="163" description="platform angular velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.dissipated" valueReference="163" description="friction work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.dissipated" valueReference="164" description="friction work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.input" valueReference="164" description="actuator work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.input" valueReference="165" description="actuator work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.p[1])" valueReference="165" description="time derivative of state.p[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="151"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.p[2])" valueReference="166" description="time derivative of state.p[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.p[1])" valueReference="166" description="time derivative of state.p[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="152"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.p[3])" valueReference="167" description="time derivative of state.p[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.p[2])" valueReference="167" description="time derivative of state.p[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="153"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.quat[1])" valueReference="168" description="time derivative of state.quat[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1/s" derivative="154"/>
+    <ScalarVariable name="der(state.p[3])" valueReference="168" description="time derivative of state.p[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="154"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.quat[2])" valueReference="169" description="time derivative of state.quat[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.quat[1])" valueReference="169" description="time derivative of state.quat[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="1/s" derivative="155"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.quat[3])" valueReference="170" description="time derivative of state.quat[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.quat[2])" valueReference="170" description="time derivative of state.quat[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="1/s" derivative="156"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.quat[4])" valueReference="171" description="time derivative of state.quat[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.quat[3])" valueReference="171" description="time derivative of state.quat[3]" causality="local" variability="continuous" initial="calculated">
       <Real unit="1/s" derivative="157"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.v[1])" valueReference="172" description="time derivative of state.v[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="158"/>
+    <ScalarVariable name="der(state.quat[4])" valueReference="172" description="time derivative of state.quat[4]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="158"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.v[2])" valueReference="173" description="time derivative of state.v[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.v[1])" valueReference="173" description="time derivative of state.v[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="159"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.v[3])" valueReference="174" description="time derivative of state.v[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.v[2])" valueReference="174" description="time derivative of state.v[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="160"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.w[1])" valueReference="175" description="time derivative of state.w[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="161"/>
+    <ScalarVariable name="der(state.v[3])" valueReference="175" description="time derivative of state.v[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="161"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.w[2])" valueReference="176" description="time derivative of state.w[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.w[1])" valueReference="176" description="time derivative of state.w[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="162"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.w[3])" valueReference="177" description="time derivative of state.w[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.w[2])" valueReference="177" description="time derivative of state.w[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="163"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.dissipated)" valueReference="178" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
-      <Real unit="W" derivative="164"/>
+    <ScalarVariable name="der(state.w[3])" valueReference="178" description="time derivative of state.w[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="164"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.input)" valueReference="179" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="179" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
       <Real unit="W" derivative="165"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.input)" valueReference="180" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="166"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="75" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="76" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="77" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="78" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="79" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="80" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="81" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="82" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="83" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="84" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="85" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="86" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="87" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="88" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="89" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="90" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="91" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="92" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="93" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="94" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="95" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="96" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="97" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="98" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="99" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="100" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="101" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="102" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="103" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="104" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="105" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="106" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="107" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="108" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="109" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="110" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="111" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="112" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="113" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="114" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="115" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="116" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="117" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="118" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="119" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="120" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="121" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="122" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="123" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="124" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="125" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="126" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="127" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="128" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="129" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="130" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="131" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="132" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="133" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="134" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="135" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="136" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="137" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="138" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="139" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="140" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="141" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="142" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="143" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="144" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="145" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="146" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="147" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="148" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="149" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="150" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="86" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="90" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="69 70 71 72 73 74 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="92" dependencies="69 70 71 72 73 74 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="93" dependencies="69 70 71 72 73 74 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="69 70 71 72 73 74 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="95" dependencies="69 70 71 72 73 74 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="96" dependencies="69 70 71 72 73 74 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="97" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="98" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="99" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="100" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="101" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="102" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="103" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="104" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="105" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="106" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="107" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="108" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="109" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="110" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="111" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="112" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="113" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="116" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="122" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="123" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="124" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="128" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="133" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="134" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="135" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="136" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="137" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="138" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="139" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="140" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="141" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="142" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="143" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="144" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="145" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="146" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="147" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="148" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="149" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="150" dependencies="69 70 71 72 73 74 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="166" dependencies="158" dependenciesKind="dependent"/>
       <Unknown index="167" dependencies="159" dependenciesKind="dependent"/>
       <Unknown index="168" dependencies="160" dependenciesKind="dependent"/>
-      <Unknown index="169" dependencies="155 156 157 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="170" dependencies="154 156 157 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="171" dependencies="154 155 157 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="172" dependencies="154 155 156 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="173" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="174" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="175" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="176" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="177" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="178" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="179" dependencies="151 152 153 154 155 156 157 158 159 160 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="180" dependencies="69 70 71 72 73 74 151 152 153 154 155 156 157 158 159 160 161 162 163" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="169" dependencies="161" dependenciesKind="dependent"/>
+      <Unknown index="170" dependencies="156 157 158 162 163 164" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="171" dependencies="155 157 158 162 163 164" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="172" dependencies="155 156 158 162 163 164" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="173" dependencies="155 156 157 162 163 164" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="174" dependencies="69 70 71 72 73 74 152 153 154 155 156 157 158 159 160 161 162 163 164" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="175" dependencies="69 70 71 72 73 74 152 153 154 155 156 157 158 159 160 161 162 163 164" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="176" dependencies="69 70 71 72 73 74 152 153 154 155 156 157 158 159 160 161 162 163 164" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="177" dependencies="69 70 71 72 73 74 152 153 154 155 156 157 158 159 160 161 162 163 164" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="178" dependencies="69 70 71 72 73 74 152 153 154 155 156 157 158 159 160 161 162 163 164" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="179" dependencies="69 70 71 72 73 74 152 153 154 155 156 157 158 159 160 161 162 163 164" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="180" dependencies="152 153 154 155 156 157 158 159 160 161 162 163 164" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="181" dependencies="69 70 71 72 73 74 152 153 154 155 156 157 158 159 160 161 162 163 164" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="75"/>
@@ -799,7 +803,6 @@
       <Unknown index="148"/>
       <Unknown index="149"/>
       <Unknown index="150"/>
-      <Unknown index="151"/>
       <Unknown index="152"/>
       <Unknown index="153"/>
       <Unknown index="154"/>
@@ -829,6 +832,7 @@
       <Unknown index="178"/>
       <Unknown index="179"/>
       <Unknown index="180"/>
+      <Unknown index="181"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PID3" guid="{2030bac2-70a8-559d-989b-c31c15183fa7}" description="3-joint PID under motor torque limits, back-calculation anti-windup, bumpless start; defaults for the R-R-R arm" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:07:52Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PID3" guid="{062406ba-6e48-59b8-a027-e82e5ab03eb0}" description="3-joint PID under motor torque limits, back-calculation anti-windup, bumpless start; defaults for the R-R-R arm" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:54:58Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PID3" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="PID3" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -37,6 +37,7 @@
         <Item name="dopri45" value="1" description="adaptive explicit Dormand-Prince 5(4), relative tolerance from fmi2SetupExperiment or solver.rel_tol"/>
         <Item name="rk4" value="2" description="fixed-step classical Runge-Kutta 4 with step solver.fixed_step"/>
         <Item name="sdirk4" value="3" description="adaptive implicit L-stable SDIRK 4(3) with a numerical Jacobian, for stiff models (many flexible modes); same tolerances as dopri45"/>
+        <Item name="rosw" value="4" description="fixed-cost real time: L-stable Rosenbrock-W ROS34PW2 (order 3), numerical Jacobian once per fmi2DoStep, equal substeps of at most solver.fixed_step, no error control: the same number of evaluations in every step"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -188,38 +189,41 @@
     <ScalarVariable name="e[3]" valueReference="45" description="tracking error q_ref - q of joint 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="state.integral[1]" valueReference="46" description="integral term I of joint 1" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="solver.method_index" valueReference="46" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.integral[1]" valueReference="47" description="integral term I of joint 1" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.integral[2]" valueReference="47" description="integral term I of joint 2" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.integral[2]" valueReference="48" description="integral term I of joint 2" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.integral[3]" valueReference="48" description="integral term I of joint 3" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.integral[3]" valueReference="49" description="integral term I of joint 3" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.integral[1])" valueReference="49" description="time derivative of state.integral[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N.m/s" derivative="47"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.integral[2])" valueReference="50" description="time derivative of state.integral[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.integral[1])" valueReference="50" description="time derivative of state.integral[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m/s" derivative="48"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.integral[3])" valueReference="51" description="time derivative of state.integral[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.integral[2])" valueReference="51" description="time derivative of state.integral[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m/s" derivative="49"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.integral[3])" valueReference="52" description="time derivative of state.integral[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m/s" derivative="50"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="41" dependencies="26 29 32 35 38 47" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="42" dependencies="27 30 33 36 39 48" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="43" dependencies="28 31 34 37 40 49" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="41" dependencies="26 29 32 35 38 48" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="42" dependencies="27 30 33 36 39 49" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="28 31 34 37 40 50" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="44" dependencies="26 32" dependenciesKind="dependent dependent"/>
       <Unknown index="45" dependencies="27 33" dependenciesKind="dependent dependent"/>
       <Unknown index="46" dependencies="28 34" dependenciesKind="dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="50" dependencies="26 29 32 35 38 47" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="51" dependencies="27 30 33 36 39 48" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="52" dependencies="28 31 34 37 40 49" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="26 29 32 35 38 48" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="27 30 33 36 39 49" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="28 31 34 37 40 50" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="41"/>
@@ -228,12 +232,12 @@
       <Unknown index="44"/>
       <Unknown index="45"/>
       <Unknown index="46"/>
-      <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
+      <Unknown index="53"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

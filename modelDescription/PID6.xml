@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PID6" guid="{0e3c58a1-38ef-5dcc-9a1a-1ab20cef7d38}" description="6-joint PID under motor torque limits, back-calculation anti-windup, bumpless start; defaults for ZORO-1" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T19:07:52Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PID6" guid="{bf9697eb-043e-54bd-9323-6f9b7553e5a9}" description="6-joint PID under motor torque limits, back-calculation anti-windup, bumpless start; defaults for ZORO-1" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:54:58Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PID6" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="PID6" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -37,6 +37,7 @@
         <Item name="dopri45" value="1" description="adaptive explicit Dormand-Prince 5(4), relative tolerance from fmi2SetupExperiment or solver.rel_tol"/>
         <Item name="rk4" value="2" description="fixed-step classical Runge-Kutta 4 with step solver.fixed_step"/>
         <Item name="sdirk4" value="3" description="adaptive implicit L-stable SDIRK 4(3) with a numerical Jacobian, for stiff models (many flexible modes); same tolerances as dopri45"/>
+        <Item name="rosw" value="4" description="fixed-cost real time: L-stable Rosenbrock-W ROS34PW2 (order 3), numerical Jacobian once per fmi2DoStep, equal substeps of at most solver.fixed_step, no error control: the same number of evaluations in every step"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -305,51 +306,54 @@
     <ScalarVariable name="e[6]" valueReference="84" description="tracking error q_ref - q of joint 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="state.integral[1]" valueReference="85" description="integral term I of joint 1" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="solver.method_index" valueReference="85" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.integral[1]" valueReference="86" description="integral term I of joint 1" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.integral[2]" valueReference="86" description="integral term I of joint 2" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.integral[2]" valueReference="87" description="integral term I of joint 2" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.integral[3]" valueReference="87" description="integral term I of joint 3" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.integral[3]" valueReference="88" description="integral term I of joint 3" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.integral[4]" valueReference="88" description="integral term I of joint 4" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.integral[4]" valueReference="89" description="integral term I of joint 4" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.integral[5]" valueReference="89" description="integral term I of joint 5" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.integral[5]" valueReference="90" description="integral term I of joint 5" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.integral[6]" valueReference="90" description="integral term I of joint 6" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.integral[6]" valueReference="91" description="integral term I of joint 6" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.integral[1])" valueReference="91" description="time derivative of state.integral[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N.m/s" derivative="86"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.integral[2])" valueReference="92" description="time derivative of state.integral[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.integral[1])" valueReference="92" description="time derivative of state.integral[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m/s" derivative="87"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.integral[3])" valueReference="93" description="time derivative of state.integral[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.integral[2])" valueReference="93" description="time derivative of state.integral[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m/s" derivative="88"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.integral[4])" valueReference="94" description="time derivative of state.integral[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.integral[3])" valueReference="94" description="time derivative of state.integral[3]" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m/s" derivative="89"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.integral[5])" valueReference="95" description="time derivative of state.integral[5]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.integral[4])" valueReference="95" description="time derivative of state.integral[4]" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m/s" derivative="90"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.integral[6])" valueReference="96" description="time derivative of state.integral[6]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.integral[5])" valueReference="96" description="time derivative of state.integral[5]" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m/s" derivative="91"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.integral[6])" valueReference="97" description="time derivative of state.integral[6]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m/s" derivative="92"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="74" dependencies="44 50 56 62 68 86" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="75" dependencies="45 51 57 63 69 87" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="76" dependencies="46 52 58 64 70 88" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="77" dependencies="47 53 59 65 71 89" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="78" dependencies="48 54 60 66 72 90" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="79" dependencies="49 55 61 67 73 91" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="44 50 56 62 68 87" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="45 51 57 63 69 88" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="46 52 58 64 70 89" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="47 53 59 65 71 90" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="48 54 60 66 72 91" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="49 55 61 67 73 92" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="80" dependencies="44 56" dependenciesKind="dependent dependent"/>
       <Unknown index="81" dependencies="45 57" dependenciesKind="dependent dependent"/>
       <Unknown index="82" dependencies="46 58" dependenciesKind="dependent dependent"/>
@@ -358,12 +362,12 @@
       <Unknown index="85" dependencies="49 61" dependenciesKind="dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="92" dependencies="44 50 56 62 68 86" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="93" dependencies="45 51 57 63 69 87" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="94" dependencies="46 52 58 64 70 88" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="95" dependencies="47 53 59 65 71 89" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="96" dependencies="48 54 60 66 72 90" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="97" dependencies="49 55 61 67 73 91" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="93" dependencies="44 50 56 62 68 87" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="45 51 57 63 69 88" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="95" dependencies="46 52 58 64 70 89" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="96" dependencies="47 53 59 65 71 90" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="97" dependencies="48 54 60 66 72 91" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="98" dependencies="49 55 61 67 73 92" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="74"/>
@@ -378,7 +382,6 @@
       <Unknown index="83"/>
       <Unknown index="84"/>
       <Unknown index="85"/>
-      <Unknown index="86"/>
       <Unknown index="87"/>
       <Unknown index="88"/>
       <Unknown index="89"/>
@@ -390,6 +393,7 @@
       <Unknown index="95"/>
       <Unknown index="96"/>
       <Unknown index="97"/>
+      <Unknown index="98"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

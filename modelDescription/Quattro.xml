@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Quattro" guid="{981f4622-80a7-5f50-bd63-d2e072ed9cd6}" description="Quattro 4-RPa parallel robot (the parallel-manipulator paper, §3.2), Cartesian state, torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:19:36Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Quattro" guid="{3199de4b-d49b-5406-a533-5311e5f573b5}" description="Quattro 4-RPa parallel robot (the parallel-manipulator paper, §3.2), Cartesian state, torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:54:58Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="Quattro" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Quattro" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -66,6 +66,7 @@
         <Item name="dopri45" value="1" description="adaptive explicit Dormand-Prince 5(4), relative tolerance from fmi2SetupExperiment or solver.rel_tol"/>
         <Item name="rk4" value="2" description="fixed-step classical Runge-Kutta 4 with step solver.fixed_step"/>
         <Item name="sdirk4" value="3" description="adaptive implicit L-stable SDIRK 4(3) with a numerical Jacobian, for stiff models (many flexible modes); same tolerances as dopri45"/>
+        <Item name="rosw" value="4" description="fixed-cost real time: L-stable Rosenbrock-W ROS34PW2 (order 3), numerical Jacobian once per fmi2DoStep, equal substeps of at most solver.fixed_step, no error control: the same number of evaluations in every step"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="ElbowBranch">
@@ -499,159 +500,162 @@
     <ScalarVariable name="power.input" valueReference="137" description="power of the actuator torques, sum tau_i qd_i" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="state.t[1]" valueReference="138" description="nacelle point" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="solver.method_index" valueReference="138" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.t[1]" valueReference="139" description="nacelle point" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.t[2]" valueReference="139" description="nacelle point" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.t[2]" valueReference="140" description="nacelle point" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.t[3]" valueReference="140" description="nacelle point" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.t[3]" valueReference="141" description="nacelle point" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[1]" valueReference="141" description="nacelle rotation" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[1]" valueReference="142" description="nacelle rotation" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.v[1]" valueReference="142" description="nacelle velocity" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.v[1]" valueReference="143" description="nacelle velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.v[2]" valueReference="143" description="nacelle velocity" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.v[2]" valueReference="144" description="nacelle velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.v[3]" valueReference="144" description="nacelle velocity" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.v[3]" valueReference="145" description="nacelle velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.thetad[1]" valueReference="145" description="nacelle rotation rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.thetad[1]" valueReference="146" description="nacelle rotation rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.dissipated" valueReference="146" description="friction work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.dissipated" valueReference="147" description="friction work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.input" valueReference="147" description="actuator work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.input" valueReference="148" description="actuator work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.t[1])" valueReference="148" description="time derivative of state.t[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="139"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.t[2])" valueReference="149" description="time derivative of state.t[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.t[1])" valueReference="149" description="time derivative of state.t[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="140"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.t[3])" valueReference="150" description="time derivative of state.t[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.t[2])" valueReference="150" description="time derivative of state.t[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="141"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[1])" valueReference="151" description="time derivative of state.theta[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="142"/>
+    <ScalarVariable name="der(state.t[3])" valueReference="151" description="time derivative of state.t[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="142"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.v[1])" valueReference="152" description="time derivative of state.v[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="143"/>
+    <ScalarVariable name="der(state.theta[1])" valueReference="152" description="time derivative of state.theta[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="143"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.v[2])" valueReference="153" description="time derivative of state.v[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.v[1])" valueReference="153" description="time derivative of state.v[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="144"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.v[3])" valueReference="154" description="time derivative of state.v[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.v[2])" valueReference="154" description="time derivative of state.v[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="145"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.thetad[1])" valueReference="155" description="time derivative of state.thetad[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="146"/>
+    <ScalarVariable name="der(state.v[3])" valueReference="155" description="time derivative of state.v[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="146"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.dissipated)" valueReference="156" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
-      <Real unit="W" derivative="147"/>
+    <ScalarVariable name="der(state.thetad[1])" valueReference="156" description="time derivative of state.thetad[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="147"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.input)" valueReference="157" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="157" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
       <Real unit="W" derivative="148"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.input)" valueReference="158" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="149"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="61" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="63" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="64" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="65" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="66" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="67" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="68" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="57 58 59 60 139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="57 58 59 60 139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="71" dependencies="57 58 59 60 139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="72" dependencies="57 58 59 60 139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="73" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="74" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="75" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="76" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="77" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="78" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="79" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="80" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="81" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="82" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="83" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="84" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="85" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="86" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="87" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="88" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="89" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="90" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="91" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="92" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="93" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="94" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="95" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="96" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="97" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="98" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="99" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="100" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="101" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="102" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="103" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="104" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="105" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="106" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="107" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="108" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="109" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="110" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="111" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="112" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="113" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="114" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="115" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="116" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="117" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="118" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="119" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="120" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="121" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="122" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="123" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="124" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="125" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="126" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="127" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="128" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="129" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="130" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="131" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="132" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="133" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="134" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="135" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="136" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="137" dependencies="139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="138" dependencies="57 58 59 60 139 140 141 142 143 144 145 146 147 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="57 58 59 60 140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="57 58 59 60 140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="57 58 59 60 140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="57 58 59 60 140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="86" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="90" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="92" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="93" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="95" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="96" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="97" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="98" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="99" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="100" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="101" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="102" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="103" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="104" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="105" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="106" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="107" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="108" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="109" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="110" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="111" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="112" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="113" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="116" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="122" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="123" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="124" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="128" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="133" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="134" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="135" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="136" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="137" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="138" dependencies="57 58 59 60 140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="149" dependencies="143" dependenciesKind="dependent"/>
       <Unknown index="150" dependencies="144" dependenciesKind="dependent"/>
       <Unknown index="151" dependencies="145" dependenciesKind="dependent"/>
       <Unknown index="152" dependencies="146" dependenciesKind="dependent"/>
-      <Unknown index="153" dependencies="57 58 59 60 139 140 141 142 143 144 145 146" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="154" dependencies="57 58 59 60 139 140 141 142 143 144 145 146" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="155" dependencies="57 58 59 60 139 140 141 142 143 144 145 146" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="156" dependencies="57 58 59 60 139 140 141 142 143 144 145 146" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="157" dependencies="139 140 141 142 143 144 145 146" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="158" dependencies="57 58 59 60 139 140 141 142 143 144 145 146" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="153" dependencies="147" dependenciesKind="dependent"/>
+      <Unknown index="154" dependencies="57 58 59 60 140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="155" dependencies="57 58 59 60 140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="156" dependencies="57 58 59 60 140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="157" dependencies="57 58 59 60 140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="158" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="159" dependencies="57 58 59 60 140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="56"/>
@@ -733,7 +737,6 @@
       <Unknown index="136"/>
       <Unknown index="137"/>
       <Unknown index="138"/>
-      <Unknown index="139"/>
       <Unknown index="140"/>
       <Unknown index="141"/>
       <Unknown index="142"/>
@@ -753,6 +756,7 @@
       <Unknown index="156"/>
       <Unknown index="157"/>
       <Unknown index="158"/>
+      <Unknown index="159"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RRRArm" guid="{50eb2234-1c03-58fb-9ae8-90d5a622f5f6}" description="3-DOF R-R-R arm with point masses (Parekh, Lagrange-Euler), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:19:36Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RRRArm" guid="{ba7618cf-ae94-5eca-90c7-58bd5e55924c}" description="3-DOF R-R-R arm with point masses (Parekh, Lagrange-Euler), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:54:58Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RRRArm" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="RRRArm" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -57,6 +57,7 @@
         <Item name="dopri45" value="1" description="adaptive explicit Dormand-Prince 5(4), relative tolerance from fmi2SetupExperiment or solver.rel_tol"/>
         <Item name="rk4" value="2" description="fixed-step classical Runge-Kutta 4 with step solver.fixed_step"/>
         <Item name="sdirk4" value="3" description="adaptive implicit L-stable SDIRK 4(3) with a numerical Jacobian, for stiff models (many flexible modes); same tolerances as dopri45"/>
+        <Item name="rosw" value="4" description="fixed-cost real time: L-stable Rosenbrock-W ROS34PW2 (order 3), numerical Jacobian once per fmi2DoStep, equal substeps of at most solver.fixed_step, no error control: the same number of evaluations in every step"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -295,107 +296,110 @@
     <ScalarVariable name="power.input" valueReference="74" description="power of the joint torques, sum tau_i qd_i" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="state.q[1]" valueReference="75" description="joint angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="solver.method_index" valueReference="75" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.q[1]" valueReference="76" description="joint angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.q[2]" valueReference="76" description="joint angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.q[2]" valueReference="77" description="joint angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.q[3]" valueReference="77" description="joint angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.q[3]" valueReference="78" description="joint angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.qd[1]" valueReference="78" description="joint rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.qd[1]" valueReference="79" description="joint rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.qd[2]" valueReference="79" description="joint rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.qd[2]" valueReference="80" description="joint rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.qd[3]" valueReference="80" description="joint rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.qd[3]" valueReference="81" description="joint rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.dissipated" valueReference="81" description="friction work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.dissipated" valueReference="82" description="friction work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.input" valueReference="82" description="actuator work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.input" valueReference="83" description="actuator work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.q[1])" valueReference="83" description="time derivative of state.q[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="76"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.q[2])" valueReference="84" description="time derivative of state.q[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.q[1])" valueReference="84" description="time derivative of state.q[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="77"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.q[3])" valueReference="85" description="time derivative of state.q[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.q[2])" valueReference="85" description="time derivative of state.q[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="78"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.qd[1])" valueReference="86" description="time derivative of state.qd[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="79"/>
+    <ScalarVariable name="der(state.q[3])" valueReference="86" description="time derivative of state.q[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="79"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.qd[2])" valueReference="87" description="time derivative of state.qd[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.qd[1])" valueReference="87" description="time derivative of state.qd[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="80"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.qd[3])" valueReference="88" description="time derivative of state.qd[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.qd[2])" valueReference="88" description="time derivative of state.qd[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="81"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.dissipated)" valueReference="89" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
-      <Real unit="W" derivative="82"/>
+    <ScalarVariable name="der(state.qd[3])" valueReference="89" description="time derivative of state.qd[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="82"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.input)" valueReference="90" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="90" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
       <Real unit="W" derivative="83"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.input)" valueReference="91" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="84"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="36" dependencies="76" dependenciesKind="dependent"/>
-      <Unknown index="37" dependencies="77" dependenciesKind="dependent"/>
-      <Unknown index="38" dependencies="78" dependenciesKind="dependent"/>
-      <Unknown index="39" dependencies="79" dependenciesKind="dependent"/>
-      <Unknown index="40" dependencies="80" dependenciesKind="dependent"/>
-      <Unknown index="41" dependencies="81" dependenciesKind="dependent"/>
-      <Unknown index="42" dependencies="33 34 35 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="43" dependencies="33 34 35 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="44" dependencies="33 34 35 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="45" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="46" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="47" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="48" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="49" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="50" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="51" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="52" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="53" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="54" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="55" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="56" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="57" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="58" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="59" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="60" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="61" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="62" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="63" dependencies="76 77 78" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="64" dependencies="76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="65" dependencies="76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="66" dependencies="76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="67" dependencies="76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="68" dependencies="76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="77 78" dependenciesKind="dependent dependent"/>
-      <Unknown index="71" dependencies="77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="72" dependencies="77 78" dependenciesKind="dependent dependent"/>
-      <Unknown index="73" dependencies="82" dependenciesKind="dependent"/>
-      <Unknown index="74" dependencies="83" dependenciesKind="dependent"/>
-      <Unknown index="75" dependencies="33 34 35 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="36" dependencies="77" dependenciesKind="dependent"/>
+      <Unknown index="37" dependencies="78" dependenciesKind="dependent"/>
+      <Unknown index="38" dependencies="79" dependenciesKind="dependent"/>
+      <Unknown index="39" dependencies="80" dependenciesKind="dependent"/>
+      <Unknown index="40" dependencies="81" dependenciesKind="dependent"/>
+      <Unknown index="41" dependencies="82" dependenciesKind="dependent"/>
+      <Unknown index="42" dependencies="33 34 35 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="33 34 35 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="33 34 35 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="46" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="47" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="48" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="49" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="50" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="51" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="52" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="53" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="54" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="55" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="56" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="57" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="58" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="59" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="60" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="61" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="62" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="63" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="64" dependencies="77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="78 79" dependenciesKind="dependent dependent"/>
+      <Unknown index="71" dependencies="78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="78 79" dependenciesKind="dependent dependent"/>
+      <Unknown index="73" dependencies="83" dependenciesKind="dependent"/>
+      <Unknown index="74" dependencies="84" dependenciesKind="dependent"/>
+      <Unknown index="75" dependencies="33 34 35 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="84" dependencies="79" dependenciesKind="dependent"/>
       <Unknown index="85" dependencies="80" dependenciesKind="dependent"/>
       <Unknown index="86" dependencies="81" dependenciesKind="dependent"/>
-      <Unknown index="87" dependencies="33 34 35 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="88" dependencies="33 34 35 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="89" dependencies="33 34 35 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="90" dependencies="79 80 81" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="91" dependencies="33 34 35 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="82" dependenciesKind="dependent"/>
+      <Unknown index="88" dependencies="33 34 35 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="33 34 35 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="90" dependencies="33 34 35 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="80 81 82" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="92" dependencies="33 34 35 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="36"/>
@@ -438,7 +442,6 @@
       <Unknown index="73"/>
       <Unknown index="74"/>
       <Unknown index="75"/>
-      <Unknown index="76"/>
       <Unknown index="77"/>
       <Unknown index="78"/>
       <Unknown index="79"/>
@@ -454,6 +457,7 @@
       <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
+      <Unknown index="92"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Zoro1" guid="{96187e1f-b34a-557e-b8ae-7263246447e4}" description="ZORO-1 6-DOF serial arm, modified DH (the ZORO-1 paper), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:19:36Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Zoro1" guid="{52a732d4-6941-55f7-bced-a6dca5ddfcda}" description="ZORO-1 6-DOF serial arm, modified DH (the ZORO-1 paper), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:54:58Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="Zoro1" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Zoro1" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -57,6 +57,7 @@
         <Item name="dopri45" value="1" description="adaptive explicit Dormand-Prince 5(4), relative tolerance from fmi2SetupExperiment or solver.rel_tol"/>
         <Item name="rk4" value="2" description="fixed-step classical Runge-Kutta 4 with step solver.fixed_step"/>
         <Item name="sdirk4" value="3" description="adaptive implicit L-stable SDIRK 4(3) with a numerical Jacobian, for stiff models (many flexible modes); same tolerances as dopri45"/>
+        <Item name="rosw" value="4" description="fixed-cost real time: L-stable Rosenbrock-W ROS34PW2 (order 3), numerical Jacobian once per fmi2DoStep, equal substeps of at most solver.fixed_step, no error control: the same number of evaluations in every step"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -604,158 +605,161 @@
     <ScalarVariable name="power.input" valueReference="177" description="power of the joint torques, sum tau_i qd_i" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="state.q[1]" valueReference="178" description="joint angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="solver.method_index" valueReference="178" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="4" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.q[1]" valueReference="179" description="joint angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.q[2]" valueReference="179" description="joint angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.q[2]" valueReference="180" description="joint angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.q[3]" valueReference="180" description="joint angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.q[3]" valueReference="181" description="joint angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.q[4]" valueReference="181" description="joint angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.q[4]" valueReference="182" description="joint angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.q[5]" valueReference="182" description="joint angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.q[5]" valueReference="183" description="joint angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.q[6]" valueReference="183" description="joint angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.q[6]" valueReference="184" description="joint angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.qd[1]" valueReference="184" description="joint rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.qd[1]" valueReference="185" description="joint rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.qd[2]" valueReference="185" description="joint rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.qd[2]" valueReference="186" description="joint rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.qd[3]" valueReference="186" description="joint rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.qd[3]" valueReference="187" description="joint rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.qd[4]" valueReference="187" description="joint rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.qd[4]" valueReference="188" description="joint rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.qd[5]" valueReference="188" description="joint rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.qd[5]" valueReference="189" description="joint rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.qd[6]" valueReference="189" description="joint rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.qd[6]" valueReference="190" description="joint rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.dissipated" valueReference="190" description="friction work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.dissipated" valueReference="191" description="friction work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.input" valueReference="191" description="actuator work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.input" valueReference="192" description="actuator work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.q[1])" valueReference="192" description="time derivative of state.q[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="179"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.q[2])" valueReference="193" description="time derivative of state.q[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.q[1])" valueReference="193" description="time derivative of state.q[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="180"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.q[3])" valueReference="194" description="time derivative of state.q[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.q[2])" valueReference="194" description="time derivative of state.q[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="181"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.q[4])" valueReference="195" description="time derivative of state.q[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.q[3])" valueReference="195" description="time derivative of state.q[3]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="182"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.q[5])" valueReference="196" description="time derivative of state.q[5]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.q[4])" valueReference="196" description="time derivative of state.q[4]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="183"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.q[6])" valueReference="197" description="time derivative of state.q[6]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.q[5])" valueReference="197" description="time derivative of state.q[5]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="184"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.qd[1])" valueReference="198" description="time derivative of state.qd[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="185"/>
+    <ScalarVariable name="der(state.q[6])" valueReference="198" description="time derivative of state.q[6]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="185"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.qd[2])" valueReference="199" description="time derivative of state.qd[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.qd[1])" valueReference="199" description="time derivative of state.qd[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="186"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.qd[3])" valueReference="200" description="time derivative of state.qd[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.qd[2])" valueReference="200" description="time derivative of state.qd[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="187"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.qd[4])" valueReference="201" description="time derivative of state.qd[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.qd[3])" valueReference="201" description="time derivative of state.qd[3]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="188"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.qd[5])" valueReference="202" description="time derivative of state.qd[5]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.qd[4])" valueReference="202" description="time derivative of state.qd[4]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="189"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.qd[6])" valueReference="203" description="time derivative of state.qd[6]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.qd[5])" valueReference="203" description="time derivative of state.qd[5]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="190"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.dissipated)" valueReference="204" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
-      <Real unit="W" derivative="191"/>
+    <ScalarVariable name="der(state.qd[6])" valueReference="204" description="time derivative of state.qd[6]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="191"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.input)" valueReference="205" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="205" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
       <Real unit="W" derivative="192"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.input)" valueReference="206" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="193"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="130" dependencies="179" dependenciesKind="dependent"/>
-      <Unknown index="131" dependencies="180" dependenciesKind="dependent"/>
-      <Unknown index="132" dependencies="181" dependenciesKind="dependent"/>
-      <Unknown index="133" dependencies="182" dependenciesKind="dependent"/>
-      <Unknown index="134" dependencies="183" dependenciesKind="dependent"/>
-      <Unknown index="135" dependencies="184" dependenciesKind="dependent"/>
-      <Unknown index="136" dependencies="185" dependenciesKind="dependent"/>
-      <Unknown index="137" dependencies="186" dependenciesKind="dependent"/>
-      <Unknown index="138" dependencies="187" dependenciesKind="dependent"/>
-      <Unknown index="139" dependencies="188" dependenciesKind="dependent"/>
-      <Unknown index="140" dependencies="189" dependenciesKind="dependent"/>
-      <Unknown index="141" dependencies="190" dependenciesKind="dependent"/>
-      <Unknown index="142" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="143" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="144" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="145" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="146" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="147" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="148" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="149" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="150" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="151" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="152" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="153" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="154" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="155" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="156" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="157" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="158" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="159" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="160" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="161" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="162" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="163" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="164" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="165" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="166" dependencies="179 180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="167" dependencies="179 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="168" dependencies="179 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="169" dependencies="179 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="170" dependencies="179 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="171" dependencies="179 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="172" dependencies="179 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="173" dependencies="180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="174" dependencies="180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="175" dependencies="180 181 182 183 184" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="176" dependencies="191" dependenciesKind="dependent"/>
-      <Unknown index="177" dependencies="192" dependenciesKind="dependent"/>
-      <Unknown index="178" dependencies="124 125 126 127 128 129 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="180" dependenciesKind="dependent"/>
+      <Unknown index="131" dependencies="181" dependenciesKind="dependent"/>
+      <Unknown index="132" dependencies="182" dependenciesKind="dependent"/>
+      <Unknown index="133" dependencies="183" dependenciesKind="dependent"/>
+      <Unknown index="134" dependencies="184" dependenciesKind="dependent"/>
+      <Unknown index="135" dependencies="185" dependenciesKind="dependent"/>
+      <Unknown index="136" dependencies="186" dependenciesKind="dependent"/>
+      <Unknown index="137" dependencies="187" dependenciesKind="dependent"/>
+      <Unknown index="138" dependencies="188" dependenciesKind="dependent"/>
+      <Unknown index="139" dependencies="189" dependenciesKind="dependent"/>
+      <Unknown index="140" dependencies="190" dependenciesKind="dependent"/>
+      <Unknown index="141" dependencies="191" dependenciesKind="dependent"/>
+      <Unknown index="142" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="143" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="144" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="145" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="146" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="147" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="148" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="149" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="150" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="151" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="152" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="153" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="154" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="155" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="156" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="157" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="158" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="159" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="160" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="161" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="162" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="163" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="164" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="165" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="166" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="167" dependencies="180 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="168" dependencies="180 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="169" dependencies="180 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="170" dependencies="180 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="171" dependencies="180 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="172" dependencies="180 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="173" dependencies="181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="174" dependencies="181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="175" dependencies="181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="176" dependencies="192" dependenciesKind="dependent"/>
+      <Unknown index="177" dependencies="193" dependenciesKind="dependent"/>
+      <Unknown index="178" dependencies="124 125 126 127 128 129 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="193" dependencies="185" dependenciesKind="dependent"/>
       <Unknown index="194" dependencies="186" dependenciesKind="dependent"/>
       <Unknown index="195" dependencies="187" dependenciesKind="dependent"/>
       <Unknown index="196" dependencies="188" dependenciesKind="dependent"/>
       <Unknown index="197" dependencies="189" dependenciesKind="dependent"/>
       <Unknown index="198" dependencies="190" dependenciesKind="dependent"/>
-      <Unknown index="199" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="200" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="201" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="202" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="203" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="204" dependencies="124 125 126 127 128 129 180 181 182 183 184 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="205" dependencies="185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="206" dependencies="124 125 126 127 128 129 185 186 187 188 189 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="199" dependencies="191" dependenciesKind="dependent"/>
+      <Unknown index="200" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="201" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="202" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="203" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="204" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="205" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="206" dependencies="186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="207" dependencies="124 125 126 127 128 129 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="130"/>
@@ -807,7 +811,6 @@
       <Unknown index="176"/>
       <Unknown index="177"/>
       <Unknown index="178"/>
-      <Unknown index="179"/>
       <Unknown index="180"/>
       <Unknown index="181"/>
       <Unknown index="182"/>
@@ -835,6 +838,7 @@
       <Unknown index="204"/>
       <Unknown index="205"/>
       <Unknown index="206"/>
+      <Unknown index="207"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

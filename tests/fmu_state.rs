@@ -7,6 +7,7 @@ mod common;
 
 use common::*;
 use robofmu::fmi2::state_format;
+use std::ffi::c_int;
 use std::process::Command;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -25,8 +26,12 @@ fn near_start(iface: &robofmu::cosim::Interface, scale: f64) -> Vec<f64> {
 }
 
 /// A run of 60 steps of 1 ms with every input near its start value: the state to serialise.
-fn prepared<'a>(api: &'a Api, e: &robofmu::fmi2::catalog::FmuEntry) -> Session<'a> {
-    let s = Session::initialised(api, e, env(), Some(1e-8), &[], &[]);
+fn prepared<'a>(
+    api: &'a Api,
+    e: &robofmu::fmi2::catalog::FmuEntry,
+    ints: &[(&str, c_int)],
+) -> Session<'a> {
+    let s = Session::initialised(api, e, env(), Some(1e-8), &[], ints);
     let u = s.input_vrs();
     for k in 0..60 {
         let vals = near_start(e.interface, 1e-5);
@@ -66,7 +71,7 @@ fn every_bit_flip_and_truncation_of_a_real_state_is_refused() {
     let fmi = Fmi::load();
     let api = fmi.api();
     for e in robofmu::catalog() {
-        let s = prepared(&api, e);
+        let s = prepared(&api, e, &[]);
         let st = s.get_state();
         let bytes = s.serialize(st);
         s.free_state(st);
@@ -107,7 +112,7 @@ fn a_state_of_another_model_or_another_structure_is_refused() {
     let states: Vec<Vec<u8>> = cat
         .iter()
         .map(|e| {
-            let s = prepared(&api, e);
+            let s = prepared(&api, e, &[]);
             let st = s.get_state();
             let b = s.serialize(st);
             s.free_state(st);
@@ -207,46 +212,72 @@ fn child_restores_a_serialized_state() {
 fn a_state_restored_in_a_new_process_continues_bit_for_bit() {
     let fmi = Fmi::load();
     let api = fmi.api();
-    let exe = std::env::current_exe().unwrap();
     for e in robofmu::catalog() {
-        let s = prepared(&api, e);
-        let st = s.get_state();
-        let bytes = s.serialize(st);
-        s.free_state(st);
-        let here = continuation(&s);
-        let file = std::env::temp_dir().join(format!(
-            "robofmu-state-{}-{}.bin",
-            std::process::id(),
-            s.id()
-        ));
-        std::fs::write(&file, &bytes).unwrap();
-        let out = Command::new(&exe)
-            .args([
-                "--exact",
-                "child_restores_a_serialized_state",
-                "--ignored",
-                "--nocapture",
-                "--test-threads=1",
-            ])
-            .env(CHILD_FILE, &file)
-            .env(CHILD_FMU, s.id())
-            .output()
-            .unwrap();
-        std::fs::remove_file(&file).ok();
-        let stdout = String::from_utf8_lossy(&out.stdout);
-        assert!(
-            out.status.success(),
-            "{stdout}\n{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let line = stdout
-            .lines()
-            .find_map(|l| l.strip_prefix("CHILD-RESULT "))
-            .unwrap_or_else(|| panic!("no result from the child: {stdout}"));
-        let there: Vec<u64> = line
-            .split(' ')
-            .map(|h| u64::from_str_radix(h, 16).unwrap())
-            .collect();
-        assert_eq!(there, here, "{}: the new process diverged", s.id());
+        restored_in_a_new_process(&api, e, &[]);
     }
+}
+
+/// The fixed-cost solver (solver.method = 4, rosw) keeps no memory between steps beyond the
+/// state: the flexible mobile manipulators continue bit for bit with it too.
+#[test]
+fn a_state_restored_in_a_new_process_continues_bit_for_bit_with_rosw() {
+    let fmi = Fmi::load();
+    let api = fmi.api();
+    for id in ["MobileFlex2", "MobileFlex3"] {
+        let e = robofmu::catalog()
+            .iter()
+            .find(|e| e.interface.model_identifier == id)
+            .unwrap();
+        restored_in_a_new_process(&api, e, &[("solver.method", 4)]);
+    }
+}
+
+/// Serialises the state of `prepared`, continues here and in a child process that restores
+/// it, and compares the continuations bit for bit.
+fn restored_in_a_new_process(
+    api: &Api,
+    e: &robofmu::fmi2::catalog::FmuEntry,
+    ints: &[(&str, c_int)],
+) {
+    let exe = std::env::current_exe().unwrap();
+    let s = prepared(api, e, ints);
+    let st = s.get_state();
+    let bytes = s.serialize(st);
+    s.free_state(st);
+    let here = continuation(&s);
+    let file = std::env::temp_dir().join(format!(
+        "robofmu-state-{}-{}-{}.bin",
+        std::process::id(),
+        s.id(),
+        ints.len()
+    ));
+    std::fs::write(&file, &bytes).unwrap();
+    let out = Command::new(&exe)
+        .args([
+            "--exact",
+            "child_restores_a_serialized_state",
+            "--ignored",
+            "--nocapture",
+            "--test-threads=1",
+        ])
+        .env(CHILD_FILE, &file)
+        .env(CHILD_FMU, s.id())
+        .output()
+        .unwrap();
+    std::fs::remove_file(&file).ok();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{stdout}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let line = stdout
+        .lines()
+        .find_map(|l| l.strip_prefix("CHILD-RESULT "))
+        .unwrap_or_else(|| panic!("no result from the child: {stdout}"));
+    let there: Vec<u64> = line
+        .split(' ')
+        .map(|h| u64::from_str_radix(h, 16).unwrap())
+        .collect();
+    assert_eq!(there, here, "{}: the new process diverged", s.id());
 }

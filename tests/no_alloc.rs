@@ -101,7 +101,7 @@ fn do_step_allocates_nothing_after_the_first_step() {
         let method = iface.value_reference("solver.method").unwrap();
         let fixed = iface.value_reference("solver.fixed_step").unwrap();
         let methods = common::solver_methods(e);
-        assert_eq!(methods, [1, 2, 3], "{id}: dopri45, rk4, sdirk4");
+        assert_eq!(methods, [1, 2, 3, 4], "{id}: dopri45, rk4, sdirk4, rosw");
         for m in methods {
             let steps = match FEWER_STEPS
                 .iter()

@@ -295,6 +295,36 @@ def test_libcosim_runs_the_mobile_manipulator_with_constant_torques():
     assert x > 0.05 and abs(y) < 1e-9
 
 
+
+def test_libcosim_selects_the_fixed_cost_solver_through_the_integer_twin():
+    # libcosim cannot set the Enumeration solver.method; its Integer twin solver.method_index
+    # = 4 selects rosw. The run must equal fmpy's with solver.method = 4 (same binary, same
+    # 1 ms steps: 1e-12) and differ from the default dopri45's by the method's error (> 1e-9).
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+    ex = CosimExecution.from_step_size(step_size=int(1e6))
+    arm = ex.add_local_slave(CosimLocalSlave(fmu_path=fmu_path("MobileFlex2"),
+                                             instance_name="arm"))
+    names = {v.name.decode(): v.reference for v in ex.slave_variables(arm)}
+    ex.integer_initial_value(arm, names["solver.method_index"], 4)
+    ex.real_initial_value(arm, names["solver.fixed_step"], 5e-4)
+    ex.real_initial_value(arm, names["tau[2]"], 2.0)
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    assert ex.simulate_until(target_time=int(1e9))
+    q2, z = obs.last_real_values(arm, [names["q[2]"], names["ee.p[3]"]])
+    inputs = np.array([(0.0, 2.0)], dtype=[("time", float), ("tau[2]", float)])
+    rosw = sim("MobileFlex2", 1.0, start_values={"solver.method": 4, "solver.fixed_step": 5e-4},
+               inputs=inputs, output=["q[2]", "ee.p[3]"])
+    dopri = sim("MobileFlex2", 1.0, inputs=inputs, output=["q[2]", "ee.p[3]"])
+    d_rosw = max(abs(q2 - rosw["q[2]"][-1]), abs(z - rosw["ee.p[3]"][-1]))
+    d_dopri = max(abs(q2 - dopri["q[2]"][-1]), abs(z - dopri["ee.p[3]"][-1]))
+    print(f"libcosim rosw by solver.method_index: |libcosim - fmpy rosw| {d_rosw:.1e}, "
+          f"|libcosim - fmpy dopri45| {d_dopri:.1e}")
+    assert d_rosw < 1e-12
+    assert d_dopri > 1e-9
+
 # --- MobileFlex2_PID.ssp (packaging/systems.rs): QuinticTrajectory3 -> PID3 -> MobileFlex2 ----
 # Joints 1, 2 move to (0.5, 0.4) rad in 1.5 s (quintic), wheel torques 0.2 N.m, 3 s, 0.1 ms
 # steps; the PIDs start from the holding torques tau0 = dV/dq at q = 0.
