@@ -25,18 +25,18 @@ use super::iteration_matrix::IterationMatrix;
 use super::solver::{Failure, Rhs, Stats};
 
 const STAGES: usize = 4;
-const GAMMA: f64 = 4.358_665_215_084_590e-1;
+const GAMMA: f64 = 4.358_665_215_084_59e-1;
 /// α_ij (strictly lower).
 const ALPHA: [[f64; 3]; STAGES] = [
     [0.0, 0.0, 0.0],
-    [8.717_330_430_169_180e-1, 0.0, 0.0],
+    [8.717_330_430_169_18e-1, 0.0, 0.0],
     [8.445_706_001_536_942e-1, -1.129_906_423_648_418e-1, 0.0],
     [0.0, 0.0, 1.0],
 ];
 /// γ_ij (strictly lower; the diagonal is γ).
 const GAMMA_LOWER: [[f64; 3]; STAGES] = [
     [0.0, 0.0, 0.0],
-    [-8.717_330_430_169_180e-1, 0.0, 0.0],
+    [-8.717_330_430_169_18e-1, 0.0, 0.0],
     [-9.033_805_701_304_408e-1, 5.418_067_238_809_533e-2, 0.0],
     [
         2.421_238_070_609_535e-1,
@@ -48,7 +48,7 @@ const B: [f64; STAGES] = [
     2.421_238_070_609_535e-1,
     -1.223_250_583_904_515,
     1.545_260_255_335_102,
-    4.358_665_215_084_590e-1,
+    4.358_665_215_084_59e-1,
 ];
 
 /// Workspace of the fixed-cost Rosenbrock-W integrator (allocated once).
