@@ -14,8 +14,13 @@
 //! q0[2] = 0.3 rad, q̇0[1] = 0.5 rad/s, constant τ1 = 0.2, τ2 = 1.5 N·m, wheel torques
 //! 0.3 / 0.2 N·m (the other joints unactuated), default parameters.
 //!
+//! Each step is timed twice: wall clock, and the CPU time of this thread
+//! (CLOCK_THREAD_CPUTIME_ID), which leaves out the time the scheduler gave to other processes
+//! on a shared machine, so that its worst case shows the solver's own variation.
+//!
 //! `cargo bench --profile fmu-dev --bench real_time` (in process: the C ABI adds a few hundred
-//! ns per step, see `fmu_step`). Asserts nothing about time.
+//! ns per step, see `fmu_step`); `ROBOFMU_RT_CASE=MobileFlex3` runs one configuration
+//! (MobileFlex2, MobileFlex3, (4,2), (6,3)). Asserts nothing about time.
 
 use robofmu::cosim::{StepOutcome, Unit};
 use robofmu::fmi2::catalog::FmuEntry;
@@ -54,9 +59,22 @@ const fn fixed(name: &'static str, method: i64, fixed_step: f64) -> Solver {
     }
 }
 
-/// One recorded run: seconds per step and (ee.p, q) after every step.
+/// CPU time of the calling thread (s).
+fn thread_cpu_seconds() -> f64 {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: a valid pointer to a timespec; the clock id is a constant Linux provides.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    assert_eq!(rc, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID) failed");
+    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
+}
+
+/// One recorded run: wall and CPU seconds per step and (ee.p, q) after every step.
 struct Run {
     seconds: Vec<f64>,
+    cpu_seconds: Vec<f64>,
     ee: Vec<[f64; 3]>,
     q: Vec<Vec<f64>>,
     evaluations: Option<usize>,
@@ -97,6 +115,7 @@ fn run(e: &FmuEntry, s: &Solver, steps: usize) -> Run {
     let q_vr: Vec<usize> = (1..=joints).map(|k| vr(&format!("q[{k}]"))).collect();
     let mut r = Run {
         seconds: Vec::with_capacity(steps),
+        cpu_seconds: Vec::with_capacity(steps),
         ee: Vec::with_capacity(steps),
         q: Vec::with_capacity(steps),
         evaluations: None,
@@ -104,9 +123,10 @@ fn run(e: &FmuEntry, s: &Solver, steps: usize) -> Run {
     };
     for k in 0..steps {
         let t = k as f64 * H;
-        let start = Instant::now();
+        let (start, cpu_start) = (Instant::now(), thread_cpu_seconds());
         let outcome = u.do_step(t, H);
         let z = u.get_real(ee_vr[2]).unwrap();
+        r.cpu_seconds.push(thread_cpu_seconds() - cpu_start);
         r.seconds.push(start.elapsed().as_secs_f64());
         black_box(z);
         if let StepOutcome::Discard { reason, .. } = outcome {
@@ -217,22 +237,29 @@ fn main() {
             solvers: every(50, 10, 500),
         },
     ];
+    let only = std::env::var("ROBOFMU_RT_CASE").ok();
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
     println!("load average at start: {}", load.trim());
     println!(
-        "{:<12} {:<14} {:>6} {:>11} {:>11} {:>9} {:>6} {:>11} {:>11} {:>7}",
+        "{:<12} {:<14} {:>6} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9} {:>6} {:>11} {:>11} {:>7}",
         "config",
         "solver",
         "steps",
         "median µs",
+        "p99.9 µs",
         "worst µs",
+        "cpu med µs",
+        "cpu worst",
         "RTF",
         "evals",
         "ee err m",
         "q err rad",
         "over s"
     );
-    for c in &cases {
+    for c in cases
+        .iter()
+        .filter(|c| only.as_ref().is_none_or(|o| *o == c.label))
+    {
         let reference = run(
             c.entry,
             &adaptive("ref", 1, 1e-10, 1e-13),
@@ -250,16 +277,19 @@ fn main() {
         for (s, steps) in &c.solvers {
             let r = run(c.entry, s, *steps);
             let (med, p999, worst) = percentiles(&r.seconds);
+            let (cpu_med, _, cpu_worst) = percentiles(&r.cpu_seconds);
             let (ee, q) = deviation(&r, &reference);
             let over = r.ee.len().min(reference.ee.len()) as f64 * H;
             println!(
-                "{:<12} {:<14} {:>6} {:>11.1} {:>11.1} {:>11.1} {:>9.2} {:>6} {:>11.2e} {:>11.2e} {:>7.3}{}",
+                "{:<12} {:<14} {:>6} {:>11.1} {:>11.1} {:>11.1} {:>11.1} {:>11.1} {:>9.2} {:>6} {:>11.2e} {:>11.2e} {:>7.3}{}",
                 c.label,
                 s.name,
                 r.seconds.len(),
                 med * 1e6,
                 p999 * 1e6,
                 worst * 1e6,
+                cpu_med * 1e6,
+                cpu_worst * 1e6,
                 H / med,
                 r.evaluations.map_or("-".into(), |n| n.to_string()),
                 ee,

@@ -298,8 +298,10 @@ def test_libcosim_runs_the_mobile_manipulator_with_constant_torques():
 
 def test_libcosim_selects_the_fixed_cost_solver_through_the_integer_twin():
     # libcosim cannot set the Enumeration solver.method; its Integer twin solver.method_index
-    # = 4 selects rosw. The run must equal fmpy's with solver.method = 4 (same binary, same
-    # 1 ms steps: 1e-12) and differ from the default dopri45's by the method's error (> 1e-9).
+    # = 4 selects rosw. The run must equal fmpy's with solver.method = 4 to 1e-8 (same binary
+    # and steps; fmpy accumulates its communication points, so its step lengths differ in the
+    # last bits: measured 1.2e-10) and differ from the default dopri45's by the method's error
+    # (measured 3.5e-4).
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
@@ -322,8 +324,8 @@ def test_libcosim_selects_the_fixed_cost_solver_through_the_integer_twin():
     d_dopri = max(abs(q2 - dopri["q[2]"][-1]), abs(z - dopri["ee.p[3]"][-1]))
     print(f"libcosim rosw by solver.method_index: |libcosim - fmpy rosw| {d_rosw:.1e}, "
           f"|libcosim - fmpy dopri45| {d_dopri:.1e}")
-    assert d_rosw < 1e-12
-    assert d_dopri > 1e-9
+    assert d_rosw < 1e-8
+    assert d_dopri > 1e-5
 
 # --- MobileFlex2_PID.ssp (packaging/systems.rs): QuinticTrajectory3 -> PID3 -> MobileFlex2 ----
 # Joints 1, 2 move to (0.5, 0.4) rad in 1.5 s (quintic), wheel torques 0.2 N.m, 3 s, 0.1 ms
