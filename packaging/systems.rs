@@ -463,7 +463,8 @@ fn ssd(sys: &System, catalog: &[FmuEntry]) -> Result<String, String> {
     <ssd:Elements>
 "#,
         name = sys.name,
-        desc = sys.description
+        // An attribute value: "Korayem & Shafei" must not end the document.
+        desc = quick_xml::escape::escape(sys.description)
     ));
     for c in &sys.components {
         let entry = catalog
