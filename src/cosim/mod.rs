@@ -3,8 +3,10 @@
 
 pub mod implicit;
 pub mod interface;
+mod iteration_matrix;
 pub mod model;
 pub mod param_table;
+pub mod rosenbrock;
 pub mod scene;
 pub mod solver;
 pub mod unit;
