@@ -585,3 +585,32 @@ def test_a_run_of_a_generated_robot_is_viewed_in_3d(robots, name):
     q_only = {n: res[n] for n in res.dtype.names if not n.startswith("q[")}
     with pytest.raises(RuntimeError, match=r"q\[1\]"):
         view(q_only, fmu)
+
+
+def test_joint_range_stops_are_off_by_default_and_hold_a_pushed_joint(robots):
+    """UR5, no gravity, joint 2 pushed by a constant 20 N·m towards a range end set at 0.3 rad.
+    Stops off (the default): the joint runs past it, as in Pinocchio's free dynamics. Stops on
+    (k = 1e4 N·m/rad, d = 1e3 N·m·s/rad², viscous 20 on every joint): it comes to rest where the
+    spring holds the torque, q = 0.3 + 20/k (static: the damper and friction vanish at rest), and
+    T + V + E_dissipated − W_input stays constant (V holds the stop's spring)."""
+    _, _, fmu = robots["ur5"]
+    k, tau, q_max = 1e4, 20.0, 0.3
+    common = {"g": 0.0, "tau[2]": tau, "joint[2].q_max": q_max}
+    common.update({f"joint[{i}].viscous": 20.0 for i in range(1, 7)})
+    names = ["q[2]", "qd[2]", "energy.kinetic", "energy.potential", "energy.dissipated",
+             "energy.input"]
+    free = fmpy.simulate_fmu(str(fmu), stop_time=1.0, output_interval=0.01, start_values=common,
+                             output=names, relative_tolerance=1e-9)
+    assert free["q[2]"][-1] > q_max + 0.1, "without stiffness the range end holds nothing"
+    held = fmpy.simulate_fmu(str(fmu), stop_time=6.0, output_interval=0.01,
+                             start_values={**common, "stop.stiffness": k, "stop.damping": 1e3},
+                             output=names, relative_tolerance=1e-9)
+    rest = q_max + tau / k
+    print(f"q[2] at 6 s {held['q[2]'][-1]:.9f} (static {rest:.9f}), qd[2] {held['qd[2]'][-1]:.1e}")
+    assert abs(held["q[2]"][-1] - rest) < 1e-6
+    assert abs(held["qd[2]"][-1]) < 1e-5
+    balance = (held["energy.kinetic"] + held["energy.potential"] + held["energy.dissipated"]
+               - held["energy.input"])
+    drift = np.max(np.abs(balance - balance[0])) / held["energy.input"][-1]
+    print(f"energy balance drift {drift:.1e} of the input work")
+    assert drift < 1e-6
