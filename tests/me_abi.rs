@@ -497,7 +497,7 @@ fn model_structure_dependencies_match_the_binary() {
         // one on the axis of joint 6, where q6 then moves no acceleration), and a PID that
         // starts saturated (only then does its anti-windup make dI/dt depend on I, the rates
         // and the feed-forward; unsaturated, dI/dt = ki e) with a tracking time other than
-        // kp/ki (with which the error's two terms in dI/dt cancel when saturated).
+        // kp/ki (with which the error's two terms in dI/dt cancel when saturated); stops on.
         let generic: Vec<(&str, f64)> = iface
             .variables
             .iter()
@@ -506,7 +506,13 @@ fn model_structure_dependencies_match_the_binary() {
                 let zero = matches!(v.kind, Kind::Real { start: Some(s), .. } if s == 0.0);
                 let friction = n.ends_with(".viscous") || n.ends_with(".coulomb");
                 let com = n.starts_with("link[") && n.ends_with(".com[1]") && zero;
+                // The serial arms' joint-range stops on, pressed in by 0.01 rad at q = 0, so
+                // that the accelerations' dependence on q1 (through joint 1's stop) acts.
+                let range_end = n.starts_with("joint[") && n.ends_with(".q_max");
                 match (friction, com, n.split('[').next()) {
+                    _ if range_end => Some((n, -0.01)),
+                    _ if n == "stop.stiffness" => Some((n, 100.0)),
+                    _ if n == "stop.damping" => Some((n, 10.0)),
                     (true, _, _) => Some((n, 0.5)),
                     (_, true, _) => Some((n, 0.01)),
                     (_, _, Some("tau0")) => Some((n, 1e4)),

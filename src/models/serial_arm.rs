@@ -4,14 +4,19 @@
 //!
 //! State: `[q(N), qd(N), E_dissipated, W_input]`. The two energy integrals make the energy
 //! balance `T + V + E_dissipated − W_input = const` observable from outside the FMU.
+//! Joint ranges `joint[i].q_min`, `joint[i].q_max` carry mechanical stops (`stop.stiffness`,
+//! `stop.damping`), off by default: the papers give no joint ranges, and the free dynamics
+//! stay those of the papers (and Pinocchio's).
 
 use crate::cosim::interface::{
     InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
 };
 use crate::cosim::scene::{colors, Part};
 use crate::cosim::{Model, Scene, Sketch};
+use crate::dynamics::end_stop::EndStops;
 use crate::dynamics::serial_chain::{ChainData, JointDrive, SerialChain};
 use crate::models::ports::{EnergyOutputs, EnergyStates};
+use crate::models::stop_params::{StopKind, StopParams};
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector};
 use std::marker::PhantomData;
 
@@ -107,6 +112,9 @@ pub struct ArmLayout<A: ArmKind<N>, const N: usize> {
     manipulability: OutputRef,
     energy: EnergyOutputs,
     power: OutputRef,
+    /// `joint[i].q_min`, `joint[i].q_max`.
+    range: [[ParamRef; 2]; N],
+    stops: StopParams,
 }
 
 /// The serial-arm model: chain (immutable), workspace, initial state.
@@ -116,6 +124,8 @@ pub struct SerialArm<A: ArmKind<N>, const N: usize> {
     l: &'static ArmLayout<A, N>,
     q0: SVector<f64, N>,
     qd0: SVector<f64, N>,
+    /// The joint-range stops (stiffness 0: none).
+    stops: [EndStops; N],
     _arm: PhantomData<A>,
 }
 
@@ -155,6 +165,16 @@ fn split<const N: usize>(x: &[f64]) -> (SVector<f64, N>, SVector<f64, N>) {
 impl<A: ArmKind<N>, const N: usize> SerialArm<A, N> {
     fn torques(&self, u: &[f64]) -> SVector<f64, N> {
         SVector::from_fn(|i, _| u[self.l.tau[i].0])
+    }
+
+    /// The torques of the range stops at (q, qd), and the power their dampers dissipate.
+    fn stop_torques(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> (SVector<f64, N>, f64) {
+        if self.stops[0].stiffness == 0.0 {
+            return (SVector::zeros(), 0.0);
+        }
+        let t = SVector::from_fn(|i, _| self.stops[i].force(q[i], qd[i]));
+        let p = (0..N).map(|i| self.stops[i].dissipation(q[i], qd[i])).sum();
+        (t, p)
     }
 
     /// Inverse dynamics at the current chain parameters (for controllers and tests).
@@ -202,15 +222,17 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
         let sqd = super::states(b, "qd", N, "joint rate", "rad/s", "rad/s2");
         let sx: Vec<StateRef> = sq.iter().chain(&sqd).copied().collect();
         // Joint 1 of every arm turns about the world vertical (DH z0), the axis of gravity:
-        // M, C, g and friction are invariant under q1, which enters only world-frame poses
-        // and twists. tests/me_abi.rs checks each declared (in)dependence on the binary.
+        // M, C, g and friction are invariant under q1, which enters world-frame poses and
+        // twists — and the stop torque of joint 1, so the accelerations list it too.
+        // tests/me_abi.rs checks each declared (in)dependence on the binary.
         let invariant: Vec<StateRef> = sx.iter().copied().filter(|s| *s != sq[0]).collect();
         for i in 0..N {
             b.derivative_depends(sq[i], &[sqd[i]], &[]);
-            b.derivative_depends(sqd[i], &invariant, &tau);
+            b.derivative_depends(sqd[i], &sx, &tau);
         }
-        // Joint friction is a function of each joint's own rate.
-        let [s_diss, s_work] = super::energy_states(b, &sqd, &sqd, &tau);
+        // Joint friction is a function of each joint's own rate, the stops' dampers of its
+        // angle and rate.
+        let [s_diss, s_work] = super::energy_states(b, &sx, &sqd, &tau);
         let q = std::array::from_fn(|i| {
             b.real(format!("q[{}]", i + 1), format!("angle of joint {}", i + 1))
                 .angle()
@@ -231,7 +253,7 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
             )
             .unit("rad/s2")
             .display("deg/s2")
-            .of_states(&invariant)
+            .of_states(&sx)
             .output_fed_by(&tau)
         });
         let xyz = ["x", "y", "z"];
@@ -303,7 +325,8 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
             b,
             EnergyStates {
                 kinetic: &invariant,
-                potential: &invariant[..N - 1],
+                // Gravity's potential is invariant under q1, the stop springs' is not.
+                potential: &sq,
                 dissipated: s_diss,
                 input: s_work,
             },
@@ -313,6 +336,33 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
             .unit("W")
             .of_states(&sqd)
             .output_fed_by(&tau);
+        // Declared last, so that every other variable keeps its value reference.
+        let range = std::array::from_fn(|i| {
+            let end = |b: &mut InterfaceBuilder, name: &str, what: &str, v: f64| {
+                b.real(
+                    format!("joint[{}].{name}", i + 1),
+                    format!(
+                        "{what} of the range of joint {} (the stops act beyond it)",
+                        i + 1
+                    ),
+                )
+                .angle()
+                .start(v)
+                .parameter()
+            };
+            [
+                end(b, "q_min", "lower end", -std::f64::consts::PI),
+                end(b, "q_max", "upper end", std::f64::consts::PI),
+            ]
+        });
+        let stops = StopParams::declare(
+            b,
+            "stop.",
+            "the joints",
+            "[joint[i].q_min, joint[i].q_max]; off by default",
+            StopKind::Rotational,
+            (0.0, 0.0),
+        );
         ArmLayout {
             params,
             q0,
@@ -330,17 +380,39 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
             manipulability,
             energy,
             power,
+            range,
+            stops,
         }
     }
 
     fn build(_: &'static (), l: &'static Self::Layout, p: &Parameters) -> Result<Self, String> {
         let chain = l.params.chain(p)?;
+        let (stiffness, damping) = l.stops.values(p);
+        let mut stops = [EndStops {
+            lower: 0.0,
+            upper: 0.0,
+            stiffness,
+            damping,
+        }; N];
+        for (i, s) in stops.iter_mut().enumerate() {
+            let [lo, hi] = l.range[i];
+            (s.lower, s.upper) = (p.real(lo), p.real(hi));
+            if s.lower >= s.upper || s.lower.is_nan() || s.upper.is_nan() {
+                return Err(format!(
+                    "joint[{0}].q_min = {1} must be below joint[{0}].q_max = {2}",
+                    i + 1,
+                    s.lower,
+                    s.upper
+                ));
+            }
+        }
         Ok(SerialArm {
             chain,
             data: ChainData::new(),
             l,
             q0: SVector::from_fn(|i, _| p.real(l.q0[i])),
             qd0: SVector::from_fn(|i, _| p.real(l.qd0[i])),
+            stops,
             _arm: PhantomData,
         })
     }
@@ -361,13 +433,14 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
     fn derivatives(&mut self, _t: f64, x: &[f64], u: &[f64], dx: &mut [f64]) -> Result<(), String> {
         let (q, qd) = split::<N>(x);
         let tau = self.torques(u);
+        let (stop, stop_loss) = self.stop_torques(&q, &qd);
         let qdd = self
             .chain
-            .aba(&q, &qd, &tau, &mut self.data)
+            .aba(&q, &qd, &(tau + stop), &mut self.data)
             .map_err(|e| e.to_string())?;
         dx[..N].copy_from_slice(qd.as_slice());
         dx[N..2 * N].copy_from_slice(qdd.as_slice());
-        dx[2 * N] = self.chain.friction_torques(&qd).dot(&qd);
+        dx[2 * N] = self.chain.friction_torques(&qd).dot(&qd) + stop_loss;
         dx[2 * N + 1] = tau.dot(&qd);
         Ok(())
     }
@@ -376,9 +449,10 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
         let l = self.l;
         let (q, qd) = split::<N>(x);
         let tau = self.torques(u);
+        let (stop, _) = self.stop_torques(&q, &qd);
         let qdd = self
             .chain
-            .aba(&q, &qd, &tau, &mut self.data)
+            .aba(&q, &qd, &(tau + stop), &mut self.data)
             .map_err(|e| e.to_string())?;
         // One kinematics pass serves the pose, Jacobian, twist and both energies below
         // (each used to run its own: four passes per output evaluation).
@@ -413,7 +487,8 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
         y[l.energy.kinetic.0] = self
             .chain
             .kinetic_energy_from_kinematics(&qd, &mut self.data);
-        y[l.energy.potential.0] = self.chain.potential_energy_from_kinematics(&self.data);
+        let springs: f64 = (0..N).map(|i| self.stops[i].potential(q[i])).sum();
+        y[l.energy.potential.0] = self.chain.potential_energy_from_kinematics(&self.data) + springs;
         y[l.energy.dissipated.0] = x[2 * N];
         y[l.energy.input.0] = x[2 * N + 1];
         y[l.power.0] = tau.dot(&qd);
