@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RRRArm" guid="{ba7618cf-ae94-5eca-90c7-58bd5e55924c}" description="3-DOF R-R-R arm with point masses (Parekh, Lagrange-Euler), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:54:58Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RRRArm" guid="{75f16193-69c3-51a7-834d-f53e9e095447}" description="3-DOF R-R-R arm with point masses (Parekh, Lagrange-Euler), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-17T00:00:29Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RRRArm" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="RRRArm" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -14,6 +14,12 @@
     </Unit>
     <Unit name="N.m.s/rad">
       <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad2">
+      <BaseUnit kg="1" m="2" s="-1" rad="-2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
     </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
@@ -296,110 +302,134 @@
     <ScalarVariable name="power.input" valueReference="74" description="power of the joint torques, sum tau_i qd_i" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method_index" valueReference="75" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="joint[1].q_min" valueReference="75" description="lower end of the range of joint 1 (the stops act beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[1].q_max" valueReference="76" description="upper end of the range of joint 1 (the stops act beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].q_min" valueReference="77" description="lower end of the range of joint 2 (the stops act beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].q_max" valueReference="78" description="upper end of the range of joint 2 (the stops act beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].q_min" valueReference="79" description="lower end of the range of joint 3 (the stops act beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].q_max" valueReference="80" description="upper end of the range of joint 3 (the stops act beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="stop.stiffness" valueReference="81" description="spring of the mechanical stops of the joints (torque k delta beyond [joint[i].q_min, joint[i].q_max]; off by default); 0 removes them" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="stop.damping" valueReference="82" description="Hunt-Crossley damper of the stops of the joints: torque d delta delta_dot while pressed in by delta (the stop pushes, never pulls)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method_index" valueReference="83" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="state.q[1]" valueReference="76" description="joint angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.q[1]" valueReference="84" description="joint angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.q[2]" valueReference="77" description="joint angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.q[2]" valueReference="85" description="joint angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.q[3]" valueReference="78" description="joint angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.q[3]" valueReference="86" description="joint angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.qd[1]" valueReference="79" description="joint rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.qd[1]" valueReference="87" description="joint rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.qd[2]" valueReference="80" description="joint rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.qd[2]" valueReference="88" description="joint rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.qd[3]" valueReference="81" description="joint rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.qd[3]" valueReference="89" description="joint rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.dissipated" valueReference="82" description="friction work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.dissipated" valueReference="90" description="friction work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.input" valueReference="83" description="actuator work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.input" valueReference="91" description="actuator work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.q[1])" valueReference="84" description="time derivative of state.q[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="77"/>
+    <ScalarVariable name="der(state.q[1])" valueReference="92" description="time derivative of state.q[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="85"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.q[2])" valueReference="85" description="time derivative of state.q[2]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="78"/>
+    <ScalarVariable name="der(state.q[2])" valueReference="93" description="time derivative of state.q[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="86"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.q[3])" valueReference="86" description="time derivative of state.q[3]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="79"/>
+    <ScalarVariable name="der(state.q[3])" valueReference="94" description="time derivative of state.q[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="87"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.qd[1])" valueReference="87" description="time derivative of state.qd[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="80"/>
+    <ScalarVariable name="der(state.qd[1])" valueReference="95" description="time derivative of state.qd[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="88"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.qd[2])" valueReference="88" description="time derivative of state.qd[2]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="81"/>
+    <ScalarVariable name="der(state.qd[2])" valueReference="96" description="time derivative of state.qd[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="89"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.qd[3])" valueReference="89" description="time derivative of state.qd[3]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="82"/>
+    <ScalarVariable name="der(state.qd[3])" valueReference="97" description="time derivative of state.qd[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="90"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.dissipated)" valueReference="90" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
-      <Real unit="W" derivative="83"/>
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="98" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="91"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.input)" valueReference="91" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
-      <Real unit="W" derivative="84"/>
+    <ScalarVariable name="der(state.energy.input)" valueReference="99" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="92"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="36" dependencies="77" dependenciesKind="dependent"/>
-      <Unknown index="37" dependencies="78" dependenciesKind="dependent"/>
-      <Unknown index="38" dependencies="79" dependenciesKind="dependent"/>
-      <Unknown index="39" dependencies="80" dependenciesKind="dependent"/>
-      <Unknown index="40" dependencies="81" dependenciesKind="dependent"/>
-      <Unknown index="41" dependencies="82" dependenciesKind="dependent"/>
-      <Unknown index="42" dependencies="33 34 35 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="43" dependencies="33 34 35 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="44" dependencies="33 34 35 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="45" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="46" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="47" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="48" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="49" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="50" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="51" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="52" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="53" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="54" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="55" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="56" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="57" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="58" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="59" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="60" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="61" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="62" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="63" dependencies="77 78 79" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="64" dependencies="77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="65" dependencies="77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="66" dependencies="77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="67" dependencies="77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="68" dependencies="77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="78 79" dependenciesKind="dependent dependent"/>
-      <Unknown index="71" dependencies="78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="72" dependencies="78 79" dependenciesKind="dependent dependent"/>
-      <Unknown index="73" dependencies="83" dependenciesKind="dependent"/>
-      <Unknown index="74" dependencies="84" dependenciesKind="dependent"/>
-      <Unknown index="75" dependencies="33 34 35 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="36" dependencies="85" dependenciesKind="dependent"/>
+      <Unknown index="37" dependencies="86" dependenciesKind="dependent"/>
+      <Unknown index="38" dependencies="87" dependenciesKind="dependent"/>
+      <Unknown index="39" dependencies="88" dependenciesKind="dependent"/>
+      <Unknown index="40" dependencies="89" dependenciesKind="dependent"/>
+      <Unknown index="41" dependencies="90" dependenciesKind="dependent"/>
+      <Unknown index="42" dependencies="33 34 35 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="33 34 35 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="33 34 35 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="46" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="47" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="48" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="49" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="50" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="51" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="52" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="53" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="54" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="55" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="56" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="57" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="58" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="59" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="60" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="61" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="62" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="63" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="64" dependencies="85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="86 87" dependenciesKind="dependent dependent"/>
+      <Unknown index="71" dependencies="86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="85 86 87" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="73" dependencies="91" dependenciesKind="dependent"/>
+      <Unknown index="74" dependencies="92" dependenciesKind="dependent"/>
+      <Unknown index="75" dependencies="33 34 35 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="85" dependencies="80" dependenciesKind="dependent"/>
-      <Unknown index="86" dependencies="81" dependenciesKind="dependent"/>
-      <Unknown index="87" dependencies="82" dependenciesKind="dependent"/>
-      <Unknown index="88" dependencies="33 34 35 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="89" dependencies="33 34 35 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="90" dependencies="33 34 35 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="91" dependencies="80 81 82" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="92" dependencies="33 34 35 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="93" dependencies="88" dependenciesKind="dependent"/>
+      <Unknown index="94" dependencies="89" dependenciesKind="dependent"/>
+      <Unknown index="95" dependencies="90" dependenciesKind="dependent"/>
+      <Unknown index="96" dependencies="33 34 35 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="97" dependencies="33 34 35 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="98" dependencies="33 34 35 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="99" dependencies="85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="100" dependencies="33 34 35 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="36"/>
@@ -442,14 +472,6 @@
       <Unknown index="73"/>
       <Unknown index="74"/>
       <Unknown index="75"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
       <Unknown index="85"/>
       <Unknown index="86"/>
       <Unknown index="87"/>
@@ -458,6 +480,14 @@
       <Unknown index="90"/>
       <Unknown index="91"/>
       <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

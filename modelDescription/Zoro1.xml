@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Zoro1" guid="{52a732d4-6941-55f7-bced-a6dca5ddfcda}" description="ZORO-1 6-DOF serial arm, modified DH (the ZORO-1 paper), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:54:58Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Zoro1" guid="{36952f6d-2974-5c73-93e4-e2e3eb99bb3f}" description="ZORO-1 6-DOF serial arm, modified DH (the ZORO-1 paper), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-17T00:00:29Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="Zoro1" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Zoro1" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -14,6 +14,12 @@
     </Unit>
     <Unit name="N.m.s/rad">
       <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad2">
+      <BaseUnit kg="1" m="2" s="-1" rad="-2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
     </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
@@ -605,161 +611,203 @@
     <ScalarVariable name="power.input" valueReference="177" description="power of the joint torques, sum tau_i qd_i" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method_index" valueReference="178" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="joint[1].q_min" valueReference="178" description="lower end of the range of joint 1 (the stops act beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[1].q_max" valueReference="179" description="upper end of the range of joint 1 (the stops act beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].q_min" valueReference="180" description="lower end of the range of joint 2 (the stops act beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].q_max" valueReference="181" description="upper end of the range of joint 2 (the stops act beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].q_min" valueReference="182" description="lower end of the range of joint 3 (the stops act beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].q_max" valueReference="183" description="upper end of the range of joint 3 (the stops act beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].q_min" valueReference="184" description="lower end of the range of joint 4 (the stops act beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].q_max" valueReference="185" description="upper end of the range of joint 4 (the stops act beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].q_min" valueReference="186" description="lower end of the range of joint 5 (the stops act beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].q_max" valueReference="187" description="upper end of the range of joint 5 (the stops act beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[6].q_min" valueReference="188" description="lower end of the range of joint 6 (the stops act beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[6].q_max" valueReference="189" description="upper end of the range of joint 6 (the stops act beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="stop.stiffness" valueReference="190" description="spring of the mechanical stops of the joints (torque k delta beyond [joint[i].q_min, joint[i].q_max]; off by default); 0 removes them" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="stop.damping" valueReference="191" description="Hunt-Crossley damper of the stops of the joints: torque d delta delta_dot while pressed in by delta (the stop pushes, never pulls)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method_index" valueReference="192" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="state.q[1]" valueReference="179" description="joint angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.q[1]" valueReference="193" description="joint angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.q[2]" valueReference="180" description="joint angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.q[2]" valueReference="194" description="joint angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.q[3]" valueReference="181" description="joint angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.q[3]" valueReference="195" description="joint angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.q[4]" valueReference="182" description="joint angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.q[4]" valueReference="196" description="joint angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.q[5]" valueReference="183" description="joint angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.q[5]" valueReference="197" description="joint angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.q[6]" valueReference="184" description="joint angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.q[6]" valueReference="198" description="joint angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.qd[1]" valueReference="185" description="joint rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.qd[1]" valueReference="199" description="joint rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.qd[2]" valueReference="186" description="joint rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.qd[2]" valueReference="200" description="joint rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.qd[3]" valueReference="187" description="joint rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.qd[3]" valueReference="201" description="joint rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.qd[4]" valueReference="188" description="joint rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.qd[4]" valueReference="202" description="joint rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.qd[5]" valueReference="189" description="joint rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.qd[5]" valueReference="203" description="joint rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.qd[6]" valueReference="190" description="joint rate" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.qd[6]" valueReference="204" description="joint rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.dissipated" valueReference="191" description="friction work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.dissipated" valueReference="205" description="friction work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.input" valueReference="192" description="actuator work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.input" valueReference="206" description="actuator work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.q[1])" valueReference="193" description="time derivative of state.q[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="180"/>
+    <ScalarVariable name="der(state.q[1])" valueReference="207" description="time derivative of state.q[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="194"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.q[2])" valueReference="194" description="time derivative of state.q[2]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="181"/>
+    <ScalarVariable name="der(state.q[2])" valueReference="208" description="time derivative of state.q[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="195"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.q[3])" valueReference="195" description="time derivative of state.q[3]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="182"/>
+    <ScalarVariable name="der(state.q[3])" valueReference="209" description="time derivative of state.q[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="196"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.q[4])" valueReference="196" description="time derivative of state.q[4]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="183"/>
+    <ScalarVariable name="der(state.q[4])" valueReference="210" description="time derivative of state.q[4]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="197"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.q[5])" valueReference="197" description="time derivative of state.q[5]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="184"/>
+    <ScalarVariable name="der(state.q[5])" valueReference="211" description="time derivative of state.q[5]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="198"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.q[6])" valueReference="198" description="time derivative of state.q[6]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="185"/>
+    <ScalarVariable name="der(state.q[6])" valueReference="212" description="time derivative of state.q[6]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="199"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.qd[1])" valueReference="199" description="time derivative of state.qd[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="186"/>
+    <ScalarVariable name="der(state.qd[1])" valueReference="213" description="time derivative of state.qd[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="200"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.qd[2])" valueReference="200" description="time derivative of state.qd[2]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="187"/>
+    <ScalarVariable name="der(state.qd[2])" valueReference="214" description="time derivative of state.qd[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="201"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.qd[3])" valueReference="201" description="time derivative of state.qd[3]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="188"/>
+    <ScalarVariable name="der(state.qd[3])" valueReference="215" description="time derivative of state.qd[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="202"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.qd[4])" valueReference="202" description="time derivative of state.qd[4]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="189"/>
+    <ScalarVariable name="der(state.qd[4])" valueReference="216" description="time derivative of state.qd[4]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="203"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.qd[5])" valueReference="203" description="time derivative of state.qd[5]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="190"/>
+    <ScalarVariable name="der(state.qd[5])" valueReference="217" description="time derivative of state.qd[5]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="204"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.qd[6])" valueReference="204" description="time derivative of state.qd[6]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="191"/>
+    <ScalarVariable name="der(state.qd[6])" valueReference="218" description="time derivative of state.qd[6]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="205"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.dissipated)" valueReference="205" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
-      <Real unit="W" derivative="192"/>
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="219" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="206"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.input)" valueReference="206" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
-      <Real unit="W" derivative="193"/>
+    <ScalarVariable name="der(state.energy.input)" valueReference="220" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="207"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="130" dependencies="180" dependenciesKind="dependent"/>
-      <Unknown index="131" dependencies="181" dependenciesKind="dependent"/>
-      <Unknown index="132" dependencies="182" dependenciesKind="dependent"/>
-      <Unknown index="133" dependencies="183" dependenciesKind="dependent"/>
-      <Unknown index="134" dependencies="184" dependenciesKind="dependent"/>
-      <Unknown index="135" dependencies="185" dependenciesKind="dependent"/>
-      <Unknown index="136" dependencies="186" dependenciesKind="dependent"/>
-      <Unknown index="137" dependencies="187" dependenciesKind="dependent"/>
-      <Unknown index="138" dependencies="188" dependenciesKind="dependent"/>
-      <Unknown index="139" dependencies="189" dependenciesKind="dependent"/>
-      <Unknown index="140" dependencies="190" dependenciesKind="dependent"/>
-      <Unknown index="141" dependencies="191" dependenciesKind="dependent"/>
-      <Unknown index="142" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="143" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="144" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="145" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="146" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="147" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="148" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="149" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="150" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="151" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="152" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="153" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="154" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="155" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="156" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="157" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="158" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="159" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="160" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="161" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="162" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="163" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="164" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="165" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="166" dependencies="180 181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="167" dependencies="180 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="168" dependencies="180 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="169" dependencies="180 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="170" dependencies="180 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="171" dependencies="180 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="172" dependencies="180 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="173" dependencies="181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="174" dependencies="181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="175" dependencies="181 182 183 184 185" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="176" dependencies="192" dependenciesKind="dependent"/>
-      <Unknown index="177" dependencies="193" dependenciesKind="dependent"/>
-      <Unknown index="178" dependencies="124 125 126 127 128 129 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="194" dependenciesKind="dependent"/>
+      <Unknown index="131" dependencies="195" dependenciesKind="dependent"/>
+      <Unknown index="132" dependencies="196" dependenciesKind="dependent"/>
+      <Unknown index="133" dependencies="197" dependenciesKind="dependent"/>
+      <Unknown index="134" dependencies="198" dependenciesKind="dependent"/>
+      <Unknown index="135" dependencies="199" dependenciesKind="dependent"/>
+      <Unknown index="136" dependencies="200" dependenciesKind="dependent"/>
+      <Unknown index="137" dependencies="201" dependenciesKind="dependent"/>
+      <Unknown index="138" dependencies="202" dependenciesKind="dependent"/>
+      <Unknown index="139" dependencies="203" dependenciesKind="dependent"/>
+      <Unknown index="140" dependencies="204" dependenciesKind="dependent"/>
+      <Unknown index="141" dependencies="205" dependenciesKind="dependent"/>
+      <Unknown index="142" dependencies="124 125 126 127 128 129 194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="143" dependencies="124 125 126 127 128 129 194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="144" dependencies="124 125 126 127 128 129 194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="145" dependencies="124 125 126 127 128 129 194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="146" dependencies="124 125 126 127 128 129 194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="147" dependencies="124 125 126 127 128 129 194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="148" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="149" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="150" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="151" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="152" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="153" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="154" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="155" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="156" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="157" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="158" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="159" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="160" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="161" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="162" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="163" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="164" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="165" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="166" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="167" dependencies="194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="168" dependencies="194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="169" dependencies="194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="170" dependencies="194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="171" dependencies="194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="172" dependencies="194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="173" dependencies="195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="174" dependencies="195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="175" dependencies="194 195 196 197 198 199" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="176" dependencies="206" dependenciesKind="dependent"/>
+      <Unknown index="177" dependencies="207" dependenciesKind="dependent"/>
+      <Unknown index="178" dependencies="124 125 126 127 128 129 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="194" dependencies="186" dependenciesKind="dependent"/>
-      <Unknown index="195" dependencies="187" dependenciesKind="dependent"/>
-      <Unknown index="196" dependencies="188" dependenciesKind="dependent"/>
-      <Unknown index="197" dependencies="189" dependenciesKind="dependent"/>
-      <Unknown index="198" dependencies="190" dependenciesKind="dependent"/>
-      <Unknown index="199" dependencies="191" dependenciesKind="dependent"/>
-      <Unknown index="200" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="201" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="202" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="203" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="204" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="205" dependencies="124 125 126 127 128 129 181 182 183 184 185 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="206" dependencies="186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="207" dependencies="124 125 126 127 128 129 186 187 188 189 190 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="208" dependencies="200" dependenciesKind="dependent"/>
+      <Unknown index="209" dependencies="201" dependenciesKind="dependent"/>
+      <Unknown index="210" dependencies="202" dependenciesKind="dependent"/>
+      <Unknown index="211" dependencies="203" dependenciesKind="dependent"/>
+      <Unknown index="212" dependencies="204" dependenciesKind="dependent"/>
+      <Unknown index="213" dependencies="205" dependenciesKind="dependent"/>
+      <Unknown index="214" dependencies="124 125 126 127 128 129 194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="215" dependencies="124 125 126 127 128 129 194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="216" dependencies="124 125 126 127 128 129 194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="217" dependencies="124 125 126 127 128 129 194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="218" dependencies="124 125 126 127 128 129 194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="219" dependencies="124 125 126 127 128 129 194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="220" dependencies="194 195 196 197 198 199 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="221" dependencies="124 125 126 127 128 129 200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="130"/>
@@ -811,20 +859,6 @@
       <Unknown index="176"/>
       <Unknown index="177"/>
       <Unknown index="178"/>
-      <Unknown index="180"/>
-      <Unknown index="181"/>
-      <Unknown index="182"/>
-      <Unknown index="183"/>
-      <Unknown index="184"/>
-      <Unknown index="185"/>
-      <Unknown index="186"/>
-      <Unknown index="187"/>
-      <Unknown index="188"/>
-      <Unknown index="189"/>
-      <Unknown index="190"/>
-      <Unknown index="191"/>
-      <Unknown index="192"/>
-      <Unknown index="193"/>
       <Unknown index="194"/>
       <Unknown index="195"/>
       <Unknown index="196"/>
@@ -839,6 +873,20 @@
       <Unknown index="205"/>
       <Unknown index="206"/>
       <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

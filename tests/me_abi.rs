@@ -506,11 +506,12 @@ fn model_structure_dependencies_match_the_binary() {
                 let zero = matches!(v.kind, Kind::Real { start: Some(s), .. } if s == 0.0);
                 let friction = n.ends_with(".viscous") || n.ends_with(".coulomb");
                 let com = n.starts_with("link[") && n.ends_with(".com[1]") && zero;
-                // The serial arms' joint-range stops on, pressed in by 0.01 rad at q = 0, so
-                // that the accelerations' dependence on q1 (through joint 1's stop) acts.
+                // The serial arms' joint-range stops on, every joint beyond its upper end at
+                // every probe (q within 0.1 rad of 0), so that the dependences through the
+                // stops (the accelerations on q1, the dampers' losses on q) act.
                 let range_end = n.starts_with("joint[") && n.ends_with(".q_max");
                 match (friction, com, n.split('[').next()) {
-                    _ if range_end => Some((n, -0.01)),
+                    _ if range_end => Some((n, -0.2)),
                     _ if n == "stop.stiffness" => Some((n, 100.0)),
                     _ if n == "stop.damping" => Some((n, 10.0)),
                     (true, _, _) => Some((n, 0.5)),
