@@ -76,11 +76,6 @@ impl<P: Default + Send + Sync + 'static> ParamTable<P> {
         }
         v
     }
-
-    /// The default of the struct (the start values of the declared parameters).
-    pub fn defaults(&self) -> &P {
-        &self.defaults
-    }
 }
 
 /// Unit and range of the usual kinds of parameter, for [`ParamTable::real`] and

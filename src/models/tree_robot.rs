@@ -190,6 +190,18 @@ pub struct TreeLayout {
     power: OutputRef,
 }
 
+impl TreeLayout {
+    /// Where the joints start in q and in v: after the free root's 7 (position, quaternion)
+    /// and 6 (twist) coordinates, or at 0.
+    fn joint_offsets(&self) -> (usize, usize) {
+        if self.root.is_some() {
+            (7, 6)
+        } else {
+            (0, 0)
+        }
+    }
+}
+
 /// The tree-robot model: the engine in f64 (simulation) and in dual numbers (exact
 /// directional derivatives), drives, initial state.
 pub struct TreeRobot {
@@ -1121,7 +1133,7 @@ impl<T: Real> Engine<T> {
         let (q, rest) = x.split_at(nq);
         let v = &rest[..nv];
         let (_, power) = self.efforts(drives, stops, l, q, v, u);
-        let (jq, jv) = if l.root.is_some() { (7, 6) } else { (0, 0) };
+        let (jq, jv) = l.joint_offsets();
         {
             let qdd = self
                 .tree
@@ -1154,7 +1166,6 @@ impl<T: Real> Engine<T> {
             }
         }
         y[l.energy.kinetic.0] = self.tree.kinetic_energy(q, v, &mut self.data);
-        let jq = if l.root.is_some() { 7 } else { 0 };
         let springs = stops
             .iter()
             .enumerate()
@@ -1177,7 +1188,7 @@ impl<T: Real> Engine<T> {
         v: &[T],
         u: &[T],
     ) -> (T, T) {
-        let (jq, jv) = if l.root.is_some() { (7, 6) } else { (0, 0) };
+        let (jq, jv) = l.joint_offsets();
         self.tau[..jv].fill(T::zero());
         let (mut dissipated, mut work) = (T::zero(), T::zero());
         for (i, (d, stop)) in drives.iter().zip(stops).enumerate() {
