@@ -655,13 +655,36 @@ fn jacobian_layout(iface: &robofmu::cosim::Interface) -> JacobianLayout {
 fn directional_derivatives_equal_central_differences_of_the_binary() {
     const H: f64 = 1e-6;
     const TOL: f64 = 1e-7;
-    // Joint 1 starts saturated (tau0 beyond its limit), the others not, so that both
-    // branches of the saturation are differentiated.
-    let params = [("tau0[1]", 1e4), ("tracking_time[1]", 0.0123)];
+    // PID: joint 1 starts saturated (tau0 beyond its limit), the others not, so that both
+    // branches of the saturation are differentiated. Serial arms: viscous friction on and
+    // the joint-range stops on with every joint beyond its upper end (q_max = -0.2 below the
+    // initial q = 0), so that the stops' spring and damper are differentiated too. Coulomb
+    // friction stays off here: at qd = 0 the third derivative of tanh(qd / 1e-3) puts the
+    // central difference's truncation (h^2 f'''/6) far above TOL; its slope is checked in
+    // serial_chain's unit tests and tests/python/test_linearization.py.
+    let candidates = [
+        ("tau0[1]", 1e4),
+        ("tracking_time[1]", 0.0123),
+        ("stop.stiffness", 100.0),
+        ("stop.damping", 10.0),
+    ];
     let mut providing = 0;
+    let mut arms = 0;
     for e in robofmu::catalog() {
         let iface = e.interface;
         let id = iface.model_identifier.as_str();
+        let has = |n: &str| iface.value_reference(n).is_some();
+        let mut params: Vec<(&str, f64)> =
+            candidates.iter().copied().filter(|(n, _)| has(n)).collect();
+        for v in &iface.variables {
+            let n = v.name.as_str();
+            if n.starts_with("joint[") && n.ends_with(".q_max") {
+                params.push((n, -0.2));
+            }
+            if n.starts_with("joint[") && n.ends_with(".viscous") {
+                params.push((n, 0.5));
+            }
+        }
         if !iface.provides_directional_derivative {
             let me = Me::new(id, ME);
             assert_eq!(me.fmi.setup(me.c, None, 0.0), OK);
@@ -672,6 +695,7 @@ fn directional_derivatives_equal_central_differences_of_the_binary() {
             continue;
         }
         providing += 1;
+        arms += has("stop.stiffness") as usize;
         let me = Me::continuous(id, &params);
         let (unknowns, states, inputs) = jacobian_layout(iface);
         let vrs: Vec<Vr> = unknowns.iter().map(|u| u.0).collect();
@@ -682,7 +706,7 @@ fn directional_derivatives_equal_central_differences_of_the_binary() {
         let cs = Me::new(id, CS);
         assert_eq!(cs.fmi.setup(cs.c, None, 0.0), OK);
         assert_eq!(cs.fmi.enter_init(cs.c), OK);
-        for (n, v) in params {
+        for &(n, v) in &params {
             assert_eq!(cs.fmi.set_real(cs.c, &[cs.m.vr(n)], &[v]), OK);
         }
         assert_eq!(cs.fmi.exit_init(cs.c), OK, "{:?}", cs.log());
@@ -744,8 +768,8 @@ fn directional_derivatives_equal_central_differences_of_the_binary() {
         }
     }
     assert!(
-        providing >= 2,
-        "PID3 and PID6 provide directional derivatives"
+        providing >= 4 && arms >= 2,
+        "PID3, PID6, RRRArm and Zoro1 provide directional derivatives ({providing}, {arms} arms)"
     );
 }
 

@@ -5,6 +5,7 @@
 //! homogeneous transform `[rot pos; 0 1]` that maps child coordinates to parent
 //! coordinates (`p_parent = rot · p_child + pos`).
 
+use crate::dynamics::spatial::{cst, Real};
 use nalgebra::{Matrix3, Matrix4, SymmetricEigen, Vector3};
 use std::fmt;
 use std::ops::Mul;
@@ -52,21 +53,22 @@ pub fn rot_z(angle: f64) -> Matrix3<f64> {
 }
 
 /// A rigid (homogeneous) transform: pose of a child frame in a parent frame.
+/// Generic in the scalar so that poses can carry dual numbers (exact derivatives).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Frame {
+pub struct Frame<T: Real = f64> {
     /// Rotation: columns are the child axes in parent coordinates.
-    pub rot: Matrix3<f64>,
+    pub rot: Matrix3<T>,
     /// Position of the child origin in parent coordinates (m).
-    pub pos: Vector3<f64>,
+    pub pos: Vector3<T>,
 }
 
-impl Default for Frame {
+impl<T: Real> Default for Frame<T> {
     fn default() -> Self {
         Self::identity()
     }
 }
 
-impl Frame {
+impl<T: Real> Frame<T> {
     /// The identity transform.
     #[inline]
     pub fn identity() -> Self {
@@ -78,8 +80,25 @@ impl Frame {
 
     /// A transform from its parts (not validated; see `rotation_error`).
     #[inline]
-    pub fn new(rot: Matrix3<f64>, pos: Vector3<f64>) -> Self {
+    pub fn new(rot: Matrix3<T>, pos: Vector3<T>) -> Self {
         Self { rot, pos }
+    }
+
+    /// Child coordinates of a point → parent coordinates.
+    #[inline]
+    pub fn transform_point(&self, p: &Vector3<T>) -> Vector3<T> {
+        self.rot * p + self.pos
+    }
+}
+
+impl Frame {
+    /// The same transform over the scalar `T` (a constant for dual numbers).
+    #[inline]
+    pub fn cast<T: Real>(&self) -> Frame<T> {
+        Frame {
+            rot: self.rot.map(cst::<T>),
+            pos: self.pos.map(cst::<T>),
+        }
     }
 
     /// A pure translation.
@@ -129,12 +148,6 @@ impl Frame {
         }
     }
 
-    /// Child coordinates of a point → parent coordinates.
-    #[inline]
-    pub fn transform_point(&self, p: &Vector3<f64>) -> Vector3<f64> {
-        self.rot * p + self.pos
-    }
-
     /// Child coordinates of a free vector → parent coordinates (rotation only).
     #[inline]
     pub fn transform_vector(&self, v: &Vector3<f64>) -> Vector3<f64> {
@@ -165,19 +178,19 @@ impl Frame {
     }
 }
 
-impl Mul<Frame> for Frame {
-    type Output = Frame;
+impl<T: Real> Mul<Frame<T>> for Frame<T> {
+    type Output = Frame<T>;
     /// Composition: `(a * b)` is the pose of b's child in a's parent.
     #[inline]
-    fn mul(self, rhs: Frame) -> Frame {
+    fn mul(self, rhs: Frame<T>) -> Frame<T> {
         &self * &rhs
     }
 }
 
-impl Mul<&Frame> for &Frame {
-    type Output = Frame;
+impl<T: Real> Mul<&Frame<T>> for &Frame<T> {
+    type Output = Frame<T>;
     #[inline]
-    fn mul(self, rhs: &Frame) -> Frame {
+    fn mul(self, rhs: &Frame<T>) -> Frame<T> {
         Frame {
             rot: self.rot * rhs.rot,
             pos: self.rot * rhs.pos + self.pos,

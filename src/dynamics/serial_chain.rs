@@ -225,13 +225,13 @@ const SINGULAR_PIVOT: f64 = 1e-12;
 /// (cos(π/2) evaluates to 6e-17, not 0); the difference is below double precision of
 /// any result.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Step {
-    RotX { s: f64, c: f64 },
-    RotZ { s: f64, c: f64 },
-    QuarterX { s: f64 },
-    QuarterZ { s: f64 },
-    TransX(f64),
-    TransZ(f64),
+enum Step<T: Real = f64> {
+    RotX { s: T, c: T },
+    RotZ { s: T, c: T },
+    QuarterX { s: T },
+    QuarterZ { s: T },
+    TransX(T),
+    TransZ(T),
 }
 
 // Below, (I, J) is the plane of a step and K its axis, with e_I × e_J = e_K:
@@ -239,7 +239,7 @@ enum Step {
 
 /// x ← Rᵀ x for a quarter turn (c = 0, s = ±1).
 #[inline(always)]
-fn quarter_vec_t<const I: usize, const J: usize>(x: &mut Vector3<f64>, s: f64) {
+fn quarter_vec_t<const I: usize, const J: usize, T: Real>(x: &mut Vector3<T>, s: T) {
     let (xi, xj) = (x[I], x[J]);
     x[I] = s * xj;
     x[J] = -s * xi;
@@ -247,7 +247,7 @@ fn quarter_vec_t<const I: usize, const J: usize>(x: &mut Vector3<f64>, s: f64) {
 
 /// x ← R x for a quarter turn.
 #[inline(always)]
-fn quarter_vec<const I: usize, const J: usize>(x: &mut Vector3<f64>, s: f64) {
+fn quarter_vec<const I: usize, const J: usize, T: Real>(x: &mut Vector3<T>, s: T) {
     let (xi, xj) = (x[I], x[J]);
     x[I] = -s * xj;
     x[J] = s * xi;
@@ -255,7 +255,7 @@ fn quarter_vec<const I: usize, const J: usize>(x: &mut Vector3<f64>, s: f64) {
 
 /// m ← R m Rᵀ for a quarter turn: rows I, J then columns I, J swap with signs.
 #[inline(always)]
-fn quarter_mat<const I: usize, const J: usize>(m: &mut Matrix3<f64>, s: f64) {
+fn quarter_mat<const I: usize, const J: usize, T: Real>(m: &mut Matrix3<T>, s: T) {
     m.swap_rows(I, J);
     for k in 0..3 {
         m[(I, k)] *= -s;
@@ -271,7 +271,7 @@ fn quarter_mat<const I: usize, const J: usize>(m: &mut Matrix3<f64>, s: f64) {
 /// m ← R m Rᵀ for a symmetric m and a quarter turn: m_II ↔ m_JJ, m_IJ → −m_IJ,
 /// m_IK → −s m_JK, m_JK → s m_IK.
 #[inline(always)]
-fn quarter_sym<const I: usize, const J: usize, const K: usize>(m: &mut Matrix3<f64>, s: f64) {
+fn quarter_sym<const I: usize, const J: usize, const K: usize, T: Real>(m: &mut Matrix3<T>, s: T) {
     let (aii, aij, ajj, aik, ajk) = (m[(I, I)], m[(I, J)], m[(J, J)], m[(I, K)], m[(J, K)]);
     m[(I, I)] = ajj;
     m[(J, J)] = aii;
@@ -283,26 +283,26 @@ fn quarter_sym<const I: usize, const J: usize, const K: usize>(m: &mut Matrix3<f
     m[(K, J)] = s * aik;
 }
 
-impl Step {
+impl<T: Real> Step<T> {
     /// Parent motion vector (ω, v) → child: ω ← Rᵀ ω, v ← Rᵀ (v + ω × p).
     #[inline(always)]
-    fn motion_to_child(&self, w: &mut Vector3<f64>, v: &mut Vector3<f64>) {
+    fn motion_to_child(&self, w: &mut Vector3<T>, v: &mut Vector3<T>) {
         match *self {
             Step::RotX { s, c } => {
-                rot_vec_t::<1, 2, f64>(w, s, c);
-                rot_vec_t::<1, 2, f64>(v, s, c);
+                rot_vec_t::<1, 2, T>(w, s, c);
+                rot_vec_t::<1, 2, T>(v, s, c);
             }
             Step::RotZ { s, c } => {
-                rot_vec_t::<0, 1, f64>(w, s, c);
-                rot_vec_t::<0, 1, f64>(v, s, c);
+                rot_vec_t::<0, 1, T>(w, s, c);
+                rot_vec_t::<0, 1, T>(v, s, c);
             }
             Step::QuarterX { s } => {
-                quarter_vec_t::<1, 2>(w, s);
-                quarter_vec_t::<1, 2>(v, s);
+                quarter_vec_t::<1, 2, T>(w, s);
+                quarter_vec_t::<1, 2, T>(v, s);
             }
             Step::QuarterZ { s } => {
-                quarter_vec_t::<0, 1>(w, s);
-                quarter_vec_t::<0, 1>(v, s);
+                quarter_vec_t::<0, 1, T>(w, s);
+                quarter_vec_t::<0, 1, T>(v, s);
             }
             // v + ω × t e_K: component I gets +t ω_J, J gets −t ω_I.
             Step::TransX(t) => {
@@ -318,23 +318,23 @@ impl Step {
 
     /// Child force vector (n, f) → parent: f ← R f, n ← R n + p × f.
     #[inline(always)]
-    fn force_to_parent(&self, n: &mut Vector3<f64>, f: &mut Vector3<f64>) {
+    fn force_to_parent(&self, n: &mut Vector3<T>, f: &mut Vector3<T>) {
         match *self {
             Step::RotX { s, c } => {
-                rot_vec::<1, 2, f64>(n, s, c);
-                rot_vec::<1, 2, f64>(f, s, c);
+                rot_vec::<1, 2, T>(n, s, c);
+                rot_vec::<1, 2, T>(f, s, c);
             }
             Step::RotZ { s, c } => {
-                rot_vec::<0, 1, f64>(n, s, c);
-                rot_vec::<0, 1, f64>(f, s, c);
+                rot_vec::<0, 1, T>(n, s, c);
+                rot_vec::<0, 1, T>(f, s, c);
             }
             Step::QuarterX { s } => {
-                quarter_vec::<1, 2>(n, s);
-                quarter_vec::<1, 2>(f, s);
+                quarter_vec::<1, 2, T>(n, s);
+                quarter_vec::<1, 2, T>(f, s);
             }
             Step::QuarterZ { s } => {
-                quarter_vec::<0, 1>(n, s);
-                quarter_vec::<0, 1>(f, s);
+                quarter_vec::<0, 1, T>(n, s);
+                quarter_vec::<0, 1, T>(f, s);
             }
             // n + t e_K × f: component I gets −t f_J, J gets +t f_I.
             Step::TransX(t) => {
@@ -350,30 +350,51 @@ impl Step {
 
     /// Child spatial inertia → parent (the congruence Xᵀ I X of this step).
     #[inline(always)]
-    fn inertia_to_parent(&self, ia: &mut Inertia6) {
+    fn inertia_to_parent(&self, ia: &mut Inertia6<T>) {
         match *self {
             Step::RotX { s, c } => {
-                rot_sym::<1, 2, 0, f64>(&mut ia.a, s, c);
-                rot_mat::<1, 2, f64>(&mut ia.b, s, c);
-                rot_sym::<1, 2, 0, f64>(&mut ia.c, s, c);
+                rot_sym::<1, 2, 0, T>(&mut ia.a, s, c);
+                rot_mat::<1, 2, T>(&mut ia.b, s, c);
+                rot_sym::<1, 2, 0, T>(&mut ia.c, s, c);
             }
             Step::RotZ { s, c } => {
-                rot_sym::<0, 1, 2, f64>(&mut ia.a, s, c);
-                rot_mat::<0, 1, f64>(&mut ia.b, s, c);
-                rot_sym::<0, 1, 2, f64>(&mut ia.c, s, c);
+                rot_sym::<0, 1, 2, T>(&mut ia.a, s, c);
+                rot_mat::<0, 1, T>(&mut ia.b, s, c);
+                rot_sym::<0, 1, 2, T>(&mut ia.c, s, c);
             }
             Step::QuarterX { s } => {
-                quarter_sym::<1, 2, 0>(&mut ia.a, s);
-                quarter_mat::<1, 2>(&mut ia.b, s);
-                quarter_sym::<1, 2, 0>(&mut ia.c, s);
+                quarter_sym::<1, 2, 0, T>(&mut ia.a, s);
+                quarter_mat::<1, 2, T>(&mut ia.b, s);
+                quarter_sym::<1, 2, 0, T>(&mut ia.c, s);
             }
             Step::QuarterZ { s } => {
-                quarter_sym::<0, 1, 2>(&mut ia.a, s);
-                quarter_mat::<0, 1>(&mut ia.b, s);
-                quarter_sym::<0, 1, 2>(&mut ia.c, s);
+                quarter_sym::<0, 1, 2, T>(&mut ia.a, s);
+                quarter_mat::<0, 1, T>(&mut ia.b, s);
+                quarter_sym::<0, 1, 2, T>(&mut ia.c, s);
             }
-            Step::TransX(t) => shift_inertia_along::<1, 2, f64>(ia, t),
-            Step::TransZ(t) => shift_inertia_along::<0, 1, f64>(ia, t),
+            Step::TransX(t) => shift_inertia_along::<1, 2, T>(ia, t),
+            Step::TransZ(t) => shift_inertia_along::<0, 1, T>(ia, t),
+        }
+    }
+}
+
+impl Step {
+    /// The same step over the scalar `T` (constants for dual numbers).
+    #[inline(always)]
+    fn cast<T: Real>(&self) -> Step<T> {
+        match *self {
+            Step::RotX { s, c } => Step::RotX {
+                s: cst(s),
+                c: cst(c),
+            },
+            Step::RotZ { s, c } => Step::RotZ {
+                s: cst(s),
+                c: cst(c),
+            },
+            Step::QuarterX { s } => Step::QuarterX { s: cst(s) },
+            Step::QuarterZ { s } => Step::QuarterZ { s: cst(s) },
+            Step::TransX(t) => Step::TransX(cst(t)),
+            Step::TransZ(t) => Step::TransZ(cst(t)),
         }
     }
 
@@ -475,26 +496,26 @@ impl JointSteps {
 
     /// The joint-motion step for the joint value q.
     #[inline(always)]
-    fn motion(&self, kind: JointType, q: f64) -> Step {
+    fn motion<T: Real>(&self, kind: JointType, q: T) -> Step<T> {
         match kind {
             JointType::Revolute => {
-                let (s, c) = (q + self.offset).sin_cos();
+                let (s, c) = (q + cst(self.offset)).sin_cos();
                 Step::RotZ { s, c }
             }
-            JointType::Prismatic => Step::TransZ(q + self.offset),
+            JointType::Prismatic => Step::TransZ(q + cst(self.offset)),
         }
     }
 }
 
 /// `m x` for x with x.z = 0.
 #[inline(always)]
-fn mul_xy(m: &Matrix3<f64>, x: &Vector3<f64>) -> Vector3<f64> {
+fn mul_xy<T: Real>(m: &Matrix3<T>, x: &Vector3<T>) -> Vector3<T> {
     m.column(0) * x.x + m.column(1) * x.y
 }
 
 /// `mᵀ x` for x with x.z = 0.
 #[inline(always)]
-fn tr_mul_xy(m: &Matrix3<f64>, x: &Vector3<f64>) -> Vector3<f64> {
+fn tr_mul_xy<T: Real>(m: &Matrix3<T>, x: &Vector3<T>) -> Vector3<T> {
     (m.row(0) * x.x + m.row(1) * x.y).transpose()
 }
 
@@ -523,46 +544,48 @@ pub struct SerialChain<const N: usize> {
 }
 
 /// Workspace of a `SerialChain<N>`: every evaluation writes here; reuse one per chain.
+/// Generic in the scalar: over dual numbers the same evaluations give exact derivatives
+/// with respect to the state and inputs (the chain's parameters stay f64 constants).
 #[derive(Clone, Debug)]
-pub struct ChainData<const N: usize> {
+pub struct ChainData<const N: usize, T: Real = f64> {
     /// Rotation / origin of joint frame i in joint frame i − 1 at the current q.
-    rot: [Matrix3<f64>; N],
-    pos: [Vector3<f64>; N],
+    rot: [Matrix3<T>; N],
+    pos: [Vector3<T>; N],
     /// World poses filled by `forward_kinematics`.
-    joint_world: [Frame; N],
-    dh_world: [Frame; N],
-    tool_world: Frame,
-    base: Frame,
+    joint_world: [Frame<T>; N],
+    dh_world: [Frame<T>; N],
+    tool_world: Frame<T>,
+    base: Frame<T>,
     /// Body velocities (angular, linear at the joint-frame origin), local coordinates.
-    w: [Vector3<f64>; N],
-    v: [Vector3<f64>; N],
+    w: [Vector3<T>; N],
+    v: [Vector3<T>; N],
     /// Velocity-product accelerations c_i.
-    cw: [Vector3<f64>; N],
-    cv: [Vector3<f64>; N],
+    cw: [Vector3<T>; N],
+    cv: [Vector3<T>; N],
     /// Accelerations (spatial, gravity included as base acceleration).
-    aw: [Vector3<f64>; N],
-    av: [Vector3<f64>; N],
+    aw: [Vector3<T>; N],
+    av: [Vector3<T>; N],
     /// Forces: RNEA body forces, ABA bias forces p^A.
-    fn_: [Vector3<f64>; N],
-    ff: [Vector3<f64>; N],
+    fn_: [Vector3<T>; N],
+    ff: [Vector3<T>; N],
     /// Articulated (ABA) or composite (CRBA) inertias.
     inertia: [Inertia6; N],
     /// ABA: U_i = I^A_i S_i, 1 / D_i, u_i.
-    uw: [Vector3<f64>; N],
-    uv: [Vector3<f64>; N],
-    d_inv: [f64; N],
-    u: [f64; N],
+    uw: [Vector3<T>; N],
+    uv: [Vector3<T>; N],
+    d_inv: [T; N],
+    u: [T; N],
     /// ABA: joint-motion step of each joint at the current q.
-    motion: [Step; N],
+    motion: [Step<T>; N],
 }
 
-impl<const N: usize> Default for ChainData<N> {
+impl<const N: usize, T: Real> Default for ChainData<N, T> {
     fn default() -> Self {
         Self::new()
     }
 }
 
-impl<const N: usize> ChainData<N> {
+impl<const N: usize, T: Real> ChainData<N, T> {
     pub fn new() -> Self {
         let z = Vector3::zeros();
         Self {
@@ -583,15 +606,15 @@ impl<const N: usize> ChainData<N> {
             inertia: [Inertia6::zero(); N],
             uw: [z; N],
             uv: [z; N],
-            d_inv: [0.0; N],
-            u: [0.0; N],
-            motion: [Step::TransZ(0.0); N],
+            d_inv: [T::zero(); N],
+            u: [T::zero(); N],
+            motion: [Step::TransZ(T::zero()); N],
         }
     }
 
     /// World pose of DH frame i (0 = base, 1..=N) from the last `forward_kinematics`
     /// (also filled by `jacobian`, `tool_twist`, `potential_energy`); None if i > N.
-    pub fn frame(&self, i: usize) -> Option<&Frame> {
+    pub fn frame(&self, i: usize) -> Option<&Frame<T>> {
         if i == 0 {
             Some(&self.base)
         } else {
@@ -601,12 +624,12 @@ impl<const N: usize> ChainData<N> {
 
     /// World pose of the frame joint i (0-based) moves in, its z axis the joint axis, from
     /// the last `forward_kinematics`; None if i >= N.
-    pub fn joint_frame(&self, i: usize) -> Option<&Frame> {
+    pub fn joint_frame(&self, i: usize) -> Option<&Frame<T>> {
         self.joint_world.get(i)
     }
 
     /// World pose of the tool frame from the last `forward_kinematics`.
-    pub fn tool(&self) -> &Frame {
+    pub fn tool(&self) -> &Frame<T> {
         &self.tool_world
     }
 }
@@ -778,8 +801,8 @@ impl<const N: usize> SerialChain<N> {
 
     /// Joint frame i (0-based) in joint frame i − 1 for the joint value q_i.
     #[inline(always)]
-    fn local_transform(&self, i: usize, qi: f64) -> (Matrix3<f64>, Vector3<f64>) {
-        let f = &self.fixed[i];
+    fn local_transform<T: Real>(&self, i: usize, qi: T) -> (Matrix3<T>, Vector3<T>) {
+        let f = self.fixed[i].cast::<T>();
         match self.joints[i].kind {
             JointType::Revolute => {
                 // F · Rot_z(q): only the first two columns mix.
@@ -798,7 +821,7 @@ impl<const N: usize> SerialChain<N> {
     }
 
     #[inline(always)]
-    fn update_local(&self, q: &SVector<f64, N>, data: &mut ChainData<N>) {
+    fn update_local<T: Real>(&self, q: &SVector<T, N>, data: &mut ChainData<N, T>) {
         for i in 0..N {
             let (r, p) = self.local_transform(i, q[i]);
             data.rot[i] = r;
@@ -808,7 +831,7 @@ impl<const N: usize> SerialChain<N> {
 
     /// Local body velocities and velocity-product accelerations c_i = v_i × S_i qd_i.
     #[inline(always)]
-    fn update_velocities(&self, qd: &SVector<f64, N>, data: &mut ChainData<N>) {
+    fn update_velocities<T: Real>(&self, qd: &SVector<T, N>, data: &mut ChainData<N, T>) {
         for i in 0..N {
             let (mut w, mut v) = if i == 0 {
                 (Vector3::zeros(), Vector3::zeros())
@@ -819,13 +842,13 @@ impl<const N: usize> SerialChain<N> {
             match self.joints[i].kind {
                 JointType::Revolute => {
                     w.z += s;
-                    data.cw[i] = Vector3::new(w.y * s, -w.x * s, 0.0);
-                    data.cv[i] = Vector3::new(v.y * s, -v.x * s, 0.0);
+                    data.cw[i] = Vector3::new(w.y * s, -w.x * s, T::zero());
+                    data.cv[i] = Vector3::new(v.y * s, -v.x * s, T::zero());
                 }
                 JointType::Prismatic => {
                     v.z += s;
                     data.cw[i] = Vector3::zeros();
-                    data.cv[i] = Vector3::new(w.y * s, -w.x * s, 0.0);
+                    data.cv[i] = Vector3::new(w.y * s, -w.x * s, T::zero());
                 }
             }
             data.w[i] = w;
@@ -835,38 +858,42 @@ impl<const N: usize> SerialChain<N> {
 
     /// Fills the world poses of the joint frames, the DH frames 1..N and the tool
     /// (read them with `data.frame(i)`, `data.tool()`).
-    pub fn forward_kinematics(&self, q: &SVector<f64, N>, data: &mut ChainData<N>) {
+    pub fn forward_kinematics<T: Real>(&self, q: &SVector<T, N>, data: &mut ChainData<N, T>) {
         self.update_local(q, data);
         self.update_world(data);
     }
 
-    fn update_world(&self, data: &mut ChainData<N>) {
+    fn update_world<T: Real>(&self, data: &mut ChainData<N, T>) {
         let mut parent = Frame::identity();
         for i in 0..N {
             let jw = parent * Frame::new(data.rot[i], data.pos[i]);
             data.joint_world[i] = jw;
-            data.dh_world[i] = jw * self.joint_to_dh[i];
+            data.dh_world[i] = jw * self.joint_to_dh[i].cast();
             parent = jw;
         }
-        data.tool_world = parent * self.tool_in_joint;
+        data.tool_world = parent * self.tool_in_joint.cast();
     }
 
     /// Geometric Jacobian of the tool in the world frame: `(v_tool, ω) = J qd`, rows 0..3
     /// linear velocity of the tool origin, rows 3..6 angular velocity. Also runs
     /// `forward_kinematics`.
-    pub fn jacobian(&self, q: &SVector<f64, N>, data: &mut ChainData<N>) -> SMatrix<f64, 6, N> {
+    pub fn jacobian<T: Real>(
+        &self,
+        q: &SVector<T, N>,
+        data: &mut ChainData<N, T>,
+    ) -> SMatrix<T, 6, N> {
         self.forward_kinematics(q, data);
         self.jacobian_from_kinematics(data)
     }
 
     /// `jacobian` at the poses of the last `forward_kinematics` in `data` (no kinematics
     /// pass: for callers that need several quantities at one q).
-    pub fn jacobian_from_kinematics(&self, data: &ChainData<N>) -> SMatrix<f64, 6, N> {
+    pub fn jacobian_from_kinematics<T: Real>(&self, data: &ChainData<N, T>) -> SMatrix<T, 6, N> {
         let pt = data.tool_world.pos;
-        let mut j = SMatrix::<f64, 6, N>::zeros();
+        let mut j = SMatrix::<T, 6, N>::zeros();
         for i in 0..N {
             let jw = &data.joint_world[i];
-            let z: Vector3<f64> = jw.rot.column(2).into_owned();
+            let z: Vector3<T> = jw.rot.column(2).into_owned();
             match self.joints[i].kind {
                 JointType::Revolute => {
                     j.fixed_view_mut::<3, 1>(0, i)
@@ -883,28 +910,28 @@ impl<const N: usize> SerialChain<N> {
 
     /// Tool twist in the world frame: (linear velocity of the tool origin, angular velocity).
     /// Also runs `forward_kinematics`.
-    pub fn tool_twist(
+    pub fn tool_twist<T: Real>(
         &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        data: &mut ChainData<N>,
-    ) -> (Vector3<f64>, Vector3<f64>) {
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+        data: &mut ChainData<N, T>,
+    ) -> (Vector3<T>, Vector3<T>) {
         self.forward_kinematics(q, data);
         self.tool_twist_from_kinematics(qd, data)
     }
 
     /// `tool_twist` at the poses of the last `forward_kinematics` in `data`.
-    pub fn tool_twist_from_kinematics(
+    pub fn tool_twist_from_kinematics<T: Real>(
         &self,
-        qd: &SVector<f64, N>,
-        data: &ChainData<N>,
-    ) -> (Vector3<f64>, Vector3<f64>) {
+        qd: &SVector<T, N>,
+        data: &ChainData<N, T>,
+    ) -> (Vector3<T>, Vector3<T>) {
         let pt = data.tool_world.pos;
         let mut v = Vector3::zeros();
         let mut w = Vector3::zeros();
         for i in 0..N {
             let jw = &data.joint_world[i];
-            let z: Vector3<f64> = jw.rot.column(2).into_owned();
+            let z: Vector3<T> = jw.rot.column(2).into_owned();
             match self.joints[i].kind {
                 JointType::Revolute => {
                     w += z * qd[i];
@@ -917,7 +944,7 @@ impl<const N: usize> SerialChain<N> {
     }
 
     /// Friction torques `viscous·qd + coulomb·tanh(qd / v_eps)` per joint.
-    pub fn friction_torques(&self, qd: &SVector<f64, N>) -> SVector<f64, N> {
+    pub fn friction_torques<T: Real>(&self, qd: &SVector<T, N>) -> SVector<T, N> {
         SVector::from_fn(|i, _| self.drives[i].friction(qd[i], self.friction_velocity))
     }
 
@@ -1041,13 +1068,13 @@ impl<const N: usize> SerialChain<N> {
     /// Errors: `SingularInertia` when a joint moves no mass (its pivot D_i is <= 1e-12 of
     /// the trace of the block it is taken from, armature included), `NonFiniteAcceleration`
     /// when an input was not finite. Allocation-free.
-    pub fn aba(
+    pub fn aba<T: Real>(
         &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        tau: &SVector<f64, N>,
-        data: &mut ChainData<N>,
-    ) -> Result<SVector<f64, N>, ChainError> {
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+        tau: &SVector<T, N>,
+        data: &mut ChainData<N, T>,
+    ) -> Result<SVector<T, N>, ChainError> {
         // Pass 1 (outward): joint steps, velocities and c_i.
         for i in 0..N {
             let steps = &self.steps[i];
@@ -1058,7 +1085,7 @@ impl<const N: usize> SerialChain<N> {
             } else {
                 let (mut w, mut v) = (data.w[i - 1], data.v[i - 1]);
                 for step in &steps.fixed[..steps.n_fixed] {
-                    step.motion_to_child(&mut w, &mut v);
+                    step.cast::<T>().motion_to_child(&mut w, &mut v);
                 }
                 motion.motion_to_child(&mut w, &mut v);
                 (w, v)
@@ -1067,13 +1094,13 @@ impl<const N: usize> SerialChain<N> {
             match kind {
                 JointType::Revolute => {
                     w.z += s;
-                    data.cw[i] = Vector3::new(w.y * s, -w.x * s, 0.0);
-                    data.cv[i] = Vector3::new(v.y * s, -v.x * s, 0.0);
+                    data.cw[i] = Vector3::new(w.y * s, -w.x * s, T::zero());
+                    data.cv[i] = Vector3::new(v.y * s, -v.x * s, T::zero());
                 }
                 JointType::Prismatic => {
                     v.z += s;
                     data.cw[i] = Vector3::zeros();
-                    data.cv[i] = Vector3::new(w.y * s, -w.x * s, 0.0);
+                    data.cv[i] = Vector3::new(w.y * s, -w.x * s, T::zero());
                 }
             }
             data.motion[i] = motion;
@@ -1087,8 +1114,8 @@ impl<const N: usize> SerialChain<N> {
         let mut carry_n = Vector3::zeros();
         let mut carry_f = Vector3::zeros();
         for i in (0..N).rev() {
-            let body = &self.inertia[i];
-            let blocks = &self.blocks[i];
+            let body = self.inertia[i].cast::<T>();
+            let blocks = self.blocks[i].cast::<T>();
             let (w, v) = (&data.w[i], &data.v[i]);
             let (n, f) = body.apply(w, v);
             let pn = w.cross(&n) + v.cross(&f) + carry_n;
@@ -1097,31 +1124,33 @@ impl<const N: usize> SerialChain<N> {
             let b = blocks.b + carry.b;
             let c = blocks.c + carry.c;
             let drive = &self.drives[i];
-            let (uw, uv, d, scale, u): (Vector3<f64>, Vector3<f64>, f64, f64, f64) =
-                match self.joints[i].kind {
-                    JointType::Revolute => (
-                        a.column(2).into_owned(),
-                        b.row(2).transpose(),
-                        a[(2, 2)] + drive.armature,
-                        a.trace() + drive.armature,
-                        tau[i] - drive.friction(qd[i], self.friction_velocity) - pn.z,
-                    ),
-                    JointType::Prismatic => (
-                        b.column(2).into_owned(),
-                        c.column(2).into_owned(),
-                        c[(2, 2)] + drive.armature,
-                        c.trace() + drive.armature,
-                        tau[i] - drive.friction(qd[i], self.friction_velocity) - pf.z,
-                    ),
-                };
-            // Written so that a NaN pivot also fails.
-            if d.is_nan() || d <= SINGULAR_PIVOT * scale {
+            let armature = cst::<T>(drive.armature);
+            let (uw, uv, d, scale, u): (Vector3<T>, Vector3<T>, T, T, T) = match self.joints[i].kind
+            {
+                JointType::Revolute => (
+                    a.column(2).into_owned(),
+                    b.row(2).transpose(),
+                    a[(2, 2)] + armature,
+                    a.trace() + armature,
+                    tau[i] - drive.friction(qd[i], self.friction_velocity) - pn.z,
+                ),
+                JointType::Prismatic => (
+                    b.column(2).into_owned(),
+                    c.column(2).into_owned(),
+                    c[(2, 2)] + armature,
+                    c.trace() + armature,
+                    tau[i] - drive.friction(qd[i], self.friction_velocity) - pf.z,
+                ),
+            };
+            // Written so that a NaN pivot also fails (d != d: NaN, for any scalar type).
+            #[allow(clippy::eq_op)]
+            if d != d || d <= cst::<T>(SINGULAR_PIVOT) * scale {
                 return Err(ChainError::SingularInertia {
                     joint: i + 1,
-                    pivot: d,
+                    pivot: d.to_subset_unchecked(),
                 });
             }
-            let d_inv = 1.0 / d;
+            let d_inv = T::one() / d;
             data.uw[i] = uw;
             data.uv[i] = uv;
             data.d_inv[i] = d_inv;
@@ -1144,19 +1173,20 @@ impl<const N: usize> SerialChain<N> {
                 motion.force_to_parent(&mut carry_n, &mut carry_f);
                 let steps = &self.steps[i];
                 for step in steps.fixed[..steps.n_fixed].iter().rev() {
+                    let step = step.cast::<T>();
                     step.inertia_to_parent(&mut carry);
                     step.force_to_parent(&mut carry_n, &mut carry_f);
                 }
             }
         }
         // Pass 3 (outward): accelerations, gravity as base acceleration −g.
-        let mut qdd = SVector::<f64, N>::zeros();
+        let mut qdd = SVector::<T, N>::zeros();
         let mut aw = Vector3::zeros();
-        let mut av = -self.gravity;
+        let mut av = -self.gravity.map(cst::<T>);
         for i in 0..N {
             let steps = &self.steps[i];
             for step in &steps.fixed[..steps.n_fixed] {
-                step.motion_to_child(&mut aw, &mut av);
+                step.cast::<T>().motion_to_child(&mut aw, &mut av);
             }
             data.motion[i].motion_to_child(&mut aw, &mut av);
             aw += data.cw[i];
@@ -1175,30 +1205,31 @@ impl<const N: usize> SerialChain<N> {
     }
 
     /// Kinetic energy Σ ½ vᵢᵀ Iᵢ vᵢ + Σ ½ armature·qd² (J).
-    pub fn kinetic_energy(
+    pub fn kinetic_energy<T: Real>(
         &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        data: &mut ChainData<N>,
-    ) -> f64 {
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+        data: &mut ChainData<N, T>,
+    ) -> T {
         self.update_local(q, data);
         self.kinetic_energy_from_kinematics(qd, data)
     }
 
     /// `kinetic_energy` at the joint transforms of the last `forward_kinematics` in `data`.
-    pub fn kinetic_energy_from_kinematics(
+    pub fn kinetic_energy_from_kinematics<T: Real>(
         &self,
-        qd: &SVector<f64, N>,
-        data: &mut ChainData<N>,
-    ) -> f64 {
+        qd: &SVector<T, N>,
+        data: &mut ChainData<N, T>,
+    ) -> T {
         self.update_velocities(qd, data);
-        let mut t = 0.0;
+        let half = cst::<T>(0.5);
+        let mut t = T::zero();
         for i in 0..N {
-            let b = &self.inertia[i];
+            let b = self.inertia[i].cast::<T>();
             let (w, v) = (&data.w[i], &data.v[i]);
             // vᵀ I v = ω·i_o ω + m v·v + 2 v·(ω × h).
-            t += 0.5 * (w.dot(&(b.i_o * w)) + b.mass * v.norm_squared()) + v.dot(&w.cross(&b.h));
-            t += 0.5 * self.drives[i].armature * qd[i] * qd[i];
+            t += half * (w.dot(&(b.i_o * w)) + b.mass * v.norm_squared()) + v.dot(&w.cross(&b.h));
+            t += half * cst::<T>(self.drives[i].armature) * qd[i] * qd[i];
         }
         t
     }
@@ -1206,18 +1237,19 @@ impl<const N: usize> SerialChain<N> {
     /// Gravitational potential energy V = −Σ m_i g·p_com,i (J): zero when every centre of
     /// mass lies on the plane through the frame-0 origin normal to g. Runs
     /// `forward_kinematics`.
-    pub fn potential_energy(&self, q: &SVector<f64, N>, data: &mut ChainData<N>) -> f64 {
+    pub fn potential_energy<T: Real>(&self, q: &SVector<T, N>, data: &mut ChainData<N, T>) -> T {
         self.forward_kinematics(q, data);
         self.potential_energy_from_kinematics(data)
     }
 
     /// `potential_energy` at the poses of the last `forward_kinematics` in `data`.
-    pub fn potential_energy_from_kinematics(&self, data: &ChainData<N>) -> f64 {
-        let mut v = 0.0;
+    pub fn potential_energy_from_kinematics<T: Real>(&self, data: &ChainData<N, T>) -> T {
+        let gravity = self.gravity.map(cst::<T>);
+        let mut v = T::zero();
         for i in 0..N {
             let jw = &data.joint_world[i];
-            let b = &self.inertia[i];
-            v -= self.gravity.dot(&(jw.rot * b.h + jw.pos * b.mass));
+            let b = self.inertia[i].cast::<T>();
+            v -= gravity.dot(&(jw.rot * b.h + jw.pos * b.mass));
         }
         v
     }
@@ -1554,6 +1586,74 @@ mod tests {
         }
         eprintln!("round trip, quarter turns and seed arms: {worst:e}");
         assert!(worst < 1e-10, "{worst:e}");
+    }
+
+    /// ABA in dual numbers: the real parts are the f64 ABA's to rounding, and the ε parts,
+    /// seeded one coordinate of (q, qd, tau) at a time, equal fourth-order central differences
+    /// of the f64 ABA, step h = 1e-3: truncation h⁴ f⁽⁵⁾/30 ≈ 1e-13 of these O(1) chains,
+    /// rounding 1.5 ε |q̈|/h = 3.3e-13 |q̈| (q̈ reaches 1e4 on the light random chains), so
+    /// the bound is 1e-9 of the column's scale plus 1e-11 |q̈|. Random chains of both
+    /// conventions with revolute and prismatic joints, friction with the tanh unsaturated
+    /// (v_eps = 0.7) and saturated, and ZORO-1 (quarter-turn steps).
+    #[test]
+    fn dual_aba_is_the_f64_aba_and_its_derivative() {
+        use crate::dynamics::arms::{zoro1, zoro1_default};
+        use num_dual::Dual64;
+        fn check<const N: usize>(chain: &SerialChain<N>, rng: &mut Rng) -> f64 {
+            let (q, qd, tau) = (rng.svec::<N>(3.0), rng.svec::<N>(2.0), rng.svec::<N>(10.0));
+            let mut data = ChainData::new();
+            let mut dual = ChainData::<N, Dual64>::new();
+            let qdd = chain.aba(&q, &qd, &tau, &mut data).unwrap();
+            let mut worst: f64 = 0.0;
+            for col in 0..3 * N {
+                let seed = |v: &SVector<f64, N>, k: usize| {
+                    SVector::<Dual64, N>::from_fn(|i, _| {
+                        Dual64::new(v[i], if col == k * N + i { 1.0 } else { 0.0 })
+                    })
+                };
+                let d = chain
+                    .aba(&seed(&q, 0), &seed(&qd, 1), &seed(&tau, 2), &mut dual)
+                    .unwrap();
+                // num-dual's own tanh (sinh / cosh) and sin_cos round differently from
+                // f64's: the real parts agree to rounding, not bit for bit.
+                for i in 0..N {
+                    let tol = 1e-13 * qdd.amax().max(1.0);
+                    assert!((d[i].re - qdd[i]).abs() <= tol, "real part, joint {i}");
+                }
+                let h = 1e-3;
+                let at = |dh: f64| {
+                    let (mut q, mut qd, mut tau) = (q, qd, tau);
+                    [&mut q, &mut qd, &mut tau][col / N][col % N] += dh;
+                    chain.aba(&q, &qd, &tau, &mut ChainData::new()).unwrap()
+                };
+                // Fourth-order central difference.
+                let fd = (at(-2.0 * h) - at(-h) * 8.0 + at(h) * 8.0 - at(2.0 * h)) / (12.0 * h);
+                let eps = SVector::<f64, N>::from_fn(|i, _| d[i].eps);
+                let err = (eps - fd).amax();
+                let bound = 1e-9 * fd.amax().max(1.0) + 1e-11 * qdd.amax();
+                assert!(err <= bound, "column {col}: {err:e} > {bound:e}");
+                worst = worst.max(err / bound);
+            }
+            worst
+        }
+        let mut rng = Rng(31);
+        let mut worst: f64 = 0.0;
+        for conv in CONVENTIONS {
+            for k in 0..3 {
+                let mut chain = random_chain(&mut rng, conv, [R, P, R, R, P, R], k > 0);
+                if k == 2 {
+                    chain = chain.with_friction_velocity(0.7).unwrap();
+                }
+                for _ in 0..5 {
+                    worst = worst.max(check(&chain, &mut rng));
+                }
+            }
+        }
+        let zoro = zoro1(&zoro1_default()).unwrap();
+        for _ in 0..5 {
+            worst = worst.max(check(&zoro, &mut rng));
+        }
+        eprintln!("dual ABA vs central differences: worst {worst:.2} of the bound");
     }
 
     /// The ABA's elementary steps compose to the joint transform F_i · J_i(q) used by the

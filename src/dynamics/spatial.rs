@@ -28,6 +28,18 @@ pub struct Inertia6<T: Real = f64> {
     pub c: Matrix3<T>,
 }
 
+impl Inertia6<f64> {
+    /// The same inertia over the scalar `T` (constants for dual numbers).
+    #[inline(always)]
+    pub fn cast<T: Real>(&self) -> Inertia6<T> {
+        Inertia6 {
+            a: self.a.map(cst::<T>),
+            b: self.b.map(cst::<T>),
+            c: self.c.map(cst::<T>),
+        }
+    }
+}
+
 impl<T: Real> Inertia6<T> {
     pub fn zero() -> Self {
         Self {
@@ -61,6 +73,16 @@ pub struct BodyInertia<T: Real = f64> {
 }
 
 impl BodyInertia<f64> {
+    /// The same inertia over the scalar `T` (constants for dual numbers).
+    #[inline(always)]
+    pub fn cast<T: Real>(&self) -> BodyInertia<T> {
+        BodyInertia {
+            mass: cst(self.mass),
+            h: self.h.map(cst::<T>),
+            i_o: self.i_o.map(cst::<T>),
+        }
+    }
+
     /// The inertia of `body` (given in the frame whose origin is the reference point).
     pub fn from_body(body: &RigidBody) -> Self {
         Self {

@@ -11,13 +11,16 @@
 use crate::cosim::interface::{
     InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
 };
+use crate::cosim::model::forward_mode;
 use crate::cosim::scene::{colors, Part};
 use crate::cosim::{Model, Scene, Sketch};
 use crate::dynamics::end_stop::EndStops;
 use crate::dynamics::serial_chain::{ChainData, JointDrive, SerialChain};
+use crate::dynamics::spatial::Real;
 use crate::models::ports::{EnergyOutputs, EnergyStates};
 use crate::models::stop_params::{StopKind, StopParams};
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector};
+use num_dual::Dual64;
 use std::marker::PhantomData;
 
 /// What makes one serial arm different from another: its own parameters, how they build the
@@ -117,10 +120,12 @@ pub struct ArmLayout<A: ArmKind<N>, const N: usize> {
     stops: StopParams,
 }
 
-/// The serial-arm model: chain (immutable), workspace, initial state.
+/// The serial-arm model: chain (immutable), workspaces in f64 (simulation) and in dual
+/// numbers (exact directional derivatives), initial state.
 pub struct SerialArm<A: ArmKind<N>, const N: usize> {
     chain: SerialChain<N>,
     data: ChainData<N>,
+    dual: ChainData<N, Dual64>,
     l: &'static ArmLayout<A, N>,
     q0: SVector<f64, N>,
     qd0: SVector<f64, N>,
@@ -131,14 +136,21 @@ pub struct SerialArm<A: ArmKind<N>, const N: usize> {
 
 /// Determinant by Gaussian elimination with partial pivoting (nalgebra's needs bounds a
 /// const-generic N cannot name).
-fn determinant<const N: usize>(mut m: SMatrix<f64, N, N>) -> f64 {
-    let mut det = 1.0;
+fn determinant<T: Real, const N: usize>(mut m: SMatrix<T, N, N>) -> T {
+    let mut det = T::one();
     for c in 0..N {
+        // The last of equal pivots wins (as `Iterator::max_by`).
         let p = (c..N)
-            .max_by(|&a, &b| m[(a, c)].abs().total_cmp(&m[(b, c)].abs()))
+            .reduce(|best, r| {
+                if m[(r, c)].abs() >= m[(best, c)].abs() {
+                    r
+                } else {
+                    best
+                }
+            })
             .unwrap_or(c);
-        if m[(p, c)] == 0.0 {
-            return 0.0;
+        if m[(p, c)] == T::zero() {
+            return T::zero();
         }
         if p != c {
             m.swap_rows(p, c);
@@ -148,33 +160,140 @@ fn determinant<const N: usize>(mut m: SMatrix<f64, N, N>) -> f64 {
         for r in c + 1..N {
             let f = m[(r, c)] / m[(c, c)];
             for k in c..N {
-                m[(r, k)] -= f * m[(c, k)];
+                let t = f * m[(c, k)];
+                m[(r, k)] -= t;
             }
         }
     }
     det
 }
 
-fn split<const N: usize>(x: &[f64]) -> (SVector<f64, N>, SVector<f64, N>) {
+fn split<T: Real, const N: usize>(x: &[T]) -> (SVector<T, N>, SVector<T, N>) {
     (
         SVector::from_fn(|i, _| x[i]),
         SVector::from_fn(|i, _| x[N + i]),
     )
 }
 
-impl<A: ArmKind<N>, const N: usize> SerialArm<A, N> {
-    fn torques(&self, u: &[f64]) -> SVector<f64, N> {
+/// The equations of a serial arm, generic in the scalar: `f64` for simulation, dual numbers
+/// for exact directional derivatives (the parameters stay f64 constants).
+struct Equations<'a, A: ArmKind<N>, const N: usize> {
+    chain: &'a SerialChain<N>,
+    l: &'a ArmLayout<A, N>,
+    stops: &'a [EndStops; N],
+}
+
+impl<A: ArmKind<N>, const N: usize> Equations<'_, A, N> {
+    fn torques<T: Real>(&self, u: &[T]) -> SVector<T, N> {
         SVector::from_fn(|i, _| u[self.l.tau[i].0])
     }
 
     /// The torques of the range stops at (q, qd), and the power their dampers dissipate.
-    fn stop_torques(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> (SVector<f64, N>, f64) {
+    fn stop_torques<T: Real>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> (SVector<T, N>, T) {
         if self.stops[0].stiffness == 0.0 {
-            return (SVector::zeros(), 0.0);
+            return (SVector::zeros(), T::zero());
         }
         let t = SVector::from_fn(|i, _| self.stops[i].force(q[i], qd[i]));
-        let p = (0..N).map(|i| self.stops[i].dissipation(q[i], qd[i])).sum();
+        let p = (0..N).fold(T::zero(), |p, i| p + self.stops[i].dissipation(q[i], qd[i]));
         (t, p)
+    }
+
+    /// `dx = f(x, u)`: q' = qd, qd' = ABA(q, qd, tau + stops), the two energy integrals.
+    fn derivatives<T: Real>(
+        &self,
+        data: &mut ChainData<N, T>,
+        x: &[T],
+        u: &[T],
+        dx: &mut [T],
+    ) -> Result<(), String> {
+        let (q, qd) = split::<T, N>(x);
+        let tau = self.torques(u);
+        let (stop, stop_loss) = self.stop_torques(&q, &qd);
+        let qdd = self
+            .chain
+            .aba(&q, &qd, &(tau + stop), data)
+            .map_err(|e| e.to_string())?;
+        dx[..N].copy_from_slice(qd.as_slice());
+        dx[N..2 * N].copy_from_slice(qdd.as_slice());
+        dx[2 * N] = self.chain.friction_torques(&qd).dot(&qd) + stop_loss;
+        dx[2 * N + 1] = tau.dot(&qd);
+        Ok(())
+    }
+
+    /// `y = g(x, u)`, every output in declaration order.
+    fn outputs<T: Real>(
+        &self,
+        data: &mut ChainData<N, T>,
+        x: &[T],
+        u: &[T],
+        y: &mut [T],
+    ) -> Result<(), String> {
+        let l = self.l;
+        let (q, qd) = split::<T, N>(x);
+        let tau = self.torques(u);
+        let (stop, _) = self.stop_torques(&q, &qd);
+        let qdd = self
+            .chain
+            .aba(&q, &qd, &(tau + stop), data)
+            .map_err(|e| e.to_string())?;
+        // One kinematics pass serves the pose, Jacobian, twist and both energies below
+        // (each used to run its own: four passes per output evaluation).
+        self.chain.forward_kinematics(&q, data);
+        let jac: SMatrix<T, 6, N> = self.chain.jacobian_from_kinematics(data);
+        let tool = *data.tool();
+        let (v, w) = self.chain.tool_twist_from_kinematics(&qd, data);
+        for i in 0..N {
+            y[l.q[i].0] = q[i];
+            y[l.qd[i].0] = qd[i];
+            y[l.qdd[i].0] = qdd[i];
+        }
+        let rot: Matrix3<T> = tool.rot;
+        for i in 0..3 {
+            y[l.ee_p[i].0] = tool.pos[i];
+            y[l.ee_v[i].0] = v[i];
+            y[l.ee_w[i].0] = w[i];
+            for c in 0..3 {
+                y[l.ee_r[3 * i + c].0] = rot[(i, c)];
+            }
+        }
+        for (k, val) in super::quaternion_wxyz(&rot).into_iter().enumerate() {
+            y[l.ee_quat[k].0] = val;
+        }
+        let r3 = Rotation3::from_matrix_unchecked(rot);
+        let (roll, pitch, yaw) = r3.euler_angles();
+        y[l.ee_rpy[0].0] = roll;
+        y[l.ee_rpy[1].0] = pitch;
+        y[l.ee_rpy[2].0] = yaw;
+        let jtj = jac.transpose() * jac;
+        // max(det, 0), NaN included (as f64::max).
+        let det = determinant(jtj);
+        let det = if det > T::zero() { det } else { T::zero() };
+        y[l.manipulability.0] = det.sqrt();
+        y[l.energy.kinetic.0] = self.chain.kinetic_energy_from_kinematics(&qd, data);
+        let springs = (0..N).fold(T::zero(), |e, i| e + self.stops[i].potential(q[i]));
+        y[l.energy.potential.0] = self.chain.potential_energy_from_kinematics(data) + springs;
+        y[l.energy.dissipated.0] = x[2 * N];
+        y[l.energy.input.0] = x[2 * N + 1];
+        y[l.power.0] = tau.dot(&qd);
+        Ok(())
+    }
+}
+
+impl<A: ArmKind<N>, const N: usize> SerialArm<A, N> {
+    /// The equations and the two workspaces, borrowed apart.
+    fn parts(
+        &mut self,
+    ) -> (
+        Equations<'_, A, N>,
+        &mut ChainData<N>,
+        &mut ChainData<N, Dual64>,
+    ) {
+        let eq = Equations {
+            chain: &self.chain,
+            l: self.l,
+            stops: &self.stops,
+        };
+        (eq, &mut self.data, &mut self.dual)
     }
 
     /// Inverse dynamics at the current chain parameters (for controllers and tests).
@@ -409,6 +528,7 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
         Ok(SerialArm {
             chain,
             data: ChainData::new(),
+            dual: ChainData::new(),
             l,
             q0: SVector::from_fn(|i, _| p.real(l.q0[i])),
             qd0: SVector::from_fn(|i, _| p.real(l.qd0[i])),
@@ -431,72 +551,38 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
 
     #[inline]
     fn derivatives(&mut self, _t: f64, x: &[f64], u: &[f64], dx: &mut [f64]) -> Result<(), String> {
-        let (q, qd) = split::<N>(x);
-        let tau = self.torques(u);
-        let (stop, stop_loss) = self.stop_torques(&q, &qd);
-        let qdd = self
-            .chain
-            .aba(&q, &qd, &(tau + stop), &mut self.data)
-            .map_err(|e| e.to_string())?;
-        dx[..N].copy_from_slice(qd.as_slice());
-        dx[N..2 * N].copy_from_slice(qdd.as_slice());
-        dx[2 * N] = self.chain.friction_torques(&qd).dot(&qd) + stop_loss;
-        dx[2 * N + 1] = tau.dot(&qd);
-        Ok(())
+        let (eq, data, _) = self.parts();
+        eq.derivatives(data, x, u, dx)
     }
 
     fn outputs(&mut self, _t: f64, x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
-        let l = self.l;
-        let (q, qd) = split::<N>(x);
-        let tau = self.torques(u);
-        let (stop, _) = self.stop_torques(&q, &qd);
-        let qdd = self
-            .chain
-            .aba(&q, &qd, &(tau + stop), &mut self.data)
-            .map_err(|e| e.to_string())?;
-        // One kinematics pass serves the pose, Jacobian, twist and both energies below
-        // (each used to run its own: four passes per output evaluation).
-        self.chain.forward_kinematics(&q, &mut self.data);
-        let jac: SMatrix<f64, 6, N> = self.chain.jacobian_from_kinematics(&self.data);
-        let tool = *self.data.tool();
-        let (v, w) = self.chain.tool_twist_from_kinematics(&qd, &self.data);
-        for i in 0..N {
-            y[l.q[i].0] = q[i];
-            y[l.qd[i].0] = qd[i];
-            y[l.qdd[i].0] = qdd[i];
-        }
-        let rot: Matrix3<f64> = tool.rot;
-        for i in 0..3 {
-            y[l.ee_p[i].0] = tool.pos[i];
-            y[l.ee_v[i].0] = v[i];
-            y[l.ee_w[i].0] = w[i];
-            for c in 0..3 {
-                y[l.ee_r[3 * i + c].0] = rot[(i, c)];
-            }
-        }
-        for (k, val) in super::quaternion_wxyz(&rot).into_iter().enumerate() {
-            y[l.ee_quat[k].0] = val;
-        }
-        let r3 = Rotation3::from_matrix_unchecked(rot);
-        let (roll, pitch, yaw) = r3.euler_angles();
-        y[l.ee_rpy[0].0] = roll;
-        y[l.ee_rpy[1].0] = pitch;
-        y[l.ee_rpy[2].0] = yaw;
-        let jtj = jac.transpose() * jac;
-        y[l.manipulability.0] = determinant(jtj).max(0.0).sqrt();
-        y[l.energy.kinetic.0] = self
-            .chain
-            .kinetic_energy_from_kinematics(&qd, &mut self.data);
-        let springs: f64 = (0..N).map(|i| self.stops[i].potential(q[i])).sum();
-        y[l.energy.potential.0] = self.chain.potential_energy_from_kinematics(&self.data) + springs;
-        y[l.energy.dissipated.0] = x[2 * N];
-        y[l.energy.input.0] = x[2 * N + 1];
-        y[l.power.0] = tau.dot(&qd);
-        Ok(())
+        let (eq, data, _) = self.parts();
+        eq.outputs(data, x, u, y)
+    }
+
+    fn provides_directional_derivative(_: &()) -> bool {
+        true
+    }
+
+    fn directional_derivative(
+        &mut self,
+        _t: f64,
+        x: &[f64],
+        u: &[f64],
+        sx: &[f64],
+        su: &[f64],
+        dx: &mut [f64],
+        dy: &mut [f64],
+    ) -> Result<(), String> {
+        let (eq, _, data) = self.parts();
+        forward_mode(x, u, sx, su, dx, dy, |x, u, fx, gy| {
+            eq.derivatives(data, x, u, fx)?;
+            eq.outputs(data, x, u, gy)
+        })
     }
 
     fn sketch(&mut self, x: &[f64]) -> Sketch {
-        let (q, _) = split::<N>(x);
+        let (q, _) = split::<f64, N>(x);
         self.chain.forward_kinematics(&q, &mut self.data);
         let mut line = vec![[0.0; 3]];
         for i in 1..=N {
@@ -514,7 +600,7 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
     /// Joint cylinders along their axes, links between consecutive joint origins, the axes of
     /// the base, of every joint frame and of the tool; sizes from the arm's reach.
     fn scene(&mut self, x: &[f64]) -> Scene {
-        let (q, _) = split::<N>(x);
+        let (q, _) = split::<f64, N>(x);
         self.chain.forward_kinematics(&q, &mut self.data);
         let mut path = vec![nalgebra::Vector3::zeros()];
         path.extend((0..N).filter_map(|i| self.data.joint_frame(i).map(|f| f.pos)));
@@ -613,7 +699,7 @@ mod tests {
                 *ui = (k as f64 - i as f64) * 0.3;
             }
             m.outputs(0.0, &x, &u, &mut y).unwrap();
-            let (q, qd) = split::<6>(&x);
+            let (q, qd) = split::<f64, 6>(&x);
             let tau = SVector::<f64, 6>::from_fn(|i, _| u[l.tau[i].0]);
             let chain = m.chain();
             let mut data = ChainData::new();

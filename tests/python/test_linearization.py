@@ -69,7 +69,54 @@ def fmus(tmp_path_factory):
     model.lowerPositionLimit = -np.pi * np.ones(model.nq)
     model.upperPositionLimit = np.pi * np.ones(model.nq)
     out["zoro1"] = (zoro, model)
+    # The shipped serial arms (DH chain engine, not the tree engine): the same Pinocchio model
+    # of ZORO-1; RRRArm's from its standard DH table.
+    out["Zoro1.fmu"] = (fmu_path("Zoro1"), model)
+    rrr = fmpy.read_model_description(fmu_path("RRRArm"))
+    rrr_params = {v.name: float(v.start) for v in rrr.modelVariables
+                  if v.causality == "parameter" and v.type == "Real"}
+    # The test runs the FMU frictionless (`frictionless`), so the reference is too.
+    rrr_params.update(frictionless(fmu_path("RRRArm")))
+    out["RRRArm.fmu"] = (fmu_path("RRRArm"), rrr_pinocchio_model(rrr_params))
     return out
+
+
+def dh_standard(theta, d, a, alpha):
+    """Standard DH: Rot_z(theta) Trans_z(d) Trans_x(a) Rot_x(alpha), as a Pinocchio SE3."""
+    return (pin.SE3(pin.utils.rotate("z", theta), np.array([0.0, 0.0, d]))
+            * pin.SE3(pin.utils.rotate("x", alpha), np.array([a, 0.0, 0.0])))
+
+
+def rrr_pinocchio_model(p):
+    """RRRArm (doc/models.md §1) in Pinocchio from its FMU parameters, written from the DH
+    table, not from the Rust chain: standard DH rows (theta_offset, d, a, alpha) =
+    (0, L1, 0, -π/2), (-π/2, L2, 0, -π/2), (0, L3, 0, 0), tool Trans_x(L4); joint i turns
+    about z of frame i - 1, so Pinocchio's joint i frame is DH frame i - 1 and the next joint
+    is placed at that joint's DH transform; point masses m1, m2, m3 at the origins of frames
+    1, 2, 3, m4 + payload at the tool, all carried by the joint that moves their frame."""
+    for i in range(1, 4):
+        for f in ("viscous", "coulomb"):
+            assert p[f"joint[{i}].{f}"] == 0.0, "Pinocchio's ABA has no joint friction"
+    L = [p[f"L[{k}]"] for k in range(1, 5)]
+    m = [p[f"m[{k}]"] for k in range(1, 5)]
+    rows = [(0.0, L[0], 0.0, -np.pi / 2), (-np.pi / 2, L[1], 0.0, -np.pi / 2),
+            (0.0, L[2], 0.0, 0.0)]
+    model = pin.Model()
+    parent, placement = 0, pin.SE3.Identity()
+    for i, row in enumerate(rows):
+        jid = model.addJoint(parent, pin.JointModelRZ(), placement, f"joint{i + 1}")
+        frame = dh_standard(*row)
+        model.appendBodyToJoint(jid, pin.Inertia(m[i], frame.translation, np.zeros((3, 3))),
+                                pin.SE3.Identity())
+        parent, placement = jid, frame
+    tool = placement * dh_standard(0.0, 0.0, L[3], 0.0)
+    model.appendBodyToJoint(parent, pin.Inertia(m[3] + p["payload.mass"], tool.translation,
+                                                np.zeros((3, 3))), pin.SE3.Identity())
+    model.gravity = pin.Motion(np.array([0.0, 0.0, -p["g"]]), np.zeros(3))
+    model.armature = np.array([p[f"joint[{i}].armature"] for i in range(1, 4)])
+    model.lowerPositionLimit = -np.pi * np.ones(model.nq)
+    model.upperPositionLimit = np.pi * np.ones(model.nq)
+    return model
 
 
 def frictionless(fmu):
@@ -101,7 +148,7 @@ def rel_err(a, b):
     return np.max(np.abs(a - b)) / max(1.0, np.max(np.abs(b)))
 
 
-@pytest.mark.parametrize("name", ["zoro1", "ur5", "panda"])
+@pytest.mark.parametrize("name", ["zoro1", "ur5", "panda", "Zoro1.fmu", "RRRArm.fmu"])
 def test_acceleration_jacobians_match_pinocchio_aba_derivatives(fmus, name):
     fmu, model = fmus[name]
     data = model.createData()
@@ -134,7 +181,7 @@ def test_acceleration_jacobians_match_pinocchio_aba_derivatives(fmus, name):
         assert e < REL, f"{name} {k}: {e:.2e}"
 
 
-@pytest.mark.parametrize("name", ["zoro1", "ur5"])
+@pytest.mark.parametrize("name", ["zoro1", "ur5", "Zoro1.fmu", "RRRArm.fmu"])
 def test_output_jacobians_match_central_differences_of_the_fmu(fmus, name):
     fmu, _ = fmus[name]
     # Friction on (viscous and regularised Coulomb), so that its derivatives count too.
