@@ -658,7 +658,7 @@ fn directional_derivatives_equal_central_differences_of_the_binary() {
     // PID: joint 1 starts saturated (tau0 beyond its limit), the others not, so that both
     // branches of the saturation are differentiated. Serial arms: viscous friction on and
     // the joint-range stops on with every joint beyond its upper end (q_max = -0.2 below the
-    // initial q = 0), so that the stops' spring and damper are differentiated too. Coulomb
+    // initial q >= 0.3), so that the stops' spring and damper are differentiated too. Coulomb
     // friction stays off here: at qd = 0 the third derivative of tanh(qd / 1e-3) puts the
     // central difference's truncation (h^2 f'''/6) far above TOL; its slope is checked in
     // serial_chain's unit tests and tests/python/test_linearization.py.
@@ -676,10 +676,16 @@ fn directional_derivatives_equal_central_differences_of_the_binary() {
         let has = |n: &str| iface.value_reference(n).is_some();
         let mut params: Vec<(&str, f64)> =
             candidates.iter().copied().filter(|(n, _)| has(n)).collect();
-        for v in &iface.variables {
+        let arm = has("stop.stiffness");
+        for (k, v) in iface.variables.iter().enumerate() {
             let n = v.name.as_str();
             if n.starts_with("joint[") && n.ends_with(".q_max") {
                 params.push((n, -0.2));
+            }
+            // A generic pose: at q = 0 RRRArm's tool quaternion has w = 0, where the
+            // convention w >= 0 makes it |w|, not differentiable.
+            if arm && n.starts_with("q0[") {
+                params.push((n, 0.3 + 0.05 * (k % 7) as f64));
             }
             if n.starts_with("joint[") && n.ends_with(".viscous") {
                 params.push((n, 0.5));
@@ -695,7 +701,7 @@ fn directional_derivatives_equal_central_differences_of_the_binary() {
             continue;
         }
         providing += 1;
-        arms += has("stop.stiffness") as usize;
+        arms += arm as usize;
         let me = Me::continuous(id, &params);
         let (unknowns, states, inputs) = jacobian_layout(iface);
         let vrs: Vec<Vr> = unknowns.iter().map(|u| u.0).collect();
