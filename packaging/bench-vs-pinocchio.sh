@@ -163,8 +163,8 @@ EOF
 # Jacobians ∂q̈/∂(q, v, τ): our dual numbers (one dual ABA per column, 3 nv columns, as
 # fmi2GetDirectionalDerivative computes them; `packaging tree-probe --jacobian`) against
 # Pinocchio's analytical computeABADerivatives, on the same models and states as above. ZORO-1
-# as the FMU that `robofmu dh examples/dh/zoro1.toml` makes (the tree engine; the shipped Zoro1
-# runs the DH chain, which has no dual-number path yet) against the C++ model of the chain.
+# as the FMU that `robofmu dh examples/dh/zoro1.toml` makes (the tree engine) against the C++
+# model of the chain; then the shipped Zoro1's DH chain on the same states.
 # Agreement first, then timing alternated as above.
 ./target/release/robofmu dh examples/dh/zoro1.toml -o "$dir/ZORO1.fmu" >/dev/null
 cp "$dir/states.csv" "$dir/ZORO1-states.csv"
@@ -207,6 +207,34 @@ EOF
   nv=$(head -1 "$dir/$name-states.csv" | awk -F, '{print NF / 4}')
   jac_rows+=("$name $nv $best_ours $best_pin")
 done
+# The shipped Zoro1 FMU's own engine, the DH chain (SerialChain<6>, one Dual64 ABA per column;
+# `packaging dynamics-probe Zoro1 --jacobian`), on the ZORO-1 states against the same
+# Pinocchio Jacobians.
+./target/release/packaging dynamics-probe Zoro1 --states "$dir/ZORO1-states.csv" --jacobian \
+  --out "$dir/Zoro1-jac-chain.csv"
+.venv/bin/python - "$dir/Zoro1-jac-chain.csv" "$dir/ZORO1-jac-pin.csv" <<'EOF'
+import sys
+import numpy as np
+ours, theirs = (np.loadtxt(f, delimiter=",", ndmin=2) for f in sys.argv[1:])
+assert ours.shape == theirs.shape, (ours.shape, theirs.shape)
+nn = ours.shape[1] // 3
+err = max(np.max(np.abs(a[k * nn:(k + 1) * nn] - b[k * nn:(k + 1) * nn]))
+          / max(1.0, np.max(np.abs(b[k * nn:(k + 1) * nn])))
+          for a, b in zip(ours, theirs) for k in range(3))
+print(f"Zoro1 (DH chain): Jacobian of ABA (dual numbers) vs Pinocchio computeABADerivatives: "
+      f"max relative difference {err:.1e}")
+assert err < 1e-9
+EOF
+best_ours=inf best_pin=inf
+for _ in 1 2; do
+  r=$(./target/release/packaging dynamics-probe Zoro1 --states "$dir/ZORO1-states.csv" \
+    --jacobian --time-rounds "$rounds")
+  p=$("$dir/aba_derivatives_bench" dh "$dir/zoro1_model.txt" "$dir/ZORO1-states.csv" "$rounds" \
+    "$dir/ZORO1-jac-pin.csv")
+  best_ours=$(python3 -c "print(min(float('$best_ours'), $r))")
+  best_pin=$(python3 -c "print(min(float('$best_pin'), $p))")
+done
+jac_rows+=("Zoro1-chain 6 $best_ours $best_pin")
 python3 - "${jac_rows[@]}" <<'EOF'
 import sys
 print("Full Jacobian of ABA w.r.t. (q, v, tau), ns per Jacobian (median of rounds, best of 2 runs):")

@@ -7,6 +7,7 @@
 //! from `dist/<Id>.fmu` and passes them here checks the same parameters the FMU uses.
 
 use nalgebra::SVector;
+use num_dual::Dual64;
 use robofmu::cosim::interface::{Kind, Slot};
 use robofmu::cosim::{Described, Model, Parameters};
 use robofmu::dynamics::serial_chain::{ChainData, SerialChain};
@@ -24,6 +25,13 @@ pub enum Action<'a> {
     WriteModel,
     /// Median ns per `aba` call over the states' rows.
     Time { states: &'a str, rounds: usize },
+    /// Per state row: ∂q̈/∂q, ∂q̈/∂qd, ∂q̈/∂tau (each N × N, row-major) by the chain's ABA in
+    /// dual numbers, one column per evaluation (as the FMU's fmi2GetDirectionalDerivative);
+    /// with `rounds`, instead the median ns per full Jacobian.
+    Jacobian {
+        states: &'a str,
+        rounds: Option<usize>,
+    },
 }
 
 /// Runs `action` on model `id` (a serial-arm FMU) with parameters `set`; returns the text to
@@ -80,7 +88,65 @@ fn with_arm<A: ArmKind<N>, const N: usize>(
             let ns = time_aba(chain, &read_states::<N>(states)?, rounds);
             Ok(format!("{ns:.1}\n"))
         }
+        Action::Jacobian { states, rounds } => {
+            let states = read_states::<N>(states)?;
+            let mut data = ChainData::<N, Dual64>::new();
+            let mut jac = vec![[0.0; N]; 3 * N];
+            if let Some(rounds) = rounds {
+                let mut sink = 0.0;
+                let mut v: Vec<f64> = (0..rounds.max(1))
+                    .map(|_| {
+                        let t = Instant::now();
+                        for [q, qd, tau, _] in &states {
+                            let r = aba_jacobian(chain, q, qd, tau, &mut data, &mut jac);
+                            sink += r.map_or(0.0, |_| jac[3 * N - 1][N - 1]);
+                        }
+                        t.elapsed().as_nanos() as f64 / states.len() as f64
+                    })
+                    .collect();
+                std::hint::black_box(sink);
+                v.sort_by(f64::total_cmp);
+                return Ok(format!("{:.1}\n", v[v.len() / 2]));
+            }
+            let mut out = String::new();
+            for [q, qd, tau, _] in &states {
+                aba_jacobian(chain, q, qd, tau, &mut data, &mut jac)?;
+                let mut row = Vec::new();
+                for block in 0..3 {
+                    for i in 0..N {
+                        push_all(&mut row, (0..N).map(|j| jac[block * N + j][i]));
+                    }
+                }
+                writeln!(out, "{}", row.join(",")).unwrap();
+            }
+            Ok(out)
+        }
     }
+}
+
+/// `jac[k][i] = ∂q̈_i/∂x_k` for x = (q, qd, tau): one ABA in `Dual64` per column k.
+fn aba_jacobian<const N: usize>(
+    chain: &SerialChain<N>,
+    q: &SVector<f64, N>,
+    qd: &SVector<f64, N>,
+    tau: &SVector<f64, N>,
+    data: &mut ChainData<N, Dual64>,
+    jac: &mut [[f64; N]],
+) -> Result<(), String> {
+    for (k, col) in jac.iter_mut().enumerate() {
+        let seed = |v: &SVector<f64, N>, block: usize| {
+            SVector::<Dual64, N>::from_fn(|i, _| {
+                Dual64::new(v[i], if k == block * N + i { 1.0 } else { 0.0 })
+            })
+        };
+        let a = chain
+            .aba(&seed(q, 0), &seed(qd, 1), &seed(tau, 2), data)
+            .map_err(|e| e.to_string())?;
+        for (c, ai) in col.iter_mut().zip(a.iter()) {
+            *c = ai.eps;
+        }
+    }
+    Ok(())
 }
 
 type State<const N: usize> = [SVector<f64, N>; 4];

@@ -80,6 +80,10 @@ enum Cmd {
         /// --time-rounds: ns per full Jacobian).
         #[arg(long)]
         jacobian: bool,
+        /// With --jacobian: one ABA in vector dual numbers over all nq + 2 nv directions
+        /// instead of one scalar-dual ABA per column.
+        #[arg(long)]
+        vector: bool,
         /// Output file (default: standard output).
         #[arg(long)]
         out: Option<PathBuf>,
@@ -112,6 +116,10 @@ enum Cmd {
         /// Instead of evaluating, print the median ns per ABA call over this many rounds.
         #[arg(long)]
         time_rounds: Option<usize>,
+        /// Instead of the dynamics, ∂qdd/∂(q, qd, tau) by dual numbers per state (with
+        /// --time-rounds: ns per full Jacobian).
+        #[arg(long)]
+        jacobian: bool,
         /// Output file (default: standard output).
         #[arg(long)]
         out: Option<PathBuf>,
@@ -179,6 +187,7 @@ fn run(cli: Cli) -> Result<(), String> {
         states,
         write_model,
         time_rounds,
+        jacobian,
         out,
     } = &cli.command
     {
@@ -190,6 +199,11 @@ fn run(cli: Cli) -> Result<(), String> {
             dynamics_probe::Action::WriteModel
         } else if states.is_none() {
             return Err("dynamics-probe needs --states (or --write-model)".into());
+        } else if *jacobian {
+            dynamics_probe::Action::Jacobian {
+                states: &text,
+                rounds: *time_rounds,
+            }
         } else if let Some(rounds) = time_rounds {
             dynamics_probe::Action::Time {
                 states: &text,
@@ -210,13 +224,14 @@ fn run(cli: Cli) -> Result<(), String> {
         states,
         time_rounds,
         jacobian,
+        vector,
         out,
     } = &cli.command
     {
         let text =
             std::fs::read_to_string(states).map_err(|e| format!("{}: {e}", states.display()))?;
         let result = if *jacobian {
-            tree_probe::run_jacobian(fmu, &text, *time_rounds)?
+            tree_probe::run_jacobian(fmu, &text, *time_rounds, *vector)?
         } else {
             tree_probe::run(fmu, &text, *time_rounds)?
         };

@@ -3,7 +3,8 @@
 //! carries (`resources/model.json`), for oracles outside Rust (tests/python/test_urdf_robots.py
 //! compares them with Pinocchio) and for the benchmark against Pinocchio.
 
-use num_dual::Dual64;
+use nalgebra::{Const, U1};
+use num_dual::{Dual64, DualSVec64};
 use robofmu::dynamics::kinematic_tree::description::RobotDescription;
 use robofmu::dynamics::kinematic_tree::{KinematicTree, TreeData};
 use robofmu::models::generated::{GeneratedModel, Manifest, MANIFEST};
@@ -108,9 +109,72 @@ fn aba_jacobian(
     Ok(())
 }
 
+/// The same Jacobian by one ABA evaluation in vector dual numbers over all `W = x.len()`
+/// directions at once: the real part of ABA is computed once, not once per column.
+fn aba_jacobian_vec<const W: usize>(
+    tree: &KinematicTree<DualSVec64<W>>,
+    data: &mut TreeData<DualSVec64<W>>,
+    x: &[f64],
+    seeded: &mut [DualSVec64<W>],
+    jac: &mut [f64],
+) -> Result<(), String> {
+    let (nq, nv) = (tree.nq(), tree.nv());
+    for (j, (s, &v)) in seeded.iter_mut().zip(x).enumerate() {
+        *s = DualSVec64::<W>::from_re(v).derivative(j);
+    }
+    let (q, rest) = seeded.split_at(nq);
+    let a = tree
+        .aba(q, &rest[..nv], &rest[nv..2 * nv], data)
+        .map_err(|e| e.to_string())?;
+    for (i, ai) in a.iter().enumerate() {
+        let d = ai.eps.clone().unwrap_generic(Const::<W>, U1);
+        jac[i * W..(i + 1) * W].copy_from_slice(d.as_slice());
+    }
+    Ok(())
+}
+
+/// `run_jacobian` in vector duals of width W = nq + 2 nv.
+fn run_jacobian_vec<const W: usize>(
+    robot: &RobotDescription,
+    rows: &[Vec<f64>],
+    rounds: Option<usize>,
+) -> Result<JacobianRun, String> {
+    let tree = KinematicTree::new(robot)
+        .map_err(|e| e.to_string())?
+        .cast::<DualSVec64<W>>();
+    let mut data = TreeData::new(&tree);
+    let nv = tree.nv();
+    let mut seeded = vec![DualSVec64::<W>::from_re(0.0); W];
+    let mut jac = vec![0.0; nv * W];
+    if let Some(rounds) = rounds {
+        let t = timed(rows, rounds, "Jacobian of aba (vector duals)", |r| {
+            aba_jacobian_vec(&tree, &mut data, &r[..W], &mut seeded, &mut jac)?;
+            Ok(jac[jac.len() - 1])
+        })?;
+        return Ok(JacobianRun::Timed(t));
+    }
+    let mut out = Vec::with_capacity(rows.len());
+    for r in rows {
+        aba_jacobian_vec(&tree, &mut data, &r[..W], &mut seeded, &mut jac)?;
+        out.push(jac.clone());
+    }
+    Ok(JacobianRun::Values(out))
+}
+
+enum JacobianRun {
+    Timed(String),
+    Values(Vec<Vec<f64>>),
+}
+
 /// `--jacobian`: per state row, ∂q̈/∂q (nv × nq), ∂q̈/∂v, ∂q̈/∂tau, each row-major; with
-/// `rounds`, instead the median ns per full Jacobian (nq + 2 nv dual ABA evaluations).
-pub fn run_jacobian(fmu: &Path, states: &str, rounds: Option<usize>) -> Result<String, String> {
+/// `rounds`, instead the median ns per full Jacobian (nq + 2 nv dual ABA evaluations, or with
+/// `vector` one ABA in vector duals of width nq + 2 nv; the widths of 4 to 9 joints).
+pub fn run_jacobian(
+    fmu: &Path,
+    states: &str,
+    rounds: Option<usize>,
+    vector: bool,
+) -> Result<String, String> {
     let robot = description(fmu)?;
     let tree = KinematicTree::new(&robot)
         .map_err(|e| e.to_string())?
@@ -121,6 +185,25 @@ pub fn run_jacobian(fmu: &Path, states: &str, rounds: Option<usize>) -> Result<S
     let width = nq + 2 * nv;
     let mut seeded = vec![Dual64::from(0.0); width];
     let mut jac = vec![0.0; nv * width];
+    let values = if vector {
+        let run = match width {
+            12 => run_jacobian_vec::<12>(&robot, &rows, rounds),
+            15 => run_jacobian_vec::<15>(&robot, &rows, rounds),
+            18 => run_jacobian_vec::<18>(&robot, &rows, rounds),
+            21 => run_jacobian_vec::<21>(&robot, &rows, rounds),
+            24 => run_jacobian_vec::<24>(&robot, &rows, rounds),
+            27 => run_jacobian_vec::<27>(&robot, &rows, rounds),
+            _ => Err(format!(
+                "--vector: no vector-dual width {width} (4 to 9 joints)"
+            )),
+        }?;
+        match run {
+            JacobianRun::Timed(t) => return Ok(t),
+            JacobianRun::Values(v) => Some(v),
+        }
+    } else {
+        None
+    };
     if let Some(rounds) = rounds {
         return timed(&rows, rounds, "Jacobian of aba", |r| {
             aba_jacobian(&tree, &mut data, &r[..width], &mut seeded, &mut jac)?;
@@ -128,8 +211,11 @@ pub fn run_jacobian(fmu: &Path, states: &str, rounds: Option<usize>) -> Result<S
         });
     }
     let mut out = String::new();
-    for r in &rows {
-        aba_jacobian(&tree, &mut data, &r[..width], &mut seeded, &mut jac)?;
+    for (k, r) in rows.iter().enumerate() {
+        match &values {
+            Some(v) => jac.copy_from_slice(&v[k]),
+            None => aba_jacobian(&tree, &mut data, &r[..width], &mut seeded, &mut jac)?,
+        }
         let mut vals: Vec<f64> = Vec::with_capacity(nv * width);
         for (start, len) in [(0, nq), (nq, nv), (nq + nv, nv)] {
             for i in 0..nv {
