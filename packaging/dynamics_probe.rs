@@ -112,9 +112,10 @@ fn with_arm<A: ArmKind<N>, const N: usize>(
             for [q, qd, tau, _] in &states {
                 aba_jacobian(chain, q, qd, tau, &mut data, &mut jac)?;
                 let mut row = Vec::new();
-                for block in 0..3 {
+                // Per block (q, qd, tau), row i = ∂q̈_i over the block's columns.
+                for block in jac.chunks(N) {
                     for i in 0..N {
-                        push_all(&mut row, (0..N).map(|j| jac[block * N + j][i]));
+                        push_all(&mut row, block.iter().map(|col| col[i]));
                     }
                 }
                 writeln!(out, "{}", row.join(",")).unwrap();

@@ -127,7 +127,7 @@ fn aba_jacobian_vec<const W: usize>(
         .aba(q, &rest[..nv], &rest[nv..2 * nv], data)
         .map_err(|e| e.to_string())?;
     for (i, ai) in a.iter().enumerate() {
-        let d = ai.eps.clone().unwrap_generic(Const::<W>, U1);
+        let d = ai.eps.unwrap_generic(Const::<W>, U1);
         jac[i * W..(i + 1) * W].copy_from_slice(d.as_slice());
     }
     Ok(())
