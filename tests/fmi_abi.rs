@@ -364,8 +364,10 @@ fn unsupported_optional_functions_return_error_with_a_message() {
             std::ptr::null_mut(),
         )
     };
-    assert_eq!(s, ERROR);
-    a.expect_logged(&["providesDirectionalDerivative = false"]);
+    // RRRArm provides directional derivatives now: an empty request is answered (the columns,
+    // and the refusal with a message by every FMU that does not provide them, are checked in
+    // tests/me_abi.rs).
+    assert_eq!(s, OK, "{:?}", take_log(a.env));
 }
 
 #[test]
