@@ -399,7 +399,9 @@ fn generated_do_step_row(folder: &std::path::Path) {
         .unwrap_or_else(|e| panic!("{}: {e}", folder.display()));
     let manifest = folder.join("resources").join(MANIFEST);
     let bytes = std::fs::read(&manifest).unwrap_or_else(|e| panic!("{}: {e}", manifest.display()));
-    let e = generated::entry(&bytes).unwrap_or_else(|e| panic!("{}: {e}", manifest.display()));
+    let e = FmuEntry::from(
+        generated::entry(&bytes).unwrap_or_else(|e| panic!("{}: {e}", manifest.display())),
+    );
     let id = e.interface.model_identifier.clone();
     let binary = folder.join(format!("binaries/linux64/{id}.so"));
     let lib = unsafe { Library::new(&binary) }

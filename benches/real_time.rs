@@ -196,7 +196,9 @@ fn generated(links: usize, modes: usize) -> &'static FmuEntry {
     );
     let cfg = FlexConfig::parse(&spec).expect("spec");
     let id = format!("MobileFlex_{links}x{modes}");
-    Box::leak(Box::new(robofmu::models::mobile_flex_entry(&id, cfg)))
+    Box::leak(Box::new(FmuEntry::from(
+        robofmu::models::mobile_flex_entry(&id, cfg),
+    )))
 }
 
 fn main() {

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuinticTrajectory3" guid="{b33fd8bb-9beb-5f80-934b-f697b37a3e8d}" description="quintic point-to-point reference for 3 channels (the ZORO-1 paper, section 2.4)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:54:58Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuinticTrajectory3" guid="{508b9075-6b2b-51e5-95a2-40ac6d8052fe}" description="quintic point-to-point reference for 3 channels (the ZORO-1 paper, section 2.4)" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-24T17:40:43Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="QuinticTrajectory3" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="QuinticTrajectory3" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -20,16 +20,6 @@
       <DisplayUnit name="ms" factor="1000"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="SolverMethod">
-      <Enumeration>
-        <Item name="dopri45" value="1" description="adaptive explicit Dormand-Prince 5(4), relative tolerance from fmi2SetupExperiment or solver.rel_tol"/>
-        <Item name="rk4" value="2" description="fixed-step classical Runge-Kutta 4 with step solver.fixed_step"/>
-        <Item name="sdirk4" value="3" description="adaptive implicit L-stable SDIRK 4(3) with a numerical Jacobian, for stiff models (many flexible modes); same tolerances as dopri45"/>
-        <Item name="rosw" value="4" description="fixed-cost real time: L-stable Rosenbrock-W ROS34PW2 (order 3), numerical Jacobian once per fmi2DoStep, equal substeps of at most solver.fixed_step, no error control: the same number of evaluations in every step"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="warnings: something was adjusted or may be inaccurate"/>
     <Category name="logStatusDiscard" description="a step that could not be completed and why"/>
@@ -43,137 +33,116 @@
     <ScalarVariable name="time" valueReference="0" description="simulation time" causality="independent" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method" valueReference="1" description="ODE solver used inside fmi2DoStep" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="SolverMethod" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="solver.rel_tol" valueReference="2" description="relative tolerance of the adaptive solver when fmi2SetupExperiment gives none" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1e-14" max="0.1" start="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="solver.abs_tol" valueReference="3" description="absolute tolerance of the adaptive solver" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1e-16" max="1" start="1e-9"/>
-    </ScalarVariable>
-    <ScalarVariable name="solver.fixed_step" valueReference="4" description="largest step of the fixed-step solver" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-9" start="0.0001"/>
-    </ScalarVariable>
-    <ScalarVariable name="solver.max_step" valueReference="5" description="largest internal step of the adaptive solver, 0 = none" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="solver.max_steps" valueReference="6" description="most internal steps in one fmi2DoStep; more is fmi2Discard" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" start="1000000"/>
-    </ScalarVariable>
-    <ScalarVariable name="q_start[1]" valueReference="7" description="position of channel 1 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_start[1]" valueReference="1" description="position of channel 1 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q_start[2]" valueReference="8" description="position of channel 2 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_start[2]" valueReference="2" description="position of channel 2 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q_start[3]" valueReference="9" description="position of channel 3 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_start[3]" valueReference="3" description="position of channel 3 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q_end[1]" valueReference="10" description="position of channel 1 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_end[1]" valueReference="4" description="position of channel 1 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q_end[2]" valueReference="11" description="position of channel 2 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_end[2]" valueReference="5" description="position of channel 2 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q_end[3]" valueReference="12" description="position of channel 3 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_end[3]" valueReference="6" description="position of channel 3 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_start[1]" valueReference="13" description="rate of channel 1 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qd_start[1]" valueReference="7" description="rate of channel 1 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_start[2]" valueReference="14" description="rate of channel 2 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qd_start[2]" valueReference="8" description="rate of channel 2 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_start[3]" valueReference="15" description="rate of channel 3 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qd_start[3]" valueReference="9" description="rate of channel 3 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_end[1]" valueReference="16" description="rate of channel 1 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qd_end[1]" valueReference="10" description="rate of channel 1 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_end[2]" valueReference="17" description="rate of channel 2 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qd_end[2]" valueReference="11" description="rate of channel 2 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_end[3]" valueReference="18" description="rate of channel 3 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qd_end[3]" valueReference="12" description="rate of channel 3 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_start[1]" valueReference="19" description="acceleration of channel 1 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qdd_start[1]" valueReference="13" description="acceleration of channel 1 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_start[2]" valueReference="20" description="acceleration of channel 2 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qdd_start[2]" valueReference="14" description="acceleration of channel 2 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_start[3]" valueReference="21" description="acceleration of channel 3 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qdd_start[3]" valueReference="15" description="acceleration of channel 3 at the start of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_end[1]" valueReference="22" description="acceleration of channel 1 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qdd_end[1]" valueReference="16" description="acceleration of channel 1 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_end[2]" valueReference="23" description="acceleration of channel 2 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qdd_end[2]" valueReference="17" description="acceleration of channel 2 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_end[3]" valueReference="24" description="acceleration of channel 3 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qdd_end[3]" valueReference="18" description="acceleration of channel 3 at the end of the move (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="t_start" valueReference="25" description="time at which the move starts; the start state is held before it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_start" valueReference="19" description="time at which the move starts; the start state is held before it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="move_time" valueReference="26" description="duration of the move; the end state is held after t_start + move_time" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="move_time" valueReference="20" description="duration of the move; the end state is held after t_start + move_time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="q_ref[1]" valueReference="27" description="reference position of channel 1 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_ref[1]" valueReference="21" description="reference position of channel 1 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_ref[2]" valueReference="28" description="reference position of channel 2 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_ref[2]" valueReference="22" description="reference position of channel 2 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_ref[3]" valueReference="29" description="reference position of channel 3 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_ref[3]" valueReference="23" description="reference position of channel 3 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_ref[1]" valueReference="30" description="reference rate of channel 1 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_ref[1]" valueReference="24" description="reference rate of channel 1 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_ref[2]" valueReference="31" description="reference rate of channel 2 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_ref[2]" valueReference="25" description="reference rate of channel 2 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_ref[3]" valueReference="32" description="reference rate of channel 3 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_ref[3]" valueReference="26" description="reference rate of channel 3 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_ref[1]" valueReference="33" description="reference acceleration of channel 1 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_ref[1]" valueReference="27" description="reference acceleration of channel 1 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_ref[2]" valueReference="34" description="reference acceleration of channel 2 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_ref[2]" valueReference="28" description="reference acceleration of channel 2 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_ref[3]" valueReference="35" description="reference acceleration of channel 3 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_ref[3]" valueReference="29" description="reference acceleration of channel 3 (rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="solver.method_index" valueReference="36" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="4" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
       <Unknown index="28"/>
       <Unknown index="29"/>
       <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -152,7 +152,8 @@ fn a_state_of_another_model_or_another_structure_is_refused() {
                 // The edit changes nothing for this model (e.g. it has no continuous states).
                 continue;
             }
-            let forged = robofmu::fmi2::instance::SavedState::new(&good.guid, good.machine, unit);
+            let forged =
+                robofmu::fmi2::state_format::SavedState::new(&good.guid, good.machine, unit);
             let bytes = state_format::encode(&forged);
             let (status, p) = s.deserialize(&bytes);
             let status = if status == OK {

@@ -44,8 +44,8 @@ struct Fmu {
     inputs: Vec<Vr>,
     outputs: Vec<Vr>,
     time: Vr,
-    max_steps: Vr,
-    method: Vr,
+    max_steps: Option<Vr>,
+    method: Option<Vr>,
     /// Every value `solver.method` declares.
     methods: Vec<c_int>,
     n_vars: u32,
@@ -130,9 +130,9 @@ impl<'a> Fuzzer<'a> {
                     inputs: by(&|v| v.causality == Causality::Input),
                     outputs: by(&|v| v.causality == Causality::Output),
                     time: iface.value_reference("time").unwrap(),
-                    max_steps: iface.value_reference("solver.max_steps").unwrap(),
-                    method: iface.value_reference("solver.method").unwrap(),
-                    methods: solver_methods(e),
+                    max_steps: iface.value_reference("solver.max_steps"),
+                    method: iface.value_reference("solver.method"),
+                    methods: solver_choices(e).into_iter().flatten().collect(),
                     n_vars: iface.variables.len() as u32,
                 }
             })
@@ -369,11 +369,14 @@ impl<'a> Fuzzer<'a> {
         let st = unsafe { (self.api.enter_init)(c) };
         self.check(Some(i), "fmi2EnterInitializationMode", st);
         let budget = 1 + self.rng.below(2000) as c_int;
-        let method = *self.rng.pick(&self.fmus[fmu].methods);
-        let (ms, m) = (self.fmus[fmu].max_steps, self.fmus[fmu].method);
-        let st =
-            unsafe { (self.api.set_integer)(c, [ms, m].as_ptr(), 2, [budget, method].as_ptr()) };
-        self.check(Some(i), "fmi2SetInteger(solver)", st);
+        // An FMU without states has no solver, and no step budget to set.
+        if let (Some(ms), Some(m)) = (self.fmus[fmu].max_steps, self.fmus[fmu].method) {
+            let method = *self.rng.pick(&self.fmus[fmu].methods);
+            let st = unsafe {
+                (self.api.set_integer)(c, [ms, m].as_ptr(), 2, [budget, method].as_ptr())
+            };
+            self.check(Some(i), "fmi2SetInteger(solver)", st);
+        }
         if self.rng.chance(0.5) {
             self.set_real(i, false);
         }
@@ -433,10 +436,12 @@ impl<'a> Fuzzer<'a> {
         self.check(Some(i), &format!("fmi2DoStep({t}, {h})"), st);
         if st == OK {
             self.stats.steps_ok += 1;
-            let (mut m, mvr) = (0 as c_int, self.fmus[fmu].method);
-            if unsafe { (self.api.get_integer)(c, &mvr, 1, &mut m) } == OK {
-                if let Some(n) = self.stats.steps_ok_by_method.get_mut(m as usize) {
-                    *n += 1;
+            if let Some(mvr) = self.fmus[fmu].method {
+                let mut m = 0 as c_int;
+                if unsafe { (self.api.get_integer)(c, &mvr, 1, &mut m) } == OK {
+                    if let Some(n) = self.stats.steps_ok_by_method.get_mut(m as usize) {
+                        *n += 1;
+                    }
                 }
             }
             // Invariant: an accepted step leaves readable, finite outputs.
@@ -533,8 +538,9 @@ impl<'a> Fuzzer<'a> {
         };
         let mut vrs = self.vrs(fmu, &pool);
         // The step budget stays the harness's (see `initialise`).
-        let ms = self.fmus[fmu].max_steps;
-        vrs.retain(|&v| v != ms);
+        if let Some(ms) = self.fmus[fmu].max_steps {
+            vrs.retain(|&v| v != ms);
+        }
         let n = vrs.len();
         const INTS: [c_int; 8] = [0, 1, 2, 3, -1, 7, c_int::MAX, c_int::MIN];
         let ints: Vec<c_int> = (0..n).map(|_| *self.rng.pick(&INTS)).collect();
@@ -1083,17 +1089,15 @@ fn a_step_ending_where_outputs_overflow_is_discarded_to_its_start() {
     let api = fmi.api();
     let mut discards = 0;
     for e in robofmu::catalog() {
-        for method in solver_methods(e) {
+        for method in solver_choices(e) {
+            let settings: Vec<(&str, c_int)> = match method {
+                Some(m) => vec![("solver.method", m), ("solver.max_steps", 1000)],
+                None => Vec::new(),
+            };
+            let method = method.map_or("none".to_string(), |m| m.to_string());
             for k in 0..e.interface.n_inputs {
                 for big in [1e40, 1e60, 3.5e63, 1e100, 1e150, 1e200, 1e300, f64::MAX] {
-                    let s = Session::initialised(
-                        &api,
-                        e,
-                        900,
-                        None,
-                        &[],
-                        &[("solver.method", method), ("solver.max_steps", 1000)],
-                    );
+                    let s = Session::initialised(&api, e, 900, None, &[], &settings);
                     let u = s.input_vrs();
                     let before = s.observe();
                     assert_eq!(s.set_real(&[u[k]], &[big]), OK);

@@ -98,17 +98,23 @@ fn do_step_allocates_nothing_after_the_first_step() {
             .filter(|(_, v)| v.causality == robofmu::cosim::interface::Causality::Input)
             .map(|(i, _)| i as u32)
             .collect();
-        let method = iface.value_reference("solver.method").unwrap();
-        let fixed = iface.value_reference("solver.fixed_step").unwrap();
-        let methods = common::solver_methods(e);
-        assert_eq!(methods, [1, 2, 3, 4], "{id}: dopri45, rk4, sdirk4, rosw");
-        for m in methods {
+        let method = iface.value_reference("solver.method");
+        let fixed = iface.value_reference("solver.fixed_step");
+        let choices = common::solver_choices(e);
+        if method.is_some() {
+            let all: Vec<_> = [1, 2, 3, 4].map(Some).into();
+            assert_eq!(choices, all, "{id}: dopri45, rk4, sdirk4, rosw");
+        }
+        for choice in choices {
+            // An FMU without states has no solver: its one run is named "none".
+            let m = choice.unwrap_or(0);
+            let label = choice.map_or("no solver".to_string(), |m| format!("solver.method = {m}"));
             let steps = match FEWER_STEPS
                 .iter()
                 .find(|(f, method, _, _)| f == id && method.is_none_or(|x| x == m))
             {
                 Some((_, _, n, why)) => {
-                    eprintln!("{id}, solver.method = {m}: {n} steps, not {STEPS}: {why}");
+                    eprintln!("{id}, {label}: {n} steps, not {STEPS}: {why}");
                     *n
                 }
                 None => STEPS,
@@ -117,13 +123,23 @@ fn do_step_allocates_nothing_after_the_first_step() {
             let name = CString::new(id.as_str()).unwrap();
             let guid = CString::new(e.guid).unwrap();
             unsafe {
-                let c = fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), ptr::null(), &cb, 0, 0);
+                let c = robofmu::fmi2Instantiate(
+                    name.as_ptr(),
+                    1,
+                    guid.as_ptr(),
+                    ptr::null(),
+                    &cb,
+                    0,
+                    0,
+                );
                 assert!(!c.is_null());
                 assert_eq!(fmi2SetupExperiment(c, 1, 1e-8, 0.0, 0, 0.0), fmi2OK);
                 assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
-                assert_eq!(fmi2SetInteger(c, &method, 1, &m), fmi2OK);
-                // Small enough for the stiffest shipped FMU (MobileFlex3's 5.9 kHz modes).
-                assert_eq!(fmi2SetReal(c, &fixed, 1, &1e-5), fmi2OK);
+                if let (Some(method), Some(fixed)) = (method, fixed) {
+                    assert_eq!(fmi2SetInteger(c, &method, 1, &m), fmi2OK);
+                    // Small enough for the stiffest shipped FMU (MobileFlex3's 5.9 kHz modes).
+                    assert_eq!(fmi2SetReal(c, &fixed, 1, &1e-5), fmi2OK);
+                }
                 assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
                 assert_eq!(fmi2DoStep(c, 0.0, 1e-3, 0), fmi2OK);
                 let mut t = 1e-3;
@@ -143,16 +159,16 @@ fn do_step_allocates_nothing_after_the_first_step() {
                     let mut status = fmi2OK;
                     let step_allocations = allocations(|| status = fmi2DoStep(c, t, h, 0));
                     total += step_allocations;
-                    assert_eq!(status, fmi2OK, "{id}, solver.method = {m}, step {k}");
+                    assert_eq!(status, fmi2OK, "{id}, {label}, step {k}");
                     t += h;
                 }
                 assert_eq!(
                     total, 0,
-                    "{id}, solver.method = {m}: {total} heap allocations in {steps} doSteps"
+                    "{id}, {label}: {total} heap allocations in {steps} doSteps"
                 );
                 fmi2FreeInstance(c);
                 eprintln!(
-                    "{id}, solver.method = {m}: {steps} doSteps without a heap allocation ({:.1} s)",
+                    "{id}, {label}: {steps} doSteps without a heap allocation ({:.1} s)",
                     started.elapsed().as_secs_f64()
                 );
             }

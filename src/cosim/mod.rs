@@ -1,6 +1,7 @@
 //! Co-simulation: the variables of a unit, the model contract, ODE solvers, and the generic
 //! driver that advances a model over communication steps. Knows nothing of the C ABI.
 
+pub mod entry;
 pub mod implicit;
 pub mod interface;
 mod iteration_matrix;
@@ -11,7 +12,8 @@ pub mod scene;
 pub mod solver;
 pub mod unit;
 
+pub use entry::ModelEntry;
 pub use interface::{Interface, InterfaceBuilder, Parameters};
-pub use model::{Model, Sketch};
+pub use model::{Model, Sketch, Stateless, StatelessModel};
 pub use scene::{Part, Scene, Shape};
 pub use unit::{Described, Driven, StepOutcome, Unit, UnitState, PROJECTION_EVENT_TOLERANCE};

@@ -1,5 +1,8 @@
-//! The contract between a robot model and the co-simulation driver:
-//! `x' = f(t, x, u)`, `y = g(t, x, u)`, with parameters fixed at initialisation.
+//! The contracts between a model and the co-simulation driver, with parameters fixed at
+//! initialisation: a [`Model`] has continuous states, `x' = f(t, x, u)`, `y = g(t, x, u)`,
+//! and its FMU a solver; a [`StatelessModel`] (trajectory, controller) is `y = g(t, u)`
+//! alone, and the driver sees it through [`Stateless`], a model without states whose FMU
+//! declares no solver parameters.
 
 use super::interface::{InterfaceBuilder, Parameters};
 use super::scene::Scene;
@@ -8,6 +11,10 @@ use num_dual::Dual64;
 /// A continuous-time model, as the co-simulation driver sees it. It knows nothing of FMI: it
 /// declares named variables, builds itself from parameter values and evaluates its equations.
 pub trait Model: Send + Sized + 'static {
+    /// Whether the model has continuous states, and so its unit a solver and the `solver.*`
+    /// parameters. Only [`Stateless`] says no.
+    const HAS_STATES: bool = true;
+
     /// Structural choices fixed when the FMU is generated (joint count, mode counts, …).
     type Config: Send + Sync + 'static;
     /// Handles to the declared variables, kept by the driver and passed to `build`.
@@ -28,10 +35,7 @@ pub trait Model: Send + Sized + 'static {
     fn state_len(&self) -> usize;
 
     /// Initial state from the parameters (e.g. `q0`, `qd0`), or why it is not admissible.
-    /// The default serves stateless models (controllers, trajectories) only.
-    fn initial_state(&mut self, x: &mut [f64]) -> Result<(), String> {
-        stateless_only(x.len(), "initial_state")
-    }
+    fn initial_state(&mut self, x: &mut [f64]) -> Result<(), String>;
 
     /// The initial state adjusted to the inputs present at the end of initialisation, for a
     /// model whose initial state depends on them (a controller's integrator started
@@ -48,16 +52,7 @@ pub trait Model: Send + Sized + 'static {
     }
 
     /// `dx = f(t, x, u)`. An error (singularity, leaving the workspace) rejects the trial step.
-    /// The default serves stateless models only.
-    fn derivatives(
-        &mut self,
-        _t: f64,
-        x: &[f64],
-        _u: &[f64],
-        _dx: &mut [f64],
-    ) -> Result<(), String> {
-        stateless_only(x.len(), "derivatives")
-    }
+    fn derivatives(&mut self, t: f64, x: &[f64], u: &[f64], dx: &mut [f64]) -> Result<(), String>;
 
     /// `y = g(t, x, u)`, every output in declaration order.
     fn outputs(&mut self, t: f64, x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String>;
@@ -150,15 +145,72 @@ pub fn forward_mode(
     Ok(())
 }
 
-/// The default state methods are right only for a model without states: a model that
-/// declares states but forgets one of them fails loudly instead of integrating garbage.
-fn stateless_only(states: usize, method: &str) -> Result<(), String> {
-    if states == 0 {
+/// A model without continuous states: its outputs follow from time and inputs alone
+/// (trajectories, controllers, inverse dynamics). Its unit has no solver, so its FMU declares
+/// no `solver.*` parameters. Registered as [`Stateless<S>`].
+pub trait StatelessModel: Send + Sized + 'static {
+    /// Structural choices fixed when the FMU is generated.
+    type Config: Send + Sync + 'static;
+    /// Handles to the declared variables, kept by the driver and passed to `build`.
+    type Layout: Send + Sync + 'static;
+
+    /// Declares parameters, inputs and outputs, in value-reference order.
+    fn declare(config: &Self::Config, b: &mut InterfaceBuilder) -> Self::Layout;
+
+    /// Builds the model from parameter values, refusing illegal ones with a message.
+    fn build(
+        config: &'static Self::Config,
+        layout: &'static Self::Layout,
+        p: &Parameters,
+    ) -> Result<Self, String>;
+
+    /// `y = g(t, u)`, every output in declaration order.
+    fn outputs(&mut self, t: f64, u: &[f64], y: &mut [f64]) -> Result<(), String>;
+
+    /// Geometry for the FMU's `model.png` (a controller draws the robot it was designed for).
+    fn sketch(&mut self) -> Sketch {
+        Sketch::default()
+    }
+}
+
+/// A [`StatelessModel`] as the driver's [`Model`]: zero states, no solver.
+pub struct Stateless<S>(S);
+
+impl<S: StatelessModel> Model for Stateless<S> {
+    const HAS_STATES: bool = false;
+    type Config = S::Config;
+    type Layout = S::Layout;
+
+    fn declare(config: &Self::Config, b: &mut InterfaceBuilder) -> Self::Layout {
+        S::declare(config, b)
+    }
+
+    fn build(
+        config: &'static Self::Config,
+        layout: &'static Self::Layout,
+        p: &Parameters,
+    ) -> Result<Self, String> {
+        S::build(config, layout, p).map(Stateless)
+    }
+
+    fn state_len(&self) -> usize {
+        0
+    }
+
+    fn initial_state(&mut self, _x: &mut [f64]) -> Result<(), String> {
         Ok(())
-    } else {
-        Err(format!(
-            "internal error: a model with {states} states must implement Model::{method}"
-        ))
+    }
+
+    fn derivatives(&mut self, _: f64, _: &[f64], _: &[f64], _: &mut [f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn outputs(&mut self, t: f64, _x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
+        self.0.outputs(t, u, y)
+    }
+
+    fn sketch(&mut self, _x: &[f64]) -> Sketch {
+        self.0.sketch()
     }
 }
 

@@ -114,13 +114,14 @@ pub struct Described<M: Model> {
     pub interface: Interface,
     pub config: M::Config,
     pub layout: M::Layout,
-    solver: SolverParams,
-    /// The Integer twin of `solver.method` for masters that cannot set Enumerations.
-    method_index: IntParamRef,
+    /// The solver's parameters: only a model with states has them.
+    solver: Option<SolverParams>,
 }
 
 struct SolverParams {
     method: IntParamRef,
+    /// The Integer twin of `method` for masters that cannot set Enumerations.
+    method_index: IntParamRef,
     rel_tol: ParamRef,
     abs_tol: ParamRef,
     fixed_step: ParamRef,
@@ -154,69 +155,14 @@ const METHODS: &[(&str, &str)] = &[
 ];
 
 impl<M: Model> Described<M> {
-    /// Declares the driver's parameters, then the model's variables.
+    /// Declares the driver's parameters (a model with states: the solver's), then the
+    /// model's variables.
     pub fn new(config: M::Config, id: &str, name: &str, description: &str) -> Self {
         let mut b = InterfaceBuilder::new(id, name, description);
-        let solver = SolverParams {
-            method: b.enumeration_parameter(
-                "solver.method",
-                "ODE solver used inside fmi2DoStep",
-                "SolverMethod",
-                METHODS,
-                Method::DormandPrince45 as i64,
-            ),
-            rel_tol: b
-                .real(
-                    "solver.rel_tol",
-                    "relative tolerance of the adaptive solver when fmi2SetupExperiment gives none",
-                )
-                .start(1e-6)
-                .min(1e-14)
-                .max(0.1)
-                .parameter(),
-            abs_tol: b
-                .real(
-                    "solver.abs_tol",
-                    "absolute tolerance of the adaptive solver",
-                )
-                .start(1e-9)
-                .min(1e-16)
-                .max(1.0)
-                .parameter(),
-            fixed_step: b
-                .real("solver.fixed_step", "largest step of the fixed-step solver")
-                .unit("s")
-                .start(1e-4)
-                .min(1e-9)
-                .parameter(),
-            max_step: b
-                .real(
-                    "solver.max_step",
-                    "largest internal step of the adaptive solver, 0 = none",
-                )
-                .unit("s")
-                .start(0.0)
-                .min(0.0)
-                .parameter(),
-            max_steps: b.integer_parameter(
-                "solver.max_steps",
-                "most internal steps in one fmi2DoStep; more is fmi2Discard",
-                1_000_000,
-                Some(1),
-                None,
-            ),
-        };
+        let solver = M::HAS_STATES.then(|| declare_solver(&mut b));
         let layout = M::declare(&config, &mut b);
         // Declared after the model's variables so that theirs keep their value references.
-        let method_index = b.integer_parameter(
-            "solver.method_index",
-            "Integer twin of solver.method for masters without Enumeration support (libcosim): \
-             0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a \
-             default solver.method; both set to different methods is an error at initialisation",
-            0,
-            Some(0),
-            Some(METHODS.len() as i64),
-        );
+        let solver = solver.map(|declare_twin| declare_twin(&mut b));
         let mut interface = b.finish();
         interface.provides_directional_derivative = M::provides_directional_derivative(&config);
         Described {
@@ -224,8 +170,76 @@ impl<M: Model> Described<M> {
             config,
             layout,
             solver,
-            method_index,
         }
+    }
+}
+
+/// Declares the solver's parameters but its Integer twin, which `solver.method_index` adds
+/// after the model's variables (returned: call it then).
+fn declare_solver(b: &mut InterfaceBuilder) -> impl FnOnce(&mut InterfaceBuilder) -> SolverParams {
+    let method = b.enumeration_parameter(
+        "solver.method",
+        "ODE solver used inside fmi2DoStep",
+        "SolverMethod",
+        METHODS,
+        Method::DormandPrince45 as i64,
+    );
+    let rel_tol = b
+        .real(
+            "solver.rel_tol",
+            "relative tolerance of the adaptive solver when fmi2SetupExperiment gives none",
+        )
+        .start(1e-6)
+        .min(1e-14)
+        .max(0.1)
+        .parameter();
+    let abs_tol = b
+        .real(
+            "solver.abs_tol",
+            "absolute tolerance of the adaptive solver",
+        )
+        .start(1e-9)
+        .min(1e-16)
+        .max(1.0)
+        .parameter();
+    let fixed_step = b
+        .real("solver.fixed_step", "largest step of the fixed-step solver")
+        .unit("s")
+        .start(1e-4)
+        .min(1e-9)
+        .parameter();
+    let max_step = b
+        .real(
+            "solver.max_step",
+            "largest internal step of the adaptive solver, 0 = none",
+        )
+        .unit("s")
+        .start(0.0)
+        .min(0.0)
+        .parameter();
+    let max_steps = b.integer_parameter(
+        "solver.max_steps",
+        "most internal steps in one fmi2DoStep; more is fmi2Discard",
+        1_000_000,
+        Some(1),
+        None,
+    );
+    move |b: &mut InterfaceBuilder| SolverParams {
+        method,
+        method_index: b.integer_parameter(
+            "solver.method_index",
+            "Integer twin of solver.method for masters without Enumeration support (libcosim): \
+             0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a \
+             default solver.method; both set to different methods is an error at initialisation",
+            0,
+            Some(0),
+            Some(METHODS.len() as i64),
+        ),
+        rel_tol,
+        abs_tol,
+        fixed_step,
+        max_step,
+        max_steps,
     }
 }
 
@@ -351,10 +365,14 @@ impl<M: Model> Driven<M> {
     }
 
     fn configure_solver(&mut self, n: usize) -> Result<(), String> {
-        let p = &self.d.solver;
+        let Some(p) = &self.d.solver else {
+            // No states, nothing to integrate: a step only advances the time.
+            self.integrator = None;
+            return Ok(());
+        };
         let (by_enum, by_index) = (
             self.values.int[p.method.0],
-            self.values.int[self.d.method_index.0],
+            self.values.int[p.method_index.0],
         );
         let chosen = match (by_enum, by_index) {
             (e, 0) => e,
@@ -691,8 +709,10 @@ impl<M: Model> Unit for Driven<M> {
             der2: &self.der2,
             u: &mut self.u_scratch,
         };
-        let result = match self.integrator.as_mut().expect("configured") {
-            Integrator::Adaptive(s) => s.integrate(
+        let result = match self.integrator.as_mut() {
+            // A stateless unit: its outputs follow the time and the inputs.
+            None => Ok(Default::default()),
+            Some(Integrator::Adaptive(s)) => s.integrate(
                 &mut rhs,
                 t,
                 t1,
@@ -700,7 +720,7 @@ impl<M: Model> Unit for Driven<M> {
                 &mut self.h_estimate,
                 &self.options,
             ),
-            Integrator::Implicit(s) => s.integrate(
+            Some(Integrator::Implicit(s)) => s.integrate(
                 &mut rhs,
                 t,
                 t1,
@@ -708,7 +728,7 @@ impl<M: Model> Unit for Driven<M> {
                 &mut self.h_estimate,
                 &self.options,
             ),
-            Integrator::Fixed(s) => s.integrate(
+            Some(Integrator::Fixed(s)) => s.integrate(
                 &mut rhs,
                 t,
                 t1,
@@ -716,7 +736,7 @@ impl<M: Model> Unit for Driven<M> {
                 self.fixed_step,
                 self.options.max_steps,
             ),
-            Integrator::FixedCost(s) => s.integrate(
+            Some(Integrator::FixedCost(s)) => s.integrate(
                 &mut rhs,
                 t,
                 t1,

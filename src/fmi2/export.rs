@@ -4,8 +4,10 @@
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
 use super::catalog;
-use super::instance::{allowed, FmuKind, Instance, Machine, Outcome, SavedState};
+use super::instance::{Instance, Outcome};
 use super::logger::{log_without_instance, Logger, CALLS};
+use super::machine::{allowed, FmuKind, Machine};
+use super::state_format::SavedState;
 use super::types::*;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -117,8 +119,10 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
     VERSION.as_ptr() as *const c_char
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Instantiate(
+/// `fmi2Instantiate` over the FMUs of `source`. The C symbol itself is defined by the crate
+/// root, which knows the models and passes their catalog in (`crate::fmi2Instantiate`).
+pub unsafe fn instantiate(
+    source: &catalog::Source,
     instanceName: fmi2String,
     fmuType: fmi2Type,
     fmuGUID: fmi2String,
@@ -155,18 +159,18 @@ pub unsafe extern "C" fn fmi2Instantiate(
         // A shipped FMU is compiled into the binary; a generated one (robofmu urdf|dh|flex)
         // is described by its resources, which may be NULL or "" (libcosim passes NULL):
         // then they are found next to the binary.
-        let entry = match catalog::find(crate::catalog(), guid) {
+        let entry = match catalog::find((source.shipped)(), guid) {
             Some(e) => e,
             None => {
                 let location = c_str(fmuResourceLocation);
                 let loaded = super::resources::folder(location)
-                    .and_then(|folder| crate::generated_entry(&folder, guid));
+                    .and_then(|folder| (source.generated)(&folder, guid));
                 match loaded {
                     Ok(e) => e,
                     Err(why) => {
                         return fail(&format!(
                             "fmuGUID {guid} does not match a shipped FMU of this binary ({}), and its resources do not describe it: {why}",
-                            crate::catalog()
+                            (source.shipped)()
                                 .iter()
                                 .map(|e| e.interface.model_identifier.as_str())
                                 .collect::<Vec<_>>()
@@ -774,9 +778,10 @@ mod tests {
             stepFinished: None,
             componentEnvironment: ptr::null_mut(),
         };
+        // The assembled crate's catalog (a test may see every layer).
         let guid = CString::new(crate::catalog()[0].guid).unwrap();
         let c = unsafe {
-            fmi2Instantiate(
+            crate::fmi2Instantiate(
                 c"p".as_ptr(),
                 fmi2CoSimulation,
                 guid.as_ptr(),

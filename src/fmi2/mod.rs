@@ -8,6 +8,7 @@ pub mod description_files;
 pub mod export;
 pub mod instance;
 pub mod logger;
+pub mod machine;
 pub mod model_description;
 pub mod resources;
 pub mod state_format;

@@ -7,8 +7,35 @@
 //! All integers little-endian. The GUID ties a state to one model and one interface; the CRC
 //! catches truncation and bit flips before anything is decoded.
 
-use super::instance::{Machine, SavedState};
+use super::machine::Machine;
 use crate::cosim::UnitState;
+
+/// A stored FMU state (fmi2GetFMUstate): the unit's state plus the machine state.
+pub struct SavedState {
+    magic: u64,
+    pub guid: String,
+    pub machine: Machine,
+    pub unit: UnitState,
+}
+
+const STATE_MAGIC: u64 = 0x726f_626f_7374_6174; // "robostat"
+
+impl SavedState {
+    pub fn new(guid: &str, machine: Machine, unit: UnitState) -> Self {
+        SavedState {
+            magic: STATE_MAGIC,
+            guid: guid.to_string(),
+            machine,
+            unit,
+        }
+    }
+    pub fn is_valid(&self) -> bool {
+        self.magic == STATE_MAGIC
+    }
+    pub fn invalidate(&mut self) {
+        self.magic = 0;
+    }
+}
 
 const MAGIC: &[u8; 8] = b"ROBOFMU\0";
 pub const FORMAT_VERSION: u32 = 1;

@@ -11,7 +11,7 @@ use crate::control::DEFAULT_BANDWIDTH;
 use crate::cosim::interface::{
     BoolParamRef, InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters,
 };
-use crate::cosim::Model;
+use crate::cosim::StatelessModel;
 use crate::dynamics::serial_chain::{ChainData, SerialChain};
 
 /// Handles of the computed-torque FMU's variables.
@@ -38,7 +38,7 @@ pub struct ComputedTorqueController<A: ArmKind<N>, const N: usize> {
     l: &'static ComputedTorqueLayout<A, N>,
 }
 
-impl<A: ArmKind<N>, const N: usize> Model for ComputedTorqueController<A, N> {
+impl<A: ArmKind<N>, const N: usize> StatelessModel for ComputedTorqueController<A, N> {
     type Config = ();
     type Layout = ComputedTorqueLayout<A, N>;
 
@@ -142,11 +142,7 @@ impl<A: ArmKind<N>, const N: usize> Model for ComputedTorqueController<A, N> {
         })
     }
 
-    fn state_len(&self) -> usize {
-        0
-    }
-
-    fn outputs(&mut self, _t: f64, _x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
+    fn outputs(&mut self, _t: f64, u: &[f64], y: &mut [f64]) -> Result<(), String> {
         let l = self.l;
         let x = Tracking {
             q_ref: vector(u, &l.q_ref),

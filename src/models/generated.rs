@@ -3,11 +3,11 @@
 //! compiler is involved: generating an FMU is writing a zip with this manifest in it.
 //!
 //! The GUID hashes the interface and the manifest's bytes (see
-//! [`FmuEntry::with_identity`]), so resources that do not belong to a GUID are refused.
+//! [`ModelEntry::with_identity`]), so resources that do not belong to a GUID are refused.
 
 use super::tree_robot;
+use crate::cosim::ModelEntry;
 use crate::dynamics::kinematic_tree::description::RobotDescription;
-use crate::fmi2::catalog::{self, FmuEntry};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -44,8 +44,8 @@ impl Manifest {
     }
 }
 
-/// The catalog entry described by manifest bytes.
-pub fn entry(bytes: &[u8]) -> Result<FmuEntry, String> {
+/// The model described by manifest bytes.
+pub fn entry(bytes: &[u8]) -> Result<ModelEntry, String> {
     let m: Manifest = serde_json::from_slice(bytes)
         .map_err(|e| format!("{MANIFEST} is not a robofmu manifest: {e}"))?;
     if m.format != MANIFEST_FORMAT {
@@ -70,16 +70,15 @@ pub fn entry(bytes: &[u8]) -> Result<FmuEntry, String> {
     }
 }
 
-/// The entry of the generated FMU with `guid` whose resources are in `folder`.
-pub fn load(folder: &Path, guid: &str) -> Result<&'static FmuEntry, String> {
-    catalog::generated(guid, || {
-        let path = folder.join(MANIFEST);
-        let bytes = std::fs::read(&path).map_err(|e| {
-            format!(
-                "the GUID {guid} is not one of the shipped FMUs of this binary, and {} cannot be read ({e})",
-                path.display()
-            )
-        })?;
-        entry(&bytes).map_err(|e| format!("{}: {e}", path.display()))
-    })
+/// The model of the generated FMU with `guid` whose resources are in `folder` (the FMI layer
+/// checks that it has this GUID).
+pub fn read(folder: &Path, guid: &str) -> Result<ModelEntry, String> {
+    let path = folder.join(MANIFEST);
+    let bytes = std::fs::read(&path).map_err(|e| {
+        format!(
+            "the GUID {guid} is not one of the shipped FMUs of this binary, and {} cannot be read ({e})",
+            path.display()
+        )
+    })?;
+    entry(&bytes).map_err(|e| format!("{}: {e}", path.display()))
 }

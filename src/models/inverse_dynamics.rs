@@ -7,7 +7,7 @@
 use super::joint_io::{joint_inputs, vector};
 use super::serial_arm::{ArmKind, ArmParameters};
 use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, Parameters};
-use crate::cosim::Model;
+use crate::cosim::StatelessModel;
 use crate::dynamics::serial_chain::{ChainData, SerialChain};
 
 /// Handles of the inverse-dynamics FMU's variables.
@@ -26,7 +26,7 @@ pub struct InverseDynamics<A: ArmKind<N>, const N: usize> {
     l: &'static InverseDynamicsLayout<A, N>,
 }
 
-impl<A: ArmKind<N>, const N: usize> Model for InverseDynamics<A, N> {
+impl<A: ArmKind<N>, const N: usize> StatelessModel for InverseDynamics<A, N> {
     type Config = ();
     type Layout = InverseDynamicsLayout<A, N>;
 
@@ -71,11 +71,7 @@ impl<A: ArmKind<N>, const N: usize> Model for InverseDynamics<A, N> {
         })
     }
 
-    fn state_len(&self) -> usize {
-        0
-    }
-
-    fn outputs(&mut self, _t: f64, _x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
+    fn outputs(&mut self, _t: f64, u: &[f64], y: &mut [f64]) -> Result<(), String> {
         let l = self.l;
         let (q, qd, qdd) = (vector(u, &l.q), vector(u, &l.qd), vector(u, &l.qdd));
         let tau = self.chain.rnea(&q, &qd, &qdd, &mut self.data);

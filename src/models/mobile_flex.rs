@@ -1161,6 +1161,8 @@ impl Model for MobileFlex {
 #[cfg(test)]
 mod tests {
     use super::*;
+    // The XML of a generated configuration, as the FMI layer writes it (a test sees every layer).
+    use crate::fmi2::catalog::FmuEntry;
     use crate::fmi2::description_files::generated;
     use crate::models::{mobile_flex_entry, parse_mobile_flex_spec};
 
@@ -1220,8 +1222,8 @@ mod tests {
         let cfg = four_links();
         let text = format!("MobileFlex4Test:{}", cfg.spec());
         let (id, parsed) = parse_mobile_flex_spec(&text).unwrap();
-        let a = mobile_flex_entry(&id, parsed);
-        let b = mobile_flex_entry("MobileFlex4Test", cfg.clone());
+        let a = FmuEntry::from(mobile_flex_entry(&id, parsed));
+        let b = FmuEntry::from(mobile_flex_entry("MobileFlex4Test", cfg.clone()));
         assert_eq!(a.guid, b.guid);
         a.interface.check_rules().unwrap();
         let xml = generated(&a, "2026-01-01T00:00:00Z").unwrap();

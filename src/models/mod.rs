@@ -18,11 +18,12 @@ pub mod trajectory;
 pub mod tree_robot;
 pub mod zoro1;
 
+use crate::cosim::ModelEntry;
+use crate::cosim::Stateless;
 use crate::dynamics::arms::{
     rrr_arm, zoro1, zoro1_default, RrrParams, RRR_TORQUE_LIMITS, ZORO1_TORQUE_LIMITS,
 };
 use crate::dynamics::spatial::Real;
-use crate::fmi2::catalog::FmuEntry;
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion};
 
 /// Documentation fragment shared by every mobile-manipulator FMU.
@@ -30,7 +31,7 @@ pub const MOBILE_FLEX_DOC: &str = include_str!("doc/mobile_flex.html");
 
 /// The catalog entry of a mobile-manipulator FMU with identifier `id` and configuration
 /// `cfg` (shipped or generated: one path for both, so their descriptions agree).
-pub fn mobile_flex_entry(id: &str, cfg: mobile_flex::FlexConfig) -> FmuEntry {
+pub fn mobile_flex_entry(id: &str, cfg: mobile_flex::FlexConfig) -> ModelEntry {
     mobile_flex_entry_with_identity(id, cfg, &[])
 }
 
@@ -39,14 +40,14 @@ pub fn mobile_flex_entry_with_identity(
     id: &str,
     cfg: mobile_flex::FlexConfig,
     identity: &[u8],
-) -> FmuEntry {
+) -> ModelEntry {
     let n = cfg.links.len();
     let description = format!(
         "{n} viscoelastic Timoshenko links ({} assumed modes) on a differential-drive mobile \
          base (Korayem & Shafei, Gibbs-Appell), torque-driven",
         cfg.total_modes()
     );
-    FmuEntry::with_identity::<mobile_flex::MobileFlex>(
+    ModelEntry::with_identity::<mobile_flex::MobileFlex>(
         cfg,
         id,
         &description,
@@ -91,122 +92,122 @@ pub(crate) fn quaternion_wxyz<T: Real>(rot: &Matrix3<T>) -> [T; 4] {
 use parallel_control::{ComputedTorque, Feedback, InverseDynamics};
 
 /// Every FMU this crate builds, in the order `packaging` writes them.
-pub fn all() -> Vec<FmuEntry> {
+pub fn all() -> Vec<ModelEntry> {
     // The default parameter sets are valid (tested in dynamics::arms); the PID defaults are
     // designed on them.
     let rrr = rrr_arm(&RrrParams::default()).expect("default R-R-R parameters");
     let zoro = zoro1(&zoro1_default()).expect("default ZORO-1 parameters");
     let trajectory_doc = include_str!("doc/trajectory.html");
     vec![
-        FmuEntry::new::<rrr_arm::RrrArm>(
+        ModelEntry::new::<rrr_arm::RrrArm>(
             (),
             "RRRArm",
             "3-DOF R-R-R arm with point masses (Parekh, Lagrange-Euler), torque-driven",
             include_str!("doc/rrr_arm.html"),
         ),
-        FmuEntry::new::<zoro1::Zoro1>(
+        ModelEntry::new::<zoro1::Zoro1>(
             (),
             "Zoro1",
             "ZORO-1 6-DOF serial arm, modified DH (the ZORO-1 paper), torque-driven",
             include_str!("doc/zoro1.html"),
         ),
-        FmuEntry::new::<trajectory::QuinticTrajectory<3>>(
+        ModelEntry::new::<Stateless<trajectory::QuinticTrajectory<3>>>(
             (),
             "QuinticTrajectory3",
             "quintic point-to-point reference for 3 channels (the ZORO-1 paper, section 2.4)",
             trajectory_doc,
         ),
-        FmuEntry::new::<trajectory::QuinticTrajectory<4>>(
+        ModelEntry::new::<Stateless<trajectory::QuinticTrajectory<4>>>(
             (),
             "QuinticTrajectory4",
             "quintic point-to-point reference for 4 channels (the ZORO-1 paper, section 2.4)",
             trajectory_doc,
         ),
-        FmuEntry::new::<trajectory::QuinticTrajectory<6>>(
+        ModelEntry::new::<Stateless<trajectory::QuinticTrajectory<6>>>(
             (),
             "QuinticTrajectory6",
             "quintic point-to-point reference for 6 channels (the ZORO-1 paper, section 2.4)",
             trajectory_doc,
         ),
-        FmuEntry::new::<pid::Pid<3>>(
+        ModelEntry::new::<pid::Pid<3>>(
             pid::default_gains(&rrr, RRR_TORQUE_LIMITS),
             "PID3",
             "3-joint PID under motor torque limits, back-calculation anti-windup, bumpless start; defaults for the R-R-R arm",
             include_str!("doc/pid.html"),
         ),
-        FmuEntry::new::<pid::Pid<6>>(
+        ModelEntry::new::<pid::Pid<6>>(
             pid::default_gains(&zoro, ZORO1_TORQUE_LIMITS),
             "PID6",
             "6-joint PID under motor torque limits, back-calculation anti-windup, bumpless start; defaults for ZORO-1",
             include_str!("doc/pid.html"),
         ),
-        FmuEntry::new::<computed_torque::ComputedTorqueController<rrr_arm::Rrr, 3>>(
+        ModelEntry::new::<Stateless<computed_torque::ComputedTorqueController<rrr_arm::Rrr, 3>>>(
             (),
             "ComputedTorqueRRR",
             "joint-space computed-torque controller of the R-R-R arm with its own arm model (the parallel-manipulator paper, eqs. 50-52)",
             include_str!("doc/computed_torque.html"),
         ),
-        FmuEntry::new::<computed_torque::ComputedTorqueController<zoro1::Zoro, 6>>(
+        ModelEntry::new::<Stateless<computed_torque::ComputedTorqueController<zoro1::Zoro, 6>>>(
             (),
             "ComputedTorqueZoro1",
             "joint-space computed-torque controller of ZORO-1 with its own arm model (the parallel-manipulator paper, eqs. 50-52)",
             include_str!("doc/computed_torque.html"),
         ),
-        FmuEntry::new::<inverse_dynamics::InverseDynamics<rrr_arm::Rrr, 3>>(
+        ModelEntry::new::<Stateless<inverse_dynamics::InverseDynamics<rrr_arm::Rrr, 3>>>(
             (),
             "InverseDynamicsRRR",
             "inverse dynamics (recursive Newton-Euler) of the R-R-R arm: joint torques and their gravity part",
             include_str!("doc/inverse_dynamics.html"),
         ),
-        FmuEntry::new::<inverse_dynamics::InverseDynamics<zoro1::Zoro, 6>>(
+        ModelEntry::new::<Stateless<inverse_dynamics::InverseDynamics<zoro1::Zoro, 6>>>(
             (),
             "InverseDynamicsZoro1",
             "inverse dynamics (recursive Newton-Euler) of ZORO-1: joint torques and their gravity part",
             include_str!("doc/inverse_dynamics.html"),
         ),
-        FmuEntry::new::<gough_stewart::GoughStewartFmu>(
+        ModelEntry::new::<gough_stewart::GoughStewartFmu>(
             (),
             "GoughStewart",
             "Gough-Stewart 6-UPS platform (the parallel-manipulator paper, §3.1), Cartesian state, leg-force driven",
             include_str!("doc/gough_stewart.html"),
         ),
-        FmuEntry::new::<quattro::QuattroFmu>(
+        ModelEntry::new::<quattro::QuattroFmu>(
             (),
             "Quattro",
             "Quattro 4-RPa parallel robot (the parallel-manipulator paper, §3.2), Cartesian state, torque-driven",
             include_str!("doc/quattro.html"),
         ),
-        FmuEntry::new::<InverseDynamics<gough_stewart::GsController>>(
+        ModelEntry::new::<Stateless<InverseDynamics<gough_stewart::GsController>>>(
             (),
             "InverseDynamicsGoughStewart",
             "Gough-Stewart inverse dynamics (the parallel-manipulator paper, eqs. 1, 13-26): pose, twist, twist rate to leg forces",
             include_str!("doc/parallel_control.html"),
         ),
-        FmuEntry::new::<ComputedTorque<gough_stewart::GsController>>(
+        ModelEntry::new::<Stateless<ComputedTorque<gough_stewart::GsController>>>(
             Feedback::ExactPose,
             "ComputedTorqueGoughStewart",
             "Gough-Stewart Cartesian computed-torque controller with pose feedback (the parallel-manipulator paper, eq. 53)",
             include_str!("doc/parallel_control.html"),
         ),
-        FmuEntry::new::<ComputedTorque<gough_stewart::GsController>>(
+        ModelEntry::new::<Stateless<ComputedTorque<gough_stewart::GsController>>>(
             Feedback::LegSensors,
             "SensorCTGoughStewart",
             "Gough-Stewart sensor-based computed torque on leg directions and lengths (the parallel-manipulator paper, eqs. 54, 56)",
             include_str!("doc/parallel_control.html"),
         ),
-        FmuEntry::new::<InverseDynamics<quattro::QuattroController>>(
+        ModelEntry::new::<Stateless<InverseDynamics<quattro::QuattroController>>>(
             (),
             "InverseDynamicsQuattro",
             "Quattro inverse dynamics (the parallel-manipulator paper, eqs. 27-49): pose, twist, twist rate to actuator torques",
             include_str!("doc/parallel_control.html"),
         ),
-        FmuEntry::new::<ComputedTorque<quattro::QuattroController>>(
+        ModelEntry::new::<Stateless<ComputedTorque<quattro::QuattroController>>>(
             Feedback::ExactPose,
             "ComputedTorqueQuattro",
             "Quattro Cartesian computed-torque controller with pose feedback (the parallel-manipulator paper, eq. 53)",
             include_str!("doc/parallel_control.html"),
         ),
-        FmuEntry::new::<ComputedTorque<quattro::QuattroController>>(
+        ModelEntry::new::<Stateless<ComputedTorque<quattro::QuattroController>>>(
             Feedback::LegSensors,
             "SensorCTQuattro",
             "Quattro sensor-based computed torque on forearm directions and arm angles (the parallel-manipulator paper, eqs. 54, 56)",

@@ -16,7 +16,7 @@
 
 use super::ports::{Port, Quantity};
 use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters};
-use crate::cosim::{Model, Sketch};
+use crate::cosim::{Sketch, StatelessModel};
 
 /// What a robot gives the generic controllers: its parameters, its wire format (names of
 /// pose, twist, reference and leg variables) and its control mathematics (which lives in
@@ -153,7 +153,7 @@ impl Scratch {
     }
 }
 
-impl<R: CartesianRobot> Model for InverseDynamics<R> {
+impl<R: CartesianRobot> StatelessModel for InverseDynamics<R> {
     type Config = ();
     type Layout = IdLayout<R::Handles>;
 
@@ -182,15 +182,11 @@ impl<R: CartesianRobot> Model for InverseDynamics<R> {
         })
     }
 
-    fn state_len(&self) -> usize {
-        0
-    }
-
-    fn sketch(&mut self, _x: &[f64]) -> Sketch {
+    fn sketch(&mut self) -> Sketch {
         self.robot.sketch()
     }
 
-    fn outputs(&mut self, _t: f64, _x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
+    fn outputs(&mut self, _t: f64, u: &[f64], y: &mut [f64]) -> Result<(), String> {
         let (l, s) = (self.l, &mut self.scratch);
         if not_yet_measured(u, &l.pose) {
             zero_outputs(y, &[&l.actuators]);
@@ -247,7 +243,7 @@ pub struct ComputedTorque<R: CartesianRobot> {
     scratch: Scratch,
 }
 
-impl<R: CartesianRobot> Model for ComputedTorque<R> {
+impl<R: CartesianRobot> StatelessModel for ComputedTorque<R> {
     type Config = Feedback;
     type Layout = CtLayout<R::Handles>;
 
@@ -390,15 +386,11 @@ impl<R: CartesianRobot> Model for ComputedTorque<R> {
         })
     }
 
-    fn state_len(&self) -> usize {
-        0
-    }
-
-    fn sketch(&mut self, _x: &[f64]) -> Sketch {
+    fn sketch(&mut self) -> Sketch {
         self.robot.sketch()
     }
 
-    fn outputs(&mut self, _t: f64, _x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
+    fn outputs(&mut self, _t: f64, u: &[f64], y: &mut [f64]) -> Result<(), String> {
         let (l, s) = (self.l, &mut self.scratch);
         if not_yet_measured(u, &l.pose) || not_yet_measured(u, &l.legs) {
             zero_outputs(

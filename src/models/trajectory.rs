@@ -5,7 +5,7 @@
 
 use crate::control::quintic::{PathPoint, Quintic};
 use crate::cosim::interface::{InterfaceBuilder, OutputRef, ParamRef, Parameters};
-use crate::cosim::Model;
+use crate::cosim::StatelessModel;
 
 /// Handles of the trajectory FMU's variables.
 pub struct TrajectoryLayout<const N: usize> {
@@ -68,7 +68,7 @@ fn point(p: &Parameters, r: &[ParamRef; 3]) -> PathPoint {
     }
 }
 
-impl<const N: usize> Model for QuinticTrajectory<N> {
+impl<const N: usize> StatelessModel for QuinticTrajectory<N> {
     type Config = ();
     type Layout = TrajectoryLayout<N>;
 
@@ -141,11 +141,7 @@ impl<const N: usize> Model for QuinticTrajectory<N> {
         Ok(QuinticTrajectory { segments, l })
     }
 
-    fn state_len(&self) -> usize {
-        0
-    }
-
-    fn outputs(&mut self, t: f64, _x: &[f64], _u: &[f64], y: &mut [f64]) -> Result<(), String> {
+    fn outputs(&mut self, t: f64, _u: &[f64], y: &mut [f64]) -> Result<(), String> {
         let l = self.l;
         for (i, seg) in self.segments.iter().enumerate() {
             let p = seg.eval(t);
@@ -160,23 +156,20 @@ impl<const N: usize> Model for QuinticTrajectory<N> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cosim::{Described, Driven, StepOutcome, Unit};
+    use crate::cosim::{Described, Driven, Stateless, StepOutcome, Unit};
 
-    /// The generic driver runs a model with no continuous state: every step succeeds with
-    /// either solver, the state stays empty and the outputs follow time.
+    /// The generic driver runs a model with no continuous state: it declares no solver,
+    /// every step succeeds, the state stays empty and the outputs follow time.
     #[test]
     fn driver_runs_a_model_without_states() {
-        let d: &'static Described<QuinticTrajectory<3>> = Box::leak(Box::new(Described::new(
-            (),
-            "QuinticTrajectory3",
-            "QuinticTrajectory3",
-            "",
-        )));
+        let d: &'static Described<Stateless<QuinticTrajectory<3>>> = Box::leak(Box::new(
+            Described::new((), "QuinticTrajectory3", "QuinticTrajectory3", ""),
+        ));
+        assert!(d.interface.value_reference("solver.method").is_none());
         let vr = |n: &str| d.interface.value_reference(n).unwrap() as usize;
-        for method in [1, 2] {
+        {
             let mut u = Driven::new(d);
             u.setup_experiment(None, 0.0, None);
-            u.set_integer(vr("solver.method"), method).unwrap();
             u.set_real(vr("q_end[2]"), 1.5).unwrap();
             u.set_real(vr("move_time"), 0.5).unwrap();
             u.exit_initialization().unwrap();

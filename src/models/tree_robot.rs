@@ -14,6 +14,7 @@ use crate::cosim::interface::{
 };
 use crate::cosim::model::forward_mode;
 use crate::cosim::scene::{colors, Part};
+use crate::cosim::ModelEntry;
 use crate::cosim::{Model, Scene, Shape, Sketch};
 use crate::dynamics::end_stop::EndStops;
 use crate::dynamics::kinematic_tree::description::{
@@ -22,7 +23,6 @@ use crate::dynamics::kinematic_tree::description::{
 use crate::dynamics::kinematic_tree::{KinematicTree, TreeData};
 use crate::dynamics::serial_chain::JointDrive;
 use crate::dynamics::spatial::Real;
-use crate::fmi2::catalog::FmuEntry;
 use crate::models::ports::{EnergyOutputs, EnergyStates, WXYZ, XYZ};
 use crate::models::stop_params::{StopKind, StopParams};
 use crate::robot_import::urdf::{check_inertia, rpy_matrix};
@@ -34,7 +34,7 @@ use std::collections::HashSet;
 const FRICTION_VELOCITY: f64 = 1e-3;
 
 /// The catalog entry of a generated tree robot; `identity` = the manifest bytes.
-pub fn entry(id: &str, robot: RobotDescription, identity: &[u8]) -> Result<FmuEntry, String> {
+pub fn entry(id: &str, robot: RobotDescription, identity: &[u8]) -> Result<ModelEntry, String> {
     // Refuse a broken description before declaring anything from it.
     KinematicTree::new(&robot).map_err(|e| e.to_string())?;
     let config = TreeConfig::new(robot);
@@ -50,7 +50,7 @@ pub fn entry(id: &str, robot: RobotDescription, identity: &[u8]) -> Result<FmuEn
         config.robot.source
     );
     let doc = documentation(&config);
-    Ok(FmuEntry::with_identity::<TreeRobot>(
+    Ok(ModelEntry::with_identity::<TreeRobot>(
         config,
         id,
         &description,

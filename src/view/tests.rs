@@ -279,8 +279,9 @@ fn generated_mobile_manipulators_are_viewed_too() {
         },
     };
     let bytes = manifest.to_bytes();
-    let e: &'static FmuEntry =
-        Box::leak(Box::new(crate::models::generated::entry(&bytes).unwrap()));
+    let e: &'static FmuEntry = Box::leak(Box::new(FmuEntry::from(
+        crate::models::generated::entry(&bytes).unwrap(),
+    )));
     assert!(find(crate::catalog(), e.guid).is_none());
     let fmu = dir.join("MobileFlex4_9.fmu");
     let mut z = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());

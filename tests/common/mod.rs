@@ -472,7 +472,7 @@ impl Api {
             get_types_platform: f!(x::fmi2GetTypesPlatform),
             get_version: f!(x::fmi2GetVersion),
             set_debug_logging: f!(x::fmi2SetDebugLogging),
-            instantiate: f!(x::fmi2Instantiate),
+            instantiate: f!(robofmu::fmi2Instantiate),
             free_instance: f!(x::fmi2FreeInstance),
             setup_experiment: f!(x::fmi2SetupExperiment),
             enter_init: f!(x::fmi2EnterInitializationMode),
@@ -709,6 +709,35 @@ pub fn solver_methods(e: &robofmu::fmi2::catalog::FmuEntry) -> Vec<c_int> {
         }
         ref k => panic!("{}: solver.method is {k:?}", iface.model_identifier),
     }
+}
+
+/// What a test iterates on an FMU: each `solver.method` it declares, or, for an FMU without
+/// continuous states (it has no solver and declares no `solver.*` parameter), its one run
+/// (`None`). Asks the FMU, so a stateful FMU that lost its solver fails.
+pub fn solver_choices(e: &robofmu::fmi2::catalog::FmuEntry) -> Vec<Option<c_int>> {
+    let iface = e.interface;
+    if iface.value_reference("solver.method").is_some() {
+        return solver_methods(e).into_iter().map(Some).collect();
+    }
+    let states = iface
+        .variables
+        .iter()
+        .filter(|v| v.name.starts_with("state."))
+        .count();
+    assert_eq!(
+        states, 0,
+        "{}: states but no solver",
+        iface.model_identifier
+    );
+    assert!(
+        iface
+            .variables
+            .iter()
+            .all(|v| !v.name.starts_with("solver.")),
+        "{}: a solver.* parameter without solver.method",
+        iface.model_identifier
+    );
+    vec![None]
 }
 
 /// The scope of a robustness test, written in the test: the FMUs it covers in full, those it

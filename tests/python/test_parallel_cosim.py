@@ -63,7 +63,8 @@ def libcosim_track(robot, controller, start, end, t_move=1.0, t_end=1.5, h=1e-3)
         path = fmu_path(model)
         vr[name] = {v.name: v.valueReference for v in fmpy.read_model_description(path).modelVariables}
         idx[name] = ex.add_local_slave(CosimLocalSlave(fmu_path=path, instance_name=name))
-        ex.real_initial_value(idx[name], vr[name]["solver.rel_tol"], 1e-8)
+        if "solver.rel_tol" in vr[name]:  # the controllers have no states and no solver
+            ex.real_initial_value(idx[name], vr[name]["solver.rel_tol"], 1e-8)
     measured = leg_signals(robot) if controller.startswith("Sensor") else pose_signals(robot)
     for n in measured:
         ex.connect_real_variables(idx["robot"], vr["robot"][n], idx["controller"], vr["controller"][n])

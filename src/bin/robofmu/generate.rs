@@ -95,7 +95,7 @@ fn write(
     }
     let (_, lib) = fmu_binary(binary)?;
     let bytes = manifest.to_bytes();
-    let entry = robofmu::models::generated::entry(&bytes)?;
+    let entry = robofmu::fmi2::catalog::FmuEntry::from(robofmu::models::generated::entry(&bytes)?);
     entry.interface.check_rules().map_err(|errs| {
         format!(
             "the generated interface breaks FMI rules: {}",
