@@ -121,6 +121,7 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
 
 /// `fmi2Instantiate` over the FMUs of `source`. The C symbol itself is defined by the crate
 /// root, which knows the models and passes their catalog in (`crate::fmi2Instantiate`).
+#[allow(clippy::too_many_arguments)] // fmi2Instantiate's seven, and the catalog
 pub unsafe fn instantiate(
     source: &catalog::Source,
     instanceName: fmi2String,
