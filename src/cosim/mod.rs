@@ -3,6 +3,7 @@
 
 pub mod entry;
 pub mod implicit;
+pub mod integrator;
 pub mod interface;
 mod iteration_matrix;
 pub mod model;

@@ -3,14 +3,13 @@
 //!
 //! The FMI layer talks to it through the object-safe [`Unit`] trait; it never sees a robot.
 
-use super::implicit::Sdirk4;
+use super::integrator::{Integrator, Method, StepSettings};
 use super::interface::{
     IntParamRef, Interface, InterfaceBuilder, Kind, ParamRef, Parameters, Slot, StartValues,
 };
 use super::model::{Model, Sketch};
-use super::rosenbrock::RosenbrockW;
 use super::scene::Scene;
-use super::solver::{DormandPrince, Options, Rhs, RungeKutta4};
+use super::solver::{Options, Rhs};
 use serde::{Deserialize, Serialize};
 
 /// Result of a communication step.
@@ -129,15 +128,6 @@ struct SolverParams {
     max_steps: IntParamRef,
 }
 
-/// Solver selected by the `solver.method` parameter (enumeration values from 1).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Method {
-    DormandPrince45 = 1,
-    RungeKutta4 = 2,
-    Sdirk4 = 3,
-    RosenbrockW = 4,
-}
-
 const METHODS: &[(&str, &str)] = &[
     (
         "dopri45",
@@ -243,13 +233,6 @@ fn declare_solver(b: &mut InterfaceBuilder) -> impl FnOnce(&mut InterfaceBuilder
     }
 }
 
-enum Integrator {
-    Adaptive(DormandPrince),
-    Fixed(RungeKutta4),
-    Implicit(Sdirk4),
-    FixedCost(RosenbrockW),
-}
-
 /// The generic unit: a [`Model`] plus parameters, inputs, state and solver.
 pub struct Driven<M: Model> {
     d: &'static Described<M>,
@@ -279,7 +262,8 @@ pub struct Driven<M: Model> {
     tolerance: Option<f64>,
     h_estimate: f64,
     last_successful_time: f64,
-    integrator: Option<Integrator>,
+    /// The solver (none for a unit without states).
+    integrator: Option<Box<dyn Integrator>>,
     options: Options,
     method: Method,
     fixed_step: f64,
@@ -403,23 +387,13 @@ impl<M: Model> Driven<M> {
             max_step: self.values.real[p.max_step.0],
         };
         self.fixed_step = self.values.real[p.fixed_step.0];
+        let method = self.method;
         let fits = match &mut self.integrator {
-            Some(Integrator::Adaptive(s)) => self.method == Method::DormandPrince45 && s.len() == n,
-            Some(Integrator::Implicit(s)) => {
-                // A rebuilt model may have other parameters: the Jacobian is stale.
-                s.invalidate();
-                self.method == Method::Sdirk4 && s.len() == n
-            }
-            Some(Integrator::Fixed(_)) | Some(Integrator::FixedCost(_)) => false,
+            Some(s) => s.method() == method && s.reuse(n),
             None => false,
         };
         if !fits {
-            self.integrator = Some(match self.method {
-                Method::DormandPrince45 => Integrator::Adaptive(DormandPrince::new(n)),
-                Method::RungeKutta4 => Integrator::Fixed(RungeKutta4::new(n)),
-                Method::Sdirk4 => Integrator::Implicit(Sdirk4::new(n)),
-                Method::RosenbrockW => Integrator::FixedCost(RosenbrockW::new(n)),
-            });
+            self.integrator = Some(method.integrator(n));
         }
         self.x_scratch = vec![0.0; n];
         self.dx_scratch = vec![0.0; n];
@@ -712,37 +686,16 @@ impl<M: Model> Unit for Driven<M> {
         let result = match self.integrator.as_mut() {
             // A stateless unit: its outputs follow the time and the inputs.
             None => Ok(Default::default()),
-            Some(Integrator::Adaptive(s)) => s.integrate(
+            Some(s) => s.integrate(
                 &mut rhs,
                 t,
                 t1,
                 &mut self.x,
-                &mut self.h_estimate,
-                &self.options,
-            ),
-            Some(Integrator::Implicit(s)) => s.integrate(
-                &mut rhs,
-                t,
-                t1,
-                &mut self.x,
-                &mut self.h_estimate,
-                &self.options,
-            ),
-            Some(Integrator::Fixed(s)) => s.integrate(
-                &mut rhs,
-                t,
-                t1,
-                &mut self.x,
-                self.fixed_step,
-                self.options.max_steps,
-            ),
-            Some(Integrator::FixedCost(s)) => s.integrate(
-                &mut rhs,
-                t,
-                t1,
-                &mut self.x,
-                self.fixed_step,
-                self.options.max_steps,
+                StepSettings {
+                    h_estimate: &mut self.h_estimate,
+                    options: &self.options,
+                    fixed_step: self.fixed_step,
+                },
             ),
         };
         let t_reached = match &result {
