@@ -11,6 +11,7 @@
 mod common;
 
 use common::*;
+use std::ffi::c_int;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 static NEXT_ENV: AtomicUsize = AtomicUsize::new(80_000);
@@ -18,19 +19,17 @@ fn env() -> usize {
     NEXT_ENV.fetch_add(1, Ordering::SeqCst)
 }
 
-/// `n` steps of `h` (rk4, one internal step each): `time` stays within a rounding of k·h.
+/// `n` steps of `h` (rk4, one internal step each; an FMU without states has no solver):
+/// `time` stays within a rounding of k·h.
 fn no_clock_drift(entries: &[&robofmu::fmi2::catalog::FmuEntry], n: u64, h: f64) {
     let fmi = Fmi::load();
     let api = fmi.api();
     for e in entries {
-        let s = Session::initialised(
-            &api,
-            e,
-            env(),
-            None,
-            &[("solver.fixed_step", h)],
-            &[("solver.method", 2)],
-        );
+        let (reals, ints): (&[(&str, f64)], &[(&str, c_int)]) = match solver_choices(e)[..] {
+            [None] => (&[], &[]),
+            _ => (&[("solver.fixed_step", h)], &[("solver.method", 2)]),
+        };
+        let s = Session::initialised(&api, e, env(), None, reals, ints);
         let time = [s.vr("time")];
         let mut worst = 0.0f64;
         for k in 0..n {
