@@ -52,110 +52,136 @@
 //! alone under its holding forces turns about z until legs cross each other's paths: the
 //! stroke alone does not stop that motion.
 
-use super::kinematics::{pose_derivative, unpack_state};
+use super::kinematics::{constant, pose_derivative, unpack_state};
 use super::{
-    check_finite_slice, check_twist, GoughStewart, GsError, GsWorkspace, LegState, Pose, Twist,
+    check_finite_slice, check_twist, re, GoughStewart, GsError, GsWorkspace, LegState, Pose, Twist,
     LEGS, STATE_LEN,
 };
 use crate::dynamics::end_stop::EndStops;
+use crate::dynamics::spatial::{cst, Real};
 use nalgebra::{Matrix3, Vector3, Vector6};
 
 /// Kinetic and potential energy, body by body (J). Potential: gravity, zero at z = 0.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Energies {
-    pub platform_kinetic: f64,
-    pub platform_potential: f64,
-    pub lower_kinetic: [f64; LEGS],
-    pub lower_potential: [f64; LEGS],
-    pub upper_kinetic: [f64; LEGS],
-    pub upper_potential: [f64; LEGS],
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Energies<T: Real = f64> {
+    pub platform_kinetic: T,
+    pub platform_potential: T,
+    pub lower_kinetic: [T; LEGS],
+    pub lower_potential: [T; LEGS],
+    pub upper_kinetic: [T; LEGS],
+    pub upper_potential: [T; LEGS],
     /// Energy in the spring of each leg's mechanical stop, `½ k δ²`.
-    pub stop_potential: [f64; LEGS],
+    pub stop_potential: [T; LEGS],
 }
 
-impl Energies {
-    pub fn kinetic(&self) -> f64 {
-        self.platform_kinetic
-            + self.lower_kinetic.iter().sum::<f64>()
-            + self.upper_kinetic.iter().sum::<f64>()
+impl<T: Real> Default for Energies<T> {
+    fn default() -> Self {
+        let z = T::zero();
+        Energies {
+            platform_kinetic: z,
+            platform_potential: z,
+            lower_kinetic: [z; LEGS],
+            lower_potential: [z; LEGS],
+            upper_kinetic: [z; LEGS],
+            upper_potential: [z; LEGS],
+            stop_potential: [z; LEGS],
+        }
     }
-    pub fn potential(&self) -> f64 {
+}
+
+/// `Σ x` as f64's `Iterator::sum` adds (from −0), for any scalar.
+pub(crate) fn sum<T: Real>(x: impl IntoIterator<Item = T>) -> T {
+    x.into_iter().fold(-T::zero(), |a, b| a + b)
+}
+
+impl<T: Real> Energies<T> {
+    pub fn kinetic(&self) -> T {
+        self.platform_kinetic + sum(self.lower_kinetic) + sum(self.upper_kinetic)
+    }
+    pub fn potential(&self) -> T {
         self.platform_potential
-            + self.lower_potential.iter().sum::<f64>()
-            + self.upper_potential.iter().sum::<f64>()
-            + self.stop_potential.iter().sum::<f64>()
+            + sum(self.lower_potential)
+            + sum(self.upper_potential)
+            + sum(self.stop_potential)
     }
-    pub fn total(&self) -> f64 {
+    pub fn total(&self) -> T {
         self.kinetic() + self.potential()
     }
 }
 
-fn skew(r: &Vector3<f64>) -> Matrix3<f64> {
+fn skew<T: Real>(r: &Vector3<T>) -> Matrix3<T> {
     r.cross_matrix()
 }
 
 /// Angle α between a leg and its home direction n, and its rate `α̇ = −(n·u̇) / sin α`
 /// (0 at α = 0, where the stop never acts).
-fn joint_angle(leg: &LegState, n: &Vector3<f64>) -> (f64, f64) {
-    let c = n.dot(&leg.u).clamp(-1.0, 1.0);
+fn joint_angle<T: Real>(leg: &LegState<T>, n: &Vector3<f64>) -> (T, T) {
+    let n = constant::<T>(n);
+    let c = n.dot(&leg.u).clamp(cst(-1.0), cst(1.0));
     let alpha = c.acos();
     let s = alpha.sin();
-    let rate = if s > 0.0 { -n.dot(&leg.ud) / s } else { 0.0 };
+    let rate = if s > T::zero() {
+        -n.dot(&leg.ud) / s
+    } else {
+        T::zero()
+    };
     (alpha, rate)
 }
 
 /// Force on the platform at B of the joint stop on the leg's angle to `n`: `τ_α ∂α/∂B`.
-fn joint_stop_force(stops: &EndStops, leg: &LegState, n: &Vector3<f64>) -> Vector3<f64> {
+fn joint_stop_force<T: Real>(stops: &EndStops, leg: &LegState<T>, n: &Vector3<f64>) -> Vector3<T> {
     if stops.stiffness == 0.0 {
         return Vector3::zeros();
     }
     let (alpha, rate) = joint_angle(leg, n);
     let tau = stops.force(alpha, rate);
-    if tau == 0.0 {
+    if re(tau) == 0.0 {
         return Vector3::zeros();
     }
-    let pn = n - leg.u * leg.u.dot(n);
+    let n = constant::<T>(n);
+    let pn = n - leg.u * leg.u.dot(&n);
     pn * (-tau / (leg.q * alpha.sin()))
 }
 
 impl GoughStewart {
     /// Fills `ws.mass` = A(X) and `ws.bias` = b(X, τ) from the kinematics already in `ws`.
-    fn assemble(&self, ws: &mut GsWorkspace, twist: &Twist) {
+    fn assemble<T: Real>(&self, ws: &mut GsWorkspace<T>, twist: &Twist<T>) {
         let p = &self.params;
         let (mb, lb, mh, lh) = (p.lower_mass, p.lower_com, p.upper_mass, p.upper_com);
-        let g = self.gravity;
+        let g = constant::<T>(&self.gravity);
         let w = twist.w;
-        let inertia_world = ws.rot * self.platform_inertia * ws.rot.transpose();
+        let inertia_world = ws.rot * self.platform_inertia.map(cst::<T>) * ws.rot.transpose();
 
         // Platform Newton–Euler (centre of mass at the frame origin).
-        ws.mass.fill(0.0);
-        ws.bias.fill(0.0);
+        ws.mass.fill(T::zero());
+        ws.bias.fill(T::zero());
         for k in 0..3 {
-            ws.mass[(k, k)] = p.platform_mass;
+            ws.mass[(k, k)] = cst(p.platform_mass);
         }
         ws.mass
             .fixed_view_mut::<3, 3>(3, 3)
             .copy_from(&inertia_world);
         let gyro = w.cross(&(inertia_world * w));
         for k in 0..3 {
-            ws.bias[k] = -p.platform_mass * g[k];
+            ws.bias[k] = cst::<T>(-p.platform_mass) * g[k];
             ws.bias[k + 3] = gyro[k];
         }
 
         let joint_stop = self.joint_stops();
         for (leg, n) in ws.legs.iter().zip(&self.neutral_directions) {
             let (q, u, ud, qd, r) = (leg.q, leg.u, leg.ud, leg.qd, leg.r);
-            let arm_h = q - lh; // distance A → upper centre
-            let i_eq = self.leg_inertia_about_base + mh * arm_h * arm_h;
+            let arm_h = q - cst::<T>(lh); // distance A → upper centre
+            let i_eq = cst::<T>(self.leg_inertia_about_base) + cst::<T>(mh) * arm_h * arm_h;
             let uut = u * u.transpose();
             let proj = Matrix3::identity() - uut;
             // Effective mass of the leg at B_i (Kane, eqs. 21–26).
-            let m_leg = proj * (i_eq / (q * q)) + uut * mh;
+            let m_leg: Matrix3<T> = proj * (i_eq / (q * q)) + uut * cst::<T>(mh);
             // Coriolis and centripetal terms.
-            let c = ud * (2.0 * qd * (mh * arm_h / q - i_eq / (q * q)))
-                + u * (mh * lh * ud.norm_squared());
+            let c = ud * (cst::<T>(2.0) * qd * (cst::<T>(mh) * arm_h / q - i_eq / (q * q)))
+                + u * (cst::<T>(mh * lh) * ud.norm_squared());
             // Weights projected on the partial velocities, eq. (20).
-            let q_g = proj * g * ((mb * lb + mh * arm_h) / q) + u * (mh * u.dot(&g));
+            let q_g = proj * g * ((cst::<T>(mb * lb) + cst::<T>(mh) * arm_h) / q)
+                + u * (cst::<T>(mh) * u.dot(&g));
             let a_centripetal = w.cross(&w.cross(&r));
             let f_leg = m_leg * a_centripetal + c - q_g - joint_stop_force(&joint_stop, leg, n);
 
@@ -180,7 +206,7 @@ impl GoughStewart {
         // Remove rounding asymmetry so that A is exactly symmetric.
         for i in 0..6 {
             for j in 0..i {
-                let s = 0.5 * (ws.mass[(i, j)] + ws.mass[(j, i)]);
+                let s = cst::<T>(0.5) * (ws.mass[(i, j)] + ws.mass[(j, i)]);
                 ws.mass[(i, j)] = s;
                 ws.mass[(j, i)] = s;
             }
@@ -189,11 +215,11 @@ impl GoughStewart {
 
     /// Inverse kinematics then A(X) and b(X, τ) (read them with `ws.mass_matrix()`,
     /// `ws.bias()`).
-    pub fn mass_matrix_and_bias(
+    pub fn mass_matrix_and_bias<T: Real>(
         &self,
-        ws: &mut GsWorkspace,
-        pose: &Pose,
-        twist: &Twist,
+        ws: &mut GsWorkspace<T>,
+        pose: &Pose<T>,
+        twist: &Twist<T>,
     ) -> Result<(), GsError> {
         self.inverse_kinematics(ws, pose, twist)?;
         self.assemble(ws, twist);
@@ -202,55 +228,51 @@ impl GoughStewart {
 
     /// Actuator friction forces `φ_i(q̇_i)` (N) at the leg rates in `ws` (see the module
     /// comment).
-    pub fn friction_forces(&self, ws: &GsWorkspace) -> [f64; LEGS] {
+    pub fn friction_forces<T: Real>(&self, ws: &GsWorkspace<T>) -> [T; LEGS] {
         let p = &self.params;
         std::array::from_fn(|i| {
             let qd = ws.legs[i].qd;
-            let mut f = p.viscous[i] * qd;
+            let mut f = cst::<T>(p.viscous[i]) * qd;
             // tanh costs ~20 ns; skip it for the common frictionless actuator.
             if p.coulomb[i] != 0.0 {
-                f += p.coulomb[i] * (qd / p.friction_velocity).tanh();
+                f += cst::<T>(p.coulomb[i]) * (qd / cst(p.friction_velocity)).tanh();
             }
             f
         })
     }
 
     /// Power dissipated by actuator friction `Σ φ_i q̇_i` (W, ≥ 0) at the rates in `ws`.
-    pub fn friction_power(&self, ws: &GsWorkspace) -> f64 {
+    pub fn friction_power<T: Real>(&self, ws: &GsWorkspace<T>) -> T {
         let phi = self.friction_forces(ws);
-        ws.legs.iter().zip(&phi).map(|(l, f)| f * l.qd).sum()
+        sum(ws.legs.iter().zip(&phi).map(|(l, &f)| f * l.qd))
     }
 
     /// Forces of the mechanical stops along each leg `s_i(q_i, q̇_i)` (N, positive extends)
     /// at the kinematics in `ws`; all zero inside the stroke or without stops.
-    pub fn stop_forces(&self, ws: &GsWorkspace) -> [f64; LEGS] {
+    pub fn stop_forces<T: Real>(&self, ws: &GsWorkspace<T>) -> [T; LEGS] {
         let stops = self.stops();
         std::array::from_fn(|i| stops.force(ws.legs[i].q, ws.legs[i].qd))
     }
 
     /// Power dissipated by the dampers of the leg and joint stops (W, ≥ 0) at the kinematics
     /// in `ws`.
-    pub fn stop_dissipation(&self, ws: &GsWorkspace) -> f64 {
+    pub fn stop_dissipation<T: Real>(&self, ws: &GsWorkspace<T>) -> T {
         let (stops, joint) = (self.stops(), self.joint_stops());
-        ws.legs
-            .iter()
-            .zip(&self.neutral_directions)
-            .map(|(l, n)| {
-                let (alpha, rate) = joint_angle(l, n);
-                stops.dissipation(l.q, l.qd) + joint.dissipation(alpha, rate)
-            })
-            .sum()
+        sum(ws.legs.iter().zip(&self.neutral_directions).map(|(l, n)| {
+            let (alpha, rate) = joint_angle(l, n);
+            stops.dissipation(l.q, l.qd) + joint.dissipation(alpha, rate)
+        }))
     }
 
     /// Forward dynamics: `(v̇, ω̇)` from leg forces `f` (N, positive extends), solving
     /// `A(X) τ̇ = J_invᵀ (f − φ(q̇) + s(q, q̇)) − b` by Cholesky.
-    pub fn forward_dynamics(
+    pub fn forward_dynamics<T: Real>(
         &self,
-        ws: &mut GsWorkspace,
-        pose: &Pose,
-        twist: &Twist,
-        f: &[f64; LEGS],
-    ) -> Result<Twist, GsError> {
+        ws: &mut GsWorkspace<T>,
+        pose: &Pose<T>,
+        twist: &Twist<T>,
+        f: &[T; LEGS],
+    ) -> Result<Twist<T>, GsError> {
         check_finite_slice(f, "f")?;
         self.inverse_kinematics(ws, pose, twist)?;
         self.accelerations(ws, twist, f)
@@ -259,29 +281,29 @@ impl GoughStewart {
     /// [`Self::forward_dynamics`] without the stroke and condition checks (see
     /// [`Self::inverse_kinematics_unchecked`]); the mass matrix must still be positive
     /// definite.
-    pub fn forward_dynamics_unchecked(
+    pub fn forward_dynamics_unchecked<T: Real>(
         &self,
-        ws: &mut GsWorkspace,
-        pose: &Pose,
-        twist: &Twist,
-        f: &[f64; LEGS],
-    ) -> Result<Twist, GsError> {
+        ws: &mut GsWorkspace<T>,
+        pose: &Pose<T>,
+        twist: &Twist<T>,
+        f: &[T; LEGS],
+    ) -> Result<Twist<T>, GsError> {
         check_finite_slice(f, "f")?;
         self.inverse_kinematics_unchecked(ws, pose, twist)?;
         self.accelerations(ws, twist, f)
     }
 
     /// `A⁻¹ (J_invᵀ (f − φ + s) − b)` from the kinematics in `ws`.
-    fn accelerations(
+    fn accelerations<T: Real>(
         &self,
-        ws: &mut GsWorkspace,
-        twist: &Twist,
-        f: &[f64; LEGS],
-    ) -> Result<Twist, GsError> {
+        ws: &mut GsWorkspace<T>,
+        twist: &Twist<T>,
+        f: &[T; LEGS],
+    ) -> Result<Twist<T>, GsError> {
         self.assemble(ws, twist);
         let phi = self.friction_forces(ws);
         let stop = self.stop_forces(ws);
-        let net: [f64; LEGS] = std::array::from_fn(|i| f[i] - phi[i] + stop[i]);
+        let net: [T; LEGS] = std::array::from_fn(|i| f[i] - phi[i] + stop[i]);
         let rhs = ws.j_inv.tr_mul(&Vector6::from(net)) - ws.bias;
         let chol = ws.mass.cholesky().ok_or(GsError::SingularMassMatrix)?;
         let acc = chol.solve(&rhs);
@@ -343,12 +365,12 @@ impl GoughStewart {
     /// Flat-state ODE right-hand side, `x = [t(3), quat(4: w,x,y,z), v(3), ω(3)]`:
     /// `ṫ = v`, `q̇uat = ½ (0, ω) ⊗ quat`, `(v̇, ω̇)` = forward dynamics with leg forces `f`.
     /// The quaternion is normalised for the dynamics (see [`unpack_state`]).
-    pub fn derivatives(
+    pub fn derivatives<T: Real>(
         &self,
-        ws: &mut GsWorkspace,
-        x: &[f64; STATE_LEN],
-        f: &[f64; LEGS],
-        dx: &mut [f64; STATE_LEN],
+        ws: &mut GsWorkspace<T>,
+        x: &[T; STATE_LEN],
+        f: &[T; LEGS],
+        dx: &mut [T; STATE_LEN],
     ) -> Result<(), GsError> {
         self.derivatives_impl(ws, x, f, dx, true)
     }
@@ -356,22 +378,22 @@ impl GoughStewart {
     /// [`Self::derivatives`] without the stroke and condition checks: the integrator's
     /// trial stages may leave the domain; check accepted states with
     /// [`Self::check_domain`] after [`Self::inverse_kinematics_unchecked`].
-    pub fn derivatives_unchecked(
+    pub fn derivatives_unchecked<T: Real>(
         &self,
-        ws: &mut GsWorkspace,
-        x: &[f64; STATE_LEN],
-        f: &[f64; LEGS],
-        dx: &mut [f64; STATE_LEN],
+        ws: &mut GsWorkspace<T>,
+        x: &[T; STATE_LEN],
+        f: &[T; LEGS],
+        dx: &mut [T; STATE_LEN],
     ) -> Result<(), GsError> {
         self.derivatives_impl(ws, x, f, dx, false)
     }
 
-    fn derivatives_impl(
+    fn derivatives_impl<T: Real>(
         &self,
-        ws: &mut GsWorkspace,
-        x: &[f64; STATE_LEN],
-        f: &[f64; LEGS],
-        dx: &mut [f64; STATE_LEN],
+        ws: &mut GsWorkspace<T>,
+        x: &[T; STATE_LEN],
+        f: &[T; LEGS],
+        dx: &mut [T; STATE_LEN],
         checked: bool,
     ) -> Result<(), GsError> {
         let (pose, twist) = unpack_state(x)?;
@@ -389,48 +411,48 @@ impl GoughStewart {
     }
 
     /// Actuator power `Σ f_i q̇_i` (W) at the kinematics in `ws`.
-    pub fn actuator_power(ws: &GsWorkspace, f: &[f64; LEGS]) -> f64 {
-        ws.legs.iter().zip(f).map(|(l, fi)| fi * l.qd).sum()
+    pub fn actuator_power<T: Real>(ws: &GsWorkspace<T>, f: &[T; LEGS]) -> T {
+        sum(ws.legs.iter().zip(f).map(|(l, &fi)| fi * l.qd))
     }
 
     /// Kinetic and potential energy body by body (platform, each lower and upper leg body).
     /// Runs inverse kinematics (same errors).
-    pub fn energies(
+    pub fn energies<T: Real>(
         &self,
-        ws: &mut GsWorkspace,
-        pose: &Pose,
-        twist: &Twist,
-    ) -> Result<Energies, GsError> {
+        ws: &mut GsWorkspace<T>,
+        pose: &Pose<T>,
+        twist: &Twist<T>,
+    ) -> Result<Energies<T>, GsError> {
         self.inverse_kinematics(ws, pose, twist)?;
         let p = &self.params;
-        let g = self.gravity;
-        let inertia_world = ws.rot * self.platform_inertia * ws.rot.transpose();
+        let g = constant::<T>(&self.gravity);
+        let inertia_world = ws.rot * self.platform_inertia.map(cst::<T>) * ws.rot.transpose();
         let mut e = Energies {
-            platform_kinetic: 0.5 * p.platform_mass * twist.v.norm_squared()
-                + 0.5 * twist.w.dot(&(inertia_world * twist.w)),
-            platform_potential: -p.platform_mass * g.dot(&pose.position),
+            platform_kinetic: cst::<T>(0.5 * p.platform_mass) * twist.v.norm_squared()
+                + cst::<T>(0.5) * twist.w.dot(&(inertia_world * twist.w)),
+            platform_potential: cst::<T>(-p.platform_mass) * g.dot(&pose.position),
             ..Energies::default()
         };
         let (stops, joint) = (self.stops(), self.joint_stops());
         for (i, leg) in ws.legs.iter().enumerate() {
             let (alpha, _) = joint_angle(leg, &self.neutral_directions[i]);
             e.stop_potential[i] = stops.potential(leg.q) + joint.potential(alpha);
-            let a = self.base_points[i];
+            let a = constant::<T>(&self.base_points[i]);
             let omega_leg = leg.u.cross(&leg.ud); // eq. (9)
             let w2 = omega_leg.norm_squared();
             // Lower body, eqs. (2), (6).
-            let s_b = a + leg.u * p.lower_com;
-            let v_b = leg.ud * p.lower_com;
-            e.lower_kinetic[i] =
-                0.5 * p.lower_mass * v_b.norm_squared() + 0.5 * p.lower_inertia * w2;
-            e.lower_potential[i] = -p.lower_mass * g.dot(&s_b);
+            let s_b = a + leg.u * cst::<T>(p.lower_com);
+            let v_b = leg.ud * cst::<T>(p.lower_com);
+            e.lower_kinetic[i] = cst::<T>(0.5 * p.lower_mass) * v_b.norm_squared()
+                + cst::<T>(0.5 * p.lower_inertia) * w2;
+            e.lower_potential[i] = cst::<T>(-p.lower_mass) * g.dot(&s_b);
             // Upper body, eqs. (3), (7).
-            let arm = leg.q - p.upper_com;
+            let arm = leg.q - cst(p.upper_com);
             let s_h = a + leg.u * arm;
             let v_h = leg.u * leg.qd + leg.ud * arm;
-            e.upper_kinetic[i] =
-                0.5 * p.upper_mass * v_h.norm_squared() + 0.5 * p.upper_inertia * w2;
-            e.upper_potential[i] = -p.upper_mass * g.dot(&s_h);
+            e.upper_kinetic[i] = cst::<T>(0.5 * p.upper_mass) * v_h.norm_squared()
+                + cst::<T>(0.5 * p.upper_inertia) * w2;
+            e.upper_potential[i] = cst::<T>(-p.upper_mass) * g.dot(&s_h);
         }
         Ok(e)
     }

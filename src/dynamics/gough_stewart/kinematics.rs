@@ -3,9 +3,10 @@
 //! flat-state helpers (quaternion derivative, renormalisation).
 
 use super::{
-    check_finite_slice, check_pose, check_twist, GoughStewart, GsError, GsWorkspace, LegState,
+    check_finite_slice, check_pose, check_twist, re, GoughStewart, GsError, GsWorkspace, LegState,
     Pose, Twist, LEGS, QUAT_NORM_TOLERANCE, STATE_LEN,
 };
+use crate::dynamics::spatial::{cst, Real};
 use nalgebra::{Matrix3, Matrix6, Quaternion, UnitQuaternion, Vector3, Vector6, SVD};
 
 /// Newton iterations allowed in forward kinematics.
@@ -17,7 +18,7 @@ const FK_MAX_STEP_T: f64 = 0.1;
 const FK_MAX_STEP_R: f64 = 0.3;
 
 /// Normalised rotation of a pose (a `UnitQuaternion` built unchecked may be off unit).
-fn rotation_of(pose: &Pose) -> Matrix3<f64> {
+fn rotation_of<T: Real>(pose: &Pose<T>) -> Matrix3<T> {
     UnitQuaternion::new_normalize(*pose.orientation.quaternion())
         .to_rotation_matrix()
         .into_inner()
@@ -27,18 +28,23 @@ fn rotation_of(pose: &Pose) -> Matrix3<f64> {
 /// It bounds the 2-norm one, `κ₂ ≤ κ_F ≤ 6 κ₂`, and costs one 6×6 LU inversion: measured
 /// (release, 2-core dev machine) inverse kinematics takes 0.28 µs with it, while the SVD
 /// for κ₂ alone takes 2.2 µs and would triple the cost of a forward-dynamics call.
-pub(super) fn condition_number_frobenius(j: &Matrix6<f64>) -> f64 {
+pub(super) fn condition_number_frobenius<T: Real>(j: &Matrix6<T>) -> T {
     match j.try_inverse() {
         Some(inv) => {
             let k = j.norm() * inv.norm();
             if k.is_finite() {
                 k
             } else {
-                f64::INFINITY
+                cst(f64::INFINITY)
             }
         }
-        None => f64::INFINITY,
+        None => cst(f64::INFINITY),
     }
+}
+
+/// An f64 vector of the model's geometry as a constant of the scalar `T`.
+pub(super) fn constant<T: Real>(v: &Vector3<f64>) -> Vector3<T> {
+    v.map(cst)
 }
 
 /// 2-norm condition number σ_max / σ_min by SVD (∞ if singular or not finite).
@@ -55,10 +61,15 @@ pub(super) fn condition_number_2(j: &Matrix6<f64>) -> f64 {
 impl GoughStewart {
     /// Leg lengths and directions for a pose, the parallel-manipulator paper, eq. (13): `q_i u_i = R B_i + t − A_i`.
     /// No stroke check (used inside Newton, where iterates may wander).
-    fn leg_geometry(&self, rot: &Matrix3<f64>, t: &Vector3<f64>, legs: &mut [LegState; LEGS]) {
+    fn leg_geometry<T: Real>(
+        &self,
+        rot: &Matrix3<T>,
+        t: &Vector3<T>,
+        legs: &mut [LegState<T>; LEGS],
+    ) {
         for (i, leg) in legs.iter_mut().enumerate() {
-            let r = rot * self.platform_points[i];
-            let l = r + t - self.base_points[i];
+            let r = rot * constant::<T>(&self.platform_points[i]);
+            let l = r + t - constant::<T>(&self.base_points[i]);
             let q = l.norm();
             leg.q = q;
             leg.u = l / q;
@@ -67,7 +78,7 @@ impl GoughStewart {
     }
 
     /// Rows `(u_iᵀ, (R B_i × u_i)ᵀ)` = `u_iᵀ J_Bi` with `J_Bi = (I₃, −[R B_i]×)`, eqs. (14), (16).
-    fn jacobian_rows(legs: &[LegState; LEGS], j: &mut Matrix6<f64>) {
+    fn jacobian_rows<T: Real>(legs: &[LegState<T>; LEGS], j: &mut Matrix6<T>) {
         for (i, leg) in legs.iter().enumerate() {
             let m = leg.r.cross(&leg.u);
             for k in 0..3 {
@@ -79,7 +90,7 @@ impl GoughStewart {
 
     /// Without stops every leg must lie within its stroke; with stops a moving leg may press
     /// into them, and only a non-finite length is refused.
-    fn check_stroke(&self, legs: &[LegState; LEGS]) -> Result<(), GsError> {
+    fn check_stroke<T: Real>(&self, legs: &[LegState<T>; LEGS]) -> Result<(), GsError> {
         if self.params.stop_stiffness > 0.0 {
             return match legs.iter().position(|s| !s.q.is_finite()) {
                 Some(index) => Err(GsError::NonFinite {
@@ -94,18 +105,19 @@ impl GoughStewart {
 
     /// Every leg of the kinematics in `ws` within its stroke `[q_min, q_max]`, stops or not
     /// (an initial pose cannot start pressed into a stop).
-    pub fn check_within_stroke_of(&self, ws: &GsWorkspace) -> Result<(), GsError> {
+    pub fn check_within_stroke_of<T: Real>(&self, ws: &GsWorkspace<T>) -> Result<(), GsError> {
         self.check_within_stroke(&ws.legs)
     }
 
-    fn check_within_stroke(&self, legs: &[LegState; LEGS]) -> Result<(), GsError> {
+    fn check_within_stroke<T: Real>(&self, legs: &[LegState<T>; LEGS]) -> Result<(), GsError> {
         let (q_min, q_max) = (self.params.q_min, self.params.q_max);
         for (leg, s) in legs.iter().enumerate() {
+            let q = re(s.q);
             // Written so that NaN fails too.
-            if !(s.q >= q_min && s.q <= q_max) {
+            if !(q >= q_min && q <= q_max) {
                 return Err(GsError::LegOutOfStroke {
                     leg,
-                    length: s.q,
+                    length: q,
                     q_min,
                     q_max,
                 });
@@ -120,11 +132,11 @@ impl GoughStewart {
     ///
     /// Errors: non-finite input, leg outside `[q_min, q_max]`, Frobenius condition number
     /// of `J_inv` above `condition_limit` (see [`Self::check_domain`]).
-    pub fn inverse_kinematics(
+    pub fn inverse_kinematics<T: Real>(
         &self,
-        ws: &mut GsWorkspace,
-        pose: &Pose,
-        twist: &Twist,
+        ws: &mut GsWorkspace<T>,
+        pose: &Pose<T>,
+        twist: &Twist<T>,
     ) -> Result<(), GsError> {
         self.inverse_kinematics_unchecked(ws, pose, twist)?;
         self.check_domain(ws)
@@ -134,11 +146,11 @@ impl GoughStewart {
     /// the condition number (left NaN): for integrators that evaluate trial stages
     /// slightly outside the domain and check it on accepted steps only. Still refuses
     /// non-finite input and a degenerate quaternion.
-    pub fn inverse_kinematics_unchecked(
+    pub fn inverse_kinematics_unchecked<T: Real>(
         &self,
-        ws: &mut GsWorkspace,
-        pose: &Pose,
-        twist: &Twist,
+        ws: &mut GsWorkspace<T>,
+        pose: &Pose<T>,
+        twist: &Twist<T>,
     ) -> Result<(), GsError> {
         check_pose(pose)?;
         check_twist(twist, "twist.v", "twist.w")?;
@@ -151,18 +163,19 @@ impl GoughStewart {
             leg.ud = (b_dot - leg.u * leg.qd) / leg.q; // eq. (17)
         }
         Self::jacobian_rows(&ws.legs, &mut ws.j_inv);
-        ws.condition = f64::NAN;
+        ws.condition = cst(f64::NAN);
         Ok(())
     }
 
     /// The workspace checks of the kinematics in `ws`: every leg within its stroke, and the
     /// Frobenius condition number of `J_inv` (computed here) at most `condition_limit`.
-    pub fn check_domain(&self, ws: &mut GsWorkspace) -> Result<(), GsError> {
+    pub fn check_domain<T: Real>(&self, ws: &mut GsWorkspace<T>) -> Result<(), GsError> {
         self.check_stroke(&ws.legs)?;
         ws.condition = condition_number_frobenius(&ws.j_inv);
-        if ws.condition.is_nan() || ws.condition > self.params.condition_limit {
+        let condition = re(ws.condition);
+        if condition.is_nan() || condition > self.params.condition_limit {
             return Err(GsError::IllConditioned {
-                condition: ws.condition,
+                condition,
                 limit: self.params.condition_limit,
             });
         }
@@ -255,10 +268,10 @@ pub fn pack_state(pose: &Pose, twist: &Twist) -> [f64; STATE_LEN] {
 
 /// Unpacks the flat state; the quaternion is normalised (it must be finite and within
 /// [`QUAT_NORM_TOLERANCE`] of unit norm).
-pub fn unpack_state(x: &[f64; STATE_LEN]) -> Result<(Pose, Twist), GsError> {
+pub fn unpack_state<T: Real>(x: &[T; STATE_LEN]) -> Result<(Pose<T>, Twist<T>), GsError> {
     check_finite_slice(x, "state")?;
     let quat = Quaternion::new(x[3], x[4], x[5], x[6]);
-    let n = quat.norm();
+    let n = re(quat.norm());
     if (n - 1.0).abs() > QUAT_NORM_TOLERANCE {
         return Err(GsError::DegenerateQuaternion { norm: n });
     }
@@ -277,15 +290,15 @@ pub fn unpack_state(x: &[f64; STATE_LEN]) -> Result<(Pose, Twist), GsError> {
 /// `dx[3..7] = ½ (0, ω) ⊗ quat` (ω in the world frame, so it multiplies on the left; this
 /// keeps `‖quat‖` constant along the exact flow). `dx[7..13]` is left untouched. Uses the
 /// quaternion as stored, without normalising.
-pub fn pose_derivative(x: &[f64; STATE_LEN], dx: &mut [f64; STATE_LEN]) {
+pub fn pose_derivative<T: Real>(x: &[T; STATE_LEN], dx: &mut [T; STATE_LEN]) {
     let (w, p) = (x[3], Vector3::new(x[4], x[5], x[6]));
     let omega = Vector3::new(x[10], x[11], x[12]);
     dx[0] = x[7];
     dx[1] = x[8];
     dx[2] = x[9];
     // (0, ω) ⊗ (w, p) = (−ω·p, w ω + ω × p)
-    let vec = (omega * w + omega.cross(&p)) * 0.5;
-    dx[3] = -0.5 * omega.dot(&p);
+    let vec = (omega * w + omega.cross(&p)) * cst::<T>(0.5);
+    dx[3] = cst::<T>(-0.5) * omega.dot(&p);
     dx[4] = vec.x;
     dx[5] = vec.y;
     dx[6] = vec.z;

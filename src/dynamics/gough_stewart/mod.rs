@@ -23,8 +23,16 @@
 //! [`GoughStewart`] is immutable (geometry, inertias, precomputed estimator matrices);
 //! [`GsWorkspace`] is the mutable scratch reused at every call. Nothing on the evaluation
 //! path allocates: every quantity is a fixed-size nalgebra type.
+//!
+//! # Scalar
+//! The evaluation path (inverse kinematics, dynamics, energies: everything an FMU's `f` and
+//! `g` use) is generic in the scalar `T` ([`Real`]): f64 to simulate, a dual number for exact
+//! directional derivatives. The model's parameters stay f64 (constants of the derivative);
+//! errors report the real part. Forward kinematics, the estimators and the controllers'
+//! solves are f64 only.
 
 use crate::dynamics::end_stop::EndStops;
+use crate::dynamics::spatial::{cst, Real};
 use nalgebra::{Matrix2, Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
 use std::fmt;
 
@@ -136,19 +144,27 @@ impl std::error::Error for GsError {}
 
 /// Platform pose: position of the platform frame origin and orientation (platform → world).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Pose {
-    pub position: Vector3<f64>,
-    pub orientation: UnitQuaternion<f64>,
+pub struct Pose<T: Real = f64> {
+    pub position: Vector3<T>,
+    pub orientation: UnitQuaternion<T>,
 }
 
-impl Pose {
-    pub fn new(position: Vector3<f64>, orientation: UnitQuaternion<f64>) -> Self {
+impl<T: Real> Pose<T> {
+    pub fn new(position: Vector3<T>, orientation: UnitQuaternion<T>) -> Self {
         Pose {
             position,
             orientation,
         }
     }
 
+    /// Roll–pitch–yaw of the orientation, inverse of [`Pose::from_rpy`].
+    pub fn rpy(&self) -> Vector3<T> {
+        let (r, p, y) = self.orientation.euler_angles();
+        Vector3::new(r, p, y)
+    }
+}
+
+impl Pose {
     /// Roll–pitch–yaw `(φ, θ, ψ)` (rad): `R = Rz(ψ) Ry(θ) Rx(φ)` (doc/models.md `pose0.rpy`).
     pub fn from_rpy(position: Vector3<f64>, rpy: Vector3<f64>) -> Self {
         Pose::new(
@@ -156,23 +172,23 @@ impl Pose {
             UnitQuaternion::from_euler_angles(rpy.x, rpy.y, rpy.z),
         )
     }
-
-    /// Roll–pitch–yaw of the orientation, inverse of [`Pose::from_rpy`].
-    pub fn rpy(&self) -> Vector3<f64> {
-        let (r, p, y) = self.orientation.euler_angles();
-        Vector3::new(r, p, y)
-    }
 }
 
 /// Twist of the platform (or its rate): `v` linear, `w` angular, both in the world frame.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Twist {
-    pub v: Vector3<f64>,
-    pub w: Vector3<f64>,
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Twist<T: Real = f64> {
+    pub v: Vector3<T>,
+    pub w: Vector3<T>,
 }
 
-impl Twist {
-    pub fn new(v: Vector3<f64>, w: Vector3<f64>) -> Self {
+impl<T: Real> Default for Twist<T> {
+    fn default() -> Self {
+        Twist::new(Vector3::zeros(), Vector3::zeros())
+    }
+}
+
+impl<T: Real> Twist<T> {
+    pub fn new(v: Vector3<T>, w: Vector3<T>) -> Self {
         Twist { v, w }
     }
 
@@ -181,11 +197,11 @@ impl Twist {
     }
 
     /// `[v; ω]`.
-    pub fn to_vector(&self) -> Vector6<f64> {
+    pub fn to_vector(&self) -> Vector6<T> {
         Vector6::new(self.v.x, self.v.y, self.v.z, self.w.x, self.w.y, self.w.z)
     }
 
-    pub fn from_vector(x: &Vector6<f64>) -> Self {
+    pub fn from_vector(x: &Vector6<T>) -> Self {
         Twist::new(
             Vector3::new(x[0], x[1], x[2]),
             Vector3::new(x[3], x[4], x[5]),
@@ -302,38 +318,50 @@ pub fn home_pose() -> Pose {
 
 /// Kinematics of one leg at the current state (filled by
 /// [`GoughStewart::inverse_kinematics`]).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct LegState {
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LegState<T: Real = f64> {
     /// Length q_i (m).
-    pub q: f64,
+    pub q: T,
     /// Unit direction u_i from A_i to B_i.
-    pub u: Vector3<f64>,
+    pub u: Vector3<T>,
     /// `R B_i` (m), platform attachment point relative to the platform origin, world frame.
-    pub r: Vector3<f64>,
+    pub r: Vector3<T>,
     /// Rate q̇_i (m/s), the parallel-manipulator paper, eq. (16).
-    pub qd: f64,
+    pub qd: T,
     /// Rate u̇_i (1/s), the parallel-manipulator paper, eq. (17).
-    pub ud: Vector3<f64>,
+    pub ud: Vector3<T>,
+}
+
+impl<T: Real> Default for LegState<T> {
+    fn default() -> Self {
+        LegState {
+            q: T::zero(),
+            u: Vector3::zeros(),
+            r: Vector3::zeros(),
+            qd: T::zero(),
+            ud: Vector3::zeros(),
+        }
+    }
 }
 
 /// Mutable scratch reused by every evaluation (no heap).
 #[derive(Clone, Debug)]
-pub struct GsWorkspace {
-    pub(crate) rot: Matrix3<f64>,
-    pub(crate) legs: [LegState; LEGS],
-    pub(crate) j_inv: Matrix6<f64>,
-    pub(crate) condition: f64,
-    pub(crate) mass: Matrix6<f64>,
-    pub(crate) bias: Vector6<f64>,
+pub struct GsWorkspace<T: Real = f64> {
+    pub(crate) rot: Matrix3<T>,
+    pub(crate) legs: [LegState<T>; LEGS],
+    pub(crate) j_inv: Matrix6<T>,
+    pub(crate) condition: T,
+    pub(crate) mass: Matrix6<T>,
+    pub(crate) bias: Vector6<T>,
 }
 
-impl Default for GsWorkspace {
+impl<T: Real> Default for GsWorkspace<T> {
     fn default() -> Self {
         GsWorkspace {
             rot: Matrix3::identity(),
             legs: [LegState::default(); LEGS],
             j_inv: Matrix6::zeros(),
-            condition: f64::NAN,
+            condition: cst(f64::NAN),
             mass: Matrix6::zeros(),
             bias: Vector6::zeros(),
         }
@@ -344,34 +372,37 @@ impl GsWorkspace {
     pub fn new() -> Self {
         Self::default()
     }
-    /// Per-leg kinematics of the last evaluated state.
-    pub fn legs(&self) -> &[LegState; LEGS] {
-        &self.legs
-    }
-    /// Inverse kinematic Jacobian, row i = `(u_iᵀ, (R B_i × u_i)ᵀ)`, so `q̇ = J_inv [v; ω]`.
-    pub fn jacobian_inverse(&self) -> &Matrix6<f64> {
-        &self.j_inv
-    }
-    /// Frobenius-norm condition number `‖J_inv‖_F ‖J_inv⁻¹‖_F` of the last evaluated
-    /// state: the quantity checked against `condition_limit` (∞ when singular).
-    pub fn condition_number(&self) -> f64 {
-        self.condition
-    }
     /// 2-norm condition number σ_max/σ_min of [`Self::jacobian_inverse`], by SVD on
     /// demand (diagnostics, outputs; not used on the hot path).
     pub fn condition_number_2norm(&self) -> f64 {
         kinematics::condition_number_2(&self.j_inv)
     }
+}
+
+impl<T: Real> GsWorkspace<T> {
+    /// Per-leg kinematics of the last evaluated state.
+    pub fn legs(&self) -> &[LegState<T>; LEGS] {
+        &self.legs
+    }
+    /// Inverse kinematic Jacobian, row i = `(u_iᵀ, (R B_i × u_i)ᵀ)`, so `q̇ = J_inv [v; ω]`.
+    pub fn jacobian_inverse(&self) -> &Matrix6<T> {
+        &self.j_inv
+    }
+    /// Frobenius-norm condition number `‖J_inv‖_F ‖J_inv⁻¹‖_F` of the last evaluated
+    /// state: the quantity checked against `condition_limit` (∞ when singular).
+    pub fn condition_number(&self) -> T {
+        self.condition
+    }
     /// Rotation matrix of the last evaluated pose.
-    pub fn rotation(&self) -> &Matrix3<f64> {
+    pub fn rotation(&self) -> &Matrix3<T> {
         &self.rot
     }
     /// `A(X)` of `A(X) [v̇; ω̇] + b = J_invᵀ f` (after a dynamics call).
-    pub fn mass_matrix(&self) -> &Matrix6<f64> {
+    pub fn mass_matrix(&self) -> &Matrix6<T> {
         &self.mass
     }
     /// `b(X, twist)` of `A(X) [v̇; ω̇] + b = J_invᵀ f` (after a dynamics call).
-    pub fn bias(&self) -> &Vector6<f64> {
+    pub fn bias(&self) -> &Vector6<T> {
         &self.bias
     }
 }
@@ -638,31 +669,39 @@ fn inertia_matrix(c: &[f64; 6]) -> Matrix3<f64> {
     Matrix3::new(c[0], c[3], c[4], c[3], c[1], c[5], c[4], c[5], c[2])
 }
 
-fn check_finite3(v: &Vector3<f64>, what: &'static str) -> Result<(), GsError> {
+/// The real part of a scalar (itself for f64): what error messages report.
+pub(crate) fn re<T: Real>(x: T) -> f64 {
+    nalgebra::convert_unchecked(x)
+}
+
+fn check_finite3<T: Real>(v: &Vector3<T>, what: &'static str) -> Result<(), GsError> {
     match v.iter().position(|x| !x.is_finite()) {
         Some(index) => Err(GsError::NonFinite { what, index }),
         None => Ok(()),
     }
 }
 
-fn check_finite_slice(v: &[f64], what: &'static str) -> Result<(), GsError> {
+fn check_finite_slice<T: Real>(v: &[T], what: &'static str) -> Result<(), GsError> {
     match v.iter().position(|x| !x.is_finite()) {
         Some(index) => Err(GsError::NonFinite { what, index }),
         None => Ok(()),
     }
 }
 
-fn check_pose(pose: &Pose) -> Result<(), GsError> {
+fn check_pose<T: Real>(pose: &Pose<T>) -> Result<(), GsError> {
     check_finite3(&pose.position, "pose.p")?;
-    let q = pose.orientation.quaternion();
-    let n = q.norm();
+    let n = re(pose.orientation.quaternion().norm());
     if !n.is_finite() || (n - 1.0).abs() > QUAT_NORM_TOLERANCE {
         return Err(GsError::DegenerateQuaternion { norm: n });
     }
     Ok(())
 }
 
-fn check_twist(twist: &Twist, what_v: &'static str, what_w: &'static str) -> Result<(), GsError> {
+fn check_twist<T: Real>(
+    twist: &Twist<T>,
+    what_v: &'static str,
+    what_w: &'static str,
+) -> Result<(), GsError> {
     check_finite3(&twist.v, what_v)?;
     check_finite3(&twist.w, what_w)
 }

@@ -4,17 +4,20 @@ use super::params::{GsRobotParams, LEG_SIGNALS};
 use crate::cosim::interface::{
     InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
 };
+use crate::cosim::model::forward_mode;
 use crate::cosim::scene::{colors, Part};
 use crate::cosim::{Model, Scene, Shape, Sketch};
 use crate::dynamics::gough_stewart::{
     home_pose, pack_state, renormalise, unpack_state, GoughStewart, GoughStewartParams,
     GsWorkspace, Pose, Twist, LEGS, STATE_LEN,
 };
+use crate::dynamics::spatial::{cst, Real};
 use crate::models::ports::{
     declare_array, declare_leg_signals, outputs, Quantity, Role, RPY, WXYZ, XYZ,
 };
 use crate::models::stop_params::{StopKind, StopParams};
 use nalgebra::Vector3;
+use num_dual::Dual64;
 
 /// Default spring of the leg stops (N/m): a leg pressed by the whole robot's weight
 /// (about 250 N) goes 0.25 mm into its stop.
@@ -66,19 +69,103 @@ pub struct GsLayout {
 pub struct GoughStewartFmu {
     model: GoughStewart,
     ws: GsWorkspace,
+    /// The same scratch in dual numbers, for the directional derivatives.
+    dual: GsWorkspace<Dual64>,
     l: &'static GsLayout,
     pose0: Pose,
     twist0: Twist,
 }
 
-fn split(x: &[f64]) -> [f64; STATE_LEN] {
+fn split<T: Real>(x: &[T]) -> [T; STATE_LEN] {
     std::array::from_fn(|k| x[k])
 }
 
-impl GoughStewartFmu {
-    fn forces(&self, u: &[f64]) -> [f64; LEGS] {
-        std::array::from_fn(|i| u[self.l.f[i].0])
+fn forces<T: Real>(l: &GsLayout, u: &[T]) -> [T; LEGS] {
+    std::array::from_fn(|i| u[l.f[i].0])
+}
+
+/// `f(x, u)`, in any scalar (f64 to simulate, dual numbers for the directional derivatives).
+fn derivatives_of<T: Real>(
+    model: &GoughStewart,
+    l: &GsLayout,
+    ws: &mut GsWorkspace<T>,
+    x: &[T],
+    u: &[T],
+    dx: &mut [T],
+) -> Result<(), String> {
+    let xs = split(x);
+    let f = forces(l, u);
+    let mut d = [T::zero(); STATE_LEN];
+    // Trial stages may step outside the stroke; accepted states are checked in accept_state.
+    model
+        .derivatives_unchecked(ws, &xs, &f, &mut d)
+        .map_err(|e| e.to_string())?;
+    dx[..STATE_LEN].copy_from_slice(&d);
+    dx[STATE_LEN] = model.friction_power(ws) + model.stop_dissipation(ws);
+    dx[STATE_LEN + 1] = GoughStewart::actuator_power(ws, &f);
+    Ok(())
+}
+
+/// `g(x, u)`, in any scalar.
+fn outputs_of<T: Real>(
+    model: &GoughStewart,
+    l: &GsLayout,
+    ws: &mut GsWorkspace<T>,
+    x: &[T],
+    u: &[T],
+    y: &mut [T],
+) -> Result<(), String> {
+    let xs = split(x);
+    let f = forces(l, u);
+    let (pose, twist) = unpack_state(&xs).map_err(|e| e.to_string())?;
+    let acc = model
+        .forward_dynamics_unchecked(ws, &pose, &twist, &f)
+        .map_err(|e| e.to_string())?;
+    // Condition number of the same kinematics (the stroke is reported, not refused, here).
+    let _ = model.check_domain(ws);
+    // The state's own quaternion (renormalised on every accepted step, not here), so
+    // that its norm shows what the integration does; sign chosen with w >= 0.
+    let sign = if x[3] < T::zero() { -1.0 } else { 1.0 };
+    let quat = nalgebra::Quaternion::new(x[3], x[4], x[5], x[6]) * cst::<T>(sign);
+    let rpy = pose.rpy();
+    for k in 0..3 {
+        y[l.pose_p[k].0] = pose.position[k];
+        y[l.pose_rpy[k].0] = rpy[k];
+        y[l.twist_v[k].0] = twist.v[k];
+        y[l.twist_w[k].0] = twist.w[k];
+        y[l.accel_v[k].0] = acc.v[k];
+        y[l.accel_w[k].0] = acc.w[k];
     }
+    for (k, v) in [quat.w, quat.i, quat.j, quat.k].into_iter().enumerate() {
+        y[l.pose_quat[k].0] = v;
+    }
+    for (i, leg) in ws.legs().iter().enumerate() {
+        y[l.leg_q[i].0] = leg.q;
+        y[l.leg_qd[i].0] = leg.qd;
+        for k in 0..3 {
+            y[l.leg_u[i][k].0] = leg.u[k];
+            y[l.leg_ud[i][k].0] = leg.ud[k];
+        }
+    }
+    y[l.condition.0] = ws.condition_number();
+    y[l.power.0] = GoughStewart::actuator_power(ws, &f);
+    let e = model.energies(ws, &pose, &twist);
+    // energies() refuses poses outside the stroke; outputs of such a state (only ever the
+    // trial of a discarded step) still report the kinematics.
+    let e = match e {
+        Ok(e) => e,
+        Err(_) => {
+            model
+                .inverse_kinematics_unchecked(ws, &pose, &twist)
+                .map_err(|e| e.to_string())?;
+            Default::default()
+        }
+    };
+    y[l.kinetic.0] = e.kinetic();
+    y[l.potential.0] = e.potential();
+    y[l.dissipated.0] = x[STATE_LEN];
+    y[l.input_work.0] = x[STATE_LEN + 1];
+    Ok(())
 }
 
 impl Model for GoughStewartFmu {
@@ -345,6 +432,7 @@ impl Model for GoughStewartFmu {
         Ok(GoughStewartFmu {
             model,
             ws: GsWorkspace::new(),
+            dual: GsWorkspace::default(),
             l,
             pose0: Pose::from_rpy(v3(&l.pose0_p), v3(&l.pose0_rpy)),
             twist0: Twist::new(v3(&l.twist0_v), v3(&l.twist0_w)),
@@ -370,17 +458,30 @@ impl Model for GoughStewartFmu {
 
     #[inline]
     fn derivatives(&mut self, _t: f64, x: &[f64], u: &[f64], dx: &mut [f64]) -> Result<(), String> {
-        let xs = split(x);
-        let f = self.forces(u);
-        let mut d = [0.0; STATE_LEN];
-        // Trial stages may step outside the stroke; accepted states are checked below.
-        self.model
-            .derivatives_unchecked(&mut self.ws, &xs, &f, &mut d)
-            .map_err(|e| e.to_string())?;
-        dx[..STATE_LEN].copy_from_slice(&d);
-        dx[STATE_LEN] = self.model.friction_power(&self.ws) + self.model.stop_dissipation(&self.ws);
-        dx[STATE_LEN + 1] = GoughStewart::actuator_power(&self.ws, &f);
-        Ok(())
+        derivatives_of(&self.model, self.l, &mut self.ws, x, u, dx)
+    }
+
+    fn provides_directional_derivative(_: &()) -> bool {
+        true
+    }
+
+    /// Forward mode through the same `f` and `g` (the quaternion normalisation, the stops on
+    /// their active branch, the Cholesky solve all differentiate exactly).
+    fn directional_derivative(
+        &mut self,
+        _t: f64,
+        x: &[f64],
+        u: &[f64],
+        sx: &[f64],
+        su: &[f64],
+        dx: &mut [f64],
+        dy: &mut [f64],
+    ) -> Result<(), String> {
+        let (model, l, ws) = (&self.model, self.l, &mut self.dual);
+        forward_mode(x, u, sx, su, dx, dy, |x, u, fx, gy| {
+            derivatives_of(model, l, ws, x, u, fx)?;
+            outputs_of(model, l, ws, x, u, gy)
+        })
     }
 
     fn accept_state(&mut self, x: &mut [f64]) -> Result<bool, String> {
@@ -396,60 +497,7 @@ impl Model for GoughStewartFmu {
     }
 
     fn outputs(&mut self, _t: f64, x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
-        let l = self.l;
-        let xs = split(x);
-        let f = self.forces(u);
-        let (pose, twist) = unpack_state(&xs).map_err(|e| e.to_string())?;
-        let acc = self
-            .model
-            .forward_dynamics_unchecked(&mut self.ws, &pose, &twist, &f)
-            .map_err(|e| e.to_string())?;
-        // Condition number of the same kinematics (the stroke is reported, not refused, here).
-        let _ = self.model.check_domain(&mut self.ws);
-        let ws = &self.ws;
-        // The state's own quaternion (renormalised on every accepted step, not here), so
-        // that its norm shows what the integration does; sign chosen with w >= 0.
-        let sign = if x[3] < 0.0 { -1.0 } else { 1.0 };
-        let quat = nalgebra::Quaternion::new(x[3], x[4], x[5], x[6]) * sign;
-        let rpy = pose.rpy();
-        for k in 0..3 {
-            y[l.pose_p[k].0] = pose.position[k];
-            y[l.pose_rpy[k].0] = rpy[k];
-            y[l.twist_v[k].0] = twist.v[k];
-            y[l.twist_w[k].0] = twist.w[k];
-            y[l.accel_v[k].0] = acc.v[k];
-            y[l.accel_w[k].0] = acc.w[k];
-        }
-        for (k, v) in [quat.w, quat.i, quat.j, quat.k].into_iter().enumerate() {
-            y[l.pose_quat[k].0] = v;
-        }
-        for (i, leg) in ws.legs().iter().enumerate() {
-            y[l.leg_q[i].0] = leg.q;
-            y[l.leg_qd[i].0] = leg.qd;
-            for k in 0..3 {
-                y[l.leg_u[i][k].0] = leg.u[k];
-                y[l.leg_ud[i][k].0] = leg.ud[k];
-            }
-        }
-        y[l.condition.0] = ws.condition_number();
-        y[l.power.0] = GoughStewart::actuator_power(ws, &f);
-        let e = self.model.energies(&mut self.ws, &pose, &twist);
-        // energies() refuses poses outside the stroke; outputs of such a state (only ever the
-        // trial of a discarded step) still report the kinematics.
-        let e = match e {
-            Ok(e) => e,
-            Err(_) => {
-                self.model
-                    .inverse_kinematics_unchecked(&mut self.ws, &pose, &twist)
-                    .map_err(|e| e.to_string())?;
-                Default::default()
-            }
-        };
-        y[l.kinetic.0] = e.kinetic();
-        y[l.potential.0] = e.potential();
-        y[l.dissipated.0] = x[STATE_LEN];
-        y[l.input_work.0] = x[STATE_LEN + 1];
-        Ok(())
+        outputs_of(&self.model, self.l, &mut self.ws, x, u, y)
     }
 
     fn sketch(&mut self, x: &[f64]) -> Sketch {
