@@ -39,38 +39,52 @@
 //! their dampers dissipate.
 
 use super::kinematics::{check_pose, check_twist, twist_vec, vec_twist, QuattroWorkspace};
-use super::{Pose, Quattro, QuattroError, Twist, EPSILON};
-use nalgebra::{Matrix4, Vector3, Vector4};
+use super::{sum, Pose, Quattro, QuattroError, Twist, EPSILON};
+use crate::dynamics::spatial::{cst, Real};
+use nalgebra::{Matrix3x4, Matrix4, Vector3, Vector4};
 
 /// Energies (J) body by body; potential energies relative to z = 0 (base plane).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Energies {
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Energies<T: Real = f64> {
     /// Arm i (with its rotor): `½ m_p |Ṡ_p|² + ½ (I_p + J_rot) q̇²`.
-    pub arm_kinetic: [f64; 4],
+    pub arm_kinetic: [T; 4],
     /// Forearm i: `½ m_a |Ṡ_a|² + ½ I_a |ẋ_a|²`.
-    pub forearm_kinetic: [f64; 4],
+    pub forearm_kinetic: [T; 4],
     /// Nacelle + payload: `½ M |v|² + ½ I_n ω_z²`.
-    pub nacelle_kinetic: f64,
-    pub arm_potential: [f64; 4],
-    pub forearm_potential: [f64; 4],
-    pub nacelle_potential: f64,
+    pub nacelle_kinetic: T,
+    pub arm_potential: [T; 4],
+    pub forearm_potential: [T; 4],
+    pub nacelle_potential: T,
     /// Energy in the spring of each arm's stop, `½ k δ²`.
-    pub stop_potential: [f64; 4],
+    pub stop_potential: [T; 4],
 }
 
-impl Energies {
-    pub fn kinetic(&self) -> f64 {
-        self.arm_kinetic.iter().sum::<f64>()
-            + self.forearm_kinetic.iter().sum::<f64>()
-            + self.nacelle_kinetic
+impl<T: Real> Default for Energies<T> {
+    fn default() -> Self {
+        let z = T::zero();
+        Energies {
+            arm_kinetic: [z; 4],
+            forearm_kinetic: [z; 4],
+            nacelle_kinetic: z,
+            arm_potential: [z; 4],
+            forearm_potential: [z; 4],
+            nacelle_potential: z,
+            stop_potential: [z; 4],
+        }
     }
-    pub fn potential(&self) -> f64 {
-        self.arm_potential.iter().sum::<f64>()
-            + self.forearm_potential.iter().sum::<f64>()
+}
+
+impl<T: Real> Energies<T> {
+    pub fn kinetic(&self) -> T {
+        sum(self.arm_kinetic) + sum(self.forearm_kinetic) + self.nacelle_kinetic
+    }
+    pub fn potential(&self) -> T {
+        sum(self.arm_potential)
+            + sum(self.forearm_potential)
             + self.nacelle_potential
-            + self.stop_potential.iter().sum::<f64>()
+            + sum(self.stop_potential)
     }
-    pub fn total(&self) -> f64 {
+    pub fn total(&self) -> T {
         self.kinetic() + self.potential()
     }
 }
@@ -78,11 +92,11 @@ impl Energies {
 impl Quattro {
     /// Fills the workspace with the kinematics at `(pose, twist)` and the dynamic
     /// terms `A(X)`, `b(X, Ẋ)`, the gravity part of b and the friction torques.
-    pub fn dynamics_terms(
+    pub fn dynamics_terms<T: Real>(
         &self,
-        ws: &mut QuattroWorkspace,
-        pose: &Pose,
-        tw: &Twist,
+        ws: &mut QuattroWorkspace<T>,
+        pose: &Pose<T>,
+        tw: &Twist<T>,
     ) -> Result<(), QuattroError> {
         self.velocity_kinematics(ws, pose, tw)?;
         let l = self.p.arm_length;
@@ -94,8 +108,8 @@ impl Quattro {
         let i_a = self.p.forearm_inertia;
         let m = self.nacelle_total_mass;
 
-        let mut a = Matrix4::from_diagonal(&Vector4::new(m, m, m, self.p.nacelle_inertia));
-        let mut grav = Vector4::new(0.0, 0.0, m * g, 0.0);
+        let mut a = Matrix4::from_diagonal(&Vector4::new(m, m, m, self.p.nacelle_inertia).map(cst));
+        let mut grav: Vector4<T> = Vector4::new(0.0, 0.0, m * g, 0.0).map(cst);
         let mut vel = Vector4::zeros();
         let x_e = ws.x_e;
         for i in 0..4 {
@@ -105,38 +119,40 @@ impl Quattro {
             let (x_p, y_p, x_a) = (leg.arm_dir, leg.arm_dir_dq, leg.forearm_dir);
             let qd = leg.qd;
             // Centripetal part of B̈_i: B̈ = v̇ − ε(h/2)(ω̇ y_e − ω_z² x_e).
-            let b_dd0 = EPSILON[i] * hh * tw.wz * tw.wz * x_e;
+            let b_dd0 = x_e * (cst::<T>(EPSILON[i] * hh) * tw.wz * tw.wz);
             // Velocity-product part of q̈ from x_a·(ℓ ẍ_p + L ẍ_a) = x_a·B̈ with
             // ẍ_p = q̈ y_p − q̇² x_p and x_a·ẍ_a = −|ẋ_a|² (second derivative of eq. 35).
+            let (l_, big_l_) = (cst::<T>(l), cst::<T>(big_l));
             let qdd0 = (x_a.dot(&b_dd0)
-                + l * qd * qd * x_p.dot(&x_a)
-                + big_l * leg.forearm_dir_rate.norm_squared())
-                / (l * leg.singularity_measure);
-            let xpdd0 = qdd0 * y_p - qd * qd * x_p;
-            let xadd0 = (b_dd0 - l * xpdd0) / big_l;
+                + l_ * qd * qd * x_p.dot(&x_a)
+                + big_l_ * leg.forearm_dir_rate.norm_squared())
+                / (l_ * leg.singularity_measure);
+            let xpdd0 = y_p * qdd0 - x_p * (qd * qd);
+            let xadd0 = (b_dd0 - xpdd0 * l_) / big_l_;
             // Forearm centre S_a = P + ℓ x_p + (L/2) x_a (eq. 28): Jacobian and bias.
-            let j_sa = l * y_p * j.transpose() + 0.5 * big_l * ka;
-            let sadd0 = l * xpdd0 + 0.5 * big_l * xadd0;
+            let j_sa: Matrix3x4<T> = (y_p * l_) * j.transpose() + ka * cst::<T>(0.5 * big_l);
+            let sadd0 = xpdd0 * l_ + xadd0 * cst::<T>(0.5 * big_l);
 
-            let i_ax = self.arm_axis_inertia[i];
+            let i_ax = cst::<T>(self.arm_axis_inertia[i]);
             // Arm (eqs. 41, 44–45): rotation about z_p, mass centre at ℓ/2.
-            a += i_ax * j * j.transpose();
-            vel += i_ax * qdd0 * j;
-            grav += (m_p * g * 0.5 * l * y_p.z) * j;
+            a += (j * i_ax) * j.transpose();
+            vel += j * (i_ax * qdd0);
+            grav += j * (cst::<T>(m_p * g * 0.5 * l) * y_p.z);
             // Forearm (eqs. 42, 46–47): translation of S_a and rotation x_a × ẋ_a.
-            a += m_a * j_sa.transpose() * j_sa + i_a * ka.transpose() * ka;
-            vel += m_a * j_sa.transpose() * sadd0 + i_a * ka.transpose() * xadd0;
-            grav += (m_a * g) * j_sa.transpose() * Vector3::z();
+            let (m_a_, i_a_) = (cst::<T>(m_a), cst::<T>(i_a));
+            a += (j_sa.transpose() * m_a_) * j_sa + (ka.transpose() * i_a_) * ka;
+            vel += (j_sa.transpose() * m_a_) * sadd0 + (ka.transpose() * i_a_) * xadd0;
+            grav += (j_sa.transpose() * cst::<T>(m_a * g)) * Vector3::z();
         }
         ws.mass = a;
         ws.gravity = grav;
         ws.bias = vel + grav;
         for i in 0..4 {
             let qd = ws.legs[i].qd;
-            let mut f = self.p.viscous[i] * qd;
+            let mut f = cst::<T>(self.p.viscous[i]) * qd;
             // tanh costs ~20 ns; skip it for the common frictionless joint.
             if self.p.coulomb[i] != 0.0 {
-                f += self.p.coulomb[i] * (qd / self.p.friction_velocity).tanh();
+                f += cst::<T>(self.p.coulomb[i]) * (qd / cst(self.p.friction_velocity)).tanh();
             }
             ws.friction[i] = f;
         }
@@ -194,13 +210,13 @@ impl Quattro {
 
     /// Forward dynamics: twist derivative `(v̇, ω̇_z)` under actuator torques τ (N·m):
     /// `Ẍ = A⁻¹ (Jᵀ (τ − τ_f + τ_s) − b)` (Cholesky of the SPD A).
-    pub fn forward_dynamics(
+    pub fn forward_dynamics<T: Real>(
         &self,
-        ws: &mut QuattroWorkspace,
-        pose: &Pose,
-        tw: &Twist,
-        tau: &[f64; 4],
-    ) -> Result<Twist, QuattroError> {
+        ws: &mut QuattroWorkspace<T>,
+        pose: &Pose<T>,
+        tw: &Twist<T>,
+        tau: &[T; 4],
+    ) -> Result<Twist<T>, QuattroError> {
         for &t in tau {
             super::check_finite(t, "tau")?;
         }
@@ -214,12 +230,12 @@ impl Quattro {
     }
 
     /// State derivative for `x = [t(3), θ, v(3), ω_z]`: `dx = [v, ω_z, v̇, ω̇_z]`.
-    pub fn derivatives(
+    pub fn derivatives<T: Real>(
         &self,
-        ws: &mut QuattroWorkspace,
-        x: &[f64; 8],
-        tau: &[f64; 4],
-        dx: &mut [f64; 8],
+        ws: &mut QuattroWorkspace<T>,
+        x: &[T; 8],
+        tau: &[T; 4],
+        dx: &mut [T; 8],
     ) -> Result<(), QuattroError> {
         let (pose, tw) = state_to_pose_twist(x);
         let acc = self.forward_dynamics(ws, &pose, &tw, tau)?;
@@ -231,12 +247,12 @@ impl Quattro {
     }
 
     /// Energies body by body at `(pose, twist)`.
-    pub fn energies(
+    pub fn energies<T: Real>(
         &self,
-        ws: &mut QuattroWorkspace,
-        pose: &Pose,
-        tw: &Twist,
-    ) -> Result<Energies, QuattroError> {
+        ws: &mut QuattroWorkspace<T>,
+        pose: &Pose<T>,
+        tw: &Twist<T>,
+    ) -> Result<Energies<T>, QuattroError> {
         self.velocity_kinematics(ws, pose, tw)?;
         let l = self.p.arm_length;
         let big_l = self.p.forearm_length;
@@ -244,20 +260,21 @@ impl Quattro {
         let mut e = Energies::default();
         for i in 0..4 {
             let leg = &ws.legs[i];
-            let s_p = self.pivot[i] + 0.5 * l * leg.arm_dir;
-            let s_a = self.pivot[i] + l * leg.arm_dir + 0.5 * big_l * leg.forearm_dir;
-            let v_p = 0.5 * l * leg.arm_dir_rate;
-            let v_a = l * leg.arm_dir_rate + 0.5 * big_l * leg.forearm_dir_rate;
-            e.arm_kinetic[i] = 0.5 * self.p.arm_mass * v_p.norm_squared()
-                + 0.5 * (self.p.arm_inertia + self.p.armature[i]) * leg.qd * leg.qd;
-            e.forearm_kinetic[i] = 0.5 * self.p.forearm_mass * v_a.norm_squared()
-                + 0.5 * self.p.forearm_inertia * leg.forearm_dir_rate.norm_squared();
-            e.arm_potential[i] = self.p.arm_mass * g * s_p.z;
-            e.forearm_potential[i] = self.p.forearm_mass * g * s_a.z;
+            let pivot = self.pivot[i].map(cst::<T>);
+            let s_p = pivot + leg.arm_dir * cst::<T>(0.5 * l);
+            let s_a = pivot + leg.arm_dir * cst::<T>(l) + leg.forearm_dir * cst::<T>(0.5 * big_l);
+            let v_p = leg.arm_dir_rate * cst::<T>(0.5 * l);
+            let v_a = leg.arm_dir_rate * cst::<T>(l) + leg.forearm_dir_rate * cst::<T>(0.5 * big_l);
+            e.arm_kinetic[i] = cst::<T>(0.5 * self.p.arm_mass) * v_p.norm_squared()
+                + cst::<T>(0.5 * (self.p.arm_inertia + self.p.armature[i])) * leg.qd * leg.qd;
+            e.forearm_kinetic[i] = cst::<T>(0.5 * self.p.forearm_mass) * v_a.norm_squared()
+                + cst::<T>(0.5 * self.p.forearm_inertia) * leg.forearm_dir_rate.norm_squared();
+            e.arm_potential[i] = cst::<T>(self.p.arm_mass * g) * s_p.z;
+            e.forearm_potential[i] = cst::<T>(self.p.forearm_mass * g) * s_a.z;
         }
-        e.nacelle_kinetic = 0.5 * self.nacelle_total_mass * tw.v.norm_squared()
-            + 0.5 * self.p.nacelle_inertia * tw.wz * tw.wz;
-        e.nacelle_potential = self.nacelle_total_mass * g * pose.t.z;
+        e.nacelle_kinetic = cst::<T>(0.5 * self.nacelle_total_mass) * tw.v.norm_squared()
+            + cst::<T>(0.5 * self.p.nacelle_inertia) * tw.wz * tw.wz;
+        e.nacelle_potential = cst::<T>(self.nacelle_total_mass * g) * pose.t.z;
         let stops = self.stops();
         for i in 0..4 {
             e.stop_potential[i] = stops.potential(ws.legs[i].q);
@@ -278,21 +295,19 @@ impl Quattro {
     }
 
     /// Power dissipated by the stops' dampers (W, ≥ 0) at the workspace's kinematics.
-    pub fn stop_dissipation(&self, ws: &QuattroWorkspace) -> f64 {
+    pub fn stop_dissipation<T: Real>(&self, ws: &QuattroWorkspace<T>) -> T {
         let stops = self.stops();
-        (0..4)
-            .map(|i| stops.dissipation(ws.legs[i].q, ws.legs[i].qd))
-            .sum()
+        sum((0..4).map(|i| stops.dissipation(ws.legs[i].q, ws.legs[i].qd)))
     }
 
     /// Mechanical power of the actuators `Σ τ_i q̇_i` (W) at the workspace's rates.
-    pub fn actuator_power(&self, ws: &QuattroWorkspace, tau: &[f64; 4]) -> f64 {
-        (0..4).map(|i| tau[i] * ws.legs[i].qd).sum()
+    pub fn actuator_power<T: Real>(&self, ws: &QuattroWorkspace<T>, tau: &[T; 4]) -> T {
+        sum((0..4).map(|i| tau[i] * ws.legs[i].qd))
     }
 }
 
 /// Splits the flat state `[t(3), θ, v(3), ω_z]`.
-pub fn state_to_pose_twist(x: &[f64; 8]) -> (Pose, Twist) {
+pub fn state_to_pose_twist<T: Real>(x: &[T; 8]) -> (Pose<T>, Twist<T>) {
     (
         Pose {
             t: Vector3::new(x[0], x[1], x[2]),

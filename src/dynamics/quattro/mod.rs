@@ -35,6 +35,7 @@ pub use dynamics::{pose_twist_to_state, state_to_pose_twist, Energies};
 pub use kinematics::{LegState, QuattroWorkspace};
 
 use crate::dynamics::end_stop::EndStops;
+use crate::dynamics::spatial::{cst, Real};
 use nalgebra::Vector3;
 use std::fmt;
 
@@ -49,17 +50,17 @@ pub const STANDARD_GRAVITY: f64 = 9.80665;
 
 /// End-effector pose: point `t` (m, world) and nacelle yaw `theta` (rad about +z).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Pose {
-    pub t: Vector3<f64>,
-    pub theta: f64,
+pub struct Pose<T: Real = f64> {
+    pub t: Vector3<T>,
+    pub theta: T,
 }
 
 /// End-effector twist `(v, ω_z)` (m/s, rad/s); also used for its time derivative
 /// `(v̇, ω̇_z)` (m/s², rad/s²).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Twist {
-    pub v: Vector3<f64>,
-    pub wz: f64,
+pub struct Twist<T: Real = f64> {
+    pub v: Vector3<T>,
+    pub wz: T,
 }
 
 impl Twist {
@@ -492,10 +493,12 @@ impl Quattro {
     }
 
     /// Nacelle joint `B_i = t_e − (c_i + ε_i (h/2) x_e)` of leg `leg` at `pose`.
-    pub fn nacelle_joint(&self, leg: usize, pose: &Pose) -> Vector3<f64> {
+    pub fn nacelle_joint<T: Real>(&self, leg: usize, pose: &Pose<T>) -> Vector3<T> {
         let (s, c) = pose.theta.sin_cos();
-        let x_e = Vector3::new(c, s, 0.0);
-        pose.t - (self.offset[leg] + EPSILON[leg] * 0.5 * self.p.nacelle_h * x_e)
+        let x_e = Vector3::new(c, s, T::zero());
+        pose.t
+            - (self.offset[leg].map(cst::<T>)
+                + x_e * cst::<T>(EPSILON[leg] * 0.5 * self.p.nacelle_h))
     }
 
     /// Arm direction `x_p(q)` of leg `leg`.
@@ -505,7 +508,10 @@ impl Quattro {
     }
 }
 
-pub(crate) fn check_finite3(v: &Vector3<f64>, what: &'static str) -> Result<(), QuattroError> {
+pub(crate) fn check_finite3<T: Real>(
+    v: &Vector3<T>,
+    what: &'static str,
+) -> Result<(), QuattroError> {
     if v.iter().all(|x| x.is_finite()) {
         Ok(())
     } else {
@@ -513,10 +519,20 @@ pub(crate) fn check_finite3(v: &Vector3<f64>, what: &'static str) -> Result<(), 
     }
 }
 
-pub(crate) fn check_finite(x: f64, what: &'static str) -> Result<(), QuattroError> {
+pub(crate) fn check_finite<T: Real>(x: T, what: &'static str) -> Result<(), QuattroError> {
     if x.is_finite() {
         Ok(())
     } else {
         Err(QuattroError::NonFinite { what })
     }
+}
+
+/// The real part of a scalar (itself for f64): what error messages report.
+pub(crate) fn re<T: Real>(x: T) -> f64 {
+    nalgebra::convert_unchecked(x)
+}
+
+/// `Σ x` as f64's `Iterator::sum` adds (from −0), for any scalar.
+pub(crate) fn sum<T: Real>(x: impl IntoIterator<Item = T>) -> T {
+    x.into_iter().fold(-T::zero(), |a, b| a + b)
 }

@@ -4,17 +4,20 @@ use super::params::{QuattroRobotParams, LEGS, LEG_SIGNALS, STATE};
 use crate::cosim::interface::{
     CalcRef, InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
 };
+use crate::cosim::model::forward_mode;
 use crate::cosim::scene::{colors, Part};
 use crate::cosim::{Model, Scene, Shape, Sketch};
 use crate::dynamics::quattro::{
     pose_twist_to_state, state_to_pose_twist, Pose, Quattro, QuattroError, QuattroParams,
     QuattroWorkspace, Twist,
 };
+use crate::dynamics::spatial::Real;
 use crate::models::ports::{
     declare, declare_array, declare_leg_signals, outputs, Quantity, Role, XYZ,
 };
 use crate::models::stop_params::{StopKind, StopParams};
 use nalgebra::Vector3;
+use num_dual::Dual64;
 
 /// Handles of every variable of the `Quattro` FMU.
 pub struct QuattroLayout {
@@ -68,20 +71,94 @@ pub struct QuattroFmu {
     /// `singularity.serial_tol`, applied in `accept_state` and at initialisation.
     serial_tol: f64,
     ws: QuattroWorkspace,
+    /// The same scratch in dual numbers, for the directional derivatives.
+    dual: QuattroWorkspace<Dual64>,
     l: &'static QuattroLayout,
     pose0: Pose,
     twist0: Twist,
 }
 
-fn split(x: &[f64]) -> (Pose, Twist) {
+fn split<T: Real>(x: &[T]) -> (Pose<T>, Twist<T>) {
     state_to_pose_twist(&std::array::from_fn(|k| x[k]))
 }
 
-impl QuattroFmu {
-    fn torques(&self, u: &[f64]) -> [f64; LEGS] {
-        std::array::from_fn(|i| u[self.l.tau[i].0])
-    }
+fn torques<T: Real>(l: &QuattroLayout, u: &[T]) -> [T; LEGS] {
+    std::array::from_fn(|i| u[l.tau[i].0])
+}
 
+/// `f(x, u)`, in any scalar (f64 to simulate, dual numbers for the directional derivatives).
+fn derivatives_of<T: Real>(
+    model: &Quattro,
+    l: &QuattroLayout,
+    ws: &mut QuattroWorkspace<T>,
+    x: &[T],
+    u: &[T],
+    dx: &mut [T],
+) -> Result<(), String> {
+    let xs: [T; STATE] = std::array::from_fn(|k| x[k]);
+    let tau = torques(l, u);
+    let mut d = [T::zero(); STATE];
+    model
+        .derivatives(ws, &xs, &tau, &mut d)
+        .map_err(|e| e.to_string())?;
+    dx[..STATE].copy_from_slice(&d);
+    dx[STATE] = friction_power(ws) + model.stop_dissipation(ws);
+    dx[STATE + 1] = model.actuator_power(ws, &tau);
+    Ok(())
+}
+
+/// Power of the actuator friction `Σ τ_f,i q̇_i` (W) at the workspace's rates.
+fn friction_power<T: Real>(ws: &QuattroWorkspace<T>) -> T {
+    crate::dynamics::quattro::sum((0..LEGS).map(|i| ws.friction()[i] * ws.leg(i).qd))
+}
+
+/// `g(x, u)`, in any scalar.
+fn outputs_of<T: Real>(
+    model: &Quattro,
+    l: &QuattroLayout,
+    ws: &mut QuattroWorkspace<T>,
+    x: &[T],
+    u: &[T],
+    y: &mut [T],
+) -> Result<(), String> {
+    let (pose, twist) = split(x);
+    let tau = torques(l, u);
+    let acc = model
+        .forward_dynamics(ws, &pose, &twist, &tau)
+        .map_err(|e| e.to_string())?;
+    for k in 0..3 {
+        y[l.pose_p[k].0] = pose.t[k];
+        y[l.twist_v[k].0] = twist.v[k];
+        y[l.accel_v[k].0] = acc.v[k];
+    }
+    y[l.pose_theta.0] = pose.theta;
+    y[l.twist_wz.0] = twist.wz;
+    y[l.accel_wz.0] = acc.wz;
+    for i in 0..LEGS {
+        let leg = ws.leg(i);
+        y[l.q[i].0] = leg.q;
+        y[l.qd[i].0] = leg.qd;
+        for k in 0..3 {
+            y[l.forearm_x[i][k].0] = leg.forearm_dir[k];
+            y[l.forearm_xd[i][k].0] = leg.forearm_dir_rate[k];
+            y[l.arm_x[i][k].0] = leg.arm_dir[k];
+            y[l.arm_xd[i][k].0] = leg.arm_dir_rate[k];
+        }
+        y[l.leg_singularity[i].0] = leg.singularity_measure;
+    }
+    y[l.parallel_singularity.0] = ws.parallel_measure();
+    y[l.power.0] = model.actuator_power(ws, &tau);
+    let e = model
+        .energies(ws, &pose, &twist)
+        .map_err(|e| e.to_string())?;
+    y[l.kinetic.0] = e.kinetic();
+    y[l.potential.0] = e.potential();
+    y[l.dissipated.0] = x[STATE];
+    y[l.input_work.0] = x[STATE + 1];
+    Ok(())
+}
+
+impl QuattroFmu {
     /// Inverse kinematics at (pose, twist) with the user's serial tolerance (the parallel-manipulator paper, eq. 38) and
     /// the parallel-singularity check.
     fn check_regular(&mut self, pose: &Pose, twist: &Twist) -> Result<(), QuattroError> {
@@ -97,12 +174,6 @@ impl QuattroFmu {
             }
         }
         self.model.check_parallel(&self.ws)
-    }
-
-    fn friction_power(&self) -> f64 {
-        (0..LEGS)
-            .map(|i| self.ws.friction()[i] * self.ws.leg(i).qd)
-            .sum()
     }
 }
 
@@ -407,6 +478,7 @@ impl Model for QuattroFmu {
             model: integrated,
             serial_tol,
             ws,
+            dual: QuattroWorkspace::default(),
             l,
             pose0: Pose {
                 t: Vector3::from(p.reals(&l.pose0_p)),
@@ -455,16 +527,30 @@ impl Model for QuattroFmu {
 
     #[inline]
     fn derivatives(&mut self, _t: f64, x: &[f64], u: &[f64], dx: &mut [f64]) -> Result<(), String> {
-        let xs: [f64; STATE] = std::array::from_fn(|k| x[k]);
-        let tau = self.torques(u);
-        let mut d = [0.0; STATE];
-        self.model
-            .derivatives(&mut self.ws, &xs, &tau, &mut d)
-            .map_err(|e| e.to_string())?;
-        dx[..STATE].copy_from_slice(&d);
-        dx[STATE] = self.friction_power() + self.model.stop_dissipation(&self.ws);
-        dx[STATE + 1] = self.model.actuator_power(&self.ws, &tau);
-        Ok(())
+        derivatives_of(&self.model, self.l, &mut self.ws, x, u, dx)
+    }
+
+    fn provides_directional_derivative(_: &()) -> bool {
+        true
+    }
+
+    /// Forward mode through the same `f` and `g` (the closed-form leg inverse kinematics,
+    /// the stops on their active branch and the Cholesky solve differentiate exactly).
+    fn directional_derivative(
+        &mut self,
+        _t: f64,
+        x: &[f64],
+        u: &[f64],
+        sx: &[f64],
+        su: &[f64],
+        dx: &mut [f64],
+        dy: &mut [f64],
+    ) -> Result<(), String> {
+        let (model, l, ws) = (&self.model, self.l, &mut self.dual);
+        forward_mode(x, u, sx, su, dx, dy, |x, u, fx, gy| {
+            derivatives_of(model, l, ws, x, u, fx)?;
+            outputs_of(model, l, ws, x, u, gy)
+        })
     }
 
     fn accept_state(&mut self, x: &mut [f64]) -> Result<bool, String> {
@@ -475,44 +561,7 @@ impl Model for QuattroFmu {
     }
 
     fn outputs(&mut self, _t: f64, x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
-        let l = self.l;
-        let (pose, twist) = split(x);
-        let tau = self.torques(u);
-        let acc = self
-            .model
-            .forward_dynamics(&mut self.ws, &pose, &twist, &tau)
-            .map_err(|e| e.to_string())?;
-        for k in 0..3 {
-            y[l.pose_p[k].0] = pose.t[k];
-            y[l.twist_v[k].0] = twist.v[k];
-            y[l.accel_v[k].0] = acc.v[k];
-        }
-        y[l.pose_theta.0] = pose.theta;
-        y[l.twist_wz.0] = twist.wz;
-        y[l.accel_wz.0] = acc.wz;
-        for i in 0..LEGS {
-            let leg = self.ws.leg(i);
-            y[l.q[i].0] = leg.q;
-            y[l.qd[i].0] = leg.qd;
-            for k in 0..3 {
-                y[l.forearm_x[i][k].0] = leg.forearm_dir[k];
-                y[l.forearm_xd[i][k].0] = leg.forearm_dir_rate[k];
-                y[l.arm_x[i][k].0] = leg.arm_dir[k];
-                y[l.arm_xd[i][k].0] = leg.arm_dir_rate[k];
-            }
-            y[l.leg_singularity[i].0] = leg.singularity_measure;
-        }
-        y[l.parallel_singularity.0] = self.ws.parallel_measure();
-        y[l.power.0] = self.model.actuator_power(&self.ws, &tau);
-        let e = self
-            .model
-            .energies(&mut self.ws, &pose, &twist)
-            .map_err(|e| e.to_string())?;
-        y[l.kinetic.0] = e.kinetic();
-        y[l.potential.0] = e.potential();
-        y[l.dissipated.0] = x[STATE];
-        y[l.input_work.0] = x[STATE + 1];
-        Ok(())
+        outputs_of(&self.model, self.l, &mut self.ws, x, u, y)
     }
 
     fn sketch(&mut self, x: &[f64]) -> Sketch {
