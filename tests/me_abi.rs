@@ -672,6 +672,11 @@ fn directional_derivatives_equal_central_differences_of_the_binary() {
             continue;
         }
         providing += 1;
+        // The PID parameters, on the FMUs that have them.
+        let params: Vec<(&str, f64)> = params
+            .into_iter()
+            .filter(|(n, _)| iface.variables.iter().any(|v| v.name == *n))
+            .collect();
         let me = Me::continuous(id, &params);
         let (unknowns, states, inputs) = jacobian_layout(iface);
         let vrs: Vec<Vr> = unknowns.iter().map(|u| u.0).collect();
@@ -682,7 +687,7 @@ fn directional_derivatives_equal_central_differences_of_the_binary() {
         let cs = Me::new(id, CS);
         assert_eq!(cs.fmi.setup(cs.c, None, 0.0), OK);
         assert_eq!(cs.fmi.enter_init(cs.c), OK);
-        for (n, v) in params {
+        for &(n, v) in &params {
             assert_eq!(cs.fmi.set_real(cs.c, &[cs.m.vr(n)], &[v]), OK);
         }
         assert_eq!(cs.fmi.exit_init(cs.c), OK, "{:?}", cs.log());
@@ -835,4 +840,202 @@ fn directional_derivative_abuse_is_an_error_with_a_message() {
     // The PID law at rest (unsaturated): tau = kp e + kd ė + I, e = q_ref - q.
     let kp = me.get(&[m.vr("kp[1]")])[0];
     assert_eq!(a, vec![-kp, -1.0]);
+}
+
+/// One Jacobian check at the instance's current state `x` and inputs `u` (both already set):
+/// every column (one state or input seeded) against the central difference of the binary's
+/// own fmi2GetReal with step h = 1e-6 of the known's size (at least 1e-6), and every entry the
+/// ModelStructure declares independent exactly 0. Returns the largest disagreement relative
+/// to the column's scale, after the difference's rounding 4ε|y|/h is taken off.
+fn jacobian_disagreement(me: &Me, iface: &robofmu::cosim::Interface, x: &[f64], u: &[f64]) -> f64 {
+    const H: f64 = 1e-6;
+    let id = iface.model_identifier.as_str();
+    let (unknowns, states, inputs) = jacobian_layout(iface);
+    let vrs: Vec<Vr> = unknowns.iter().map(|u| u.0).collect();
+    assert_eq!(me.set_states(x, me.nx), OK);
+    assert_eq!(me.fmi.set_real(me.c, &inputs, u), OK);
+    let mut worst = 0.0_f64;
+    let knowns = states
+        .iter()
+        .map(|&v| (v, true))
+        .chain(inputs.iter().map(|&v| (v, false)));
+    for (j, (known, is_state)) in knowns.enumerate() {
+        let (s, col) = me.directional(&vrs, &[known], &[1.0]);
+        assert_eq!(s, OK, "{id}: {:?}", me.log());
+        let h = H * if is_state { x[j] } else { u[j - states.len()] }
+            .abs()
+            .max(1.0);
+        let at = |d: f64| {
+            if is_state {
+                let mut xp = x.to_vec();
+                xp[j] += d;
+                assert_eq!(me.set_states(&xp, me.nx), OK);
+            } else {
+                let mut up = u.to_vec();
+                up[j - states.len()] += d;
+                assert_eq!(me.fmi.set_real(me.c, &inputs, &up), OK);
+            }
+            me.get(&vrs)
+        };
+        let (plus, minus) = (at(h), at(-h));
+        assert_eq!(me.set_states(x, me.nx), OK);
+        assert_eq!(me.fmi.set_real(me.c, &inputs, u), OK);
+        let scale = col.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
+        for (k, (vr, sdeps, ideps)) in unknowns.iter().enumerate() {
+            let name = &iface.variables[*vr as usize].name;
+            let fd = (plus[k] - minus[k]) / (2.0 * h);
+            let rounding = 4.0 * f64::EPSILON * plus[k].abs().max(minus[k].abs()) / h;
+            let err = ((col[k] - fd).abs() - rounding).max(0.0) / scale;
+            assert!(
+                col[k].is_finite() && err <= 1e-7,
+                "{id}: d {name} / d vr {known} = {} but central difference {fd} (x = {x:?})",
+                col[k]
+            );
+            worst = worst.max(err);
+            let declared = if is_state {
+                sdeps.contains(&j)
+            } else {
+                ideps.contains(&(j - states.len()))
+            };
+            assert!(
+                declared || col[k] == 0.0,
+                "{id}: {name} is declared independent of vr {known}, derivative {}",
+                col[k]
+            );
+        }
+    }
+    worst
+}
+
+/// The parallel robots' exact Jacobians (forward mode through their dynamics) against central
+/// differences of the binary (see [`jacobian_disagreement`]; tolerance 1e-7 of the column's
+/// scale, the step h = 1e-6 leaving a truncation error ~h² and a rounding ε/h ≈ 2e-10) at
+/// four states each: home at rest, two moving states off home (Gough–Stewart: turned, with
+/// a quaternion 1e-3 off unit norm, so the normalisation inside the dynamics is
+/// differentiated), and one pressed into the mechanical stops (asserted from the outputs:
+/// every leg or arm beyond its range end, and the Gough–Stewart legs' passive joints beyond
+/// theirs), so that the stops' active branch is differentiated.
+#[test]
+fn directional_derivatives_of_the_parallel_robots_at_several_states() {
+    let mut rng = Rng(11);
+    for (id, leg_q, q_max) in [
+        ("GoughStewart", "leg[{}].q", "leg.q_max"),
+        ("Quattro", "q[{}]", "stop.q_max"),
+    ] {
+        let legs = if id == "Quattro" { 4 } else { 6 };
+        let iface = robofmu::catalog()
+            .into_iter()
+            .find(|e| e.interface.model_identifier == id)
+            .unwrap()
+            .interface;
+        assert!(iface.provides_directional_derivative, "{id}");
+        let (_, _, inputs) = jacobian_layout(iface);
+        let leg_vrs = |me: &Me| -> Vec<Vr> {
+            (1..=legs)
+                .map(|i| me.m.vr(&leg_q.replace("{}", &i.to_string())))
+                .collect()
+        };
+        // The inputs' start values hold the robot at home; add a little of every input.
+        let probe = Me::continuous(id, &[]);
+        let x0 = probe.states();
+        let hold = probe.get(&inputs);
+        let home_q = probe.get(&leg_vrs(&probe));
+        let q_home_max = home_q.iter().cloned().fold(f64::MIN, f64::max);
+        let mut worst = 0.0_f64;
+        let noisy = |rng: &mut Rng, a: f64| -> Vec<f64> {
+            hold.iter().map(|h| h + a * (rng.unit() - 0.5)).collect()
+        };
+        let moving = |rng: &mut Rng, x: &mut [f64]| {
+            for k in 0..3 {
+                x[k] += 0.02 * (rng.unit() - 0.5);
+            }
+            if id == "GoughStewart" {
+                // Turn by ~0.1 rad about a random axis, then 1e-3 off unit norm.
+                let a: Vec<f64> = (0..3).map(|_| 0.1 * (rng.unit() - 0.5)).collect();
+                let q = [1.0, 0.5 * a[0], 0.5 * a[1], 0.5 * a[2]];
+                let n = q.iter().map(|c| c * c).sum::<f64>().sqrt() / 1.001;
+                for k in 0..4 {
+                    x[3 + k] = q[k] / n;
+                }
+                for k in 7..13 {
+                    x[k] = 0.2 * (rng.unit() - 0.5);
+                }
+            } else {
+                x[3] += 0.2 * (rng.unit() - 0.5);
+                for k in 4..8 {
+                    x[k] = 0.2 * (rng.unit() - 0.5);
+                }
+            }
+            // The energy integrals are states too.
+            let n = x.len();
+            x[n - 2] = 0.3;
+            x[n - 1] = -0.7;
+        };
+        let mut x1 = x0.clone();
+        moving(&mut rng, &mut x1);
+        let mut x2 = x0.clone();
+        moving(&mut rng, &mut x2);
+        for (x, what) in [(&x0, "home"), (&x1, "moving 1"), (&x2, "moving 2")] {
+            let u = noisy(&mut rng, 2.0);
+            let e = jacobian_disagreement(&probe, iface, x, &u);
+            eprintln!("{id}, {what}: worst disagreement {e:.1e} of the column scale");
+            worst = worst.max(e);
+        }
+        drop(probe);
+        // Pressed into a stop: the range ends 1 mm (1 mrad) beyond the longest leg (largest
+        // arm angle) at home, and the robot moves 3 mm down (Quattro: arms turn down) or up
+        // (Gough–Stewart: legs extend), slowly. (Deeper, the stop forces reach 1e4 N against
+        // the 30 N that hold the platform, and the differences' rounding, ε·1e4/h, nears
+        // the tolerance.)
+        let end = q_home_max + 1e-3;
+        // Gough–Stewart: the legs' passive joints too, their range 1 mrad from home.
+        let joint_end = 1e-3;
+        let mut params = vec![(q_max, end)];
+        if id == "GoughStewart" {
+            params.push(("stop.joint_angle", joint_end));
+        }
+        let me = Me::continuous(id, &params);
+        let leg_dirs = |me: &Me| -> Vec<Vec<f64>> {
+            (1..=legs)
+                .map(|i| {
+                    me.get(
+                        &(1..=3)
+                            .map(|k| me.m.vr(&format!("leg[{i}].u[{k}]")))
+                            .collect::<Vec<_>>(),
+                    )
+                })
+                .collect()
+        };
+        let home_dirs = if id == "GoughStewart" {
+            leg_dirs(&me)
+        } else {
+            vec![]
+        };
+        let mut x3 = x0.clone();
+        x3[2] += if id == "Quattro" { -3e-3 } else { 3e-3 };
+        let v = if id == "Quattro" { 4 } else { 7 };
+        x3[v + 2] = if id == "Quattro" { -1e-3 } else { 1e-3 };
+        assert_eq!(me.set_states(&x3, me.nx), OK);
+        let pressed = me.get(&leg_vrs(&me));
+        assert!(
+            pressed.iter().any(|&q| q > end + 5e-4),
+            "{id}: no leg is pressed into its stop: {pressed:?}, range end {end}"
+        );
+        if id == "GoughStewart" {
+            let tilt: Vec<f64> = leg_dirs(&me)
+                .iter()
+                .zip(&home_dirs)
+                .map(|(a, b)| (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]).min(1.0).acos())
+                .collect();
+            assert!(
+                tilt.iter().all(|&t| t > joint_end + 2e-4),
+                "{id}: the passive joints are not pressed into their stops: {tilt:?} rad"
+            );
+        }
+        let u = noisy(&mut rng, 2.0);
+        let e = jacobian_disagreement(&me, iface, &x3, &u);
+        eprintln!("{id}, in a stop: worst disagreement {e:.1e} of the column scale; legs {pressed:?}, range end {end}");
+        worst = worst.max(e);
+        eprintln!("{id}: exact Jacobian vs central differences, worst disagreement {worst:.1e} of the column scale");
+    }
 }
