@@ -924,7 +924,7 @@ fn directional_derivatives_of_the_parallel_robots_at_several_states() {
     ] {
         let legs = if id == "Quattro" { 4 } else { 6 };
         let iface = robofmu::catalog()
-            .into_iter()
+            .iter()
             .find(|e| e.interface.model_identifier == id)
             .unwrap()
             .interface;
@@ -946,24 +946,24 @@ fn directional_derivatives_of_the_parallel_robots_at_several_states() {
             hold.iter().map(|h| h + a * (rng.unit() - 0.5)).collect()
         };
         let moving = |rng: &mut Rng, x: &mut [f64]| {
-            for k in 0..3 {
-                x[k] += 0.02 * (rng.unit() - 0.5);
+            for c in &mut x[..3] {
+                *c += 0.02 * (rng.unit() - 0.5);
             }
             if id == "GoughStewart" {
-                // Turn by ~0.1 rad about a random axis, then 1e-3 off unit norm.
+                // Turn by up to 0.09 rad about a random axis, then 1e-3 off unit norm.
                 let a: Vec<f64> = (0..3).map(|_| 0.1 * (rng.unit() - 0.5)).collect();
                 let q = [1.0, 0.5 * a[0], 0.5 * a[1], 0.5 * a[2]];
                 let n = q.iter().map(|c| c * c).sum::<f64>().sqrt() / 1.001;
-                for k in 0..4 {
-                    x[3 + k] = q[k] / n;
+                for (c, qk) in x[3..7].iter_mut().zip(q) {
+                    *c = qk / n;
                 }
-                for k in 7..13 {
-                    x[k] = 0.2 * (rng.unit() - 0.5);
+                for c in &mut x[7..13] {
+                    *c = 0.2 * (rng.unit() - 0.5);
                 }
             } else {
                 x[3] += 0.2 * (rng.unit() - 0.5);
-                for k in 4..8 {
-                    x[k] = 0.2 * (rng.unit() - 0.5);
+                for c in &mut x[4..8] {
+                    *c = 0.2 * (rng.unit() - 0.5);
                 }
             }
             // The energy integrals are states too.
