@@ -19,6 +19,9 @@
   of every joint back by a factor 1,000 within 1.5 s (measured: 27,000) and follows the
   discrete linear model's prediction to 2 % of the perturbation (measured: 0.4 %; the
   neglected terms are second order in it).
+- dist/GoughStewart and dist/Quattro (the parallel robots, through fmpy's FMU2Model): the whole
+  Jacobian of (der(x), y) with respect to (x, u) against central differences of the FMU, the
+  same step and tolerance, at home and at 3 moving states off home.
 - dist/PID6 (CS and ME): the PID law's derivatives in closed form on each branch of the
   saturation (unsaturated: the gains; saturated: zero, and the anti-windup's -1/T_t), 1e-12.
 - The command line: `robofmu linearize` writes the JSON (names, A, B, C, D); an unknown
@@ -190,6 +193,66 @@ def test_output_jacobians_match_central_differences_of_the_fmu(fmus, name):
           f"at 5 states: worst {worst:.1e} of the column scale")
 
 
+@pytest.mark.parametrize("name", ["GoughStewart", "Quattro"])
+def test_parallel_robot_jacobians_match_central_differences_of_the_fmu(name):
+    me = lz.ModelExchange(fmu_path(name))
+    try:
+        unknowns = me.derivatives + me.outputs
+        knowns = me.states + me.inputs
+        rng = np.random.default_rng(3)
+        x0, hold = me.state(), me.get(me.inputs)
+        worst = 0.0
+        for sample in range(4):
+            # Home at rest, then moved by up to 1 cm (Quattro: 0.05 rad of yaw), the twist
+            # (the entries after the pose; Gough–Stewart: [p, quat, v, w], Quattro:
+            # [p, theta, v, wz]) up to 0.1, the inputs 1 % off the holding forces (torques).
+            x = x0.copy()
+            if sample:
+                x[:3] += rng.uniform(-0.01, 0.01, 3)
+                if name == "Quattro":
+                    x[3] += rng.uniform(-0.05, 0.05)
+                    x[4:8] = rng.uniform(-0.1, 0.1, 4)
+                else:
+                    x[7:13] = rng.uniform(-0.1, 0.1, 6)
+            u = hold * (1 + rng.uniform(-0.01, 0.01, len(hold)))
+            me.set_states(x)
+            me.set_inputs(u)
+            jac = me.jacobian(unknowns, knowns)
+            for j in range(len(knowns)):
+                is_state = j < me.nx
+                base = x[j] if is_state else u[j - me.nx]
+                h = 1e-6 * max(1.0, abs(base))
+
+                def at(d):
+                    if is_state:
+                        xp = x.copy()
+                        xp[j] += d
+                        me.set_states(xp)
+                    else:
+                        up = u.copy()
+                        up[j - me.nx] += d
+                        me.set_inputs(up)
+                    return np.concatenate([me.state_derivative(), me.get(me.outputs)])
+
+                plus, minus = at(h), at(-h)
+                me.set_states(x)
+                me.set_inputs(u)
+                fd = (plus - minus) / (2 * h)
+                col = jac[:, j]
+                scale = max(1.0, np.max(np.abs(col)))
+                rounding = 4 * np.finfo(float).eps * np.maximum(np.abs(plus), np.abs(minus)) / h
+                excess = np.abs(col - fd) - (1e-6 * scale + rounding)
+                worst = max(worst, np.max(np.abs(col - fd)) / scale)
+                bad = np.argmax(excess)
+                assert excess[bad] <= 0, (
+                    f"{name}: d {unknowns[bad].name} / d {knowns[j].name} = {col[bad]}, "
+                    f"central difference {fd[bad]}")
+    finally:
+        me.close()
+    print(f"{name}: {len(unknowns)}×{len(knowns)} Jacobian of (der(x), y) vs central differences "
+          f"at 4 states: worst {worst:.1e} of the column scale")
+
+
 def test_cosimulation_gives_the_same_directional_derivatives(fmus):
     fmu, _ = fmus["ur5"]
     at = {"q0[2]": -0.7, "qd0[3]": 0.4, "tau[1]": 1.5}
@@ -279,7 +342,7 @@ def test_the_command_line_writes_the_linearisation_and_refuses_bad_input(fmus, t
         ([str(fmu), "--at", "q[2]=1"], "'q[2]' has causality output"),
         ([str(fmu), "--at", "q0[2]"], "is not NAME=VALUE"),
         ([str(tmp_path / "missing.fmu")], "missing.fmu: no such file"),
-        ([fmu_path("GoughStewart")], "providesDirectionalDerivative=false"),
+        ([fmu_path("SensorCTGoughStewart")], "providesDirectionalDerivative=false"),
     ]
     for args, message in bad:
         target = tmp_path / "bad.json"
