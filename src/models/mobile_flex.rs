@@ -12,7 +12,7 @@ use crate::cosim::interface::{
 };
 use crate::cosim::scene::{colors, Part};
 use crate::cosim::{Model, Scene, Shape, Sketch};
-use crate::dynamics::flexible::link_modes::ModeKind;
+use crate::dynamics::flexible::link_modes::{BendingBasis, ModeKind};
 use crate::dynamics::flexible::section::SectionShape;
 use crate::dynamics::flexible::{
     LinkParams, MobileManipulator, MobileManipulatorParams, ModeCounts, PlatformParams, Workspace,
@@ -49,6 +49,8 @@ fn count_of(m: &ModeCounts, k: ModeKind) -> usize {
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct FlexConfig {
     pub links: Vec<ModeCounts>,
+    /// The bending mode shapes (`basis=loaded` in the spec; the paper's by default).
+    pub basis: BendingBasis,
 }
 
 /// Largest link count a generated FMU may have.
@@ -68,6 +70,7 @@ impl FlexConfig {
     fn from_params(p: &MobileManipulatorParams) -> Self {
         FlexConfig {
             links: p.links.iter().map(|l| l.modes).collect(),
+            basis: p.basis,
         }
     }
 
@@ -81,28 +84,38 @@ impl FlexConfig {
                 .collect::<Vec<_>>()
                 .join(",")
         };
-        format!(
+        let counts = format!(
             "by={};bz={};ax={};tor={}",
             list(ModeKind::BendingY),
             list(ModeKind::BendingZ),
             list(ModeKind::Axial),
             list(ModeKind::Torsion)
-        )
+        );
+        // The paper's basis is left out: the specs of existing FMUs stay as they were.
+        match self.basis {
+            BendingBasis::Paper => counts,
+            b => format!("{counts};basis={}", b.name()),
+        }
     }
 
     /// Parses [`Self::spec`]; every kind must list one count per link.
     pub fn parse(spec: &str) -> Result<Self, String> {
         let mut lists: [Option<Vec<usize>>; 4] = [None, None, None, None];
+        let mut basis = BendingBasis::Paper;
         for part in spec.split(';').map(str::trim).filter(|p| !p.is_empty()) {
             let (key, vals) = part
                 .split_once('=')
                 .ok_or_else(|| format!("'{part}': expected key=counts"))?;
             let idx = match key.trim() {
+                "basis" => {
+                    basis = BendingBasis::parse(vals)?;
+                    continue;
+                }
                 "by" => 0,
                 "bz" => 1,
                 "ax" => 2,
                 "tor" => 3,
-                k => return Err(format!("unknown mode kind '{k}' (by, bz, ax, tor)")),
+                k => return Err(format!("unknown mode kind '{k}' (by, bz, ax, tor, basis)")),
             };
             let v = vals
                 .split(',')
@@ -145,7 +158,7 @@ impl FlexConfig {
             .collect();
         // The dynamics refuse too many modes at build time; refuse them here, before a
         // compiler run, with the same rule.
-        let cfg = FlexConfig { links };
+        let cfg = FlexConfig { links, basis };
         MobileManipulator::new(cfg.default_params()).map_err(|e| e.to_string())?;
         Ok(cfg)
     }
@@ -158,6 +171,7 @@ impl FlexConfig {
             .iter()
             .map(|&m| LinkParams::aluminium_rod(m))
             .collect();
+        p.basis = self.basis;
         p
     }
 
@@ -276,6 +290,8 @@ pub struct FlexLayout {
     base_height: ParamRef,
     q0: Vec<ParamRef>,
     qd0: Vec<ParamRef>,
+    /// J_a of each joint's motor.
+    armature: Vec<ParamRef>,
     /// x0, y0, phi0, v0, phid0 of the platform.
     base0: [ParamRef; 5],
     tau: Vec<InputRef>,
@@ -387,6 +403,7 @@ impl MobileFlex {
                 air_damping: p.real(h.air_damping),
                 kelvin_voigt: p.real(h.kelvin_voigt),
                 modes: *modes,
+                armature: p.real(l.armature[i]),
             });
         }
         Ok(MobileManipulatorParams {
@@ -402,6 +419,7 @@ impl MobileFlex {
             links,
             tip_mass: p.real(l.tip_mass),
             gravity: p.real(l.g),
+            basis: cfg.basis,
         })
     }
 
@@ -431,7 +449,12 @@ impl MobileFlex {
     }
 }
 
-fn declare_link(b: &mut InterfaceBuilder, i: usize, modes: &ModeCounts) -> LinkHandles {
+fn declare_link(
+    b: &mut InterfaceBuilder,
+    i: usize,
+    modes: &ModeCounts,
+    basis: BendingBasis,
+) -> LinkHandles {
     let def = LinkParams::aluminium_rod(*modes);
     let (r_def, _) = match def.section {
         SectionShape::SolidCircle { radius } => (radius, 0.0),
@@ -514,9 +537,14 @@ fn declare_link(b: &mut InterfaceBuilder, i: usize, modes: &ModeCounts) -> LinkH
             freq.push(
                 b.real(
                     format!("link[{i}].{name}.freq[{j}]"),
-                    format!(
-                        "natural frequency of {what} mode {j} of link {i}, clamped-free, alone"
-                    ),
+                    match basis {
+                        BendingBasis::Paper => format!(
+                            "natural frequency of {what} mode {j} of link {i}, clamped-free, alone"
+                        ),
+                        BendingBasis::Loaded => format!(
+                            "natural frequency of {what} mode {j} of link {i} as its basis holds it (bending: the joint's pin with its armature, the outer links as a tip body; axial, torsion: clamped-free)"
+                        ),
+                    },
                 )
                 .unit("Hz")
                 .calculated(),
@@ -588,7 +616,7 @@ impl Model for MobileFlex {
             .links
             .iter()
             .enumerate()
-            .map(|(i, m)| declare_link(b, i + 1, m))
+            .map(|(i, m)| declare_link(b, i + 1, m, cfg.basis))
             .collect();
         let mut real = |name: &str, what: &str, unit: &'static str, start: f64| {
             b.real(name, what)
@@ -849,7 +877,23 @@ impl Model for MobileFlex {
             )
             .unit("W")
             .output_fed_by(&all_inputs);
+        // Declared last: the value references of the earlier variables stay as they were.
+        let armature = (1..=n)
+            .map(|i| {
+                b.real(
+                    format!("joint[{i}].armature"),
+                    format!(
+                        "reflected rotor inertia of the motor of joint {i}, on the joint's diagonal of the mass matrix (0: the paper's case)"
+                    ),
+                )
+                .unit("kg.m2")
+                .start(0.0)
+                .min(0.0)
+                .parameter()
+            })
+            .collect();
         FlexLayout {
+            armature,
             links,
             tip_mass,
             g,
@@ -1173,6 +1217,7 @@ mod tests {
         };
         FlexConfig {
             links: vec![m(3, 0, 0, 0), m(3, 1, 0, 0), m(3, 0, 1, 0), m(3, 0, 0, 1)],
+            basis: BendingBasis::Loaded,
         }
     }
 
@@ -1204,6 +1249,7 @@ mod tests {
             ("foo=1", "unknown mode kind"),
             ("", "no mode counts"),
             ("by=99", "must be <="),
+            ("by=1;basis=clamped", "unknown bending basis"),
         ] {
             let e = FlexConfig::parse(bad).unwrap_err();
             assert!(e.contains(why), "{bad}: {e}");

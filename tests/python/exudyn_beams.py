@@ -50,7 +50,26 @@ class Beam:
             bendingDamping=self.kelvin_voigt * i)
 
 
-CLAMP, PIN, RIGID, JOINT = "clamp", "pin", "rigid", "joint"
+CLAMP, PIN, RIGID, JOINT, PLATFORM = "clamp", "pin", "rigid", "joint", "platform"
+
+
+@dataclass
+class Platform:
+    """The differential-drive platform linearised at rest in the plane of its yaw: the axle
+    centre A slides along the heading (no lateral slip: the wheels' constraint, holonomic at
+    first order about rest) and the platform yaws about A; the arm's base O1 is `offset`
+    ahead of A. `mass` is the forward inertia m + 2 J_w / r^2, `yaw_inertia` the yaw inertia
+    about A, m d^2 + I_G + 2 J_w b^2 / r^2 (the FMU's platform parameters)."""
+    mass: float
+    yaw_inertia: float
+    offset: float
+
+    @staticmethod
+    def from_start_values(start):
+        m, d = start["platform.mass"], start["platform.com_offset"]
+        jw, r, b = (start[f"platform.{k}"] for k in ("wheel_inertia", "wheel_radius", "half_track"))
+        return Platform(m + 2 * jw / r**2, m * d**2 + start["platform.yaw_inertia"]
+                        + 2 * jw * b**2 / r**2, d)
 
 
 class PlanarArm:
@@ -88,6 +107,16 @@ class PlanarArm:
                     fix(first, 1)
                     if root == CLAMP:
                         fix(first, 2)
+                elif root == PLATFORM:
+                    pf = platform
+                    a = mbs.AddNode(ei.NodeRigidBody2D(referenceCoordinates=[x0 - pf.offset, 0, 0]))
+                    body = mbs.AddObject(ei.ObjectRigidBody2D(
+                        mass=pf.mass, inertia=pf.yaw_inertia, nodeNumber=a))
+                    fix(a, 1)
+                    mbs.AddObject(ei.ObjectJointRevolute2D(markerNumbers=[
+                        mbs.AddMarker(ei.MarkerBodyPosition(bodyNumber=body,
+                                                            localPosition=[pf.offset, 0, 0])),
+                        mbs.AddMarker(ei.MarkerNodePosition(nodeNumber=first))]))
                 elif root == JOINT:
                     fix(first, 0, prev_tip)
                     fix(first, 1, prev_tip)
@@ -105,6 +134,9 @@ class PlanarArm:
             x0 += beam.length
         if tip_mass > 0:
             mbs.AddObject(ei.ObjectRigidBody2D(mass=tip_mass, inertia=0.0, nodeNumber=prev_tip))
+        if hub_inertia > 0:
+            mbs.AddObject(ei.ObjectRigidBody2D(mass=0.0, inertia=hub_inertia,
+                                               nodeNumber=self.roots[0]))
         self.loads = []
         if torque is not None:
             pairs = [(self.roots[driven], 1.0)]
@@ -130,8 +162,9 @@ class PlanarArm:
         constrained system (Exudyn's SVD projection onto the constraints' null space)."""
         values, _ = ComputeODE2Eigenvalues(self.mbs, useAbsoluteValues=True)
         f = np.sqrt(np.sort(np.abs(values))) / (2 * np.pi)
-        # One rigid-body mode per freely turning joint, zero up to rounding.
-        free = sum(kind in (PIN, JOINT) for kind in self.root_kinds)
+        # One rigid-body mode per freely turning joint, zero up to rounding; the platform
+        # adds its forward slide and its yaw about A.
+        free = sum({PIN: 1, JOINT: 1, PLATFORM: 3}.get(kind, 0) for kind in self.root_kinds)
         if free and f[free - 1] > 1e-3 * f[free]:
             raise AssertionError(f"rigid-body modes {f[:free]} Hz are not zero")
         return f[free:free + count]

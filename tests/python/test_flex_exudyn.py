@@ -21,7 +21,7 @@ import numpy as np
 import pytest
 
 from conftest import ROOT
-from exudyn_beams import CLAMP, JOINT, PIN, RIGID, Beam, PlanarArm
+from exudyn_beams import CLAMP, JOINT, PIN, PLATFORM, RIGID, Beam, PlanarArm, Platform
 from fmu_linearisation import Linearisation
 
 TOOL = pathlib.Path(os.environ.get("ROBOFMU_TOOL", ROOT / "target/release/robofmu"))
@@ -37,13 +37,15 @@ PLANES = {
 HELD = {"g": 0.0, "platform.mass": 1e9, "platform.yaw_inertia": 1e9,
         **{f"link[{i}].{k}": 0.0 for i in (1, 2) for k in ("kv", "gamma")}}
 MESHES = (8, 16)
+# Mode counts per link of the loaded basis (`robofmu flex --basis loaded`) in the studies.
+LOADED_MODES = (1, 2)
 
 
-def generate(tmp, spec):
-    path = tmp / (spec.replace(";", "_").replace(",", "").replace("=", "") + ".fmu")
+def generate(tmp, spec, basis="paper"):
+    path = tmp / (spec.replace(";", "_").replace(",", "").replace("=", "") + f"_{basis}.fmu")
     if not path.exists():
-        subprocess.run([str(TOOL), "flex", spec, "-o", str(path)], check=True,
-                       capture_output=True, text=True)
+        subprocess.run([str(TOOL), "flex", spec, "--basis", basis, "-o", str(path)],
+                       check=True, capture_output=True, text=True)
     return str(path)
 
 
@@ -70,8 +72,11 @@ def fmus(tmp_path_factory):
     if not TOOL.exists():
         pytest.fail(f"{TOOL} is missing: build it with `cargo build --release --bin robofmu`")
     tmp = tmp_path_factory.mktemp("flex")
-    return {(plane, n): generate(tmp, PLANES[plane][0].format(n=n))
-            for plane in PLANES for n in MODES} | {"default": generate(tmp, "by=1,1")}
+    return ({(plane, n): generate(tmp, PLANES[plane][0].format(n=n))
+             for plane in PLANES for n in MODES}
+            | {(plane, n, "loaded"): generate(tmp, PLANES[plane][0].format(n=n), "loaded")
+               for plane in PLANES for n in LOADED_MODES}
+            | {"default": generate(tmp, "by=1,1")})
 
 
 def links_of(path):
@@ -180,6 +185,124 @@ def test_coupled_frequencies_converge_to_exudyn_and_robofmu_estimates_the_limit(
               f" {exact[1]:.1f} | {100 * e[1]:+.2f} % | {conv:.2f} | {'yes' if warned else 'no'} |")
 
 
+def test_loaded_basis_is_much_closer_at_one_and_two_modes(fmus):
+    """The loaded basis (`robofmu flex --basis loaded`): each link's modes with the joint's
+    pin at its root where the joint turns and everything outboard as a tip body (a rigid
+    body through a joint that does not turn in the plane, condensed through one that does).
+    The same held arm and Exudyn limit as the convergence study; the loaded basis is a
+    Rayleigh-Ritz basis too (too stiff, less with every mode), and at 1 and 2 modes per link
+    its first coupled frequency is several times closer to Exudyn than the paper's."""
+    print()
+    rows = []
+    for plane, (spec, joint, roots, _) in PLANES.items():
+        links, tip = links_of(fmus[(plane, 1)])
+        exact, _ = richardson(*[PlanarArm(links, roots, n, tip).frequencies(2)
+                                for n in (16, 32)])
+        paper, loaded = [], []
+        for n in LOADED_MODES:
+            s = spec.format(n=n)
+            for basis, out in (("paper", paper), ("loaded", loaded)):
+                path = fmus[(plane, n)] if basis == "paper" else fmus[(plane, n, basis)]
+                f = Linearisation(path, HELD, ["tau[1]", "tau[2]"]).frequencies(
+                    joint_indices(s), 2)
+                out.append(f / exact - 1)
+                rows.append((plane, n, basis, f, exact, out[-1]))
+        paper, loaded = np.array(paper), np.array(loaded)
+        print(f"{plane}: paper {100 * paper[:, 0]} %, loaded {100 * loaded[:, 0]} % (f1)")
+        assert np.all(loaded[:, 0] > 0) and np.all(np.diff(loaded[:, 0]) < 0)
+        assert np.all(loaded[:, 0] < paper[:, 0] / 4), (paper, loaded)
+    print("| plane | modes/link | basis | f1 FMU | f1 Exudyn | f1 error | f2 FMU | f2 error |")
+    for plane, n, basis, f, exact, e in rows:
+        print(f"| {plane} | {n} | {basis} | {f[0]:.2f} | {exact[0]:.2f} | {100 * e[0]:+.2f} % |"
+              f" {f[1]:.1f} | {100 * e[1]:+.2f} % |")
+
+
+ARMATURE = 0.5  # kg m^2 on joint 1, about the arm's own inertia about the joint (0.45)
+
+
+def test_joint_armature_against_a_rotary_inertia_on_the_exudyn_hub(fmus):
+    """`joint[1].armature` (the motor's reflected inertia on the joint's diagonal of the
+    mass matrix) against Exudyn with the same rotary inertia on the pinned hub, the held arm
+    in the horizontal plane (the plane where joint 1 turns, the hub fixed to the ground, so
+    that the rotor's rate is the joint's). The inertia on the hub stiffens the pin towards a
+    clamp: the frequency rises, and both bases converge from above to the new limit; the
+    loaded basis puts the armature on its root (a pin with that rotary inertia)."""
+    spec, joint, roots, _ = PLANES["horizontal"]
+    links, tip = links_of(fmus[("horizontal", 1)])
+    free, _ = exudyn_frequencies(links, roots, tip)
+    exact, _ = richardson(*[PlanarArm(links, roots, n, tip, hub_inertia=ARMATURE).frequencies(2)
+                            for n in MESHES])
+    start = {**HELD, "joint[1].armature": ARMATURE}
+    errors = {}
+    for basis, modes in (("paper", MODES), ("loaded", LOADED_MODES)):
+        for n in modes:
+            path = fmus[("horizontal", n)] if basis == "paper" else fmus[("horizontal", n, basis)]
+            f = Linearisation(path, start, ["tau[1]", "tau[2]"]).frequencies(
+                joint_indices(spec.format(n=n)), 2)
+            errors[(basis, n)] = f[0] / exact[0] - 1
+    print(f"\narmature {ARMATURE} kg m^2: Exudyn {exact[0]:.2f} Hz (without: {free[0]:.2f} Hz);"
+          " f1 error " + ", ".join(f"{b} {n}: {100 * e:+.2f} %" for (b, n), e in errors.items()))
+    assert exact[0] > 1.05 * free[0]
+    paper = np.array([errors[("paper", n)] for n in MODES])
+    loaded = np.array([errors[("loaded", n)] for n in LOADED_MODES])
+    assert np.all(paper > 0) and np.all(np.diff(paper) < 0)
+    assert np.all(loaded > 0) and np.all(np.diff(loaded) < 0)
+    assert loaded[0] < paper[0] / 4
+    assert loaded[-1] < 0.01
+
+
+# Mobile base: the FMU's own platform (20 kg, 1 kg m^2, wheels, G and O1 0.1 m ahead of A).
+MOBILE = {"g": 0.0, **{f"link[{i}].{k}": 0.0 for i in (1, 2) for k in ("kv", "gamma")}}
+
+
+def convergence_rate(n, e):
+    """p and the mode count reaching 1 % of e(n) ~ C n^-p, fitted through the last two."""
+    p = np.log(e[-2] / e[-1]) / np.log(n[-1] / n[-2])
+    reach = next((k for k, v in zip(n, e) if v < 0.01), None)
+    return p, reach if reach is not None else n[-1] * (e[-1] / 0.01) ** (1 / p)
+
+
+def test_coupled_frequencies_on_the_mobile_base_converge_to_exudyn(fmus):
+    """The same study on the mobile base (the platform not held). Exudyn's platform is a rigid
+    body in the plane of its yaw: the axle centre A slides along the heading, the wheels hold
+    it laterally (the no-slip constraint, holonomic at first order about rest), it yaws about
+    A; link 1 is pinned 0.1 m ahead of A. The FMU integrates the full nonholonomic base; its
+    linearisation at rest is this one. In the vertical plane the platform can only slide along
+    the straight arm (the links are axially rigid in the FMU), so the root stays a clamp and
+    Exudyn's model is the held one. Both bases converge from above."""
+    print()
+    rows = []
+    for plane, (spec, joint, roots, _) in PLANES.items():
+        links, tip = links_of(fmus[(plane, 1)])
+        start = start_values(fmus[(plane, 1)])
+        pf = Platform.from_start_values(start)
+        mobile_roots = (PLATFORM, *roots[1:]) if roots[0] == PIN else roots
+        exact, est = richardson(*[PlanarArm(links, mobile_roots, n, tip, platform=pf)
+                                  .frequencies(2) for n in (16, 32)])
+        held, _ = richardson(*[PlanarArm(links, roots, n, tip).frequencies(2) for n in (16, 32)])
+        errors = {}
+        for basis, modes in (("paper", MODES), ("loaded", LOADED_MODES)):
+            for n in modes:
+                path = fmus[(plane, n)] if basis == "paper" else fmus[(plane, n, basis)]
+                f = Linearisation(path, MOBILE, ["tau[1]", "tau[2]"]).frequencies(
+                    joint_indices(spec.format(n=n)), 2)
+                errors[(basis, n)] = f / exact - 1
+                rows.append((plane, n, basis, f, exact, errors[(basis, n)]))
+        paper = np.array([errors[("paper", n)][0] for n in MODES])
+        loaded = np.array([errors[("loaded", n)][0] for n in LOADED_MODES])
+        p, reach = convergence_rate(np.array(MODES), paper)
+        print(f"{plane}: Exudyn mobile {exact} Hz, held {held} Hz; paper f1 error ~ N^-{p:.2f},"
+              f" 1 % at N = {reach:.1f}; loaded {100 * loaded} %")
+        assert np.all(paper > 0) and np.all(np.diff(paper) < 0)
+        assert np.all(loaded > 0) and np.all(np.diff(loaded) < 0)
+        assert np.all(loaded < paper[:len(loaded)] / 4)
+        assert np.all(0.05 * 3 * est[0] / exact[0] < paper)
+    print("| plane | modes/link | basis | f1 FMU | f1 Exudyn | f1 error | f2 FMU | f2 error |")
+    for plane, n, basis, f, exact, e in rows:
+        print(f"| {plane} | {n} | {basis} | {f[0]:.2f} | {exact[0]:.2f} | {100 * e[0]:+.2f} % |"
+              f" {f[1]:.1f} | {100 * e[1]:+.2f} % |")
+
+
 # The tip response: Kelvin-Voigt K_v = 7e6 Pa.s on both links in both codes (zeta = 1.2 % on
 # the vertical first coupled mode, growing with frequency), so that after the pulse the
 # response is the decaying first coupled vibration and not the phase of undamped modes at
@@ -258,10 +381,20 @@ def test_tip_response_to_a_joint_torque_pulse_converges_to_exudyn(fmus):
             errs.append(errors(y))
             rows.append((plane, n, *errs[-1]))
         errs = np.array(errs)
+        loaded = []
+        for n in LOADED_MODES:
+            tf, y = fmu_tip_deflection(fmus[(plane, n, "loaded")], joint, axis)
+            loaded.append(errors(y))
+            rows.append((f"{plane} (loaded basis)", n, *loaded[-1]))
+        loaded = np.array(loaded)
         print(f"{plane}: tip peak {scale:.3e} m; Exudyn 8 -> 16 elements: forced"
               f" {100 * mesh[0]:.1f} %, free {100 * mesh[1]:.1f} %")
         for n, (ef, ev) in zip(MODES, errs):
             print(f"  {n} modes/link: forced {100 * ef:5.1f} %, free {100 * ev:5.1f} %")
+        for n, (ef, ev) in zip(LOADED_MODES, loaded):
+            print(f"  loaded basis, {n} modes/link: forced {100 * ef:5.1f} %, free {100 * ev:5.1f} %")
+        # The loaded basis's one mode follows the free vibration better than the paper's.
+        assert loaded[0, 1] < errs[0, 1]
         # Exudyn converges (linear elements and the trapezoidal rule: O(h^2), so the fine
         # run's error is about a third of the change) and the FMU's error falls with every mode.
         assert np.all(np.array(mesh) < 0.08)

@@ -269,13 +269,19 @@ pub fn dh(
 
 pub fn flex(
     spec: &str,
+    basis: &str,
     output: &Path,
     name: Option<&str>,
     binary: Option<&Path>,
 ) -> Result<(), String> {
+    use robofmu::dynamics::flexible::BendingBasis;
     let started = Instant::now();
-    let cfg = robofmu::models::mobile_flex::FlexConfig::parse(spec)
+    let mut cfg = robofmu::models::mobile_flex::FlexConfig::parse(spec)
         .map_err(|e| format!("SPEC '{spec}': {e}"))?;
+    // `--basis loaded` or `basis=loaded` in the spec: either chooses the loaded basis.
+    if BendingBasis::parse(basis).map_err(|e| format!("--basis: {e}"))? != BendingBasis::Paper {
+        cfg.basis = BendingBasis::parse(basis)?;
+    }
     let default = format!("MobileFlex{}_{}", cfg.links.len(), cfg.total_modes());
     let id = model_identifier(name, &default)?;
     if robofmu::catalog()
@@ -303,7 +309,7 @@ pub fn flex(
 const TRUNCATION_WARNING: f64 = 0.10;
 
 /// Prints the first coupled frequency of the configuration (default parameters, at rest)
-/// with its modes and its converged estimate (the model's own, see
+/// with its modes, in its bending basis, and its converged estimate (the model's own, see
 /// `robofmu::dynamics::flexible::natural_frequencies`), and warns above 10 %.
 fn warn_truncation(cfg: &robofmu::models::mobile_flex::FlexConfig) -> Result<(), String> {
     use robofmu::dynamics::flexible::natural_frequencies::truncation_estimate;

@@ -72,6 +72,11 @@ enum Cmd {
         /// Mode counts per link and kind, e.g. `by=2,2;bz=0,0;ax=0,0;tor=0,0` (bending along
         /// y and z, axial, torsion; one number per link; omitted kinds are 0).
         spec: String,
+        /// Bending mode shapes: `paper` (clamped-free, Korayem & Shafei) or `loaded` (the
+        /// joint's pin with its armature at the root, the outer links as a tip body);
+        /// written into the spec as `basis=loaded`.
+        #[arg(long, default_value = "paper")]
+        basis: String,
         #[command(flatten)]
         out: Output,
     },
@@ -151,8 +156,9 @@ fn run(cli: Cli) -> Result<(), String> {
             out.name.as_deref(),
             out.binary.as_deref(),
         ),
-        Cmd::Flex { spec, out } => generate::flex(
+        Cmd::Flex { spec, basis, out } => generate::flex(
             &spec,
+            &basis,
             &out.output,
             out.name.as_deref(),
             out.binary.as_deref(),

@@ -126,6 +126,9 @@ pub struct KernelLink<T: Scalar> {
     pub(crate) tip_theta: Vec<Vector3<T>>,
     /// Rx(α_i), the fixed part of A′_i.
     pub(crate) twist: Matrix3<T>,
+    /// J_a of the joint's motor, on the joint's diagonal of I(Θ); None when 0 (no
+    /// operations: the paper's count).
+    pub(crate) armature: Option<T>,
 }
 
 /// Constants of the whole system for the recursion.
@@ -213,6 +216,7 @@ impl Kernel<f64> {
                     tip_r: l.tip_r.iter().map(v).collect(),
                     tip_theta: l.tip_theta.iter().map(v).collect(),
                     twist: m3(&l.twist),
+                    armature: l.armature.map(U::from_f64),
                 })
                 .collect(),
             theta_len: self.theta_len,
@@ -478,6 +482,11 @@ impl<T: KernelScalar> Kernel<T> {
             }
         }
         self.backward(ws, out);
+        for li in &self.links[first_link..] {
+            if let Some(ja) = li.armature {
+                out[li.offset] += ja * udot[li.offset];
+            }
+        }
         out[nt] += self.translational_inertia * vad;
         out[nt + 1] += self.yaw_inertia_total * phidd;
     }

@@ -7,11 +7,12 @@
 //! ∂v/∂η = θz + φz). Bending along z: z = W, θy = −Ψ (Korayem & Shafei, eq. 3, −∂w/∂η = θy + φy).
 //! Axial: x = sin((2k−1)πη/2L). Torsion: θx = sin((2k−1)πη/2L).
 
+use super::mobile_manipulator::{joint_twist, MobileManipulatorParams};
 use super::rod::RodMode;
 use super::section::SectionProperties;
-use super::timoshenko::{TimoshenkoBeam, TimoshenkoMode};
+use super::timoshenko::{BeamEnds, RootSupport, TimoshenkoBeam, TimoshenkoMode, TipBody};
 use super::FlexError;
-use nalgebra::Vector3;
+use nalgebra::{Matrix2, Vector3};
 
 /// Numbers of assumed modes of one link, per kind (structural).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -36,6 +37,113 @@ impl ModeCounts {
     pub fn rigid() -> Self {
         Self::default()
     }
+}
+
+/// The bending mode shapes of the links.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum BendingBasis {
+    /// Clamped-free modes of each link alone (Korayem & Shafei, eqs. 103–104): the paper's
+    /// basis and the default.
+    #[default]
+    Paper,
+    /// Modes of each link with the joints' and the outer links' inertia attached
+    /// ([`loaded_ends`]): in the plane where the link's joint turns the root is a pin with
+    /// the joint's armature, elsewhere a clamp; the tip carries everything outboard, as a
+    /// rigid body (straight arm), condensed through the next joint where that joint turns.
+    Loaded,
+}
+
+impl BendingBasis {
+    /// Name in `robofmu flex` specs.
+    pub fn name(self) -> &'static str {
+        match self {
+            BendingBasis::Paper => "paper",
+            BendingBasis::Loaded => "loaded",
+        }
+    }
+
+    /// Parses [`Self::name`].
+    pub fn parse(s: &str) -> Result<Self, String> {
+        match s.trim() {
+            "paper" => Ok(BendingBasis::Paper),
+            "loaded" => Ok(BendingBasis::Loaded),
+            o => Err(format!("unknown bending basis '{o}' (paper, loaded)")),
+        }
+    }
+}
+
+/// The ends of link `i` (0-based) of `params` for its bending along y and along z, for
+/// [`BendingBasis::Loaded`], in the straight arm (q = 0). The outboard (links i+1.. and the
+/// tip mass, along the link's x axis) is a rigid body with mass M, first moment S and
+/// rotary inertia J about link i's tip. Joint i+1 turns in link i's x-z plane when its
+/// twist is non-zero (joint 2), else in the x-y plane. In the plane where it turns the
+/// outboard is pinned through the armature J_a of joint i+1 (kinetic energy
+/// ½(Mẇ² + 2Sẇα̇ + Jα̇²) + ½J_a(α̇ − Ψ̇)², α the outboard's rotation): eliminating α gives
+/// the tip body [[M − S²/(J+J_a), SJ_a/(J+J_a)], [SJ_a/(J+J_a), JJ_a/(J+J_a)]]; elsewhere
+/// it is [[M, S], [S, J]]. The root is a pin with joint i's armature along y (the joint's
+/// own plane), a clamp along z.
+pub fn loaded_ends(params: &MobileManipulatorParams, i: usize) -> Result<[BeamEnds; 2], FlexError> {
+    let links = &params.links;
+    let (mut m, mut s, mut j) = (params.tip_mass, 0.0, 0.0);
+    // Walk inward from the tip mass: x is the distance from link i's tip.
+    let mut x = links[i + 1..].iter().map(|l| l.length).sum::<f64>();
+    s += m * x;
+    j += m * x * x;
+    for lp in links[i + 1..].iter().rev() {
+        let mass_per_length = lp.density * lp.section.properties(lp.poisson_ratio)?.area;
+        let (a, b) = (x - lp.length, x);
+        m += mass_per_length * lp.length;
+        s += mass_per_length * (b * b - a * a) / 2.0;
+        j += mass_per_length * (b * b * b - a * a * a) / 3.0;
+        x = a;
+    }
+    let locked = TipBody {
+        mass: m,
+        first_moment: s,
+        rotary_inertia: j,
+    };
+    let pinned = match links.get(i + 1) {
+        None => locked,
+        Some(next) => {
+            let ja = next.armature;
+            let d = j + ja;
+            TipBody {
+                mass: m - s * s / d,
+                first_moment: s * ja / d,
+                rotary_inertia: j * ja / d,
+            }
+        }
+    };
+    let next_turns_in_z = joint_twist(i + 2) != 0.0;
+    let (tip_y, tip_z) = if next_turns_in_z {
+        (locked, pinned)
+    } else {
+        (pinned, locked)
+    };
+    // Rounding may leave S² a hair above M J in the condensed body.
+    let clean = |t: TipBody| {
+        let k = Matrix2::new(t.mass, t.first_moment, t.first_moment, t.rotary_inertia);
+        if k.determinant() < 0.0 {
+            TipBody {
+                first_moment: t.first_moment.signum() * (t.mass * t.rotary_inertia).sqrt(),
+                ..t
+            }
+        } else {
+            t
+        }
+    };
+    Ok([
+        BeamEnds {
+            root: RootSupport::Pinned {
+                rotary_inertia: links[i].armature,
+            },
+            tip: clean(tip_y),
+        },
+        BeamEnds {
+            root: RootSupport::Clamped,
+            tip: clean(tip_z),
+        },
+    ])
 }
 
 /// Kind of one assumed mode.
@@ -81,7 +189,8 @@ impl LinkMode {
         self.kind
     }
 
-    /// Natural angular frequency of the mode for the isolated clamped-free link (rad/s).
+    /// Natural angular frequency of the mode (rad/s) for the link held as its basis assumes
+    /// (clamped-free alone, or with the ends of [`loaded_ends`]).
     pub fn omega(&self) -> f64 {
         match self.shape {
             Shape::Bending(m) => m.omega(),
@@ -160,6 +269,32 @@ pub fn link_modes(
     section: &SectionProperties,
     length: f64,
 ) -> Result<Vec<LinkMode>, FlexError> {
+    link_modes_held(
+        counts,
+        youngs_modulus,
+        shear_modulus,
+        density,
+        section,
+        length,
+        None,
+    )
+}
+
+/// [`link_modes`] with the bending modes along y and z of the beam held by `ends`
+/// ([`TimoshenkoBeam::loaded_modes`]); `None`: clamped-free.
+pub fn link_modes_held(
+    counts: ModeCounts,
+    youngs_modulus: f64,
+    shear_modulus: f64,
+    density: f64,
+    section: &SectionProperties,
+    length: f64,
+    ends: Option<&[BeamEnds; 2]>,
+) -> Result<Vec<LinkMode>, FlexError> {
+    let bending = |beam: &TimoshenkoBeam, count: usize, dir: usize| match ends {
+        None => beam.clamped_free_modes(count),
+        Some(e) => beam.loaded_modes(count, &e[dir]),
+    };
     let mut out = Vec::with_capacity(counts.total());
     let kga = section.shear_factor * shear_modulus * section.area;
     let rho_a = density * section.area;
@@ -172,7 +307,7 @@ pub fn link_modes(
             density * section.iz,
             length,
         )?;
-        for m in beam.clamped_free_modes(counts.bending_y)? {
+        for m in bending(&beam, counts.bending_y, 0)? {
             out.push(LinkMode {
                 kind: ModeKind::BendingY,
                 shape: Shape::Bending(m),
@@ -187,7 +322,7 @@ pub fn link_modes(
             density * section.iy,
             length,
         )?;
-        for m in beam.clamped_free_modes(counts.bending_z)? {
+        for m in bending(&beam, counts.bending_z, 1)? {
             out.push(LinkMode {
                 kind: ModeKind::BendingZ,
                 shape: Shape::Bending(m),

@@ -41,8 +41,9 @@
 
 pub use super::gibbs_appell::Workspace;
 use super::gibbs_appell::{Kernel, KernelLink};
+pub use super::link_modes::BendingBasis;
 pub use super::link_modes::ModeCounts;
-use super::link_modes::{link_modes, LinkMode};
+use super::link_modes::{link_modes_held, loaded_ends, LinkMode};
 use super::mode_integrals::{LinkIntegralInput, LinkIntegrals};
 use super::section::{SectionProperties, SectionShape};
 use super::timoshenko::MAX_BENDING_MODES;
@@ -101,6 +102,9 @@ pub struct LinkParams {
     pub kelvin_voigt: f64,
     /// Numbers of assumed modes (structural).
     pub modes: ModeCounts,
+    /// J_a, the reflected rotor inertia of the link's joint motor (kg·m²): ½J_a q̇_i² on
+    /// the joint's diagonal of I(Θ) (the rotor turns with the joint rate); 0 in the paper.
+    pub armature: f64,
 }
 
 impl LinkParams {
@@ -116,6 +120,7 @@ impl LinkParams {
             air_damping: 0.025,
             kelvin_voigt: 125.0,
             modes,
+            armature: 0.0,
         }
     }
 }
@@ -129,6 +134,8 @@ pub struct MobileManipulatorParams {
     pub tip_mass: f64,
     /// g (m/s²).
     pub gravity: f64,
+    /// The links' bending mode shapes (the paper's clamped-free ones by default).
+    pub basis: BendingBasis,
 }
 
 impl MobileManipulatorParams {
@@ -144,6 +151,7 @@ impl MobileManipulatorParams {
             links: vec![LinkParams::aluminium_rod(m); 2],
             tip_mass: 0.2,
             gravity: 9.80665,
+            basis: BendingBasis::Paper,
         }
     }
 
@@ -340,6 +348,7 @@ impl MobileManipulator {
             require_positive(&name("rho"), lp.density)?;
             require_non_negative(&name("gamma"), lp.air_damping)?;
             require_non_negative(&name("kv"), lp.kelvin_voigt)?;
+            require_non_negative(&format!("joint[{}].armature", i + 1), lp.armature)?;
             for (count, what) in [
                 (lp.modes.bending_y, "modes.bending_y"),
                 (lp.modes.bending_z, "modes.bending_z"),
@@ -372,13 +381,18 @@ impl MobileManipulator {
                     other => other,
                 })?;
             let g = lp.youngs_modulus / (2.0 * (1.0 + lp.poisson_ratio));
-            let modes = link_modes(
+            let ends = match params.basis {
+                BendingBasis::Paper => None,
+                BendingBasis::Loaded => Some(loaded_ends(&params, i)?),
+            };
+            let modes = link_modes_held(
                 lp.modes,
                 lp.youngs_modulus,
                 g,
                 lp.density,
                 &section,
                 lp.length,
+                ends.as_ref(),
             )?;
             let integrals = LinkIntegrals::new(&LinkIntegralInput {
                 modes: &modes,
@@ -416,7 +430,8 @@ impl MobileManipulator {
         let kernel = Kernel {
             links: links
                 .iter()
-                .map(|l| {
+                .zip(&params.links)
+                .map(|(l, lp)| {
                     let li = &l.integrals;
                     KernelLink {
                         m: li.m,
@@ -437,6 +452,7 @@ impl MobileManipulator {
                         tip_r: li.tip_r.clone(),
                         tip_theta: li.tip_theta.clone(),
                         twist: l.twist,
+                        armature: (lp.armature != 0.0).then_some(lp.armature),
                     }
                 })
                 .collect(),
@@ -652,6 +668,9 @@ impl MobileManipulator {
                 omega = om_in + Z * u[self.links[i + 1].offset];
                 v = r * v_tip;
             }
+        }
+        for (lm, lp) in self.links.iter().zip(&self.params.links) {
+            t += 0.5 * lp.armature * u[lm.offset].powi(2);
         }
         Ok(t)
     }

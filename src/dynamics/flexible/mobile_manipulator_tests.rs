@@ -996,3 +996,128 @@ fn deflected_links_follow_the_independent_kinematics() {
         }
     }
 }
+
+// ------------------------------------------------------------------ joint armature
+
+fn with_armature(mut p: MobileManipulatorParams, ja: &[f64]) -> MobileManipulatorParams {
+    for (l, a) in p.links.iter_mut().zip(ja) {
+        l.armature = *a;
+    }
+    p
+}
+
+#[test]
+fn armature_adds_to_the_joint_diagonal_of_the_inertia_matrix_only() {
+    let ja = [0.03, 0.02, 0.01];
+    let base = MobileManipulatorParams::mobile_flex3();
+    let plain = MobileManipulator::new(base.clone()).unwrap();
+    let geared = MobileManipulator::new(with_armature(base, &ja)).unwrap();
+    let mut rng = Lcg(11);
+    let theta: Vec<f64> = (0..plain.layout().theta)
+        .map(|_| 0.5 * rng.next())
+        .collect();
+    let (mut w0, mut w1) = (plain.workspace(), geared.workspace());
+    let a = plain.inertia_matrix(&mut w0, &theta).unwrap().clone();
+    let b = geared.inertia_matrix(&mut w1, &theta).unwrap().clone();
+    let mut expect = DMatrix::<f64>::zeros(a.nrows(), a.ncols());
+    for (lm, j) in plain.links().iter().zip(ja) {
+        expect[(lm.offset(), lm.offset())] = j;
+    }
+    let err = (&b - &a - &expect).abs().max();
+    assert!(err < 1e-14 * a.abs().max(), "{err:e}");
+}
+
+#[test]
+fn rigid_link_with_armature_accelerates_by_torque_over_total_inertia() {
+    // One rigid link, g = 0, at rest. On any platform q̈ = τ (I⁻¹)_qq, and 1/(I⁻¹)_qq is the
+    // joint's inertia with the platform reacting, which the armature raises by exactly J_a.
+    // On a held platform (10⁶ kg, 10⁶ kg·m²: it moves by ~1e-7 of the arm) q̈ = τ / (J_link +
+    // J_a) with J_link = ρAL³/3 + ρI L + m_tip L² about the joint axis (a rod about its end,
+    // the section's own rotary inertia, the tip mass).
+    let mut p = MobileManipulatorParams::mobile_flex2();
+    p.links.truncate(1);
+    p.links[0].modes = ModeCounts::rigid();
+    p.gravity = 0.0;
+    let (r, l, rho, mt) = (0.01, p.links[0].length, p.links[0].density, p.tip_mass);
+    let area = std::f64::consts::PI * r * r;
+    let j_link = rho * area * l.powi(3) / 3.0 + rho * area * r * r / 4.0 * l + mt * l * l;
+    let tau = 3.0;
+    let qdd = |p: &MobileManipulatorParams, ja: f64| {
+        let model = MobileManipulator::new(with_armature(p.clone(), &[ja])).unwrap();
+        let mut ws = model.workspace();
+        let lay = model.layout();
+        let x = vec![0.0; lay.len];
+        let mut dx = vec![0.0; lay.len];
+        model
+            .derivatives(&mut ws, &x, &[tau], 0.0, 0.0, &mut dx)
+            .unwrap();
+        dx[lay.velocities]
+    };
+    let free0 = tau / qdd(&p, 0.0);
+    let mut held = p.clone();
+    held.platform.mass = 1e6;
+    held.platform.yaw_inertia = 1e6;
+    for ja in [0.0, 0.02, 1.0] {
+        let shift = tau / qdd(&p, ja) - free0;
+        assert!(
+            (shift - ja).abs() < 1e-13,
+            "mobile base: J_a {ja}, shift {shift}"
+        );
+        let (got, expect) = (qdd(&held, ja), tau / (j_link + ja));
+        eprintln!("J_a = {ja}: q̈ = {got} rad/s², τ/(J_link + J_a) = {expect}");
+        assert!((got / expect - 1.0).abs() < 1e-6, "{got} vs {expect}");
+    }
+}
+
+#[test]
+fn energy_balance_with_armature_and_joint_torques() {
+    // Flexible MobileFlex2 on its mobile base, no damping, constant joint torques: the
+    // energy T + V (T with ½J_a q̇²) grows by the work ∫Σ τ_i q̇_i dt.
+    let mut p = with_armature(MobileManipulatorParams::mobile_flex2(), &[0.05, 0.02]);
+    for l in &mut p.links {
+        l.air_damping = 0.0;
+        l.kelvin_voigt = 0.0;
+    }
+    let model = MobileManipulator::new(p).unwrap();
+    let mut ws = model.workspace();
+    let l = model.layout();
+    let mut x = vec![0.0; l.len];
+    let v = l.velocities;
+    x[v] = 0.5;
+    x[v + l.theta] = 0.2;
+    let tau = [0.8, -0.4];
+    let input = |_t: f64| (tau.to_vec(), 0.0, 0.0);
+    let offsets: Vec<usize> = model.links().iter().map(|lm| lm.offset()).collect();
+    let power = |m: &MobileManipulator, xs: &[f64]| {
+        let v = m.layout().velocities;
+        offsets
+            .iter()
+            .zip(tau)
+            .map(|(o, t)| t * xs[v + o])
+            .sum::<f64>()
+    };
+    let (t0, v0) = energy(&model, &mut ws, &x);
+    let h = 5e-5;
+    let mut work = 0.0;
+    for k in 0..10_000 {
+        rk4_step(
+            &model,
+            &mut ws,
+            &mut x,
+            h,
+            &input,
+            k as f64 * h,
+            &power,
+            &mut work,
+        );
+    }
+    let (t1, v1) = energy(&model, &mut ws, &x);
+    let de = (t1 + v1) - (t0 + v0);
+    let rel = (de - work).abs() / work.abs();
+    eprintln!("armature, 0.5 s: energy gained {de:.6e} J, input work {work:.6e} J, rel {rel:.2e}");
+    assert!(work.abs() > 0.1 * (t0 + v0).abs());
+    assert!(rel < 1e-7);
+    // Without the armature in T the balance fails by far more than the bound.
+    let armature_t = 0.5 * (0.05 * x[v].powi(2) + 0.02 * x[v + offsets[1]].powi(2));
+    assert!(armature_t > 1e3 * (de - work).abs());
+}

@@ -25,8 +25,8 @@ mod op_count_tests;
 mod paper_inertia;
 
 pub use mobile_manipulator::{
-    LinkParams, MobileManipulator, MobileManipulatorParams, ModeCounts, PlatformParams, Pose,
-    StateLayout, Workspace,
+    BendingBasis, LinkParams, MobileManipulator, MobileManipulatorParams, ModeCounts,
+    PlatformParams, Pose, StateLayout, Workspace,
 };
 
 use std::fmt;

@@ -23,6 +23,7 @@
 //! [`MAX_BENDING_MODES`] (√s₁L ≈ 17, about 7 digits lost, shapes still good to ~1e-9).
 
 use super::{require_positive, FlexError};
+use nalgebra::Matrix4;
 use std::f64::consts::PI;
 
 /// Largest number of bending modes per transverse direction that is computed.
@@ -59,6 +60,37 @@ pub struct TimoshenkoMode {
     coeff: [f64; 4],
     length: f64,
     above_cutoff: bool,
+    /// Rigid rotation Ψ(0) taken out of a mode whose root turns (W − Ψ(0)η, Ψ − Ψ(0)), so
+    /// that every mode is clamped in the joint's frame; 0 for clamped roots.
+    rigid: f64,
+}
+
+/// What holds the root (η = 0) of a bending beam.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RootSupport {
+    /// W = Ψ = 0.
+    Clamped,
+    /// W = 0, the section turns against a rotary inertia J_r (kg·m²): EIΨ'(0) = −ω²J_r Ψ(0)
+    /// (J_r = 0: a free pin).
+    Pinned { rotary_inertia: f64 },
+}
+
+/// A rigid body fixed to the section at η = L: mass M, first moment S = ∫x dm and rotary
+/// inertia J = ∫x² dm + J_c about the tip (x along the beam beyond the tip), so that its
+/// kinetic energy is ½[Ẇ Ψ̇][[M, S], [S, J]][Ẇ Ψ̇]ᵀ and the tip conditions read
+/// κGA(W' − Ψ) = ω²(M W + S Ψ), EIΨ' = ω²(S W + J Ψ).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TipBody {
+    pub mass: f64,
+    pub first_moment: f64,
+    pub rotary_inertia: f64,
+}
+
+/// The end conditions of a bending beam in place: its root support and its tip body.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BeamEnds {
+    pub root: RootSupport,
+    pub tip: TipBody,
 }
 
 /// Values of one mode at η.
@@ -71,6 +103,27 @@ pub struct ModeValue {
     /// Ψ, Ψ'.
     pub psi: f64,
     pub dpsi: f64,
+}
+
+/// Bisects `f` on [lo, hi] where f(lo) has the sign of `f_lo` and f(hi) the other.
+fn bisect(f: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64, f_lo: f64) -> f64 {
+    let s_lo = f_lo.signum();
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        let fm = f(mid);
+        if fm == 0.0 {
+            return mid;
+        }
+        if fm.signum() == s_lo {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
 }
 
 /// (c(s,x), S(s,x)).
@@ -170,6 +223,64 @@ impl TimoshenkoBeam {
 
     /// The first `count` clamped-free modes, in increasing frequency, W(L) = 1.
     pub fn clamped_free_modes(&self, count: usize) -> Result<Vec<TimoshenkoMode>, FlexError> {
+        // Start where the Euler–Bernoulli wavenumber is 0.05/L.
+        self.scan_modes(
+            count,
+            0.05,
+            "clamped-free",
+            |w| self.frequency_function(w),
+            |w| self.mode_at(w),
+        )
+    }
+
+    /// The first `count` modes of the beam held by `ends` (root support, tip body), in
+    /// increasing frequency (the rigid rotation of a pinned root at ω = 0 left out), each
+    /// with its rigid rotation at the root taken out (clamped in the joint's frame) and
+    /// W(L) = 1. With a clamped root and no tip body these are [`Self::clamped_free_modes`].
+    pub fn loaded_modes(
+        &self,
+        count: usize,
+        ends: &BeamEnds,
+    ) -> Result<Vec<TimoshenkoMode>, FlexError> {
+        let t = ends.tip;
+        for (name, v) in [
+            ("tip.mass", t.mass),
+            ("tip.rotary_inertia", t.rotary_inertia),
+        ] {
+            super::require_non_negative(name, v)?;
+        }
+        if let RootSupport::Pinned { rotary_inertia } = ends.root {
+            super::require_non_negative("root.rotary_inertia", rotary_inertia)?;
+        }
+        if !(t.first_moment.is_finite()
+            && t.first_moment.powi(2) <= t.mass * t.rotary_inertia * (1.0 + 1e-12))
+        {
+            return Err(FlexError::InvalidParameter(format!(
+                "tip body: first moment {} with mass {} and rotary inertia {} is not a rigid body (S² ≤ M J)",
+                t.first_moment, t.mass, t.rotary_inertia
+            )));
+        }
+        // A heavy tip body lowers the first root far below the free one (βL⁴ ≈ 3 m_beam / M):
+        // start at βL = 1e-3, below it for any tip up to 1e12 beam masses.
+        self.scan_modes(
+            count,
+            1e-3,
+            "loaded",
+            |w| self.loaded_function(w, ends),
+            |w| self.loaded_mode_at(w, ends),
+        )
+    }
+
+    /// Brackets the roots of `f` by a scan from the Euler–Bernoulli wavenumber `start`/L,
+    /// each step moving no wavenumber by more than 0.05/L, and bisects them.
+    fn scan_modes(
+        &self,
+        count: usize,
+        start: f64,
+        what: &str,
+        f: impl Fn(f64) -> f64,
+        mode_at: impl Fn(f64) -> Result<TimoshenkoMode, FlexError>,
+    ) -> Result<Vec<TimoshenkoMode>, FlexError> {
         if count > MAX_BENDING_MODES {
             return Err(FlexError::InvalidParameter(format!(
                 "bending mode count = {count} must be <= {MAX_BENDING_MODES}"
@@ -180,10 +291,9 @@ impl TimoshenkoBeam {
             return Ok(modes);
         }
         let l = self.length;
-        // Start where the Euler–Bernoulli wavenumber is 0.05/L.
         let eb = (self.bending_stiffness / self.mass_per_length).sqrt();
-        let mut w_lo = (0.05 / l).powi(2) * eb;
-        let mut f_lo = self.frequency_function(w_lo);
+        let mut w_lo = (start / l).powi(2) * eb;
+        let mut f_lo = f(w_lo);
         let mut h = w_lo;
         let max_steps = 2_000_000;
         let mut steps = 0;
@@ -191,7 +301,7 @@ impl TimoshenkoBeam {
             steps += 1;
             if steps > max_steps {
                 return Err(FlexError::ModeSolve(format!(
-                    "only {} of {count} clamped-free roots found below omega = {w_lo}",
+                    "only {} of {count} {what} roots found below omega = {w_lo}",
                     modes.len()
                 )));
             }
@@ -209,19 +319,19 @@ impl TimoshenkoBeam {
                 }
                 h *= 0.5;
             };
-            let f_hi = self.frequency_function(w_hi);
+            let f_hi = f(w_hi);
             if !f_hi.is_finite() {
                 return Err(FlexError::ModeSolve(format!(
-                    "frequency function not finite at omega = {w_hi}"
+                    "{what} frequency function not finite at omega = {w_hi}"
                 )));
             }
             if f_lo == 0.0 || f_lo.signum() != f_hi.signum() {
                 let root = if f_lo == 0.0 {
                     w_lo
                 } else {
-                    self.bisect(w_lo, w_hi, f_lo)
+                    bisect(&f, w_lo, w_hi, f_lo)
                 };
-                modes.push(self.mode_at(root)?);
+                modes.push(mode_at(root)?);
             }
             w_lo = w_hi;
             f_lo = f_hi;
@@ -229,24 +339,79 @@ impl TimoshenkoBeam {
         Ok(modes)
     }
 
-    fn bisect(&self, mut lo: f64, mut hi: f64, f_lo: f64) -> f64 {
-        let s_lo = f_lo.signum();
-        for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            if mid <= lo || mid >= hi {
-                break;
-            }
-            let fm = self.frequency_function(mid);
-            if fm == 0.0 {
-                return mid;
-            }
-            if fm.signum() == s_lo {
-                lo = mid;
-            } else {
-                hi = mid;
+    /// The 4×4 boundary matrix of the beam held by `ends` on the coefficients of
+    /// (φ₁(s₁), φ₂(s₁), φ₁(s₂), φ₂(s₂)): W(0); Ψ(0) or Ψ'(0) + ω²J_rΨ(0)/EI;
+    /// [W'(L) − Ψ(L) − ω²(MW + SΨ)/κGA]/(−a), with W' − Ψ = −aS (φ₁), −ac (φ₂) exactly (the
+    /// difference of two large hyperbolic terms would lose digits); Ψ'(L) − ω²(SW + JΨ)/EI.
+    /// Returns the matrix with unit columns and the norms divided out.
+    fn loaded_matrix(&self, omega: f64, ends: &BeamEnds) -> (Matrix4<f64>, [f64; 4]) {
+        let r = self.roots(omega);
+        let w2 = omega * omega;
+        let (ei, rho_a, l) = (self.bending_stiffness, self.mass_per_length, self.length);
+        let t = ends.tip;
+        let mut m = Matrix4::zeros();
+        for k in 0..2 {
+            let (s, p) = (r.s[k], r.p[k]);
+            let (c, sf) = cs(s, l);
+            // (W, W', Ψ, Ψ') at 0 and (W, Ψ, Ψ') at L of φ₁ = (c, pS) and φ₂ = (sS, pc).
+            let at0 = [[1.0, 0.0, 0.0, p], [0.0, s, p, 0.0]];
+            let at_l = [[c, p * sf, p * c], [s * sf, p * c, p * s * sf]];
+            for b in 0..2 {
+                let col = 2 * k + b;
+                let [w0, _, psi0, dpsi0] = at0[b];
+                let [wl, psil, dpsil] = at_l[b];
+                m[(0, col)] = w0 / l;
+                m[(1, col)] = match ends.root {
+                    RootSupport::Clamped => psi0,
+                    RootSupport::Pinned { rotary_inertia } => {
+                        l * dpsi0 + w2 * rotary_inertia * l / ei * psi0
+                    }
+                };
+                let shear = if b == 0 { sf } else { c };
+                m[(2, col)] = (shear + (t.mass * wl + t.first_moment * psil) / rho_a) / l;
+                m[(3, col)] =
+                    l * dpsil - w2 * l * (t.first_moment * wl + t.rotary_inertia * psil) / ei;
             }
         }
-        0.5 * (lo + hi)
+        // Unit columns: the hyperbolic ones grow like cosh(√s₁L); scaling them keeps the
+        // determinant's and the null vector's rounding at the size of the largest entry.
+        let mut norms = [1.0; 4];
+        for (k, mut c) in m.column_iter_mut().enumerate() {
+            let n = c.norm();
+            if n > 0.0 {
+                c /= n;
+                norms[k] = n;
+            }
+        }
+        (m, norms)
+    }
+
+    /// Zero exactly at the natural frequencies of the beam held by `ends`: the determinant
+    /// of the column-scaled boundary matrix (the scales are positive and continuous in ω).
+    fn loaded_function(&self, omega: f64, ends: &BeamEnds) -> f64 {
+        self.loaded_matrix(omega, ends).0.determinant()
+    }
+
+    fn loaded_mode_at(&self, omega: f64, ends: &BeamEnds) -> Result<TimoshenkoMode, FlexError> {
+        let r = self.roots(omega);
+        let (m, norms) = self.loaded_matrix(omega, ends);
+        let svd = m.svd(false, true);
+        let v_t = svd
+            .v_t
+            .ok_or_else(|| FlexError::ModeSolve(format!("no SVD at omega = {omega}")))?;
+        let k = svd.singular_values.imin();
+        let coeff = [0, 1, 2, 3].map(|c| v_t[(k, c)] / norms[c]);
+        let mut mode = TimoshenkoMode {
+            omega,
+            s: r.s,
+            p: r.p,
+            coeff,
+            length: self.length,
+            above_cutoff: omega > self.cutoff_omega(),
+            rigid: 0.0,
+        };
+        mode.rigid = mode.eval(0.0).psi;
+        self.normalise(mode)
     }
 
     fn mode_at(&self, omega: f64) -> Result<TimoshenkoMode, FlexError> {
@@ -261,15 +426,21 @@ impl TimoshenkoBeam {
             (m[1][1], -m[1][0])
         };
         let coeff = [a, b, -a, -b * r.p[0] / r.p[1]];
-        let mut mode = TimoshenkoMode {
+        let mode = TimoshenkoMode {
             omega,
             s: r.s,
             p: r.p,
             coeff,
             length: self.length,
             above_cutoff: omega > self.cutoff_omega(),
+            rigid: 0.0,
         };
-        // Normalise to unit tip deflection.
+        self.normalise(mode)
+    }
+
+    /// Scales a mode to unit tip deflection.
+    fn normalise(&self, mut mode: TimoshenkoMode) -> Result<TimoshenkoMode, FlexError> {
+        let omega = mode.omega;
         let tip = mode.eval(self.length).w;
         let peak = (0..=64)
             .map(|k| mode.eval(self.length * k as f64 / 64.0).w.abs())
@@ -283,6 +454,7 @@ impl TimoshenkoBeam {
         for c in mode.coeff.iter_mut() {
             *c /= tip;
         }
+        mode.rigid /= tip;
         Ok(mode)
     }
 }
@@ -334,6 +506,9 @@ impl TimoshenkoMode {
             v.psi += kb * p * c;
             v.dpsi += kb * p * s * sf;
         }
+        v.w -= self.rigid * eta;
+        v.dw -= self.rigid;
+        v.psi -= self.rigid;
         v
     }
 }
@@ -398,6 +573,22 @@ mod tests {
     /// Timoshenko FE model: 2-node elements, linear w and ψ, consistent mass with rotary
     /// inertia, one-point (reduced) shear integration. Returns the lowest ω (rad/s).
     fn fem_frequencies(beam: &TimoshenkoBeam, elements: usize, count: usize) -> Vec<f64> {
+        let ends = BeamEnds {
+            root: RootSupport::Clamped,
+            tip: TipBody::default(),
+        };
+        fem_frequencies_with(beam, &ends, elements, count)
+    }
+
+    /// The same FE model held by `ends`: w₀ = 0, ψ₀ = 0 (clamped) or the root rotary inertia
+    /// on ψ₀ (pinned, its rigid rotation at ω = 0 left out); the tip body's [[M, S], [S, J]]
+    /// on (w_N, ψ_N).
+    fn fem_frequencies_with(
+        beam: &TimoshenkoBeam,
+        ends: &BeamEnds,
+        elements: usize,
+        count: usize,
+    ) -> Vec<f64> {
         let h = beam.length / elements as f64;
         let ndof = 2 * (elements + 1);
         let mut k = DMatrix::<f64>::zeros(ndof, ndof);
@@ -420,16 +611,151 @@ mod tests {
                 m[(d[i + 1], d[j + 1])] += beam.rotary_inertia_per_length * h / 6.0 * c;
             }
         }
-        // Clamp node 0.
-        let k = k.view((2, 2), (ndof - 2, ndof - 2)).into_owned();
-        let m = m.view((2, 2), (ndof - 2, ndof - 2)).into_owned();
+        let t = ends.tip;
+        let (wn, pn) = (ndof - 2, ndof - 1);
+        m[(wn, wn)] += t.mass;
+        m[(wn, pn)] += t.first_moment;
+        m[(pn, wn)] += t.first_moment;
+        m[(pn, pn)] += t.rotary_inertia;
+        // Clamp node 0, or pin it (w₀ = 0) with the root's rotary inertia on ψ₀.
+        let (first, rigid) = match ends.root {
+            RootSupport::Clamped => (2, 0),
+            RootSupport::Pinned { rotary_inertia } => {
+                m[(1, 1)] += rotary_inertia;
+                (1, 1)
+            }
+        };
+        let k = k
+            .view((first, first), (ndof - first, ndof - first))
+            .into_owned();
+        let m = m
+            .view((first, first), (ndof - first, ndof - first))
+            .into_owned();
         let l = m.cholesky().unwrap().l();
         let li = l.clone().try_inverse().unwrap();
         let a = &li * k * li.transpose();
         let a = (&a + a.transpose()) * 0.5;
         let mut ev: Vec<f64> = a.symmetric_eigenvalues().iter().copied().collect();
         ev.sort_by(|x, y| x.partial_cmp(y).unwrap());
-        ev.iter().take(count).map(|l| l.sqrt()).collect()
+        ev.iter()
+            .skip(rigid)
+            .take(count)
+            .map(|l| l.max(0.0).sqrt())
+            .collect()
+    }
+
+    /// The ends of link 1 of MobileFlex2 in the plane of joint 1 (a free pin, or one with a
+    /// rotor) carrying link 2 (ρAL = 0.424 kg, 0.5 m) and the 0.2 kg tip mass rigidly: about
+    /// the tip, M = 0.624, S = 0.424·0.25 + 0.2·0.5, J = 0.424·0.5²/3 + 0.2·0.5².
+    fn outboard_ends(root: RootSupport) -> BeamEnds {
+        let (m2, l2, mt) = (0.848 * 0.5, 0.5, 0.2);
+        BeamEnds {
+            root,
+            tip: TipBody {
+                mass: m2 + mt,
+                first_moment: m2 * l2 / 2.0 + mt * l2,
+                rotary_inertia: m2 * l2 * l2 / 3.0 + mt * l2 * l2,
+            },
+        }
+    }
+
+    #[test]
+    fn loaded_modes_without_loads_are_the_clamped_free_modes() {
+        let beam = aluminium_rod(0.01, 0.5);
+        let ends = BeamEnds {
+            root: RootSupport::Clamped,
+            tip: TipBody::default(),
+        };
+        let a = beam.clamped_free_modes(4).unwrap();
+        let b = beam.loaded_modes(4, &ends).unwrap();
+        for (x, y) in a.iter().zip(&b) {
+            assert!((x.omega() / y.omega() - 1.0).abs() < 1e-12);
+            for k in 0..=8 {
+                let eta = beam.length * k as f64 / 8.0;
+                let (u, v) = (x.eval(eta), y.eval(eta));
+                assert!((u.w - v.w).abs() < 1e-9 && (u.psi - v.psi).abs() < 1e-8);
+            }
+        }
+    }
+
+    #[test]
+    fn loaded_modes_match_timoshenko_finite_elements() {
+        // A clamped root with the outer link as tip body, a pinned root with and without a
+        // rotary inertia (rigid rotation removed), and a stubby beam whose shear matters.
+        let cases = [
+            (
+                aluminium_rod(0.01, 0.5),
+                outboard_ends(RootSupport::Clamped),
+            ),
+            (
+                aluminium_rod(0.01, 0.5),
+                outboard_ends(RootSupport::Pinned {
+                    rotary_inertia: 0.0,
+                }),
+            ),
+            (
+                aluminium_rod(0.01, 0.5),
+                outboard_ends(RootSupport::Pinned {
+                    rotary_inertia: 0.01,
+                }),
+            ),
+            (
+                aluminium_rod(0.01, 0.05),
+                BeamEnds {
+                    root: RootSupport::Pinned {
+                        rotary_inertia: 1e-5,
+                    },
+                    tip: TipBody {
+                        mass: 0.05,
+                        first_moment: 5e-4,
+                        rotary_inertia: 1e-5,
+                    },
+                },
+            ),
+        ];
+        for (beam, ends) in cases {
+            let modes = beam.loaded_modes(3, &ends).unwrap();
+            let coarse = fem_frequencies_with(&beam, &ends, 150, 3);
+            let fine = fem_frequencies_with(&beam, &ends, 300, 3);
+            for i in 0..3 {
+                let w = modes[i].omega();
+                // Richardson extrapolation of the O(h²) element.
+                let extrap = (4.0 * fine[i] - coarse[i]) / 3.0;
+                let rel = (extrap - w).abs() / w;
+                eprintln!(
+                    "{ends:?} mode {}: {:.3} Hz, FE(300) {:.3} Hz, extrapolated rel {rel:.1e}",
+                    i + 1,
+                    modes[i].frequency_hz(),
+                    fine[i] / (2.0 * PI)
+                );
+                assert!(rel < 1e-7, "mode {i}: rel {rel}");
+                // In the joint's frame: clamped at the root, unit tip deflection. W(0) comes
+                // from the 4×4 null vector, whose rounding carries the hyperbolic terms'
+                // growth cosh(√s₁L) (≈ 1e3 at mode 3): 1e-10 of the tip.
+                let (v0, vl) = (modes[i].eval(0.0), modes[i].eval(beam.length));
+                assert!(v0.w.abs() < 1e-9 && v0.psi.abs() < 1e-12 / beam.length);
+                assert!((vl.w - 1.0).abs() < 1e-9, "W(L) = {}", vl.w);
+            }
+        }
+        // The tip body lowers the first mode far below the free end's.
+        let beam = aluminium_rod(0.01, 0.5);
+        let free = beam.clamped_free_modes(1).unwrap()[0].omega();
+        let loaded = beam
+            .loaded_modes(1, &outboard_ends(RootSupport::Clamped))
+            .unwrap()[0]
+            .omega();
+        assert!(loaded < 0.5 * free, "{loaded} vs {free}");
+    }
+
+    #[test]
+    fn loaded_modes_reject_a_tip_that_is_no_rigid_body() {
+        let beam = aluminium_rod(0.01, 0.5);
+        let mut ends = outboard_ends(RootSupport::Clamped);
+        ends.tip.first_moment = 10.0;
+        assert!(beam.loaded_modes(1, &ends).is_err());
+        ends.tip.first_moment = 0.0;
+        ends.tip.mass = -1.0;
+        assert!(beam.loaded_modes(1, &ends).is_err());
     }
 
     #[test]
