@@ -67,7 +67,8 @@ class Platform:
     @staticmethod
     def from_start_values(start):
         m, d = start["platform.mass"], start["platform.com_offset"]
-        jw, r, b = (start[f"platform.{k}"] for k in ("wheel_inertia", "wheel_radius", "half_track"))
+        jw, r, b = (start[f"platform.{k}"]
+                    for k in ("wheel_inertia", "wheel_radius", "half_track"))
         return Platform(m + 2 * jw / r**2, m * d**2 + start["platform.yaw_inertia"]
                         + 2 * jw * b**2 / r**2, d)
 
@@ -77,9 +78,12 @@ class PlanarArm:
     (`CLAMP`/`PIN` to the ground for the first link, `RIGID`/`JOINT` to the previous tip),
     `elements` beam elements per link and `tip_mass` at the last tip. `torque(t)` (N·m), if
     given, acts on the joint of the link `driven` (0-based): on that link's root rotation and,
-    for a joint between links, opposite on the previous tip."""
+    for a joint between links, opposite on the previous tip. `hub_inertia` (kg m^2) is a
+    rotary inertia on the first link's root (a motor's rotor on a ground pin). A first root
+    `PLATFORM` pins link 1 to `platform` (a `Platform`) instead of the ground."""
 
-    def __init__(self, links, roots, elements, tip_mass, torque=None, driven=0):
+    def __init__(self, links, roots, elements, tip_mass, torque=None, driven=0,
+                 hub_inertia=0.0, platform=None):
         self.sc = exu.SystemContainer()
         mbs = self.sc.AddSystem()
         self.mbs = mbs
@@ -109,7 +113,8 @@ class PlanarArm:
                         fix(first, 2)
                 elif root == PLATFORM:
                     pf = platform
-                    a = mbs.AddNode(ei.NodeRigidBody2D(referenceCoordinates=[x0 - pf.offset, 0, 0]))
+                    a = mbs.AddNode(ei.NodeRigidBody2D(
+                        referenceCoordinates=[x0 - pf.offset, 0, 0]))
                     body = mbs.AddObject(ei.ObjectRigidBody2D(
                         mass=pf.mass, inertia=pf.yaw_inertia, nodeNumber=a))
                     fix(a, 1)

@@ -208,7 +208,7 @@ def test_loaded_basis_is_much_closer_at_one_and_two_modes(fmus):
                 out.append(f / exact - 1)
                 rows.append((plane, n, basis, f, exact, out[-1]))
         paper, loaded = np.array(paper), np.array(loaded)
-        print(f"{plane}: paper {100 * paper[:, 0]} %, loaded {100 * loaded[:, 0]} % (f1)")
+        print(f"{plane}: f1 error, paper {100 * paper[:, 0]} %, loaded {100 * loaded[:, 0]} %")
         assert np.all(loaded[:, 0] > 0) and np.all(np.diff(loaded[:, 0]) < 0)
         assert np.all(loaded[:, 0] < paper[:, 0] / 4), (paper, loaded)
     print("| plane | modes/link | basis | f1 FMU | f1 Exudyn | f1 error | f2 FMU | f2 error |")
@@ -224,9 +224,11 @@ def test_joint_armature_against_a_rotary_inertia_on_the_exudyn_hub(fmus):
     """`joint[1].armature` (the motor's reflected inertia on the joint's diagonal of the
     mass matrix) against Exudyn with the same rotary inertia on the pinned hub, the held arm
     in the horizontal plane (the plane where joint 1 turns, the hub fixed to the ground, so
-    that the rotor's rate is the joint's). The inertia on the hub stiffens the pin towards a
-    clamp: the frequency rises, and both bases converge from above to the new limit; the
-    loaded basis puts the armature on its root (a pin with that rotary inertia)."""
+    that the rotor's rate is the joint's). The rotor's inertia holds the hub back, so the pin
+    acts more like a clamp with the outer link swinging on link 1: the first frequency falls
+    (49.7 -> 14.1 Hz). The paper's clamped modes suit that better than a free pin (+10 % at one
+    mode instead of +36 %); the loaded basis, whose root is a pin with this rotary inertia, is
+    within 1e-4 from one mode."""
     spec, joint, roots, _ = PLANES["horizontal"]
     links, tip = links_of(fmus[("horizontal", 1)])
     free, _ = exudyn_frequencies(links, roots, tip)
@@ -241,14 +243,13 @@ def test_joint_armature_against_a_rotary_inertia_on_the_exudyn_hub(fmus):
                 joint_indices(spec.format(n=n)), 2)
             errors[(basis, n)] = f[0] / exact[0] - 1
     print(f"\narmature {ARMATURE} kg m^2: Exudyn {exact[0]:.2f} Hz (without: {free[0]:.2f} Hz);"
-          " f1 error " + ", ".join(f"{b} {n}: {100 * e:+.2f} %" for (b, n), e in errors.items()))
-    assert exact[0] > 1.05 * free[0]
+          " f1 error " + ", ".join(f"{b} {n}: {100 * e:+.4f} %" for (b, n), e in errors.items()))
+    assert exact[0] < 0.5 * free[0]
     paper = np.array([errors[("paper", n)] for n in MODES])
     loaded = np.array([errors[("loaded", n)] for n in LOADED_MODES])
     assert np.all(paper > 0) and np.all(np.diff(paper) < 0)
-    assert np.all(loaded > 0) and np.all(np.diff(loaded) < 0)
-    assert loaded[0] < paper[0] / 4
-    assert loaded[-1] < 0.01
+    assert 0.05 < paper[0] < 0.15
+    assert np.all(np.abs(loaded) < 1e-4)
 
 
 # Mobile base: the FMU's own platform (20 kg, 1 kg m^2, wheels, G and O1 0.1 m ahead of A).
