@@ -2,7 +2,9 @@
 (tests/python/exudyn_beams.py), built from the FMU's own start values: clamped-free link
 frequencies, and the two-link arm on a held base (its joints turning freely) with 1-4 bending
 modes per link: the first two coupled frequencies, and 0.5 s of the tip deflection after a
-joint-torque pulse. Exudyn's mesh error is shown by two meshes (linear elements: O(h^2),
+joint-torque pulse; the same for the loaded basis (`robofmu flex --basis loaded`) at 1 and 2
+modes, the joint armature against a rotary inertia on Exudyn's hub, and the frequencies on
+the mobile base (the platform not held). Exudyn's mesh error is shown by two meshes (linear elements: O(h^2),
 Richardson-extrapolated) and is far below every bound asserted here.
 
 The arm is straight (q = 0) with g = 0, so its motion splits into two planes:

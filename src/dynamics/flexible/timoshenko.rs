@@ -14,6 +14,12 @@
 //! clamped conditions; its roots are bracketed by a scan whose step keeps every wavenumber
 //! change below 0.05/L, then bisected to machine precision.
 //!
+//! [`TimoshenkoBeam::loaded_modes`] solves the same beam with other ends ([`BeamEnds`]): a
+//! root pinned against a rotary inertia (or clamped) and a rigid tip body; the four boundary
+//! conditions then give a 4×4 determinant (columns scaled to unit norm), bracketed and bisected
+//! the same way. A pinned root's rigid rotation Ψ(0) is taken out of each mode (W − Ψ(0)η,
+//! Ψ − Ψ(0): same strains), so that every mode is clamped in the joint's frame.
+//!
 //! Normalisation: unit tip deflection, W(L) = 1, so a modal coordinate is the tip deflection
 //! that mode contributes (m). The Gibbs–Appell code is independent of the normalisation (it
 //! uses the mode integrals), but the outputs `delta[i,j]` carry this meaning.
