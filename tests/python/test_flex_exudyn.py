@@ -4,8 +4,8 @@ frequencies, and the two-link arm on a held base (its joints turning freely) wit
 modes per link: the first two coupled frequencies, and 0.5 s of the tip deflection after a
 joint-torque pulse; the same for the loaded basis (`robofmu flex --basis loaded`) at 1 and 2
 modes, the joint armature against a rotary inertia on Exudyn's hub, and the frequencies on
-the mobile base (the platform not held). Exudyn's mesh error is shown by two meshes (linear elements: O(h^2),
-Richardson-extrapolated) and is far below every bound asserted here.
+the mobile base (the platform not held). Exudyn's mesh error is shown by two meshes (linear
+elements: O(h^2), Richardson-extrapolated) and is far below every bound asserted here.
 
 The arm is straight (q = 0) with g = 0, so its motion splits into two planes:
 - horizontal: joint 1 turns (a pin on the held base), link 1 bends along its y axis
@@ -193,7 +193,9 @@ def test_loaded_basis_is_much_closer_at_one_and_two_modes(fmus):
     body through a joint that does not turn in the plane, condensed through one that does).
     The same held arm and Exudyn limit as the convergence study; the loaded basis is a
     Rayleigh-Ritz basis too (too stiff, less with every mode), and at 1 and 2 modes per link
-    its first coupled frequency is several times closer to Exudyn than the paper's."""
+    its first coupled frequency is several times closer to Exudyn than the paper's (measured:
+    +0.29 % against +36 % at one mode, horizontal). `robofmu flex --basis loaded` prints the
+    loaded basis's first frequency and does not warn."""
     print()
     rows = []
     for plane, (spec, joint, roots, _) in PLANES.items():
@@ -209,6 +211,12 @@ def test_loaded_basis_is_much_closer_at_one_and_two_modes(fmus):
                     joint_indices(s), 2)
                 out.append(f / exact - 1)
                 rows.append((plane, n, basis, f, exact, out[-1]))
+            # `robofmu flex` estimates and warns in the chosen basis: none of these warns.
+            log = subprocess.run([str(TOOL), "flex", s, "--basis", "loaded", "-o",
+                                  os.devnull + ".fmu"], capture_output=True, text=True).stderr
+            chosen = float(log.split("first coupled frequency ")[1].split(" Hz")[0])
+            assert abs(chosen / (1 + loaded[-1][0]) / exact[0] - 1) < 1e-3, log
+            assert "warning" not in log, log
         paper, loaded = np.array(paper), np.array(loaded)
         print(f"{plane}: f1 error, paper {100 * paper[:, 0]} %, loaded {100 * loaded[:, 0]} %")
         assert np.all(loaded[:, 0] > 0) and np.all(np.diff(loaded[:, 0]) < 0)
@@ -395,7 +403,8 @@ def test_tip_response_to_a_joint_torque_pulse_converges_to_exudyn(fmus):
         for n, (ef, ev) in zip(MODES, errs):
             print(f"  {n} modes/link: forced {100 * ef:5.1f} %, free {100 * ev:5.1f} %")
         for n, (ef, ev) in zip(LOADED_MODES, loaded):
-            print(f"  loaded basis, {n} modes/link: forced {100 * ef:5.1f} %, free {100 * ev:5.1f} %")
+            print(f"  loaded basis, {n} modes/link: forced {100 * ef:5.1f} %,"
+                  f" free {100 * ev:5.1f} %")
         # The loaded basis's one mode follows the free vibration better than the paper's.
         assert loaded[0, 1] < errs[0, 1]
         # Exudyn converges (linear elements and the trapezoidal rule: O(h^2), so the fine
