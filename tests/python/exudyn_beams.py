@@ -78,7 +78,8 @@ class PlanarArm:
     (`CLAMP`/`PIN` to the ground for the first link, `RIGID`/`JOINT` to the previous tip),
     `elements` beam elements per link and `tip_mass` at the last tip. `torque(t)` (N·m), if
     given, acts on the joint of the link `driven` (0-based): on that link's root rotation and,
-    for a joint between links, opposite on the previous tip. `hub_inertia` (kg m^2) is a
+    for a joint between links, opposite on the previous tip (on the platform for a
+    `PLATFORM` root). `hub_inertia` (kg m^2) is a
     rotary inertia on the first link's root (a motor's rotor on a ground pin). A first root
     `PLATFORM` pins link 1 to `platform` (a `Platform`) instead of the ground."""
 
@@ -98,6 +99,7 @@ class PlanarArm:
 
         x0 = 0.0
         self.roots, self.tips = [], []
+        self.platform_node = None
         prev_tip = None
         for beam, root in zip(links, roots):
             template = beam.template(elements)
@@ -117,6 +119,7 @@ class PlanarArm:
                         referenceCoordinates=[x0 - pf.offset, 0, 0]))
                     body = mbs.AddObject(ei.ObjectRigidBody2D(
                         mass=pf.mass, inertia=pf.yaw_inertia, nodeNumber=a))
+                    self.platform_node = a
                     fix(a, 1)
                     mbs.AddObject(ei.ObjectJointRevolute2D(markerNumbers=[
                         mbs.AddMarker(ei.MarkerBodyPosition(bodyNumber=body,
@@ -147,6 +150,9 @@ class PlanarArm:
             pairs = [(self.roots[driven], 1.0)]
             if roots[driven] == JOINT:
                 pairs.append((self.tips[driven - 1], -1.0))
+            elif roots[driven] == PLATFORM:
+                # The motor's reaction yaws the platform.
+                pairs.append((self.platform_node, -1.0))
             for node, sign in pairs:
                 m = mbs.AddMarker(ei.MarkerNodeCoordinate(nodeNumber=node, coordinate=2))
                 self.loads.append((mbs.AddLoad(ei.LoadCoordinate(markerNumber=m, load=0.0)), sign))
@@ -179,7 +185,8 @@ class PlanarArm:
         at the same joint angles (the relative cross-section rotations at the joints, as an
         encoder reads them), sampled every `sample` s over [0, stop]; trapezoidal rule
         (generalised-alpha with spectral radius 1: no numerical damping, period error
-        (omega h)^2 / 12)."""
+        (omega h)^2 / 12). On a platform the rigid arm starts at the moving pin, link 1 along
+        its root's rotation (the platform's yaw plus the joint angle)."""
         mbs = self.mbs
         nodes = self.roots + self.tips
         sensors = [mbs.AddSensor(ei.SensorNode(
@@ -211,10 +218,10 @@ class PlanarArm:
         # The rigid counterpart: every link straight, each joint turned by the recorded
         # relative rotation, a rigid connection by none.
         angle = np.zeros_like(t)
-        point = np.zeros((len(t), 2))
+        point = pos[0].copy()
         for k in range(n):
             kind = self.root_kinds[k]
-            if kind == PIN:
+            if kind in (PIN, PLATFORM):
                 angle = rot[k]
             elif kind == JOINT:
                 angle = angle + rot[k] - rot[n + k - 1]

@@ -3,9 +3,11 @@
 frequencies, and the two-link arm on a held base (its joints turning freely) with 1-4 bending
 modes per link: the first two coupled frequencies, and 0.5 s of the tip deflection after a
 joint-torque pulse; the same for the loaded basis (`robofmu flex --basis loaded`) at 1 and 2
-modes, the joint armature against a rotary inertia on Exudyn's hub, and the frequencies on
-the mobile base (the platform not held). Exudyn's mesh error is shown by two meshes (linear
-elements: O(h^2), Richardson-extrapolated) and is far below every bound asserted here.
+modes, the joint armature against a rotary inertia on Exudyn's hub, and the frequencies and
+the tip response on the mobile base (the platform not held; both bases at 1-4 modes).
+Exudyn's mesh error is shown by two meshes (linear elements: O(h^2), Richardson-extrapolated)
+and is far below every bound asserted here; where an FMU error is below it (the tip after the
+pulse from two modes in places), the test says so and asserts only that.
 
 The arm is straight (q = 0) with g = 0, so its motion splits into two planes:
 - horizontal: joint 1 turns (a pin on the held base), link 1 bends along its y axis
@@ -39,7 +41,8 @@ PLANES = {
 HELD = {"g": 0.0, "platform.mass": 1e9, "platform.yaw_inertia": 1e9,
         **{f"link[{i}].{k}": 0.0 for i in (1, 2) for k in ("kv", "gamma")}}
 MESHES = (8, 16)
-# Mode counts per link of the loaded basis (`robofmu flex --basis loaded`) in the studies.
+# Mode counts per link of the loaded basis (`robofmu flex --basis loaded`) in the held-base
+# and frequency studies (the mobile-base tip study takes all of MODES).
 LOADED_MODES = (1, 2)
 
 
@@ -77,7 +80,7 @@ def fmus(tmp_path_factory):
     return ({(plane, n): generate(tmp, PLANES[plane][0].format(n=n))
              for plane in PLANES for n in MODES}
             | {(plane, n, "loaded"): generate(tmp, PLANES[plane][0].format(n=n), "loaded")
-               for plane in PLANES for n in LOADED_MODES}
+               for plane in PLANES for n in MODES}
             | {"default": generate(tmp, "by=1,1")})
 
 
@@ -330,14 +333,14 @@ def pulse(t):
     return TAU0 * np.sin(np.pi * t / PULSE) ** 2 if t < PULSE else 0.0
 
 
-def fmu_tip_deflection(path, joint, axis, pulse_step=2e-5, step=1e-4):
-    """Co-simulation of the held arm under the torque pulse on `joint` (sampled at the
-    midpoint of each communication step, O(h^2)); the tip deflection ee.p - ee.p_rigid along
-    world `axis` every `step`."""
+def fmu_tip_deflection(path, joint, axis, base=DAMPED, pulse_step=2e-5, step=1e-4):
+    """Co-simulation of the arm (held by the `base` start values, or not) under the torque
+    pulse on `joint` (sampled at the midpoint of each communication step, O(h^2)); the tip
+    deflection ee.p - ee.p_rigid along world `axis` every `step`."""
     md = fmpy.read_model_description(path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     fmu = fmpy.instantiate_fmu(fmpy.extract(path), md, fmi_type="CoSimulation")
-    start = {**DAMPED, "solver.rel_tol": 1e-10, "solver.abs_tol": 1e-14}
+    start = {**base, "solver.rel_tol": 1e-10, "solver.abs_tol": 1e-14}
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     fmu.setReal([vr[k] for k in start], list(start.values()))
@@ -364,6 +367,40 @@ def fmu_tip_deflection(path, joint, axis, pulse_step=2e-5, step=1e-4):
     return np.arange(len(ys)) * step, np.array(ys)
 
 
+EXUDYN_TIP = {}
+
+
+def exudyn_tip(fmus, plane, mobile=False):
+    """Exudyn's tip deflection after the pulse, 8 elements at 2e-5 s and 16 at 1e-5 s (each
+    run once per module): the held arm, or on the platform where joint 1 turns (in the
+    vertical plane the mobile base's root is the held clamp, see the frequency study)."""
+    spec, joint, roots, _ = PLANES[plane]
+    if mobile and roots[0] == PIN:
+        roots = (PLATFORM, *roots[1:])
+    key = (plane, roots)
+    if key not in EXUDYN_TIP:
+        links, tip = links_of(fmus[(plane, 1)])
+        pf = Platform.from_start_values(start_values(fmus[(plane, 1)]))
+        links = [dataclasses.replace(b, kelvin_voigt=7e6) for b in links]
+        EXUDYN_TIP[key] = [PlanarArm(links, roots, n, tip, torque=pulse, driven=joint - 1,
+                                     platform=pf).tip_deflection(STOP, h, 1e-4)
+                           for n, h in ((8, 2e-5), (16, 1e-5))]
+    return EXUDYN_TIP[key]
+
+
+def tip_errors(runs):
+    """Largest |FMU - Exudyn| over the forced window and after it, relative to Exudyn's
+    peak, of a tip deflection y (on Exudyn's fine run's sample times)."""
+    t, exudyn = runs[1]
+    forced = t <= FORCED
+    scale = np.max(np.abs(exudyn))
+
+    def errors(y):
+        e = np.abs(y - exudyn) / scale
+        return e[forced].max(), e[~forced].max()
+    return errors, scale
+
+
 def test_tip_response_to_a_joint_torque_pulse_converges_to_exudyn(fmus):
     """0.5 s of the tip deflection after a 2 ms joint-torque pulse, 1-4 modes per link,
     against Exudyn (8 elements at 2e-5 s and 16 at 1e-5 s: their difference bounds its
@@ -372,18 +409,9 @@ def test_tip_response_to_a_joint_torque_pulse_converges_to_exudyn(fmus):
     print()
     rows = []
     for plane, (spec, joint, roots, axis) in PLANES.items():
-        links, tip = links_of(fmus[(plane, 1)])
-        links = [dataclasses.replace(b, kelvin_voigt=7e6) for b in links]
-        runs = [PlanarArm(links, roots, n, tip, torque=pulse, driven=joint - 1)
-                .tip_deflection(STOP, h, 1e-4) for n, h in ((8, 2e-5), (16, 1e-5))]
-        t, exudyn = runs[1]
-        forced = t <= FORCED
-        scale = np.max(np.abs(exudyn))
-
-        def errors(y):
-            e = np.abs(y - exudyn) / scale
-            return e[forced].max(), e[~forced].max()
-
+        runs = exudyn_tip(fmus, plane)
+        t = runs[1][0]
+        errors, scale = tip_errors(runs)
         mesh = errors(runs[0][1])
         errs = []
         for n in MODES:
@@ -425,3 +453,82 @@ def test_tip_response_to_a_joint_torque_pulse_converges_to_exudyn(fmus):
     print("| plane | modes/link | tip error, first 20 ms | tip error, 20 ms - 0.5 s |")
     for plane, n, ef, ev in rows:
         print(f"| {plane} | {n} | {100 * ef:.1f} % | {100 * ev:.1f} % |")
+
+
+# Mobile base with the tip study's Kelvin-Voigt damping.
+MOBILE_DAMPED = {**MOBILE, **{f"link[{i}].kv": 7e6 for i in (1, 2)}}
+
+
+def test_tip_response_on_the_mobile_base_converges_to_exudyn(fmus):
+    """The tip study on the mobile base (platform free; Exudyn's platform as in the frequency
+    study, the motor's reaction on its yaw), 1-4 modes per link in both bases, the same
+    windows and Exudyn meshes as on the held base. Horizontal: the pulse turns the arm one way
+    and the platform the other; the platform's change of the tip deflection (0.7 % of its
+    peak: the first frequency moves by 0.06 %, a phase over 25 periods) is reproduced by the
+    loaded basis to 10 % of that change, within Exudyn's own uncertainty of it (its 8 -> 16
+    elements change of it is 34 %). Vertical: the root is the held clamp to first order
+    (Exudyn's held model); the FMU's free platform leaves the tip as on the held base."""
+    print()
+    rows = []
+    for plane, (spec, joint, roots, axis) in PLANES.items():
+        runs = exudyn_tip(fmus, plane, mobile=True)
+        held_runs = exudyn_tip(fmus, plane)
+        held = held_runs[1][1]
+        t = runs[1][0]
+        errors, scale = tip_errors(runs)
+        mesh = errors(runs[0][1])
+        moved = np.max(np.abs(runs[1][1] - held)) / scale
+        errs = {}
+        for basis in ("paper", "loaded"):
+            for n in MODES:
+                path = fmus[(plane, n)] if basis == "paper" else fmus[(plane, n, basis)]
+                tf, y = fmu_tip_deflection(path, joint, axis, MOBILE_DAMPED)
+                assert len(tf) == len(t) and np.allclose(tf, t, atol=1e-9)
+                errs[basis] = errs.get(basis, []) + [errors(y)]
+                rows.append((plane, basis, n, *errs[basis][-1]))
+        paper, loaded = np.array(errs["paper"]), np.array(errs["loaded"])
+        print(f"{plane}: tip peak {scale:.3e} m, {100 * moved:.2f} % of it from the held base;"
+              f" Exudyn 8 -> 16 elements: forced {100 * mesh[0]:.1f} %, free {100 * mesh[1]:.1f} %")
+        for basis, e in (("paper", paper), ("loaded", loaded)):
+            print(f"  {basis}: forced " + ", ".join(f"{100 * v:.1f}" for v in e[:, 0])
+                  + " %; free " + ", ".join(f"{100 * v:.1f}" for v in e[:, 1]) + " %")
+        # Exudyn converges as on the held base; the forced window needs the higher modes in
+        # both bases (above Exudyn's error for all N) and its error falls with every mode.
+        assert np.all(np.array(mesh) < 0.08)
+        assert np.all(np.diff(paper[:, 0]) < 0) and np.all(np.diff(loaded[:, 0]) < 0)
+        assert np.all(paper[:, 0] > mesh[0]) and np.all(loaded[:, 0] > mesh[0])
+        # After the pulse the loaded basis is within Exudyn's own mesh change from two modes,
+        # where its error stops falling (1.4-1.7 % horizontal, 0.8 % vertical: Exudyn's
+        # error, a third of its 8 -> 16 change, not the FMU's); one mode is above it.
+        assert loaded[0, 1] > mesh[1] and np.all(loaded[1:, 1] < mesh[1])
+        if plane == "horizontal":
+            # The paper basis's free vibration carries its frequency error as phase: it falls
+            # with every mode and stays far above Exudyn's error (50 % at four modes).
+            assert np.all(np.diff(paper[:, 1]) < 0) and np.all(paper[:, 1] > mesh[1])
+            assert paper[-1, 0] < 0.2 and 0.4 < paper[-1, 1] < 0.6
+            assert np.all(loaded[:, 1] < paper[:, 1] / 4)
+        # The platform's own effect: the FMU's mobile-minus-held tip deflection (loaded basis,
+        # two modes, the same pulse on the held base) against Exudyn's.
+        _, y_held = fmu_tip_deflection(fmus[(plane, 2, "loaded")], joint, axis)
+        _, y_mobile = fmu_tip_deflection(fmus[(plane, 2, "loaded")], joint, axis, MOBILE_DAMPED)
+        if plane == "horizontal":
+            assert 0.002 < moved < 0.02
+            change = runs[1][1] - held
+            change_mesh = np.max(np.abs(runs[0][1] - held_runs[0][1] - change))
+            change_err = np.max(np.abs(y_mobile - y_held - change))
+            print(f"  platform's change of the tip: Exudyn {np.max(np.abs(change)):.3e} m"
+                  f" (8 -> 16 elements: {change_mesh / np.max(np.abs(change)):.1%}), FMU"
+                  f" (loaded, 2 modes) off by {change_err / np.max(np.abs(change)):.1%}")
+            assert change_err < min(change_mesh, 0.2 * np.max(np.abs(change)))
+        else:
+            # One paper mode is 12 % off; from two on within Exudyn's own mesh change, where
+            # the paper's error still falls (1.8, 1.1, 0.7 %) but Exudyn cannot confirm it.
+            assert paper[0, 1] > 3 * mesh[1] and np.all(paper[1:, 1] < mesh[1])
+            assert paper[-1, 0] < 0.15
+            # The FMU's free platform moves the vertical response at second order only.
+            print(f"  FMU (loaded, 2 modes) free platform - held: "
+                  f"{np.max(np.abs(y_mobile - y_held)) / scale:.1e} of the peak")
+            assert np.max(np.abs(y_mobile - y_held)) < 1e-3 * scale
+    print("| plane | basis | modes/link | tip error, first 20 ms | tip error, 20 ms - 0.5 s |")
+    for plane, basis, n, ef, ev in rows:
+        print(f"| {plane} | {basis} | {n} | {100 * ef:.1f} % | {100 * ev:.1f} % |")
