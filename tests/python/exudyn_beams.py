@@ -50,7 +50,27 @@ class Beam:
             bendingDamping=self.kelvin_voigt * i)
 
 
-CLAMP, PIN, RIGID, JOINT = "clamp", "pin", "rigid", "joint"
+CLAMP, PIN, RIGID, JOINT, PLATFORM = "clamp", "pin", "rigid", "joint", "platform"
+
+
+@dataclass
+class Platform:
+    """The differential-drive platform linearised at rest in the plane of its yaw: the axle
+    centre A slides along the heading (no lateral slip: the wheels' constraint, holonomic at
+    first order about rest) and the platform yaws about A; the arm's base O1 is `offset`
+    ahead of A. `mass` is the forward inertia m + 2 J_w / r^2, `yaw_inertia` the yaw inertia
+    about A, m d^2 + I_G + 2 J_w b^2 / r^2 (the FMU's platform parameters)."""
+    mass: float
+    yaw_inertia: float
+    offset: float
+
+    @staticmethod
+    def from_start_values(start):
+        m, d = start["platform.mass"], start["platform.com_offset"]
+        jw, r, b = (start[f"platform.{k}"]
+                    for k in ("wheel_inertia", "wheel_radius", "half_track"))
+        return Platform(m + 2 * jw / r**2, m * d**2 + start["platform.yaw_inertia"]
+                        + 2 * jw * b**2 / r**2, d)
 
 
 class PlanarArm:
@@ -58,9 +78,13 @@ class PlanarArm:
     (`CLAMP`/`PIN` to the ground for the first link, `RIGID`/`JOINT` to the previous tip),
     `elements` beam elements per link and `tip_mass` at the last tip. `torque(t)` (N·m), if
     given, acts on the joint of the link `driven` (0-based): on that link's root rotation and,
-    for a joint between links, opposite on the previous tip."""
+    for a joint between links, opposite on the previous tip (on the platform for a
+    `PLATFORM` root). `hub_inertia` (kg m^2) is a
+    rotary inertia on the first link's root (a motor's rotor on a ground pin). A first root
+    `PLATFORM` pins link 1 to `platform` (a `Platform`) instead of the ground."""
 
-    def __init__(self, links, roots, elements, tip_mass, torque=None, driven=0):
+    def __init__(self, links, roots, elements, tip_mass, torque=None, driven=0,
+                 hub_inertia=0.0, platform=None):
         self.sc = exu.SystemContainer()
         mbs = self.sc.AddSystem()
         self.mbs = mbs
@@ -75,6 +99,7 @@ class PlanarArm:
 
         x0 = 0.0
         self.roots, self.tips = [], []
+        self.platform_node = None
         prev_tip = None
         for beam, root in zip(links, roots):
             template = beam.template(elements)
@@ -88,6 +113,18 @@ class PlanarArm:
                     fix(first, 1)
                     if root == CLAMP:
                         fix(first, 2)
+                elif root == PLATFORM:
+                    pf = platform
+                    a = mbs.AddNode(ei.NodeRigidBody2D(
+                        referenceCoordinates=[x0 - pf.offset, 0, 0]))
+                    body = mbs.AddObject(ei.ObjectRigidBody2D(
+                        mass=pf.mass, inertia=pf.yaw_inertia, nodeNumber=a))
+                    self.platform_node = a
+                    fix(a, 1)
+                    mbs.AddObject(ei.ObjectJointRevolute2D(markerNumbers=[
+                        mbs.AddMarker(ei.MarkerBodyPosition(bodyNumber=body,
+                                                            localPosition=[pf.offset, 0, 0])),
+                        mbs.AddMarker(ei.MarkerNodePosition(nodeNumber=first))]))
                 elif root == JOINT:
                     fix(first, 0, prev_tip)
                     fix(first, 1, prev_tip)
@@ -105,11 +142,17 @@ class PlanarArm:
             x0 += beam.length
         if tip_mass > 0:
             mbs.AddObject(ei.ObjectRigidBody2D(mass=tip_mass, inertia=0.0, nodeNumber=prev_tip))
+        if hub_inertia > 0:
+            mbs.AddObject(ei.ObjectRigidBody2D(mass=0.0, inertia=hub_inertia,
+                                               nodeNumber=self.roots[0]))
         self.loads = []
         if torque is not None:
             pairs = [(self.roots[driven], 1.0)]
             if roots[driven] == JOINT:
                 pairs.append((self.tips[driven - 1], -1.0))
+            elif roots[driven] == PLATFORM:
+                # The motor's reaction yaws the platform.
+                pairs.append((self.platform_node, -1.0))
             for node, sign in pairs:
                 m = mbs.AddMarker(ei.MarkerNodeCoordinate(nodeNumber=node, coordinate=2))
                 self.loads.append((mbs.AddLoad(ei.LoadCoordinate(markerNumber=m, load=0.0)), sign))
@@ -130,8 +173,9 @@ class PlanarArm:
         constrained system (Exudyn's SVD projection onto the constraints' null space)."""
         values, _ = ComputeODE2Eigenvalues(self.mbs, useAbsoluteValues=True)
         f = np.sqrt(np.sort(np.abs(values))) / (2 * np.pi)
-        # One rigid-body mode per freely turning joint, zero up to rounding.
-        free = sum(kind in (PIN, JOINT) for kind in self.root_kinds)
+        # One rigid-body mode per freely turning joint, zero up to rounding; the platform
+        # adds its forward slide and its yaw about A.
+        free = sum({PIN: 1, JOINT: 1, PLATFORM: 3}.get(kind, 0) for kind in self.root_kinds)
         if free and f[free - 1] > 1e-3 * f[free]:
             raise AssertionError(f"rigid-body modes {f[:free]} Hz are not zero")
         return f[free:free + count]
@@ -141,7 +185,8 @@ class PlanarArm:
         at the same joint angles (the relative cross-section rotations at the joints, as an
         encoder reads them), sampled every `sample` s over [0, stop]; trapezoidal rule
         (generalised-alpha with spectral radius 1: no numerical damping, period error
-        (omega h)^2 / 12)."""
+        (omega h)^2 / 12). On a platform the rigid arm starts at the moving pin, link 1 along
+        its root's rotation (the platform's yaw plus the joint angle)."""
         mbs = self.mbs
         nodes = self.roots + self.tips
         sensors = [mbs.AddSensor(ei.SensorNode(
@@ -173,10 +218,10 @@ class PlanarArm:
         # The rigid counterpart: every link straight, each joint turned by the recorded
         # relative rotation, a rigid connection by none.
         angle = np.zeros_like(t)
-        point = np.zeros((len(t), 2))
+        point = pos[0].copy()
         for k in range(n):
             kind = self.root_kinds[k]
-            if kind == PIN:
+            if kind in (PIN, PLATFORM):
                 angle = rot[k]
             elif kind == JOINT:
                 angle = angle + rot[k] - rot[n + k - 1]
