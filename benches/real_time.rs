@@ -81,7 +81,7 @@ struct Run {
     failure: Option<String>,
 }
 
-fn run(e: &FmuEntry, s: &Solver, steps: usize) -> Run {
+fn run(e: &FmuEntry, s: &Solver, quasi_static: bool, steps: usize) -> Run {
     let vr = |n: &str| {
         e.interface
             .value_reference(n)
@@ -102,6 +102,8 @@ fn run(e: &FmuEntry, s: &Solver, steps: usize) -> Run {
     }
     u.set_integer(vr("solver.method"), s.method).unwrap();
     u.set_integer(vr("solver.max_steps"), 100_000_000).unwrap();
+    u.set_boolean(vr("model.quasi_static_axial_torsion"), quasi_static)
+        .unwrap();
     u.exit_initialization().unwrap();
     for (name, v) in [
         ("tau[1]", 0.2),
@@ -174,6 +176,8 @@ fn percentiles(v: &[f64]) -> (f64, f64, f64) {
 struct Case {
     label: String,
     entry: &'static FmuEntry,
+    /// `model.quasi_static_axial_torsion` (the reference too: its own model).
+    quasi_static: bool,
     reference_steps: usize,
     solvers: Vec<(Solver, usize)>,
 }
@@ -211,31 +215,51 @@ fn main() {
             (fixed("rosw h=1e-4", 4, 1e-4), long),
         ]
     };
+    // With the axial and torsional modes quasi-static the fastest mode left is bending
+    // (below 2 kHz): explicit methods at larger steps become candidates.
+    let quasi = |dopri: usize, long: usize| {
+        vec![
+            (adaptive("dopri45 1e-6", 1, 1e-6, 1e-9), dopri),
+            (adaptive("dopri45 1e-4", 1, 1e-4, 1e-7), dopri),
+            (fixed("rk4 h=2.5e-4", 2, 2.5e-4), long),
+            (fixed("rk4 h=1e-4", 2, 1e-4), long),
+            (fixed("rosw h=1e-3", 4, 1e-3), long),
+            (fixed("rosw h=2.5e-4", 4, 2.5e-4), long),
+        ]
+    };
+    let case = |label: &str, entry, quasi_static, reference_steps, solvers| Case {
+        label: label.into(),
+        entry,
+        quasi_static,
+        reference_steps,
+        solvers,
+    };
     let cases = [
-        Case {
-            label: "MobileFlex2".into(),
-            entry: shipped("MobileFlex2"),
-            reference_steps: 3000,
-            solvers: every(10_000, 3000, 10_000),
-        },
-        Case {
-            label: "MobileFlex3".into(),
-            entry: shipped("MobileFlex3"),
-            reference_steps: 1000,
-            solvers: every(300, 50, 10_000),
-        },
-        Case {
-            label: "(4,2)".into(),
-            entry: generated(4, 2),
-            reference_steps: 300,
-            solvers: every(100, 20, 2000),
-        },
-        Case {
-            label: "(6,3)".into(),
-            entry: generated(6, 3),
-            reference_steps: 100,
-            solvers: every(50, 10, 500),
-        },
+        case(
+            "MobileFlex2",
+            shipped("MobileFlex2"),
+            false,
+            3000,
+            every(10_000, 3000, 10_000),
+        ),
+        case(
+            "MobileFlex3",
+            shipped("MobileFlex3"),
+            false,
+            1000,
+            every(300, 50, 10_000),
+        ),
+        case(
+            "MobileFlex3qs",
+            shipped("MobileFlex3"),
+            true,
+            3000,
+            quasi(3000, 10_000),
+        ),
+        case("(4,2)", generated(4, 2), false, 300, every(100, 20, 2000)),
+        case("(4,2)qs", generated(4, 2), true, 300, quasi(300, 2000)),
+        case("(6,3)", generated(6, 3), false, 100, every(50, 10, 500)),
+        case("(6,3)qs", generated(6, 3), true, 100, quasi(100, 500)),
     ];
     let only = std::env::var("ROBOFMU_RT_CASE").ok();
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
@@ -260,13 +284,25 @@ fn main() {
         .iter()
         .filter(|c| only.as_ref().is_none_or(|o| *o == c.label))
     {
-        let reference = run(
+        let tight = adaptive("ref", 1, 1e-10, 1e-13);
+        let reference = run(c.entry, &tight, c.quasi_static, c.reference_steps);
+        let check = run(
             c.entry,
-            &adaptive("ref", 1, 1e-10, 1e-13),
+            &adaptive("ref", 1, 1e-9, 1e-12),
+            c.quasi_static,
             c.reference_steps,
         );
-        let check = run(c.entry, &adaptive("ref", 1, 1e-9, 1e-12), c.reference_steps);
         let (ree, rq) = deviation(&check, &reference);
+        if c.quasi_static {
+            // The model error: the quasi-static model's reference against the dynamic one.
+            let dynamic = run(c.entry, &tight, false, c.reference_steps);
+            let (mee, mq) = deviation(&reference, &dynamic);
+            println!(
+                "{:<12} quasi-static axial/torsion against the dynamic modes (both dopri45 rel 1e-10) over {} s: ee {mee:.2e} m, q {mq:.2e} rad",
+                c.label,
+                dynamic.ee.len().min(reference.ee.len()) as f64 * H,
+            );
+        }
         println!(
             "{:<12} {} states; reference dopri45 rel 1e-10 over {} s; its uncertainty (rel 1e-9 against it): ee {ree:.1e} m, q {rq:.1e} rad{}",
             c.label,
@@ -275,7 +311,7 @@ fn main() {
             reference.failure.as_deref().map(|f| format!(" REFERENCE FAILED: {f}")).unwrap_or_default()
         );
         for (s, steps) in &c.solvers {
-            let r = run(c.entry, s, *steps);
+            let r = run(c.entry, s, c.quasi_static, *steps);
             let (med, p999, worst) = percentiles(&r.seconds);
             let (cpu_med, _, cpu_worst) = percentiles(&r.cpu_seconds);
             let (ee, q) = deviation(&r, &reference);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MobileFlex2" guid="{d591b9f8-e2eb-5549-9bcc-923de9baf59d}" description="2 viscoelastic Timoshenko links (2 assumed modes) on a differential-drive mobile base (Korayem &amp; Shafei, Gibbs-Appell), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-16T22:54:58Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MobileFlex2" guid="{703ef8e0-383a-5829-a7ca-b8a00bef5f0b}" description="2 viscoelastic Timoshenko links (2 assumed modes) on a differential-drive mobile base (Korayem &amp; Shafei, Gibbs-Appell), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-24T17:53:43Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="MobileFlex2" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="MobileFlex2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -365,174 +365,177 @@
     <ScalarVariable name="power.input" valueReference="93" description="power of the joint and wheel torques, sum tau_i qd_i + tauR wR + tauL wL" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method_index" valueReference="94" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="model.quasi_static_axial_torsion" valueReference="94" description="axial and torsional modes quasi-static: their inertia and damping neglected, their stiffness kept (the deflection follows the load; their states stay 0, their delta outputs are the solved deflection, their deltad 0); off = the paper's model" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method_index" valueReference="95" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[1]" valueReference="95" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[1]" valueReference="96" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[2]" valueReference="96" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[2]" valueReference="97" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[3]" valueReference="97" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[3]" valueReference="98" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[4]" valueReference="98" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[4]" valueReference="99" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.base.x" valueReference="99" description="x of A (world)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.base.x" valueReference="100" description="x of A (world)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.base.y" valueReference="100" description="y of A (world)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.base.y" valueReference="101" description="y of A (world)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.base.phi" valueReference="101" description="platform heading" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.base.phi" valueReference="102" description="platform heading" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.wheel.angle[1]" valueReference="102" description="right, left wheel angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.wheel.angle[1]" valueReference="103" description="right, left wheel angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.wheel.angle[2]" valueReference="103" description="right, left wheel angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.wheel.angle[2]" valueReference="104" description="right, left wheel angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[1]" valueReference="104" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[1]" valueReference="105" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[2]" valueReference="105" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[2]" valueReference="106" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[3]" valueReference="106" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[3]" valueReference="107" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[4]" valueReference="107" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[4]" valueReference="108" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[5]" valueReference="108" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[5]" valueReference="109" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[6]" valueReference="109" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[6]" valueReference="110" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.dissipated" valueReference="110" description="friction work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.dissipated" valueReference="111" description="friction work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.input" valueReference="111" description="actuator work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.input" valueReference="112" description="actuator work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[1])" valueReference="112" description="time derivative of state.theta[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="96"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.theta[2])" valueReference="113" description="time derivative of state.theta[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[1])" valueReference="113" description="time derivative of state.theta[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="97"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[3])" valueReference="114" description="time derivative of state.theta[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[2])" valueReference="114" description="time derivative of state.theta[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="98"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[4])" valueReference="115" description="time derivative of state.theta[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[3])" valueReference="115" description="time derivative of state.theta[3]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="99"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.base.x)" valueReference="116" description="time derivative of state.base.x" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="100"/>
+    <ScalarVariable name="der(state.theta[4])" valueReference="116" description="time derivative of state.theta[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="100"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.base.y)" valueReference="117" description="time derivative of state.base.y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.base.x)" valueReference="117" description="time derivative of state.base.x" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="101"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.base.phi)" valueReference="118" description="time derivative of state.base.phi" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="102"/>
+    <ScalarVariable name="der(state.base.y)" valueReference="118" description="time derivative of state.base.y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="102"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.wheel.angle[1])" valueReference="119" description="time derivative of state.wheel.angle[1]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.base.phi)" valueReference="119" description="time derivative of state.base.phi" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="103"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.wheel.angle[2])" valueReference="120" description="time derivative of state.wheel.angle[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.wheel.angle[1])" valueReference="120" description="time derivative of state.wheel.angle[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="104"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[1])" valueReference="121" description="time derivative of state.u[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="105"/>
+    <ScalarVariable name="der(state.wheel.angle[2])" valueReference="121" description="time derivative of state.wheel.angle[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="105"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[2])" valueReference="122" description="time derivative of state.u[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[1])" valueReference="122" description="time derivative of state.u[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="106"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[3])" valueReference="123" description="time derivative of state.u[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[2])" valueReference="123" description="time derivative of state.u[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="107"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[4])" valueReference="124" description="time derivative of state.u[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[3])" valueReference="124" description="time derivative of state.u[3]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="108"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[5])" valueReference="125" description="time derivative of state.u[5]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[4])" valueReference="125" description="time derivative of state.u[4]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="109"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[6])" valueReference="126" description="time derivative of state.u[6]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[5])" valueReference="126" description="time derivative of state.u[5]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="110"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.dissipated)" valueReference="127" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
-      <Real unit="W" derivative="111"/>
+    <ScalarVariable name="der(state.u[6])" valueReference="127" description="time derivative of state.u[6]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="111"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.input)" valueReference="128" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="128" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
       <Real unit="W" derivative="112"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.input)" valueReference="129" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="113"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="20" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="21" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="34" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="35" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="58" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="61" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="63" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="64" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="65" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="66" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="67" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="68" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="71" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="72" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="73" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="74" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="75" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="76" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="77" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="78" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="79" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="80" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="81" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="82" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="83" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="84" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="85" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="86" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="87" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="88" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="89" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="90" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="91" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="92" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="93" dependencies="96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="94" dependencies="54 55 56 57 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="20" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="21" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="35" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="86" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="90" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="92" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="93" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="54 55 56 57 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="113" dependencies="105" dependenciesKind="dependent"/>
       <Unknown index="114" dependencies="106" dependenciesKind="dependent"/>
       <Unknown index="115" dependencies="107" dependenciesKind="dependent"/>
       <Unknown index="116" dependencies="108" dependenciesKind="dependent"/>
-      <Unknown index="117" dependencies="102 109" dependenciesKind="dependent dependent"/>
-      <Unknown index="118" dependencies="102 109" dependenciesKind="dependent dependent"/>
-      <Unknown index="119" dependencies="110" dependenciesKind="dependent"/>
-      <Unknown index="120" dependencies="109 110" dependenciesKind="dependent dependent"/>
-      <Unknown index="121" dependencies="109 110" dependenciesKind="dependent dependent"/>
-      <Unknown index="122" dependencies="54 55 56 57 96 97 98 99 105 106 107 108 109 110" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="123" dependencies="54 55 56 57 96 97 98 99 105 106 107 108 109 110" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="124" dependencies="54 55 56 57 96 97 98 99 105 106 107 108 109 110" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="125" dependencies="54 55 56 57 96 97 98 99 105 106 107 108 109 110" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="126" dependencies="54 55 56 57 96 97 98 99 105 106 107 108 109 110" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="127" dependencies="54 55 56 57 96 97 98 99 105 106 107 108 109 110" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="128" dependencies="106 108" dependenciesKind="dependent dependent"/>
-      <Unknown index="129" dependencies="54 55 56 57 105 107 109 110" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="109" dependenciesKind="dependent"/>
+      <Unknown index="118" dependencies="103 110" dependenciesKind="dependent dependent"/>
+      <Unknown index="119" dependencies="103 110" dependenciesKind="dependent dependent"/>
+      <Unknown index="120" dependencies="111" dependenciesKind="dependent"/>
+      <Unknown index="121" dependencies="110 111" dependenciesKind="dependent dependent"/>
+      <Unknown index="122" dependencies="110 111" dependenciesKind="dependent dependent"/>
+      <Unknown index="123" dependencies="54 55 56 57 97 98 99 100 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="124" dependencies="54 55 56 57 97 98 99 100 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="54 55 56 57 97 98 99 100 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="54 55 56 57 97 98 99 100 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="54 55 56 57 97 98 99 100 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="128" dependencies="54 55 56 57 97 98 99 100 106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="107 109" dependenciesKind="dependent dependent"/>
+      <Unknown index="130" dependencies="54 55 56 57 106 108 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="19"/>
@@ -578,7 +581,6 @@
       <Unknown index="92"/>
       <Unknown index="93"/>
       <Unknown index="94"/>
-      <Unknown index="96"/>
       <Unknown index="97"/>
       <Unknown index="98"/>
       <Unknown index="99"/>
@@ -612,6 +614,7 @@
       <Unknown index="127"/>
       <Unknown index="128"/>
       <Unknown index="129"/>
+      <Unknown index="130"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

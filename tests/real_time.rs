@@ -8,7 +8,10 @@
 use robofmu::cosim::rosenbrock::RosenbrockW;
 use robofmu::cosim::solver::Rhs;
 use robofmu::cosim::{StepOutcome, Unit};
-use robofmu::dynamics::flexible::{MobileManipulator, MobileManipulatorParams, Workspace};
+use robofmu::dynamics::flexible::link_modes::ModeKind;
+use robofmu::dynamics::flexible::{
+    MobileManipulator, MobileManipulatorParams, QuasiStatic, Workspace,
+};
 use robofmu::fmi2::catalog::FmuEntry;
 
 /// The equations of motion under constant torques, counting its evaluations.
@@ -17,6 +20,9 @@ struct Counted {
     ws: Workspace,
     tau: Vec<f64>,
     calls: usize,
+    /// Quasi-static axial and torsional modes, and the passes of its fixed point summed.
+    qs: Option<QuasiStatic>,
+    passes: usize,
 }
 
 impl Counted {
@@ -31,7 +37,15 @@ impl Counted {
             ws,
             tau,
             calls: 0,
+            qs: None,
+            passes: 0,
         }
+    }
+    fn quasi_static(p: MobileManipulatorParams) -> Self {
+        let mut c = Self::new(p);
+        c.qs = QuasiStatic::new(&c.mm, &[ModeKind::Axial, ModeKind::Torsion]).unwrap();
+        assert!(c.qs.is_some());
+        c
     }
     fn start(&self) -> Vec<f64> {
         let l = self.mm.layout();
@@ -45,9 +59,17 @@ impl Counted {
 impl Rhs for Counted {
     fn eval(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), String> {
         self.calls += 1;
-        self.mm
-            .derivatives(&mut self.ws, x, &self.tau, 0.3, 0.2, dx)
-            .map_err(|e| e.to_string())
+        match self.qs.as_mut() {
+            Some(qs) => {
+                let r = qs.derivatives(&self.mm, &mut self.ws, x, &self.tau, 0.3, 0.2, dx);
+                self.passes += qs.iterations();
+                r
+            }
+            None => self
+                .mm
+                .derivatives(&mut self.ws, x, &self.tau, 0.3, 0.2, dx),
+        }
+        .map_err(|e| e.to_string())
     }
 }
 
@@ -93,6 +115,17 @@ fn shipped(id: &str) -> &'static FmuEntry {
 }
 
 fn record(e: &FmuEntry, ints: &[(&str, i64)], reals: &[(&str, f64)], steps: usize) -> Record {
+    let mut u = started(e, ints, reals, false);
+    record_from(e, u.as_mut(), 0, steps)
+}
+
+/// A unit initialised as `benches/real_time.rs` starts it, the torques applied.
+fn started(
+    e: &FmuEntry,
+    ints: &[(&str, i64)],
+    reals: &[(&str, f64)],
+    quasi_static: bool,
+) -> Box<dyn Unit> {
     let vr = |n: &str| e.interface.value_reference(n).unwrap() as usize;
     let mut u: Box<dyn Unit> = e.instantiate();
     u.setup_experiment(Some(1e-10), 0.0, None);
@@ -102,6 +135,7 @@ fn record(e: &FmuEntry, ints: &[(&str, i64)], reals: &[(&str, f64)], steps: usiz
     for &(n, v) in ints {
         u.set_integer(vr(n), v).unwrap();
     }
+    u.set_boolean(vr(QUASI_STATIC), quasi_static).unwrap();
     u.exit_initialization().unwrap();
     for (n, v) in [
         ("tau[1]", 0.2),
@@ -111,6 +145,12 @@ fn record(e: &FmuEntry, ints: &[(&str, i64)], reals: &[(&str, f64)], steps: usiz
     ] {
         u.set_real(vr(n), v).unwrap();
     }
+    u
+}
+
+/// `steps` steps of 1 ms from step `first` on, recorded.
+fn record_from(e: &FmuEntry, u: &mut dyn Unit, first: usize, steps: usize) -> Record {
+    let vr = |n: &str| e.interface.value_reference(n).unwrap() as usize;
     let joints = (1..)
         .take_while(|i| e.interface.value_reference(&format!("q[{i}]")).is_some())
         .count();
@@ -120,7 +160,7 @@ fn record(e: &FmuEntry, ints: &[(&str, i64)], reals: &[(&str, f64)], steps: usiz
         balance: Vec::new(),
         kinetic_peak: 0.0,
     };
-    for k in 0..steps {
+    for k in first..first + steps {
         assert_eq!(
             u.do_step(k as f64 * 1e-3, 1e-3),
             StepOutcome::Ok,
@@ -136,6 +176,9 @@ fn record(e: &FmuEntry, ints: &[(&str, i64)], reals: &[(&str, f64)], steps: usiz
     }
     r
 }
+
+/// The FMU parameter of the quasi-static axial and torsional modes.
+const QUASI_STATIC: &str = "model.quasi_static_axial_torsion";
 
 /// Largest deviation of the end effector (m) and of the joint angles (rad).
 fn deviation(a: &Record, b: &Record) -> (f64, f64) {
@@ -247,4 +290,118 @@ fn the_integer_twin_selects_the_same_solver_and_refuses_a_disagreement() {
     // Out of range: refused when set.
     assert!(u.set_integer(vr("solver.method_index"), 5).is_err());
     assert!(u.set_integer(vr("solver.method_index"), -1).is_err());
+}
+
+/// MobileFlex3 with `model.quasi_static_axial_torsion` against the paper's model (dynamic
+/// axial and torsional modes), both with dopri45 at rel 1e-10 over 0.1 s, at the default
+/// Young's modulus and at 100 times it. The option drops the inertia and the rates of the
+/// axial and torsional coordinates, terms of first order in their deflection δ_s ∝ 1/E: the
+/// deviation and the energy balance's drift (the power of the dropped terms) must fall with
+/// E (measured: ee 2.9e-5 → 6.2e-7 m, q 6.4e-4 → 9.3e-6 rad, drift 5.5e-5 → 6.6e-7 J, ratios
+/// 46, 68 and 84; first order would be 100, and the bending modes stiffen with E as well).
+/// It is not the fast modes' ringing: the dynamic model under rosw at 0.25 ms, which damps
+/// it, stays 1.4e-5 m from its reference where the quasi-static one is 1.1e-4 m away (0.3 s).
+/// Bounds: the measured values at the default E with a margin of 3, ratios above 20.
+const QS_EE_BOUND: f64 = 9e-5;
+const QS_Q_BOUND: f64 = 2e-3;
+const QS_DRIFT_BOUND: f64 = 1.7e-4;
+
+#[test]
+fn quasi_static_axial_torsion_converges_to_the_dynamic_modes_as_they_stiffen() {
+    let e = shipped("MobileFlex3");
+    let steps = 100;
+    let mut results = Vec::new();
+    for scale in [1.0, 100.0] {
+        let names: Vec<String> = (1..=3).map(|i| format!("link[{i}].E")).collect();
+        let mut reals = vec![("solver.abs_tol", 1e-13)];
+        for n in &names {
+            reals.push((n.as_str(), 70e9 * scale));
+        }
+        let dynamic = record(e, &[], &reals, steps);
+        let mut u = started(e, &[], &reals, true);
+        let quasi = record_from(e, u.as_mut(), 0, steps);
+        let (ee, q) = deviation(&quasi, &dynamic);
+        let drift = balance_drift(&quasi);
+        eprintln!(
+            "MobileFlex3, E x {scale}: quasi-static axial/torsion against the dynamic modes over \
+             {steps} ms: ee {ee:.2e} m, q {q:.2e} rad; energy balance drift {drift:.2e} J (peak \
+             kinetic {:.2e} J, dynamic model's drift {:.2e} J)",
+            quasi.kinetic_peak,
+            balance_drift(&dynamic)
+        );
+        assert!(ee > 0.0, "the option changed nothing");
+        results.push((ee, q, drift));
+    }
+    let [(ee, q, drift), (ee100, q100, drift100)] = results[..] else {
+        unreachable!()
+    };
+    assert!(
+        ee < QS_EE_BOUND && q < QS_Q_BOUND && drift < QS_DRIFT_BOUND,
+        "ee {ee:e}, q {q:e}, drift {drift:e}"
+    );
+    assert!(
+        ee / ee100 > 20.0 && q / q100 > 20.0 && drift / drift100 > 20.0,
+        "ratios {} {} {}",
+        ee / ee100,
+        q / q100,
+        drift / drift100
+    );
+}
+
+#[test]
+fn quasi_static_is_a_no_op_on_mobile_flex2_which_has_no_axial_or_torsional_mode() {
+    let e = shipped("MobileFlex2");
+    let mut a = started(e, &[], &[], false);
+    let mut b = started(e, &[], &[], true);
+    let (ra, rb) = (
+        record_from(e, a.as_mut(), 0, 50),
+        record_from(e, b.as_mut(), 0, 50),
+    );
+    let bits = |r: &Record| -> Vec<u64> { r.ee.iter().flatten().map(|v| v.to_bits()).collect() };
+    assert_eq!(bits(&ra), bits(&rb));
+}
+
+#[test]
+fn quasi_static_fixed_cost_mode_evaluates_the_same_number_of_times_every_step() {
+    let mut f = Counted::quasi_static(MobileManipulatorParams::mobile_flex3());
+    let mut x = f.start();
+    let n = x.len();
+    let mut s = RosenbrockW::new(n);
+    let expected = RosenbrockW::evaluations_per_call(n, 1);
+    let mut passes = Vec::new();
+    for k in 0..1000 {
+        let t = k as f64 * 1e-3;
+        let (before, passes_before) = (f.calls, f.passes);
+        let st = s.integrate(&mut f, t, t + 1e-3, &mut x, 1e-3, 100).unwrap();
+        assert_eq!(f.calls - before, expected, "step {k}");
+        assert_eq!((st.accepted, st.rejected), (1, 0));
+        passes.push(f.passes - passes_before);
+    }
+    let (lo, hi) = (passes.iter().min().unwrap(), passes.iter().max().unwrap());
+    eprintln!(
+        "quasi-static fixed point: {lo}..{hi} kernel passes per 1 ms step ({expected} evaluations)"
+    );
+    // Two passes per evaluation, every step: the cost of a step is fixed.
+    assert_eq!((*lo, *hi), (2 * expected, 2 * expected));
+    assert!(x.iter().all(|v| v.is_finite()));
+}
+
+#[test]
+fn quasi_static_fmu_state_restores_bit_for_bit() {
+    let e = shipped("MobileFlex3");
+    let mut u = started(e, &[("solver.method", ROSW)], &[], true);
+    record_from(e, u.as_mut(), 0, 20);
+    let saved = u.state();
+    let first = record_from(e, u.as_mut(), 20, 20);
+    u.set_state(&saved).unwrap();
+    let again = record_from(e, u.as_mut(), 20, 20);
+    let bits = |r: &Record| -> Vec<u64> {
+        r.ee.iter()
+            .flatten()
+            .chain(r.q.iter().flatten())
+            .chain(&r.balance)
+            .map(|v| v.to_bits())
+            .collect()
+    };
+    assert_eq!(bits(&first), bits(&again));
 }

@@ -8,14 +8,16 @@
 //! T + V + E_dissipated − W_input is constant up to the solver tolerance.
 
 use crate::cosim::interface::{
-    CalcRef, InputRef, IntParamRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
+    BoolParamRef, CalcRef, InputRef, IntParamRef, InterfaceBuilder, OutputRef, ParamRef,
+    Parameters, StateRef,
 };
 use crate::cosim::scene::{colors, Part};
 use crate::cosim::{Model, Scene, Shape, Sketch};
 use crate::dynamics::flexible::link_modes::ModeKind;
 use crate::dynamics::flexible::section::SectionShape;
 use crate::dynamics::flexible::{
-    LinkParams, MobileManipulator, MobileManipulatorParams, ModeCounts, PlatformParams, Workspace,
+    LinkParams, MobileManipulator, MobileManipulatorParams, ModeCounts, PlatformParams,
+    QuasiStatic, Workspace,
 };
 use nalgebra::Vector3;
 
@@ -296,6 +298,8 @@ pub struct FlexLayout {
     dissipated: OutputRef,
     input_work: OutputRef,
     input_power: OutputRef,
+    /// `model.quasi_static_axial_torsion`: the axial and torsional modes quasi-static.
+    quasi_static: BoolParamRef,
 }
 
 /// Section shapes of the `link[i].section` enumeration (values from 1).
@@ -323,6 +327,13 @@ pub struct MobileFlex {
     tau: Vec<f64>,
     /// Length of the dynamics' state (the two energy integrals follow it).
     n_dyn: usize,
+    /// The axial and torsional modes quasi-static (`model.quasi_static_axial_torsion`, and
+    /// the model has such modes).
+    qs: Option<QuasiStatic>,
+    /// Scratch of the outputs with quasi-static modes: the state with δ_s solved, and a
+    /// derivative it needs.
+    resolved: Vec<f64>,
+    scratch: Vec<f64>,
 }
 
 fn positive(name: &str, v: f64) -> Result<f64, String> {
@@ -849,6 +860,14 @@ impl Model for MobileFlex {
             )
             .unit("W")
             .output_fed_by(&all_inputs);
+        // Declared last, so that every other variable keeps its value reference.
+        let quasi_static = b.boolean_parameter(
+            "model.quasi_static_axial_torsion",
+            "axial and torsional modes quasi-static: their inertia and damping neglected, their \
+             stiffness kept (the deflection follows the load; their states stay 0, their \
+             delta outputs are the solved deflection, their deltad 0); off = the paper's model",
+            false,
+        );
         FlexLayout {
             links,
             tip_mass,
@@ -879,6 +898,7 @@ impl Model for MobileFlex {
             dissipated,
             input_work,
             input_power,
+            quasi_static,
         }
     }
 
@@ -901,7 +921,16 @@ impl Model for MobileFlex {
         x0[lay.pose + 2] = bphi;
         x0[lay.velocities + lay.theta] = bv;
         x0[lay.velocities + lay.theta + 1] = bphid;
+        let qs = if p.boolean(l.quasi_static) {
+            QuasiStatic::new(&mm, &[ModeKind::Axial, ModeKind::Torsion])
+                .map_err(|e| e.to_string())?
+        } else {
+            None
+        };
         Ok(MobileFlex {
+            qs,
+            resolved: vec![0.0; lay.len],
+            scratch: vec![0.0; lay.len],
             ws: mm.workspace(),
             tau: vec![0.0; cfg.links.len()],
             n_dyn: lay.len,
@@ -924,8 +953,10 @@ impl Model for MobileFlex {
     fn derivatives(&mut self, _t: f64, x: &[f64], u: &[f64], dx: &mut [f64]) -> Result<(), String> {
         let (tau_r, tau_l) = self.torques(u);
         let nd = self.n_dyn;
-        self.mm
-            .derivatives(
+        let lay = self.mm.layout();
+        let dissipation = if let Some(qs) = self.qs.as_mut() {
+            qs.derivatives(
+                &self.mm,
                 &mut self.ws,
                 &x[..nd],
                 &self.tau,
@@ -934,11 +965,22 @@ impl Model for MobileFlex {
                 &mut dx[..nd],
             )
             .map_err(|e| e.to_string())?;
-        let lay = self.mm.layout();
-        dx[nd] = self
-            .mm
-            .dissipation_power(&x[lay.velocities..nd])
-            .map_err(|e| e.to_string())?;
+            // The quasi-static rates are zero whatever x holds for them.
+            self.mm.dissipation_power(qs.u())
+        } else {
+            self.mm
+                .derivatives(
+                    &mut self.ws,
+                    &x[..nd],
+                    &self.tau,
+                    tau_r,
+                    tau_l,
+                    &mut dx[..nd],
+                )
+                .map_err(|e| e.to_string())?;
+            self.mm.dissipation_power(&x[lay.velocities..nd])
+        };
+        dx[nd] = dissipation.map_err(|e| e.to_string())?;
         dx[nd + 1] = self.input_power(x, tau_r, tau_l);
         Ok(())
     }
@@ -948,7 +990,23 @@ impl Model for MobileFlex {
         let l = self.l;
         let nd = self.n_dyn;
         let lay = self.mm.layout();
-        let xd = &x[..nd];
+        let xd = if let Some(qs) = self.qs.as_mut() {
+            // Solve the quasi-static deflection at this state and input.
+            qs.derivatives(
+                &self.mm,
+                &mut self.ws,
+                &x[..nd],
+                &self.tau,
+                tau_r,
+                tau_l,
+                &mut self.scratch,
+            )
+            .map_err(|e| e.to_string())?;
+            qs.resolved_state(&self.mm, &x[..nd], &mut self.resolved);
+            &self.resolved[..]
+        } else {
+            &x[..nd]
+        };
         let v = lay.velocities;
         for (k, (lm, h)) in self.mm.links().iter().zip(&l.links).enumerate() {
             let o = lm.offset();

@@ -582,7 +582,17 @@ impl MobileManipulator {
         check_len("x", x, l.len)?;
         check_len("dx", dx, l.len)?;
         check_finite("x", x)?;
+        self.position_rates(x, dx);
         let theta = &x[..l.theta];
+        let u = &x[l.velocities..];
+        let (_, udot) = dx.split_at_mut(l.velocities);
+        self.quasi_accelerations(ws, theta, u, tau_joints, tau_r, tau_l, udot)
+    }
+
+    /// The kinematic part of the state derivative: Θ' = u_Θ, the platform pose from (v_A, φ̇)
+    /// and φ, the wheel angles from (v_A, φ̇) (lengths checked by the caller).
+    pub(crate) fn position_rates(&self, x: &[f64], dx: &mut [f64]) {
+        let l = self.layout;
         let u = &x[l.velocities..];
         let (va, phi, phid) = (u[l.theta], x[l.pose + 2], u[l.theta + 1]);
         let pf = &self.params.platform;
@@ -592,8 +602,6 @@ impl MobileManipulator {
         dx[l.pose + 2] = phid;
         dx[l.wheels] = (va + pf.half_track * phid) / pf.wheel_radius;
         dx[l.wheels + 1] = (va - pf.half_track * phid) / pf.wheel_radius;
-        let (_, udot) = dx.split_at_mut(l.velocities);
-        self.quasi_accelerations(ws, theta, u, tau_joints, tau_r, tau_l, udot)
     }
 
     /// Kinetic energy T (J), directly from the link velocities (not from I(Θ)).

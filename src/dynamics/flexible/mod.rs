@@ -13,6 +13,7 @@ pub mod mode_integrals;
 pub mod natural_frequencies;
 pub mod op_count;
 pub mod quadrature;
+pub mod quasi_static;
 pub mod rod;
 pub mod section;
 pub mod timoshenko;
@@ -28,6 +29,7 @@ pub use mobile_manipulator::{
     LinkParams, MobileManipulator, MobileManipulatorParams, ModeCounts, PlatformParams, Pose,
     StateLayout, Workspace,
 };
+pub use quasi_static::QuasiStatic;
 
 use std::fmt;
 
