@@ -301,7 +301,9 @@ fn the_integer_twin_selects_the_same_solver_and_refuses_a_disagreement() {
 /// 46, 68 and 84; first order would be 100, and the bending modes stiffen with E as well).
 /// It is not the fast modes' ringing: the dynamic model under rosw at 0.25 ms, which damps
 /// it, stays 1.4e-5 m from its reference where the quasi-static one is 1.1e-4 m away (0.3 s).
-/// Bounds: the measured values at the default E with a margin of 3, ratios above 20.
+/// Bounds: the measured values at the default E with a margin of 3, ratios above 20. Over
+/// the bench's 1 s, as the arm whips at several rad/s, the deviation grows to 1.7e-2 m and
+/// 4.9e-2 rad (`benches/real_time.rs`, MobileFlex3qs).
 const QS_EE_BOUND: f64 = 9e-5;
 const QS_Q_BOUND: f64 = 2e-3;
 const QS_DRIFT_BOUND: f64 = 1.7e-4;
@@ -381,7 +383,7 @@ fn quasi_static_fixed_cost_mode_evaluates_the_same_number_of_times_every_step() 
     eprintln!(
         "quasi-static fixed point: {lo}..{hi} kernel passes per 1 ms step ({expected} evaluations)"
     );
-    // Two passes per evaluation, every step: the cost of a step is fixed.
+    // Two passes per evaluation (quasi_static::PASSES), every step: the cost is fixed.
     assert_eq!((*lo, *hi), (2 * expected, 2 * expected));
     assert!(x.iter().all(|v| v.is_finite()));
 }

@@ -16,7 +16,7 @@
 //! iteration δ_s ← δ_s − K_ss⁻¹ r_s(δ_s) (r_s the residual of the s rows): K_ss is the
 //! exact derivative of the elastic part; what is left, the change of the links' geometry
 //! and inertia with δ_s, contracts by 2e-5 to 1.2e-3 a pass on MobileFlex3 (measured), so
-//! two passes suffice ([`RELATIVE_TOLERANCE`]). Starting from zero every time keeps an
+//! two passes suffice ([`PASSES`]). Starting from zero every time keeps an
 //! evaluation a pure function of the state (FMU states restore bit for bit).
 
 use super::gibbs_appell::cholesky_solve_in_place;
@@ -24,18 +24,20 @@ use super::link_modes::ModeKind;
 use super::{FlexError, MobileManipulator, Workspace};
 use nalgebra::{DMatrix, DVector};
 
-/// Passes of the fixed-point iteration before it gives up.
-pub const MAX_ITERATIONS: usize = 12;
+/// Passes of the fixed-point iteration, always: a fixed cost and a smooth right-hand side
+/// (a pass count that varied with the state would make it jump). Measured on MobileFlex3
+/// (`tests/real_time.rs`): the first correction (from δ_s = 0) is the whole deflection
+/// (1e-5 at rest, 7e-5 in motion), the second 2e-5 of it at rest and 1.2e-3 in motion (the
+/// centrifugal load's dependence on δ_s), the third 1e-6, then rounding. With two passes the
+/// accelerations see δ_s to 1.2e-3 of itself (≈ 1e-7) and the outputs get the corrected δ_s
+/// (to 1e-6 of itself). Against the fixed point converged to 1e-10, the bench's motion of
+/// MobileFlex3 (dopri45 rel 1e-10) differs by 3e-9 m at 0.3 s and 6e-6 m at 1 s, where the
+/// arm whips at several rad/s: far below the quasi-static model's own error (the tests).
+pub const PASSES: usize = 2;
 
-/// Converged when the last correction is at most this fraction of the largest |δ_s|.
-/// Measured on MobileFlex3 (`tests/real_time.rs`): the first correction (from δ_s = 0) is
-/// the whole deflection (1e-5 at rest, 7e-5 in motion), the second 2e-5 of it at rest and
-/// 1.2e-3 in motion (the centrifugal load's dependence on δ_s), the third 1e-6, then rounding.
-/// With this tolerance every evaluation takes two passes (a fixed cost, `tests/real_time.rs`
-/// counts them); the accelerations see δ_s to 1.2e-3 of itself (≈ 1e-7, below the
-/// quasi-static approximation's own error, which is of the same order (ω/ω_s)²) and the
-/// outputs get the corrected δ_s (to 1e-6 of itself).
-const RELATIVE_TOLERANCE: f64 = 1e-2;
+/// Above this fraction of the largest |δ_s| the last correction means the load changes too
+/// fast, or the modes are too soft, for a quasi-static treatment: the evaluation fails.
+const VALIDITY: f64 = 0.1;
 
 /// Which coordinates are quasi-static, the factor of their stiffness, and the scratch of
 /// one evaluation (allocated once by [`QuasiStatic::new`]).
@@ -202,7 +204,7 @@ impl QuasiStatic {
             self.theta[i] = 0.0;
             self.u[i] = 0.0;
         }
-        for pass in 1..=MAX_ITERATIONS {
+        for pass in 1..=PASSES {
             kernel.configure(ws, &self.theta);
             kernel.bias_terms(ws, &self.theta, &self.u, &mut self.bias);
             kernel.build_inertia(ws);
@@ -227,7 +229,8 @@ impl QuasiStatic {
             let mut largest: f64 = 0.0;
             let mut change: f64 = 0.0;
             for (a, &i) in self.coords.iter().enumerate() {
-                largest = largest.max((self.theta[i] - self.step[a]).abs());
+                self.theta[i] -= self.step[a];
+                largest = largest.max(self.theta[i].abs());
                 change = change.max(self.step[a].abs());
             }
             if !(change.is_finite() && largest.is_finite()) {
@@ -235,28 +238,24 @@ impl QuasiStatic {
                     "quasi-static deflection, pass {pass}: correction {change}"
                 )));
             }
-            if change <= RELATIVE_TOLERANCE * largest {
-                self.iterations = pass;
-                // The outputs get the corrected deflection; the accelerations above saw the
-                // one before (off by `change`, which moves the links' geometry by less than
-                // 1e-9 of their length).
-                for (a, &i) in self.coords.iter().enumerate() {
-                    self.theta[i] -= self.step[a];
-                }
-                for (a, &i) in self.dynamic.iter().enumerate() {
-                    udot[i] = self.accel[a];
-                }
-                for &i in &self.coords {
-                    udot[i] = 0.0;
-                }
-                return Ok(());
-            }
-            for (a, &i) in self.coords.iter().enumerate() {
-                self.theta[i] -= self.step[a];
+            if pass == PASSES && change > VALIDITY * largest {
+                return Err(FlexError::ModeSolve(format!(
+                    "the quasi-static axial/torsional deflection did not settle: its correction \
+                     after {PASSES} passes is {:.2} of it (a load too fast or modes too soft for \
+                     model.quasi_static_axial_torsion)",
+                    change / largest
+                )));
             }
         }
-        Err(FlexError::ModeSolve(format!(
-            "the quasi-static axial/torsional deflection did not converge in {MAX_ITERATIONS} passes"
-        )))
+        // The outputs (theta) carry the last correction; the accelerations saw the deflection
+        // before it.
+        for (a, &i) in self.dynamic.iter().enumerate() {
+            udot[i] = self.accel[a];
+        }
+        for &i in &self.coords {
+            udot[i] = 0.0;
+        }
+        self.iterations = PASSES;
+        Ok(())
     }
 }
