@@ -407,3 +407,36 @@ fn quasi_static_fmu_state_restores_bit_for_bit() {
     };
     assert_eq!(bits(&first), bits(&again));
 }
+
+/// The fastest real-time option with quasi-static axial and torsional modes, rk4 at 0.25 ms
+/// (MobileFlex3qs in `benches/real_time.rs`), against its own model's dopri45 reference at
+/// rel 1e-10 over 0.3 s. Bounds: measured (3.8e-5 m, 2.2e-4 rad) with a margin of 3. Far
+/// from the issue's 1e-6: rk4 at 0.25 ms runs at ωh ≈ 3 on the highest bending modes (near
+/// 2 kHz), at its stability limit, and gets their amplitude and phase wrong.
+const QS_RK4_EE_BOUND: f64 = 1.2e-4;
+const QS_RK4_Q_BOUND: f64 = 6.5e-4;
+
+#[test]
+fn quasi_static_rk4_at_a_quarter_millisecond_follows_its_own_reference() {
+    let e = shipped("MobileFlex3");
+    let steps = 300;
+    let mut r = started(e, &[], &[("solver.abs_tol", 1e-13)], true);
+    let reference = record_from(e, r.as_mut(), 0, steps);
+    let mut u = started(
+        e,
+        &[("solver.method", 2)],
+        &[("solver.fixed_step", 2.5e-4)],
+        true,
+    );
+    let run = record_from(e, u.as_mut(), 0, steps);
+    let (ee, q) = deviation(&run, &reference);
+    let (drift, drift_ref) = (balance_drift(&run), balance_drift(&reference));
+    eprintln!(
+        "MobileFlex3 quasi-static, rk4 h = 0.25 ms, {steps} ms: ee {ee:.2e} m, q {q:.2e} rad; \
+         energy balance drift {drift:.2e} J (its reference {drift_ref:.2e} J)"
+    );
+    assert!(
+        ee < QS_RK4_EE_BOUND && q < QS_RK4_Q_BOUND,
+        "ee {ee:e}, q {q:e}"
+    );
+}
