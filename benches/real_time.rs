@@ -18,9 +18,13 @@
 //! (CLOCK_THREAD_CPUTIME_ID), which leaves out the time the scheduler gave to other processes
 //! on a shared machine, so that its worst case shows the solver's own variation.
 //!
+//! The `qs` cases set `model.quasi_static_axial_torsion`: their reference is the quasi-static
+//! model's own, and a line before their rows gives that reference's deviation from the
+//! dynamic model's (the option's model error).
+//!
 //! `cargo bench --profile fmu-dev --bench real_time` (in process: the C ABI adds a few hundred
 //! ns per step, see `fmu_step`); `ROBOFMU_RT_CASE=MobileFlex3` runs one configuration
-//! (MobileFlex2, MobileFlex3, (4,2), (6,3)). Asserts nothing about time.
+//! (MobileFlex2, MobileFlex3, MobileFlex3qs, (4,2), (4,2)qs, (6,3), (6,3)qs). Asserts nothing about time.
 
 use robofmu::cosim::{StepOutcome, Unit};
 use robofmu::fmi2::catalog::FmuEntry;
