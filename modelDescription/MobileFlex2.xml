@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MobileFlex2" guid="{2b01bff5-8c10-545e-af12-2dbfb2668d7d}" description="2 viscoelastic Timoshenko links (2 assumed modes) on a differential-drive mobile base (Korayem &amp; Shafei, Gibbs-Appell), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-24T17:58:09Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MobileFlex2" guid="{987cafcc-6b7e-5ebd-81e5-f6408f232cfe}" description="2 viscoelastic Timoshenko links (2 assumed modes) on a differential-drive mobile base (Korayem &amp; Shafei, Gibbs-Appell), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-24T18:38:35Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="MobileFlex2" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="MobileFlex2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -371,174 +371,177 @@
     <ScalarVariable name="joint[2].armature" valueReference="95" description="reflected rotor inertia of the motor of joint 2, on the joint's diagonal of the mass matrix (0: the paper's case)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method_index" valueReference="96" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="model.quasi_static_axial_torsion" valueReference="96" description="axial and torsional modes quasi-static: their inertia and damping neglected, their stiffness kept (the deflection follows the load; their states stay 0, their delta outputs are the solved deflection, their deltad 0); off = the paper's model" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method_index" valueReference="97" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[1]" valueReference="97" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[1]" valueReference="98" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[2]" valueReference="98" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[2]" valueReference="99" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[3]" valueReference="99" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[3]" valueReference="100" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[4]" valueReference="100" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[4]" valueReference="101" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.base.x" valueReference="101" description="x of A (world)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.base.x" valueReference="102" description="x of A (world)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.base.y" valueReference="102" description="y of A (world)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.base.y" valueReference="103" description="y of A (world)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.base.phi" valueReference="103" description="platform heading" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.base.phi" valueReference="104" description="platform heading" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.wheel.angle[1]" valueReference="104" description="right, left wheel angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.wheel.angle[1]" valueReference="105" description="right, left wheel angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.wheel.angle[2]" valueReference="105" description="right, left wheel angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.wheel.angle[2]" valueReference="106" description="right, left wheel angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[1]" valueReference="106" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[1]" valueReference="107" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[2]" valueReference="107" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[2]" valueReference="108" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[3]" valueReference="108" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[3]" valueReference="109" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[4]" valueReference="109" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[4]" valueReference="110" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[5]" valueReference="110" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[5]" valueReference="111" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[6]" valueReference="111" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[6]" valueReference="112" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.dissipated" valueReference="112" description="friction work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.dissipated" valueReference="113" description="friction work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.input" valueReference="113" description="actuator work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.input" valueReference="114" description="actuator work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[1])" valueReference="114" description="time derivative of state.theta[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="98"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.theta[2])" valueReference="115" description="time derivative of state.theta[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[1])" valueReference="115" description="time derivative of state.theta[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="99"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[3])" valueReference="116" description="time derivative of state.theta[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[2])" valueReference="116" description="time derivative of state.theta[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="100"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[4])" valueReference="117" description="time derivative of state.theta[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[3])" valueReference="117" description="time derivative of state.theta[3]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="101"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.base.x)" valueReference="118" description="time derivative of state.base.x" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="102"/>
+    <ScalarVariable name="der(state.theta[4])" valueReference="118" description="time derivative of state.theta[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="102"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.base.y)" valueReference="119" description="time derivative of state.base.y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.base.x)" valueReference="119" description="time derivative of state.base.x" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="103"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.base.phi)" valueReference="120" description="time derivative of state.base.phi" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="104"/>
+    <ScalarVariable name="der(state.base.y)" valueReference="120" description="time derivative of state.base.y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="104"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.wheel.angle[1])" valueReference="121" description="time derivative of state.wheel.angle[1]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.base.phi)" valueReference="121" description="time derivative of state.base.phi" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="105"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.wheel.angle[2])" valueReference="122" description="time derivative of state.wheel.angle[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.wheel.angle[1])" valueReference="122" description="time derivative of state.wheel.angle[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="106"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[1])" valueReference="123" description="time derivative of state.u[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="107"/>
+    <ScalarVariable name="der(state.wheel.angle[2])" valueReference="123" description="time derivative of state.wheel.angle[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="107"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[2])" valueReference="124" description="time derivative of state.u[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[1])" valueReference="124" description="time derivative of state.u[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="108"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[3])" valueReference="125" description="time derivative of state.u[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[2])" valueReference="125" description="time derivative of state.u[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="109"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[4])" valueReference="126" description="time derivative of state.u[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[3])" valueReference="126" description="time derivative of state.u[3]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="110"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[5])" valueReference="127" description="time derivative of state.u[5]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[4])" valueReference="127" description="time derivative of state.u[4]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="111"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[6])" valueReference="128" description="time derivative of state.u[6]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[5])" valueReference="128" description="time derivative of state.u[5]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="112"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.dissipated)" valueReference="129" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
-      <Real unit="W" derivative="113"/>
+    <ScalarVariable name="der(state.u[6])" valueReference="129" description="time derivative of state.u[6]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="113"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.input)" valueReference="130" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="130" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
       <Real unit="W" derivative="114"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.input)" valueReference="131" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="115"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="20" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="21" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="34" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="35" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="58" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="61" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="63" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="64" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="65" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="66" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="67" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="68" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="71" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="72" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="73" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="74" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="75" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="76" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="77" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="78" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="79" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="80" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="81" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="82" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="83" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="84" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="85" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="86" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="87" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="88" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="89" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="90" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="91" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="92" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="93" dependencies="98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="94" dependencies="54 55 56 57 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="20" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="21" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="35" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="86" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="90" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="92" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="93" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="54 55 56 57 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="115" dependencies="107" dependenciesKind="dependent"/>
       <Unknown index="116" dependencies="108" dependenciesKind="dependent"/>
       <Unknown index="117" dependencies="109" dependenciesKind="dependent"/>
       <Unknown index="118" dependencies="110" dependenciesKind="dependent"/>
-      <Unknown index="119" dependencies="104 111" dependenciesKind="dependent dependent"/>
-      <Unknown index="120" dependencies="104 111" dependenciesKind="dependent dependent"/>
-      <Unknown index="121" dependencies="112" dependenciesKind="dependent"/>
-      <Unknown index="122" dependencies="111 112" dependenciesKind="dependent dependent"/>
-      <Unknown index="123" dependencies="111 112" dependenciesKind="dependent dependent"/>
-      <Unknown index="124" dependencies="54 55 56 57 98 99 100 101 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="125" dependencies="54 55 56 57 98 99 100 101 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="126" dependencies="54 55 56 57 98 99 100 101 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="127" dependencies="54 55 56 57 98 99 100 101 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="128" dependencies="54 55 56 57 98 99 100 101 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="129" dependencies="54 55 56 57 98 99 100 101 107 108 109 110 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="130" dependencies="108 110" dependenciesKind="dependent dependent"/>
-      <Unknown index="131" dependencies="54 55 56 57 107 109 111 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="111" dependenciesKind="dependent"/>
+      <Unknown index="120" dependencies="105 112" dependenciesKind="dependent dependent"/>
+      <Unknown index="121" dependencies="105 112" dependenciesKind="dependent dependent"/>
+      <Unknown index="122" dependencies="113" dependenciesKind="dependent"/>
+      <Unknown index="123" dependencies="112 113" dependenciesKind="dependent dependent"/>
+      <Unknown index="124" dependencies="112 113" dependenciesKind="dependent dependent"/>
+      <Unknown index="125" dependencies="54 55 56 57 99 100 101 102 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="54 55 56 57 99 100 101 102 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="54 55 56 57 99 100 101 102 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="128" dependencies="54 55 56 57 99 100 101 102 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="54 55 56 57 99 100 101 102 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="54 55 56 57 99 100 101 102 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="109 111" dependenciesKind="dependent dependent"/>
+      <Unknown index="132" dependencies="54 55 56 57 108 110 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="19"/>
@@ -584,7 +587,6 @@
       <Unknown index="92"/>
       <Unknown index="93"/>
       <Unknown index="94"/>
-      <Unknown index="98"/>
       <Unknown index="99"/>
       <Unknown index="100"/>
       <Unknown index="101"/>
@@ -618,6 +620,7 @@
       <Unknown index="129"/>
       <Unknown index="130"/>
       <Unknown index="131"/>
+      <Unknown index="132"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
