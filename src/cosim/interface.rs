@@ -662,16 +662,20 @@ impl InterfaceBuilder {
         }
     }
 
-    /// `N` real variables `name[1]..name[N]` sharing a declaration pattern; `decl` gets the
-    /// 1-based index and the fresh declaration and finishes it.
+    /// `N` real variables `name[1]..name[N]` sharing one declaration: element `i` (0-based)
+    /// is described by `what` with every `{}` replaced by `i + 1`, and `decl` gets `i` and the
+    /// fresh declaration and finishes it (unit, range, start, causality). The one array
+    /// helper: every array of the models is declared through it.
     pub fn real_array<T, const N: usize>(
         &mut self,
         name: &str,
+        what: &str,
         mut decl: impl FnMut(usize, RealDecl<'_>) -> T,
     ) -> [T; N] {
         std::array::from_fn(|i| {
-            let d = self.real(format!("{name}[{}]", i + 1), String::new());
-            decl(i + 1, d)
+            let n = (i + 1).to_string();
+            let d = self.real(format!("{name}[{n}]"), what.replace("{}", &n));
+            decl(i, d)
         })
     }
 

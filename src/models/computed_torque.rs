@@ -4,7 +4,8 @@
 //! and defaults), so the controller's estimate Â, ĥ can be set apart from the robot it
 //! drives. No continuous state.
 
-use super::joint_io::{joint_inputs, vector};
+use super::joint_io::vector;
+use super::ports::{joint_array, joint_inputs, tracking_errors, Quantity};
 use super::serial_arm::{ArmKind, ArmParameters};
 use crate::control::computed_torque::{ComputedTorque, Tracking};
 use crate::control::DEFAULT_BANDWIDTH;
@@ -45,73 +46,54 @@ impl<A: ArmKind<N>, const N: usize> StatelessModel for ComputedTorqueController<
     fn declare(_: &(), b: &mut InterfaceBuilder) -> Self::Layout {
         let arm = ArmParameters::declare(b);
         let (kp0, kd0) = ComputedTorque::<N>::critically_damped_gains(DEFAULT_BANDWIDTH);
-        let kp = std::array::from_fn(|i| {
-            b.real(
-                format!("kp[{}]", i + 1),
-                format!(
-                    "position gain of joint {} (Kp in u = qdd_ref + Kd ed + Kp e)",
-                    i + 1
-                ),
-            )
-            .unit("1/s2")
-            .min(0.0)
-            .start(kp0[i])
-            .parameter()
-        });
-        let kd = std::array::from_fn(|i| {
-            b.real(
-                format!("kd[{}]", i + 1),
-                format!(
-                    "rate gain of joint {} (Kd in u = qdd_ref + Kd ed + Kp e)",
-                    i + 1
-                ),
-            )
-            .unit("1/s")
-            .min(0.0)
-            .start(kd0[i])
-            .parameter()
-        });
+        let mut gain = |name, what, unit, start: [f64; N]| {
+            b.real_array(name, what, |i, d| {
+                d.unit(unit).min(0.0).start(start[i]).parameter()
+            })
+        };
+        let kp = gain(
+            "kp",
+            "position gain of joint {} (Kp in u = qdd_ref + Kd ed + Kp e)",
+            "1/s2",
+            kp0,
+        );
+        let kd = gain(
+            "kd",
+            "rate gain of joint {} (Kd in u = qdd_ref + Kd ed + Kp e)",
+            "1/s",
+            kd0,
+        );
         let limit = b.boolean_parameter(
             "limit_torque",
             "clamp the output torques to +-tau_max",
             true,
         );
-        let tau_max = std::array::from_fn(|i| {
-            b.real(
-                format!("tau_max[{}]", i + 1),
-                format!("motor torque limit of joint {} (> 0)", i + 1),
-            )
-            .unit("N.m")
-            .min(0.0)
-            .start(A::TORQUE_LIMITS[i])
-            .parameter()
-        });
-        let q_ref = joint_inputs(b, "q_ref", 0, "reference angle");
-        let qd_ref = joint_inputs(b, "qd_ref", 1, "reference rate");
-        let qdd_ref = joint_inputs(b, "qdd_ref", 2, "reference acceleration");
-        let q = joint_inputs(b, "q", 0, "measured angle");
-        let qd = joint_inputs(b, "qd", 1, "measured rate");
+        let tau_max = joint_array(
+            b,
+            "tau_max",
+            "motor torque limit of joint {} (> 0)",
+            Quantity::Torque,
+            |i, d| d.min(0.0).start(A::TORQUE_LIMITS[i]).parameter(),
+        );
+        let q_ref = joint_inputs(b, "q_ref", Quantity::Angle, "reference angle");
+        let qd_ref = joint_inputs(b, "qd_ref", Quantity::AngularVelocity, "reference rate");
+        let qdd_ref = joint_inputs(
+            b,
+            "qdd_ref",
+            Quantity::AngularAcceleration,
+            "reference acceleration",
+        );
+        let q = joint_inputs(b, "q", Quantity::Angle, "measured angle");
+        let qd = joint_inputs(b, "qd", Quantity::AngularVelocity, "measured rate");
         let all: Vec<InputRef> = [q_ref, qd_ref, qdd_ref, q, qd].concat();
-        let tau = std::array::from_fn(|i| {
-            b.real(
-                format!("tau[{}]", i + 1),
-                format!(
-                    "motor torque of joint {}: (M(q) u + h(q, qd))_{}, clamped when limit_torque",
-                    i + 1,
-                    i + 1
-                ),
-            )
-            .unit("N.m")
-            .output_fed_by(&all)
-        });
-        let e = std::array::from_fn(|i| {
-            b.real(
-                format!("e[{}]", i + 1),
-                format!("tracking error q_ref - q of joint {}", i + 1),
-            )
-            .angle()
-            .output_fed_by(&[q_ref[i], q[i]])
-        });
+        let tau = joint_array(
+            b,
+            "tau",
+            "motor torque of joint {}: (M(q) u + h(q, qd))_{}, clamped when limit_torque",
+            Quantity::Torque,
+            |_, d| d.output_fed_by(&all),
+        );
+        let e = tracking_errors(b, &q_ref, &q, None);
         b.default_experiment(2.0, 1e-3);
         ComputedTorqueLayout {
             arm,

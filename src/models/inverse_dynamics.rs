@@ -4,7 +4,8 @@
 //! feed-forward. The arm parameters are declared by the same [`ArmParameters`] as the robot
 //! FMU. No continuous state.
 
-use super::joint_io::{joint_inputs, vector};
+use super::joint_io::vector;
+use super::ports::{joint_array, joint_inputs, Quantity};
 use super::serial_arm::{ArmKind, ArmParameters};
 use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, Parameters};
 use crate::cosim::StatelessModel;
@@ -32,26 +33,24 @@ impl<A: ArmKind<N>, const N: usize> StatelessModel for InverseDynamics<A, N> {
 
     fn declare(_: &(), b: &mut InterfaceBuilder) -> Self::Layout {
         let arm = ArmParameters::declare(b);
-        let q = joint_inputs(b, "q", 0, "angle");
-        let qd = joint_inputs(b, "qd", 1, "rate");
-        let qdd = joint_inputs(b, "qdd", 2, "acceleration");
+        let q = joint_inputs(b, "q", Quantity::Angle, "angle");
+        let qd = joint_inputs(b, "qd", Quantity::AngularVelocity, "rate");
+        let qdd = joint_inputs(b, "qdd", Quantity::AngularAcceleration, "acceleration");
         let all: Vec<InputRef> = [q, qd, qdd].concat();
-        let tau = std::array::from_fn(|i| {
-            b.real(
-                format!("tau[{}]", i + 1),
-                format!("torque of joint {} that produces qdd at (q, qd): M(q) qdd + h(q, qd), friction included", i + 1),
-            )
-            .unit("N.m")
-            .output_fed_by(&all)
-        });
-        let tau_gravity = std::array::from_fn(|i| {
-            b.real(
-                format!("tau_gravity[{}]", i + 1),
-                format!("gravity part g(q) of the torque of joint {}", i + 1),
-            )
-            .unit("N.m")
-            .output_fed_by(&q)
-        });
+        let tau = joint_array(
+            b,
+            "tau",
+            "torque of joint {} that produces qdd at (q, qd): M(q) qdd + h(q, qd), friction included",
+            Quantity::Torque,
+            |_, d| d.output_fed_by(&all),
+        );
+        let tau_gravity = joint_array(
+            b,
+            "tau_gravity",
+            "gravity part g(q) of the torque of joint {}",
+            Quantity::Torque,
+            |_, d| d.output_fed_by(&q),
+        );
         b.default_experiment(2.0, 1e-3);
         InverseDynamicsLayout {
             arm,

@@ -2,7 +2,7 @@
 //! back-calculation anti-windup and a bumpless start (the law: [`crate::control::pid`]).
 //! The continuous state is the integral term of every joint, in N·m.
 
-use super::joint_io::joint_inputs;
+use super::ports::{joint_array, joint_inputs, tracking_errors, Quantity};
 use crate::control::pid::{design_inertias, JointPid, PidGains};
 use crate::control::DEFAULT_BANDWIDTH;
 use crate::cosim::interface::{
@@ -91,15 +91,8 @@ impl<const N: usize> Model for Pid<N> {
                          what: &str,
                          value: fn(&PidGains) -> f64|
          -> [ParamRef; N] {
-            std::array::from_fn(|i| {
-                b.real(
-                    format!("{name}[{}]", i + 1),
-                    format!("joint {}: {what}", i + 1),
-                )
-                .unit(unit)
-                .min(0.0)
-                .start(value(&defaults[i]))
-                .parameter()
+            b.real_array(name, &format!("joint {{}}: {what}"), |i, d| {
+                d.unit(unit).min(0.0).start(value(&defaults[i])).parameter()
             })
         };
         let kp = param("kp", "N.m/rad", "proportional gain", |g| g.kp);
@@ -122,34 +115,25 @@ impl<const N: usize> Model for Pid<N> {
             "back-calculation anti-windup time constant, > 0: dI/dt = ki e + (tau - v)/tracking_time",
             |g| g.tracking_time,
         );
-        let tau0 = std::array::from_fn(|i| {
-            b.real(
-                format!("tau0[{}]", i + 1),
-                format!(
-                    "torque of joint {} before the controller starts: the integrator starts at \
-                     tau0 - kp e0 - kd ed0 so that the first feedback torque is tau0 (bumpless start)",
-                    i + 1
-                ),
-            )
-            .unit("N.m")
-            .start(0.0)
-            .parameter()
-        });
-        let q_ref = joint_inputs(b, "q_ref", 0, "reference angle");
-        let qd_ref = joint_inputs(b, "qd_ref", 1, "reference rate");
-        let q = joint_inputs(b, "q", 0, "measured angle");
-        let qd = joint_inputs(b, "qd", 1, "measured rate");
-        let tau_ff: [InputRef; N] = std::array::from_fn(|i| {
-            b.real(
-                format!("tau_ff[{}]", i + 1),
-                format!(
-                    "feed-forward torque of joint {} (e.g. gravity), added before the limit",
-                    i + 1
-                ),
-            )
-            .unit("N.m")
-            .input()
-        });
+        let tau0 = joint_array(
+            b,
+            "tau0",
+            "torque of joint {} before the controller starts: the integrator starts at \
+             tau0 - kp e0 - kd ed0 so that the first feedback torque is tau0 (bumpless start)",
+            Quantity::Torque,
+            |_, d| d.start(0.0).parameter(),
+        );
+        let q_ref = joint_inputs(b, "q_ref", Quantity::Angle, "reference angle");
+        let qd_ref = joint_inputs(b, "qd_ref", Quantity::AngularVelocity, "reference rate");
+        let q = joint_inputs(b, "q", Quantity::Angle, "measured angle");
+        let qd = joint_inputs(b, "qd", Quantity::AngularVelocity, "measured rate");
+        let tau_ff: [InputRef; N] = joint_array(
+            b,
+            "tau_ff",
+            "feed-forward torque of joint {} (e.g. gravity), added before the limit",
+            Quantity::Torque,
+            |_, d| d.input(),
+        );
         // The integrator state of each joint; its rate depends on that joint's signals only.
         let integral: [StateRef; N] = std::array::from_fn(|i| {
             let name = format!("integral[{}]", i + 1);
@@ -160,27 +144,17 @@ impl<const N: usize> Model for Pid<N> {
         });
         // Joint i's torque depends on joint i's inputs only: no false algebraic loops
         // between joints.
-        let tau = std::array::from_fn(|i| {
-            b.real(
-                format!("tau[{}]", i + 1),
-                format!(
-                    "motor torque of joint {}, clamp(kp e + kd ed + I + tau_ff, +-tau_max)",
-                    i + 1
-                ),
-            )
-            .unit("N.m")
-            .of_states(&[integral[i]])
-            .output_fed_by(&[q_ref[i], qd_ref[i], q[i], qd[i], tau_ff[i]])
-        });
-        let e = std::array::from_fn(|i| {
-            b.real(
-                format!("e[{}]", i + 1),
-                format!("tracking error q_ref - q of joint {}", i + 1),
-            )
-            .angle()
-            .of_states(&[])
-            .output_fed_by(&[q_ref[i], q[i]])
-        });
+        let tau = joint_array(
+            b,
+            "tau",
+            "motor torque of joint {}, clamp(kp e + kd ed + I + tau_ff, +-tau_max)",
+            Quantity::Torque,
+            |i, d| {
+                d.of_states(&[integral[i]])
+                    .output_fed_by(&[q_ref[i], qd_ref[i], q[i], qd[i], tau_ff[i]])
+            },
+        );
+        let e = tracking_errors(b, &q_ref, &q, Some(&[]));
         b.default_experiment(2.0, 1e-3);
         PidLayout {
             kp,

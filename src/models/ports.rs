@@ -140,6 +140,63 @@ pub fn outputs<const N: usize>(p: [Port; N]) -> [OutputRef; N] {
     p.map(Port::output)
 }
 
+/// A joint-space array `name[1..N]` of kind `q`, one variable per joint, described by `what`
+/// with `{}` standing for the joint number; `finish` ends joint `i`'s (0-based) declaration.
+pub fn joint_array<T, const N: usize>(
+    b: &mut InterfaceBuilder,
+    name: &str,
+    what: &str,
+    q: Quantity,
+    mut finish: impl FnMut(usize, RealDecl<'_>) -> T,
+) -> [T; N] {
+    b.real_array(name, what, |i, d| finish(i, q.apply(d)))
+}
+
+/// Joint inputs `name[1..N]` of kind `q` (measured or reference angles, rates, accelerations,
+/// torques), described "`what` of joint i".
+pub fn joint_inputs<const N: usize>(
+    b: &mut InterfaceBuilder,
+    name: &str,
+    q: Quantity,
+    what: &str,
+) -> [InputRef; N] {
+    joint_array(b, name, &format!("{what} of joint {{}}"), q, |_, d| {
+        d.input()
+    })
+}
+
+/// The tracking errors `e[i] = q_ref[i] - q[i]` of a joint controller; each depends on its
+/// joint's two inputs only, and on `states` when given.
+pub fn tracking_errors<const N: usize>(
+    b: &mut InterfaceBuilder,
+    q_ref: &[InputRef; N],
+    q: &[InputRef; N],
+    states: Option<&[StateRef]>,
+) -> [OutputRef; N] {
+    let what = "tracking error q_ref - q of joint {}";
+    joint_array(b, "e", what, Quantity::Angle, |i, d| {
+        let d = match states {
+            Some(s) => d.of_states(s),
+            None => d,
+        };
+        d.output_fed_by(&[q_ref[i], q[i]])
+    })
+}
+
+/// The initial joint angles `q0[i]` and rates `qd0[i]` of a serial arm, at rest at zero by
+/// default.
+pub fn initial_joint_state<const N: usize>(
+    b: &mut InterfaceBuilder,
+) -> ([ParamRef; N], [ParamRef; N]) {
+    let mut at_zero = |name: &str, what: &str, q: Quantity| {
+        joint_array(b, name, what, q, |_, d| d.start(0.0).parameter())
+    };
+    (
+        at_zero("q0", "initial angle of joint {}", Quantity::Angle),
+        at_zero("qd0", "initial rate of joint {}", Quantity::AngularVelocity),
+    )
+}
+
 /// Per-leg scalar and vector signals `(a[i], ȧ[i], x[i][1..3], ẋ[i][1..3])` of a parallel
 /// robot's legs (Gough–Stewart: lengths and directions; Quattro: arm angles and forearm
 /// directions).
