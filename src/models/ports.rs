@@ -107,6 +107,21 @@ pub fn declare(
     }
 }
 
+/// `name[1..N]` with component labels `labels` (e.g. [`XYZ`]): described by `what` with `{}`
+/// standing for the label; `finish` ends component `i`'s (0-based) declaration.
+pub fn components<T, const N: usize>(
+    b: &mut InterfaceBuilder,
+    name: &str,
+    what: &str,
+    labels: [&str; N],
+    mut finish: impl FnMut(usize, RealDecl<'_>) -> T,
+) -> [T; N] {
+    std::array::from_fn(|i| {
+        let d = b.real(format!("{name}[{}]", i + 1), what.replace("{}", labels[i]));
+        finish(i, d)
+    })
+}
+
 /// `name[1..N]` with component labels `labels` (e.g. [`XYZ`]): description
 /// `"{what} {label}"`.
 pub fn declare_array<const N: usize>(
@@ -117,18 +132,14 @@ pub fn declare_array<const N: usize>(
     q: Quantity,
     role: Role,
 ) -> [Port; N] {
-    std::array::from_fn(|i| {
-        let role = match role {
-            Role::InputAt(start) => Role::InputAt(&start[i..]),
-            r => r,
-        };
-        declare(
-            b,
-            format!("{name}[{}]", i + 1),
-            format!("{what} {}", labels[i]),
-            q,
-            role,
-        )
+    components(b, name, &format!("{what} {{}}"), labels, |i, d| {
+        let d = q.apply(d);
+        match role {
+            Role::Input => Port::In(d.input()),
+            Role::InputAt(start) => Port::In(d.start(start[i]).input()),
+            Role::Output => Port::Out(d.output()),
+            Role::OutputFedBy(inputs) => Port::Out(d.output_fed_by(inputs)),
+        }
     })
 }
 

@@ -12,12 +12,16 @@ use crate::cosim::interface::{
     InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
 };
 use crate::cosim::model::forward_mode;
+use crate::cosim::param_table::ParamTable;
 use crate::cosim::scene::{colors, Part};
 use crate::cosim::{Model, Scene, Sketch};
 use crate::dynamics::end_stop::EndStops;
 use crate::dynamics::serial_chain::{ChainData, JointDrive, SerialChain};
 use crate::dynamics::spatial::Real;
-use crate::models::ports::{EnergyOutputs, EnergyStates};
+use crate::models::ports::{
+    components, initial_joint_state, joint_array, EnergyOutputs, EnergyStates, Quantity, RPY, WXYZ,
+    XYZ,
+};
 use crate::models::stop_params::{StopKind, StopParams};
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector};
 use num_dual::Dual64;
@@ -44,54 +48,70 @@ pub trait ArmKind<const N: usize>: Send + Sync + Sized + 'static {
 /// it drives (a wrong `payload.mass`, say).
 pub struct ArmParameters<A: ArmKind<N>, const N: usize> {
     pub arm: A::Handles,
-    viscous: [ParamRef; N],
-    coulomb: [ParamRef; N],
-    armature: [ParamRef; N],
+    drives: ParamTable<Drives<N>>,
+}
+
+/// The joint drives by parameter: `joint[i].viscous`, `.coulomb`, `.armature`, 0 by default.
+struct Drives<const N: usize> {
+    viscous: [f64; N],
+    coulomb: [f64; N],
+    armature: [f64; N],
+}
+
+impl<const N: usize> Default for Drives<N> {
+    fn default() -> Self {
+        Drives {
+            viscous: [0.0; N],
+            coulomb: [0.0; N],
+            armature: [0.0; N],
+        }
+    }
 }
 
 impl<A: ArmKind<N>, const N: usize> ArmParameters<A, N> {
     pub fn declare(b: &mut InterfaceBuilder) -> Self {
         let arm = A::declare(b);
-        let joint = |b: &mut InterfaceBuilder, field: &str, unit: &'static str, what: &str| {
-            let refs: [ParamRef; N] = std::array::from_fn(|i| {
-                b.real(
-                    format!("joint[{}].{field}", i + 1),
-                    format!("{what} of joint {}", i + 1),
-                )
-                .unit(unit)
-                .start(0.0)
-                .min(0.0)
-                .parameter()
-            });
-            refs
-        };
-        let viscous = joint(b, "viscous", "N.m.s/rad", "viscous friction coefficient");
-        let coulomb = joint(
-            b,
-            "coulomb",
-            "N.m",
-            "Coulomb friction torque (tanh-regularised)",
-        );
-        let armature = joint(
-            b,
-            "armature",
-            "kg.m2",
-            "rotor inertia reflected to the joint",
-        );
-        ArmParameters {
-            arm,
-            viscous,
-            coulomb,
-            armature,
+        let mut drives = ParamTable::new();
+        type Field<const N: usize> = fn(&mut Drives<N>) -> &mut [f64; N];
+        let joint: [(&str, &str, &'static str, Field<N>); 3] = [
+            (
+                "viscous",
+                "viscous friction coefficient",
+                "N.m.s/rad",
+                |d| &mut d.viscous,
+            ),
+            (
+                "coulomb",
+                "Coulomb friction torque (tanh-regularised)",
+                "N.m",
+                |d| &mut d.coulomb,
+            ),
+            (
+                "armature",
+                "rotor inertia reflected to the joint",
+                "kg.m2",
+                |d| &mut d.armature,
+            ),
+        ];
+        for (name, what, unit, field) in joint {
+            drives.array(
+                b,
+                &format!("joint[{{}}].{name}"),
+                |i| format!("{what} of joint {}", i + 1),
+                |d, _| d.unit(unit).min(0.0),
+                field,
+            );
         }
+        ArmParameters { arm, drives }
     }
 
     /// The chain these parameters describe, or why they are not physical.
     pub fn chain(&self, p: &Parameters) -> Result<SerialChain<N>, String> {
+        let d = self.drives.values(p);
         let drives = std::array::from_fn(|i| JointDrive {
-            viscous: p.real(self.viscous[i]),
-            coulomb: p.real(self.coulomb[i]),
-            armature: p.real(self.armature[i]),
+            viscous: d.viscous[i],
+            coulomb: d.coulomb[i],
+            armature: d.armature[i],
         });
         A::chain(&self.arm, p, drives)
     }
@@ -308,33 +328,14 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
 
     fn declare(_: &(), b: &mut InterfaceBuilder) -> Self::Layout {
         let params = ArmParameters::declare(b);
-        let q0 = std::array::from_fn(|i| {
-            b.real(
-                format!("q0[{}]", i + 1),
-                format!("initial angle of joint {}", i + 1),
-            )
-            .angle()
-            .start(0.0)
-            .parameter()
-        });
-        let qd0 = std::array::from_fn(|i| {
-            b.real(
-                format!("qd0[{}]", i + 1),
-                format!("initial rate of joint {}", i + 1),
-            )
-            .unit("rad/s")
-            .display("deg/s")
-            .start(0.0)
-            .parameter()
-        });
-        let tau: [InputRef; N] = std::array::from_fn(|i| {
-            b.real(
-                format!("tau[{}]", i + 1),
-                format!("motor torque at joint {}", i + 1),
-            )
-            .unit("N.m")
-            .input()
-        });
+        let (q0, qd0) = initial_joint_state(b);
+        let tau: [InputRef; N] = joint_array(
+            b,
+            "tau",
+            "motor torque at joint {}",
+            Quantity::Torque,
+            |_, d| d.input(),
+        );
         // The state vector [q, qd, E_dissipated, W_input] for Model Exchange, with the true
         // structure of f: q' = qd, qd' = ABA(q, qd, tau), E' = friction(qd)·qd, W' = tau·qd.
         let sq = super::states(b, "q", N, "joint angle", "rad", "rad/s");
@@ -352,49 +353,37 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
         // Joint friction is a function of each joint's own rate, the stops' dampers of its
         // angle and rate.
         let [s_diss, s_work] = super::energy_states(b, &sx, &sqd, &tau);
-        let q = std::array::from_fn(|i| {
-            b.real(format!("q[{}]", i + 1), format!("angle of joint {}", i + 1))
-                .angle()
-                .of_states(&[sq[i]])
-                .output()
+        let q = joint_array(b, "q", "angle of joint {}", Quantity::Angle, |i, d| {
+            d.of_states(&[sq[i]]).output()
         });
-        let qd = std::array::from_fn(|i| {
-            b.real(format!("qd[{}]", i + 1), format!("rate of joint {}", i + 1))
-                .unit("rad/s")
-                .display("deg/s")
-                .of_states(&[sqd[i]])
-                .output()
-        });
-        let qdd = std::array::from_fn(|i| {
-            b.real(
-                format!("qdd[{}]", i + 1),
-                format!("acceleration of joint {}", i + 1),
-            )
-            .unit("rad/s2")
-            .display("deg/s2")
-            .of_states(&sx)
-            .output_fed_by(&tau)
-        });
-        let xyz = ["x", "y", "z"];
-        let ee_p = std::array::from_fn(|i| {
-            b.real(
-                format!("ee.p[{}]", i + 1),
-                format!("end-effector position {} (world)", xyz[i]),
-            )
-            .unit("m")
-            .of_states(&sq)
-            .output()
-        });
-        let wxyz = ["w", "x", "y", "z"];
-        let ee_quat = std::array::from_fn(|i| {
-            b.real(
-                format!("ee.quat[{}]", i + 1),
-                format!("end-effector orientation quaternion {} (w >= 0)", wxyz[i]),
-            )
-            .unit("1")
-            .of_states(&sq)
-            .output()
-        });
+        let qd = joint_array(
+            b,
+            "qd",
+            "rate of joint {}",
+            Quantity::AngularVelocity,
+            |i, d| d.of_states(&[sqd[i]]).output(),
+        );
+        let qdd = joint_array(
+            b,
+            "qdd",
+            "acceleration of joint {}",
+            Quantity::AngularAcceleration,
+            |_, d| d.of_states(&sx).output_fed_by(&tau),
+        );
+        let ee_p = components(
+            b,
+            "ee.p",
+            "end-effector position {} (world)",
+            XYZ,
+            |_, d| d.unit("m").of_states(&sq).output(),
+        );
+        let ee_quat = components(
+            b,
+            "ee.quat",
+            "end-effector orientation quaternion {} (w >= 0)",
+            WXYZ,
+            |_, d| d.unit("1").of_states(&sq).output(),
+        );
         let ee_r = std::array::from_fn(|k| {
             let (r, c) = (k / 3 + 1, k % 3 + 1);
             b.real(
@@ -405,34 +394,27 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
             .of_states(&sq)
             .output()
         });
-        let rpy = ["roll (about x)", "pitch (about y)", "yaw (about z)"];
-        let ee_rpy = std::array::from_fn(|i| {
-            b.real(
-                format!("ee.rpy[{}]", i + 1),
-                format!("end-effector {}, R = Rz(yaw) Ry(pitch) Rx(roll)", rpy[i]),
-            )
-            .angle()
-            .of_states(&sq)
-            .output()
-        });
-        let ee_v = std::array::from_fn(|i| {
-            b.real(
-                format!("ee.v[{}]", i + 1),
-                format!("end-effector linear velocity {} (world)", xyz[i]),
-            )
-            .unit("m/s")
-            .of_states(&sx)
-            .output()
-        });
-        let ee_w = std::array::from_fn(|i| {
-            b.real(
-                format!("ee.w[{}]", i + 1),
-                format!("end-effector angular velocity {} (world)", xyz[i]),
-            )
-            .unit("rad/s")
-            .of_states(&sx)
-            .output()
-        });
+        let ee_rpy = components(
+            b,
+            "ee.rpy",
+            "end-effector {}, R = Rz(yaw) Ry(pitch) Rx(roll)",
+            RPY,
+            |_, d| d.angle().of_states(&sq).output(),
+        );
+        let ee_v = components(
+            b,
+            "ee.v",
+            "end-effector linear velocity {} (world)",
+            XYZ,
+            |_, d| d.unit("m/s").of_states(&sx).output(),
+        );
+        let ee_w = components(
+            b,
+            "ee.w",
+            "end-effector angular velocity {} (world)",
+            XYZ,
+            |_, d| d.unit("rad/s").of_states(&sx).output(),
+        );
         let manipulability = b
             .real(
                 "manipulability",
