@@ -14,6 +14,8 @@ type Setter<P> = Box<dyn Fn(&mut P, f64) + Send + Sync>;
 /// The declared parameters of a parameter struct `P` and where each one's value goes.
 pub struct ParamTable<P> {
     defaults: P,
+    /// The struct the read-back starts from (its undeclared fields stay as they are here).
+    base: Box<dyn Fn() -> P + Send + Sync>,
     entries: Vec<(ParamRef, Setter<P>)>,
 }
 
@@ -27,19 +29,35 @@ impl<P: Default + Send + Sync + 'static> ParamTable<P> {
     pub fn new() -> Self {
         ParamTable {
             defaults: P::default(),
+            base: Box::new(P::default),
             entries: Vec::new(),
         }
     }
+}
 
-    /// Declares the real parameter `name` held by `field`, starting at the field's default;
-    /// `kind` sets unit and range.
+impl<P: Clone + Send + Sync + 'static> ParamTable<P> {
+    /// A table whose start values (and undeclared fields) come from `defaults` rather than
+    /// from a `Default`.
+    pub fn with_defaults(defaults: P) -> Self {
+        let base = defaults.clone();
+        ParamTable {
+            defaults,
+            base: Box::new(move || base.clone()),
+            entries: Vec::new(),
+        }
+    }
+}
+
+impl<P: Send + Sync + 'static> ParamTable<P> {
+    /// Declares the real parameter `name` held by `field` (a field, an array element, ...),
+    /// starting at the field's default; `kind` sets unit and range.
     pub fn real(
         &mut self,
         b: &mut InterfaceBuilder,
         name: &str,
         what: &str,
         kind: impl FnOnce(RealDecl<'_>) -> RealDecl<'_>,
-        field: fn(&mut P) -> &mut f64,
+        field: impl Fn(&mut P) -> &mut f64 + Send + Sync + 'static,
     ) -> ParamRef {
         let start = *field(&mut self.defaults);
         let r = kind(b.real(name, what)).start(start).parameter();
@@ -70,7 +88,7 @@ impl<P: Default + Send + Sync + 'static> ParamTable<P> {
 
     /// The struct with every declared field set from `p` and every other field at its default.
     pub fn values(&self, p: &Parameters) -> P {
-        let mut v = P::default();
+        let mut v = (self.base)();
         for (r, set) in &self.entries {
             set(&mut v, p.real(*r));
         }
