@@ -4,15 +4,13 @@
 //! parallel robots' platform poses) feed metres into the same variables.
 
 use crate::control::quintic::{PathPoint, Quintic};
-use crate::cosim::interface::{InterfaceBuilder, OutputRef, ParamRef, Parameters};
+use crate::cosim::interface::{InterfaceBuilder, OutputRef, Parameters};
+use crate::cosim::param_table::ParamTable;
 use crate::cosim::StatelessModel;
 
 /// Handles of the trajectory FMU's variables.
 pub struct TrajectoryLayout<const N: usize> {
-    start: [[ParamRef; 3]; N],
-    end: [[ParamRef; 3]; N],
-    t_start: ParamRef,
-    move_time: ParamRef,
+    params: ParamTable<Move<N>>,
     q_ref: [OutputRef; N],
     qd_ref: [OutputRef; N],
     qdd_ref: [OutputRef; N],
@@ -33,39 +31,63 @@ const DERIVATIVES: [(&str, &str, &str, &str); 3] = [
 
 const CARTESIAN: &str = "(rad; a Cartesian channel carries m, m/s, m/s2 in the same variable)";
 
-/// The boundary parameters in the order q_start[1..N], q_end[1..N], qd_start, qd_end,
-/// qdd_start, qdd_end; returned as (start, end) per channel, each [q, qd, qdd].
-fn boundaries<const N: usize>(
-    b: &mut InterfaceBuilder,
-) -> ([[ParamRef; 3]; N], [[ParamRef; 3]; N]) {
-    let mut refs = [[[ParamRef(0); 3]; N]; 2];
+/// The move by parameter: per channel the boundary values `[q, qd, qdd]` at the start
+/// (`bounds[0]`) and at the end (`bounds[1]`), the start time and the duration.
+struct Move<const N: usize> {
+    bounds: [[[f64; 3]; N]; 2],
+    t_start: f64,
+    move_time: f64,
+}
+
+impl<const N: usize> Default for Move<N> {
+    fn default() -> Self {
+        Move {
+            bounds: [[[0.0; 3]; N]; 2],
+            t_start: 0.0,
+            move_time: 1.0,
+        }
+    }
+}
+
+/// Declares the boundary parameters in the order q_start[1..N], q_end[1..N], qd_start,
+/// qd_end, qdd_start, qdd_end, then `t_start` and `move_time`.
+fn declare_move<const N: usize>(b: &mut InterfaceBuilder) -> ParamTable<Move<N>> {
+    let mut t = ParamTable::<Move<N>>::new();
     for (k, (q, unit, display, what)) in DERIVATIVES.into_iter().enumerate() {
         for (side, end) in ["start", "end"].into_iter().enumerate() {
-            for (i, r) in refs[side].iter_mut().enumerate() {
-                r[k] = b
-                    .real(
-                        format!("{q}_{end}[{}]", i + 1),
-                        format!(
-                            "{what} of channel {} at the {end} of the move {CARTESIAN}",
-                            i + 1
-                        ),
-                    )
-                    .unit(unit)
-                    .display(display)
-                    .start(0.0)
-                    .parameter();
+            for i in 0..N {
+                t.real(
+                    b,
+                    &format!("{q}_{end}[{}]", i + 1),
+                    &format!(
+                        "{what} of channel {} at the {end} of the move {CARTESIAN}",
+                        i + 1
+                    ),
+                    |d| d.unit(unit).display(display),
+                    move |m| &mut m.bounds[side][i][k],
+                );
             }
         }
     }
-    (refs[0], refs[1])
+    t.real(
+        b,
+        "t_start",
+        "time at which the move starts; the start state is held before it",
+        |d| d.unit("s"),
+        |m| &mut m.t_start,
+    );
+    t.real(
+        b,
+        "move_time",
+        "duration of the move; the end state is held after t_start + move_time",
+        |d| d.unit("s").min(0.0),
+        |m| &mut m.move_time,
+    );
+    t
 }
 
-fn point(p: &Parameters, r: &[ParamRef; 3]) -> PathPoint {
-    PathPoint {
-        q: p.real(r[0]),
-        qd: p.real(r[1]),
-        qdd: p.real(r[2]),
-    }
+fn point([q, qd, qdd]: [f64; 3]) -> PathPoint {
+    PathPoint { q, qd, qdd }
 }
 
 impl<const N: usize> StatelessModel for QuinticTrajectory<N> {
@@ -73,34 +95,12 @@ impl<const N: usize> StatelessModel for QuinticTrajectory<N> {
     type Layout = TrajectoryLayout<N>;
 
     fn declare(_: &(), b: &mut InterfaceBuilder) -> TrajectoryLayout<N> {
-        let (start, end) = boundaries(b);
-        let t_start = b
-            .real(
-                "t_start",
-                "time at which the move starts; the start state is held before it",
-            )
-            .unit("s")
-            .start(0.0)
-            .parameter();
-        let move_time = b
-            .real(
-                "move_time",
-                "duration of the move; the end state is held after t_start + move_time",
-            )
-            .unit("s")
-            .min(0.0)
-            .start(1.0)
-            .parameter();
+        let params = declare_move(b);
         let out = |b: &mut InterfaceBuilder, k: usize| -> [OutputRef; N] {
             let (q, unit, display, what) = DERIVATIVES[k];
-            std::array::from_fn(|i| {
-                b.real(
-                    format!("{q}_ref[{}]", i + 1),
-                    format!("reference {what} of channel {} {CARTESIAN}", i + 1),
-                )
-                .unit(unit)
-                .display(display)
-                .output()
+            let what = format!("reference {what} of channel {{}} {CARTESIAN}");
+            b.real_array(&format!("{q}_ref"), &what, |_, d| {
+                d.unit(unit).display(display).output()
             })
         };
         let q_ref = out(b, 0);
@@ -108,10 +108,7 @@ impl<const N: usize> StatelessModel for QuinticTrajectory<N> {
         let qdd_ref = out(b, 2);
         b.default_experiment(2.0, 1e-3);
         TrajectoryLayout {
-            start,
-            end,
-            t_start,
-            move_time,
+            params,
             q_ref,
             qd_ref,
             qdd_ref,
@@ -123,15 +120,16 @@ impl<const N: usize> StatelessModel for QuinticTrajectory<N> {
         l: &'static TrajectoryLayout<N>,
         p: &Parameters,
     ) -> Result<Self, String> {
-        let (t0, duration) = (p.real(l.t_start), p.real(l.move_time));
+        let m = l.params.values(p);
+        let (t0, duration) = (m.t_start, m.move_time);
         let mut segments = Vec::with_capacity(N);
         for i in 0..N {
             let seg = Quintic::new(
                 i + 1,
                 t0,
                 duration,
-                point(p, &l.start[i]),
-                point(p, &l.end[i]),
+                point(m.bounds[0][i]),
+                point(m.bounds[1][i]),
             );
             segments.push(seg.map_err(|e| e.to_string())?);
         }
