@@ -12,7 +12,7 @@ use crate::cosim::interface::{
     InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
 };
 use crate::cosim::model::forward_mode;
-use crate::cosim::param_table::ParamTable;
+use crate::cosim::param_table::{kind, ParamTable};
 use crate::cosim::scene::{colors, Part};
 use crate::cosim::{Model, Scene, Sketch};
 use crate::dynamics::end_stop::EndStops;
@@ -117,6 +117,15 @@ impl<A: ArmKind<N>, const N: usize> ArmParameters<A, N> {
     }
 }
 
+/// The joint ranges by parameter: `[q_min, q_max]` per joint, one turn by default.
+struct Ranges<const N: usize>([[f64; 2]; N]);
+
+impl<const N: usize> Default for Ranges<N> {
+    fn default() -> Self {
+        Ranges([[-std::f64::consts::PI, std::f64::consts::PI]; N])
+    }
+}
+
 /// Handles of every variable of a serial arm FMU.
 pub struct ArmLayout<A: ArmKind<N>, const N: usize> {
     pub params: ArmParameters<A, N>,
@@ -136,7 +145,7 @@ pub struct ArmLayout<A: ArmKind<N>, const N: usize> {
     energy: EnergyOutputs,
     power: OutputRef,
     /// `joint[i].q_min`, `joint[i].q_max`.
-    range: [[ParamRef; 2]; N],
+    range: ParamTable<Ranges<N>>,
     stops: StopParams,
 }
 
@@ -438,24 +447,24 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
             .of_states(&sqd)
             .output_fed_by(&tau);
         // Declared last, so that every other variable keeps its value reference.
-        let range = std::array::from_fn(|i| {
-            let end = |b: &mut InterfaceBuilder, name: &str, what: &str, v: f64| {
-                b.real(
-                    format!("joint[{}].{name}", i + 1),
-                    format!(
+        let mut range = ParamTable::<Ranges<N>>::new();
+        for i in 0..N {
+            for (k, (name, what)) in [("q_min", "lower end"), ("q_max", "upper end")]
+                .into_iter()
+                .enumerate()
+            {
+                range.real(
+                    b,
+                    &format!("joint[{}].{name}", i + 1),
+                    &format!(
                         "{what} of the range of joint {} (the stops act beyond it)",
                         i + 1
                     ),
-                )
-                .angle()
-                .start(v)
-                .parameter()
-            };
-            [
-                end(b, "q_min", "lower end", -std::f64::consts::PI),
-                end(b, "q_max", "upper end", std::f64::consts::PI),
-            ]
-        });
+                    kind::angle,
+                    move |r| &mut r.0[i][k],
+                );
+            }
+        }
         let stops = StopParams::declare(
             b,
             "stop.",
@@ -495,9 +504,9 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
             stiffness,
             damping,
         }; N];
+        let range = l.range.values(p);
         for (i, s) in stops.iter_mut().enumerate() {
-            let [lo, hi] = l.range[i];
-            (s.lower, s.upper) = (p.real(lo), p.real(hi));
+            [s.lower, s.upper] = range.0[i];
             if s.lower >= s.upper || s.lower.is_nan() || s.upper.is_nan() {
                 return Err(format!(
                     "joint[{0}].q_min = {1} must be below joint[{0}].q_max = {2}",
