@@ -11,7 +11,6 @@
 mod common;
 
 use common::*;
-use std::ffi::c_int;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 static NEXT_ENV: AtomicUsize = AtomicUsize::new(80_000);
@@ -25,11 +24,13 @@ fn no_clock_drift(entries: &[&robofmu::fmi2::catalog::FmuEntry], n: u64, h: f64)
     let fmi = Fmi::load();
     let api = fmi.api();
     for e in entries {
-        let (reals, ints): (&[(&str, f64)], &[(&str, c_int)]) = match solver_choices(e)[..] {
-            [None] => (&[], &[]),
-            _ => (&[("solver.fixed_step", h)], &[("solver.method", 2)]),
+        let stateless = solver_choices(e) == [None];
+        let (reals, ints) = if stateless {
+            (vec![], vec![])
+        } else {
+            (vec![("solver.fixed_step", h)], vec![("solver.method", 2)])
         };
-        let s = Session::initialised(&api, e, env(), None, reals, ints);
+        let s = Session::initialised(&api, e, env(), None, &reals, &ints);
         let time = [s.vr("time")];
         let mut worst = 0.0f64;
         for k in 0..n {
