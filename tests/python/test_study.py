@@ -1,6 +1,7 @@
 """Studies on Dask (python -m robofmu.study): rows against fmpy's and libcosim's own masters,
 the same rows with 1 and 2 workers, one unzip per worker, a Discard recorded, a killed
 worker, Ctrl-C and --resume, and bad study files refused before any run."""
+import math
 import os
 import signal
 import subprocess
@@ -209,7 +210,9 @@ def test_random_rows_are_the_same_with_one_and_two_workers(tmp_path, reference):
         rng = np.random.default_rng(np.random.SeedSequence(11, spawn_key=(i,)))
         assert r["robot.link[2].mass"] == rng.uniform(1.28, 1.92)
         assert r["robot.joint[2].viscous"] == rng.normal(0.5, 0.05)
-        assert r["robot.payload.mass"] == np.exp(rng.uniform(np.log(0.1), np.log(1.0)))
+        # The log-uniform draw exp(U(ln a, ln b)) in the C library's exp and log, as the
+        # study's (numpy's own vectorised np.exp can differ from it by an ulp).
+        assert r["robot.payload.mass"] == math.exp(rng.uniform(math.log(0.1), math.log(1.0)))
     six = spec.load(monte_carlo(tmp_path, 6, name="six")).cases()
     assert six == st.cases()[:6]
 
