@@ -17,6 +17,18 @@ pub enum Method {
 }
 
 impl Method {
+    /// The method of a `solver.method` value, if it names one.
+    pub fn from_index(v: i64) -> Option<Method> {
+        [
+            Method::DormandPrince45,
+            Method::RungeKutta4,
+            Method::Sdirk4,
+            Method::RosenbrockW,
+        ]
+        .into_iter()
+        .find(|m| *m as i64 == v)
+    }
+
     /// A fresh solver of this method for `n` states.
     pub fn integrator(self, n: usize) -> Box<dyn Integrator> {
         match self {

@@ -265,7 +265,6 @@ pub struct Driven<M: Model> {
     /// The solver (none for a unit without states).
     integrator: Option<Box<dyn Integrator>>,
     options: Options,
-    method: Method,
     fixed_step: f64,
 }
 
@@ -305,7 +304,6 @@ impl<M: Model> Driven<M> {
                 max_steps: 1,
                 max_step: 0.0,
             },
-            method: Method::DormandPrince45,
             fixed_step: 1e-4,
         }
     }
@@ -368,17 +366,11 @@ impl<M: Model> Driven<M> {
                 ))
             }
         };
-        self.method = match chosen {
-            1 => Method::DormandPrince45,
-            2 => Method::RungeKutta4,
-            3 => Method::Sdirk4,
-            4 => Method::RosenbrockW,
-            v => {
-                return Err(format!(
-                    "solver.method = {v} is not one of 1 (dopri45), 2 (rk4), 3 (sdirk4), 4 (rosw)"
-                ))
-            }
-        };
+        let method = Method::from_index(chosen).ok_or_else(|| {
+            format!(
+                "solver.method = {chosen} is not one of 1 (dopri45), 2 (rk4), 3 (sdirk4), 4 (rosw)"
+            )
+        })?;
         let rel = self.tolerance.unwrap_or(self.values.real[p.rel_tol.0]);
         self.options = Options {
             rel_tol: rel,
@@ -387,7 +379,6 @@ impl<M: Model> Driven<M> {
             max_step: self.values.real[p.max_step.0],
         };
         self.fixed_step = self.values.real[p.fixed_step.0];
-        let method = self.method;
         let fits = match &mut self.integrator {
             Some(s) => s.method() == method && s.reuse(n),
             None => false,
