@@ -102,6 +102,61 @@ type SetReal = unsafe extern "C" fn(*mut c_void, *const u32, usize, *const f64) 
 type GetReal = unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut f64) -> Status;
 type DoStep = unsafe extern "C" fn(*mut c_void, f64, f64, c_int) -> Status;
 
+const MODEL_EXCHANGE: c_int = 0;
+const CO_SIMULATION: c_int = 1;
+
+/// An instance of the FMU `e` describes (`kind`: fmi2ModelExchange or fmi2CoSimulation) in
+/// initialisation mode, as an importer makes it: instantiated (`resources` the
+/// fmuResourceLocation URI of a generated FMU), set up with a tolerance of 1e-6 for
+/// Co-Simulation, none for Model Exchange (its solver is the importer's).
+///
+/// # Safety
+/// `lib` must be a build of this crate.
+unsafe fn enter_initialization(
+    lib: &Library,
+    e: &FmuEntry,
+    kind: c_int,
+    resources: Option<&str>,
+) -> *mut c_void {
+    type Inst = unsafe extern "C" fn(
+        *const c_char,
+        c_int,
+        *const c_char,
+        *const c_char,
+        *const Callbacks,
+        c_int,
+        c_int,
+    ) -> *mut c_void;
+    type Setup = unsafe extern "C" fn(*mut c_void, c_int, f64, f64, c_int, f64) -> Status;
+    type Mode = unsafe extern "C" fn(*mut c_void) -> Status;
+    let id = &e.interface.model_identifier;
+    let inst: Inst = *lib.get(b"fmi2Instantiate").unwrap();
+    let setup: Setup = *lib.get(b"fmi2SetupExperiment").unwrap();
+    let enter: Mode = *lib.get(b"fmi2EnterInitializationMode").unwrap();
+    let cb = Callbacks {
+        logger: std::ptr::null(),
+        allocate: std::ptr::null(),
+        free: std::ptr::null(),
+        step_finished: std::ptr::null(),
+        env: std::ptr::null_mut(),
+    };
+    let name = CString::new("bench").unwrap();
+    // Both libraries of a before/after run carry the same interface, hence GUID.
+    let guid = CString::new(e.guid).unwrap();
+    let location = resources.map(|r| CString::new(r).unwrap());
+    let location_ptr = location.as_ref().map_or(std::ptr::null(), |l| l.as_ptr());
+    let c = inst(name.as_ptr(), kind, guid.as_ptr(), location_ptr, &cb, 0, 0);
+    assert!(
+        !c.is_null(),
+        "{id}: fmi2Instantiate failed (GUID of another build?)"
+    );
+    let cs = kind == CO_SIMULATION;
+    let tolerance = if cs { 1e-6 } else { 0.0 };
+    assert_eq!(setup(c, cs as c_int, tolerance, 0.0, 0, 0.0), 0);
+    assert_eq!(enter(c), 0);
+    c
+}
+
 /// One FMU instance of a loaded library, initialised and ready to step: measures
 /// "set tau, 1 ms fmi2DoStep, get q" as an importer does it.
 struct Stepper {
@@ -128,43 +183,11 @@ impl Stepper {
     /// An instance of the FMU `e` describes; `resources` is the fmuResourceLocation URI of a
     /// generated FMU (its resources/model.json).
     fn of_entry(lib: &Library, e: &FmuEntry, n_joints: usize, resources: Option<&str>) -> Self {
-        let id = &e.interface.model_identifier;
-        type Inst = unsafe extern "C" fn(
-            *const c_char,
-            c_int,
-            *const c_char,
-            *const c_char,
-            *const Callbacks,
-            c_int,
-            c_int,
-        ) -> *mut c_void;
-        type Setup = unsafe extern "C" fn(*mut c_void, c_int, f64, f64, c_int, f64) -> Status;
         type Mode = unsafe extern "C" fn(*mut c_void) -> Status;
         unsafe {
-            let inst: Inst = *lib.get(b"fmi2Instantiate").unwrap();
-            let setup: Setup = *lib.get(b"fmi2SetupExperiment").unwrap();
-            let enter: Mode = *lib.get(b"fmi2EnterInitializationMode").unwrap();
             let exit: Mode = *lib.get(b"fmi2ExitInitializationMode").unwrap();
             let set: SetReal = *lib.get(b"fmi2SetReal").unwrap();
-            let cb = Callbacks {
-                logger: std::ptr::null(),
-                allocate: std::ptr::null(),
-                free: std::ptr::null(),
-                step_finished: std::ptr::null(),
-                env: std::ptr::null_mut(),
-            };
-            let name = CString::new("bench").unwrap();
-            // Both libraries of a before/after run carry the same interface, hence GUID.
-            let guid = CString::new(e.guid).unwrap();
-            let location = resources.map(|r| CString::new(r).unwrap());
-            let location_ptr = location.as_ref().map_or(std::ptr::null(), |l| l.as_ptr());
-            let c = inst(name.as_ptr(), 1, guid.as_ptr(), location_ptr, &cb, 0, 0);
-            assert!(
-                !c.is_null(),
-                "{id}: fmi2Instantiate failed (GUID of another build?)"
-            );
-            assert_eq!(setup(c, 1, 1e-6, 0.0, 0, 0.0), 0);
-            assert_eq!(enter(c), 0);
+            let c = enter_initialization(lib, e, CO_SIMULATION, resources);
             let vr = |n: &str| e.interface.value_reference(n).unwrap();
             let qd0_vr: Vec<u32> = (1..=n_joints).map(|i| vr(&format!("qd0[{i}]"))).collect();
             let v: Vec<f64> = (0..n_joints).map(qd0).collect();
@@ -428,6 +451,82 @@ fn generated_do_step_row(folder: &std::path::Path) {
         t[0] / 1e3,
         1e6 / t[0]
     );
+    drop(stepper);
+    let mut me = Derivatives::new(&lib, &e, &uri);
+    let t = interleaved(41, 1000, &mut [&mut || me.call()]);
+    // The peer: the same robot's ABA in Pinocchio, measured by the script in the same run.
+    let peer = std::env::var("ROBOFMU_PEER_ABA_NS")
+        .ok()
+        .and_then(|v| v.parse::<f64>().ok())
+        .map_or(String::new(), |p| {
+            format!(" = {:.2} x Pinocchio's ABA ({p:.1} ns)", t[0] / p)
+        });
+    println!(
+        "{id:<8} one fmi2SetContinuousStates + fmi2GetDerivatives through the C ABI (Model \
+         Exchange, {} states): {:7.1} ns{peer}",
+        me.x.len(),
+        t[0]
+    );
+}
+
+/// A Model Exchange instance in continuous-time mode: each call sets the states (two states
+/// in turn, so that every call evaluates) and gets the derivatives, as an ME solver does.
+struct Derivatives {
+    c: *mut c_void,
+    set_states: unsafe extern "C" fn(*mut c_void, *const f64, usize) -> Status,
+    get_derivatives: unsafe extern "C" fn(*mut c_void, *mut f64, usize) -> Status,
+    free: unsafe extern "C" fn(*mut c_void),
+    x: Vec<f64>,
+    x_other: Vec<f64>,
+    dx: Vec<f64>,
+}
+
+impl Derivatives {
+    fn new(lib: &Library, e: &FmuEntry, resources: &str) -> Self {
+        type Mode = unsafe extern "C" fn(*mut c_void) -> Status;
+        type States = unsafe extern "C" fn(*mut c_void, *mut f64, usize) -> Status;
+        unsafe {
+            let exit: Mode = *lib.get(b"fmi2ExitInitializationMode").unwrap();
+            let continuous: Mode = *lib.get(b"fmi2EnterContinuousTimeMode").unwrap();
+            let get_states: States = *lib.get(b"fmi2GetContinuousStates").unwrap();
+            let c = enter_initialization(lib, e, MODEL_EXCHANGE, Some(resources));
+            assert_eq!(exit(c), 0);
+            assert_eq!(continuous(c), 0);
+            let n = e.interface.n_states;
+            let mut x = vec![0.0; n];
+            assert_eq!(get_states(c, x.as_mut_ptr(), n), 0);
+            // The other state: every joint coordinate and rate moved (q, then qd, lead the state).
+            let x_other = x
+                .iter()
+                .enumerate()
+                .map(|(i, v)| v + 0.1 * qd0(i))
+                .collect();
+            Derivatives {
+                c,
+                set_states: *lib.get(b"fmi2SetContinuousStates").unwrap(),
+                get_derivatives: *lib.get(b"fmi2GetDerivatives").unwrap(),
+                free: *lib.get(b"fmi2FreeInstance").unwrap(),
+                x,
+                x_other,
+                dx: vec![0.0; n],
+            }
+        }
+    }
+
+    fn call(&mut self) {
+        std::mem::swap(&mut self.x, &mut self.x_other);
+        unsafe {
+            assert_eq!((self.set_states)(self.c, self.x.as_ptr(), self.x.len()), 0);
+            let n = self.dx.len();
+            assert_eq!((self.get_derivatives)(self.c, self.dx.as_mut_ptr(), n), 0);
+        }
+    }
+}
+
+impl Drop for Derivatives {
+    fn drop(&mut self) {
+        unsafe { (self.free)(self.c) }
+    }
 }
 
 fn main() {

@@ -5,9 +5,14 @@
 //! 1 ms / (time per step).
 //!
 //! `cargo bench --profile fmu-dev --bench mobile_flex`. Prints a table (both solvers per row, in the
-//! same run, and their ratio); asserts nothing about time.
+//! same run, and their ratio); asserts nothing about time. First, the cost of one exact
+//! directional derivative (`fmi2GetDirectionalDerivative`, one Jacobian column of f and g in
+//! dual numbers) against one evaluation of f and of f and g, through the FMU's model;
+//! `ROBOFMU_BENCH=directional` stops there.
 
 use robofmu::dynamics::flexible::{MobileManipulator, MobileManipulatorParams};
+use robofmu::models::mobile_flex::FlexConfig;
+use robofmu::models::mobile_flex_entry;
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -124,7 +129,78 @@ fn solver_pair(id: &str, tol: f64, kv: Option<f64>, steps: usize) {
     );
 }
 
+/// µs per `derivatives`, per `derivatives` + `outputs` and per directional derivative (one
+/// column: f and g along one seeded state) of the FMU's model at a moving state, best of 5.
+fn directional_us(name: &str, cfg: FlexConfig, quasi_static: bool) {
+    let e = mobile_flex_entry(name, cfg);
+    let iface = e.interface;
+    let mut unit = e.instantiate();
+    let qs = iface
+        .value_reference("model.quasi_static_axial_torsion")
+        .unwrap();
+    unit.set_boolean(qs as usize, quasi_static).unwrap();
+    unit.exit_initialization().unwrap();
+    let (nx, ny) = (iface.n_states, iface.n_outputs);
+    let mut x = vec![0.0; nx];
+    unit.continuous_states(&mut x).unwrap();
+    for (i, v) in x.iter_mut().enumerate() {
+        *v += 1e-3 * ((i * 7) % 11) as f64;
+    }
+    unit.set_continuous_states(&x).unwrap();
+    for (k, (vr, _)) in iface.inputs().enumerate() {
+        unit.set_real(vr, 0.1 * (k + 1) as f64).unwrap();
+    }
+    let (mut dx, mut y) = (vec![0.0; nx], vec![0.0; ny]);
+    let (mut ddx, mut dy) = (vec![0.0; nx], vec![0.0; ny]);
+    let outputs: Vec<usize> = iface.outputs().map(|(vr, _)| vr).collect();
+    let reps = 2000;
+    let time = |f: &mut dyn FnMut()| {
+        let mut best = f64::INFINITY;
+        for _ in 0..5 {
+            let t = Instant::now();
+            for _ in 0..reps {
+                f();
+            }
+            best = best.min(t.elapsed().as_secs_f64() / reps as f64);
+        }
+        best * 1e6
+    };
+    let f = time(&mut || {
+        unit.state_derivatives(&mut dx).unwrap();
+        black_box(&dx);
+    });
+    let fg = time(&mut || {
+        // A state change makes the outputs be evaluated again.
+        unit.set_continuous_states(black_box(&x)).unwrap();
+        unit.state_derivatives(&mut dx).unwrap();
+        for (o, &vr) in y.iter_mut().zip(&outputs) {
+            *o = unit.get_real(vr).unwrap();
+        }
+        black_box(&y);
+    });
+    let mut sx = vec![0.0; nx];
+    sx[0] = 1.0;
+    let su = vec![0.0; iface.n_inputs];
+    let dd = time(&mut || {
+        unit.directional_derivative(black_box(&sx), &su, &mut ddx, &mut dy)
+            .unwrap();
+        black_box(&ddx);
+    });
+    println!(
+        "{name:<16} {nx} states, {ny} outputs: f {f:7.2} µs, f and g {fg:7.2} µs, one directional \
+         derivative of f and g {dd:7.2} µs ({:.1}× f, {:.1}× f and g)",
+        dd / f,
+        dd / fg
+    );
+}
+
 fn main() {
+    directional_us("MobileFlex2", FlexConfig::mobile_flex2(), false);
+    directional_us("MobileFlex3", FlexConfig::mobile_flex3(), false);
+    directional_us("MobileFlex3 qs", FlexConfig::mobile_flex3(), true);
+    if std::env::var("ROBOFMU_BENCH").as_deref() == Ok("directional") {
+        return;
+    }
     evaluation_us("MobileFlex2", MobileManipulatorParams::mobile_flex2());
     evaluation_us("MobileFlex3", MobileManipulatorParams::mobile_flex3());
     for (id, steps) in [("MobileFlex2", 2000), ("MobileFlex3", 200)] {

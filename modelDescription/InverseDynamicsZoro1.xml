@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="InverseDynamicsZoro1" guid="{a908351e-f5a8-584e-8621-b254cc52b01b}" description="inverse dynamics (recursive Newton-Euler) of ZORO-1: joint torques and their gravity part" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-24T17:40:43Z" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="InverseDynamicsZoro1" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="InverseDynamicsZoro1" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="InverseDynamicsZoro1" guid="{e0180f80-305b-5491-b9bc-fdae494269a0}" description="inverse dynamics (recursive Newton-Euler) of ZORO-1: joint torques and their gravity part" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-24T21:02:31Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="InverseDynamicsZoro1" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="InverseDynamicsZoro1" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -457,18 +457,18 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="124" dependencies="106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="125" dependencies="106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="126" dependencies="106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="127" dependencies="106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="128" dependencies="106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="129" dependencies="106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="130" dependencies="106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="131" dependencies="106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="132" dependencies="106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="133" dependencies="106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="134" dependencies="106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="135" dependencies="106 107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="124" dependencies="107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="128" dependencies="107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="133" dependencies="107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="134" dependencies="107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="135" dependencies="107 108 109 110 111" dependenciesKind="dependent dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="124"/>

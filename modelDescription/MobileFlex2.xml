@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MobileFlex2" guid="{987cafcc-6b7e-5ebd-81e5-f6408f232cfe}" description="2 viscoelastic Timoshenko links (2 assumed modes) on a differential-drive mobile base (Korayem &amp; Shafei, Gibbs-Appell), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-24T18:38:35Z" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="MobileFlex2" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="MobileFlex2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="MobileFlex2" guid="{aadb9a67-ae48-50ac-8246-2fdd3a4eaf77}" description="2 viscoelastic Timoshenko links (2 assumed modes) on a differential-drive mobile base (Korayem &amp; Shafei, Gibbs-Appell), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-24T21:25:40Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="MobileFlex2" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="MobileFlex2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -482,47 +482,47 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="20" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="21" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="34" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="35" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="58" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="61" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="63" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="64" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="65" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="66" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="67" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="68" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="71" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="72" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="73" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="74" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="75" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="76" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="77" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="78" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="79" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="80" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="81" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="82" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="83" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="84" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="85" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="86" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="87" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="88" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="89" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="90" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="91" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="92" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="93" dependencies="99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="94" dependencies="54 55 56 57 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="20" dependencies="100" dependenciesKind="dependent"/>
+      <Unknown index="21" dependencies="109" dependenciesKind="dependent"/>
+      <Unknown index="34" dependencies="102" dependenciesKind="dependent"/>
+      <Unknown index="35" dependencies="111" dependenciesKind="dependent"/>
+      <Unknown index="58" dependencies="99" dependenciesKind="dependent"/>
+      <Unknown index="59" dependencies="101" dependenciesKind="dependent"/>
+      <Unknown index="60" dependencies="108" dependenciesKind="dependent"/>
+      <Unknown index="61" dependencies="110" dependenciesKind="dependent"/>
+      <Unknown index="62" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="63" dependencies="104" dependenciesKind="dependent"/>
+      <Unknown index="64" dependencies="105" dependenciesKind="dependent"/>
+      <Unknown index="65" dependencies="112" dependenciesKind="dependent"/>
+      <Unknown index="66" dependencies="113" dependenciesKind="dependent"/>
+      <Unknown index="67" dependencies="106" dependenciesKind="dependent"/>
+      <Unknown index="68" dependencies="107" dependenciesKind="dependent"/>
+      <Unknown index="69" dependencies="112 113" dependenciesKind="dependent dependent"/>
+      <Unknown index="70" dependencies="112 113" dependenciesKind="dependent dependent"/>
+      <Unknown index="71" dependencies="99 100 101 102 103 105" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="99 100 101 102 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="101 102" dependenciesKind="dependent dependent"/>
+      <Unknown index="74" dependencies="99 100 101 102 105" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="99 100 101 102 105" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="99 100 101 102 105" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="99 100 101 102 105" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="99 100 101 102 105" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="99 100 101 102 105" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="99 100 105" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="81" dependencies="99 100 101 102 105" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="99 100 101 102 105" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="99 100 105" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="84" dependencies="101 102" dependenciesKind="dependent dependent"/>
+      <Unknown index="85" dependencies="101 102" dependenciesKind="dependent dependent"/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies="99 101 103 105" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="99 101 104 105" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="101" dependenciesKind="dependent"/>
+      <Unknown index="90" dependencies="99 100 101 102 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="100 101 102" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="92" dependencies="114" dependenciesKind="dependent"/>
+      <Unknown index="93" dependencies="115" dependenciesKind="dependent"/>
+      <Unknown index="94" dependencies="54 55 56 57 108 110 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="116" dependencies="108" dependenciesKind="dependent"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Quattro" guid="{4d3a228c-fbd7-505e-bf2e-820633abae60}" description="Quattro 4-RPa parallel robot (the parallel-manipulator paper, §3.2), Cartesian state, torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-24T17:42:32Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Quattro" guid="{35baddf4-a742-5e2d-8a00-8a42e007ddf8}" description="Quattro 4-RPa parallel robot (the parallel-manipulator paper, §3.2), Cartesian state, torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-24T21:01:25Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="Quattro" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="Quattro" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -566,84 +566,84 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="61" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="63" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="64" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="65" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="66" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="67" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="68" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="57 58 59 60 140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="57 58 59 60 140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="71" dependencies="57 58 59 60 140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="72" dependencies="57 58 59 60 140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="73" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="74" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="75" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="76" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="77" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="78" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="79" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="80" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="81" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="82" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="83" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="84" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="85" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="86" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="87" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="88" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="89" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="90" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="91" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="92" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="93" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="94" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="95" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="96" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="97" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="98" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="99" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="100" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="101" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="102" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="103" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="104" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="105" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="106" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="107" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="108" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="109" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="110" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="111" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="112" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="113" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="114" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="115" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="116" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="117" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="118" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="119" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="120" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="121" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="122" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="123" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="124" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="125" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="126" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="127" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="128" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="129" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="130" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="131" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="132" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="133" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="134" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="135" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="136" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="137" dependencies="140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="138" dependencies="57 58 59 60 140 141 142 143 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="140" dependenciesKind="dependent"/>
+      <Unknown index="62" dependencies="141" dependenciesKind="dependent"/>
+      <Unknown index="63" dependencies="142" dependenciesKind="dependent"/>
+      <Unknown index="64" dependencies="143" dependenciesKind="dependent"/>
+      <Unknown index="65" dependencies="144" dependenciesKind="dependent"/>
+      <Unknown index="66" dependencies="145" dependenciesKind="dependent"/>
+      <Unknown index="67" dependencies="146" dependenciesKind="dependent"/>
+      <Unknown index="68" dependencies="147" dependenciesKind="dependent"/>
+      <Unknown index="69" dependencies="57 58 59 60 140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="57 58 59 60 140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="57 58 59 60 140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="57 58 59 60 140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="86" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="90" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="92" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="93" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="95" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="96" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="97" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="98" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="99" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="100" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="101" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="102" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="103" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="104" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="105" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="106" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="107" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="108" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="109" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="110" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="111" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="112" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="113" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="116" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="122" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="123" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="124" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="128" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="133" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="134" dependencies="140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="135" dependencies="140 141 142 143" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="136" dependencies="148" dependenciesKind="dependent"/>
+      <Unknown index="137" dependencies="149" dependenciesKind="dependent"/>
+      <Unknown index="138" dependencies="57 58 59 60 140 141 142 143 144 145 146 147" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="150" dependencies="144" dependenciesKind="dependent"/>

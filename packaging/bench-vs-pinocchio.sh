@@ -2,9 +2,12 @@
 # Forward dynamics: our ABA against Pinocchio's C++ ABA, side by side in one run, on the same
 # model and the same random states; the full Jacobian of ABA w.r.t. (q, v, tau) by our dual
 # numbers against Pinocchio's computeABADerivatives; then the 1 ms fmi2DoStep of a generated
-# UR5 FMU.
+# UR5 FMU and one fmi2GetDerivatives of it in Model Exchange against Pinocchio's ABA.
 #
 #   bash packaging/bench-vs-pinocchio.sh [ROUNDS]
+#
+# PROFILE=fmu-dev builds and runs the Rust side with that Cargo profile instead of release (LTO);
+# SKIP_SETUP=1 skips packaging/setup-env.sh (a git worktree sharing another checkout's .venv).
 #
 # ZORO-1: the chain the Zoro1 FMU builds from its start values, written as numbers by
 # `packaging dynamics-probe Zoro1 --write-model`; the C++ side (benches/pinocchio, header-only
@@ -20,7 +23,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rounds="${1:-31}"
-bash packaging/setup-env.sh
+profile="${PROFILE:-release}"
+bin="target/$profile"
+[ "${SKIP_SETUP:-0}" = 1 ] || bash packaging/setup-env.sh
 prefix="$(.venv/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')/cmeel.prefix"
 # Pinocchio's headers need Eigen's and its URDF parser urdfdom's; the pin wheel brings neither
 # (cmeel-eigen, cmeel-urdfdom and cmeel-urdfdom-headers do, pinned in packaging/requirements.txt).
@@ -28,13 +33,13 @@ prefix="$(.venv/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["pu
 [ -f "$prefix/include/urdfdom_headers/urdf_model/model.h" ] ||
   { echo "no urdfdom headers in $prefix (cmeel-urdfdom-headers)" >&2; exit 1; }
 export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}"
-cargo build -q --release --lib --bin packaging --bin robofmu
+cargo build -q --profile "$profile" --lib --bin packaging --bin robofmu
 PATH="$PWD/.venv/bin:$PATH" cmake -S benches/pinocchio -B target/pinocchio-bench \
   -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release -Wno-author -Wno-deprecated >/dev/null
 PATH="$PWD/.venv/bin:$PATH" cmake --build target/pinocchio-bench >/dev/null
 
 dir=target/pinocchio-bench
-./target/release/packaging dynamics-probe Zoro1 --write-model --out "$dir/zoro1_model.txt"
+./$bin/packaging dynamics-probe Zoro1 --write-model --out "$dir/zoro1_model.txt"
 .venv/bin/python - "$dir/states.csv" <<'EOF'
 import sys
 import numpy as np
@@ -46,7 +51,7 @@ np.savetxt(sys.argv[1], x, delimiter=",", fmt="%.17g")
 EOF
 
 # Same accelerations first: the timed code is the checked code.
-./target/release/packaging dynamics-probe Zoro1 --states "$dir/states.csv" --out "$dir/ours.csv"
+./$bin/packaging dynamics-probe Zoro1 --states "$dir/states.csv" --out "$dir/ours.csv"
 .venv/bin/python - "$dir" <<'EOF'
 import sys
 import numpy as np
@@ -73,7 +78,7 @@ EOF
 
 best_rust=inf best_pin_local=inf best_pin_world=inf
 for _ in 1 2; do
-  r=$(./target/release/packaging dynamics-probe Zoro1 --states "$dir/states.csv" --time-rounds "$rounds")
+  r=$(./$bin/packaging dynamics-probe Zoro1 --states "$dir/states.csv" --time-rounds "$rounds")
   read -r pl pw _ < <("$dir/aba_bench" "$dir/zoro1_model.txt" "$dir/states.csv" "$rounds")
   best_rust=$(python3 -c "print(min(float('$best_rust'), $r))")
   best_pin_local=$(python3 -c "print(min(float('$best_pin_local'), $pl))")
@@ -97,7 +102,7 @@ for spec in UR5:ur_description/urdf/ur5_robot.urdf Panda:panda_description/urdf/
   Talos_reduced:talos_data/robots/talos_reduced.urdf; do
   name=${spec%%:*} urdf="$robots/${spec#*:}"
   fmu="$dir/$name.fmu"
-  ./target/release/robofmu urdf "$urdf" -o "$fmu" --root fixed >/dev/null
+  ./$bin/robofmu urdf "$urdf" -o "$fmu" --root fixed >/dev/null
   # Same random states for both sides; prints nv and the gravity the FMU carries; refuses
   # nq != nv.
   nv_g=$(.venv/bin/python - "$urdf" "$fmu" "$dir/$name-states.csv" <<'EOF'
@@ -121,7 +126,7 @@ EOF
   )
   read -r nv g <<<"$nv_g"
   # Same accelerations first: the timed code (both sides) is the checked code.
-  ./target/release/packaging tree-probe "$fmu" --states "$dir/$name-states.csv" >"$dir/$name-ours.csv"
+  ./$bin/packaging tree-probe "$fmu" --states "$dir/$name-states.csv" >"$dir/$name-ours.csv"
   "$dir/urdf_aba_bench" "$urdf" "$dir/$name-states.csv" 1 "$g" "$dir/$name-pin.csv" >/dev/null
   .venv/bin/python - "$name" "$dir/$name-ours.csv" "$dir/$name-pin.csv" <<'EOF'
 import sys
@@ -137,7 +142,7 @@ assert err < 1e-10
 EOF
   best_ours=inf best_local=inf best_world=inf
   for _ in 1 2; do
-    r=$(./target/release/packaging tree-probe "$fmu" --states "$dir/$name-states.csv" \
+    r=$(./$bin/packaging tree-probe "$fmu" --states "$dir/$name-states.csv" \
       --time-rounds "$rounds")
     p=$("$dir/urdf_aba_bench" "$urdf" "$dir/$name-states.csv" "$rounds" "$g" "$dir/$name-pin.csv")
     read -r r _ <<<"$r"
@@ -147,6 +152,8 @@ EOF
     best_world=$(python3 -c "print(min(float('$best_world'), $pw))")
   done
   urdf_rows+=("$name $nv $best_ours $best_local $best_world")
+  # The peer of one fmi2GetDerivatives of the UR5 FMU (below): Pinocchio's better ABA.
+  if [ "$name" = UR5 ]; then ur5_pin=$(python3 -c "print(min($best_local, $best_world))"); fi
 done
 python3 - "${urdf_rows[@]}" <<'EOF'
 import sys
@@ -160,13 +167,15 @@ for row in sys.argv[1:]:
           f"{ours / min(local, world):24.2f}")
 EOF
 
-# Jacobians ∂q̈/∂(q, v, τ): our dual numbers (one dual ABA per column, 3 nv columns, as
-# fmi2GetDirectionalDerivative computes them; `packaging tree-probe --jacobian`) against
+# Jacobians ∂q̈/∂(q, v, τ): our dual numbers (one dual ABA per column, 3 nv columns;
+# `packaging tree-probe --jacobian`) and our analytical derivatives (Carpentier & Mansard's RNEA
+# derivatives and M⁻¹, what the tree FMUs' fmi2GetDirectionalDerivative caches per point;
+# `--jacobian --analytic`) against
 # Pinocchio's analytical computeABADerivatives, on the same models and states as above. ZORO-1
 # as the FMU that `robofmu dh examples/dh/zoro1.toml` makes (the tree engine) against the C++
 # model of the chain; then the shipped Zoro1's DH chain on the same states.
 # Agreement first, then timing alternated as above.
-./target/release/robofmu dh examples/dh/zoro1.toml -o "$dir/ZORO1.fmu" >/dev/null
+./$bin/robofmu dh examples/dh/zoro1.toml -o "$dir/ZORO1.fmu" >/dev/null
 cp "$dir/states.csv" "$dir/ZORO1-states.csv"
 jac_rows=()
 for name in ZORO1 UR5 Panda; do
@@ -178,39 +187,47 @@ for name in ZORO1 UR5 Panda; do
     [ "$name" = Panda ] && urdf=$robots/panda_description/urdf/panda.urdf
     model=(urdf "$urdf" "$g")
   fi
-  ./target/release/packaging tree-probe "$dir/$name.fmu" --states "$dir/$name-states.csv" \
+  ./$bin/packaging tree-probe "$dir/$name.fmu" --states "$dir/$name-states.csv" \
     --jacobian >"$dir/$name-jac-ours.csv"
+  ./$bin/packaging tree-probe "$dir/$name.fmu" --states "$dir/$name-states.csv" \
+    --jacobian --analytic >"$dir/$name-jac-analytic.csv"
   "$dir/aba_derivatives_bench" "${model[@]}" "$dir/$name-states.csv" 1 "$dir/$name-jac-pin.csv" >/dev/null
-  .venv/bin/python - "$name" "$dir/$name-jac-ours.csv" "$dir/$name-jac-pin.csv" <<'EOF'
+  for kind in ours:duals analytic:analytical; do
+    .venv/bin/python - "$name" "$dir/$name-jac-${kind%%:*}.csv" "$dir/$name-jac-pin.csv" "${kind#*:}" <<'EOF'
 import sys
 import numpy as np
-name, ours, theirs = sys.argv[1:]
+name, ours, theirs, how = sys.argv[1:]
 ours, theirs = (np.loadtxt(f, delimiter=",", ndmin=2) for f in (ours, theirs))
 assert ours.shape == theirs.shape, (ours.shape, theirs.shape)
 nn = ours.shape[1] // 3
 err = max(np.max(np.abs(a[k * nn:(k + 1) * nn] - b[k * nn:(k + 1) * nn]))
           / max(1.0, np.max(np.abs(b[k * nn:(k + 1) * nn])))
           for a, b in zip(ours, theirs) for k in range(3))
-print(f"{name}: Jacobian of ABA (dual numbers) vs Pinocchio computeABADerivatives, benchmark "
+print(f"{name}: Jacobian of ABA ({how}) vs Pinocchio computeABADerivatives, benchmark "
       f"states: max relative difference {err:.1e}")
 assert err < 1e-9
 EOF
-  best_ours=inf best_pin=inf
+  done
+  best_ours=inf best_an=inf best_pin=inf
   for _ in 1 2; do
-    r=$(./target/release/packaging tree-probe "$dir/$name.fmu" --states "$dir/$name-states.csv" \
+    r=$(./$bin/packaging tree-probe "$dir/$name.fmu" --states "$dir/$name-states.csv" \
       --jacobian --time-rounds "$rounds")
     p=$("$dir/aba_derivatives_bench" "${model[@]}" "$dir/$name-states.csv" "$rounds" "$dir/$name-jac-pin.csv")
+    a=$(./$bin/packaging tree-probe "$dir/$name.fmu" --states "$dir/$name-states.csv" \
+      --jacobian --analytic --time-rounds "$rounds")
     read -r r _ <<<"$r"
+    read -r a _ <<<"$a"
     best_ours=$(python3 -c "print(min(float('$best_ours'), $r))")
+    best_an=$(python3 -c "print(min(float('$best_an'), $a))")
     best_pin=$(python3 -c "print(min(float('$best_pin'), $p))")
   done
   nv=$(head -1 "$dir/$name-states.csv" | awk -F, '{print NF / 4}')
-  jac_rows+=("$name $nv $best_ours $best_pin")
+  jac_rows+=("$name $nv $best_ours $best_an $best_pin")
 done
 # The shipped Zoro1 FMU's own engine, the DH chain (SerialChain<6>, one Dual64 ABA per column;
 # `packaging dynamics-probe Zoro1 --jacobian`), on the ZORO-1 states against the same
 # Pinocchio Jacobians.
-./target/release/packaging dynamics-probe Zoro1 --states "$dir/ZORO1-states.csv" --jacobian \
+./$bin/packaging dynamics-probe Zoro1 --states "$dir/ZORO1-states.csv" --jacobian \
   --out "$dir/Zoro1-jac-chain.csv"
 .venv/bin/python - "$dir/Zoro1-jac-chain.csv" "$dir/ZORO1-jac-pin.csv" <<'EOF'
 import sys
@@ -227,23 +244,25 @@ assert err < 1e-9
 EOF
 best_ours=inf best_pin=inf
 for _ in 1 2; do
-  r=$(./target/release/packaging dynamics-probe Zoro1 --states "$dir/ZORO1-states.csv" \
+  r=$(./$bin/packaging dynamics-probe Zoro1 --states "$dir/ZORO1-states.csv" \
     --jacobian --time-rounds "$rounds")
   p=$("$dir/aba_derivatives_bench" dh "$dir/zoro1_model.txt" "$dir/ZORO1-states.csv" "$rounds" \
     "$dir/ZORO1-jac-pin.csv")
   best_ours=$(python3 -c "print(min(float('$best_ours'), $r))")
   best_pin=$(python3 -c "print(min(float('$best_pin'), $p))")
 done
-jac_rows+=("Zoro1-chain 6 $best_ours $best_pin")
+jac_rows+=("Zoro1-chain 6 $best_ours - $best_pin")
 python3 - "${jac_rows[@]}" <<'EOF'
 import sys
 print("Full Jacobian of ABA w.r.t. (q, v, tau), ns per Jacobian (median of rounds, best of 2 runs):")
-print(f"  {'robot':<8} {'nv':>3} {'robofmu duals (3 nv ABA)':>25} "
-      f"{'Pinocchio computeABADerivatives':>32} {'ratio':>7}")
+print(f"  {'robot':<11} {'nv':>3} {'robofmu duals (3 nv ABA)':>25} {'ratio':>6} "
+      f"{'robofmu analytical':>19} {'ratio':>6} {'Pinocchio computeABADerivatives':>32}")
 for row in sys.argv[1:]:
-    name, nv, ours, pin = row.split()
-    print(f"  {name:<8} {nv:>3} {float(ours):22.1f} ns {float(pin):29.1f} ns "
-          f"{float(ours) / float(pin):7.2f}")
+    name, nv, ours, an, pin = row.split()
+    ours, pin = float(ours), float(pin)
+    an_cols = (f"{float(an):16.1f} ns {float(an) / pin:6.2f}" if an != "-"
+               else f"{'-':>19} {'':>6}")
+    print(f"  {name:<11} {nv:>3} {ours:22.1f} ns {ours / pin:6.2f} {an_cols} {pin:29.1f} ns")
 EOF
 
 # One 1 ms fmi2DoStep of the generated UR5 FMU through the C ABI (benches/fmu_step.rs), unzipped
@@ -251,4 +270,9 @@ EOF
 rm -rf "$dir/UR5"
 .venv/bin/python -c "import sys, zipfile; zipfile.ZipFile(sys.argv[1]).extractall(sys.argv[2])" \
   "$dir/UR5.fmu" "$dir/UR5"
-ROBOFMU_GENERATED_FMU="$dir/UR5" cargo bench -q --bench fmu_step
+bench_profile=()
+[ "$profile" = release ] || bench_profile=(--profile "$profile")
+# Then one fmi2SetContinuousStates + fmi2GetDerivatives of the same FMU in Model Exchange, beside
+# Pinocchio's ABA of UR5 measured above.
+ROBOFMU_PEER_ABA_NS="${ur5_pin:-}" ROBOFMU_GENERATED_FMU="$dir/UR5" \
+  cargo bench -q "${bench_profile[@]}" --bench fmu_step

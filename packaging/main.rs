@@ -84,6 +84,10 @@ enum Cmd {
         /// instead of one scalar-dual ABA per column.
         #[arg(long)]
         vector: bool,
+        /// With --jacobian: the analytical derivatives (Carpentier & Mansard's RNEA
+        /// derivatives and M⁻¹, `KinematicTree::aba_derivatives`; fixed root) instead of duals.
+        #[arg(long, conflicts_with = "vector")]
+        analytic: bool,
         /// Output file (default: standard output).
         #[arg(long)]
         out: Option<PathBuf>,
@@ -225,12 +229,15 @@ fn run(cli: Cli) -> Result<(), String> {
         time_rounds,
         jacobian,
         vector,
+        analytic,
         out,
     } = &cli.command
     {
         let text =
             std::fs::read_to_string(states).map_err(|e| format!("{}: {e}", states.display()))?;
-        let result = if *jacobian {
+        let result = if *jacobian && *analytic {
+            tree_probe::run_jacobian_analytic(fmu, &text, *time_rounds)?
+        } else if *jacobian {
             tree_probe::run_jacobian(fmu, &text, *time_rounds, *vector)?
         } else {
             tree_probe::run(fmu, &text, *time_rounds)?

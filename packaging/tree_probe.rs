@@ -6,7 +6,7 @@
 use nalgebra::{Const, U1};
 use num_dual::{Dual64, DualSVec64};
 use robofmu::dynamics::kinematic_tree::description::RobotDescription;
-use robofmu::dynamics::kinematic_tree::{KinematicTree, TreeData};
+use robofmu::dynamics::kinematic_tree::{AbaDerivatives, KinematicTree, TreeData};
 use robofmu::models::generated::{GeneratedModel, Manifest, MANIFEST};
 use std::fmt::Write as _;
 use std::io::Read;
@@ -220,6 +220,47 @@ pub fn run_jacobian(
         for (start, len) in [(0, nq), (nq, nv), (nq + nv, nv)] {
             for i in 0..nv {
                 vals.extend(&jac[i * width + start..i * width + start + len]);
+            }
+        }
+        let line: Vec<String> = vals.iter().map(|x| format!("{x:e}")).collect();
+        writeln!(out, "{}", line.join(",")).expect("write to string");
+    }
+    Ok(out)
+}
+
+/// `--jacobian --analytic`: the same rows as `run_jacobian` by the analytical derivatives
+/// (`KinematicTree::aba_derivatives`: RNEA derivatives, CRBA, Cholesky; fixed root only);
+/// with `rounds`, the median ns per full Jacobian (q̈ included).
+pub fn run_jacobian_analytic(
+    fmu: &Path,
+    states: &str,
+    rounds: Option<usize>,
+) -> Result<String, String> {
+    let robot = description(fmu)?;
+    let tree = KinematicTree::new(&robot).map_err(|e| e.to_string())?;
+    if !tree.has_analytic_derivatives() {
+        return Err("--analytic: a free-floating root has no analytical path (use duals)".into());
+    }
+    let mut d = AbaDerivatives::new(&tree);
+    let nv = tree.nv();
+    let rows = rows(states, 4 * nv)?;
+    let eval = |r: &[f64], d: &mut AbaDerivatives| {
+        tree.aba_derivatives(&r[..nv], &r[nv..2 * nv], &r[2 * nv..3 * nv], d)
+            .map_err(|e| e.to_string())
+    };
+    if let Some(rounds) = rounds {
+        return timed(&rows, rounds, "Jacobian of aba (analytical)", |r| {
+            eval(r, &mut d)?;
+            Ok(d.dqdd_dq()[(nv - 1, nv - 1)] + d.dqdd_dv()[(0, 0)] + d.dqdd_dtau()[(0, 0)])
+        });
+    }
+    let mut out = String::new();
+    for r in &rows {
+        eval(r, &mut d)?;
+        let mut vals: Vec<f64> = Vec::with_capacity(3 * nv * nv);
+        for m in [d.dqdd_dq(), d.dqdd_dv(), d.dqdd_dtau()] {
+            for i in 0..nv {
+                vals.extend(m.row(i).iter());
             }
         }
         let line: Vec<String> = vals.iter().map(|x| format!("{x:e}")).collect();

@@ -478,7 +478,8 @@ fn quaternion_drift_triggers_a_projection_event_and_leaving_the_workspace_termin
 /// 1e-2, relative) that an output or derivative does not list leaves it unchanged to
 /// rounding (ROUNDING, relative: the determinant behind `manipulability` moves by 1e-13
 /// under a change it does not depend on), and each derivative's listed dependencies are all
-/// seen to act at some probe (the lists are not "everything"). A dependency so weak that a
+/// seen to act at some probe (the lists are not "everything"), and so are each output's,
+/// but for the supersets named below. A dependency so weak that a
 /// 1e-3 change moves its unknown by less than ROUNDING would go unseen. One declared superset
 /// is exempt from the second check: the flexible manipulators' quasi-accelerations list every
 /// quasi-velocity and input (some modes of MobileFlex3 decouple from the wheel torques and
@@ -580,7 +581,20 @@ fn model_structure_dependencies_match_the_binary() {
         }
         for (k, (vr, states, ins)) in unknowns.iter().enumerate() {
             let v = &iface.variables[*vr as usize];
-            if !matches!(v.slot, Slot::Derivative(_)) {
+            // Outputs whose listed dependencies are a superset by construction: a serial
+            // arm's end-effector pose and twist list every joint before it (the zeros of a
+            // particular geometry, e.g. the height under a vertical first joint, are not
+            // worked out), and the PID torque is constant at its saturation, where every
+            // probe here holds it (its unsaturated branch is checked by
+            // directional_derivatives_equal_central_differences_of_the_binary).
+            let geometric = iface.value_reference("manipulability").is_some()
+                && (v.name.starts_with("ee.") || v.name == "manipulability");
+            let saturated = id.starts_with("PID") && v.name.starts_with("tau[");
+            // With quasi-static modes an output lists their load too, which acts only when
+            // model.quasi_static_axial_torsion is on (tests/flex_jacobian.rs probes both).
+            let quasi_static = iface.value_reference("link[1].axial.delta[1]").is_some()
+                || iface.value_reference("link[1].torsion.delta[1]").is_some();
+            if matches!(v.slot, Slot::Output(_)) && (geometric || saturated || quasi_static) {
                 continue;
             }
             let flex_row = id.starts_with("MobileFlex") && v.name.starts_with("der(state.u[");
@@ -662,7 +676,10 @@ fn directional_derivatives_equal_central_differences_of_the_binary() {
     // friction stays off here: at qd = 0 the third derivative of tanh(qd / 1e-3) puts the
     // central difference's truncation (h^2 f'''/6) far above TOL; its slope is checked in
     // serial_chain's unit tests and tests/python/test_linearization.py.
+    // ZORO-1's link 6 off its axis: at the defaults it is symmetric about it, and no torque
+    // of its inverse dynamics depends on q[6] (which the declaration allows).
     let candidates = [
+        ("link[6].com[1]", 0.02),
         ("tau0[1]", 1e4),
         ("tracking_time[1]", 0.0123),
         ("stop.stiffness", 100.0),
@@ -670,6 +687,7 @@ fn directional_derivatives_equal_central_differences_of_the_binary() {
     ];
     let mut providing = 0;
     let mut arms = 0;
+    let mut flexible = 0;
     for e in robofmu::catalog() {
         let iface = e.interface;
         let id = iface.model_identifier.as_str();
@@ -706,12 +724,32 @@ fn directional_derivatives_equal_central_differences_of_the_binary() {
         }
         providing += 1;
         arms += arm as usize;
+        // The flexible manipulators' equations solve with an inertia matrix whose stiff
+        // modes amplify their rounding by κ ≈ 1e4 (tests/flex_jacobian.rs), so the
+        // difference's rounding is κε/h ≈ 2e-7 of the column's scale at h = 1e-5; the step
+        // on a modal amplitude (natural size 1e-4 m) is large, and its truncation h²|f'''|/6
+        // (measured: it grows as h², 1.4e-6 at h = 1e-4) 1.4e-8 there: 1e-6 of the column's
+        // scale holds both.
+        let flex = id.starts_with("MobileFlex");
+        flexible += flex as usize;
+        let (step, tol) = if flex { (1e-5, 1e-6) } else { (H, TOL) };
         let me = Me::continuous(id, &params);
         let (unknowns, states, inputs) = jacobian_layout(iface);
         let vrs: Vec<Vr> = unknowns.iter().map(|u| u.0).collect();
         let x = me.states();
         let mut rng = Rng(7);
-        let u: Vec<f64> = inputs.iter().map(|_| 0.1 * (rng.unit() - 0.5)).collect();
+        // About the inputs' start values: a controller of a parallel robot starts at home (a
+        // unit quaternion, legs in their stroke), the others at 0.
+        let u: Vec<f64> = inputs
+            .iter()
+            .map(|&vr| {
+                let start = match iface.variables[vr as usize].kind {
+                    Kind::Real { start, .. } => start.unwrap_or(0.0),
+                    _ => 0.0,
+                };
+                start + 0.1 * (rng.unit() - 0.5)
+            })
+            .collect();
         assert_eq!(me.fmi.set_real(me.c, &inputs, &u), OK);
         let cs = Me::new(id, CS);
         assert_eq!(cs.fmi.setup(cs.c, None, 0.0), OK);
@@ -732,9 +770,10 @@ fn directional_derivatives_equal_central_differences_of_the_binary() {
             assert_eq!(s, OK, "{id} CS: {:?}", cs.log());
             assert_eq!(col, col_cs, "{id}: ME and CS differ");
             // The step, relative to the known's size; `at` returns the step actually taken.
-            let h = H * if is_state { x[j] } else { u[j - states.len()] }
-                .abs()
-                .max(1.0);
+            let h = step
+                * if is_state { x[j] } else { u[j - states.len()] }
+                    .abs()
+                    .max(1.0);
             let at = |d: f64| {
                 if is_state {
                     let mut xp = x.clone();
@@ -752,13 +791,14 @@ fn directional_derivatives_equal_central_differences_of_the_binary() {
             assert_eq!(me.fmi.set_real(me.c, &inputs, &u), OK);
             let scale = col.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
             let mut nonzero = 0;
+            let mut declared_by_any = false;
             for (k, (vr, sdeps, ideps)) in unknowns.iter().enumerate() {
                 let name = &iface.variables[*vr as usize].name;
                 let fd = (plus[k] - minus[k]) / (2.0 * h);
                 // Truncation (none: piecewise linear) and the difference's rounding, ε|y|/h.
                 let rounding = 4.0 * f64::EPSILON * plus[k].abs().max(minus[k].abs()) / h;
                 assert!(
-                    (col[k] - fd).abs() <= TOL * scale + rounding,
+                    (col[k] - fd).abs() <= tol * scale + rounding,
                     "{id}: d {name} / d vr {known} = {} but central difference {fd}",
                     col[k]
                 );
@@ -767,19 +807,27 @@ fn directional_derivatives_equal_central_differences_of_the_binary() {
                 } else {
                     ideps.contains(&(j - states.len()))
                 };
+                // 0, or rounding: the flexible arm's joint 1 is vertical through Rx(-pi/2),
+                // whose cos(-pi/2) is 6e-17 in f64, so a height moves with q1 by 1e-17.
                 assert!(
-                    declared || col[k] == 0.0,
+                    declared || col[k].abs() <= 4.0 * f64::EPSILON * scale,
                     "{id}: {name} is declared independent of vr {known}, derivative {}",
                     col[k]
                 );
                 nonzero += (col[k] != 0.0) as usize;
+                declared_by_any |= declared;
             }
-            assert!(nonzero > 0, "{id}: vr {known} moves nothing");
+            // An input no unknown is declared to depend on (q[1] of the inverse dynamics:
+            // joint 1 turns about the axis of gravity) must move nothing, any other something.
+            assert!(
+                nonzero > 0 || !declared_by_any,
+                "{id}: vr {known} moves nothing"
+            );
         }
     }
     assert!(
-        providing >= 6 && arms >= 2,
-        "PID3, PID6, RRRArm, Zoro1, GoughStewart and Quattro provide directional derivatives ({providing}, {arms} arms)"
+        providing >= 18 && arms >= 2 && flexible >= 2,
+        "PID3, PID6, RRRArm, Zoro1, GoughStewart, Quattro, MobileFlex2, MobileFlex3, the inverse dynamics and computed torque of the four robots and the sensor-based computed torque of the parallel ones provide directional derivatives ({providing}, {arms} arms, {flexible} flexible)"
     );
 }
 

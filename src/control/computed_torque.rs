@@ -15,6 +15,7 @@
 
 use super::{require, InvalidParameter};
 use crate::dynamics::serial_chain::{ChainData, SerialChain};
+use crate::dynamics::spatial::{cst, Real};
 use nalgebra::SVector;
 
 /// Gains (1/s², 1/s) and the optional torque limits of the computed-torque law.
@@ -25,14 +26,15 @@ pub struct ComputedTorque<const N: usize> {
     tau_max: Option<SVector<f64, N>>,
 }
 
-/// The state and reference a controller evaluates at one instant.
+/// The state and reference a controller evaluates at one instant (f64, or dual numbers for
+/// the law's exact derivatives).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Tracking<const N: usize> {
-    pub q_ref: SVector<f64, N>,
-    pub qd_ref: SVector<f64, N>,
-    pub qdd_ref: SVector<f64, N>,
-    pub q: SVector<f64, N>,
-    pub qd: SVector<f64, N>,
+pub struct Tracking<const N: usize, T: Real = f64> {
+    pub q_ref: SVector<T, N>,
+    pub qd_ref: SVector<T, N>,
+    pub qdd_ref: SVector<T, N>,
+    pub q: SVector<T, N>,
+    pub qd: SVector<T, N>,
 }
 
 impl<const N: usize> ComputedTorque<N> {
@@ -78,24 +80,33 @@ impl<const N: usize> ComputedTorque<N> {
     }
 
     /// The auxiliary acceleration u = q̈_ref + Kd ė + Kp e.
-    pub fn acceleration(&self, x: &Tracking<N>) -> SVector<f64, N> {
-        x.qdd_ref
-            + self.kd.component_mul(&(x.qd_ref - x.qd))
-            + self.kp.component_mul(&(x.q_ref - x.q))
+    /// The gains are constants: in dual numbers their ε parts are 0.
+    pub fn acceleration<T: Real>(&self, x: &Tracking<N, T>) -> SVector<T, N> {
+        let kd = self.kd.map(cst::<T>);
+        let kp = self.kp.map(cst::<T>);
+        x.qdd_ref + kd.component_mul(&(x.qd_ref - x.qd)) + kp.component_mul(&(x.q_ref - x.q))
     }
 
     /// Γ = Â(q) u + ĥ(q, q̇) = RNEA(q, q̇, u) on the estimated `chain`, clamped to the limits.
-    pub fn torque(
+    /// The clamp differentiates on its active branch: a torque on its limit is the constant
+    /// limit (derivative 0), a torque inside passes its derivative through.
+    pub fn torque<T: Real>(
         &self,
         chain: &SerialChain<N>,
-        data: &mut ChainData<N>,
-        x: &Tracking<N>,
-    ) -> SVector<f64, N> {
+        data: &mut ChainData<N, T>,
+        x: &Tracking<N, T>,
+    ) -> SVector<T, N> {
         let u = self.acceleration(x);
         let mut tau = chain.rnea(&x.q, &x.qd, &u, data);
         if let Some(lim) = &self.tau_max {
             for i in 0..N {
-                tau[i] = tau[i].clamp(-lim[i], lim[i]);
+                // f64::clamp's branches (NaN passes through).
+                let (lo, hi) = (cst::<T>(-lim[i]), cst::<T>(lim[i]));
+                if tau[i] < lo {
+                    tau[i] = lo;
+                } else if tau[i] > hi {
+                    tau[i] = hi;
+                }
             }
         }
         tau

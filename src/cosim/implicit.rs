@@ -91,16 +91,6 @@ pub struct Sdirk4 {
     y_new: Vec<f64>,
 }
 
-/// Weighted RMS norm with the solver's tolerances.
-fn wrms(v: &[f64], x: &[f64], o: &Options) -> f64 {
-    let mut s = 0.0;
-    for i in 0..v.len() {
-        let sc = o.abs_tol + o.rel_tol * x[i].abs();
-        s += (v[i] / sc).powi(2);
-    }
-    (s / v.len().max(1) as f64).sqrt()
-}
-
 impl Sdirk4 {
     pub fn new(n: usize) -> Self {
         Sdirk4 {
@@ -171,7 +161,7 @@ impl Sdirk4 {
                 for i in 0..n {
                     self.y_stage[i] += self.delta[i];
                 }
-                let norm = wrms(&self.delta, x, o);
+                let norm = o.error_norm(x, x, |i| self.delta[i]);
                 if !norm.is_finite() {
                     return Err(TrialFailure::Diverged { t: ts });
                 }
@@ -210,12 +200,7 @@ impl Sdirk4 {
             self.err[i] = h * e;
         }
         self.m.solve(&mut self.err);
-        let mut s = 0.0;
-        for i in 0..n {
-            let sc = o.abs_tol + o.rel_tol * x[i].abs().max(self.y_new[i].abs());
-            s += (self.err[i] / sc).powi(2);
-        }
-        Ok((s / n.max(1) as f64).sqrt())
+        Ok(o.error_norm(x, &self.y_new, |i| self.err[i]))
     }
 
     /// Integrates from `t0` to `t1`; `h` carries the step-size estimate between calls (0 =

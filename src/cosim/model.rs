@@ -57,30 +57,47 @@ pub trait Model: Send + Sized + 'static {
     /// `y = g(t, x, u)`, every output in declaration order.
     fn outputs(&mut self, t: f64, x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String>;
 
-    /// Whether the model implements [`Model::directional_derivative`] for this
-    /// configuration (`providesDirectionalDerivative` of the model description).
+    /// Whether the model implements [`Model::dual_equations`] (or overrides
+    /// [`Model::directional_derivative`]) for this configuration
+    /// (`providesDirectionalDerivative` of the model description).
     fn provides_directional_derivative(_config: &Self::Config) -> bool {
         false
     }
 
+    /// `f` and `g` evaluated in dual numbers: the same equations as [`Model::derivatives`]
+    /// and [`Model::outputs`], written generic in the scalar, on a workspace of the model's
+    /// own in `Dual64`. A model that has it provides exact directional derivatives.
+    fn dual_equations(
+        &mut self,
+        _t: f64,
+        _x: &[Dual64],
+        _u: &[Dual64],
+        _dx: &mut [Dual64],
+        _dy: &mut [Dual64],
+    ) -> Result<(), String> {
+        Err("this model provides no directional derivatives".into())
+    }
+
     /// The exact directional derivative of `f` and `g` at `(t, x, u)` along the direction
     /// `(sx, su)`: `dx = ∂f/∂x·sx + ∂f/∂u·su`, `dy = ∂g/∂x·sx + ∂g/∂u·su` (every output in
-    /// declaration order). Exact means forward-mode automatic differentiation (the
-    /// equations evaluated once in dual numbers seeded with the direction), not finite
-    /// differences. Where a function is piecewise (a saturation), the derivative is the one
-    /// of the branch that is active at the point.
+    /// declaration order). Exact means forward-mode automatic differentiation
+    /// ([`Model::dual_equations`] evaluated once on the point seeded with the direction) or
+    /// analytical derivatives, not finite differences. Where a function is piecewise (a
+    /// saturation), the derivative is the one of the branch that is active at the point.
     #[allow(clippy::too_many_arguments)]
     fn directional_derivative(
         &mut self,
-        _t: f64,
-        _x: &[f64],
-        _u: &[f64],
-        _sx: &[f64],
-        _su: &[f64],
-        _dx: &mut [f64],
-        _dy: &mut [f64],
+        t: f64,
+        x: &[f64],
+        u: &[f64],
+        sx: &[f64],
+        su: &[f64],
+        dx: &mut [f64],
+        dy: &mut [f64],
     ) -> Result<(), String> {
-        Err("this model provides no directional derivatives".into())
+        forward_mode(x, u, sx, su, dx, dy, |x, u, fx, gy| {
+            self.dual_equations(t, x, u, fx, gy)
+        })
     }
 
     /// Calculated parameters, in declaration order, after `build`.
@@ -120,9 +137,9 @@ pub trait Model: Send + Sized + 'static {
     }
 }
 
-/// `Model::directional_derivative` of a model whose `f` and `g` are written generic in the
-/// scalar: `eval(x, u, dx, dy)` runs once on `x + ε·sx`, `u + ε·su` in dual numbers, and the
-/// ε parts of its results are the exact directional derivatives (forward-mode AD).
+/// Forward-mode AD of equations written generic in the scalar: `eval(x, u, dx, dy)` runs once
+/// on `x + ε·sx`, `u + ε·su` in dual numbers, and the ε parts of its results are the exact
+/// directional derivatives.
 #[allow(clippy::too_many_arguments)]
 pub fn forward_mode(
     x: &[f64],
@@ -167,6 +184,20 @@ pub trait StatelessModel: Send + Sized + 'static {
     /// `y = g(t, u)`, every output in declaration order.
     fn outputs(&mut self, t: f64, u: &[f64], y: &mut [f64]) -> Result<(), String>;
 
+    /// Whether the model implements [`StatelessModel::dual_outputs`] for this configuration
+    /// (`providesDirectionalDerivative`). A model without inputs has nothing to
+    /// differentiate with respect to and keeps the default, false.
+    fn provides_directional_derivative(_config: &Self::Config) -> bool {
+        false
+    }
+
+    /// `g` evaluated in dual numbers: the same equations as [`StatelessModel::outputs`],
+    /// written generic in the scalar, on a workspace of the model's own in `Dual64`; the
+    /// driver seeds `u` with a direction and reads `∂g/∂u·su` off the ε parts.
+    fn dual_outputs(&mut self, _t: f64, _u: &[Dual64], _y: &mut [Dual64]) -> Result<(), String> {
+        Err("this model provides no directional derivatives".into())
+    }
+
     /// Geometry for the FMU's `model.png` (a controller draws the robot it was designed for).
     fn sketch(&mut self) -> Sketch {
         Sketch::default()
@@ -207,6 +238,22 @@ impl<S: StatelessModel> Model for Stateless<S> {
 
     fn outputs(&mut self, t: f64, _x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
         self.0.outputs(t, u, y)
+    }
+
+    fn provides_directional_derivative(config: &Self::Config) -> bool {
+        S::provides_directional_derivative(config)
+    }
+
+    /// No states: `dx` is empty, the outputs are the model's `g(t, u)`.
+    fn dual_equations(
+        &mut self,
+        t: f64,
+        _x: &[Dual64],
+        u: &[Dual64],
+        _dx: &mut [Dual64],
+        y: &mut [Dual64],
+    ) -> Result<(), String> {
+        self.0.dual_outputs(t, u, y)
     }
 
     fn sketch(&mut self, _x: &[f64]) -> Sketch {

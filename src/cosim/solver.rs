@@ -89,6 +89,21 @@ pub trait Rhs {
     }
 }
 
+impl Options {
+    /// The error norm every adaptive method tests against 1: the RMS over the states of
+    /// `err(i)` scaled by `abs_tol + rel_tol·max(|x_i|, |y_i|)` (Hairer, Nørsett & Wanner I,
+    /// eq. II.4.11), `x` the state before the step and `y` after it.
+    pub(super) fn error_norm(&self, x: &[f64], y: &[f64], err: impl Fn(usize) -> f64) -> f64 {
+        let mut sum = 0.0;
+        for i in 0..x.len() {
+            let sc = self.abs_tol + self.rel_tol * x[i].abs().max(y[i].abs());
+            let e = err(i) / sc;
+            sum += e * e;
+        }
+        (sum / x.len().max(1) as f64).sqrt()
+    }
+}
+
 /// Step-size control shared by the adaptive methods (Hairer, Nørsett & Wanner I, §II.4) for an
 /// embedded pair whose error estimate is of order `q`: the next step is h·0.9·err^(−1/(q+1)).
 pub(super) struct StepControl {
@@ -185,19 +200,14 @@ impl DormandPrince {
 
     fn error_norm(&self, x: &[f64], h: f64, o: &Options) -> f64 {
         let k = &self.k;
-        let mut sum = 0.0;
-        for i in 0..x.len() {
-            let e = h
-                * (E1 * k[0][i]
-                    + E3 * k[2][i]
-                    + E4 * k[3][i]
-                    + E5 * k[4][i]
-                    + E6 * k[5][i]
-                    + E7 * k[6][i]);
-            let sc = o.abs_tol + o.rel_tol * x[i].abs().max(self.y_new[i].abs());
-            sum += (e / sc) * (e / sc);
-        }
-        (sum / x.len().max(1) as f64).sqrt()
+        o.error_norm(x, &self.y_new, |i| {
+            h * (E1 * k[0][i]
+                + E3 * k[2][i]
+                + E4 * k[3][i]
+                + E5 * k[4][i]
+                + E6 * k[5][i]
+                + E7 * k[6][i])
+        })
     }
 
     /// Hairer's starting step heuristic (Solving ODEs I, §II.4), from `f0 = k[0]`.

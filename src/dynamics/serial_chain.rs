@@ -950,13 +950,15 @@ impl<const N: usize> SerialChain<N> {
 
     /// Inverse dynamics (recursive Newton–Euler): the joint torques that produce `qdd` at
     /// (q, qd), including gravity, armature·qdd and friction.
-    pub fn rnea(
+    /// Generic in the scalar (f64, or dual numbers for the exact derivatives of the inverse
+    /// dynamics and computed-torque FMUs); the parameters enter as constants.
+    pub fn rnea<T: Real>(
         &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        qdd: &SVector<f64, N>,
-        data: &mut ChainData<N>,
-    ) -> SVector<f64, N> {
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+        qdd: &SVector<T, N>,
+        data: &mut ChainData<N, T>,
+    ) -> SVector<T, N> {
         self.update_local(q, data);
         self.update_velocities(qd, data);
         // Outward: accelerations (gravity as base acceleration −g) and body forces.
@@ -966,7 +968,7 @@ impl<const N: usize> SerialChain<N> {
                     &data.rot[0],
                     &data.pos[0],
                     &Vector3::zeros(),
-                    &-self.gravity,
+                    &-self.gravity.map(cst::<T>),
                 )
             } else {
                 motion_to_child(&data.rot[i], &data.pos[i], &data.aw[i - 1], &data.av[i - 1])
@@ -977,7 +979,7 @@ impl<const N: usize> SerialChain<N> {
                 JointType::Revolute => aw.z += qdd[i],
                 JointType::Prismatic => av.z += qdd[i],
             }
-            let body = &self.inertia[i];
+            let body = self.inertia[i].cast::<T>();
             let (n_a, f_a) = body.apply(&aw, &av);
             let (w, v) = (&data.w[i], &data.v[i]);
             let (n_v, f_v) = body.apply(w, v);
@@ -988,14 +990,14 @@ impl<const N: usize> SerialChain<N> {
             data.av[i] = av;
         }
         // Inward: project on the joint axes, pass the rest to the parent.
-        let mut tau = SVector::<f64, N>::zeros();
+        let mut tau = SVector::<T, N>::zeros();
         for i in (0..N).rev() {
             let (n, f) = (data.fn_[i], data.ff[i]);
             let drive = &self.drives[i];
             tau[i] = match self.joints[i].kind {
                 JointType::Revolute => n.z,
                 JointType::Prismatic => f.z,
-            } + drive.armature * qdd[i]
+            } + qdd[i] * cst::<T>(drive.armature)
                 + drive.friction(qd[i], self.friction_velocity);
             if i > 0 {
                 let (np, fp) = force_to_parent(&data.rot[i], &data.pos[i], &n, &f);
@@ -1007,8 +1009,12 @@ impl<const N: usize> SerialChain<N> {
     }
 
     /// Gravity torques g(q) = rnea(q, 0, 0) (friction vanishes at rest).
-    pub fn gravity_torques(&self, q: &SVector<f64, N>, data: &mut ChainData<N>) -> SVector<f64, N> {
-        let zero = SVector::<f64, N>::zeros();
+    pub fn gravity_torques<T: Real>(
+        &self,
+        q: &SVector<T, N>,
+        data: &mut ChainData<N, T>,
+    ) -> SVector<T, N> {
+        let zero = SVector::<T, N>::zeros();
         self.rnea(q, &zero, &zero, data)
     }
 

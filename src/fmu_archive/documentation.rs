@@ -107,6 +107,10 @@ Units are SI; the world frame has z up.</p>
              <code>fmi2GetDirectionalDerivative</code> gives the derivatives of <code>der(state.*)</code> and of \
              every output with respect to the states and inputs, in Model Exchange and Co-Simulation; \
              <code>robofmu linearize</code> builds A, B, C, D from them."
+        } else if i.n_states == 0 && i.n_inputs == 0 {
+            "Directional derivatives: <b>not provided</b> (<code>providesDirectionalDerivative=\"false\"</code>): \
+             the outputs are functions of time and the parameters alone, there is no state or input to \
+             differentiate with respect to."
         } else {
             "Directional derivatives: <b>not provided</b> (<code>providesDirectionalDerivative=\"false\"</code>; \
              <code>fmi2GetDirectionalDerivative</code> returns <code>fmi2Error</code>): this model's equations \

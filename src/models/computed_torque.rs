@@ -9,19 +9,18 @@ use super::ports::{joint_array, joint_inputs, tracking_errors, Quantity};
 use super::serial_arm::{ArmKind, ArmParameters};
 use crate::control::computed_torque::{ComputedTorque, Tracking};
 use crate::control::DEFAULT_BANDWIDTH;
-use crate::cosim::interface::{
-    BoolParamRef, InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters,
-};
+use crate::cosim::interface::{BoolParamRef, InputRef, InterfaceBuilder, OutputRef, Parameters};
+use crate::cosim::param_table::ParamTable;
 use crate::cosim::StatelessModel;
 use crate::dynamics::serial_chain::{ChainData, SerialChain};
+use crate::dynamics::spatial::Real;
+use num_dual::Dual64;
 
 /// Handles of the computed-torque FMU's variables.
 pub struct ComputedTorqueLayout<A: ArmKind<N>, const N: usize> {
     arm: ArmParameters<A, N>,
-    kp: [ParamRef; N],
-    kd: [ParamRef; N],
+    gains: ParamTable<LawParameters<N>>,
     limit: BoolParamRef,
-    tau_max: [ParamRef; N],
     q_ref: [InputRef; N],
     qd_ref: [InputRef; N],
     qdd_ref: [InputRef; N],
@@ -31,12 +30,48 @@ pub struct ComputedTorqueLayout<A: ArmKind<N>, const N: usize> {
     e: [OutputRef; N],
 }
 
+/// The law's real parameters as the FMU declares them (kp, kd, then tau_max after
+/// `limit_torque`).
+#[derive(Clone)]
+struct LawParameters<const N: usize> {
+    kp: [f64; N],
+    kd: [f64; N],
+    tau_max: [f64; N],
+}
+
 /// The controller: its own chain (Â, ĥ), the law and a workspace.
+/// Workspaces in f64 (outputs) and in dual numbers (exact directional derivatives).
 pub struct ComputedTorqueController<A: ArmKind<N>, const N: usize> {
     chain: SerialChain<N>,
     data: ChainData<N>,
+    dual: ChainData<N, Dual64>,
     law: ComputedTorque<N>,
     l: &'static ComputedTorqueLayout<A, N>,
+}
+
+impl<A: ArmKind<N>, const N: usize> ComputedTorqueController<A, N> {
+    /// The law's torques and the tracking errors, generic in the scalar.
+    fn evaluate<T: Real>(
+        chain: &SerialChain<N>,
+        law: &ComputedTorque<N>,
+        l: &ComputedTorqueLayout<A, N>,
+        data: &mut ChainData<N, T>,
+        u: &[T],
+        y: &mut [T],
+    ) {
+        let x = Tracking {
+            q_ref: vector(u, &l.q_ref),
+            qd_ref: vector(u, &l.qd_ref),
+            qdd_ref: vector(u, &l.qdd_ref),
+            q: vector(u, &l.q),
+            qd: vector(u, &l.qd),
+        };
+        let tau = law.torque(chain, data, &x);
+        for i in 0..N {
+            y[l.tau[i].0] = tau[i];
+            y[l.e[i].0] = x.q_ref[i] - x.q[i];
+        }
+    }
 }
 
 impl<A: ArmKind<N>, const N: usize> StatelessModel for ComputedTorqueController<A, N> {
@@ -45,35 +80,38 @@ impl<A: ArmKind<N>, const N: usize> StatelessModel for ComputedTorqueController<
 
     fn declare(_: &(), b: &mut InterfaceBuilder) -> Self::Layout {
         let arm = ArmParameters::declare(b);
-        let (kp0, kd0) = ComputedTorque::<N>::critically_damped_gains(DEFAULT_BANDWIDTH);
-        let mut gain = |name, what, unit, start: [f64; N]| {
-            b.real_array(name, what, |i, d| {
-                d.unit(unit).min(0.0).start(start[i]).parameter()
-            })
-        };
-        let kp = gain(
-            "kp",
-            "position gain of joint {} (Kp in u = qdd_ref + Kd ed + Kp e)",
-            "1/s2",
-            kp0,
+        let (kp, kd) = ComputedTorque::<N>::critically_damped_gains(DEFAULT_BANDWIDTH);
+        let mut gains = ParamTable::with_defaults(LawParameters {
+            kp,
+            kd,
+            tau_max: A::TORQUE_LIMITS,
+        });
+        let law = "in u = qdd_ref + Kd ed + Kp e";
+        gains.array(
+            b,
+            "kp[{}]",
+            |i| format!("position gain of joint {} (Kp {law})", i + 1),
+            |d, _| d.unit("1/s2").min(0.0),
+            |g| &mut g.kp,
         );
-        let kd = gain(
-            "kd",
-            "rate gain of joint {} (Kd in u = qdd_ref + Kd ed + Kp e)",
-            "1/s",
-            kd0,
+        gains.array(
+            b,
+            "kd[{}]",
+            |i| format!("rate gain of joint {} (Kd {law})", i + 1),
+            |d, _| d.unit("1/s").min(0.0),
+            |g| &mut g.kd,
         );
         let limit = b.boolean_parameter(
             "limit_torque",
             "clamp the output torques to +-tau_max",
             true,
         );
-        let tau_max = joint_array(
+        gains.array(
             b,
-            "tau_max",
-            "motor torque limit of joint {} (> 0)",
-            Quantity::Torque,
-            |i, d| d.min(0.0).start(A::TORQUE_LIMITS[i]).parameter(),
+            "tau_max[{}]",
+            |i| format!("motor torque limit of joint {} (> 0)", i + 1),
+            |d, _| Quantity::Torque.apply(d).min(0.0),
+            |g| &mut g.tau_max,
         );
         let q_ref = joint_inputs(b, "q_ref", Quantity::Angle, "reference angle");
         let qd_ref = joint_inputs(b, "qd_ref", Quantity::AngularVelocity, "reference rate");
@@ -97,10 +135,8 @@ impl<A: ArmKind<N>, const N: usize> StatelessModel for ComputedTorqueController<
         b.default_experiment(2.0, 1e-3);
         ComputedTorqueLayout {
             arm,
-            kp,
-            kd,
+            gains,
             limit,
-            tau_max,
             q_ref,
             qd_ref,
             qdd_ref,
@@ -113,31 +149,29 @@ impl<A: ArmKind<N>, const N: usize> StatelessModel for ComputedTorqueController<
 
     fn build(_: &'static (), l: &'static Self::Layout, p: &Parameters) -> Result<Self, String> {
         let chain = l.arm.chain(p)?;
-        let limits = p.boolean(l.limit).then(|| p.reals(&l.tau_max));
-        let law = ComputedTorque::new(p.reals(&l.kp), p.reals(&l.kd), limits)
-            .map_err(|e| e.to_string())?;
+        let g = l.gains.values(p);
+        let limits = p.boolean(l.limit).then_some(g.tau_max);
+        let law = ComputedTorque::new(g.kp, g.kd, limits).map_err(|e| e.to_string())?;
         Ok(ComputedTorqueController {
             chain,
             data: ChainData::new(),
+            dual: ChainData::new(),
             law,
             l,
         })
     }
 
     fn outputs(&mut self, _t: f64, u: &[f64], y: &mut [f64]) -> Result<(), String> {
-        let l = self.l;
-        let x = Tracking {
-            q_ref: vector(u, &l.q_ref),
-            qd_ref: vector(u, &l.qd_ref),
-            qdd_ref: vector(u, &l.qdd_ref),
-            q: vector(u, &l.q),
-            qd: vector(u, &l.qd),
-        };
-        let tau = self.law.torque(&self.chain, &mut self.data, &x);
-        for i in 0..N {
-            y[l.tau[i].0] = tau[i];
-            y[l.e[i].0] = x.q_ref[i] - x.q[i];
-        }
+        Self::evaluate(&self.chain, &self.law, self.l, &mut self.data, u, y);
+        Ok(())
+    }
+
+    fn provides_directional_derivative(_: &()) -> bool {
+        true
+    }
+
+    fn dual_outputs(&mut self, _t: f64, u: &[Dual64], y: &mut [Dual64]) -> Result<(), String> {
+        Self::evaluate(&self.chain, &self.law, self.l, &mut self.dual, u, y);
         Ok(())
     }
 }

@@ -2,9 +2,10 @@
 //! vectors (they are declared by [`super::ports::joint_inputs`]).
 
 use crate::cosim::interface::InputRef;
+use crate::dynamics::spatial::Real;
 use nalgebra::SVector;
 
-/// The values of inputs `r` in `u`.
-pub fn vector<const N: usize>(u: &[f64], r: &[InputRef; N]) -> SVector<f64, N> {
+/// The values of inputs `r` in `u` (f64, or dual numbers seeded with a direction).
+pub fn vector<T: Real, const N: usize>(u: &[T], r: &[InputRef; N]) -> SVector<T, N> {
     SVector::from_fn(|i, _| u[r[i].0])
 }

@@ -9,17 +9,19 @@
 
 use crate::cosim::interface::{
     BoolParamRef, CalcRef, InputRef, IntParamRef, InterfaceBuilder, OutputRef, ParamRef,
-    Parameters, StateRef,
+    Parameters, RealDecl, StateRef,
 };
+use crate::cosim::param_table::ParamTable;
 use crate::cosim::scene::{colors, Part};
 use crate::cosim::{Model, Scene, Shape, Sketch};
 use crate::dynamics::flexible::link_modes::{BendingBasis, ModeKind};
+use crate::dynamics::flexible::mobile_manipulator::{check_finite, cst, FlexScalar};
 use crate::dynamics::flexible::section::SectionShape;
 use crate::dynamics::flexible::{
-    LinkParams, MobileManipulator, MobileManipulatorParams, ModeCounts, PlatformParams,
-    QuasiStatic, Workspace,
+    LinkParams, MobileManipulator, MobileManipulatorParams, ModeCounts, QuasiStatic, Workspace,
 };
-use nalgebra::Vector3;
+use nalgebra::{Scalar, Vector3};
+use num_dual::Dual64;
 
 /// Mode kinds in the order the dynamics store them inside a link, with their variable names.
 const KINDS: [(ModeKind, &str, &str); 4] = [
@@ -194,7 +196,7 @@ fn declare_flex_states(
     tau: &[InputRef],
     tau_r: InputRef,
     tau_l: InputRef,
-) {
+) -> FlexStates {
     let n_theta = modes.len() + modes.iter().sum::<usize>();
     let theta: Vec<StateRef> = (1..=n_theta)
         .map(|k| {
@@ -256,22 +258,193 @@ fn declare_flex_states(
         k += 1 + m;
     }
     driven.extend([va, phid]);
-    super::energy_states(b, &modal, &driven, &inputs);
+    let energy = super::energy_states(b, &modal, &driven, &inputs);
+    FlexStates {
+        theta,
+        pose,
+        wheels: [wheels[0], wheels[1]],
+        u,
+        energy,
+        inputs,
+    }
+}
+
+/// The state handles, for the outputs' dependencies.
+#[derive(Debug, PartialEq)]
+struct FlexStates {
+    theta: Vec<StateRef>,
+    pose: [StateRef; 3],
+    wheels: [StateRef; 2],
+    u: Vec<StateRef>,
+    energy: [StateRef; 2],
+    inputs: Vec<InputRef>,
+}
+
+/// What each output depends on (its ModelStructure entry): the true sparsity of g, checked
+/// against its exact Jacobian in tests/flex_jacobian.rs. With `model.quasi_static_axial_torsion`
+/// on, the axial and torsional deflections are solved from the load (Θ and u of the other
+/// coordinates and every input), so everything that depends on them does too; the
+/// structure is fixed when the FMU is generated, so it is the union of both modes.
+struct OutputDeps {
+    /// Θ and u of the coordinates that are never quasi-static.
+    theta_dyn: Vec<StateRef>,
+    u_dyn: Vec<StateRef>,
+    /// The configuration has axial or torsional modes (quasi-static when asked).
+    has_qs: bool,
+    /// Index in Θ of each link's joint angle.
+    joint: Vec<usize>,
+    /// What each coordinate of Θ is: its link and mode kind (None: the joint angle).
+    kinds: Vec<(usize, Option<ModeKind>)>,
+    links: Vec<ModeCounts>,
+}
+
+impl FlexStates {
+    /// The handles `declare_flex_states` will return (states are numbered in declaration
+    /// order, the inputs τ_1..τ_n, τ_R, τ_L are the only ones), known before it runs so that
+    /// the outputs declared before the states can name them; `declare` checks them.
+    fn predicted(cfg: &FlexConfig) -> Self {
+        let n = cfg.links.len();
+        let nt = n + cfg.total_modes();
+        let s = StateRef;
+        FlexStates {
+            theta: (0..nt).map(s).collect(),
+            pose: [s(nt), s(nt + 1), s(nt + 2)],
+            wheels: [s(nt + 3), s(nt + 4)],
+            u: (nt + 5..2 * nt + 7).map(s).collect(),
+            energy: [s(2 * nt + 7), s(2 * nt + 8)],
+            inputs: (0..n + 2).map(InputRef).collect(),
+        }
+    }
+}
+
+impl OutputDeps {
+    fn new(cfg: &FlexConfig, st: &FlexStates) -> Self {
+        let (mut theta_dyn, mut u_dyn, mut joint) = (Vec::new(), Vec::new(), Vec::new());
+        let mut k = 0;
+        for m in &cfg.links {
+            joint.push(k);
+            let dynamic = 1 + m.bending_y + m.bending_z;
+            for j in 0..1 + m.total() {
+                if j < dynamic {
+                    theta_dyn.push(st.theta[k + j]);
+                    u_dyn.push(st.u[k + j]);
+                }
+            }
+            k += 1 + m.total();
+        }
+        let has_qs = cfg.links.iter().any(|m| m.axial + m.torsion > 0);
+        // The platform's quasi-velocities v_A, φ̇ load the quasi-static modes too.
+        u_dyn.extend_from_slice(&st.u[k..k + 2]);
+        let mut kinds = Vec::new();
+        for (i, m) in cfg.links.iter().enumerate() {
+            kinds.push((i, None));
+            for (kind, _, _) in KINDS {
+                kinds.extend(std::iter::repeat_n((i, Some(kind)), count_of(m, kind)));
+            }
+        }
+        OutputDeps {
+            theta_dyn,
+            u_dyn,
+            has_qs,
+            joint,
+            kinds,
+            links: cfg.links.clone(),
+        }
+    }
+
+    /// The coordinates of Θ that move the tip frame's position (`column` None) or its
+    /// column 0, 1, 2 (x, y, z axis). The modes' tip displacement and rotation (Korayem &
+    /// Shafei, eqs. 63–65): axial modes stretch but do not turn (θ = 0), torsion turns about
+    /// the link's x axis but does not move its centre line (r = 0), so the last link's
+    /// torsion moves neither the tip nor its x axis; a turn about z (a joint, a bending_y
+    /// mode) of link i ≥ 2 leaves the tip's z axis alone when no link from i on turns
+    /// about another axis (bending_z, torsion) and the joints after it are parallel
+    /// (α_k = 0 for k ≥ 3; for link 1 only without a second joint, α_2 = 90°).
+    fn tip_frame(&self, theta: &[StateRef], column: Option<usize>) -> Vec<StateRef> {
+        let n = self.links.len();
+        let tilts_from = |i: usize| self.links[i..].iter().any(|m| m.bending_z + m.torsion > 0);
+        theta
+            .iter()
+            .zip(&self.kinds)
+            .filter(|(_, &(i, kind))| {
+                let last = i + 1 == n;
+                match (column, kind) {
+                    (None, Some(ModeKind::Torsion)) => !last,
+                    (None, _) => true,
+                    (Some(_), Some(ModeKind::Axial)) => false,
+                    (Some(0), Some(ModeKind::Torsion)) => !last,
+                    (Some(2), None | Some(ModeKind::BendingY)) => {
+                        !((i >= 1 || n == 1) && !tilts_from(i))
+                    }
+                    _ => true,
+                }
+            })
+            .map(|(s, _)| *s)
+            .collect()
+    }
+
+    /// The part of `theta` that can change a height (a z coordinate in the world): joint 1
+    /// turns about the vertical, and link 1's in-plane bending (along y_1, turning about
+    /// z_1 = vertical) and its axial stretch (along the horizontal x_1) move nothing up or
+    /// down; its out-of-plane bending and torsion do.
+    fn heights(&self, theta: &[StateRef]) -> Vec<StateRef> {
+        theta
+            .iter()
+            .zip(&self.kinds)
+            .filter(|(_, kind)| {
+                !matches!(
+                    kind,
+                    (0, None | Some(ModeKind::BendingY) | Some(ModeKind::Axial))
+                )
+            })
+            .map(|(s, _)| *s)
+            .collect()
+    }
+
+    /// Θ as the kinetic energy sees it: the last link's torsion turns it about its own
+    /// axis, which moves no mass (r = 0) and leaves the rotary inertia J constant in frame i.
+    fn kinetic(&self, theta: &[StateRef]) -> Vec<StateRef> {
+        let n = self.links.len();
+        theta
+            .iter()
+            .zip(&self.kinds)
+            .filter(|(_, &(i, kind))| !(i + 1 == n && kind == Some(ModeKind::Torsion)))
+            .map(|(s, _)| *s)
+            .collect()
+    }
+
+    /// `own` (dynamic mode) and, with quasi-static modes, the load that solves them.
+    fn with_load(&self, own: &[StateRef]) -> Vec<StateRef> {
+        let mut v = own.to_vec();
+        if self.has_qs {
+            for s in self.theta_dyn.iter().chain(&self.u_dyn) {
+                if !v.contains(s) {
+                    v.push(*s);
+                }
+            }
+        }
+        v
+    }
+
+    /// The inputs of an output that sees the quasi-static deflections.
+    fn load_inputs<'a>(&self, st: &'a FlexStates) -> &'a [InputRef] {
+        if self.has_qs {
+            &st.inputs
+        } else {
+            &[]
+        }
+    }
 }
 
 /// Handles of one link's variables.
 pub struct LinkHandles {
-    youngs_modulus: ParamRef,
-    poisson_ratio: ParamRef,
-    density: ParamRef,
-    length: ParamRef,
+    /// The section: its shape and the dimensions that shape reads (E, ρ, L, ν, γ, K_v go
+    /// straight into the link's parameters through the layout's table).
     section: IntParamRef,
     radius: ParamRef,
     inner_radius: ParamRef,
     width: ParamRef,
     height: ParamRef,
-    air_damping: ParamRef,
-    kelvin_voigt: ParamRef,
     /// Natural frequencies, in the dynamics' mode order.
     freq: Vec<CalcRef>,
     delta: Vec<OutputRef>,
@@ -281,19 +454,11 @@ pub struct LinkHandles {
 /// Handles of every variable.
 pub struct FlexLayout {
     links: Vec<LinkHandles>,
-    tip_mass: ParamRef,
-    g: ParamRef,
-    platform_mass: ParamRef,
-    platform_yaw_inertia: ParamRef,
-    wheel_inertia: ParamRef,
-    wheel_radius: ParamRef,
-    half_track: ParamRef,
-    com_offset: ParamRef,
-    base_height: ParamRef,
+    /// Every real parameter that is a field of the dynamics' parameters (links' material,
+    /// length and damping, the joints' armature, the platform, the tip mass, g).
+    params: ParamTable<MobileManipulatorParams>,
     q0: Vec<ParamRef>,
     qd0: Vec<ParamRef>,
-    /// J_a of each joint's motor.
-    armature: Vec<ParamRef>,
     /// x0, y0, phi0, v0, phid0 of the platform.
     base0: [ParamRef; 5],
     tau: Vec<InputRef>,
@@ -334,22 +499,30 @@ const SECTIONS: &[(&str, &str)] = &[
 /// How much the 3D view magnifies link deflections (they are millimetres on metre links).
 pub const DEFLECTION_MAGNIFY: f64 = 100.0;
 
-/// The FMU model: dynamics (immutable), workspace, initial state, torque scratch.
+/// The FMU model: dynamics (immutable), initial state, and the scratch of an evaluation in
+/// f64 (the FMU's equations) and in dual numbers (their exact directional derivatives).
 pub struct MobileFlex {
     mm: MobileManipulator,
-    ws: Workspace,
     l: &'static FlexLayout,
     x0: Vec<f64>,
-    tau: Vec<f64>,
     /// Length of the dynamics' state (the two energy integrals follow it).
     n_dyn: usize,
+    f: Eval<f64>,
+    dual: Eval<Dual64>,
+}
+
+/// The scratch of one evaluation of f and g in the scalar T, and the equations in T (one
+/// generic code for the values and for their directional derivatives).
+struct Eval<T: Scalar> {
+    ws: Workspace<T>,
+    tau: Vec<T>,
     /// The axial and torsional modes quasi-static (`model.quasi_static_axial_torsion`, and
     /// the model has such modes).
-    qs: Option<QuasiStatic>,
+    qs: Option<QuasiStatic<T>>,
     /// Scratch of the outputs with quasi-static modes: the state with δ_s solved, and a
     /// derivative it needs.
-    resolved: Vec<f64>,
-    scratch: Vec<f64>,
+    resolved: Vec<T>,
+    scratch: Vec<T>,
 }
 
 fn positive(name: &str, v: f64) -> Result<f64, String> {
@@ -394,145 +567,270 @@ impl MobileFlex {
     }
 
     /// The dynamics' parameters from the FMU's.
-    fn params(
-        cfg: &FlexConfig,
-        l: &FlexLayout,
-        p: &Parameters,
-    ) -> Result<MobileManipulatorParams, String> {
-        let mut links = Vec::with_capacity(cfg.links.len());
-        for (i, (modes, h)) in cfg.links.iter().zip(&l.links).enumerate() {
-            let nu = p.real(h.poisson_ratio);
+    fn params(l: &FlexLayout, p: &Parameters) -> Result<MobileManipulatorParams, String> {
+        let mut params = l.params.values(p);
+        for (i, (link, h)) in params.links.iter_mut().zip(&l.links).enumerate() {
+            let nu = link.poisson_ratio;
             if !(nu.is_finite() && nu > -1.0 && nu < 0.5) {
                 return Err(format!("link[{}].nu = {nu} must lie in (-1, 0.5)", i + 1));
             }
-            links.push(LinkParams {
-                length: p.real(h.length),
-                section: Self::section(i + 1, h, p)?,
-                youngs_modulus: p.real(h.youngs_modulus),
-                poisson_ratio: nu,
-                density: p.real(h.density),
-                air_damping: p.real(h.air_damping),
-                kelvin_voigt: p.real(h.kelvin_voigt),
-                modes: *modes,
-                armature: p.real(l.armature[i]),
-            });
+            link.section = Self::section(i + 1, h, p)?;
         }
-        Ok(MobileManipulatorParams {
-            platform: PlatformParams {
-                mass: p.real(l.platform_mass),
-                yaw_inertia: p.real(l.platform_yaw_inertia),
-                wheel_inertia: p.real(l.wheel_inertia),
-                wheel_radius: p.real(l.wheel_radius),
-                half_track: p.real(l.half_track),
-                com_offset: p.real(l.com_offset),
-                base_height: p.real(l.base_height),
-            },
-            links,
-            tip_mass: p.real(l.tip_mass),
-            gravity: p.real(l.g),
-            basis: cfg.basis,
-        })
+        Ok(params)
+    }
+}
+
+impl<T: FlexScalar> Eval<T> {
+    fn new(mm: &MobileManipulator, qs: Option<QuasiStatic<T>>) -> Self {
+        let lay = mm.layout();
+        Eval {
+            ws: mm.workspace_in(),
+            tau: vec![T::zero(); mm.links().len()],
+            qs,
+            resolved: vec![T::zero(); lay.len],
+            scratch: vec![T::zero(); lay.len],
+        }
     }
 
-    fn torques(&mut self, u: &[f64]) -> (f64, f64) {
-        for (t, r) in self.tau.iter_mut().zip(&self.l.tau) {
+    fn torques(&mut self, l: &FlexLayout, u: &[T]) -> (T, T) {
+        for (t, r) in self.tau.iter_mut().zip(&l.tau) {
             *t = u[r.0];
         }
-        (u[self.l.tau_r.0], u[self.l.tau_l.0])
+        (u[l.tau_r.0], u[l.tau_l.0])
     }
 
     /// Input power Σ τ_i q̇_i + τ_R θ̇_R + τ_L θ̇_L (equal to Q·u, Korayem & Shafei, eq. 49).
-    fn input_power(&self, x: &[f64], tau_r: f64, tau_l: f64) -> f64 {
-        let lay = self.mm.layout();
-        let u = &x[lay.velocities..self.n_dyn];
-        let pf = &self.mm.params().platform;
+    fn input_power(&self, mm: &MobileManipulator, x: &[T], tau_r: T, tau_l: T) -> T {
+        let lay = mm.layout();
+        let u = &x[lay.velocities..lay.len];
+        let pf = &mm.params().platform;
         let (va, phid) = (u[lay.theta], u[lay.theta + 1]);
-        let wr = (va + pf.half_track * phid) / pf.wheel_radius;
-        let wl = (va - pf.half_track * phid) / pf.wheel_radius;
-        let joints: f64 = self
-            .mm
-            .links()
-            .iter()
-            .zip(&self.tau)
-            .map(|(lm, t)| t * u[lm.offset()])
-            .sum();
+        let (b, r) = (cst::<T>(pf.half_track), cst::<T>(pf.wheel_radius));
+        let wr = (va + b * phid) / r;
+        let wl = (va - b * phid) / r;
+        // As f64's Sum folds: from -0.
+        let mut joints = cst::<T>(-0.0);
+        for (lm, t) in mm.links().iter().zip(&self.tau) {
+            joints += *t * u[lm.offset()];
+        }
         joints + tau_r * wr + tau_l * wl
     }
+
+    /// f: the dynamics' state derivative and the two energy integrals' rates.
+    fn derivatives(
+        &mut self,
+        mm: &MobileManipulator,
+        l: &FlexLayout,
+        x: &[T],
+        u: &[T],
+        dx: &mut [T],
+    ) -> Result<(), String> {
+        let (tau_r, tau_l) = self.torques(l, u);
+        let lay = mm.layout();
+        let nd = lay.len;
+        let dissipation = if let Some(qs) = self.qs.as_mut() {
+            qs.derivatives(
+                mm,
+                &mut self.ws,
+                &x[..nd],
+                &self.tau,
+                tau_r,
+                tau_l,
+                &mut dx[..nd],
+            )
+            .map_err(|e| e.to_string())?;
+            // The quasi-static rates are zero whatever x holds for them.
+            mm.dissipation_power_in(qs.u())
+        } else {
+            mm.derivatives_checked(
+                &mut self.ws,
+                &x[..nd],
+                &self.tau,
+                tau_r,
+                tau_l,
+                &mut dx[..nd],
+            )
+            .map_err(|e| e.to_string())?;
+            mm.dissipation_power_in(&x[lay.velocities..nd])
+        };
+        dx[nd] = dissipation;
+        dx[nd + 1] = self.input_power(mm, x, tau_r, tau_l);
+        Ok(())
+    }
+
+    /// g: every output in declaration order.
+    fn outputs(
+        &mut self,
+        mm: &MobileManipulator,
+        l: &FlexLayout,
+        x: &[T],
+        u: &[T],
+        y: &mut [T],
+    ) -> Result<(), String> {
+        let (tau_r, tau_l) = self.torques(l, u);
+        let lay = mm.layout();
+        let nd = lay.len;
+        let xd = if let Some(qs) = self.qs.as_mut() {
+            // Solve the quasi-static deflection at this state and input.
+            qs.derivatives(
+                mm,
+                &mut self.ws,
+                &x[..nd],
+                &self.tau,
+                tau_r,
+                tau_l,
+                &mut self.scratch,
+            )
+            .map_err(|e| e.to_string())?;
+            qs.resolved_state(mm, &x[..nd], &mut self.resolved);
+            &self.resolved[..]
+        } else {
+            &x[..nd]
+        };
+        let err = |e: crate::dynamics::flexible::FlexError| e.to_string();
+        check_finite("x", xd).map_err(err)?;
+        let v = lay.velocities;
+        for (k, (lm, h)) in mm.links().iter().zip(&l.links).enumerate() {
+            let o = lm.offset();
+            y[l.q[k].0] = xd[o];
+            y[l.qd[k].0] = xd[v + o];
+            for j in 0..h.delta.len() {
+                y[h.delta[j].0] = xd[o + 1 + j];
+                y[h.deltad[j].0] = xd[v + o + 1 + j];
+            }
+        }
+        let pf = mm.params().platform;
+        let (va, phid) = (xd[v + lay.theta], xd[v + lay.theta + 1]);
+        let base = [xd[lay.pose], xd[lay.pose + 1], xd[lay.pose + 2], va, phid];
+        for (r, val) in l.base.iter().zip(base) {
+            y[r.0] = val;
+        }
+        let (b, r) = (cst::<T>(pf.half_track), cst::<T>(pf.wheel_radius));
+        let wheels = [
+            xd[lay.wheels],
+            xd[lay.wheels + 1],
+            (va + b * phid) / r,
+            (va - b * phid) / r,
+        ];
+        for (r, val) in l.wheels.iter().zip(wheels) {
+            y[r.0] = val;
+        }
+        let (position, rotation) = mm.end_effector_pose_in(&mut self.ws, xd);
+        // The quaternion's sign convention (w >= 0) is piecewise: its derivative is the one
+        // of the branch taken at the point.
+        let quat = super::quaternion_wxyz(&rotation);
+        for i in 0..3 {
+            y[l.ee_p[i].0] = position[i];
+            for c in 0..3 {
+                y[l.ee_r[3 * i + c].0] = rotation[(i, c)];
+            }
+        }
+        for (r, val) in l.ee_quat.iter().zip(quat) {
+            y[r.0] = val;
+        }
+        let rigid = mm.rigid_end_effector_position_in(&mut self.ws, xd);
+        for i in 0..3 {
+            y[l.ee_p_rigid[i].0] = rigid[i];
+        }
+        let (theta, uq) = (&xd[..lay.theta], &xd[v..]);
+        y[l.kinetic.0] = mm.kinetic_energy_in(&mut self.ws, theta, uq);
+        y[l.potential.0] = mm.potential_energy_in(&mut self.ws, theta);
+        y[l.dissipated.0] = x[nd];
+        y[l.input_work.0] = x[nd + 1];
+        y[l.input_power.0] = self.input_power(mm, x, tau_r, tau_l);
+        Ok(())
+    }
+}
+
+/// A parameter in `unit` that may not be negative.
+fn not_negative(unit: &'static str) -> impl Fn(RealDecl<'_>) -> RealDecl<'_> {
+    move |d| d.unit(unit).min(0.0)
 }
 
 fn declare_link(
     b: &mut InterfaceBuilder,
+    table: &mut ParamTable<MobileManipulatorParams>,
     i: usize,
     modes: &ModeCounts,
     basis: BendingBasis,
+    st: &FlexStates,
+    deps: &OutputDeps,
 ) -> LinkHandles {
+    // Θ index of the link's joint angle; its modes follow in the order of KINDS.
+    let o = deps.joint[i - 1];
+    let mut mode = 0;
+    let k = i - 1;
     let def = LinkParams::aluminium_rod(*modes);
-    let (r_def, _) = match def.section {
-        SectionShape::SolidCircle { radius } => (radius, 0.0),
-        _ => (0.01, 0.0),
+    let r_def = match def.section {
+        SectionShape::SolidCircle { radius } => radius,
+        _ => 0.01,
     };
-    let mut real = |field: &str, what: &str, unit: &'static str, start: f64, min: f64| {
-        b.real(format!("link[{i}].{field}"), format!("{what} of link {i}"))
-            .unit(unit)
+    let name = |field: &str| format!("link[{i}].{field}");
+    let what = |what: &str| format!("{what} of link {i}");
+    table.real(
+        b,
+        &name("E"),
+        &what("Young's modulus E"),
+        not_negative("Pa"),
+        move |p| &mut p.links[k].youngs_modulus,
+    );
+    table.real(
+        b,
+        &name("rho"),
+        &what("density"),
+        not_negative("kg/m3"),
+        move |p| &mut p.links[k].density,
+    );
+    table.real(
+        b,
+        &name("length"),
+        &what("length L"),
+        not_negative("m"),
+        move |p| &mut p.links[k].length,
+    );
+    // The section's dimensions: which of them count depends on its shape.
+    let mut dimension = |field: &str, description: &str, start: f64| {
+        not_negative("m")(b.real(name(field), what(description)))
             .start(start)
-            .min(min)
             .parameter()
     };
-    let youngs_modulus = real("E", "Young's modulus E", "Pa", def.youngs_modulus, 0.0);
-    let density = real("rho", "density", "kg/m3", def.density, 0.0);
-    let length = real("length", "length L", "m", def.length, 0.0);
-    let radius = real(
-        "radius",
-        "section radius (outer radius of a tube)",
-        "m",
-        r_def,
-        0.0,
-    );
-    let inner_radius = real(
+    let radius = dimension("radius", "section radius (outer radius of a tube)", r_def);
+    let inner_radius = dimension(
         "inner_radius",
         "inner radius of a hollow_tube section",
-        "m",
         0.008,
-        0.0,
     );
-    let width = real(
+    let width = dimension(
         "width",
         "width along the link's y axis of a rectangle section",
-        "m",
         0.02,
-        0.0,
     );
-    let height = real(
+    let height = dimension(
         "height",
         "height along the link's z axis of a rectangle section",
-        "m",
         0.02,
-        0.0,
     );
-    let air_damping = real(
-        "gamma",
-        "air damping gamma per unit length on the transverse velocities (Korayem & Shafei, eq. 44)",
-        "Pa.s",
-        def.air_damping,
-        0.0,
+    table.real(
+        b,
+        &name("gamma"),
+        &what("air damping gamma per unit length on the transverse velocities (Korayem & Shafei, eq. 44)"),
+        not_negative("Pa.s"),
+        move |p| &mut p.links[k].air_damping,
     );
-    let kelvin_voigt = real(
-        "kv",
-        "Kelvin-Voigt coefficient K_v: sigma = E eps + K_v d(eps)/dt on the bending curvature (Korayem & Shafei, eq. 44), axial strain and twist (retardation time K_v/E)",
-        "Pa.s",
-        def.kelvin_voigt,
-        0.0,
+    table.real(
+        b,
+        &name("kv"),
+        &what("Kelvin-Voigt coefficient K_v: sigma = E eps + K_v d(eps)/dt on the bending curvature (Korayem & Shafei, eq. 44), axial strain and twist (retardation time K_v/E)"),
+        not_negative("Pa.s"),
+        move |p| &mut p.links[k].kelvin_voigt,
     );
-    let poisson_ratio = b
-        .real(
-            format!("link[{i}].nu"),
-            format!("Poisson ratio of link {i}: G = E/(2(1+nu)), Cowper shear factor"),
-        )
-        .unit("1")
-        .start(def.poisson_ratio)
-        .min(-0.999)
-        .max(0.499)
-        .parameter();
+    table.real(
+        b,
+        &name("nu"),
+        &format!("Poisson ratio of link {i}: G = E/(2(1+nu)), Cowper shear factor"),
+        |d| d.unit("1").min(-0.999).max(0.499),
+        move |p| &mut p.links[k].poisson_ratio,
+    );
     let section = b.enumeration_parameter(
         &format!("link[{i}].section"),
         &format!("cross-section shape of link {i}"),
@@ -568,7 +866,15 @@ fn declare_link(
             ModeKind::Axial => ("m", "tip elongation"),
             _ => ("m", "tip deflection"),
         };
+        // Axial and torsional deflections are solved from the load when quasi-static.
+        let solved = matches!(kind, ModeKind::Axial | ModeKind::Torsion);
         for j in 1..=count_of(modes, kind) {
+            let own = [st.theta[o + 1 + mode + j - 1]];
+            let (states, inputs) = if solved {
+                (deps.with_load(&own), deps.load_inputs(st))
+            } else {
+                (own.to_vec(), &[][..])
+            };
             delta.push(
                 b.real(
                     format!("link[{i}].{name}.delta[{j}]"),
@@ -577,7 +883,8 @@ fn declare_link(
                     ),
                 )
                 .unit(unit)
-                .output(),
+                .of_states(&states)
+                .output_fed_by(inputs),
             );
         }
         for j in 1..=count_of(modes, kind) {
@@ -588,22 +895,18 @@ fn declare_link(
                     format!("rate of the modal coordinate of {what} mode {j} of link {i}"),
                 )
                 .unit(unit)
+                .of_states(&[st.u[o + 1 + mode + j - 1]])
                 .output(),
             );
         }
+        mode += count_of(modes, kind);
     }
     LinkHandles {
-        youngs_modulus,
-        poisson_ratio,
-        density,
-        length,
         section,
         radius,
         inner_radius,
         width,
         height,
-        air_damping,
-        kelvin_voigt,
         freq,
         delta,
         deltad,
@@ -621,79 +924,98 @@ impl Model for MobileFlex {
     fn declare(cfg: &FlexConfig, b: &mut InterfaceBuilder) -> FlexLayout {
         b.default_experiment(5.0, 1e-3);
         let n = cfg.links.len();
-        let def = MobileManipulatorParams::mobile_flex2();
-        let pf = def.platform;
+        // Start values: the paper's platform, tip mass and g, and the default rod with
+        // this configuration's modes for every link.
+        let mut params = ParamTable::with_defaults(MobileManipulatorParams {
+            links: cfg
+                .links
+                .iter()
+                .map(|m| LinkParams::aluminium_rod(*m))
+                .collect(),
+            basis: cfg.basis,
+            ..MobileManipulatorParams::mobile_flex2()
+        });
+        let st = FlexStates::predicted(cfg);
+        let deps = OutputDeps::new(cfg, &st);
         let links = cfg
             .links
             .iter()
             .enumerate()
-            .map(|(i, m)| declare_link(b, i + 1, m, cfg.basis))
+            .map(|(i, m)| declare_link(b, &mut params, i + 1, m, cfg.basis, &st, &deps))
             .collect();
-        let mut real = |name: &str, what: &str, unit: &'static str, start: f64| {
-            b.real(name, what)
-                .unit(unit)
-                .start(start)
-                .min(0.0)
-                .parameter()
-        };
-        let tip_mass = real(
-            "tip.mass",
-            "point mass at the tip of the last link",
-            "kg",
-            def.tip_mass,
-        );
-        let g = real(
-            "g",
-            "gravitational acceleration, along -z of the world",
-            "m/s2",
-            def.gravity,
-        );
-        let platform_mass = real(
-            "platform.mass",
-            "M_pw: mass of platform and wheels",
-            "kg",
-            pf.mass,
-        );
-        let platform_yaw_inertia = real(
-            "platform.yaw_inertia",
-            "I_pw: yaw inertia of platform and wheels about the vertical through G",
-            "kg.m2",
-            pf.yaw_inertia,
-        );
-        let wheel_inertia = real(
-            "platform.wheel_inertia",
-            "I_w: inertia of each driving wheel about its axle",
-            "kg.m2",
-            pf.wheel_inertia,
-        );
-        let wheel_radius = real(
-            "platform.wheel_radius",
-            "r_a: radius of the driving wheels",
-            "m",
-            pf.wheel_radius,
-        );
-        let half_track = real(
-            "platform.half_track",
-            "b: distance from A (mid-axle) to each driving wheel",
-            "m",
-            pf.half_track,
-        );
-        let com_offset = b
-            .real(
+        type Field = fn(&mut MobileManipulatorParams) -> &mut f64;
+        let globals: [(&str, &str, &'static str, bool, Field); 9] = [
+            (
+                "tip.mass",
+                "point mass at the tip of the last link",
+                "kg",
+                true,
+                |p| &mut p.tip_mass,
+            ),
+            (
+                "g",
+                "gravitational acceleration, along -z of the world",
+                "m/s2",
+                true,
+                |p| &mut p.gravity,
+            ),
+            (
+                "platform.mass",
+                "M_pw: mass of platform and wheels",
+                "kg",
+                true,
+                |p| &mut p.platform.mass,
+            ),
+            (
+                "platform.yaw_inertia",
+                "I_pw: yaw inertia of platform and wheels about the vertical through G",
+                "kg.m2",
+                true,
+                |p| &mut p.platform.yaw_inertia,
+            ),
+            (
+                "platform.wheel_inertia",
+                "I_w: inertia of each driving wheel about its axle",
+                "kg.m2",
+                true,
+                |p| &mut p.platform.wheel_inertia,
+            ),
+            (
+                "platform.wheel_radius",
+                "r_a: radius of the driving wheels",
+                "m",
+                true,
+                |p| &mut p.platform.wheel_radius,
+            ),
+            (
+                "platform.half_track",
+                "b: distance from A (mid-axle) to each driving wheel",
+                "m",
+                true,
+                |p| &mut p.platform.half_track,
+            ),
+            (
                 "platform.com_offset",
                 "d: distance from A forward to G, the centre of mass below the arm base O1",
-            )
-            .unit("m")
-            .start(pf.com_offset)
-            .parameter();
-        let base_height = b
-            .real(
+                "m",
+                false,
+                |p| &mut p.platform.com_offset,
+            ),
+            (
                 "base.height",
                 "height of the arm base O1 above G (enters only positions and gravity)",
-            )
-            .unit("m")
-            .start(pf.base_height)
-            .parameter();
+                "m",
+                false,
+                |p| &mut p.platform.base_height,
+            ),
+        ];
+        for (name, what, unit, positive, field) in globals {
+            if positive {
+                params.real(b, name, what, not_negative(unit), field);
+            } else {
+                params.real(b, name, what, |d| d.unit(unit), field);
+            }
+        }
         let q0 = (1..=n)
             .map(|i| {
                 b.real(format!("q0[{i}]"), format!("initial angle of joint {i}"))
@@ -750,11 +1072,20 @@ impl Model for MobileFlex {
             .unit("N.m")
             .input();
         let modes: Vec<usize> = cfg.links.iter().map(ModeCounts::total).collect();
-        declare_flex_states(b, &modes, &tau, tau_r, tau_l);
+        let declared = declare_flex_states(b, &modes, &tau, tau_r, tau_l);
+        assert_eq!(declared, st, "the states are numbered as predicted");
+        let (theta, u) = (&st.theta, &st.u);
+        let [sx, sy, sphi] = st.pose;
+        let (va, phid) = (u[u.len() - 2], u[u.len() - 1]);
+        let joints: Vec<StateRef> = deps.joint.iter().map(|&k| theta[k]).collect();
+        let with = |a: &[StateRef], b: &[StateRef]| -> Vec<StateRef> {
+            a.iter().chain(b).copied().collect()
+        };
         let q = (1..=n)
             .map(|i| {
                 b.real(format!("q[{i}]"), format!("angle of joint {i}"))
                     .angle()
+                    .of_states(&[joints[i - 1]])
                     .output()
             })
             .collect();
@@ -763,6 +1094,7 @@ impl Model for MobileFlex {
                 b.real(format!("qd[{i}]"), format!("rate of joint {i}"))
                     .unit("rad/s")
                     .display("deg/s")
+                    .of_states(&[u[deps.joint[i - 1]]])
                     .output()
             })
             .collect();
@@ -788,9 +1120,10 @@ impl Model for MobileFlex {
             ),
             ("base.phid", "yaw rate", "rad/s", Some("deg/s")),
         ];
+        let base_of = [sx, sy, sphi, va, phid];
         let base = array(|k| {
             let (name, what, unit, disp) = base_out[k];
-            let d = b.real(name, what).unit(unit);
+            let d = b.real(name, what).unit(unit).of_states(&[base_of[k]]);
             match disp {
                 Some(u) => d.display(u),
                 None => d,
@@ -803,10 +1136,62 @@ impl Model for MobileFlex {
             ("wheelR.rate", "rate of the right driving wheel", "rad/s"),
             ("wheelL.rate", "rate of the left driving wheel", "rad/s"),
         ];
+        let wheel_of = [
+            vec![st.wheels[0]],
+            vec![st.wheels[1]],
+            vec![va, phid],
+            vec![va, phid],
+        ];
         let wheels = array(|k| {
             let (name, what, unit) = wheel_out[k];
-            b.real(name, what).unit(unit).output()
+            b.real(name, what)
+                .unit(unit)
+                .of_states(&wheel_of[k])
+                .output()
         });
+        // The tip pose: Θ, and the platform's pose as it moves the point (x, y by x_A,
+        // y_A and the heading; the height by neither) or turns the frame (the heading turns
+        // rows 1, 2 of R; row 3 and the height see Θ alone).
+        let loads = deps.load_inputs(&st);
+        // A height (z, row 3 of R) sees only the Θ that can tilt or lift.
+        let heights = deps.heights(theta);
+        let pose_deps = |column: Option<usize>, platform: &[StateRef], height: bool| {
+            let mut frame = deps.tip_frame(theta, column);
+            if height {
+                frame.retain(|s| heights.contains(s));
+            }
+            deps.with_load(&with(&frame, platform))
+        };
+        let ee_p_deps = [
+            pose_deps(None, &[sx, sphi], false),
+            pose_deps(None, &[sy, sphi], false),
+            pose_deps(None, &[], true),
+        ];
+        let ee_r_deps = |row: usize, column: usize| {
+            let turned = [sphi];
+            pose_deps(Some(column), if row < 2 { &turned } else { &[] }, row == 2)
+        };
+        // The quaternion is a function of every entry of R.
+        let quat_deps = {
+            let mut v = ee_r_deps(0, 0);
+            for k in 1..9 {
+                for s in ee_r_deps(k / 3, k % 3) {
+                    if !v.contains(&s) {
+                        v.push(s);
+                    }
+                }
+            }
+            v
+        };
+        let rigid_deps = [
+            with(&joints, &[sx, sphi]),
+            with(&joints, &[sy, sphi]),
+            joints
+                .iter()
+                .filter(|s| heights.contains(s))
+                .copied()
+                .collect(),
+        ];
         let xyz = ["x", "y", "z"];
         let ee_p = array(|i| {
             b.real(
@@ -817,7 +1202,8 @@ impl Model for MobileFlex {
                 ),
             )
             .unit("m")
-            .output()
+            .of_states(&ee_p_deps[i])
+            .output_fed_by(loads)
         });
         let wxyz = ["w", "x", "y", "z"];
         let ee_quat = array(|i| {
@@ -829,7 +1215,8 @@ impl Model for MobileFlex {
                 ),
             )
             .unit("1")
-            .output()
+            .of_states(&quat_deps)
+            .output_fed_by(loads)
         });
         let ee_r = array(|k| {
             let (r, c) = (k / 3 + 1, k % 3 + 1);
@@ -838,7 +1225,8 @@ impl Model for MobileFlex {
                 format!("end-effector rotation matrix, row {r} column {c} (world from tip frame)"),
             )
             .unit("1")
-            .output()
+            .of_states(&ee_r_deps(k / 3, k % 3))
+            .output_fed_by(loads)
         });
         let ee_p_rigid = array(|i| {
             b.real(
@@ -849,6 +1237,7 @@ impl Model for MobileFlex {
                 ),
             )
             .unit("m")
+            .of_states(&rigid_deps[i])
             .output()
         });
         let kinetic = b
@@ -857,20 +1246,24 @@ impl Model for MobileFlex {
                 "kinetic energy T of platform, wheels and links",
             )
             .unit("J")
-            .output();
+            .of_states(&deps.with_load(&with(&deps.kinetic(theta), u)))
+            .output_fed_by(loads);
         let potential = b
             .real(
                 "energy.potential",
                 "potential energy V: gravity of links and tip mass (A on the ground = 0) plus strain",
             )
             .unit("J")
-            .output();
+            // Gravity sees the heights, the strain every mode: all of Θ but joint 1's turn.
+            .of_states(&deps.with_load(&theta[1..]))
+            .output_fed_by(loads);
         let dissipated = b
             .real(
                 "energy.dissipated",
                 "energy dissipated by air damping and Kelvin-Voigt since the start (integral of 2D)",
             )
             .unit("J")
+            .of_states(&st.energy[..1])
             .output();
         let input_work = b
             .real(
@@ -878,6 +1271,7 @@ impl Model for MobileFlex {
                 "work done by joint and wheel torques since the start",
             )
             .unit("J")
+            .of_states(&st.energy[1..])
             .output();
         let mut all_inputs = tau.clone();
         all_inputs.extend([tau_r, tau_l]);
@@ -887,22 +1281,24 @@ impl Model for MobileFlex {
                 "power of the joint and wheel torques, sum tau_i qd_i + tauR wR + tauL wL",
             )
             .unit("W")
+            .of_states(&with(
+                &deps.joint.iter().map(|&k| u[k]).collect::<Vec<_>>(),
+                &[va, phid],
+            ))
             .output_fed_by(&all_inputs);
         // Declared last: the value references of the earlier variables stay as they were.
-        let armature = (1..=n)
-            .map(|i| {
-                b.real(
-                    format!("joint[{i}].armature"),
-                    format!(
-                        "reflected rotor inertia of the motor of joint {i}, on the joint's diagonal of the mass matrix (0: the paper's case)"
-                    ),
-                )
-                .unit("kg.m2")
-                .start(0.0)
-                .min(0.0)
-                .parameter()
-            })
-            .collect();
+        for k in 0..n {
+            let i = k + 1;
+            params.real(
+                b,
+                &format!("joint[{i}].armature"),
+                &format!(
+                    "reflected rotor inertia of the motor of joint {i}, on the joint's diagonal of the mass matrix (0: the paper's case)"
+                ),
+                not_negative("kg.m2"),
+                move |p| &mut p.links[k].armature,
+            );
+        }
         // Declared after the armatures, so that every other variable keeps its value reference.
         let quasi_static = b.boolean_parameter(
             "model.quasi_static_axial_torsion",
@@ -912,17 +1308,8 @@ impl Model for MobileFlex {
             false,
         );
         FlexLayout {
-            armature,
             links,
-            tip_mass,
-            g,
-            platform_mass,
-            platform_yaw_inertia,
-            wheel_inertia,
-            wheel_radius,
-            half_track,
-            com_offset,
-            base_height,
+            params,
             q0,
             qd0,
             base0,
@@ -947,11 +1334,11 @@ impl Model for MobileFlex {
     }
 
     fn build(
-        cfg: &'static FlexConfig,
+        _: &'static FlexConfig,
         l: &'static FlexLayout,
         p: &Parameters,
     ) -> Result<Self, String> {
-        let params = Self::params(cfg, l, p)?;
+        let params = Self::params(l, p)?;
         let mm = MobileManipulator::new(params).map_err(|e| e.to_string())?;
         let lay = mm.layout();
         let mut x0 = vec![0.0; lay.len + 2];
@@ -972,11 +1359,8 @@ impl Model for MobileFlex {
             None
         };
         Ok(MobileFlex {
-            qs,
-            resolved: vec![0.0; lay.len],
-            scratch: vec![0.0; lay.len],
-            ws: mm.workspace(),
-            tau: vec![0.0; cfg.links.len()],
+            dual: Eval::new(&mm, qs.as_ref().map(QuasiStatic::in_scalar)),
+            f: Eval::new(&mm, qs),
             n_dyn: lay.len,
             mm,
             l,
@@ -995,116 +1379,29 @@ impl Model for MobileFlex {
 
     #[inline]
     fn derivatives(&mut self, _t: f64, x: &[f64], u: &[f64], dx: &mut [f64]) -> Result<(), String> {
-        let (tau_r, tau_l) = self.torques(u);
-        let nd = self.n_dyn;
-        let lay = self.mm.layout();
-        let dissipation = if let Some(qs) = self.qs.as_mut() {
-            qs.derivatives(
-                &self.mm,
-                &mut self.ws,
-                &x[..nd],
-                &self.tau,
-                tau_r,
-                tau_l,
-                &mut dx[..nd],
-            )
-            .map_err(|e| e.to_string())?;
-            // The quasi-static rates are zero whatever x holds for them.
-            self.mm.dissipation_power(qs.u())
-        } else {
-            self.mm
-                .derivatives(
-                    &mut self.ws,
-                    &x[..nd],
-                    &self.tau,
-                    tau_r,
-                    tau_l,
-                    &mut dx[..nd],
-                )
-                .map_err(|e| e.to_string())?;
-            self.mm.dissipation_power(&x[lay.velocities..nd])
-        };
-        dx[nd] = dissipation.map_err(|e| e.to_string())?;
-        dx[nd + 1] = self.input_power(x, tau_r, tau_l);
-        Ok(())
+        self.f.derivatives(&self.mm, self.l, x, u, dx)
     }
 
     fn outputs(&mut self, _t: f64, x: &[f64], u: &[f64], y: &mut [f64]) -> Result<(), String> {
-        let (tau_r, tau_l) = self.torques(u);
-        let l = self.l;
-        let nd = self.n_dyn;
-        let lay = self.mm.layout();
-        let xd = if let Some(qs) = self.qs.as_mut() {
-            // Solve the quasi-static deflection at this state and input.
-            qs.derivatives(
-                &self.mm,
-                &mut self.ws,
-                &x[..nd],
-                &self.tau,
-                tau_r,
-                tau_l,
-                &mut self.scratch,
-            )
-            .map_err(|e| e.to_string())?;
-            qs.resolved_state(&self.mm, &x[..nd], &mut self.resolved);
-            &self.resolved[..]
-        } else {
-            &x[..nd]
-        };
-        let v = lay.velocities;
-        for (k, (lm, h)) in self.mm.links().iter().zip(&l.links).enumerate() {
-            let o = lm.offset();
-            y[l.q[k].0] = xd[o];
-            y[l.qd[k].0] = xd[v + o];
-            for j in 0..h.delta.len() {
-                y[h.delta[j].0] = xd[o + 1 + j];
-                y[h.deltad[j].0] = xd[v + o + 1 + j];
-            }
-        }
-        let pf = self.mm.params().platform;
-        let (va, phid) = (xd[v + lay.theta], xd[v + lay.theta + 1]);
-        let base = [xd[lay.pose], xd[lay.pose + 1], xd[lay.pose + 2], va, phid];
-        for (r, val) in l.base.iter().zip(base) {
-            y[r.0] = val;
-        }
-        let wheels = [
-            xd[lay.wheels],
-            xd[lay.wheels + 1],
-            (va + pf.half_track * phid) / pf.wheel_radius,
-            (va - pf.half_track * phid) / pf.wheel_radius,
-        ];
-        for (r, val) in l.wheels.iter().zip(wheels) {
-            y[r.0] = val;
-        }
-        let err = |e: crate::dynamics::flexible::FlexError| e.to_string();
-        let pose = self.mm.end_effector_pose(&mut self.ws, xd).map_err(err)?;
-        let quat = super::quaternion_wxyz(&pose.rotation);
-        for i in 0..3 {
-            y[l.ee_p[i].0] = pose.position[i];
-            for c in 0..3 {
-                y[l.ee_r[3 * i + c].0] = pose.rotation[(i, c)];
-            }
-        }
-        for (r, val) in l.ee_quat.iter().zip(quat) {
-            y[r.0] = val;
-        }
-        let rigid = self
-            .mm
-            .rigid_end_effector_position(&mut self.ws, xd)
-            .map_err(err)?;
-        for i in 0..3 {
-            y[l.ee_p_rigid[i].0] = rigid[i];
-        }
-        let (theta, uq) = (&xd[..lay.theta], &xd[v..]);
-        y[l.kinetic.0] = self
-            .mm
-            .kinetic_energy(&mut self.ws, theta, uq)
-            .map_err(err)?;
-        y[l.potential.0] = self.mm.potential_energy(&mut self.ws, theta).map_err(err)?;
-        y[l.dissipated.0] = x[nd];
-        y[l.input_work.0] = x[nd + 1];
-        y[l.input_power.0] = self.input_power(x, tau_r, tau_l);
-        Ok(())
+        self.f.outputs(&self.mm, self.l, x, u, y)
+    }
+
+    fn provides_directional_derivative(_: &FlexConfig) -> bool {
+        true
+    }
+
+    /// f and g once in dual numbers: the recursion, the Cholesky solve, the quasi-static
+    /// passes and the outputs differentiated exactly.
+    fn dual_equations(
+        &mut self,
+        _t: f64,
+        x: &[Dual64],
+        u: &[Dual64],
+        dx: &mut [Dual64],
+        dy: &mut [Dual64],
+    ) -> Result<(), String> {
+        self.dual.derivatives(&self.mm, self.l, x, u, dx)?;
+        self.dual.outputs(&self.mm, self.l, x, u, dy)
     }
 
     fn calculated(&self, c: &mut [f64]) {
@@ -1117,7 +1414,7 @@ impl Model for MobileFlex {
 
     fn sketch(&mut self, x: &[f64]) -> Sketch {
         let nd = self.n_dyn;
-        let Ok(pts) = self.mm.skeleton(&mut self.ws, &x[..nd]) else {
+        let Ok(pts) = self.mm.skeleton(&mut self.f.ws, &x[..nd]) else {
             return Sketch::default();
         };
         let pf = self.mm.params().platform;
@@ -1163,7 +1460,7 @@ impl Model for MobileFlex {
         let pf = self.mm.params().platform;
         let links = match self
             .mm
-            .deflected_links(&mut self.ws, &x[..nd], 12, DEFLECTION_MAGNIFY)
+            .deflected_links(&mut self.f.ws, &x[..nd], 12, DEFLECTION_MAGNIFY)
         {
             Ok(l) => l,
             Err(_) => return Scene::default(),

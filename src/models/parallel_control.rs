@@ -14,9 +14,12 @@
 //! inputs and are declared so. The robot parameters are the robot FMU's own declaration
 //! (same names and defaults), so a controller's model can be set to an estimate of the robot.
 
-use super::ports::{Port, Quantity};
+use super::ports::{declare, declare_array, input_at, HomeSignals, Port, Quantity, Role, XYZ};
 use crate::cosim::interface::{InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters};
 use crate::cosim::{Sketch, StatelessModel};
+use crate::dynamics::spatial::{cst, Real};
+use nalgebra::{UnitQuaternion, Vector3};
+use num_dual::Dual64;
 
 /// What a robot gives the generic controllers: its parameters, its wire format (names of
 /// pose, twist, reference and leg variables) and its control mathematics (which lives in
@@ -31,65 +34,313 @@ pub trait CartesianRobot: Sized + Send + 'static {
     fn declare_params(b: &mut InterfaceBuilder) -> Self::Handles;
     fn build(h: &Self::Handles, p: &Parameters) -> Result<Self, String>;
 
-    /// Pose variables `{prefix}.p[1..3]` and the orientation, POSE_LEN of them.
-    fn declare_pose(b: &mut InterfaceBuilder, prefix: &str, role: super::ports::Role) -> Vec<Port>;
-    /// Twist (or twist-rate when `rate`) variables `{prefix}.v[1..3]` and the angular part,
-    /// DOF of them.
-    fn declare_twist(
-        b: &mut InterfaceBuilder,
-        prefix: &str,
-        rate: bool,
-        role: super::ports::Role,
-    ) -> Vec<Port>;
-    /// Reference inputs: coordinates, their rates and second rates (DOF each).
-    fn declare_reference(b: &mut InterfaceBuilder) -> [Vec<InputRef>; 3];
+    /// How its pose, twist and reference are named and described on the wire.
+    const WIRE: WireFormat;
+    /// Its signals at home (the start values of the controllers' inputs).
+    fn home() -> &'static HomeSignals;
     /// The leg sensor signals, in the order [`Self::estimate`] reads them.
     fn declare_leg_inputs(b: &mut InterfaceBuilder) -> Vec<InputRef>;
     /// The actuator outputs (DOF), fed by `inputs`.
     fn declare_actuators(b: &mut InterfaceBuilder, inputs: &[InputRef]) -> Vec<OutputRef>;
 
-    /// Actuator forces for the twist rate `acc` at `(pose, twist)`.
-    fn inverse_dynamics(
+    /// Actuator forces for the twist rate `acc` at `(pose, twist)`, in f64 or in dual numbers
+    /// (the same equations, a workspace per scalar: exact directional derivatives).
+    fn inverse_dynamics<T: Scalar>(
         &mut self,
-        pose: &[f64],
-        twist: &[f64],
-        acc: &[f64],
-        out: &mut [f64],
+        pose: &[T],
+        twist: &[T],
+        acc: &[T],
+        out: &mut [T],
     ) -> Result<(), String>;
     /// The robot at its home pose, for the controller's `model.png`.
     fn sketch(&mut self) -> Sketch;
     /// Pose and twist from the leg signals (the parallel-manipulator paper, eq. 56 and its time derivative).
-    fn estimate(&mut self, legs: &[f64], pose: &mut [f64], twist: &mut [f64])
-        -> Result<(), String>;
+    fn estimate<T: Scalar>(
+        &mut self,
+        legs: &[T],
+        pose: &mut [T],
+        twist: &mut [T],
+    ) -> Result<(), String>;
+    /// Whether [`Self::estimate`] differentiates in dual numbers (the sensor-based law then
+    /// provides directional derivatives).
+    const DUAL_ESTIMATE: bool;
     /// Desired pose, twist and twist rate from reference coordinates and their rates.
-    fn reference(
-        r: &[f64],
-        rd: &[f64],
-        rdd: &[f64],
-        pose: &mut [f64],
-        twist: &mut [f64],
-        acc: &mut [f64],
+    fn reference<T: Scalar>(
+        r: &[T],
+        rd: &[T],
+        rdd: &[T],
+        pose: &mut [T],
+        twist: &mut [T],
+        acc: &mut [T],
     );
+    /// For each angular coordinate k of the twist rate, the orientation coordinates of the
+    /// reference whose second rates enter the desired angular acceleration (Gough–Stewart:
+    /// ω̇ = φ̈ a + θ̈ b + ψ̈ e_z with b_z = 0 and (e_z)_x = (e_z)_y = 0; Quattro: the yaw's).
+    const ANGULAR_ACCELERATION_FROM: &'static [&'static [usize]];
     /// Pose error `e(X_d, X)` (DOF numbers: position, then orientation as a rotation vector
-    /// or yaw difference).
-    fn pose_error(desired: &[f64], actual: &[f64], e: &mut [f64]);
+    /// or yaw difference), in dual numbers differentiable at a zero error too (where
+    /// tracking is perfect, the usual point of a linearisation).
+    fn pose_error<T: Scalar>(desired: &[T], actual: &[T], e: &mut [T]);
+}
+
+/// The scalars the controllers evaluate in: f64 (values) and [`Dual64`] (exact directional
+/// derivatives). The few operations whose f64 form must stay as it was (bit for bit) and
+/// whose dual form differs for differentiability are methods here.
+pub trait Scalar: Real {
+    /// The value (the real part).
+    fn re(self) -> f64;
+    /// This scalar's member of a pair of workspaces.
+    fn ws<F: Family>(w: &mut PerScalar<F>) -> &mut F::Of<Self>;
+    /// The rotation vector of a unit quaternion, as nalgebra's `scaled_axis` gives it.
+    fn rotation_vector(q: &UnitQuaternion<Self>) -> Vector3<Self>;
+    /// An angle wrapped to [−π, π).
+    fn wrap_angle(x: Self) -> Self;
+}
+
+/// A type generic in the scalar (a workspace, buffers), as a family: `Of<f64>`, `Of<Dual64>`.
+pub trait Family {
+    type Of<T: Real>;
+}
+
+/// One `F::Of<T>` per scalar, picked by [`Scalar::ws`].
+pub struct PerScalar<F: Family> {
+    pub f64: F::Of<f64>,
+    pub dual: F::Of<Dual64>,
+}
+
+fn wrap_f64(x: f64) -> f64 {
+    let pi = std::f64::consts::PI;
+    (x + pi).rem_euclid(2.0 * pi) - pi
+}
+
+impl Scalar for f64 {
+    fn re(self) -> f64 {
+        self
+    }
+    fn ws<F: Family>(w: &mut PerScalar<F>) -> &mut F::Of<f64> {
+        &mut w.f64
+    }
+    fn rotation_vector(q: &UnitQuaternion<f64>) -> Vector3<f64> {
+        // nalgebra's own (2 acos(|w|) about the normalised axis): the f64 outputs as they were.
+        q.scaled_axis()
+    }
+    fn wrap_angle(x: f64) -> f64 {
+        wrap_f64(x)
+    }
+}
+
+impl Scalar for Dual64 {
+    fn re(self) -> f64 {
+        self.re
+    }
+    fn ws<F: Family>(w: &mut PerScalar<F>) -> &mut F::Of<Dual64> {
+        &mut w.dual
+    }
+    /// `scaled_axis`, `2 acos(|w|) sign(w) v / |v|`, written as
+    /// `sign(w) v · 2 atan2(|v|, |w|) / |v|`, which differentiates everywhere: at `|v| = 0` the
+    /// factor is its limit `2 / |w|` (the next term is O(|v|²), so the first derivative is
+    /// exact). Not used for f64: its rounding differs from nalgebra's in the last bits.
+    fn rotation_vector(q: &UnitQuaternion<Dual64>) -> Vector3<Dual64> {
+        let q = q.quaternion();
+        let (w, v) = if q.w < Dual64::from(0.0) {
+            (-q.w, -q.imag())
+        } else {
+            (q.w, q.imag())
+        };
+        let n2 = v.norm_squared();
+        let factor = if n2.re == 0.0 {
+            Dual64::from(2.0) / w
+        } else {
+            let n = nalgebra::ComplexField::sqrt(n2);
+            nalgebra::RealField::atan2(n, w) * 2.0 / n
+        };
+        v * factor
+    }
+    /// The wrap adds a multiple of 2π, a constant: the derivative is the difference's. Not
+    /// used for f64: `x + (wrapped − x)` may differ from `wrapped` in the last bit.
+    fn wrap_angle(x: Dual64) -> Dual64 {
+        x + (wrap_f64(x.re) - x.re)
+    }
+}
+
+/// A signal of the wire format: `name[1..]` with `labels` as components, described
+/// "`what` label", or, with no labels, one variable `name` described `what`.
+pub struct Signal {
+    pub name: &'static str,
+    pub what: &'static str,
+    pub labels: &'static [&'static str],
+}
+
+impl Signal {
+    fn declare(
+        &self,
+        b: &mut InterfaceBuilder,
+        name: &str,
+        what: &str,
+        q: Quantity,
+        role: Role,
+    ) -> Vec<Port> {
+        if self.labels.is_empty() {
+            return vec![declare(b, name.into(), what.into(), q, role)];
+        }
+        (0..self.labels.len())
+            .map(|i| {
+                let role = match role {
+                    Role::InputAt(start) => Role::InputAt(&start[i..]),
+                    r => r,
+                };
+                let (n, label) = (i + 1, self.labels[i]);
+                declare(
+                    b,
+                    format!("{name}[{n}]"),
+                    format!("{what} {label}"),
+                    q,
+                    role,
+                )
+            })
+            .collect()
+    }
+}
+
+/// How a robot's Cartesian coordinates appear on the wire: the position `p` (x, y, z in
+/// every robot), then the orientation, in poses, twists and references alike.
+pub struct WireFormat {
+    /// The moving body ("platform", "nacelle").
+    pub body: &'static str,
+    /// What the position of a pose is ("platform position (world)").
+    pub position: &'static str,
+    /// What the position of a reference is ("platform position", after "desired").
+    pub reference_position: &'static str,
+    /// The orientation of a pose (Gough–Stewart: the quaternion; Quattro: the yaw) and its
+    /// kind; `what` follows the body's name.
+    pub orientation: (Signal, Quantity),
+    /// The angular part of a twist (Gough–Stewart: w; Quattro: wz); `what` follows the body's
+    /// name.
+    pub angular: Signal,
+    /// The orientation coordinates of a reference (Gough–Stewart: roll, pitch, yaw; Quattro:
+    /// the yaw), angles; `what` follows "desired" and the body's name.
+    pub reference: Signal,
+}
+
+/// Pose variables `{prefix}.p[1..3]` and the orientation, POSE_LEN of them; inputs start at home.
+fn declare_pose<R: CartesianRobot>(
+    b: &mut InterfaceBuilder,
+    prefix: &str,
+    role: Role,
+) -> Vec<Port> {
+    let (w, home) = (&R::WIRE, &R::home().pose);
+    let p = input_at(role, home);
+    let mut v = declare_array(
+        b,
+        &format!("{prefix}.p"),
+        w.position,
+        XYZ,
+        Quantity::Length,
+        p,
+    )
+    .to_vec();
+    let (o, kind) = &w.orientation;
+    let what = format!("{} {}", w.body, o.what);
+    v.extend(o.declare(
+        b,
+        &format!("{prefix}.{}", o.name),
+        &what,
+        *kind,
+        input_at(role, &home[3..]),
+    ));
+    v
+}
+
+/// Twist (or twist-rate when `rate`) variables `{prefix}.v[1..3]` and the angular part, DOF of
+/// them.
+fn declare_twist<R: CartesianRobot>(
+    b: &mut InterfaceBuilder,
+    prefix: &str,
+    rate: bool,
+    role: Role,
+) -> Vec<Port> {
+    let w = &R::WIRE;
+    let (lin, ang, what) = if rate {
+        (
+            Quantity::Acceleration,
+            Quantity::AngularAcceleration,
+            format!("rate of the {}", w.body),
+        )
+    } else {
+        (
+            Quantity::Velocity,
+            Quantity::AngularVelocity,
+            w.body.to_string(),
+        )
+    };
+    let v_what = format!("{what} velocity (world)");
+    let mut v = declare_array(b, &format!("{prefix}.v"), &v_what, XYZ, lin, role).to_vec();
+    let a = &w.angular;
+    v.extend(a.declare(
+        b,
+        &format!("{prefix}.{}", a.name),
+        &format!("{what} {}", a.what),
+        ang,
+        role,
+    ));
+    v
+}
+
+/// Reference inputs `ref.p`, `ref.pd`, `ref.pdd` and the orientation coordinates with their
+/// rates (DOF each); the coordinates start at home, their rates at rest.
+fn declare_reference<R: CartesianRobot>(b: &mut InterfaceBuilder) -> [Vec<InputRef>; 3] {
+    let (w, home) = (&R::WIRE, &R::home().reference);
+    let r = &w.reference;
+    let mut q = (Quantity::Length, Quantity::Angle);
+    std::array::from_fn(|k| {
+        let (suffix, what) = [
+            ("", ""),
+            ("d", "rate of the "),
+            ("dd", "second rate of the "),
+        ][k];
+        let (i, j) = if k == 0 {
+            (Role::InputAt(home), Role::InputAt(&home[3..]))
+        } else {
+            (Role::Input, Role::Input)
+        };
+        let mut v = declare_array(
+            b,
+            &format!("ref.p{suffix}"),
+            &format!("{what}desired {}", w.reference_position),
+            XYZ,
+            q.0,
+            i,
+        )
+        .to_vec();
+        let name = format!("ref.{}{suffix}", r.name);
+        v.extend(r.declare(
+            b,
+            &name,
+            &format!("{what}desired {} {}", w.body, r.what),
+            q.1,
+            j,
+        ));
+        q = (q.0.rate(), q.1.rate());
+        ins(v)
+    })
 }
 
 /// Every listed input is exactly 0: the master has not delivered a measurement yet (fmpy's
 /// SSP master starts every connector at 0 and steps once before it propagates values).
 /// The controllers then command zero actuator forces instead of refusing the degenerate
 /// "measurement" (a zero quaternion, zero leg directions); any other input is evaluated.
-fn not_yet_measured(u: &[f64], refs: &[InputRef]) -> bool {
-    !refs.is_empty() && refs.iter().all(|r| u[r.0] == 0.0)
+/// In dual numbers the test is on the values, and the outputs are the constant 0, derivative 0.
+fn not_yet_measured<T: Scalar>(u: &[T], refs: &[InputRef]) -> bool {
+    !refs.is_empty() && refs.iter().all(|r| u[r.0].re() == 0.0)
 }
 
-fn zero_outputs(y: &mut [f64], outs: &[&[OutputRef]]) {
+fn zero_outputs<T: Scalar>(y: &mut [T], outs: &[&[OutputRef]]) {
     for o in outs.iter().flat_map(|o| o.iter()) {
-        y[o.0] = 0.0;
+        y[o.0] = T::zero();
     }
 }
 
-fn read(u: &[f64], refs: &[InputRef], out: &mut [f64]) {
+fn read<T: Copy>(u: &[T], refs: &[InputRef], out: &mut [T]) {
     for (o, r) in out.iter_mut().zip(refs) {
         *o = u[r.0];
     }
@@ -118,26 +369,40 @@ pub struct IdLayout<H> {
 pub struct InverseDynamics<R: CartesianRobot> {
     robot: R,
     l: &'static IdLayout<R::Handles>,
-    scratch: Scratch,
+    /// Buffers in f64 and in dual numbers (directional derivatives).
+    scratch: PerScalar<ScratchOf>,
 }
 
 /// Buffers reused at every evaluation (sized once in `build`).
-struct Scratch {
-    pose: Vec<f64>,
-    twist: Vec<f64>,
-    accel: Vec<f64>,
-    out: Vec<f64>,
-    legs: Vec<f64>,
-    r: [Vec<f64>; 3],
-    pose_d: Vec<f64>,
-    twist_d: Vec<f64>,
-    accel_d: Vec<f64>,
-    err: Vec<f64>,
+struct Scratch<T = f64> {
+    pose: Vec<T>,
+    twist: Vec<T>,
+    accel: Vec<T>,
+    out: Vec<T>,
+    legs: Vec<T>,
+    r: [Vec<T>; 3],
+    pose_d: Vec<T>,
+    twist_d: Vec<T>,
+    accel_d: Vec<T>,
+    err: Vec<T>,
 }
 
-impl Scratch {
+/// [`Scratch`] as a [`Family`].
+struct ScratchOf;
+impl Family for ScratchOf {
+    type Of<T: Real> = Scratch<T>;
+}
+
+fn scratch<R: CartesianRobot>(n_legs: usize) -> PerScalar<ScratchOf> {
+    PerScalar {
+        f64: Scratch::new::<R>(n_legs),
+        dual: Scratch::new::<R>(n_legs),
+    }
+}
+
+impl<T: Copy + From<f64>> Scratch<T> {
     fn new<R: CartesianRobot>(n_legs: usize) -> Self {
-        let v = |n| vec![0.0; n];
+        let v = |n| vec![T::from(0.0); n];
         Scratch {
             pose: v(R::POSE_LEN),
             twist: v(R::DOF),
@@ -160,9 +425,9 @@ impl<R: CartesianRobot> StatelessModel for InverseDynamics<R> {
     fn declare(_: &(), b: &mut InterfaceBuilder) -> Self::Layout {
         let robot = R::declare_params(b);
         let role = super::ports::Role::Input;
-        let pose = ins(R::declare_pose(b, "pose", role));
-        let twist = ins(R::declare_twist(b, "twist", false, role));
-        let accel = ins(R::declare_twist(b, "twist_dot", true, role));
+        let pose = ins(declare_pose::<R>(b, "pose", role));
+        let twist = ins(declare_twist::<R>(b, "twist", false, role));
+        let accel = ins(declare_twist::<R>(b, "twist_dot", true, role));
         let all: Vec<InputRef> = pose.iter().chain(&twist).chain(&accel).copied().collect();
         let actuators = R::declare_actuators(b, &all);
         IdLayout {
@@ -178,7 +443,7 @@ impl<R: CartesianRobot> StatelessModel for InverseDynamics<R> {
         Ok(InverseDynamics {
             robot: R::build(&l.robot, p)?,
             l,
-            scratch: Scratch::new::<R>(0),
+            scratch: scratch::<R>(0),
         })
     }
 
@@ -187,7 +452,23 @@ impl<R: CartesianRobot> StatelessModel for InverseDynamics<R> {
     }
 
     fn outputs(&mut self, _t: f64, u: &[f64], y: &mut [f64]) -> Result<(), String> {
-        let (l, s) = (self.l, &mut self.scratch);
+        self.evaluate(u, y)
+    }
+
+    fn provides_directional_derivative(_: &()) -> bool {
+        true
+    }
+
+    /// The same evaluation in dual numbers.
+    fn dual_outputs(&mut self, _t: f64, u: &[Dual64], y: &mut [Dual64]) -> Result<(), String> {
+        self.evaluate(u, y)
+    }
+}
+
+impl<R: CartesianRobot> InverseDynamics<R> {
+    /// The outputs in f64 or in dual numbers.
+    fn evaluate<T: Scalar>(&mut self, u: &[T], y: &mut [T]) -> Result<(), String> {
+        let (l, s) = (self.l, T::ws(&mut self.scratch));
         if not_yet_measured(u, &l.pose) {
             zero_outputs(y, &[&l.actuators]);
             return Ok(());
@@ -240,7 +521,8 @@ pub struct ComputedTorque<R: CartesianRobot> {
     l: &'static CtLayout<R::Handles>,
     kp: Vec<f64>,
     kd: Vec<f64>,
-    scratch: Scratch,
+    /// Buffers in f64 and in dual numbers (directional derivatives).
+    scratch: PerScalar<ScratchOf>,
 }
 
 impl<R: CartesianRobot> StatelessModel for ComputedTorque<R> {
@@ -275,12 +557,12 @@ impl<R: CartesianRobot> StatelessModel for ComputedTorque<R> {
                 .parameter()
             })
             .collect();
-        let reference = R::declare_reference(b);
+        let reference = declare_reference::<R>(b);
         let role = super::ports::Role::Input;
         let (pose, twist, legs) = match feedback {
             Feedback::ExactPose => (
-                ins(R::declare_pose(b, "pose", role)),
-                ins(R::declare_twist(b, "twist", false, role)),
+                ins(declare_pose::<R>(b, "pose", role)),
+                ins(declare_twist::<R>(b, "twist", false, role)),
                 Vec::new(),
             ),
             Feedback::LegSensors => (Vec::new(), Vec::new(), R::declare_leg_inputs(b)),
@@ -292,18 +574,76 @@ impl<R: CartesianRobot> StatelessModel for ComputedTorque<R> {
             .chain(&measured)
             .copied()
             .collect();
+        // From leg sensors the estimated pose mixes every leg's lengths q and directions u
+        // (eq. 56; not their rates, layout of ports::declare_leg_signals: q, qd, u, ud), the
+        // estimated twist every leg signal.
+        let n = legs.len() / 8;
+        let leg_pose: Vec<InputRef> = legs
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| *i < n || (2 * n..5 * n).contains(i))
+            .map(|(_, r)| *r)
+            .collect();
         let (est_pose, est_twist) = match feedback {
             Feedback::ExactPose => (Vec::new(), Vec::new()),
-            Feedback::LegSensors => {
-                let fed = super::ports::Role::OutputFedBy(&legs);
-                (
-                    outs(R::declare_pose(b, "est.pose", fed)),
-                    outs(R::declare_twist(b, "est.twist", false, fed)),
-                )
-            }
+            Feedback::LegSensors => (
+                outs(declare_pose::<R>(
+                    b,
+                    "est.pose",
+                    super::ports::Role::OutputFedBy(&leg_pose),
+                )),
+                outs(declare_twist::<R>(
+                    b,
+                    "est.twist",
+                    false,
+                    super::ports::Role::OutputFedBy(&legs),
+                )),
+            ),
         };
         let actuators = R::declare_actuators(b, &all);
-        let fed_pose: Vec<InputRef> = reference[0].iter().chain(&measured).copied().collect();
+        // The true structure of the error and the command, coordinate by coordinate: position k
+        // of the error compares ref.p[k] with the measured position k; an orientation error
+        // compares the whole orientations; u_k adds that coordinate's reference rates and
+        // measured rate (from leg sensors: the estimate's dependencies above).
+        let coordinate = |v: &[InputRef], k: usize, angular_len: usize| -> Vec<InputRef> {
+            if k < 3 {
+                vec![v[k]]
+            } else {
+                v[v.len() - angular_len..].to_vec()
+            }
+        };
+        let n_ang = R::DOF - 3;
+        let pose_part = |k: usize| -> Vec<InputRef> {
+            match feedback {
+                Feedback::ExactPose => coordinate(&pose, k, R::POSE_LEN - 3),
+                Feedback::LegSensors => leg_pose.clone(),
+            }
+        };
+        let rate_part = |k: usize| -> Vec<InputRef> {
+            match feedback {
+                Feedback::ExactPose => vec![twist[k]],
+                Feedback::LegSensors => legs.clone(),
+            }
+        };
+        let error_deps = |k: usize| -> Vec<InputRef> {
+            let mut d = coordinate(&reference[0], k, n_ang);
+            d.extend(pose_part(k));
+            d
+        };
+        let command_deps = |k: usize| -> Vec<InputRef> {
+            let mut d = error_deps(k);
+            if k < 3 {
+                d.push(reference[1][k]);
+                d.push(reference[2][k]);
+            } else {
+                // ω_d and ω̇_d mix the orientation coordinates and their rates.
+                d.extend_from_slice(&reference[1][3..]);
+                let from = R::ANGULAR_ACCELERATION_FROM[k - 3];
+                d.extend(from.iter().map(|&j| reference[2][3 + j]));
+            }
+            d.extend(rate_part(k));
+            d
+        };
         // Both robots order their Cartesian coordinates as position (3), then orientation.
         let kind = |i: usize| {
             if i <= 3 {
@@ -324,7 +664,7 @@ impl<R: CartesianRobot> StatelessModel for ComputedTorque<R> {
                         format!("error[{i}]"),
                         format!("tracking error e_{i} = X_d - X, {what}"),
                     ))
-                    .output_fed_by(&fed_pose)
+                    .output_fed_by(&error_deps(i - 1))
             })
             .collect();
         let command = (1..=R::DOF)
@@ -336,7 +676,7 @@ impl<R: CartesianRobot> StatelessModel for ComputedTorque<R> {
                         format!("u[{i}]"),
                         format!("auxiliary control u_{i}: the commanded twist rate (eq. 51)"),
                     ))
-                    .output_fed_by(&all)
+                    .output_fed_by(&command_deps(i - 1))
             })
             .collect();
         CtLayout {
@@ -382,7 +722,7 @@ impl<R: CartesianRobot> StatelessModel for ComputedTorque<R> {
             l,
             kp: omega.iter().map(|w| w * w).collect(),
             kd: omega.iter().zip(&zeta).map(|(w, z)| 2.0 * z * w).collect(),
-            scratch: Scratch::new::<R>(l.legs.len()),
+            scratch: scratch::<R>(l.legs.len()),
         })
     }
 
@@ -391,7 +731,30 @@ impl<R: CartesianRobot> StatelessModel for ComputedTorque<R> {
     }
 
     fn outputs(&mut self, _t: f64, u: &[f64], y: &mut [f64]) -> Result<(), String> {
-        let (l, s) = (self.l, &mut self.scratch);
+        self.evaluate(u, y)
+    }
+
+    /// The Cartesian law (measured pose and twist) provides them, and so does the
+    /// sensor-based one where the robot's eq. (56) estimators are generic in the scalar
+    /// (both robots').
+    fn provides_directional_derivative(feedback: &Feedback) -> bool {
+        *feedback == Feedback::ExactPose || R::DUAL_ESTIMATE
+    }
+
+    /// [`Self::outputs`] in dual numbers: reference, pose error, the PD + feed-forward (gains
+    /// constant) and the inverse dynamics.
+    fn dual_outputs(&mut self, _t: f64, u: &[Dual64], y: &mut [Dual64]) -> Result<(), String> {
+        if !Self::provides_directional_derivative(&self.feedback) {
+            return Err("this law provides no directional derivatives".into());
+        }
+        self.evaluate(u, y)
+    }
+}
+
+impl<R: CartesianRobot> ComputedTorque<R> {
+    /// The outputs in f64 or in dual numbers.
+    fn evaluate<T: Scalar>(&mut self, u: &[T], y: &mut [T]) -> Result<(), String> {
+        let (l, s) = (self.l, T::ws(&mut self.scratch));
         if not_yet_measured(u, &l.pose) || not_yet_measured(u, &l.legs) {
             zero_outputs(
                 y,
@@ -438,8 +801,8 @@ impl<R: CartesianRobot> StatelessModel for ComputedTorque<R> {
         // the parallel-manipulator paper, eq. (51)-(52): u = ẍ_d + K_d (ẋ_d − ẋ) + K_p e, a PD + feed-forward on the
         // linearised, decoupled closed loop ẍ = u.
         for k in 0..R::DOF {
-            s.accel[k] =
-                s.accel_d[k] + self.kd[k] * (s.twist_d[k] - s.twist[k]) + self.kp[k] * s.err[k];
+            let (kd, kp) = (cst::<T>(self.kd[k]), cst::<T>(self.kp[k]));
+            s.accel[k] = s.accel_d[k] + kd * (s.twist_d[k] - s.twist[k]) + kp * s.err[k];
             y[l.error[k].0] = s.err[k];
             y[l.command[k].0] = s.accel[k];
         }

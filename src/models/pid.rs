@@ -8,18 +8,16 @@ use crate::control::DEFAULT_BANDWIDTH;
 use crate::cosim::interface::{
     InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
 };
-use crate::cosim::model::forward_mode;
+use crate::cosim::param_table::ParamTable;
 use crate::cosim::Model;
 use crate::dynamics::serial_chain::SerialChain;
 use crate::dynamics::spatial::Real;
+use num_dual::Dual64;
 
 /// Handles of the PID FMU's variables.
 pub struct PidLayout<const N: usize> {
-    kp: [ParamRef; N],
-    ki: [ParamRef; N],
-    kd: [ParamRef; N],
-    tau_max: [ParamRef; N],
-    tracking_time: [ParamRef; N],
+    /// kp, ki, kd, tau_max and tracking_time of every joint, declared from [`PidGains`].
+    gains: ParamTable<[PidGains; N]>,
     tau0: [ParamRef; N],
     q_ref: [InputRef; N],
     qd_ref: [InputRef; N],
@@ -86,35 +84,43 @@ impl<const N: usize> Model for Pid<N> {
     type Layout = PidLayout<N>;
 
     fn declare(defaults: &[PidGains; N], b: &mut InterfaceBuilder) -> PidLayout<N> {
-        let mut param = |name: &str,
-                         unit: &'static str,
-                         what: &str,
-                         value: fn(&PidGains) -> f64|
-         -> [ParamRef; N] {
-            b.real_array(name, &format!("joint {{}}: {what}"), |i, d| {
-                d.unit(unit).min(0.0).start(value(&defaults[i])).parameter()
-            })
-        };
-        let kp = param("kp", "N.m/rad", "proportional gain", |g| g.kp);
-        let ki = param("ki", "N.m/(rad.s)", "integral gain", |g| g.ki);
-        let kd = param(
-            "kd",
-            "N.m.s/rad",
-            "derivative gain (on the measured rate error)",
-            |g| g.kd,
-        );
-        let tau_max = param(
-            "tau_max",
-            "N.m",
-            "motor torque limit, > 0; tau is clamped to +-tau_max",
-            |g| g.tau_max,
-        );
-        let tracking_time = param(
-            "tracking_time",
-            "s",
-            "back-calculation anti-windup time constant, > 0: dI/dt = ki e + (tau - v)/tracking_time",
-            |g| g.tracking_time,
-        );
+        // Each gain an array over the joints (kp[1..N], then ki[1..N], ...), held by a
+        // field of the joint's PidGains; the defaults start every one.
+        let mut gains = ParamTable::with_defaults(*defaults);
+        type Field = fn(&mut PidGains) -> &mut f64;
+        let fields: [(&str, &'static str, &str, Field); 5] = [
+            ("kp", "N.m/rad", "proportional gain", |g| &mut g.kp),
+            ("ki", "N.m/(rad.s)", "integral gain", |g| &mut g.ki),
+            (
+                "kd",
+                "N.m.s/rad",
+                "derivative gain (on the measured rate error)",
+                |g| &mut g.kd,
+            ),
+            (
+                "tau_max",
+                "N.m",
+                "motor torque limit, > 0; tau is clamped to +-tau_max",
+                |g| &mut g.tau_max,
+            ),
+            (
+                "tracking_time",
+                "s",
+                "back-calculation anti-windup time constant, > 0: dI/dt = ki e + (tau - v)/tracking_time",
+                |g| &mut g.tracking_time,
+            ),
+        ];
+        for (name, unit, what, field) in fields {
+            for i in 0..N {
+                gains.real(
+                    b,
+                    &format!("{name}[{}]", i + 1),
+                    &format!("joint {}: {what}", i + 1),
+                    |d| d.unit(unit).min(0.0),
+                    move |g: &mut [PidGains; N]| field(&mut g[i]),
+                );
+            }
+        }
         let tau0 = joint_array(
             b,
             "tau0",
@@ -157,11 +163,7 @@ impl<const N: usize> Model for Pid<N> {
         let e = tracking_errors(b, &q_ref, &q, Some(&[]));
         b.default_experiment(2.0, 1e-3);
         PidLayout {
-            kp,
-            ki,
-            kd,
-            tau_max,
-            tracking_time,
+            gains,
             tau0,
             q_ref,
             qd_ref,
@@ -179,14 +181,7 @@ impl<const N: usize> Model for Pid<N> {
         p: &Parameters,
     ) -> Result<Self, String> {
         let mut joints = Vec::with_capacity(N);
-        for i in 0..N {
-            let g = PidGains {
-                kp: p.real(l.kp[i]),
-                ki: p.real(l.ki[i]),
-                kd: p.real(l.kd[i]),
-                tau_max: p.real(l.tau_max[i]),
-                tracking_time: p.real(l.tracking_time[i]),
-            };
+        for (i, g) in l.gains.values(p).into_iter().enumerate() {
             joints.push(JointPid::new(i + 1, g).map_err(|e| e.to_string())?);
         }
         Ok(Pid {
@@ -232,21 +227,17 @@ impl<const N: usize> Model for Pid<N> {
         true
     }
 
-    fn directional_derivative(
+    fn dual_equations(
         &mut self,
         _t: f64,
-        x: &[f64],
-        u: &[f64],
-        sx: &[f64],
-        su: &[f64],
-        dx: &mut [f64],
-        dy: &mut [f64],
+        x: &[Dual64],
+        u: &[Dual64],
+        dx: &mut [Dual64],
+        dy: &mut [Dual64],
     ) -> Result<(), String> {
-        forward_mode(x, u, sx, su, dx, dy, |x, u, fx, gy| {
-            self.rates(x, u, fx);
-            self.torques(x, u, gy);
-            Ok(())
-        })
+        self.rates(x, u, dx);
+        self.torques(x, u, dy);
+        Ok(())
     }
 }
 

@@ -63,8 +63,10 @@ pub enum Role<'a> {
     /// start at the robot's home signals, so that an importer that reads outputs before it
     /// connects anything (libcosim does, in initialisation mode) gets sensible values.
     InputAt(&'a [f64]),
-    Output,
-    /// An output that depends directly on these inputs.
+    /// An output of a model with states: it depends on these states, and directly on these
+    /// inputs (its ModelStructure entry).
+    OutputOf(&'a [StateRef], &'a [InputRef]),
+    /// An output of a stateless model, depending directly on these inputs.
     OutputFedBy(&'a [InputRef]),
 }
 
@@ -90,6 +92,22 @@ impl Port {
     }
 }
 
+/// An output that is a function of the state `s[k]` alone (a pose or twist coordinate).
+pub fn of_state(s: &[StateRef], k: usize) -> Role<'_> {
+    Role::OutputOf(std::slice::from_ref(&s[k]), &[])
+}
+
+/// Finishes the declaration `d` as a variable of kind `q` in `role`.
+pub fn declare_as<'a>(d: RealDecl<'a>, q: Quantity, role: Role) -> Port {
+    let d = q.apply(d);
+    match role {
+        Role::Input => Port::In(d.input()),
+        Role::InputAt(start) => Port::In(d.start(start[0]).input()),
+        Role::OutputOf(states, inputs) => Port::Out(d.of_states(states).output_fed_by(inputs)),
+        Role::OutputFedBy(inputs) => Port::Out(d.output_fed_by(inputs)),
+    }
+}
+
 /// Declares one real variable `name` of kind `q` with description `what`.
 pub fn declare(
     b: &mut InterfaceBuilder,
@@ -98,13 +116,7 @@ pub fn declare(
     q: Quantity,
     role: Role,
 ) -> Port {
-    let d = q.apply(b.real(name, what));
-    match role {
-        Role::Input => Port::In(d.input()),
-        Role::InputAt(start) => Port::In(d.start(start[0]).input()),
-        Role::Output => Port::Out(d.output()),
-        Role::OutputFedBy(inputs) => Port::Out(d.output_fed_by(inputs)),
-    }
+    declare_as(b.real(name, what), q, role)
 }
 
 /// `name[1..N]` with component labels `labels` (e.g. [`XYZ`]): described by `what` with `{}`
@@ -133,13 +145,11 @@ pub fn declare_array<const N: usize>(
     role: Role,
 ) -> [Port; N] {
     components(b, name, &format!("{what} {{}}"), labels, |i, d| {
-        let d = q.apply(d);
-        match role {
-            Role::Input => Port::In(d.input()),
-            Role::InputAt(start) => Port::In(d.start(start[i]).input()),
-            Role::Output => Port::Out(d.output()),
-            Role::OutputFedBy(inputs) => Port::Out(d.output_fed_by(inputs)),
-        }
+        let role = match role {
+            Role::InputAt(start) => Role::InputAt(&start[i..]),
+            r => r,
+        };
+        declare_as(d, q, role)
     })
 }
 
@@ -224,35 +234,44 @@ pub struct LegSignals<const N: usize> {
 }
 
 /// Declares the leg signals of `N` legs (outputs of the robot, inputs of the sensor-based
-/// controller, which start at `home` when it is given: q, qd, directions, their rates).
+/// controller, which start at `home` when it is given: q, qd, directions, their rates); the
+/// coordinates q and directions get `role`, their rates `rate_role` (a robot's coordinates
+/// depend on its pose, their rates on its twist too).
 pub fn declare_leg_signals<'a, const N: usize>(
     b: &mut InterfaceBuilder,
     signals: &LegSignals<N>,
-    role: Role<'a>,
+    (role, rate_role): (Role<'a>, Role<'a>),
     home: Option<&'a [f64]>,
 ) -> LegPorts<N> {
     let leg = |pattern: &str, i: usize| pattern.replace("{}", &(i + 1).to_string());
-    let scalar = |b: &mut InterfaceBuilder, (name, what, kind): (&str, &str, Quantity), at| {
-        std::array::from_fn(|i| {
-            declare(
-                b,
-                leg(name, i),
-                leg(what, i),
-                kind,
-                starting_at(role, home, at + i),
-            )
-        })
-    };
-    let vector = |b: &mut InterfaceBuilder, (name, what): (&str, &str), kind, at| {
+    let scalar =
+        |b: &mut InterfaceBuilder, (name, what, kind): (&str, &str, Quantity), role, at| {
+            std::array::from_fn(|i| {
+                declare(
+                    b,
+                    leg(name, i),
+                    leg(what, i),
+                    kind,
+                    starting_at(role, home, at + i),
+                )
+            })
+        };
+    let vector = |b: &mut InterfaceBuilder, (name, what): (&str, &str), kind, role, at| {
         std::array::from_fn(|i| {
             let role = starting_at(role, home, at + 3 * i);
             declare_array(b, &leg(name, i), &leg(what, i), XYZ, kind, role)
         })
     };
-    let q = scalar(b, signals.q, 0);
-    let qd = scalar(b, signals.qd, N);
-    let u = vector(b, signals.direction, Quantity::Dimensionless, 2 * N);
-    let ud = vector(b, signals.direction_rate, Quantity::PerSecond, 5 * N);
+    let q = scalar(b, signals.q, role, 0);
+    let qd = scalar(b, signals.qd, rate_role, N);
+    let u = vector(b, signals.direction, Quantity::Dimensionless, role, 2 * N);
+    let ud = vector(
+        b,
+        signals.direction_rate,
+        Quantity::PerSecond,
+        rate_role,
+        5 * N,
+    );
     (q, qd, u, ud)
 }
 

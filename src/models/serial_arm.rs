@@ -11,7 +11,6 @@
 use crate::cosim::interface::{
     InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
 };
-use crate::cosim::model::forward_mode;
 use crate::cosim::param_table::{kind, ParamTable};
 use crate::cosim::scene::{colors, Part};
 use crate::cosim::{Model, Scene, Sketch};
@@ -555,21 +554,17 @@ impl<A: ArmKind<N>, const N: usize> Model for SerialArm<A, N> {
         true
     }
 
-    fn directional_derivative(
+    fn dual_equations(
         &mut self,
         _t: f64,
-        x: &[f64],
-        u: &[f64],
-        sx: &[f64],
-        su: &[f64],
-        dx: &mut [f64],
-        dy: &mut [f64],
+        x: &[Dual64],
+        u: &[Dual64],
+        dx: &mut [Dual64],
+        dy: &mut [Dual64],
     ) -> Result<(), String> {
         let (eq, _, data) = self.parts();
-        forward_mode(x, u, sx, su, dx, dy, |x, u, fx, gy| {
-            eq.derivatives(data, x, u, fx)?;
-            eq.outputs(data, x, u, gy)
-        })
+        eq.derivatives(data, x, u, dx)?;
+        eq.outputs(data, x, u, dy)
     }
 
     fn sketch(&mut self, x: &[f64]) -> Sketch {

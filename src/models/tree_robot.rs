@@ -20,10 +20,10 @@ use crate::dynamics::end_stop::EndStops;
 use crate::dynamics::kinematic_tree::description::{
     inertia_matrix, Geometry, Inertial, JointKind, RobotDescription, RootJoint,
 };
-use crate::dynamics::kinematic_tree::{KinematicTree, TreeData};
+use crate::dynamics::kinematic_tree::{AbaDerivatives, KinematicTree, TreeData};
 use crate::dynamics::serial_chain::JointDrive;
 use crate::dynamics::spatial::Real;
-use crate::models::ports::{EnergyOutputs, EnergyStates, WXYZ, XYZ};
+use crate::models::ports::{components, EnergyOutputs, EnergyStates, WXYZ, XYZ};
 use crate::models::stop_params::{StopKind, StopParams};
 use crate::robot_import::urdf::{check_inertia, rpy_matrix};
 use nalgebra::{Matrix3, Vector3};
@@ -213,6 +213,8 @@ pub struct TreeRobot {
     /// The joint-range stops, one per moving joint (stiffness 0: none).
     stops: Vec<EndStops>,
     x0: Vec<f64>,
+    /// The analytical Jacobian of `f` at the last point asked (fixed root only).
+    jacobian: Option<Box<StateJacobian>>,
 }
 
 /// The tree engine over the scalar `T` (immutable) with its workspace; `f` and `g` of the
@@ -570,73 +572,62 @@ impl Model for TreeRobot {
                         .min(0.0)
                         .start(mass)
                         .parameter(),
-                    com: std::array::from_fn(|c| {
-                        b.real(
-                            format!("{prefix}.com[{}]", c + 1),
-                            format!(
-                                "centre of mass of link '{}', {} in the link frame",
-                                link.name, XYZ[c]
-                            ),
-                        )
-                        .unit("m")
-                        .start(com[c])
-                        .parameter()
-                    }),
-                    inertia: std::array::from_fn(|c| {
-                        b.real(
-                            format!("{prefix}.inertia[{}]", c + 1),
-                            format!(
-                                "inertia {} of link '{}' about its centre of mass, link-frame axes",
-                                INERTIA[c], link.name
-                            ),
-                        )
-                        .unit("kg.m2")
-                        .start(inertia[c])
-                        .parameter()
-                    }),
+                    com: components(
+                        b,
+                        &format!("{prefix}.com"),
+                        &format!(
+                            "centre of mass of link '{}', {{}} in the link frame",
+                            link.name
+                        ),
+                        XYZ,
+                        |c, d| d.unit("m").start(com[c]).parameter(),
+                    ),
+                    inertia: components(
+                        b,
+                        &format!("{prefix}.inertia"),
+                        &format!(
+                            "inertia {{}} of link '{}' about its centre of mass, link-frame axes",
+                            link.name
+                        ),
+                        INERTIA,
+                        |c, d| d.unit("kg.m2").start(inertia[c]).parameter(),
+                    ),
                 }
             })
             .collect();
         let root = (robot.root == RootJoint::Free).then(|| RootHandles {
-            p0: std::array::from_fn(|c| {
-                b.real(
-                    format!("root.p0[{}]", c + 1),
-                    format!("initial root position {} (world)", XYZ[c]),
-                )
-                .unit("m")
-                .start(0.0)
-                .parameter()
-            }),
-            quat0: std::array::from_fn(|c| {
-                b.real(
-                    format!("root.quat0[{}]", c + 1),
-                    format!(
-                        "initial root attitude quaternion {} (root to world; normalised)",
-                        WXYZ[c]
-                    ),
-                )
-                .unit("1")
-                .start(if c == 0 { 1.0 } else { 0.0 })
-                .parameter()
-            }),
-            v0: std::array::from_fn(|c| {
-                b.real(
-                    format!("root.v0[{}]", c + 1),
-                    format!("initial root linear velocity {} (root body frame)", XYZ[c]),
-                )
-                .unit("m/s")
-                .start(0.0)
-                .parameter()
-            }),
-            w0: std::array::from_fn(|c| {
-                b.real(
-                    format!("root.w0[{}]", c + 1),
-                    format!("initial root angular velocity {} (root body frame)", XYZ[c]),
-                )
-                .unit("rad/s")
-                .start(0.0)
-                .parameter()
-            }),
+            p0: components(
+                b,
+                "root.p0",
+                "initial root position {} (world)",
+                XYZ,
+                |_, d| d.unit("m").start(0.0).parameter(),
+            ),
+            quat0: components(
+                b,
+                "root.quat0",
+                "initial root attitude quaternion {} (root to world; normalised)",
+                WXYZ,
+                |c, d| {
+                    d.unit("1")
+                        .start(if c == 0 { 1.0 } else { 0.0 })
+                        .parameter()
+                },
+            ),
+            v0: components(
+                b,
+                "root.v0",
+                "initial root linear velocity {} (root body frame)",
+                XYZ,
+                |_, d| d.unit("m/s").start(0.0).parameter(),
+            ),
+            w0: components(
+                b,
+                "root.w0",
+                "initial root angular velocity {} (root body frame)",
+                XYZ,
+                |_, d| d.unit("rad/s").start(0.0).parameter(),
+            ),
             p: [OutputRef(0); 3],
             quat: [OutputRef(0); 4],
             v: [OutputRef(0); 3],
@@ -693,42 +684,30 @@ impl Model for TreeRobot {
             })
             .collect();
         let root = root.map(|mut r| {
-            r.p = std::array::from_fn(|c| {
-                b.real(
-                    format!("root.p[{}]", c + 1),
-                    format!("root position {} (world)", XYZ[c]),
-                )
-                .unit("m")
-                .of_states(&[st.root_p[c]])
-                .output()
+            r.p = components(b, "root.p", "root position {} (world)", XYZ, |c, d| {
+                d.unit("m").of_states(&[st.root_p[c]]).output()
             });
-            r.quat = std::array::from_fn(|c| {
-                b.real(
-                    format!("root.quat[{}]", c + 1),
-                    format!("root attitude quaternion {} (root to world)", WXYZ[c]),
-                )
-                .unit("1")
-                .of_states(&[st.root_quat[c]])
-                .output()
-            });
-            r.v = std::array::from_fn(|c| {
-                b.real(
-                    format!("root.v[{}]", c + 1),
-                    format!("root linear velocity {} (root body frame)", XYZ[c]),
-                )
-                .unit("m/s")
-                .of_states(&[st.root_v[c]])
-                .output()
-            });
-            r.w = std::array::from_fn(|c| {
-                b.real(
-                    format!("root.w[{}]", c + 1),
-                    format!("root angular velocity {} (root body frame)", XYZ[c]),
-                )
-                .unit("rad/s")
-                .of_states(&[st.root_w[c]])
-                .output()
-            });
+            r.quat = components(
+                b,
+                "root.quat",
+                "root attitude quaternion {} (root to world)",
+                WXYZ,
+                |c, d| d.unit("1").of_states(&[st.root_quat[c]]).output(),
+            );
+            r.v = components(
+                b,
+                "root.v",
+                "root linear velocity {} (root body frame)",
+                XYZ,
+                |c, d| d.unit("m/s").of_states(&[st.root_v[c]]).output(),
+            );
+            r.w = components(
+                b,
+                "root.w",
+                "root angular velocity {} (root body frame)",
+                XYZ,
+                |c, d| d.unit("rad/s").of_states(&[st.root_w[c]]).output(),
+            );
             r
         });
         let frames = cfg
@@ -736,29 +715,25 @@ impl Model for TreeRobot {
             .iter()
             .map(|(link, ident)| {
                 let name = &robot.links[*link].name;
+                let pose = st.pose_of(cfg, *link);
                 FrameOutputs {
                     link: *link,
-                    p: std::array::from_fn(|c| {
-                        b.real(
-                            format!("frame.{ident}.p[{}]", c + 1),
-                            format!("origin of link '{name}', {} (world)", XYZ[c]),
-                        )
-                        .unit("m")
-                        .of_states(&st.pose_of(cfg, *link))
-                        .output()
-                    }),
-                    quat: std::array::from_fn(|c| {
-                        b.real(
-                            format!("frame.{ident}.quat[{}]", c + 1),
-                            format!(
-                                "attitude of link '{name}', quaternion {} (link to world, w >= 0)",
-                                WXYZ[c]
-                            ),
-                        )
-                        .unit("1")
-                        .of_states(&st.pose_of(cfg, *link))
-                        .output()
-                    }),
+                    p: components(
+                        b,
+                        &format!("frame.{ident}.p"),
+                        &format!("origin of link '{name}', {{}} (world)"),
+                        XYZ,
+                        |_, d| d.unit("m").of_states(&pose).output(),
+                    ),
+                    quat: components(
+                        b,
+                        &format!("frame.{ident}.quat"),
+                        &format!(
+                            "attitude of link '{name}', quaternion {{}} (link to world, w >= 0)"
+                        ),
+                        WXYZ,
+                        |_, d| d.unit("1").of_states(&pose).output(),
+                    ),
                 }
             })
             .collect();
@@ -898,7 +873,11 @@ impl Model for TreeRobot {
             x0[jq + i] = p.real(l.q0[i]);
             x0[jv + i] = p.real(l.qd0[i]);
         }
+        let jacobian = tree
+            .has_analytic_derivatives()
+            .then(|| Box::new(StateJacobian::new(&tree, x0.len())));
         Ok(TreeRobot {
+            jacobian,
             dual: Engine::new(tree.cast()),
             f: Engine::new(tree),
             cfg,
@@ -932,9 +911,27 @@ impl Model for TreeRobot {
         true
     }
 
-    fn directional_derivative(
+    fn dual_equations(
         &mut self,
         _t: f64,
+        x: &[Dual64],
+        u: &[Dual64],
+        dx: &mut [Dual64],
+        dy: &mut [Dual64],
+    ) -> Result<(), String> {
+        let (e, cfg, l, drives, stops) =
+            (&mut self.dual, self.cfg, self.l, &self.drives, &self.stops);
+        e.derivatives(cfg, l, drives, stops, x, u, dx)?;
+        e.outputs(cfg, l, drives, stops, x, u, dy)
+    }
+
+    /// A fixed root: the analytical Jacobians of f and g (Carpentier & Mansard) once per
+    /// (x, u), then J·s per seed, since an importer asks for the columns one by one at the
+    /// same point. A free root (quaternion state, nq ≠ nv): forward mode through
+    /// [`Model::dual_equations`].
+    fn directional_derivative(
+        &mut self,
+        t: f64,
         x: &[f64],
         u: &[f64],
         sx: &[f64],
@@ -942,11 +939,21 @@ impl Model for TreeRobot {
         dx: &mut [f64],
         dy: &mut [f64],
     ) -> Result<(), String> {
-        let (e, cfg, l, drives, stops) =
-            (&mut self.dual, self.cfg, self.l, &self.drives, &self.stops);
+        if let Some(jac) = self.jacobian.as_mut() {
+            jac.update(
+                &self.f.tree,
+                self.l,
+                &self.drives,
+                &self.stops,
+                x,
+                u,
+                dy.len(),
+            )?;
+            jac.apply(sx, su, dx, dy);
+            return Ok(());
+        }
         forward_mode(x, u, sx, su, dx, dy, |x, u, fx, gy| {
-            e.derivatives(cfg, l, drives, stops, x, u, fx)?;
-            e.outputs(cfg, l, drives, stops, x, u, gy)
+            self.dual_equations(t, x, u, fx, gy)
         })
     }
 
@@ -1207,6 +1214,208 @@ impl<T: Real> Engine<T> {
     }
 }
 
+/// The Jacobians of a fixed-root tree robot's `f(x, u)` (state `[q, v, E_dissipated,
+/// W_input]`) and `g(x, u)` with respect to `(x, u)`, analytical: q̈ = ABA(q, v, τ(q, v, u))
+/// with τ = u − friction(v) + stops(q, v) differentiated by the chain rule through
+/// `KinematicTree::aba_derivatives` (Carpentier & Mansard 2018) and the per-joint scalar
+/// derivatives of friction and stops (one `Dual64` each, on the branch active at the point,
+/// as forward-mode duals of the whole model give); the frames' poses by the joints' world
+/// motion subspaces, the energies by `KinematicTree::energy_gradients`. Cached per point:
+/// the key is the exact bits of `x` and `u` (the model has no other mutable input; a
+/// parameter change rebuilds the model).
+struct StateJacobian {
+    deriv: AbaDerivatives,
+    valid: bool,
+    key_x: Vec<u64>,
+    key_u: Vec<u64>,
+    /// Row-major nx × (nx + nu) and ny × (nx + nu).
+    j: Vec<f64>,
+    jy: Vec<f64>,
+    nx: usize,
+    nu: usize,
+    ny: usize,
+    tau: Vec<f64>,
+    /// ∂τ_i/∂q_i, ∂τ_i/∂v_i of the joint efforts (friction, stops).
+    dtau_dq: Vec<f64>,
+    dtau_dv: Vec<f64>,
+    /// ∂T/∂q, ∂T/∂v, ∂V/∂q.
+    dt_dq: Vec<f64>,
+    dt_dv: Vec<f64>,
+    dv_dq: Vec<f64>,
+}
+
+impl StateJacobian {
+    /// Sized for the state; the inputs' and outputs' parts on the first `update`.
+    fn new(tree: &KinematicTree<f64>, nx: usize) -> Self {
+        let n = tree.nv();
+        StateJacobian {
+            deriv: AbaDerivatives::new(tree),
+            valid: false,
+            key_x: vec![0; nx],
+            key_u: Vec::new(),
+            j: Vec::new(),
+            jy: Vec::new(),
+            nx,
+            nu: 0,
+            ny: 0,
+            tau: vec![0.0; n],
+            dtau_dq: vec![0.0; n],
+            dtau_dv: vec![0.0; n],
+            dt_dq: vec![0.0; n],
+            dt_dv: vec![0.0; n],
+            dv_dq: vec![0.0; n],
+        }
+    }
+
+    /// Recomputes the Jacobians unless they are those of exactly this (x, u).
+    #[allow(clippy::too_many_arguments)]
+    fn update(
+        &mut self,
+        tree: &KinematicTree<f64>,
+        l: &TreeLayout,
+        drives: &[JointDrive],
+        stops: &[EndStops],
+        x: &[f64],
+        u: &[f64],
+        ny: usize,
+    ) -> Result<(), String> {
+        let same = |key: &[u64], v: &[f64]| key.iter().zip(v).all(|(k, v)| *k == v.to_bits());
+        if self.valid && same(&self.key_x, x) && same(&self.key_u, u) {
+            return Ok(());
+        }
+        self.valid = false;
+        if self.nu != u.len() || self.ny != ny || self.j.is_empty() {
+            self.nu = u.len();
+            self.ny = ny;
+            self.key_u.resize(self.nu, 0);
+            self.j.resize(self.nx * (self.nx + self.nu), 0.0);
+            self.jy.resize(ny * (self.nx + self.nu), 0.0);
+        }
+        let n = tree.nv();
+        let (nx, w) = (self.nx, self.nx + self.nu);
+        let (q, v) = (&x[..n], &x[n..2 * n]);
+        let d = |a: f64| Dual64::new(a, 1.0);
+        let c = Dual64::from;
+        self.j.fill(0.0);
+        self.jy.fill(0.0);
+        let jy = &mut self.jy;
+        // Rows of E_dissipated and W_input: Σ f(qd) qd + stop dissipation, Σ τ qd; the
+        // power output is the latter.
+        let (re, rw) = (2 * n * w, (2 * n + 1) * w);
+        let (rp, rv) = (l.power.0 * w, l.energy.potential.0 * w);
+        for (i, (dr, stop)) in drives.iter().zip(stops).enumerate() {
+            let (qi, qd, ui) = (q[i], v[i], l.tau[i].0);
+            let t = u[ui];
+            let f = dr.friction(d(qd), FRICTION_VELOCITY);
+            let (mut tq, mut tv) = (0.0, -f.eps);
+            self.tau[i] = t - f.re;
+            // d(f qd)/d qd.
+            let mut de_v = f.eps * qd + f.re;
+            let mut de_q = 0.0;
+            if stop.stiffness != 0.0 {
+                self.tau[i] += stop.force(qi, qd);
+                tq = stop.force(d(qi), c(qd)).eps;
+                tv += stop.force(c(qi), d(qd)).eps;
+                de_q += stop.dissipation(d(qi), c(qd)).eps;
+                de_v += stop.dissipation(c(qi), d(qd)).eps;
+            }
+            self.dtau_dq[i] = tq;
+            self.dtau_dv[i] = tv;
+            self.j[re + i] = de_q;
+            self.j[re + n + i] = de_v;
+            self.j[rw + n + i] = t;
+            self.j[rw + nx + ui] = qd;
+            jy[rp + n + i] = t;
+            jy[rp + nx + ui] = qd;
+            // The stops' springs in energy.potential.
+            jy[rv + i] = stop.potential(d(qi)).eps;
+            jy[l.q[i].0 * w + i] = 1.0;
+            jy[l.qd[i].0 * w + n + i] = 1.0;
+        }
+        jy[l.energy.dissipated.0 * w + 2 * n] = 1.0;
+        jy[l.energy.input.0 * w + 2 * n + 1] = 1.0;
+        tree.aba_derivatives(q, v, &self.tau, &mut self.deriv)
+            .map_err(|e| e.to_string())?;
+        let (aq, av, minv) = (
+            self.deriv.dqdd_dq(),
+            self.deriv.dqdd_dv(),
+            self.deriv.dqdd_dtau(),
+        );
+        for i in 0..n {
+            // dq/dt = v (fixed root).
+            self.j[i * w + n + i] = 1.0;
+            let r = (n + i) * w;
+            for k in 0..n {
+                let m = minv[(i, k)];
+                self.j[r + k] = aq[(i, k)] + m * self.dtau_dq[k];
+                self.j[r + n + k] = av[(i, k)] + m * self.dtau_dv[k];
+                self.j[r + nx + l.tau[k].0] = m;
+            }
+            let o = l.qdd[i].0 * w;
+            jy[o..o + w].copy_from_slice(&self.j[r..r + w]);
+        }
+        tree.energy_gradients(
+            &self.deriv,
+            v,
+            &mut self.dt_dq,
+            &mut self.dt_dv,
+            &mut self.dv_dq,
+        );
+        let rk = l.energy.kinetic.0 * w;
+        for i in 0..n {
+            jy[rk + i] = self.dt_dq[i];
+            jy[rk + n + i] = self.dt_dv[i];
+            jy[rv + i] += self.dv_dq[i];
+        }
+        for f in &l.frames {
+            let (rot, _) = tree.link_pose_derivatives(&self.deriv, f.link, |_, _, _| {});
+            let [qw, qx, qy, qz] = super::quaternion_wxyz(&rot);
+            let qv = Vector3::new(qx, qy, qz);
+            tree.link_pose_derivatives(&self.deriv, f.link, |k, dw, dp| {
+                for cc in 0..3 {
+                    jy[f.p[cc].0 * w + k] = dp[cc];
+                }
+                // d quat = ½ (0, ∂ω) ⊗ quat (∂ω in the world frame).
+                let dv = (dw * qw + dw.cross(&qv)) * 0.5;
+                jy[f.quat[0].0 * w + k] = -0.5 * dw.dot(&qv);
+                for cc in 0..3 {
+                    jy[f.quat[cc + 1].0 * w + k] = dv[cc];
+                }
+            });
+        }
+        for (k, a) in self.key_x.iter_mut().zip(x) {
+            *k = a.to_bits();
+        }
+        for (k, a) in self.key_u.iter_mut().zip(u) {
+            *k = a.to_bits();
+        }
+        self.valid = true;
+        Ok(())
+    }
+
+    /// dx = J (sx, su), dy = J_y (sx, su).
+    fn apply(&self, sx: &[f64], su: &[f64], dx: &mut [f64], dy: &mut [f64]) {
+        let w = self.nx + self.nu;
+        let rows = |j: &[f64], out: &mut [f64]| {
+            for (r, o) in out.iter_mut().enumerate() {
+                let row = &j[r * w..(r + 1) * w];
+                *o = row[..self.nx]
+                    .iter()
+                    .zip(sx)
+                    .map(|(a, b)| a * b)
+                    .sum::<f64>()
+                    + row[self.nx..]
+                        .iter()
+                        .zip(su)
+                        .map(|(a, b)| a * b)
+                        .sum::<f64>();
+            }
+        };
+        rows(&self.j, dx);
+        rows(&self.jy, dy);
+    }
+}
+
 fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
@@ -1295,6 +1504,7 @@ Pinocchio's; set a stiffness to turn them on (e.g. 1e4 N·m/rad with 1e5 N·m·s
 Effort limits are only reported, not applied: saturate in the controller. Energy balance:
 <code>energy.kinetic + energy.potential + energy.dissipated − energy.input</code> stays constant (the stops'
 springs count in <code>energy.potential</code>, their dampers in <code>energy.dissipated</code>).</p>
+<p>{derivatives}</p>
 <h3>Joints</h3>
 <table><tr><th>i</th><th>joint</th><th>type</th><th>axis (joint frame)</th><th>parent</th><th>child</th><th>limits</th></tr>
 {joints}</table>
@@ -1309,5 +1519,237 @@ springs count in <code>energy.potential</code>, their dampers in <code>energy.di
         name = escape(&robot.name),
         source = escape(&robot.source),
         frames = frames.join("; "),
+        derivatives = match robot.root {
+            RootJoint::Fixed => {
+                "<code>fmi2GetDirectionalDerivative</code> is exact: the Jacobian of the state \
+                 derivatives with respect to states and inputs is computed analytically once per \
+                 point (the derivatives of RNEA of Carpentier &amp; Mansard, RSS 2018, through \
+                 M<sup>−1</sup>, friction and stops by the chain rule) and each seed is answered \
+                 as J·s; the outputs' Jacobian (frame poses, energies, power) is computed \
+                 with it."
+            }
+            RootJoint::Free => {
+                "<code>fmi2GetDirectionalDerivative</code> is exact: the equations are evaluated \
+                 in forward-mode dual numbers along each seed (the free base's quaternion state \
+                 has no analytical path)."
+            }
+        },
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cosim::interface::Slot;
+    use crate::cosim::Described;
+    use crate::dynamics::serial_chain::test_support::Rng;
+
+    /// example-robot-data's URDFs, from the Pinocchio wheel of the repository's venv
+    /// (packaging/setup-env.sh), as tests/python/test_urdf_robots.py reads them.
+    fn urdf(rel: &str) -> RobotDescription {
+        let path = format!(
+            "{}/.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/{rel}",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let text = std::fs::read_to_string(&path)
+            .unwrap_or_else(|e| panic!("{path}: {e} (run packaging/setup-env.sh)"));
+        crate::robot_import::urdf::read(&text, rel, RootJoint::Fixed)
+            .unwrap()
+            .0
+    }
+
+    /// fmi2GetDirectionalDerivative's analytical path (Jacobian cached per point, J·s)
+    /// against the forward-mode dual path of the same model (`jacobian: None`), every column
+    /// of (x, u), at 1,000 random states per robot, with viscous and Coulomb friction,
+    /// armature and the range stops on (states beyond the range, so both stop branches are
+    /// met). Both are exact up to rounding along different recursions; ∂q̈ goes through
+    /// M⁻¹, whose condition number (up to ~1e3 here) scales the rounding: 1e-12 of each
+    /// row's scale.
+    #[test]
+    fn analytic_jacobian_equals_the_dual_path_with_friction_armature_and_stops() {
+        let robots = [
+            (
+                "zoro1",
+                crate::robot_import::dh::read(
+                    include_str!("../../examples/dh/zoro1.toml"),
+                    "zoro1.toml",
+                )
+                .unwrap(),
+            ),
+            ("ur5", urdf("ur_description/urdf/ur5_robot.urdf")),
+            ("panda", urdf("panda_description/urdf/panda.urdf")),
+        ];
+        let mut rng = Rng(1313);
+        for (name, desc) in robots {
+            let d: &'static Described<TreeRobot> = Box::leak(Box::new(Described::new(
+                TreeConfig::new(desc),
+                name,
+                name,
+                "test",
+            )));
+            let iface = &d.interface;
+            let mut values = iface.start_values();
+            let n = d.config.joints.len();
+            let mut set = |name: &str, v: f64| {
+                let vr = iface
+                    .value_reference(name)
+                    .unwrap_or_else(|| panic!("{name}"));
+                match iface.variables[vr as usize].slot {
+                    Slot::RealParam(i) => values.real[i] = v,
+                    s => panic!("{name} is {s:?}"),
+                }
+            };
+            for i in 1..=n {
+                set(&format!("joint[{i}].viscous"), 0.1 * i as f64);
+                set(&format!("joint[{i}].coulomb"), 0.3);
+                set(&format!("joint[{i}].armature"), 0.01 * i as f64);
+                // Ranges the random states leave often (UR5's are ±2π).
+                if iface
+                    .value_reference(&format!("joint[{i}].q_min"))
+                    .is_some()
+                {
+                    set(&format!("joint[{i}].q_min"), -1.5);
+                    set(&format!("joint[{i}].q_max"), 1.5);
+                }
+            }
+            let mut stops = 0;
+            for prefix in ["stop.", "stop.linear."] {
+                if iface
+                    .value_reference(&format!("{prefix}stiffness"))
+                    .is_some()
+                {
+                    set(&format!("{prefix}stiffness"), 200.0);
+                    set(&format!("{prefix}damping"), 5.0);
+                    stops += 1;
+                }
+            }
+            let p = Parameters {
+                real: &values.real,
+                int: &values.int,
+                boolean: &values.boolean,
+            };
+            let mut ana = TreeRobot::build(&d.config, &d.layout, &p).unwrap();
+            let mut dual = TreeRobot::build(&d.config, &d.layout, &p).unwrap();
+            assert!(ana.jacobian.is_some(), "{name}: fixed root, analytic path");
+            dual.jacobian = None;
+            let (nx, nu, ny) = (ana.state_len(), iface.n_inputs, iface.n_outputs);
+            assert_eq!(nx, 2 * n + 2);
+            let mut x = vec![0.0; nx];
+            let mut u = vec![0.0; nu];
+            let (mut sx, mut su) = (vec![0.0; nx], vec![0.0; nu]);
+            let (mut dxa, mut dya) = (vec![0.0; nx], vec![0.0; ny]);
+            let (mut dxd, mut dyd) = (vec![0.0; nx], vec![0.0; ny]);
+            // Per state: the whole Jacobian both ways, row scales, worst difference.
+            let mut worst = 0.0f64;
+            let mut stop_active = 0;
+            for _ in 0..1000 {
+                for (i, xi) in x.iter_mut().enumerate() {
+                    *xi = if i < n {
+                        rng.uniform(-3.3, 3.3)
+                    } else {
+                        rng.uniform(-3.0, 3.0)
+                    };
+                }
+                // Slow joints too, inside the Coulomb regularisation.
+                x[n] = rng.uniform(-2e-3, 2e-3);
+                for ui in &mut u {
+                    *ui = rng.uniform(-5.0, 5.0);
+                }
+                stop_active += ana
+                    .stops
+                    .iter()
+                    .enumerate()
+                    .filter(|(i, s)| s.stiffness != 0.0 && (x[*i] < s.lower || x[*i] > s.upper))
+                    .count();
+                let mut ja = vec![vec![0.0; nx + ny]; nx + nu];
+                let mut jd = ja.clone();
+                for c in 0..nx + nu {
+                    sx.fill(0.0);
+                    su.fill(0.0);
+                    if c < nx {
+                        sx[c] = 1.0;
+                    } else {
+                        su[c - nx] = 1.0;
+                    }
+                    ana.directional_derivative(0.0, &x, &u, &sx, &su, &mut dxa, &mut dya)
+                        .unwrap();
+                    dual.directional_derivative(0.0, &x, &u, &sx, &su, &mut dxd, &mut dyd)
+                        .unwrap();
+                    ja[c] = dxa.iter().chain(&dya).copied().collect();
+                    jd[c] = dxd.iter().chain(&dyd).copied().collect();
+                }
+                for r in 0..nx + ny {
+                    let scale = jd.iter().fold(1.0f64, |m, col| m.max(col[r].abs()));
+                    for c in 0..nx + nu {
+                        worst = worst.max((ja[c][r] - jd[c][r]).abs() / scale);
+                    }
+                }
+            }
+            eprintln!(
+                "{name}: analytic vs dual directional derivatives, 1000 states, \
+                 {stop_active} active stops: {worst:e}"
+            );
+            assert!(
+                stops == 0 || stop_active > 100,
+                "{name}: stops rarely active"
+            );
+            assert!(worst < 1e-12, "{name}: {worst:e}");
+        }
+    }
+
+    /// A timing, not a check (the test above is): µs per full Jacobian of (der(x), y) with
+    /// respect to (x, u) through the `Model` hook, one seed per column as an importer asks,
+    /// at 200 points, analytical path against the dual path. Run with `--ignored --nocapture`.
+    #[test]
+    #[ignore]
+    fn fmu_jacobian_timing() {
+        for (name, rel) in [
+            ("ur5", "ur_description/urdf/ur5_robot.urdf"),
+            ("panda", "panda_description/urdf/panda.urdf"),
+        ] {
+            let d: &'static Described<TreeRobot> = Box::leak(Box::new(Described::new(
+                TreeConfig::new(urdf(rel)),
+                name,
+                name,
+                "test",
+            )));
+            let iface = &d.interface;
+            let values = iface.start_values();
+            let p = Parameters {
+                real: &values.real,
+                int: &values.int,
+                boolean: &values.boolean,
+            };
+            let mut ana = TreeRobot::build(&d.config, &d.layout, &p).unwrap();
+            let mut dual = TreeRobot::build(&d.config, &d.layout, &p).unwrap();
+            dual.jacobian = None;
+            let (nx, nu, ny) = (ana.state_len(), iface.n_inputs, iface.n_outputs);
+            let mut u = vec![0.3; nu];
+            let (mut sx, mut su) = (vec![0.0; nx], vec![0.0; nu]);
+            let (mut dx, mut dy) = (vec![0.0; nx], vec![0.0; ny]);
+            for (how, m) in [("analytical", &mut ana), ("duals", &mut dual)] {
+                let t = std::time::Instant::now();
+                for k in 0..200 {
+                    let x: Vec<f64> = (0..nx).map(|i| ((k * 7 + i) as f64).sin()).collect();
+                    u[0] = k as f64 * 0.01;
+                    for c in 0..nx + nu {
+                        sx.fill(0.0);
+                        su.fill(0.0);
+                        if c < nx {
+                            sx[c] = 1.0;
+                        } else {
+                            su[c - nx] = 1.0;
+                        }
+                        m.directional_derivative(0.0, &x, &u, &sx, &su, &mut dx, &mut dy)
+                            .unwrap();
+                    }
+                }
+                let us = t.elapsed().as_secs_f64() / 200.0 * 1e6;
+                eprintln!(
+                    "{name} {how}: {us:.1} µs per full Jacobian ({} columns)",
+                    nx + nu
+                );
+            }
+        }
+    }
 }

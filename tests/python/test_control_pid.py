@@ -94,8 +94,10 @@ def test_direct_feedthrough_is_declared():
     all_ct = sorted(f"{v}[{i}]" for v in ("q_ref", "qd_ref", "qdd_ref", "q", "qd") for i in range(1, 7))
     assert all(ct[f"tau[{i}]"] == all_ct for i in range(1, 7))
     inv = outputs_with_dependencies(fmu_path("InverseDynamicsRRR"))
-    assert inv["tau[2]"] == sorted(f"{v}[{i}]" for v in ("q", "qd", "qdd") for i in (1, 2, 3))
-    assert inv["tau_gravity[2]"] == ["q[1]", "q[2]", "q[3]"]
+    # Joint 1 turns about the axis of gravity: no torque depends on its angle.
+    assert inv["tau[2]"] == sorted(
+        ["q[2]", "q[3]"] + [f"{v}[{i}]" for v in ("qd", "qdd") for i in (1, 2, 3)])
+    assert inv["tau_gravity[2]"] == ["q[2]", "q[3]"]
     traj = outputs_with_dependencies(fmu_path("QuinticTrajectory6"))
     assert all(deps == [] for deps in traj.values())
 

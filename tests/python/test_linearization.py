@@ -4,11 +4,15 @@
 - ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ of generated FMUs (UR5 and Panda from example-robot-data's URDFs,
   ZORO-1 from its DH table examples/dh/zoro1.toml) through fmpy's FMU2Model at 1,000 random
   states each, against Pinocchio's `computeABADerivatives` (its analytical derivatives of ABA,
-  Carpentier & Mansard, RSS 2018) on Pinocchio's own model: 1e-9 of each matrix's scale. Ours are
-  forward-mode dual numbers through the same ABA the FMU integrates, so both sides are exact up
-  to double rounding along different recursions (measured: 3.7e-12 ZORO-1, 4.3e-15 UR5,
-  1.5e-13 Panda). Joint friction is set to 0
+  Carpentier & Mansard, RSS 2018) on Pinocchio's own model: 1e-9 of each matrix's scale. The
+  tree FMUs (ZORO-1, UR5, Panda) answer from their analytical Jacobian (the same RNEA derivatives
+  through M⁻¹, `KinematicTree::aba_derivatives`), the shipped arms by forward-mode dual numbers
+  through the ABA they integrate; both sides are exact up to double rounding along different
+  recursions (measured: 7.2e-12 ZORO-1, 8.5e-15 UR5, 2.9e-13 Panda). Joint friction is set to 0
   through the FMU's parameters (Pinocchio's ABA has none).
+- The tree FMUs again with friction and armature on: Pinocchio with the same `model.armature`
+  at τ − friction(q̇), and the chain rule ∂q̈/∂q̇ −= M⁻¹ diag(friction'(q̇)) (measured: 3.1e-13,
+  1.3e-13, 1.9e-13; 1e-9).
 - Every output's derivatives (q, qd, qdd, energies, powers, frame positions and quaternions) with
   respect to every state and input against central differences of the FMU itself, step
   h = 1e-6·max(1, |x|): truncation O(h²) and rounding O(ε|y|/h) give 1e-6 of the column's
@@ -22,6 +26,10 @@
 - dist/GoughStewart and dist/Quattro (the parallel robots, through fmpy's FMU2Model): the whole
   Jacobian of (der(x), y) with respect to (x, u) against central differences of the FMU, the
   same step and tolerance, at home and at 3 moving states off home.
+- dist/MobileFlex2 and dist/MobileFlex3 (the flexible mobile manipulators, ME and CS): the
+  whole Jacobian against central differences of the FMU at 4 states, 1e-6 of each unknown's
+  scale; CS = ME bit for bit. `robofmu linearize` on MobileFlex2 at rest without gravity and
+  damping: A's oscillating eigenvalues are the bending modes' coupled frequencies.
 - dist/PID6 (CS and ME): the PID law's derivatives in closed form on each branch of the
   saturation (unsaturated: the gains; saturated: zero, and the anti-windup's -1/T_t), 1e-12.
 - The command line: `robofmu linearize` writes the JSON (names, A, B, C, D); an unknown
@@ -51,6 +59,7 @@ TOOL_ENV = {**os.environ, "PYTHONPATH": str(ROOT / "python")}
 
 SAMPLES = 1000
 REL = 1e-9
+V_EPS = 1e-3  # the FMU's Coulomb regularisation velocity
 
 
 @pytest.fixture(scope="module")
@@ -184,6 +193,61 @@ def test_acceleration_jacobians_match_pinocchio_aba_derivatives(fmus, name):
         assert e < REL, f"{name} {k}: {e:.2e}"
 
 
+@pytest.mark.parametrize("name", ["zoro1", "ur5", "panda"])
+def test_tree_jacobians_with_friction_and_armature_match_pinocchio(fmus, name):
+    """The tree FMUs answer from their analytical Jacobian (Carpentier & Mansard's RNEA
+    derivatives and M⁻¹, cached per point) with friction and armature on: against Pinocchio's
+    computeABADerivatives with the same armature (model.armature) at τ − friction(q̇), and the
+    chain rule for the friction, ∂q̈/∂q̇ = ∂ABA/∂q̇ − M⁻¹ diag(friction'(q̇)), at 1,000 random
+    states (a fifth of the rates inside the Coulomb regularisation), 1e-9 of each matrix's
+    scale as above."""
+    fmu, model0 = fmus[name]
+    model = model0.copy()
+    n = model.nv
+    viscous, coulomb = 0.1 * np.arange(1, n + 1), 0.3 * np.ones(n)
+    armature = 0.01 * np.arange(1, n + 1)
+    model.armature = armature
+    data = model.createData()
+    values = {}
+    for i in range(n):
+        values[f"joint[{i + 1}].viscous"] = viscous[i]
+        values[f"joint[{i + 1}].coulomb"] = coulomb[i]
+        values[f"joint[{i + 1}].armature"] = armature[i]
+    me = lz.ModelExchange(fmu, values)
+    try:
+        q_states, qd_states = named(me, "state.q[", me.states), named(me, "state.qd[", me.states)
+        qdd = named(me, "der(state.qd[", me.derivatives)
+        assert len(q_states) == n and len(qd_states) == n and len(me.inputs) == n
+        x = me.state()
+        rng = np.random.default_rng(17)
+        worst = {"dq": 0.0, "dv": 0.0, "dtau": 0.0}
+        for k in range(SAMPLES):
+            q, qp = ours_and_pin_configs(model, rng, "fixed", n)
+            v, tau = rng.uniform(-2, 2, n), rng.uniform(-5, 5, n)
+            if k % 5 == 0:
+                v = rng.uniform(-3 * V_EPS, 3 * V_EPS, n)
+            x[:n], x[n:2 * n] = q, v
+            me.set_states(x)
+            me.set_inputs(tau)
+            jac = me.jacobian(qdd, q_states + qd_states + me.inputs)
+            z = np.clip(v / V_EPS, -20, 20)
+            friction = viscous * v + coulomb * np.tanh(z)
+            dfriction = viscous + np.where(np.abs(v / V_EPS) <= 20,
+                                           coulomb / V_EPS * (1 - np.tanh(z) ** 2), 0.0)
+            ddq_dq, ddq_dv, minv = pin.computeABADerivatives(model, data, qp, v, tau - friction)
+            minv = np.triu(minv) + np.triu(minv, 1).T
+            ddq_dv = ddq_dv - minv * dfriction[None, :]
+            for key, ref, ours in (("dq", ddq_dq, jac[:, :n]), ("dv", ddq_dv, jac[:, n:2 * n]),
+                                   ("dtau", minv, jac[:, 2 * n:])):
+                worst[key] = max(worst[key], rel_err(ours, ref))
+    finally:
+        me.close()
+    print(f"{name} (friction, armature on): ∂q̈/∂(q, q̇, τ) vs Pinocchio at {SAMPLES} states, "
+          "worst relative error " + ", ".join(f"{k} {e:.1e}" for k, e in worst.items()))
+    for key, e in worst.items():
+        assert e < REL, f"{name} {key}: {e:.2e}"
+
+
 @pytest.mark.parametrize("name", ["zoro1", "ur5", "Zoro1.fmu", "RRRArm.fmu"])
 def test_output_jacobians_match_central_differences_of_the_fmu(fmus, name):
     fmu, _ = fmus[name]
@@ -300,6 +364,122 @@ def test_parallel_robot_jacobians_match_central_differences_of_the_fmu(name):
           f"at 4 states: worst {worst:.1e} of the column scale")
 
 
+def flex_state_sizes(me):
+    """Natural size of each MobileFlex state: modal amplitudes 1e-4 (m or rad, what their
+    loads give), their rates 1e-2, everything else 1. Θ holds each link's joint angle
+    followed by its modes, counted from the link's delta outputs."""
+    theta = []
+    i = 1
+    while any(v.name.startswith(f"link[{i}].") for v in me.outputs):
+        modes = sum(1 for v in me.outputs
+                    if v.name.startswith(f"link[{i}].") and ".delta[" in v.name)
+        theta += [1.0] + [1e-4] * modes
+        i += 1
+    sizes = []
+    for v in me.states:
+        name = v.name
+        if name.startswith("state.theta["):
+            sizes.append(theta[int(name[12:-1]) - 1])
+        elif name.startswith("state.u[") and int(name[8:-1]) <= len(theta):
+            sizes.append(1e-2 if theta[int(name[8:-1]) - 1] < 1 else 1.0)
+        else:
+            sizes.append(1.0)
+    return np.array(sizes)
+
+
+# A generic initial point: joints off home and moving, the platform driving and turning,
+# every torque on.
+FLEX_AT = {"q0[1]": 0.3, "q0[2]": -0.6, "qd0[1]": 0.4, "qd0[2]": -0.3, "base.v0": 0.2,
+           "base.phid0": 0.15, "tau[1]": 0.5, "tau[2]": -1.0, "tauR": 0.3, "tauL": -0.2}
+
+
+@pytest.mark.parametrize("name", ["MobileFlex2", "MobileFlex3"])
+def test_flexible_manipulator_jacobians_match_central_differences_of_the_fmu(name):
+    """The whole Jacobian of (der(x), y) of dist/MobileFlex2 and dist/MobileFlex3 (fmpy's
+    FMU2Model) against central differences of the FMU at a moving initial point and 3 random
+    states: step h = 1e-4 of each known's natural size (flex_state_sizes; 1 along the
+    quasi-velocities, in which f and g are quadratic). Its truncation h²|f'''|/6 is ~1e-9 of
+    the unknown's scale, its rounding κε/h ~2e-8 (κ ≈ 1e4, the amplification by the
+    stiff-mode inertia matrix, tests/flex_jacobian.rs). Asserted: 1e-6 of the unknown's scale
+    (its largest change under a change of one known by its natural size: a stiff row's
+    rounding is that of its largest terms) plus the difference's rounding 4ε|y|/h; measured
+    worst 2.7e-8 (MobileFlex2), 5.0e-8 (MobileFlex3). In Co-Simulation (FMU2Slave) the same
+    calls at the same point give the same numbers bit for bit. (The quasi-static mode, a
+    Boolean parameter ModelExchange cannot set, is checked in tests/flex_jacobian.rs.)"""
+    fmu = fmu_path(name)
+    at = FLEX_AT
+    me = lz.ModelExchange(fmu, at)
+    try:
+        unknowns = me.derivatives + me.outputs
+        knowns = me.states + me.inputs
+        sizes = flex_state_sizes(me)
+        # The step's unit: the size, except along the quasi-velocities (1): f and g are
+        # quadratic in them (Korayem & Shafei, eqs. 54-56: I(Θ) does not depend on u), so a
+        # central difference along them has no truncation error and a longer step only cuts
+        # its rounding.
+        rates = np.array([v.name.startswith("state.u[") for v in me.states])
+        scales = np.concatenate([np.where(rates, 1.0, sizes), np.ones(len(me.inputs))])
+        rng = np.random.default_rng(5)
+        x0, u0 = me.state(), me.get(me.inputs)
+        jac0 = me.jacobian(unknowns, knowns)
+        worst = 0.0
+        for sample in range(4):
+            x, u = x0.copy(), u0.copy()
+            if sample:
+                x = x0 + sizes * rng.uniform(-1, 1, me.nx)
+                u = rng.uniform(-2, 2, len(u0))
+            me.set_states(x)
+            me.set_inputs(u)
+            jac = me.jacobian(unknowns, knowns)
+            fd = np.empty_like(jac)
+            rounding = np.empty_like(jac)
+            for j in range(len(knowns)):
+                is_state = j < me.nx
+                h = 1e-4 * scales[j]
+
+                def shifted(d):
+                    if is_state:
+                        xp = x.copy()
+                        xp[j] += d
+                        me.set_states(xp)
+                    else:
+                        up = u.copy()
+                        up[j - me.nx] += d
+                        me.set_inputs(up)
+                    return np.concatenate([me.state_derivative(), me.get(me.outputs)])
+
+                plus, minus = shifted(h), shifted(-h)
+                me.set_states(x)
+                me.set_inputs(u)
+                fd[:, j] = (plus - minus) / (2 * h)
+                rounding[:, j] = 4 * np.finfo(float).eps * np.maximum(np.abs(plus),
+                                                                       np.abs(minus)) / h
+            # Each unknown's scale: its largest change under a change of one known by its
+            # natural size (the stiff rows' rounding is that of their largest terms).
+            weight = np.concatenate([sizes, np.ones(len(me.inputs))])
+            row = np.max(np.abs(jac) * weight, axis=1)[:, None]
+            err = np.abs(jac - fd) * weight
+            excess = err - (1e-6 * row + rounding * weight)
+            worst = max(worst, np.max(np.where(row > 0, err / np.where(row > 0, row, 1), 0)))
+            k, j = np.unravel_index(np.argmax(excess), excess.shape)
+            assert excess[k, j] <= 0, (
+                f"{name}: d {unknowns[k].name} / d {knowns[j].name} = {jac[k, j]}, "
+                f"central difference {fd[k, j]}")
+    finally:
+        me.close()
+    cs, vr = initialised_slave(fmu, at)
+    try:
+        for j, known in enumerate(knowns):
+            col = np.array(cs.getDirectionalDerivative(
+                [v.valueReference for v in unknowns], [known.valueReference], [1.0]))
+            assert np.array_equal(col, jac0[:, j]), f"{name}: CS and ME differ on {known.name}"
+    finally:
+        cs.terminate()
+        cs.freeInstance()
+    print(f"{name}: {len(unknowns)}×{len(knowns)} Jacobian of (der(x), y) vs central differences "
+          f"at 4 states: worst {worst:.1e} of the unknown's scale; CS = ME bit for bit")
+
+
 def test_cosimulation_gives_the_same_directional_derivatives(fmus):
     fmu, _ = fmus["ur5"]
     at = {"q0[2]": -0.7, "qd0[3]": 0.4, "tau[1]": 1.5}
@@ -389,7 +569,8 @@ def test_the_command_line_writes_the_linearisation_and_refuses_bad_input(fmus, t
         ([str(fmu), "--at", "q[2]=1"], "'q[2]' has causality output"),
         ([str(fmu), "--at", "q0[2]"], "is not NAME=VALUE"),
         ([str(tmp_path / "missing.fmu")], "missing.fmu: no such file"),
-        ([fmu_path("SensorCTGoughStewart")], "providesDirectionalDerivative=false"),
+        # A trajectory has no input to differentiate with respect to.
+        ([fmu_path("QuinticTrajectory3")], "providesDirectionalDerivative=false"),
     ]
     for args, message in bad:
         target = tmp_path / "bad.json"
@@ -431,3 +612,33 @@ def test_pid_fmu_of_dist_has_the_law_s_derivatives_on_each_branch():
         assert abs(d_rate - want) <= 1e-12 * max(1.0, abs(want)), (j, d_rate, want)
     s.terminate()
     s.freeInstance()
+
+
+def test_mobile_flex2_linearisation_rings_at_its_coupled_bending_frequencies(tmp_path):
+    """`robofmu linearize` on dist/MobileFlex2 at rest without gravity (g = 0) and damping
+    (γ = K_v = 0), joints and platform free (zero torques). There Re = Q - bias vanishes, so
+    the quasi-accelerations linearise to -I(Θ)⁻¹ K Θ (Korayem & Shafei, eqs. 40-41, 54): A's
+    eigenvalues are 0 (the rigid motions, the pose, the wheels, the energies) and ±iω of the
+    two coupled bending modes, with ω² the eigenvalues of K v = ω² I v. Their ω/2π against the
+    frequencies the model reports for this configuration: the first coupled frequency
+    `robofmu flex "by=1,1"` prints (135.94 Hz, two decimals) to 0.01 Hz, the second the FMU
+    documentation's table gives (266 Hz, rounded) to 0.5 Hz; the oscillating pairs undamped
+    to 1e-9 of ω (the Jacobian is exact; the rest is the eigen solver's rounding)."""
+    out = tmp_path / "lin.json"
+    at = "g=0,link[1].gamma=0,link[2].gamma=0,link[1].kv=0,link[2].kv=0"
+    r = subprocess.run([str(TOOL), "linearize", str(fmu_path("MobileFlex2")), "--at", at,
+                        "-o", str(out)], capture_output=True, text=True, env=TOOL_ENV)
+    assert r.returncode == 0, r.stderr
+    lin = json.loads(out.read_text())
+    eig = np.linalg.eigvals(np.array(lin["A"]))
+    scale = np.max(np.abs(eig))
+    oscillating = eig[np.abs(eig.imag) > 1e-6 * scale]
+    rigid = eig[np.abs(eig.imag) <= 1e-6 * scale]
+    assert len(oscillating) == 4, eig
+    assert np.max(np.abs(rigid)) <= 1e-6 * scale, rigid
+    assert np.max(np.abs(oscillating.real) / np.abs(oscillating.imag)) <= 1e-9, oscillating
+    freqs = np.sort(np.abs(oscillating.imag[oscillating.imag > 0])) / (2 * np.pi)
+    print(f"MobileFlex2 linearised at rest (g = 0, no damping): bending modes at "
+          f"{freqs[0]:.4f} Hz and {freqs[1]:.4f} Hz")
+    assert abs(freqs[0] - 135.94) <= 0.01, freqs
+    assert abs(freqs[1] - 266.0) <= 0.5, freqs

@@ -22,6 +22,7 @@
 
 use super::FlexError;
 use nalgebra::{DMatrix, DVector, Field, Matrix3, Scalar, Vector3};
+use num_dual::{Dual64, DualNum};
 use std::cmp::Ordering;
 
 /// The number type the recursion runs on.
@@ -43,6 +44,23 @@ impl KernelScalar for f64 {
     #[inline(always)]
     fn sqrt(self) -> Self {
         f64::sqrt(self)
+    }
+}
+
+/// Forward-mode dual numbers: the recursion evaluated once on them gives its exact
+/// directional derivative (fmi2GetDirectionalDerivative), the model's constants with zero ε.
+impl KernelScalar for Dual64 {
+    #[inline(always)]
+    fn from_f64(v: f64) -> Self {
+        Dual64::from_re(v)
+    }
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        DualNum::sin_cos(&self)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        DualNum::sqrt(&self)
     }
 }
 
@@ -188,7 +206,8 @@ impl<T: KernelScalar> Workspace<T> {
 }
 
 impl Kernel<f64> {
-    /// The same constants in another scalar type (the operation count, `op_count.rs`).
+    /// The same constants in another scalar type (the operation count, `op_count.rs`; dual
+    /// numbers for the directional derivatives, the constants with zero ε).
     pub(crate) fn convert<U: KernelScalar>(&self) -> Kernel<U> {
         let v = |x: &Vector3<f64>| x.map(U::from_f64);
         let m3 = |x: &Matrix3<f64>| x.map(U::from_f64);

@@ -40,7 +40,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub use super::gibbs_appell::Workspace;
-use super::gibbs_appell::{Kernel, KernelLink};
+use super::gibbs_appell::{Kernel, KernelLink, KernelScalar};
 pub use super::link_modes::BendingBasis;
 pub use super::link_modes::ModeCounts;
 use super::link_modes::{link_modes_held, loaded_ends, LinkMode};
@@ -48,7 +48,8 @@ use super::mode_integrals::{LinkIntegralInput, LinkIntegrals};
 use super::section::{SectionProperties, SectionShape};
 use super::timoshenko::MAX_BENDING_MODES;
 use super::{require_non_negative, require_positive, FlexError};
-use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
+use nalgebra::{DMatrix, DVector, Matrix3, RealField, Vector3};
+use num_dual::Dual64;
 use std::f64::consts::FRAC_PI_2;
 
 /// Platform and driving wheels (doc/models.md §5).
@@ -262,6 +263,56 @@ pub struct MobileManipulator {
     links: Vec<LinkModel>,
     layout: StateLayout,
     kernel: Kernel<f64>,
+    /// The same constants in dual numbers (zero ε): the directional derivatives.
+    dual: Kernel<Dual64>,
+}
+
+/// The scalars the whole model runs on, through the same generic code (monomorphised, so
+/// the f64 path is the one it always was): f64, and forward-mode dual numbers for the exact
+/// directional derivatives of the FMUs (`fmi2GetDirectionalDerivative`).
+pub trait FlexScalar: KernelScalar + RealField {
+    /// The recursion's constants in this scalar.
+    fn kernel(mm: &MobileManipulator) -> &Kernel<Self>;
+    /// The value (the real part of a dual number): for the checks that choose a branch.
+    fn value(self) -> f64;
+}
+
+impl FlexScalar for f64 {
+    #[inline(always)]
+    fn kernel(mm: &MobileManipulator) -> &Kernel<f64> {
+        &mm.kernel
+    }
+    #[inline(always)]
+    fn value(self) -> f64 {
+        self
+    }
+}
+
+impl FlexScalar for Dual64 {
+    #[inline(always)]
+    fn kernel(mm: &MobileManipulator) -> &Kernel<Dual64> {
+        &mm.dual
+    }
+    #[inline(always)]
+    fn value(self) -> f64 {
+        self.re
+    }
+}
+
+/// An f64 constant as T (exact for f64, zero ε for a dual number).
+#[inline(always)]
+pub(crate) fn cst<T: FlexScalar>(v: f64) -> T {
+    <T as KernelScalar>::from_f64(v)
+}
+
+fn axis<T: FlexScalar>(v: &Vector3<f64>) -> Vector3<T> {
+    v.map(cst::<T>)
+}
+
+fn rot_y_in<T: FlexScalar>(a: T) -> Matrix3<T> {
+    let (s, c) = KernelScalar::sin_cos(a);
+    let (z, o) = (T::zero(), T::one());
+    Matrix3::new(c, z, s, z, o, z, -s, z, c)
 }
 
 pub(crate) const X: Vector3<f64> = Vector3::new(1.0, 0.0, 0.0);
@@ -292,14 +343,18 @@ pub fn joint_twist(k: usize) -> f64 {
     }
 }
 
-fn check_finite(name: &str, v: &[f64]) -> Result<(), FlexError> {
-    match v.iter().position(|x| !x.is_finite()) {
-        Some(i) => Err(FlexError::NonFinite(format!("{name}[{i}] = {}", v[i]))),
+/// Every value (real part) finite, or an error naming the first that is not.
+pub(crate) fn check_finite<T: FlexScalar>(name: &str, v: &[T]) -> Result<(), FlexError> {
+    match v.iter().position(|x| !x.value().is_finite()) {
+        Some(i) => Err(FlexError::NonFinite(format!(
+            "{name}[{i}] = {}",
+            v[i].value()
+        ))),
         None => Ok(()),
     }
 }
 
-fn check_len(name: &str, v: &[f64], n: usize) -> Result<(), FlexError> {
+fn check_len<T>(name: &str, v: &[T], n: usize) -> Result<(), FlexError> {
     if v.len() == n {
         Ok(())
     } else {
@@ -469,6 +524,7 @@ impl MobileManipulator {
             params,
             links,
             layout,
+            dual: kernel.convert(),
             kernel,
         })
     }
@@ -488,6 +544,11 @@ impl MobileManipulator {
     /// A workspace sized for this model (allocates; do it once).
     pub fn workspace(&self) -> Workspace {
         self.kernel.workspace()
+    }
+
+    /// A workspace in another scalar (dual numbers for the directional derivatives).
+    pub fn workspace_in<T: FlexScalar>(&self) -> Workspace<T> {
+        T::kernel(self).workspace()
     }
 
     /// The recursion's constants (f64), e.g. to convert to another scalar type.
@@ -528,15 +589,26 @@ impl MobileManipulator {
         check_len("out", out, self.layout.quasi)?;
         check_finite("tau_joints", tau_joints)?;
         check_finite("tau_r, tau_l", &[tau_r, tau_l])?;
-        out.iter_mut().for_each(|v| *v = 0.0);
+        self.input_forces_in(tau_joints, tau_r, tau_l, out);
+        Ok(())
+    }
+
+    /// [`Self::input_forces`] in any scalar, lengths and values unchecked.
+    pub(crate) fn input_forces_in<T: FlexScalar>(
+        &self,
+        tau_joints: &[T],
+        tau_r: T,
+        tau_l: T,
+        out: &mut [T],
+    ) {
+        out.iter_mut().for_each(|v| *v = T::zero());
         for (lm, t) in self.links.iter().zip(tau_joints) {
             out[lm.offset] = *t;
         }
         let pf = &self.params.platform;
         let nt = self.layout.theta;
-        out[nt] = (tau_r + tau_l) / pf.wheel_radius;
-        out[nt + 1] = pf.half_track * (tau_r - tau_l) / pf.wheel_radius;
-        Ok(())
+        out[nt] = (tau_r + tau_l) / cst(pf.wheel_radius);
+        out[nt + 1] = cst::<T>(pf.half_track) * (tau_r - tau_l) / cst(pf.wheel_radius);
     }
 
     /// Inverse dynamics, Gibbs–Appell form (eqs. 50–53): ∂S/∂u̇ + ∂D/∂u + ∂V/∂Θ (gravity in
@@ -572,16 +644,32 @@ impl MobileManipulator {
     ) -> Result<(), FlexError> {
         self.check_theta_u(theta, u)?;
         check_len("udot", udot, self.layout.quasi)?;
+        check_len("tau_joints", tau_joints, self.links.len())?;
+        check_finite("tau_joints", tau_joints)?;
+        check_finite("tau_r, tau_l", &[tau_r, tau_l])?;
+        self.quasi_accelerations_in(ws, theta, u, tau_joints, tau_r, tau_l, udot)?;
+        check_finite("quasi-accelerations", udot)
+    }
+
+    /// [`Self::quasi_accelerations`] in any scalar, lengths and values unchecked.
+    #[allow(clippy::too_many_arguments)] // same inputs as `derivatives`, split state
+    pub(crate) fn quasi_accelerations_in<T: FlexScalar>(
+        &self,
+        ws: &mut Workspace<T>,
+        theta: &[T],
+        u: &[T],
+        tau_joints: &[T],
+        tau_r: T,
+        tau_l: T,
+        udot: &mut [T],
+    ) -> Result<(), FlexError> {
         // The generalised input forces go through udot, then the kernel overwrites it.
-        self.input_forces(tau_joints, tau_r, tau_l, udot)?;
+        self.input_forces_in(tau_joints, tau_r, tau_l, udot);
         let mut q_in = std::mem::replace(&mut ws.input, DVector::zeros(0));
         q_in.copy_from_slice(udot);
-        let res = self
-            .kernel
-            .forward_dynamics(ws, theta, u, q_in.as_slice(), udot);
+        let res = T::kernel(self).forward_dynamics(ws, theta, u, q_in.as_slice(), udot);
         ws.input = q_in;
-        res?;
-        check_finite("quasi-accelerations", udot)
+        res
     }
 
     /// Time derivative of the ODE state (layout [`StateLayout`]).
@@ -594,30 +682,63 @@ impl MobileManipulator {
         tau_l: f64,
         dx: &mut [f64],
     ) -> Result<(), FlexError> {
+        self.derivatives_checked(ws, x, tau_joints, tau_r, tau_l, dx)
+    }
+
+    /// [`Self::derivatives`] in any scalar, with its checks (on the values).
+    pub(crate) fn derivatives_checked<T: FlexScalar>(
+        &self,
+        ws: &mut Workspace<T>,
+        x: &[T],
+        tau_joints: &[T],
+        tau_r: T,
+        tau_l: T,
+        dx: &mut [T],
+    ) -> Result<(), FlexError> {
         let l = self.layout;
         check_len("x", x, l.len)?;
         check_len("dx", dx, l.len)?;
         check_finite("x", x)?;
+        check_len("tau_joints", tau_joints, self.links.len())?;
+        check_finite("tau_joints", tau_joints)?;
+        check_finite("tau_r, tau_l", &[tau_r, tau_l])?;
+        self.derivatives_in(ws, x, tau_joints, tau_r, tau_l, dx)?;
+        check_finite("quasi-accelerations", &dx[l.velocities..])
+    }
+
+    /// [`Self::derivatives`] in any scalar, lengths and values unchecked.
+    pub(crate) fn derivatives_in<T: FlexScalar>(
+        &self,
+        ws: &mut Workspace<T>,
+        x: &[T],
+        tau_joints: &[T],
+        tau_r: T,
+        tau_l: T,
+        dx: &mut [T],
+    ) -> Result<(), FlexError> {
+        let l = self.layout;
         self.position_rates(x, dx);
         let theta = &x[..l.theta];
         let u = &x[l.velocities..];
         let (_, udot) = dx.split_at_mut(l.velocities);
-        self.quasi_accelerations(ws, theta, u, tau_joints, tau_r, tau_l, udot)
+        self.quasi_accelerations_in(ws, theta, u, tau_joints, tau_r, tau_l, udot)
     }
 
     /// The kinematic part of the state derivative: Θ' = u_Θ, the platform pose from (v_A, φ̇)
     /// and φ, the wheel angles from (v_A, φ̇) (lengths checked by the caller).
-    pub(crate) fn position_rates(&self, x: &[f64], dx: &mut [f64]) {
+    pub(crate) fn position_rates<T: FlexScalar>(&self, x: &[T], dx: &mut [T]) {
         let l = self.layout;
         let u = &x[l.velocities..];
         let (va, phi, phid) = (u[l.theta], x[l.pose + 2], u[l.theta + 1]);
         let pf = &self.params.platform;
+        let (b, r) = (cst::<T>(pf.half_track), cst::<T>(pf.wheel_radius));
+        let (sin, cos) = KernelScalar::sin_cos(phi);
         dx[..l.theta].copy_from_slice(&u[..l.theta]);
-        dx[l.pose] = va * phi.cos();
-        dx[l.pose + 1] = va * phi.sin();
+        dx[l.pose] = va * cos;
+        dx[l.pose + 1] = va * sin;
         dx[l.pose + 2] = phid;
-        dx[l.wheels] = (va + pf.half_track * phid) / pf.wheel_radius;
-        dx[l.wheels + 1] = (va - pf.half_track * phid) / pf.wheel_radius;
+        dx[l.wheels] = (va + b * phid) / r;
+        dx[l.wheels + 1] = (va - b * phid) / r;
     }
 
     /// Kinetic energy T (J), directly from the link velocities (not from I(Θ)).
@@ -628,59 +749,72 @@ impl MobileManipulator {
         u: &[f64],
     ) -> Result<f64, FlexError> {
         self.check_theta_u(theta, u)?;
-        self.kernel.configure(ws, theta);
+        Ok(self.kinetic_energy_in(ws, theta, u))
+    }
+
+    /// [`Self::kinetic_energy`] in any scalar, lengths and values unchecked.
+    pub(crate) fn kinetic_energy_in<T: FlexScalar>(
+        &self,
+        ws: &mut Workspace<T>,
+        theta: &[T],
+        u: &[T],
+    ) -> T {
+        let kernel = T::kernel(self);
+        kernel.configure(ws, theta);
         let pf = &self.params.platform;
         let nt = self.layout.theta;
         let (va, phid) = (u[nt], u[nt + 1]);
-        let (wr, wl) = (
-            (va + pf.half_track * phid) / pf.wheel_radius,
-            (va - pf.half_track * phid) / pf.wheel_radius,
-        );
-        let mut t = 0.5 * pf.mass * (va * va + pf.com_offset.powi(2) * phid * phid)
-            + 0.5 * pf.yaw_inertia * phid * phid
-            + 0.5 * pf.wheel_inertia * (wr * wr + wl * wl);
+        let (b, r) = (cst::<T>(pf.half_track), cst::<T>(pf.wheel_radius));
+        let (wr, wl) = ((va + b * phid) / r, (va - b * phid) / r);
+        let half = cst::<T>(0.5);
+        let mut t = half * cst(pf.mass) * (va * va + cst::<T>(pf.com_offset.powi(2)) * phid * phid)
+            + half * cst(pf.yaw_inertia) * phid * phid
+            + half * cst(pf.wheel_inertia) * (wr * wr + wl * wl);
+        let (x, y, z) = (axis::<T>(&X), axis::<T>(&Y), axis::<T>(&Z));
         let rt = ws.r01.transpose();
-        let omega_in = rt * (Y * phid);
-        let mut omega = omega_in + Z * u[0];
-        let mut v = rt * (X * va - Z * (pf.com_offset * phid));
+        let omega_in = rt * (y * phid);
+        let mut omega = omega_in + z * u[0];
+        let mut v = rt * (x * va - z * (cst::<T>(pf.com_offset) * phid));
         let n = self.links.len();
         for i in 0..n {
             let lm = &self.links[i];
-            let li = &lm.integrals;
+            let li = &kernel.links[i];
             let m = li.m;
             let dd = &u[lm.offset + 1..lm.offset + 1 + m];
             let w = &ws.links[i];
             let mut s_dot = Vector3::zeros();
             let mut p_dot = Vector3::zeros();
             let mut omega_e = Vector3::zeros();
-            let mut wa = 0.0;
-            let mut qq = 0.0;
+            let mut wa = T::zero();
+            let mut qq = T::zero();
             for k in 0..m {
                 s_dot += li.c1[k] * dd[k];
                 p_dot += li.tip_r[k] * dd[k];
                 omega_e += w.e_tip[k] * dd[k];
                 wa += omega.dot(&w.alpha[k]) * dd[k];
                 for j in 0..m {
-                    qq += dd[k] * dd[j] * (li.c3[(k, j)] + li.c7[(k, j)]);
+                    // C3 + C7, summed in f64 when the kernel was built.
+                    qq += dd[k] * dd[j] * li.modal_mass[(k, j)];
                 }
             }
-            t += 0.5 * li.mass * v.norm_squared()
+            t += half * li.mass * v.norm_squared()
                 + v.dot(&(omega.cross(&w.s) + s_dot))
-                + 0.5 * omega.dot(&(w.b9 * omega))
+                + half * omega.dot(&(w.b9 * omega))
                 + wa
-                + 0.5 * qq;
+                + half * qq;
             if i + 1 < n {
                 let r = w.r_next.transpose();
                 let v_tip = v + omega.cross(&w.p) + p_dot;
                 let om_in = r * (omega + omega_e);
-                omega = om_in + Z * u[self.links[i + 1].offset];
+                omega = om_in + z * u[self.links[i + 1].offset];
                 v = r * v_tip;
             }
         }
         for (lm, lp) in self.links.iter().zip(&self.params.links) {
-            t += 0.5 * lp.armature * u[lm.offset].powi(2);
+            let q = u[lm.offset];
+            t += cst::<T>(0.5 * lp.armature) * (q * q);
         }
-        Ok(t)
+        t
     }
 
     /// Potential energy V (J): gravity of the links and tip mass (reference: A on the
@@ -689,29 +823,44 @@ impl MobileManipulator {
     pub fn potential_energy(&self, ws: &mut Workspace, theta: &[f64]) -> Result<f64, FlexError> {
         check_len("theta", theta, self.layout.theta)?;
         check_finite("theta", theta)?;
-        self.kernel.configure(ws, theta);
-        self.forward_positions(ws, 0.0, 0.0, 0.0, theta);
-        let g = self.params.gravity;
-        let mut v = 0.0;
-        for (lm, w) in self.links.iter().zip(&ws.links) {
-            let li = &lm.integrals;
+        Ok(self.potential_energy_in(ws, theta))
+    }
+
+    /// [`Self::potential_energy`] in any scalar, lengths and values unchecked.
+    pub(crate) fn potential_energy_in<T: FlexScalar>(
+        &self,
+        ws: &mut Workspace<T>,
+        theta: &[T],
+    ) -> T {
+        let kernel = T::kernel(self);
+        kernel.configure(ws, theta);
+        let zero = T::zero();
+        self.forward_positions(ws, zero, zero, zero);
+        let g = cst::<T>(self.params.gravity);
+        let half = cst::<T>(0.5);
+        let mut v = T::zero();
+        for ((lm, li), w) in self.links.iter().zip(&kernel.links).zip(&ws.links) {
             v += g * (li.mass * w.o_abs.y + (w.r_abs * w.s).y);
             let o = lm.offset + 1;
             for j in 0..li.m {
                 for k in 0..li.m {
-                    v += 0.5 * theta[o + j] * li.stiffness[(j, k)] * theta[o + k];
+                    v += half * theta[o + j] * li.stiffness[(j, k)] * theta[o + k];
                 }
             }
         }
-        Ok(v)
+        v
     }
 
     /// Dissipation power 2D = Σ δ̇ᵀ D δ̇ (W).
     pub fn dissipation_power(&self, u: &[f64]) -> Result<f64, FlexError> {
         check_len("u", u, self.layout.quasi)?;
-        let mut p = 0.0;
-        for lm in &self.links {
-            let li = &lm.integrals;
+        Ok(self.dissipation_power_in(u))
+    }
+
+    /// [`Self::dissipation_power`] in any scalar, length unchecked.
+    pub(crate) fn dissipation_power_in<T: FlexScalar>(&self, u: &[T]) -> T {
+        let mut p = T::zero();
+        for (lm, li) in self.links.iter().zip(&T::kernel(self).links) {
             let o = lm.offset + 1;
             for j in 0..li.m {
                 for k in 0..li.m {
@@ -719,17 +868,17 @@ impl MobileManipulator {
                 }
             }
         }
-        Ok(p)
+        p
     }
 
     /// Absolute frames (paper inertial frame) of every link for a platform at (x_A, y_A, φ)
     /// (world coordinates of A). Needs `configure` first.
-    fn forward_positions(&self, ws: &mut Workspace, xa: f64, ya: f64, phi: f64, theta: &[f64]) {
-        let _ = theta;
+    fn forward_positions<T: FlexScalar>(&self, ws: &mut Workspace<T>, xa: T, ya: T, phi: T) {
         let pf = &self.params.platform;
-        let r0 = rot_y(phi);
-        let a = Vector3::new(xa, 0.0, -ya);
-        let mut o = a + r0 * (X * pf.com_offset + Y * pf.base_height);
+        let r0 = rot_y_in(phi);
+        let a = Vector3::new(xa, T::zero(), -ya);
+        let (x, y) = (axis::<T>(&X), axis::<T>(&Y));
+        let mut o = a + r0 * (x * cst::<T>(pf.com_offset) + y * cst::<T>(pf.base_height));
         let mut r = r0 * ws.r01;
         for w in ws.links.iter_mut() {
             w.r_abs = r;
@@ -745,15 +894,25 @@ impl MobileManipulator {
         let l = self.layout;
         check_len("x", x, l.len)?;
         check_finite("x", x)?;
-        let theta = &x[..l.theta];
-        self.kernel.configure(ws, theta);
-        self.forward_positions(ws, x[l.pose], x[l.pose + 1], x[l.pose + 2], theta);
+        let (position, rotation) = self.end_effector_pose_in(ws, x);
+        Ok(Pose { position, rotation })
+    }
+
+    /// [`Self::end_effector_pose`] (position, rotation) in any scalar, x unchecked.
+    pub(crate) fn end_effector_pose_in<T: FlexScalar>(
+        &self,
+        ws: &mut Workspace<T>,
+        x: &[T],
+    ) -> (Vector3<T>, Matrix3<T>) {
+        let l = self.layout;
+        T::kernel(self).configure(ws, &x[..l.theta]);
+        self.forward_positions(ws, x[l.pose], x[l.pose + 1], x[l.pose + 2]);
         let last = &ws.links[self.links.len() - 1];
-        let p = paper_to_world();
-        Ok(Pose {
-            position: p * (last.o_abs + last.r_abs * last.p),
-            rotation: p * last.r_abs * last.r_next,
-        })
+        let p = paper_to_world().map(cst::<T>);
+        (
+            p * (last.o_abs + last.r_abs * last.p),
+            p * last.r_abs * last.r_next,
+        )
     }
 
     /// World positions (z up) of A, G, O1, every joint and the deflected tip, from the full
@@ -765,7 +924,7 @@ impl MobileManipulator {
         let theta = &x[..l.theta];
         self.kernel.configure(ws, theta);
         let (xa, ya, phi) = (x[l.pose], x[l.pose + 1], x[l.pose + 2]);
-        self.forward_positions(ws, xa, ya, phi, theta);
+        self.forward_positions(ws, xa, ya, phi);
         let pf = &self.params.platform;
         let p = paper_to_world();
         let a = Vector3::new(xa, 0.0, -ya);
@@ -798,7 +957,7 @@ impl MobileManipulator {
             }
         }
         self.kernel.configure(ws, &theta);
-        self.forward_positions(ws, x[l.pose], x[l.pose + 1], x[l.pose + 2], &theta);
+        self.forward_positions(ws, x[l.pose], x[l.pose + 1], x[l.pose + 2]);
         let p = paper_to_world();
         let n = stations.max(2);
         Ok(self
@@ -833,18 +992,28 @@ impl MobileManipulator {
     ) -> Result<Vector3<f64>, FlexError> {
         let l = self.layout;
         check_len("x", x, l.len)?;
+        check_finite("x", x)?;
+        Ok(self.rigid_end_effector_position_in(ws, x))
+    }
+
+    /// [`Self::rigid_end_effector_position`] in any scalar, x unchecked.
+    pub(crate) fn rigid_end_effector_position_in<T: FlexScalar>(
+        &self,
+        ws: &mut Workspace<T>,
+        x: &[T],
+    ) -> Vector3<T> {
+        let l = self.layout;
         // Zero the modal coordinates in a copy of Θ held in the workspace's rhs buffer.
         let mut buf = std::mem::replace(&mut ws.rhs, DVector::zeros(0));
-        buf.fill(0.0);
+        buf.fill(T::zero());
         for lm in &self.links {
             buf[lm.offset] = x[lm.offset];
         }
-        check_finite("x", x)?;
-        self.kernel.configure(ws, &buf.as_slice()[..l.theta]);
-        self.forward_positions(ws, x[l.pose], x[l.pose + 1], x[l.pose + 2], &[]);
+        T::kernel(self).configure(ws, &buf.as_slice()[..l.theta]);
+        self.forward_positions(ws, x[l.pose], x[l.pose + 1], x[l.pose + 2]);
         ws.rhs = buf;
         let last = &ws.links[self.links.len() - 1];
-        Ok(paper_to_world() * (last.o_abs + last.r_abs * last.p))
+        paper_to_world().map(cst::<T>) * (last.o_abs + last.r_abs * last.p)
     }
 
     /// World velocity of point A from the state (for the no-side-slip check).

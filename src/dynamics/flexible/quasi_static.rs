@@ -21,8 +21,9 @@
 
 use super::gibbs_appell::cholesky_solve_in_place;
 use super::link_modes::ModeKind;
+use super::mobile_manipulator::{cst, FlexScalar};
 use super::{FlexError, MobileManipulator, Workspace};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, Scalar};
 
 /// Passes of the fixed-point iteration, always: a fixed cost and a smooth right-hand side
 /// (a pass count that varied with the state would make it jump). Measured on MobileFlex3
@@ -40,28 +41,30 @@ pub const PASSES: usize = 2;
 const VALIDITY: f64 = 0.1;
 
 /// Which coordinates are quasi-static, the factor of their stiffness, and the scratch of
-/// one evaluation (allocated once by [`QuasiStatic::new`]).
+/// one evaluation (allocated once by [`QuasiStatic::new`]), in the scalar T: f64, or dual
+/// numbers ([`QuasiStatic::in_scalar`]) for the exact directional derivative of the two
+/// passes.
 #[derive(Clone, Debug)]
-pub struct QuasiStatic {
+pub struct QuasiStatic<T: Scalar = f64> {
     /// Indices in Θ (and in the quasi-velocities) of the quasi-static modal coordinates.
     coords: Vec<usize>,
     /// Indices of the quasi-velocities that stay dynamic.
     dynamic: Vec<usize>,
     /// K_ss⁻¹ (a few coordinates: a dense inverse).
-    compliance: DMatrix<f64>,
-    theta: Vec<f64>,
-    u: Vec<f64>,
-    q_in: Vec<f64>,
-    bias: DVector<f64>,
-    reduced: DMatrix<f64>,
-    accel: DVector<f64>,
-    residual: DVector<f64>,
-    step: DVector<f64>,
+    compliance: DMatrix<T>,
+    theta: Vec<T>,
+    u: Vec<T>,
+    q_in: Vec<T>,
+    bias: DVector<T>,
+    reduced: DMatrix<T>,
+    accel: DVector<T>,
+    residual: DVector<T>,
+    step: DVector<T>,
     /// Passes of the last evaluation.
     iterations: usize,
 }
 
-impl QuasiStatic {
+impl QuasiStatic<f64> {
     /// The modes of the given kinds become quasi-static; `None` when the model has none.
     pub fn new(mm: &MobileManipulator, kinds: &[ModeKind]) -> Result<Option<Self>, FlexError> {
         let lay = mm.layout();
@@ -117,6 +120,27 @@ impl QuasiStatic {
         }))
     }
 
+    /// The same quasi-static coordinates with the scratch in another scalar.
+    pub fn in_scalar<T: FlexScalar>(&self) -> QuasiStatic<T> {
+        let v = |x: &[f64]| x.iter().map(|&a| cst::<T>(a)).collect::<Vec<T>>();
+        QuasiStatic {
+            coords: self.coords.clone(),
+            dynamic: self.dynamic.clone(),
+            compliance: self.compliance.map(cst::<T>),
+            theta: v(&self.theta),
+            u: v(&self.u),
+            q_in: v(&self.q_in),
+            bias: self.bias.map(cst::<T>),
+            reduced: self.reduced.map(cst::<T>),
+            accel: self.accel.map(cst::<T>),
+            residual: self.residual.map(cst::<T>),
+            step: self.step.map(cst::<T>),
+            iterations: 0,
+        }
+    }
+}
+
+impl<T: FlexScalar> QuasiStatic<T> {
     /// Indices in Θ of the quasi-static coordinates.
     pub fn coords(&self) -> &[usize] {
         &self.coords
@@ -128,12 +152,12 @@ impl QuasiStatic {
     }
 
     /// Θ of the last evaluation, the quasi-static δ_s solved.
-    pub fn theta(&self) -> &[f64] {
+    pub fn theta(&self) -> &[T] {
         &self.theta
     }
 
     /// Quasi-velocities of the last evaluation (the quasi-static rates are zero).
-    pub fn u(&self) -> &[f64] {
+    pub fn u(&self) -> &[T] {
         &self.u
     }
 
@@ -144,12 +168,12 @@ impl QuasiStatic {
     pub fn derivatives(
         &mut self,
         mm: &MobileManipulator,
-        ws: &mut Workspace,
-        x: &[f64],
-        tau_joints: &[f64],
-        tau_r: f64,
-        tau_l: f64,
-        dx: &mut [f64],
+        ws: &mut Workspace<T>,
+        x: &[T],
+        tau_joints: &[T],
+        tau_r: T,
+        tau_l: T,
+        dx: &mut [T],
     ) -> Result<(), FlexError> {
         let l = mm.layout();
         for (name, v) in [("x", x.len()), ("dx", dx.len())] {
@@ -160,13 +184,31 @@ impl QuasiStatic {
                 )));
             }
         }
-        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
-            return Err(FlexError::NonFinite(format!("x[{i}] = {}", x[i])));
+        if let Some(i) = x.iter().position(|v| !v.value().is_finite()) {
+            return Err(FlexError::NonFinite(format!("x[{i}] = {}", x[i].value())));
         }
-        mm.input_forces(tau_joints, tau_r, tau_l, &mut self.q_in)?;
+        if tau_joints.len() != mm.links().len() {
+            return Err(FlexError::Dimension(format!(
+                "tau_joints has length {} but must have length {}",
+                tau_joints.len(),
+                mm.links().len()
+            )));
+        }
+        for (name, v) in [
+            ("tau_joints", tau_joints),
+            ("tau_r, tau_l", &[tau_r, tau_l]),
+        ] {
+            if let Some(i) = v.iter().position(|v| !v.value().is_finite()) {
+                return Err(FlexError::NonFinite(format!(
+                    "{name}[{i}] = {}",
+                    v[i].value()
+                )));
+            }
+        }
+        mm.input_forces_in(tau_joints, tau_r, tau_l, &mut self.q_in);
         mm.position_rates(x, dx);
         for &i in &self.coords {
-            dx[i] = 0.0;
+            dx[i] = T::zero();
         }
         let q_in = std::mem::take(&mut self.q_in);
         let res = self.quasi_accelerations(mm, ws, x, &q_in, &mut dx[l.velocities..]);
@@ -175,12 +217,12 @@ impl QuasiStatic {
     }
 
     /// x with the quasi-static coordinates of the last evaluation: δ_s solved, δ̇_s = 0.
-    pub fn resolved_state(&self, mm: &MobileManipulator, x: &[f64], out: &mut [f64]) {
+    pub fn resolved_state(&self, mm: &MobileManipulator, x: &[T], out: &mut [T]) {
         let l = mm.layout();
         out.copy_from_slice(x);
         for &i in &self.coords {
             out[i] = self.theta[i];
-            out[l.velocities + i] = 0.0;
+            out[l.velocities + i] = T::zero();
         }
     }
 
@@ -190,19 +232,19 @@ impl QuasiStatic {
     pub fn quasi_accelerations(
         &mut self,
         mm: &MobileManipulator,
-        ws: &mut Workspace,
-        x: &[f64],
-        q_in: &[f64],
-        udot: &mut [f64],
+        ws: &mut Workspace<T>,
+        x: &[T],
+        q_in: &[T],
+        udot: &mut [T],
     ) -> Result<(), FlexError> {
         let lay = mm.layout();
-        let kernel = mm.kernel();
+        let kernel = T::kernel(mm);
         self.theta.copy_from_slice(&x[..lay.theta]);
         self.u
             .copy_from_slice(&x[lay.velocities..lay.velocities + lay.quasi]);
         for &i in &self.coords {
-            self.theta[i] = 0.0;
-            self.u[i] = 0.0;
+            self.theta[i] = T::zero();
+            self.u[i] = T::zero();
         }
         for pass in 1..=PASSES {
             kernel.configure(ws, &self.theta);
@@ -225,13 +267,15 @@ impl QuasiStatic {
                 }
                 self.residual[a] = r;
             }
-            self.step.gemv(1.0, &self.compliance, &self.residual, 0.0);
+            self.step
+                .gemv(T::one(), &self.compliance, &self.residual, T::zero());
+            // The checks choose no branch of the equations: on the value alone.
             let mut largest: f64 = 0.0;
             let mut change: f64 = 0.0;
             for (a, &i) in self.coords.iter().enumerate() {
                 self.theta[i] -= self.step[a];
-                largest = largest.max(self.theta[i].abs());
-                change = change.max(self.step[a].abs());
+                largest = largest.max(self.theta[i].value().abs());
+                change = change.max(self.step[a].value().abs());
             }
             if !(change.is_finite() && largest.is_finite()) {
                 return Err(FlexError::NonFinite(format!(
@@ -253,7 +297,7 @@ impl QuasiStatic {
             udot[i] = self.accel[a];
         }
         for &i in &self.coords {
-            udot[i] = 0.0;
+            udot[i] = T::zero();
         }
         self.iterations = PASSES;
         Ok(())

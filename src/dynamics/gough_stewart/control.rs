@@ -2,6 +2,7 @@
 //! (eq. 53) and sensor-based on the leg variables (eq. 54).
 
 use super::{GoughStewart, GsError, GsWorkspace, Pose, Twist, LEGS};
+use crate::dynamics::spatial::Real;
 use nalgebra::Vector3;
 
 /// Gains of [`cartesian_pd_command`] (1/s², 1/s), the same on every axis.
@@ -72,16 +73,17 @@ impl GoughStewart {
 /// `ω = φ̇ a + θ̇ b + ψ̇ e_z` with `a = Rz Ry e_x`, `b = Rz e_y`, and its derivative
 /// `ω̇ = φ̈ a + θ̈ b + ψ̈ e_z + φ̇ (ψ̇ e_z + θ̇ b) × a + θ̇ ψ̇ e_z × b`.
 /// Returns `(R as a quaternion, ω, ω̇)`.
-pub fn rpy_motion(
-    rpy: &Vector3<f64>,
-    rpy_d: &Vector3<f64>,
-    rpy_dd: &Vector3<f64>,
-) -> (nalgebra::UnitQuaternion<f64>, Vector3<f64>, Vector3<f64>) {
+/// Generic in the scalar (dual numbers: the computed-torque controller's derivatives).
+pub fn rpy_motion<T: Real>(
+    rpy: &Vector3<T>,
+    rpy_d: &Vector3<T>,
+    rpy_dd: &Vector3<T>,
+) -> (nalgebra::UnitQuaternion<T>, Vector3<T>, Vector3<T>) {
     let (sy, cy) = rpy.z.sin_cos();
     let (sp, cp) = rpy.y.sin_cos();
     let a = Vector3::new(cy * cp, sy * cp, -sp);
-    let b = Vector3::new(-sy, cy, 0.0);
-    let c = Vector3::z();
+    let b = Vector3::new(-sy, cy, T::zero());
+    let c = Vector3::<T>::z();
     let w = a * rpy_d.x + b * rpy_d.y + c * rpy_d.z;
     let w_zy = c * rpy_d.z + b * rpy_d.y;
     let w_dot = a * rpy_dd.x

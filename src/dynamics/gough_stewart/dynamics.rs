@@ -312,13 +312,15 @@ impl GoughStewart {
 
     /// Inverse dynamics: leg forces `f` (N) that produce the twist rate `twist_dot`
     /// (`(v̇, ω̇)`, world frame), solving `J_invᵀ (f − φ + s) = A(X) τ̇ + b` by LU.
-    pub fn inverse_dynamics(
+    /// Generic in the scalar: dual numbers give the controllers' exact derivatives (the LU
+    /// solve differentiates exactly).
+    pub fn inverse_dynamics<T: Real>(
         &self,
-        ws: &mut GsWorkspace,
-        pose: &Pose,
-        twist: &Twist,
-        twist_dot: &Twist,
-    ) -> Result<[f64; LEGS], GsError> {
+        ws: &mut GsWorkspace<T>,
+        pose: &Pose<T>,
+        twist: &Twist<T>,
+        twist_dot: &Twist<T>,
+    ) -> Result<[T; LEGS], GsError> {
         check_twist(twist_dot, "twist_dot.v", "twist_dot.w")?;
         self.mass_matrix_and_bias(ws, pose, twist)?;
         let wrench = ws.mass * twist_dot.to_vector() + ws.bias;
@@ -332,11 +334,11 @@ impl GoughStewart {
     }
 
     /// Solves `J_invᵀ f = wrench` with the Jacobian in `ws`.
-    fn forces_for_wrench(
+    fn forces_for_wrench<T: Real>(
         &self,
-        ws: &GsWorkspace,
-        wrench: &Vector6<f64>,
-    ) -> Result<[f64; LEGS], GsError> {
+        ws: &GsWorkspace<T>,
+        wrench: &Vector6<T>,
+    ) -> Result<[T; LEGS], GsError> {
         let f = ws
             .j_inv
             .transpose()

@@ -10,17 +10,18 @@
 //! (`C (CᵀC)^{-1/2}`, closed form for 2×2), the one non-linear step.
 
 use super::{
-    check_finite3, check_finite_slice, check_pose, GoughStewart, GsError, Pose, Twist, LEGS,
+    check_finite3, check_finite_slice, check_pose, re, GoughStewart, GsError, Pose, Twist, LEGS,
 };
+use crate::dynamics::spatial::{cst, Real};
 use nalgebra::{Matrix2, Matrix3, Rotation3, SMatrix, SVector, UnitQuaternion, Vector2, Vector3};
 
 /// Normalised copies of measured directions (a measured direction need not be unit).
-fn unit_directions(u: &[Vector3<f64>; LEGS]) -> Result<[Vector3<f64>; LEGS], GsError> {
+fn unit_directions<T: Real>(u: &[Vector3<T>; LEGS]) -> Result<[Vector3<T>; LEGS], GsError> {
     let mut out = [Vector3::zeros(); LEGS];
     for (o, ui) in out.iter_mut().zip(u) {
         check_finite3(ui, "leg.u")?;
         let n = ui.norm();
-        if n < 1e-12 {
+        if re(n) < 1e-12 {
             return Err(GsError::DegenerateMeasurement {
                 what: "a leg direction has zero length",
             });
@@ -31,17 +32,19 @@ fn unit_directions(u: &[Vector3<f64>; LEGS]) -> Result<[Vector3<f64>; LEGS], GsE
 }
 
 /// Nearest orthonormal pair to the columns of `c` (3×2), completed to a rotation.
-fn rotation_from_two_columns(c: &SMatrix<f64, 3, 2>) -> Result<Matrix3<f64>, GsError> {
+/// Generic in the scalar; the tests of degeneracy look at the real parts.
+fn rotation_from_two_columns<T: Real>(c: &SMatrix<T, 3, 2>) -> Result<Matrix3<T>, GsError> {
     let s = c.transpose() * c; // 2×2 SPD when the columns are independent
     let det = s.determinant();
-    if det.is_nan() || det <= 1e-12 * s.trace().powi(2) {
+    let (det_re, trace_re) = (re(det), re(s.trace()));
+    if det_re.is_nan() || det_re <= 1e-12 * trace_re.powi(2) {
         return Err(GsError::DegenerateMeasurement {
             what: "the leg data do not determine the orientation",
         });
     }
     // S^{1/2} = (S + √det I) / √(tr S + 2 √det) for a 2×2 SPD matrix.
     let sd = det.sqrt();
-    let sqrt_s = (s + Matrix2::identity() * sd) / (s.trace() + 2.0 * sd).sqrt();
+    let sqrt_s = (s + Matrix2::identity() * sd) / (s.trace() + sd * cst::<T>(2.0)).sqrt();
     let inv_sqrt = sqrt_s.try_inverse().ok_or(GsError::DegenerateMeasurement {
         what: "the leg data do not determine the orientation",
     })?;
@@ -56,22 +59,24 @@ impl GoughStewart {
     /// are the platform points in the world; the pair relations give
     /// `[R e_x, R e_y] = (Σ (P_i − P̄) d_iᵀ) (Σ d_i d_iᵀ)⁻¹` with `d_i` the in-plane parts of
     /// `B_i − B̄`, then `t = P̄ − R B̄`. Exact for exact data.
-    pub fn estimate_pose_from_legs(
+    /// Generic in the scalar (dual numbers: the sensor-based controller's derivatives).
+    pub fn estimate_pose_from_legs<T: Real>(
         &self,
-        u: &[Vector3<f64>; LEGS],
-        q: &[f64; LEGS],
-    ) -> Result<Pose, GsError> {
+        u: &[Vector3<T>; LEGS],
+        q: &[T; LEGS],
+    ) -> Result<Pose<T>, GsError> {
         check_finite_slice(q, "leg.q")?;
         let u = unit_directions(u)?;
-        let pts: [Vector3<f64>; LEGS] = std::array::from_fn(|i| self.base_points[i] + u[i] * q[i]);
-        let mean = pts.iter().sum::<Vector3<f64>>() / LEGS as f64;
-        let mut m = SMatrix::<f64, 3, 2>::zeros();
+        let pts: [Vector3<T>; LEGS] =
+            std::array::from_fn(|i| self.base_points[i].map(cst::<T>) + u[i] * q[i]);
+        let mean = pts.iter().sum::<Vector3<T>>() / cst::<T>(LEGS as f64);
+        let mut m = SMatrix::<T, 3, 2>::zeros();
         for (pt, b) in pts.iter().zip(&self.platform_points) {
             let d = b - self.platform_centroid;
-            m += (pt - mean) * Vector2::new(d.x, d.y).transpose();
+            m += (pt - mean) * Vector2::new(cst::<T>(d.x), cst::<T>(d.y)).transpose();
         }
-        let rot = rotation_from_two_columns(&(m * self.planar_gram_inv))?;
-        let t = mean - rot * self.platform_centroid;
+        let rot = rotation_from_two_columns(&(m * self.planar_gram_inv.map(cst::<T>)))?;
+        let t = mean - rot * self.platform_centroid.map(cst::<T>);
         Ok(Pose::new(
             t,
             UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(rot)),
@@ -142,14 +147,15 @@ impl GoughStewart {
     /// `ω = (Σ |δ_i|² I − δ_i δ_iᵀ)⁻¹ Σ δ_i × (Ḃ_i − Ḃ̄)` with `δ_i = R (B_i − B̄)`, then
     /// `v = Ḃ̄ − ω × R B̄`. Only the orientation of `pose` is used (e.g. from
     /// [`Self::estimate_pose_from_legs`]).
-    pub fn estimate_twist(
+    /// Generic in the scalar, as [`Self::estimate_pose_from_legs`].
+    pub fn estimate_twist<T: Real>(
         &self,
-        pose: &Pose,
-        u: &[Vector3<f64>; LEGS],
-        q: &[f64; LEGS],
-        u_dot: &[Vector3<f64>; LEGS],
-        q_dot: &[f64; LEGS],
-    ) -> Result<Twist, GsError> {
+        pose: &Pose<T>,
+        u: &[Vector3<T>; LEGS],
+        q: &[T; LEGS],
+        u_dot: &[Vector3<T>; LEGS],
+        q_dot: &[T; LEGS],
+    ) -> Result<Twist<T>, GsError> {
         check_pose(pose)?;
         check_finite_slice(q, "leg.q")?;
         check_finite_slice(q_dot, "leg.qd")?;
@@ -160,16 +166,15 @@ impl GoughStewart {
         let rot = UnitQuaternion::new_normalize(*pose.orientation.quaternion())
             .to_rotation_matrix()
             .into_inner();
-        let b_dot: [Vector3<f64>; LEGS] =
-            std::array::from_fn(|i| u[i] * q_dot[i] + u_dot[i] * q[i]);
-        let mean = b_dot.iter().sum::<Vector3<f64>>() / LEGS as f64;
+        let b_dot: [Vector3<T>; LEGS] = std::array::from_fn(|i| u[i] * q_dot[i] + u_dot[i] * q[i]);
+        let mean = b_dot.iter().sum::<Vector3<T>>() / cst::<T>(LEGS as f64);
         let mut moment = Vector3::zeros();
         for (bd, b) in b_dot.iter().zip(&self.platform_points) {
-            let delta = rot * (b - self.platform_centroid);
+            let delta = rot * (b - self.platform_centroid).map(cst::<T>);
             moment += delta.cross(&(bd - mean));
         }
-        let w = rot * (self.rotational_gram_inv * (rot.transpose() * moment));
-        let v = mean - w.cross(&(rot * self.platform_centroid));
+        let w = rot * (self.rotational_gram_inv.map(cst::<T>) * (rot.transpose() * moment));
+        let v = mean - w.cross(&(rot * self.platform_centroid.map(cst::<T>)));
         Ok(Twist::new(v, w))
     }
 

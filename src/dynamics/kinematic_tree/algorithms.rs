@@ -32,8 +32,8 @@ pub struct TreeData<T: Real> {
     root_rot: Matrix3<T>,
     root_pos: Vector3<T>,
     /// World poses of the bodies and links, filled by `forward_kinematics`.
-    body_rot: Vec<Matrix3<T>>,
-    body_pos: Vec<Vector3<T>>,
+    pub(super) body_rot: Vec<Matrix3<T>>,
+    pub(super) body_pos: Vec<Vector3<T>>,
     link_rot: Vec<Matrix3<T>>,
     link_pos: Vec<Vector3<T>>,
     /// Body velocities (angular, linear at the body origin) in body coordinates.
@@ -182,7 +182,7 @@ impl<T: Real> KinematicTree<T> {
     }
 
     #[inline(always)]
-    fn update_motion(&self, q: &[T], data: &mut TreeData<T>) {
+    pub(super) fn update_motion(&self, q: &[T], data: &mut TreeData<T>) {
         assert_eq!(
             q.len(),
             self.nq,
@@ -306,7 +306,7 @@ impl<T: Real> KinematicTree<T> {
         }
     }
 
-    fn body_world_poses(&self, data: &mut TreeData<T>) {
+    pub(super) fn body_world_poses(&self, data: &mut TreeData<T>) {
         for b in 0..self.bodies.len() {
             let (r, p) = self.local_pose(b, data);
             let (r, p) = match self.bodies[b].parent {

@@ -8,6 +8,7 @@
 //! so that dual numbers give exact derivatives.
 
 mod algorithms;
+mod derivatives;
 pub mod description;
 mod model;
 #[cfg(test)]
@@ -15,4 +16,5 @@ mod tests;
 
 pub use crate::dynamics::spatial::Real;
 pub use algorithms::TreeData;
+pub use derivatives::AbaDerivatives;
 pub use model::{pose_frame, rotation_rpy, BodyMotion, KinematicTree, TreeError, ROOT_JOINT_NAME};

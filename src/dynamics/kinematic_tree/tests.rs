@@ -953,3 +953,102 @@ fn f64_and_dual_evaluations_agree_and_sizes_follow_the_root() {
     let vd: Vec<Dual64> = v.iter().map(|&x| Dual64::from(x)).collect();
     assert_eq!(t, dual.kinetic_energy(&qd, &vd, &mut dd).re);
 }
+
+/// Column `j` of the Jacobian of `f(q, v, x)` w.r.t. `[q, v, x]` by one dual evaluation.
+fn dual_column(
+    z: &[f64],
+    j: usize,
+    nq: usize,
+    nv: usize,
+    mut f: impl FnMut(&[Dual64], &[Dual64], &[Dual64]) -> Vec<f64>,
+) -> Vec<f64> {
+    let s: Vec<Dual64> = z
+        .iter()
+        .enumerate()
+        .map(|(i, &x)| Dual64::new(x, if i == j { 1.0 } else { 0.0 }))
+        .collect();
+    f(&s[..nq], &s[nq..nq + nv], &s[nq + nv..])
+}
+
+/// max |a − b| / max(1, max |b|) over a matrix given column by column.
+fn rel_cols(a: &nalgebra::DMatrix<f64>, cols: &[Vec<f64>]) -> f64 {
+    let scale = cols.iter().flatten().fold(1.0f64, |m, x| m.max(x.abs()));
+    let mut e = 0.0f64;
+    for (j, c) in cols.iter().enumerate() {
+        for (i, x) in c.iter().enumerate() {
+            e = e.max((a[(i, j)] - x).abs());
+        }
+    }
+    e / scale
+}
+
+#[test]
+fn analytic_rnea_and_aba_derivatives_match_dual_numbers() {
+    // Random fixed-root trees (revolute, continuous and prismatic joints, arbitrary axes,
+    // armature, merged fixed links) and the ZORO-1 chain as a tree: Carpentier & Mansard's
+    // recursions against forward-mode duals of the engine's own RNEA and ABA, column by
+    // column. Both are exact up to rounding along different recursions: 1e-12 of the scale
+    // for RNEA's; ABA's go through M⁻¹, so 1e-14 of the scale times cond(M).
+    let mut rng = Rng(1313);
+    let mut trees: Vec<RobotDescription> = (0..12)
+        .map(|k| random_tree(&mut rng, 3 + k, RootJoint::Fixed))
+        .collect();
+    let q_rot: [Matrix3<f64>; 6] = std::array::from_fn(|i| axis_rotations(&mut rng, i));
+    let (zoro, _) = chain_as_tree(&zoro1(&zoro1_default()).unwrap(), &q_rot);
+    trees.push(zoro);
+    let (mut e_rq, mut e_rv, mut e_aq, mut e_av, mut e_at, mut e_tau, mut e_qdd) =
+        (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for desc in &trees {
+        let tree = KinematicTree::new(desc).unwrap();
+        assert!(tree.has_analytic_derivatives());
+        let dual = tree.cast::<Dual64>();
+        let mut dd = TreeData::new(&dual);
+        let mut data = TreeData::new(&tree);
+        let mut d = AbaDerivatives::new(&tree);
+        let n = tree.nv();
+        for _ in 0..20 {
+            let (q, v, x) = random_state(&mut rng, &tree);
+            let z: Vec<f64> = q.iter().chain(&v).chain(&x).copied().collect();
+            // RNEA at a = x.
+            tree.rnea_derivatives(&q, &v, &x, &mut d);
+            e_tau = e_tau.max(rel(d.tau(), tree.rnea(&q, &v, &x, &mut data)));
+            let rnea_cols: Vec<Vec<f64>> = (0..2 * n)
+                .map(|j| {
+                    dual_column(&z, j, n, n, |q, v, a| {
+                        dual.rnea(q, v, a, &mut dd).iter().map(|x| x.eps).collect()
+                    })
+                })
+                .collect();
+            e_rq = e_rq.max(rel_cols(d.dtau_dq(), &rnea_cols[..n]));
+            e_rv = e_rv.max(rel_cols(d.dtau_dv(), &rnea_cols[n..]));
+            // ABA at tau = x.
+            tree.aba_derivatives(&q, &v, &x, &mut d).unwrap();
+            let qdd = tree.aba(&q, &v, &x, &mut data).unwrap().to_vec();
+            let aba_cols: Vec<Vec<f64>> = (0..3 * n)
+                .map(|j| {
+                    dual_column(&z, j, n, n, |q, v, t| {
+                        let out = dual.aba(q, v, t, &mut dd).unwrap();
+                        out.iter().map(|x| x.eps).collect()
+                    })
+                })
+                .collect();
+            // Both sides solve with M: rounding grows with its condition number κ.
+            let eig = tree.mass_matrix(&q, &mut data).clone().symmetric_eigen();
+            let kappa = eig.eigenvalues.max() / eig.eigenvalues.min();
+            e_aq = e_aq.max(rel_cols(d.dqdd_dq(), &aba_cols[..n]) / kappa);
+            e_av = e_av.max(rel_cols(d.dqdd_dv(), &aba_cols[n..2 * n]) / kappa);
+            e_at = e_at.max(rel_cols(d.dqdd_dtau(), &aba_cols[2 * n..]) / kappa);
+            e_qdd = e_qdd.max(rel(d.qdd(), &qdd) / kappa);
+        }
+    }
+    eprintln!(
+        "analytic vs dual: dtau/dq {e_rq:e}, dtau/dv {e_rv:e}; per unit of cond(M): \
+         dqdd/dq {e_aq:e}, dqdd/dv {e_av:e}, dqdd/dtau {e_at:e}, qdd vs aba {e_qdd:e}; \
+         tau {e_tau:e}"
+    );
+    assert!(e_tau < 1e-12 && e_rq < 1e-12 && e_rv < 1e-12);
+    // 1e-14 κ: ~50 ε per unit of condition number.
+    for e in [e_aq, e_av, e_at, e_qdd] {
+        assert!(e < 1e-14, "{e:e}");
+    }
+}

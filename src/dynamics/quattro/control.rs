@@ -17,31 +17,32 @@
 //! pose and twist reconstructed linearly from the sensor signal.
 
 use super::kinematics::{check_pose, check_twist, twist_vec, wrap_angle, QuattroWorkspace};
-use super::{check_finite, check_finite3, Pose, Quattro, QuattroError, Twist, EPSILON};
+use super::{check_finite, check_finite3, re, Pose, Quattro, QuattroError, Twist, EPSILON};
+use crate::dynamics::spatial::{cst, Real};
 use nalgebra::{Matrix4, SMatrix, SVector, Vector3, Vector4};
 
 /// One sample of the leg sensors.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LegMeasurements {
+pub struct LegMeasurements<T: Real = f64> {
     /// Actuator angles (rad) and rates (rad/s).
-    pub q: [f64; 4],
-    pub qd: [f64; 4],
+    pub q: [T; 4],
+    pub qd: [T; 4],
     /// Forearm directions `x_ai` (unit, world frame) and their rates (1/s).
-    pub forearm_dir: [Vector3<f64>; 4],
-    pub forearm_dir_rate: [Vector3<f64>; 4],
+    pub forearm_dir: [Vector3<T>; 4],
+    pub forearm_dir_rate: [Vector3<T>; 4],
 }
 
 /// Result of [`Quattro::estimate_state`].
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct StateEstimate {
-    pub pose: Pose,
-    pub twist: Twist,
+pub struct StateEstimate<T: Real = f64> {
+    pub pose: Pose<T>,
+    pub twist: Twist<T>,
     /// RMS of the 12 position residuals (m): a consistency check of the measurements.
-    pub pose_residual_rms: f64,
+    pub pose_residual_rms: T,
     /// RMS of the 12 velocity residuals (m/s).
-    pub twist_residual_rms: f64,
+    pub twist_residual_rms: T,
     /// `|(cos θ, sin θ)|` as estimated before normalisation (1 for exact data).
-    pub direction_norm: f64,
+    pub direction_norm: T,
 }
 
 /// Desired trajectory sample: pose, twist and twist derivative.
@@ -118,7 +119,11 @@ impl Quattro {
 
     /// Pose and twist from the leg sensors by linear least squares (the Quattro
     /// counterpart of the parallel-manipulator paper, eq. 56 and its time derivative; see the module comment).
-    pub fn estimate_state(&self, meas: &LegMeasurements) -> Result<StateEstimate, QuattroError> {
+    /// Generic in the scalar (dual numbers: the sensor-based controller's derivatives).
+    pub fn estimate_state<T: Real>(
+        &self,
+        meas: &LegMeasurements<T>,
+    ) -> Result<StateEstimate<T>, QuattroError> {
         for i in 0..4 {
             check_finite(meas.q[i], "measured q")?;
             check_finite(meas.qd[i], "measured qd")?;
@@ -130,22 +135,23 @@ impl Quattro {
         let hh = 0.5 * self.p.nacelle_h;
 
         // Position: rows k of leg i: y_k − ε_i (h/2) e_k = m_i,k, y = (t, cos θ, sin θ).
-        let mut n5 = SMatrix::<f64, 5, 5>::zeros();
-        let mut r5 = SVector::<f64, 5>::zeros();
+        // The rows are constants (f64); the right-hand side carries the measurements.
+        let mut n5 = SMatrix::<T, 5, 5>::zeros();
+        let mut r5 = SVector::<T, 5>::zeros();
         let mut m = [Vector3::zeros(); 4];
         for i in 0..4 {
-            m[i] = self.pivot[i]
-                + l * self.arm_direction(i, meas.q[i])
-                + big_l * meas.forearm_dir[i]
-                + self.offset[i];
+            m[i] = self.pivot[i].map(cst::<T>)
+                + self.arm_direction(i, meas.q[i]) * cst::<T>(l)
+                + meas.forearm_dir[i] * cst::<T>(big_l)
+                + self.offset[i].map(cst::<T>);
             for k in 0..3 {
                 let mut row = SVector::<f64, 5>::zeros();
                 row[k] = 1.0;
                 if k < 2 {
                     row[3 + k] = -EPSILON[i] * hh;
                 }
-                n5 += row * row.transpose();
-                r5 += row * m[i][k];
+                n5 += (row * row.transpose()).map(cst::<T>);
+                r5 += row.map(cst::<T>) * m[i][k];
             }
         }
         let y = n5
@@ -156,32 +162,32 @@ impl Quattro {
             .solve(&r5);
         let t = Vector3::new(y[0], y[1], y[2]);
         let direction_norm = y[3].hypot(y[4]);
-        if !direction_norm.is_finite() || direction_norm <= 0.0 {
+        if !re(direction_norm).is_finite() || re(direction_norm) <= 0.0 {
             return Err(QuattroError::IllPosed {
                 what: "estimated nacelle direction is zero",
             });
         }
         let theta = y[4].atan2(y[3]);
-        let x_e = Vector3::new(y[3], y[4], 0.0);
-        let mut pos_res = 0.0;
+        let x_e = Vector3::new(y[3], y[4], T::zero());
+        let mut pos_res = T::zero();
         for i in 0..4 {
-            pos_res += (t - EPSILON[i] * hh * x_e - m[i]).norm_squared();
+            pos_res += (t - x_e * cst::<T>(EPSILON[i] * hh) - m[i]).norm_squared();
         }
 
         // Velocity: v − ε_i (h/2) ω_z y_e = ℓ q̇_i y_p(q_i) + L ẋ_ai.
         let (s, c) = theta.sin_cos();
-        let y_e = Vector3::new(-s, c, 0.0);
-        let mut n4 = Matrix4::<f64>::zeros();
-        let mut r4 = Vector4::<f64>::zeros();
+        let y_e = Vector3::new(-s, c, T::zero());
+        let mut n4 = Matrix4::<T>::zeros();
+        let mut r4 = Vector4::<T>::zeros();
         let mut n = [Vector3::zeros(); 4];
         for i in 0..4 {
             let (sq, cq) = meas.q[i].sin_cos();
-            let y_p = -sq * self.radial[i] - cq * Vector3::z();
-            n[i] = l * meas.qd[i] * y_p + big_l * meas.forearm_dir_rate[i];
+            let y_p = self.radial[i].map(cst::<T>) * (-sq) - Vector3::<T>::z() * cq;
+            n[i] = y_p * (cst::<T>(l) * meas.qd[i]) + meas.forearm_dir_rate[i] * cst::<T>(big_l);
             for k in 0..3 {
-                let mut row = Vector4::zeros();
-                row[k] = 1.0;
-                row[3] = -EPSILON[i] * hh * y_e[k];
+                let mut row = Vector4::<T>::zeros();
+                row[k] = T::one();
+                row[3] = cst::<T>(-EPSILON[i] * hh) * y_e[k];
                 n4 += row * row.transpose();
                 r4 += row * n[i][k];
             }
@@ -193,15 +199,15 @@ impl Quattro {
             })?
             .solve(&r4);
         let v = Vector3::new(z[0], z[1], z[2]);
-        let mut vel_res = 0.0;
+        let mut vel_res = T::zero();
         for i in 0..4 {
-            vel_res += (v - EPSILON[i] * hh * z[3] * y_e - n[i]).norm_squared();
+            vel_res += (v - y_e * (cst::<T>(EPSILON[i] * hh) * z[3]) - n[i]).norm_squared();
         }
         Ok(StateEstimate {
             pose: Pose { t, theta },
             twist: Twist { v, wz: z[3] },
-            pose_residual_rms: (pos_res / 12.0).sqrt(),
-            twist_residual_rms: (vel_res / 12.0).sqrt(),
+            pose_residual_rms: (pos_res / cst::<T>(12.0)).sqrt(),
+            twist_residual_rms: (vel_res / cst::<T>(12.0)).sqrt(),
             direction_norm,
         })
     }

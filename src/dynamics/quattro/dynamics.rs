@@ -39,7 +39,7 @@
 //! their dampers dissipate.
 
 use super::kinematics::{check_pose, check_twist, twist_vec, vec_twist, QuattroWorkspace};
-use super::{sum, Pose, Quattro, QuattroError, Twist, EPSILON};
+use super::{re, sum, Pose, Quattro, QuattroError, Twist, EPSILON};
 use crate::dynamics::spatial::{cst, Real};
 use nalgebra::{Matrix3x4, Matrix4, Vector3, Vector4};
 
@@ -175,13 +175,14 @@ impl Quattro {
 
     /// Inverse dynamics: actuator torques τ (N·m) that produce the twist derivative
     /// `accel = (v̇, ω̇_z)` at `(pose, twist)`: `τ = J⁻ᵀ (A Ẍ + b) + τ_f`.
-    pub fn inverse_dynamics(
+    /// Generic in the scalar: dual numbers give the controllers' exact derivatives.
+    pub fn inverse_dynamics<T: Real>(
         &self,
-        ws: &mut QuattroWorkspace,
-        pose: &Pose,
-        tw: &Twist,
-        accel: &Twist,
-    ) -> Result<[f64; 4], QuattroError> {
+        ws: &mut QuattroWorkspace<T>,
+        pose: &Pose<T>,
+        tw: &Twist<T>,
+        accel: &Twist<T>,
+    ) -> Result<[T; 4], QuattroError> {
         check_twist(accel, "twist derivative")?;
         self.dynamics_terms(ws, pose, tw)?;
         let wrench = ws.mass * twist_vec(accel) + ws.bias;
@@ -189,11 +190,11 @@ impl Quattro {
     }
 
     /// τ with `Jᵀ (τ − τ_f + τ_s) = wrench`, using the workspace's current terms.
-    pub(super) fn actuator_torques_for(
+    pub(super) fn actuator_torques_for<T: Real>(
         &self,
-        ws: &QuattroWorkspace,
-        wrench: &Vector4<f64>,
-    ) -> Result<[f64; 4], QuattroError> {
+        ws: &QuattroWorkspace<T>,
+        wrench: &Vector4<T>,
+    ) -> Result<[T; 4], QuattroError> {
         self.check_parallel(ws)?;
         let t = ws
             .jac
@@ -201,7 +202,7 @@ impl Quattro {
             .lu()
             .solve(wrench)
             .ok_or(QuattroError::ParallelSingularity {
-                measure: ws.parallel_measure,
+                measure: re(ws.parallel_measure),
                 tol: self.p.parallel_singularity_tol,
             })?;
         let tau = t + ws.friction - ws.stop;

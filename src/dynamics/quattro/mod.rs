@@ -502,9 +502,9 @@ impl Quattro {
     }
 
     /// Arm direction `x_p(q)` of leg `leg`.
-    pub fn arm_direction(&self, leg: usize, q: f64) -> Vector3<f64> {
+    pub fn arm_direction<T: Real>(&self, leg: usize, q: T) -> Vector3<T> {
         let (s, c) = q.sin_cos();
-        c * self.radial[leg] - s * Vector3::z()
+        self.radial[leg].map(cst::<T>) * c - Vector3::<T>::z() * s
     }
 }
 

@@ -8,11 +8,11 @@ use crate::cosim::Sketch;
 use crate::dynamics::gough_stewart::{
     home_pose, rpy_motion, GoughStewart, GsWorkspace, Pose, Twist, LEGS,
 };
-use crate::models::parallel_control::CartesianRobot;
-use crate::models::ports::{
-    declare_array, declare_leg_signals, input_at, inputs, HomeSignals, Port, Quantity, Role, RPY,
-    WXYZ, XYZ,
+use crate::dynamics::spatial::{cst, Real};
+use crate::models::parallel_control::{
+    CartesianRobot, Family, PerScalar, Scalar, Signal, WireFormat,
 };
+use crate::models::ports::{declare_leg_signals, HomeSignals, Quantity, Role, RPY, WXYZ, XYZ};
 use nalgebra::Vector3;
 
 /// Home signals of the default platform (start values of the controllers' inputs).
@@ -41,40 +41,48 @@ static HOME_SIGNALS: std::sync::LazyLock<HomeSignals> = std::sync::LazyLock::new
 /// The Gough–Stewart platform as the generic controllers see it (`crate::models::parallel_control`).
 pub struct GsController {
     model: GoughStewart,
-    ws: GsWorkspace,
+    /// A workspace in f64 and one in dual numbers (exact directional derivatives).
+    ws: PerScalar<GsWorkspaceOf>,
 }
 
-fn pose_from(s: &[f64]) -> Result<Pose, String> {
-    let q = nalgebra::Quaternion::new(s[3], s[4], s[5], s[6]);
-    let n = q.norm();
+/// [`GsWorkspace`] as a [`Family`].
+struct GsWorkspaceOf;
+impl Family for GsWorkspaceOf {
+    type Of<T: Real> = GsWorkspace<T>;
+}
+
+/// The check is on the values; the normalisation differentiates exactly.
+fn pose_from<T: Scalar>(s: &[T]) -> Result<Pose<T>, String> {
+    let n = nalgebra::Quaternion::new(s[3].re(), s[4].re(), s[5].re(), s[6].re()).norm();
     if !(n.is_finite() && n > 0.5) {
         return Err(format!(
             "pose.quat has norm {n}: it must be a unit quaternion (w, x, y, z)"
         ));
     }
+    let q = nalgebra::Quaternion::new(s[3], s[4], s[5], s[6]);
     Ok(Pose::new(
         Vector3::new(s[0], s[1], s[2]),
         nalgebra::UnitQuaternion::new_normalize(q),
     ))
 }
 
-fn write_pose(pose: &Pose, out: &mut [f64]) {
+fn write_pose<T: Real>(pose: &Pose<T>, out: &mut [T]) {
     let mut q = *pose.orientation.quaternion();
-    if q.w < 0.0 {
+    if q.w < T::zero() {
         q = -q;
     }
     out[..3].copy_from_slice(pose.position.as_slice());
     out[3..7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
 }
 
-fn twist_from(s: &[f64]) -> Twist {
+fn twist_from<T: Real>(s: &[T]) -> Twist<T> {
     Twist::new(
         Vector3::new(s[0], s[1], s[2]),
         Vector3::new(s[3], s[4], s[5]),
     )
 }
 
-fn write_twist(t: &Twist, out: &mut [f64]) {
+fn write_twist<T: Real>(t: &Twist<T>, out: &mut [T]) {
     out[..3].copy_from_slice(t.v.as_slice());
     out[3..6].copy_from_slice(t.w.as_slice());
 }
@@ -91,103 +99,48 @@ impl CartesianRobot for GsController {
     fn build(h: &GsRobotParams, p: &Parameters) -> Result<Self, String> {
         Ok(GsController {
             model: h.build(p)?,
-            ws: GsWorkspace::new(),
+            ws: PerScalar {
+                f64: GsWorkspace::new(),
+                dual: GsWorkspace::default(),
+            },
         })
     }
 
-    fn declare_pose(b: &mut InterfaceBuilder, prefix: &str, role: Role) -> Vec<Port> {
-        let home = &HOME_SIGNALS.pose;
-        let mut v = declare_array(
-            b,
-            &format!("{prefix}.p"),
-            "platform position (world)",
-            XYZ,
-            Quantity::Length,
-            input_at(role, home),
-        )
-        .to_vec();
-        v.extend(declare_array(
-            b,
-            &format!("{prefix}.quat"),
-            "platform orientation quaternion (platform to world)",
-            WXYZ,
+    const WIRE: WireFormat = WireFormat {
+        body: "platform",
+        position: "platform position (world)",
+        reference_position: "platform position",
+        orientation: (
+            Signal {
+                name: "quat",
+                what: "orientation quaternion (platform to world)",
+                labels: &WXYZ,
+            },
             Quantity::Dimensionless,
-            input_at(role, &home[3..]),
-        ));
-        v
-    }
+        ),
+        angular: Signal {
+            name: "w",
+            what: "angular velocity (world)",
+            labels: &XYZ,
+        },
+        reference: Signal {
+            name: "rpy",
+            what: "orientation, R = Rz(yaw) Ry(pitch) Rx(roll):",
+            labels: &RPY,
+        },
+    };
 
-    fn declare_twist(b: &mut InterfaceBuilder, prefix: &str, rate: bool, role: Role) -> Vec<Port> {
-        let (lin, ang, what) = if rate {
-            (
-                Quantity::Acceleration,
-                Quantity::AngularAcceleration,
-                "rate of the platform",
-            )
-        } else {
-            (Quantity::Velocity, Quantity::AngularVelocity, "platform")
-        };
-        let mut v = declare_array(
-            b,
-            &format!("{prefix}.v"),
-            &format!("{what} velocity (world)"),
-            XYZ,
-            lin,
-            role,
-        )
-        .to_vec();
-        v.extend(declare_array(
-            b,
-            &format!("{prefix}.w"),
-            &format!("{what} angular velocity (world)"),
-            XYZ,
-            ang,
-            role,
-        ));
-        v
-    }
-
-    fn declare_reference(b: &mut InterfaceBuilder) -> [Vec<InputRef>; 3] {
-        let home = &HOME_SIGNALS.reference;
-        let mut out: [Vec<InputRef>; 3] = Default::default();
-        let names = [
-            ("p", "rpy", ""),
-            ("pd", "rpyd", "rate of the "),
-            ("pdd", "rpydd", "second rate of the "),
-        ];
-        let mut q = (Quantity::Length, Quantity::Angle);
-        for (k, (p, r, what)) in names.iter().enumerate() {
-            // The coordinates start at home, their rates at rest.
-            let (i, j) = if k == 0 {
-                (Role::InputAt(home), Role::InputAt(&home[3..]))
-            } else {
-                (Role::Input, Role::Input)
-            };
-            out[k] = inputs(declare_array(
-                b,
-                &format!("ref.{p}"),
-                &format!("{what}desired platform position"),
-                XYZ,
-                q.0,
-                i,
-            ))
-            .to_vec();
-            out[k].extend(inputs(declare_array(
-                b,
-                &format!("ref.{r}"),
-                &format!("{what}desired platform orientation, R = Rz(yaw) Ry(pitch) Rx(roll):"),
-                RPY,
-                q.1,
-                j,
-            )));
-            q = (q.0.rate(), q.1.rate());
-        }
-        out
+    fn home() -> &'static HomeSignals {
+        &HOME_SIGNALS
     }
 
     fn declare_leg_inputs(b: &mut InterfaceBuilder) -> Vec<InputRef> {
-        let (q, qd, u, ud) =
-            declare_leg_signals(b, &LEG_SIGNALS, Role::Input, Some(&HOME_SIGNALS.legs));
+        let (q, qd, u, ud) = declare_leg_signals(
+            b,
+            &LEG_SIGNALS,
+            (Role::Input, Role::Input),
+            Some(&HOME_SIGNALS.legs),
+        );
         q.iter()
             .chain(&qd)
             .chain(u.iter().flatten())
@@ -209,17 +162,17 @@ impl CartesianRobot for GsController {
             .collect()
     }
 
-    fn inverse_dynamics(
+    fn inverse_dynamics<T: Scalar>(
         &mut self,
-        pose: &[f64],
-        twist: &[f64],
-        acc: &[f64],
-        out: &mut [f64],
+        pose: &[T],
+        twist: &[T],
+        acc: &[T],
+        out: &mut [T],
     ) -> Result<(), String> {
         let f = self
             .model
             .inverse_dynamics(
-                &mut self.ws,
+                T::ws(&mut self.ws),
                 &pose_from(pose)?,
                 &twist_from(twist),
                 &twist_from(acc),
@@ -233,14 +186,14 @@ impl CartesianRobot for GsController {
         sketch_platform(&self.model, &home_pose())
     }
 
-    fn estimate(
+    fn estimate<T: Scalar>(
         &mut self,
-        legs: &[f64],
-        pose: &mut [f64],
-        twist: &mut [f64],
+        legs: &[T],
+        pose: &mut [T],
+        twist: &mut [T],
     ) -> Result<(), String> {
-        let q: [f64; LEGS] = std::array::from_fn(|i| legs[i]);
-        let qd: [f64; LEGS] = std::array::from_fn(|i| legs[LEGS + i]);
+        let q: [T; LEGS] = std::array::from_fn(|i| legs[i]);
+        let qd: [T; LEGS] = std::array::from_fn(|i| legs[LEGS + i]);
         let vec = |base: usize, i: usize| {
             Vector3::new(
                 legs[base + 3 * i],
@@ -248,8 +201,8 @@ impl CartesianRobot for GsController {
                 legs[base + 3 * i + 2],
             )
         };
-        let u: [Vector3<f64>; LEGS] = std::array::from_fn(|i| vec(2 * LEGS, i));
-        let ud: [Vector3<f64>; LEGS] = std::array::from_fn(|i| vec(5 * LEGS, i));
+        let u: [Vector3<T>; LEGS] = std::array::from_fn(|i| vec(2 * LEGS, i));
+        let ud: [Vector3<T>; LEGS] = std::array::from_fn(|i| vec(5 * LEGS, i));
         // the parallel-manipulator paper, eq. (56): pose from the leg pairs, then its time derivative for the twist.
         let p = self
             .model
@@ -264,30 +217,34 @@ impl CartesianRobot for GsController {
         Ok(())
     }
 
-    fn reference(
-        r: &[f64],
-        rd: &[f64],
-        rdd: &[f64],
-        pose: &mut [f64],
-        twist: &mut [f64],
-        acc: &mut [f64],
+    fn reference<T: Scalar>(
+        r: &[T],
+        rd: &[T],
+        rdd: &[T],
+        pose: &mut [T],
+        twist: &mut [T],
+        acc: &mut [T],
     ) {
-        let v = |s: &[f64], k: usize| Vector3::new(s[k], s[k + 1], s[k + 2]);
+        let v = |s: &[T], k: usize| Vector3::new(s[k], s[k + 1], s[k + 2]);
         let (q, w, wd) = rpy_motion(&v(r, 3), &v(rd, 3), &v(rdd, 3));
         write_pose(&Pose::new(v(r, 0), q), pose);
         write_twist(&Twist::new(v(rd, 0), w), twist);
         write_twist(&Twist::new(v(rdd, 0), wd), acc);
     }
 
-    fn pose_error(desired: &[f64], actual: &[f64], e: &mut [f64]) {
+    const DUAL_ESTIMATE: bool = true;
+    const ANGULAR_ACCELERATION_FROM: &'static [&'static [usize]] = &[&[0, 1], &[0, 1], &[0, 2]];
+
+    /// The position difference and the rotation vector of `R_d Rᵀ` ([`Scalar::rotation_vector`]).
+    fn pose_error<T: Scalar>(desired: &[T], actual: &[T], e: &mut [T]) {
         // Both come from write_pose/pose_from, so they are unit quaternions (or the
         // measurement was refused before).
         let (Ok(d), Ok(a)) = (pose_from(desired), pose_from(actual)) else {
-            e.fill(f64::NAN);
+            e.fill(cst(f64::NAN));
             return;
         };
         let et = d.position - a.position;
-        let er = (d.orientation * a.orientation.inverse()).scaled_axis();
+        let er = T::rotation_vector(&(d.orientation * a.orientation.inverse()));
         e[..3].copy_from_slice(et.as_slice());
         e[3..6].copy_from_slice(er.as_slice());
     }

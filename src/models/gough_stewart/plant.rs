@@ -4,7 +4,6 @@ use super::params::{GsRobotParams, LEG_SIGNALS};
 use crate::cosim::interface::{
     InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
 };
-use crate::cosim::model::forward_mode;
 use crate::cosim::scene::{colors, Part};
 use crate::cosim::{Model, Scene, Shape, Sketch};
 use crate::dynamics::gough_stewart::{
@@ -13,7 +12,8 @@ use crate::dynamics::gough_stewart::{
 };
 use crate::dynamics::spatial::{cst, Real};
 use crate::models::ports::{
-    declare_array, declare_leg_signals, outputs, Quantity, Role, RPY, WXYZ, XYZ,
+    components, declare_array, declare_as, declare_leg_signals, of_state, outputs, Quantity, Role,
+    RPY, WXYZ, XYZ,
 };
 use crate::models::stop_params::{StopKind, StopParams};
 use nalgebra::Vector3;
@@ -200,46 +200,34 @@ impl Model for GoughStewartFmu {
             (JOINT_STOP_STIFFNESS, JOINT_STOP_DAMPING),
         );
         let home = home_pose();
-        let pose0_p = std::array::from_fn(|i| {
-            b.real(
-                format!("pose0.p[{}]", i + 1),
-                format!("initial platform position {} (world)", XYZ[i]),
-            )
-            .unit("m")
-            .start(home.position[i])
-            .parameter()
-        });
-        let pose0_rpy = std::array::from_fn(|i| {
-            b.real(
-                format!("pose0.rpy[{}]", i + 1),
-                format!(
-                    "initial platform {}, R = Rz(yaw) Ry(pitch) Rx(roll)",
-                    RPY[i]
-                ),
-            )
-            .angle()
-            .start(0.0)
-            .parameter()
-        });
-        let twist0_v = std::array::from_fn(|i| {
-            b.real(
-                format!("twist0.v[{}]", i + 1),
-                format!("initial platform velocity {} (world)", XYZ[i]),
-            )
-            .unit("m/s")
-            .start(0.0)
-            .parameter()
-        });
-        let twist0_w = std::array::from_fn(|i| {
-            b.real(
-                format!("twist0.w[{}]", i + 1),
-                format!("initial platform angular velocity {} (world)", XYZ[i]),
-            )
-            .unit("rad/s")
-            .display("deg/s")
-            .start(0.0)
-            .parameter()
-        });
+        let pose0_p = components(
+            b,
+            "pose0.p",
+            "initial platform position {} (world)",
+            XYZ,
+            |i, d| d.unit("m").start(home.position[i]).parameter(),
+        );
+        let pose0_rpy = components(
+            b,
+            "pose0.rpy",
+            "initial platform {}, R = Rz(yaw) Ry(pitch) Rx(roll)",
+            RPY,
+            |_, d| d.angle().start(0.0).parameter(),
+        );
+        let twist0_v = components(
+            b,
+            "twist0.v",
+            "initial platform velocity {} (world)",
+            XYZ,
+            |_, d| d.unit("m/s").start(0.0).parameter(),
+        );
+        let twist0_w = components(
+            b,
+            "twist0.w",
+            "initial platform angular velocity {} (world)",
+            XYZ,
+            |_, d| d.unit("rad/s").display("deg/s").start(0.0).parameter(),
+        );
         // Inputs start at the forces that hold the default robot at its home pose, so that an
         // unconnected platform hovers instead of falling out of its stroke.
         let hold = {
@@ -249,19 +237,12 @@ impl Model for GoughStewartFmu {
                 .static_forces(&mut ws, &crate::dynamics::gough_stewart::home_pose())
                 .unwrap_or([0.0; LEGS])
         };
-        let f: [InputRef; LEGS] = std::array::from_fn(|i| {
-            b.real(
-                format!("f[{}]", i + 1),
-                format!(
-                    "force of prismatic actuator {} (positive extends the leg); starts at the \
+        let f: [InputRef; LEGS] = b.real_array(
+            "f",
+            "force of prismatic actuator {} (positive extends the leg); starts at the \
                      force that holds the default platform at home",
-                    i + 1
-                ),
-            )
-            .unit("N")
-            .start(hold[i])
-            .input()
-        });
+            |i, d| d.unit("N").start(hold[i]).input(),
+        );
         // Model Exchange state [p, quat(w,x,y,z), v, w, energies]: p' = v,
         // quat' = ½ (0, w) ⊗ quat, and the twist rate from the whole pose and twist.
         let sp = crate::models::states(b, "p", 3, "platform position", "m", "m/s");
@@ -289,49 +270,42 @@ impl Model for GoughStewartFmu {
         for &s in sv.iter().chain(&sw) {
             b.derivative_depends(s, &all, &f);
         }
-        crate::models::energy_states(b, &all, &all, &f);
-        let o = Role::Output;
-        let pose_p = outputs(declare_array(
-            b,
-            "pose.p",
-            "platform position (world)",
-            XYZ,
-            Quantity::Length,
-            o,
-        ));
-        let pose_quat = outputs(declare_array(
+        let [dissipated_state, input_state] = crate::models::energy_states(b, &all, &all, &f);
+        // Each output lists the states it is a function of (its ModelStructure entry): the
+        // pose's own coordinates, the normalised quaternion behind rpy, leg lengths and
+        // directions from the pose, their rates and the energies from pose and twist.
+        let pose: Vec<StateRef> = sp.iter().chain(&squat).copied().collect();
+        let pose_p = components(b, "pose.p", "platform position (world) {}", XYZ, |k, d| {
+            declare_as(d, Quantity::Length, of_state(&sp, k)).output()
+        });
+        // w >= 0 flips the sign of all four with w's: piecewise, so ∂ is that of the own
+        // component (the flip at w = 0 is a jump of the output, not a slope).
+        let pose_quat = components(
             b,
             "pose.quat",
-            "platform orientation quaternion (platform to world, w >= 0)",
+            "platform orientation quaternion (platform to world, w >= 0) {}",
             WXYZ,
-            Quantity::Dimensionless,
-            o,
-        ));
+            |k, d| declare_as(d, Quantity::Dimensionless, of_state(&squat, k)).output(),
+        );
         let pose_rpy = outputs(declare_array(
             b,
             "pose.rpy",
             "platform orientation, R = Rz(yaw) Ry(pitch) Rx(roll):",
             RPY,
             Quantity::Angle,
-            o,
+            Role::OutputOf(&squat, &[]),
         ));
-        let twist_v = outputs(declare_array(
-            b,
-            "twist.v",
-            "platform velocity (world)",
-            XYZ,
-            Quantity::Velocity,
-            o,
-        ));
-        let twist_w = outputs(declare_array(
+        let twist_v = components(b, "twist.v", "platform velocity (world) {}", XYZ, |k, d| {
+            declare_as(d, Quantity::Velocity, of_state(&sv, k)).output()
+        });
+        let twist_w = components(
             b,
             "twist.w",
-            "platform angular velocity (world)",
+            "platform angular velocity (world) {}",
             XYZ,
-            Quantity::AngularVelocity,
-            o,
-        ));
-        let fed = Role::OutputFedBy(&f);
+            |k, d| declare_as(d, Quantity::AngularVelocity, of_state(&sw, k)).output(),
+        );
+        let fed = Role::OutputOf(&all, &f);
         let accel_v = outputs(declare_array(
             b,
             "twist_dot.v",
@@ -348,17 +322,24 @@ impl Model for GoughStewartFmu {
             Quantity::AngularAcceleration,
             fed,
         ));
-        let (q, qd, u, ud) = declare_leg_signals(b, &LEG_SIGNALS, o, None);
+        let (q, qd, u, ud) = declare_leg_signals(
+            b,
+            &LEG_SIGNALS,
+            (Role::OutputOf(&pose, &[]), Role::OutputOf(&all, &[])),
+            None,
+        );
         let condition = b
             .real(
                 "jacobian.condition",
                 "Frobenius condition number of the inverse kinematic Jacobian (checked against condition_limit)",
             )
             .unit("1")
+            .of_states(&pose)
             .output();
         let kinetic = b
             .real("energy.kinetic", "kinetic energy of platform and legs")
             .unit("J")
+            .of_states(&all)
             .output();
         let potential = b
             .real(
@@ -367,6 +348,7 @@ impl Model for GoughStewartFmu {
                  springs",
             )
             .unit("J")
+            .of_states(&pose)
             .output();
         let dissipated = b
             .real(
@@ -374,6 +356,7 @@ impl Model for GoughStewartFmu {
                 "energy dissipated by actuator friction and the stops' dampers since the start",
             )
             .unit("J")
+            .of_states(&[dissipated_state])
             .output();
         let input_work = b
             .real(
@@ -381,10 +364,12 @@ impl Model for GoughStewartFmu {
                 "work done by the leg forces since the start",
             )
             .unit("J")
+            .of_states(&[input_state])
             .output();
         let power = b
             .real("power.input", "power of the leg forces, sum f_i qd_i")
             .unit("W")
+            .of_states(&all)
             .output_fed_by(&f);
         GsLayout {
             robot,
@@ -467,21 +452,16 @@ impl Model for GoughStewartFmu {
 
     /// Forward mode through the same `f` and `g` (the quaternion normalisation, the stops on
     /// their active branch, the Cholesky solve all differentiate exactly).
-    fn directional_derivative(
+    fn dual_equations(
         &mut self,
         _t: f64,
-        x: &[f64],
-        u: &[f64],
-        sx: &[f64],
-        su: &[f64],
-        dx: &mut [f64],
-        dy: &mut [f64],
+        x: &[Dual64],
+        u: &[Dual64],
+        dx: &mut [Dual64],
+        dy: &mut [Dual64],
     ) -> Result<(), String> {
-        let (model, l, ws) = (&self.model, self.l, &mut self.dual);
-        forward_mode(x, u, sx, su, dx, dy, |x, u, fx, gy| {
-            derivatives_of(model, l, ws, x, u, fx)?;
-            outputs_of(model, l, ws, x, u, gy)
-        })
+        derivatives_of(&self.model, self.l, &mut self.dual, x, u, dx)?;
+        outputs_of(&self.model, self.l, &mut self.dual, x, u, dy)
     }
 
     fn accept_state(&mut self, x: &mut [f64]) -> Result<bool, String> {

@@ -8,11 +8,11 @@ use crate::cosim::Sketch;
 use crate::dynamics::quattro::{
     LegMeasurements, Pose, Quattro, QuattroParams, QuattroWorkspace, Twist,
 };
-use crate::models::parallel_control::CartesianRobot;
-use crate::models::ports::{
-    declare, declare_array, declare_leg_signals, input_at, inputs, HomeSignals, Port, Quantity,
-    Role, XYZ,
+use crate::dynamics::spatial::Real;
+use crate::models::parallel_control::{
+    CartesianRobot, Family, PerScalar, Scalar, Signal, WireFormat,
 };
+use crate::models::ports::{declare_leg_signals, HomeSignals, Quantity, Role};
 use nalgebra::Vector3;
 
 /// Home signals of the default Quattro (start values of the controllers' inputs).
@@ -42,24 +42,31 @@ static HOME_SIGNALS: std::sync::LazyLock<HomeSignals> = std::sync::LazyLock::new
 /// The Quattro as the generic controllers see it (`crate::models::parallel_control`).
 pub struct QuattroController {
     model: Quattro,
-    ws: QuattroWorkspace,
+    /// A workspace in f64 and one in dual numbers (exact directional derivatives).
+    ws: PerScalar<QuattroWorkspaceOf>,
 }
 
-fn pose_from(s: &[f64]) -> Pose {
+/// [`QuattroWorkspace`] as a [`Family`].
+struct QuattroWorkspaceOf;
+impl Family for QuattroWorkspaceOf {
+    type Of<T: Real> = QuattroWorkspace<T>;
+}
+
+fn pose_from<T: Real>(s: &[T]) -> Pose<T> {
     Pose {
         t: Vector3::new(s[0], s[1], s[2]),
         theta: s[3],
     }
 }
 
-fn twist_from(s: &[f64]) -> Twist {
+fn twist_from<T: Real>(s: &[T]) -> Twist<T> {
     Twist {
         v: Vector3::new(s[0], s[1], s[2]),
         wz: s[3],
     }
 }
 
-fn write4(v: &Vector3<f64>, a: f64, out: &mut [f64]) {
+fn write4<T: Real>(v: &Vector3<T>, a: T, out: &mut [T]) {
     out[..3].copy_from_slice(v.as_slice());
     out[3] = a;
 }
@@ -76,102 +83,50 @@ impl CartesianRobot for QuattroController {
     fn build(h: &QuattroRobotParams, p: &Parameters) -> Result<Self, String> {
         let model = h.build(p)?;
         let ws = model.workspace();
-        Ok(QuattroController { model, ws })
+        Ok(QuattroController {
+            model,
+            ws: PerScalar {
+                f64: ws,
+                dual: QuattroWorkspace::default(),
+            },
+        })
     }
 
-    fn declare_pose(b: &mut InterfaceBuilder, prefix: &str, role: Role) -> Vec<Port> {
-        let home = &HOME_SIGNALS.pose;
-        let mut v = declare_array(
-            b,
-            &format!("{prefix}.p"),
-            "nacelle point t_e (world)",
-            XYZ,
-            Quantity::Length,
-            input_at(role, home),
-        )
-        .to_vec();
-        v.push(declare(
-            b,
-            format!("{prefix}.theta"),
-            "nacelle yaw".into(),
+    const WIRE: WireFormat = WireFormat {
+        body: "nacelle",
+        position: "nacelle point t_e (world)",
+        reference_position: "nacelle point",
+        orientation: (
+            Signal {
+                name: "theta",
+                what: "yaw",
+                labels: &[],
+            },
             Quantity::Angle,
-            role,
-        ));
-        v
-    }
+        ),
+        angular: Signal {
+            name: "wz",
+            what: "yaw rate",
+            labels: &[],
+        },
+        reference: Signal {
+            name: "theta",
+            what: "yaw",
+            labels: &[],
+        },
+    };
 
-    fn declare_twist(b: &mut InterfaceBuilder, prefix: &str, rate: bool, role: Role) -> Vec<Port> {
-        let (lin, ang, what) = if rate {
-            (
-                Quantity::Acceleration,
-                Quantity::AngularAcceleration,
-                "rate of the nacelle",
-            )
-        } else {
-            (Quantity::Velocity, Quantity::AngularVelocity, "nacelle")
-        };
-        let mut v = declare_array(
-            b,
-            &format!("{prefix}.v"),
-            &format!("{what} velocity (world)"),
-            XYZ,
-            lin,
-            role,
-        )
-        .to_vec();
-        v.push(declare(
-            b,
-            format!("{prefix}.wz"),
-            format!("{what} yaw rate"),
-            ang,
-            role,
-        ));
-        v
-    }
-
-    fn declare_reference(b: &mut InterfaceBuilder) -> [Vec<InputRef>; 3] {
-        let home = &HOME_SIGNALS.reference;
-        let mut out: [Vec<InputRef>; 3] = Default::default();
-        let names = [
-            ("p", "theta", ""),
-            ("pd", "thetad", "rate of the "),
-            ("pdd", "thetadd", "second rate of the "),
-        ];
-        let mut q = (Quantity::Length, Quantity::Angle);
-        for (k, (p, th, what)) in names.iter().enumerate() {
-            // The coordinates start at home, their rates at rest.
-            let (i, j) = if k == 0 {
-                (Role::InputAt(home), Role::InputAt(&home[3..]))
-            } else {
-                (Role::Input, Role::Input)
-            };
-            out[k] = inputs(declare_array(
-                b,
-                &format!("ref.{p}"),
-                &format!("{what}desired nacelle point"),
-                XYZ,
-                q.0,
-                i,
-            ))
-            .to_vec();
-            out[k].push(
-                declare(
-                    b,
-                    format!("ref.{th}"),
-                    format!("{what}desired nacelle yaw"),
-                    q.1,
-                    j,
-                )
-                .input(),
-            );
-            q = (q.0.rate(), q.1.rate());
-        }
-        out
+    fn home() -> &'static HomeSignals {
+        &HOME_SIGNALS
     }
 
     fn declare_leg_inputs(b: &mut InterfaceBuilder) -> Vec<InputRef> {
-        let (q, qd, x, xd) =
-            declare_leg_signals(b, &LEG_SIGNALS, Role::Input, Some(&HOME_SIGNALS.legs));
+        let (q, qd, x, xd) = declare_leg_signals(
+            b,
+            &LEG_SIGNALS,
+            (Role::Input, Role::Input),
+            Some(&HOME_SIGNALS.legs),
+        );
         q.iter()
             .chain(&qd)
             .chain(x.iter().flatten())
@@ -193,17 +148,17 @@ impl CartesianRobot for QuattroController {
             .collect()
     }
 
-    fn inverse_dynamics(
+    fn inverse_dynamics<T: Scalar>(
         &mut self,
-        pose: &[f64],
-        twist: &[f64],
-        acc: &[f64],
-        out: &mut [f64],
+        pose: &[T],
+        twist: &[T],
+        acc: &[T],
+        out: &mut [T],
     ) -> Result<(), String> {
         let tau = self
             .model
             .inverse_dynamics(
-                &mut self.ws,
+                T::ws(&mut self.ws),
                 &pose_from(pose),
                 &twist_from(twist),
                 &twist_from(acc),
@@ -215,14 +170,14 @@ impl CartesianRobot for QuattroController {
 
     fn sketch(&mut self) -> Sketch {
         let home = self.model.home_pose();
-        sketch_quattro(&self.model, &mut self.ws, &home, &Twist::ZERO)
+        sketch_quattro(&self.model, &mut self.ws.f64, &home, &Twist::ZERO)
     }
 
-    fn estimate(
+    fn estimate<T: Scalar>(
         &mut self,
-        legs: &[f64],
-        pose: &mut [f64],
-        twist: &mut [f64],
+        legs: &[T],
+        pose: &mut [T],
+        twist: &mut [T],
     ) -> Result<(), String> {
         let vec = |base: usize, i: usize| {
             Vector3::new(
@@ -247,25 +202,28 @@ impl CartesianRobot for QuattroController {
         Ok(())
     }
 
-    fn reference(
-        r: &[f64],
-        rd: &[f64],
-        rdd: &[f64],
-        pose: &mut [f64],
-        twist: &mut [f64],
-        acc: &mut [f64],
+    fn reference<T: Scalar>(
+        r: &[T],
+        rd: &[T],
+        rdd: &[T],
+        pose: &mut [T],
+        twist: &mut [T],
+        acc: &mut [T],
     ) {
         pose.copy_from_slice(r);
         twist.copy_from_slice(rd);
         acc.copy_from_slice(rdd);
     }
 
-    fn pose_error(desired: &[f64], actual: &[f64], e: &mut [f64]) {
+    const DUAL_ESTIMATE: bool = true;
+    const ANGULAR_ACCELERATION_FROM: &'static [&'static [usize]] = &[&[0]];
+
+    /// The position difference and the yaw difference wrapped to [−π, π)
+    /// ([`Scalar::wrap_angle`]).
+    fn pose_error<T: Scalar>(desired: &[T], actual: &[T], e: &mut [T]) {
         for k in 0..3 {
             e[k] = desired[k] - actual[k];
         }
-        // Yaw difference wrapped to [−π, π).
-        let pi = std::f64::consts::PI;
-        e[3] = (desired[3] - actual[3] + pi).rem_euclid(2.0 * pi) - pi;
+        e[3] = T::wrap_angle(desired[3] - actual[3]);
     }
 }

@@ -4,7 +4,6 @@ use super::params::{QuattroRobotParams, LEGS, LEG_SIGNALS, STATE};
 use crate::cosim::interface::{
     CalcRef, InputRef, InterfaceBuilder, OutputRef, ParamRef, Parameters, StateRef,
 };
-use crate::cosim::model::forward_mode;
 use crate::cosim::scene::{colors, Part};
 use crate::cosim::{Model, Scene, Shape, Sketch};
 use crate::dynamics::quattro::{
@@ -13,7 +12,8 @@ use crate::dynamics::quattro::{
 };
 use crate::dynamics::spatial::Real;
 use crate::models::ports::{
-    declare, declare_array, declare_leg_signals, outputs, Quantity, Role, XYZ,
+    components, declare, declare_array, declare_as, declare_leg_signals, of_state, outputs,
+    Quantity, Role, XYZ,
 };
 use crate::models::stop_params::{StopKind, StopParams};
 use nalgebra::Vector3;
@@ -225,32 +225,25 @@ impl Model for QuattroFmu {
                 m.static_torques(&mut ws, &m.home_pose()).ok()
             })
             .unwrap_or([0.0; LEGS]);
-        let pose0_p = std::array::from_fn(|i| {
-            b.real(
-                format!("pose0.p[{}]", i + 1),
-                format!(
-                    "initial nacelle point t_e, {} (world); the default is home (see home.z)",
-                    XYZ[i]
-                ),
-            )
-            .unit("m")
-            .start(home[i])
-            .parameter()
-        });
+        let pose0_p = components(
+            b,
+            "pose0.p",
+            "initial nacelle point t_e, {} (world); the default is home (see home.z)",
+            XYZ,
+            |i, d| d.unit("m").start(home[i]).parameter(),
+        );
         let pose0_theta = b
             .real("pose0.theta", "initial nacelle yaw")
             .angle()
             .start(0.0)
             .parameter();
-        let twist0_v = std::array::from_fn(|i| {
-            b.real(
-                format!("twist0.v[{}]", i + 1),
-                format!("initial nacelle velocity {} (world)", XYZ[i]),
-            )
-            .unit("m/s")
-            .start(0.0)
-            .parameter()
-        });
+        let twist0_v = components(
+            b,
+            "twist0.v",
+            "initial nacelle velocity {} (world)",
+            XYZ,
+            |_, d| d.unit("m/s").start(0.0).parameter(),
+        );
         let twist0_wz = b
             .real("twist0.wz", "initial nacelle yaw rate")
             .unit("rad/s")
@@ -261,19 +254,12 @@ impl Model for QuattroFmu {
             .real("home.z", "home height z_h: the nacelle height at which every arm sits at q = 30 deg (theta = 0)")
             .unit("m")
             .calculated();
-        let tau: [InputRef; LEGS] = std::array::from_fn(|i| {
-            b.real(
-                format!("tau[{}]", i + 1),
-                format!(
-                    "torque of actuator {} (positive turns the arm down); starts at the torque \
+        let tau: [InputRef; LEGS] = b.real_array(
+            "tau",
+            "torque of actuator {} (positive turns the arm down); starts at the torque \
                      that holds the default robot at home",
-                    i + 1
-                ),
-            )
-            .unit("N.m")
-            .start(hold[i])
-            .input()
-        });
+            |i, d| d.unit("N.m").start(hold[i]).input(),
+        );
         // Model Exchange state [t, theta, v, thetad, energies]: t' = v, theta' = thetad, and
         // the accelerations from the whole pose and twist.
         let st = crate::models::states(b, "t", 3, "nacelle point", "m", "m/s");
@@ -290,39 +276,33 @@ impl Model for QuattroFmu {
             b.derivative_depends(*p, &[*v], &[]);
             b.derivative_depends(*v, &all, &tau);
         }
-        crate::models::energy_states(b, &all, &all, &tau);
-        let o = Role::Output;
-        let fed = Role::OutputFedBy(&tau);
-        let pose_p = outputs(declare_array(
-            b,
-            "pose.p",
-            "nacelle point t_e (world)",
-            XYZ,
-            Quantity::Length,
-            o,
-        ));
+        let [dissipated_state, input_state] = crate::models::energy_states(b, &all, &all, &tau);
+        // Each output lists the states it is a function of (its ModelStructure entry): the
+        // pose's own coordinates, arm angles and directions from the pose, their rates and the
+        // energies from pose and twist.
+        let pose: Vec<StateRef> = st.iter().chain(&stheta).copied().collect();
+        let (o, rates) = (Role::OutputOf(&pose, &[]), Role::OutputOf(&all, &[]));
+        let fed = Role::OutputOf(&all, &tau);
+        let pose_p = components(b, "pose.p", "nacelle point t_e (world) {}", XYZ, |k, d| {
+            declare_as(d, Quantity::Length, of_state(&st, k)).output()
+        });
         let pose_theta = declare(
             b,
             "pose.theta".into(),
             "nacelle yaw theta, x_e = (cos, sin, 0)".into(),
             Quantity::Angle,
-            o,
+            of_state(&stheta, 0),
         )
         .output();
-        let twist_v = outputs(declare_array(
-            b,
-            "twist.v",
-            "nacelle velocity (world)",
-            XYZ,
-            Quantity::Velocity,
-            o,
-        ));
+        let twist_v = components(b, "twist.v", "nacelle velocity (world) {}", XYZ, |k, d| {
+            declare_as(d, Quantity::Velocity, of_state(&sv, k)).output()
+        });
         let twist_wz = declare(
             b,
             "twist.wz".into(),
             "nacelle yaw rate".into(),
             Quantity::AngularVelocity,
-            o,
+            of_state(&sthetad, 0),
         )
         .output();
         let accel_v = outputs(declare_array(
@@ -341,7 +321,7 @@ impl Model for QuattroFmu {
             fed,
         )
         .output();
-        let (q, qd, fx, fxd) = declare_leg_signals(b, &LEG_SIGNALS, o, None);
+        let (q, qd, fx, fxd) = declare_leg_signals(b, &LEG_SIGNALS, (o, rates), None);
         let arm_x = std::array::from_fn(|i| {
             outputs(declare_array(
                 b,
@@ -363,7 +343,7 @@ impl Model for QuattroFmu {
                 &format!("rate of the direction of arm {},", i + 1),
                 XYZ,
                 Quantity::PerSecond,
-                o,
+                rates,
             ))
         });
         let leg_singularity = std::array::from_fn(|i| {
@@ -375,6 +355,7 @@ impl Model for QuattroFmu {
                 ),
             )
             .unit("1")
+            .of_states(&pose)
             .output()
         });
         let parallel_singularity = b
@@ -383,6 +364,7 @@ impl Model for QuattroFmu {
                 "det of the leg direction matrix: 0 at a parallel singularity",
             )
             .unit("1")
+            .of_states(&pose)
             .output();
         let kinetic = b
             .real(
@@ -390,6 +372,7 @@ impl Model for QuattroFmu {
                 "kinetic energy of arms, forearms and nacelle",
             )
             .unit("J")
+            .of_states(&all)
             .output();
         let potential = b
             .real(
@@ -398,6 +381,7 @@ impl Model for QuattroFmu {
                  springs",
             )
             .unit("J")
+            .of_states(&pose)
             .output();
         let dissipated = b
             .real(
@@ -405,6 +389,7 @@ impl Model for QuattroFmu {
                 "energy dissipated by joint friction and the stops' dampers since the start",
             )
             .unit("J")
+            .of_states(&[dissipated_state])
             .output();
         let input_work = b
             .real(
@@ -412,6 +397,7 @@ impl Model for QuattroFmu {
                 "work done by the actuator torques since the start",
             )
             .unit("J")
+            .of_states(&[input_state])
             .output();
         let power = b
             .real(
@@ -419,6 +405,7 @@ impl Model for QuattroFmu {
                 "power of the actuator torques, sum tau_i qd_i",
             )
             .unit("W")
+            .of_states(&all)
             .output_fed_by(&tau);
         QuattroLayout {
             robot,
@@ -536,21 +523,16 @@ impl Model for QuattroFmu {
 
     /// Forward mode through the same `f` and `g` (the closed-form leg inverse kinematics,
     /// the stops on their active branch and the Cholesky solve differentiate exactly).
-    fn directional_derivative(
+    fn dual_equations(
         &mut self,
         _t: f64,
-        x: &[f64],
-        u: &[f64],
-        sx: &[f64],
-        su: &[f64],
-        dx: &mut [f64],
-        dy: &mut [f64],
+        x: &[Dual64],
+        u: &[Dual64],
+        dx: &mut [Dual64],
+        dy: &mut [Dual64],
     ) -> Result<(), String> {
-        let (model, l, ws) = (&self.model, self.l, &mut self.dual);
-        forward_mode(x, u, sx, su, dx, dy, |x, u, fx, gy| {
-            derivatives_of(model, l, ws, x, u, fx)?;
-            outputs_of(model, l, ws, x, u, gy)
-        })
+        derivatives_of(&self.model, self.l, &mut self.dual, x, u, dx)?;
+        outputs_of(&self.model, self.l, &mut self.dual, x, u, dy)
     }
 
     fn accept_state(&mut self, x: &mut [f64]) -> Result<bool, String> {
