@@ -143,10 +143,12 @@ fn run(e: &FmuEntry, s: &Solver, quasi_static: bool, steps: usize) -> Run {
         r.q.push(q_vr.iter().map(|&v| u.get_real(v).unwrap()).collect());
     }
     if s.method == 4 {
-        let n = e.interface.n_states;
         let substeps = robofmu::cosim::rosenbrock::RosenbrockW::substeps(H, s.fixed_step);
         r.evaluations = Some(
-            robofmu::cosim::rosenbrock::RosenbrockW::evaluations_per_call(n, substeps as usize),
+            robofmu::cosim::rosenbrock::RosenbrockW::evaluations_per_call(
+                joints,
+                substeps as usize,
+            ),
         );
     }
     r

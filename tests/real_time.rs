@@ -23,11 +23,17 @@ struct Counted {
     /// Quasi-static axial and torsional modes, and the passes of its fixed point summed.
     qs: Option<QuasiStatic>,
     passes: usize,
+    /// Gives the solver the model's W (`elastic_jacobian`), counted in `estimates`.
+    elastic: bool,
+    estimates: usize,
+    /// The joint angles' columns, differenced beside the estimate (as the FMU does).
+    joints: Vec<usize>,
 }
 
 impl Counted {
     fn new(p: MobileManipulatorParams) -> Self {
         let mm = MobileManipulator::new(p).unwrap();
+        let mm_joints = mm.links().iter().map(|l| l.offset()).collect();
         let ws = mm.workspace();
         let mut tau = vec![0.0; mm.links().len()];
         tau[0] = 0.2;
@@ -39,6 +45,15 @@ impl Counted {
             calls: 0,
             qs: None,
             passes: 0,
+            elastic: false,
+            estimates: 0,
+            joints: mm_joints,
+        }
+    }
+    fn elastic(p: MobileManipulatorParams) -> Self {
+        Counted {
+            elastic: true,
+            ..Self::new(p)
         }
     }
     fn quasi_static(p: MobileManipulatorParams) -> Self {
@@ -71,27 +86,66 @@ impl Rhs for Counted {
         }
         .map_err(|e| e.to_string())
     }
+
+    fn jacobian_estimate(
+        &mut self,
+        _t: f64,
+        x: &[f64],
+        w: &mut nalgebra::DMatrix<f64>,
+    ) -> Result<bool, String> {
+        if !self.elastic {
+            return Ok(false);
+        }
+        self.estimates += 1;
+        let frozen = self.qs.as_ref().map_or(&[][..], |q| q.coords());
+        self.mm
+            .elastic_jacobian(&mut self.ws, x, frozen, w)
+            .map_err(|e| e.to_string())?;
+        Ok(true)
+    }
+
+    fn differenced_columns(&self) -> &[usize] {
+        if self.elastic {
+            &self.joints
+        } else {
+            &[]
+        }
+    }
 }
 
 #[test]
 fn the_fixed_cost_mode_evaluates_the_same_number_of_times_every_step() {
-    for substeps in [1, 10] {
-        let mut f = Counted::new(MobileManipulatorParams::mobile_flex3());
+    for (elastic, substeps) in [(false, 1), (false, 10), (true, 1), (true, 10)] {
+        let p = MobileManipulatorParams::mobile_flex3();
+        let mut f = if elastic {
+            Counted::elastic(p)
+        } else {
+            Counted::new(p)
+        };
         let mut x = f.start();
         let n = x.len();
         let mut s = RosenbrockW::new(n);
-        let expected = RosenbrockW::evaluations_per_call(n, substeps);
-        // One evaluation at the start, one per state for the Jacobian, one for ∂f/∂t, four
-        // per substep less the first stage of the first.
-        assert_eq!(expected, n + 1 + 4 * substeps);
+        // One evaluation at the start, then with the forward-difference Jacobian one per state
+        // and one for ∂f/∂t, with the model's W one per joint angle; four per substep less
+        // the first stage of the first.
+        let differenced = if elastic { f.joints.len() } else { n + 1 };
+        let expected = RosenbrockW::evaluations_per_call(differenced, substeps);
+        assert_eq!(expected, differenced + 4 * substeps);
         for k in 0..300 {
             let t = k as f64 * 1e-3;
-            let before = f.calls;
+            let (before, estimates_before) = (f.calls, f.estimates);
             let st = s
                 .integrate(&mut f, t, t + 1e-3, &mut x, 1e-3 / substeps as f64, 100)
                 .unwrap();
-            assert_eq!(f.calls - before, expected, "step {k}, {substeps} substeps");
-            assert_eq!(st.evaluations, expected);
+            let label = format!("step {k}, {substeps} substeps, elastic W {elastic}");
+            assert_eq!(f.calls - before, expected, "{label}");
+            assert_eq!(st.evaluations, expected, "{label}");
+            assert_eq!(
+                f.estimates - estimates_before,
+                usize::from(elastic),
+                "{label}"
+            );
+            assert_eq!(st.jacobian_estimates, usize::from(elastic), "{label}");
             assert_eq!((st.accepted, st.rejected), (substeps, 0));
         }
         assert!(x.iter().all(|v| v.is_finite()));
@@ -369,7 +423,7 @@ fn quasi_static_fixed_cost_mode_evaluates_the_same_number_of_times_every_step() 
     let mut x = f.start();
     let n = x.len();
     let mut s = RosenbrockW::new(n);
-    let expected = RosenbrockW::evaluations_per_call(n, 1);
+    let expected = RosenbrockW::evaluations_per_call(n + 1, 1);
     let mut passes = Vec::new();
     for k in 0..1000 {
         let t = k as f64 * 1e-3;

@@ -80,6 +80,17 @@ impl Rhs for &mut (dyn Rhs + '_) {
     fn accept(&mut self, t: f64, x: &mut [f64]) -> Result<bool, String> {
         (**self).accept(t, x)
     }
+    fn jacobian_estimate(
+        &mut self,
+        t: f64,
+        x: &[f64],
+        w: &mut nalgebra::DMatrix<f64>,
+    ) -> Result<bool, String> {
+        (**self).jacobian_estimate(t, x, w)
+    }
+    fn differenced_columns(&self) -> &[usize] {
+        (**self).differenced_columns()
+    }
 }
 
 impl Integrator for DormandPrince {

@@ -17,6 +17,8 @@ pub(super) struct IterationMatrix {
     perm: Vec<usize>,
     /// `c` for which `lu` holds the factors (0: none).
     pub(super) factored_for: f64,
+    /// The columns a difference pass takes (all, or the equations' choice).
+    columns: Vec<usize>,
     column: Vec<f64>,
     shifted: Vec<f64>,
     solved: Vec<f64>,
@@ -29,6 +31,7 @@ impl IterationMatrix {
             lu: DMatrix::zeros(n, n),
             perm: vec![0; n],
             factored_for: 0.0,
+            columns: Vec::with_capacity(n),
             column: vec![0.0; n],
             shifted: vec![0.0; n],
             solved: vec![0.0; n],
@@ -49,10 +52,46 @@ impl IterationMatrix {
         f0: &[f64],
         st: &mut Stats,
     ) -> Result<(), String> {
+        self.columns.clear();
+        self.columns.extend(0..self.len());
+        self.difference(f, t, x, f0, st)
+    }
+
+    /// The columns of [`Rhs::differenced_columns`] by forward differences, into the
+    /// equations' own estimate ([`Self::estimate`]).
+    pub(super) fn difference_columns<F: Rhs>(
+        &mut self,
+        f: &mut F,
+        t: f64,
+        x: &[f64],
+        f0: &[f64],
+        st: &mut Stats,
+    ) -> Result<(), String> {
+        self.columns.clear();
+        self.columns.extend_from_slice(f.differenced_columns());
+        if let Some(&j) = self.columns.iter().find(|&&j| j >= self.len()) {
+            return Err(format!(
+                "differenced column {j} is not a state (there are {})",
+                self.len()
+            ));
+        }
+        self.difference(f, t, x, f0, st)
+    }
+
+    /// Forward differences of the columns in `self.columns`.
+    fn difference<F: Rhs>(
+        &mut self,
+        f: &mut F,
+        t: f64,
+        x: &[f64],
+        f0: &[f64],
+        st: &mut Stats,
+    ) -> Result<(), String> {
         let n = self.len();
         self.factored_for = 0.0;
         self.shifted.copy_from_slice(x);
-        for j in 0..n {
+        for c in 0..self.columns.len() {
+            let j = self.columns[c];
             let d = (f64::EPSILON * x[j].abs().max(1e-5)).sqrt();
             self.shifted[j] = x[j] + d;
             st.evaluations += 1;
@@ -65,39 +104,61 @@ impl IterationMatrix {
         Ok(())
     }
 
-    /// Factors `I − c·J` in place (partial pivoting); `Err(())` when a pivot is zero or not
-    /// finite.
+    /// The equations' own estimate of J ([`Rhs::jacobian_estimate`]), if they give one.
+    /// Invalidates the factors either way.
+    pub(super) fn estimate<F: Rhs>(
+        &mut self,
+        f: &mut F,
+        t: f64,
+        x: &[f64],
+    ) -> Result<bool, String> {
+        self.factored_for = 0.0;
+        f.jacobian_estimate(t, x, &mut self.jac)
+    }
+
+    /// Factors `I − c·J` in place (partial pivoting, column by column on the column-major
+    /// storage: every inner loop runs down a contiguous column); `Err(())` when a pivot is
+    /// zero or not finite.
     pub(super) fn factor(&mut self, c: f64) -> Result<(), ()> {
         let n = self.len();
+        let a = self.lu.as_mut_slice();
+        for (l, j) in a.iter_mut().zip(self.jac.as_slice()) {
+            *l = -c * j;
+        }
         for i in 0..n {
-            for j in 0..n {
-                self.lu[(i, j)] = -c * self.jac[(i, j)];
-            }
-            self.lu[(i, i)] += 1.0;
+            a[i * n + i] += 1.0;
             self.perm[i] = i;
         }
         for col in 0..n {
+            let cs = col * n;
             let mut p = col;
             for r in col + 1..n {
-                if self.lu[(r, col)].abs() > self.lu[(p, col)].abs() {
+                if a[cs + r].abs() > a[cs + p].abs() {
                     p = r;
                 }
             }
-            let piv = self.lu[(p, col)];
+            let piv = a[cs + p];
             if piv == 0.0 || !piv.is_finite() {
                 self.factored_for = 0.0;
                 return Err(());
             }
             if p != col {
-                self.lu.swap_rows(p, col);
+                for k in 0..n {
+                    a.swap(k * n + p, k * n + col);
+                }
                 self.perm.swap(p, col);
             }
             for r in col + 1..n {
-                let m = self.lu[(r, col)] / piv;
-                self.lu[(r, col)] = m;
-                if m != 0.0 {
-                    for k in col + 1..n {
-                        self.lu[(r, k)] -= m * self.lu[(col, k)];
+                a[cs + r] /= piv;
+            }
+            let (left, right) = a.split_at_mut((col + 1) * n);
+            let multipliers = &left[cs + col + 1..cs + n];
+            for k in 0..n - col - 1 {
+                let column = &mut right[k * n..(k + 1) * n];
+                let u = column[col];
+                if u != 0.0 {
+                    for (x, m) in column[col + 1..].iter_mut().zip(multipliers) {
+                        *x -= m * u;
                     }
                 }
             }
@@ -109,23 +170,26 @@ impl IterationMatrix {
     /// Solves `(I − c·J) z = v` in place with the factors of [`Self::factor`].
     pub(super) fn solve(&mut self, v: &mut [f64]) {
         let n = self.len();
-        let (lu, tmp) = (&self.lu, &mut self.solved);
+        let (lu, tmp) = (self.lu.as_slice(), &mut self.solved);
         for i in 0..n {
             tmp[i] = v[self.perm[i]];
         }
-        for i in 0..n {
-            let mut s = tmp[i];
-            for k in 0..i {
-                s -= lu[(i, k)] * tmp[k];
+        for k in 0..n {
+            let t = tmp[k];
+            if t != 0.0 {
+                for (x, l) in tmp[k + 1..].iter_mut().zip(&lu[k * n + k + 1..(k + 1) * n]) {
+                    *x -= l * t;
+                }
             }
-            tmp[i] = s;
         }
-        for i in (0..n).rev() {
-            let mut s = tmp[i];
-            for k in i + 1..n {
-                s -= lu[(i, k)] * tmp[k];
+        for k in (0..n).rev() {
+            tmp[k] /= lu[k * n + k];
+            let t = tmp[k];
+            if t != 0.0 {
+                for (x, u) in tmp[..k].iter_mut().zip(&lu[k * n..k * n + k]) {
+                    *x -= u * t;
+                }
             }
-            tmp[i] = s / lu[(i, i)];
         }
         v.copy_from_slice(tmp);
     }
@@ -133,12 +197,13 @@ impl IterationMatrix {
     /// `out = J·v`.
     pub(super) fn jac_times(&self, v: &[f64], out: &mut [f64]) {
         let n = self.len();
-        for i in 0..n {
-            let mut s = 0.0;
-            for j in 0..n {
-                s += self.jac[(i, j)] * v[j];
+        out.iter_mut().for_each(|o| *o = 0.0);
+        for (j, &vj) in v.iter().enumerate() {
+            if vj != 0.0 {
+                for (o, a) in out.iter_mut().zip(&self.jac.as_slice()[j * n..(j + 1) * n]) {
+                    *o += a * vj;
+                }
             }
-            out[i] = s;
         }
     }
 }

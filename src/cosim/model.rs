@@ -110,6 +110,26 @@ pub trait Model: Send + Sized + 'static {
         Ok(false)
     }
 
+    /// An approximation W ≈ ∂f/∂x of the state equations from their structure, for the
+    /// real-time W-method (`solver.method = rosw`, which keeps its order with any W and only
+    /// needs W to hold the stiff part); `Ok(false)` when the model gives none: then the
+    /// solver takes forward differences, one evaluation of f per state.
+    fn jacobian_estimate(
+        &mut self,
+        _t: f64,
+        _x: &[f64],
+        _u: &[f64],
+        _w: &mut nalgebra::DMatrix<f64>,
+    ) -> Result<bool, String> {
+        Ok(false)
+    }
+
+    /// Columns of the estimate that the solver should take by forward differences instead
+    /// (one evaluation each), after [`Self::jacobian_estimate`].
+    fn differenced_columns(&self) -> &[usize] {
+        &[]
+    }
+
     /// Geometry for the FMU's `model.png`: polylines in the world frame at state `x`.
     fn sketch(&mut self, _x: &[f64]) -> Sketch {
         Sketch::default()

@@ -11,7 +11,10 @@
 //! rejection. Every call with the same number of substeps therefore costs the same: one
 //! evaluation of f at the start, one per state for the forward-difference Jacobian, one for
 //! ∂f/∂t, then four per substep minus the first stage of the first one
-//! ([`RosenbrockW::evaluations_per_call`]); one LU factorisation.
+//! ([`RosenbrockW::evaluations_per_call`]); one LU factorisation. Equations that know their
+//! stiff part give W themselves ([`Rhs::jacobian_estimate`]; the flexible links: the elastic
+//! and viscous forces through I(Θ)⁻¹) and save the n + 1 evaluations: since the order holds
+//! for any W, W only has to hold the modes the step cannot resolve.
 //!
 //! The step (HW II §IV.7, eq. 7.4, with t as an extra state so that ∂f/∂t enters as the
 //! Jacobian's last column, which a W-method may also take at the start of the step):
@@ -93,9 +96,12 @@ impl RosenbrockW {
         (span / h_max - 1e-9).ceil().max(1.0)
     }
 
-    /// Right-hand-side evaluations of one call with `substeps` substeps on `n` states.
-    pub fn evaluations_per_call(n: usize, substeps: usize) -> usize {
-        1 + n + 1 + STAGES * substeps - 1
+    /// Right-hand-side evaluations of one call with `substeps` substeps when the Jacobian
+    /// takes `differenced` forward differences: n + 1 for the whole Jacobian of n states
+    /// (∂f/∂t the last column), or the [`Rhs::differenced_columns`] of an equations'
+    /// estimate (then one [`Rhs::jacobian_estimate`] per call besides).
+    pub fn evaluations_per_call(differenced: usize, substeps: usize) -> usize {
+        1 + differenced + STAGES * substeps - 1
     }
 
     /// Integrates from `t0` to `t1` in equal substeps no larger than `h_max`. On failure `x`
@@ -156,16 +162,30 @@ impl RosenbrockW {
         if self.f0.iter().any(|v| !v.is_finite()) {
             return Err(format!("non-finite derivative at t = {t0}"));
         }
-        self.m
-            .jacobian(f, t0, x, &self.f0, st)
-            .map_err(|e| format!("Jacobian failed at t = {t0}: {e}"))?;
-        // ∂f/∂t (inputs extrapolated over the step), forward difference as for the columns.
-        let dt = (f64::EPSILON * t0.abs().max(1e-5)).sqrt();
-        st.evaluations += 1;
-        f.eval(t0 + dt, x, &mut self.dfdt)
-            .map_err(|e| format!("right-hand side failed at t = {}: {e}", t0 + dt))?;
-        for i in 0..x.len() {
-            self.dfdt[i] = (self.dfdt[i] - self.f0[i]) / dt;
+        let estimated = self
+            .m
+            .estimate(f, t0, x)
+            .map_err(|e| format!("Jacobian estimate failed at t = {t0}: {e}"))?;
+        if estimated {
+            // The model's W stands for the whole Jacobian of the autonomous system, t
+            // included: its ∂f/∂t column is taken as 0 (the order holds for any W).
+            st.jacobian_estimates += 1;
+            self.dfdt.iter_mut().for_each(|v| *v = 0.0);
+            self.m
+                .difference_columns(f, t0, x, &self.f0, st)
+                .map_err(|e| format!("Jacobian failed at t = {t0}: {e}"))?;
+        } else {
+            self.m
+                .jacobian(f, t0, x, &self.f0, st)
+                .map_err(|e| format!("Jacobian failed at t = {t0}: {e}"))?;
+            // ∂f/∂t (inputs extrapolated over the step), forward difference as for the columns.
+            let dt = (f64::EPSILON * t0.abs().max(1e-5)).sqrt();
+            st.evaluations += 1;
+            f.eval(t0 + dt, x, &mut self.dfdt)
+                .map_err(|e| format!("right-hand side failed at t = {}: {e}", t0 + dt))?;
+            for i in 0..x.len() {
+                self.dfdt[i] = (self.dfdt[i] - self.f0[i]) / dt;
+            }
         }
         self.m.factor(GAMMA * h).map_err(|()| {
             format!(
@@ -356,7 +376,7 @@ mod tests {
                     .unwrap();
                 assert_eq!(
                     st.evaluations,
-                    RosenbrockW::evaluations_per_call(2, substeps)
+                    RosenbrockW::evaluations_per_call(2 + 1, substeps)
                 );
                 assert_eq!((st.accepted, st.rejected), (substeps, 0));
             }

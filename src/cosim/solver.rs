@@ -10,6 +10,8 @@
 // The kernels index several arrays with one loop variable; iterator chains would hide that.
 #![allow(clippy::needless_range_loop)]
 
+use nalgebra::DMatrix;
+
 /// Tolerances and bounds of one integration.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Options {
@@ -34,6 +36,8 @@ pub struct Stats {
     pub accepted: usize,
     pub rejected: usize,
     pub evaluations: usize,
+    /// Jacobian estimates the equations gave ([`Rhs::jacobian_estimate`]).
+    pub jacobian_estimates: usize,
 }
 
 /// Workspace of the adaptive Dormand–Prince 5(4) method with FSAL and standard step control
@@ -86,6 +90,23 @@ pub trait Rhs {
     /// refuse it.
     fn accept(&mut self, _t: f64, _x: &mut [f64]) -> Result<bool, String> {
         Ok(false)
+    }
+    /// An approximation W ≈ ∂f/∂x from the equations' structure, written into `w` (n × n),
+    /// for the W-methods, which keep their order with any W; `Ok(false)` when the equations
+    /// give none (the solver then differentiates f numerically, one evaluation per state).
+    fn jacobian_estimate(
+        &mut self,
+        _t: f64,
+        _x: &[f64],
+        _w: &mut DMatrix<f64>,
+    ) -> Result<bool, String> {
+        Ok(false)
+    }
+    /// Columns of W that [`Self::jacobian_estimate`] leaves to the solver's forward
+    /// differences, one evaluation each: the coupling the estimate does not model, where it
+    /// matters for accuracy.
+    fn differenced_columns(&self) -> &[usize] {
+        &[]
     }
 }
 

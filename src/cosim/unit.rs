@@ -488,14 +488,34 @@ struct StepRhs<'a, M: Model> {
     u: &'a mut [f64],
 }
 
-impl<M: Model> Rhs for StepRhs<'_, M> {
-    #[inline]
-    fn eval(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), String> {
+impl<M: Model> StepRhs<'_, M> {
+    fn extrapolate_inputs(&mut self, t: f64) {
         let tau = t - self.t0;
         for i in 0..self.u.len() {
             self.u[i] = self.u0[i] + tau * (self.der1[i] + 0.5 * tau * self.der2[i]);
         }
+    }
+}
+
+impl<M: Model> Rhs for StepRhs<'_, M> {
+    #[inline]
+    fn eval(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), String> {
+        self.extrapolate_inputs(t);
         self.model.derivatives(t, x, self.u, dx)
+    }
+
+    fn jacobian_estimate(
+        &mut self,
+        t: f64,
+        x: &[f64],
+        w: &mut nalgebra::DMatrix<f64>,
+    ) -> Result<bool, String> {
+        self.extrapolate_inputs(t);
+        self.model.jacobian_estimate(t, x, self.u, w)
+    }
+
+    fn differenced_columns(&self) -> &[usize] {
+        self.model.differenced_columns()
     }
 
     fn accept(&mut self, _t: f64, x: &mut [f64]) -> Result<bool, String> {

@@ -507,6 +507,9 @@ pub struct MobileFlex {
     x0: Vec<f64>,
     /// Length of the dynamics' state (the two energy integrals follow it).
     n_dyn: usize,
+    /// The joint angles' columns of ∂f/∂x, which `rosw` takes by differences beside the
+    /// elastic estimate ([`Model::differenced_columns`]).
+    joint_columns: Vec<usize>,
     f: Eval<f64>,
     dual: Eval<Dual64>,
 }
@@ -1362,6 +1365,7 @@ impl Model for MobileFlex {
             dual: Eval::new(&mm, qs.as_ref().map(QuasiStatic::in_scalar)),
             f: Eval::new(&mm, qs),
             n_dyn: lay.len,
+            joint_columns: mm.links().iter().map(|lm| lm.offset()).collect(),
             mm,
             l,
             x0,
@@ -1388,6 +1392,36 @@ impl Model for MobileFlex {
 
     fn provides_directional_derivative(_: &FlexConfig) -> bool {
         true
+    }
+
+    /// The elastic part of ∂f/∂x for `rosw` ([`MobileManipulator::elastic_jacobian`], the
+    /// quasi-static coordinates' rows and columns zero); the two energy integrals' rows and
+    /// columns are zero too (slow, and a W-method keeps its order with any W). Measured on
+    /// the bench's motion of MobileFlex3 over 1 s at 1 ms: 1.6e-2 m from the reference with
+    /// this estimate alone, 8e-5 m with the joint angles' columns differenced besides
+    /// ([`Self::differenced_columns`]: gravity and the arm's configuration, which the
+    /// whipping motion turns through), 1.2e-4 m with the whole Jacobian differenced.
+    fn jacobian_estimate(
+        &mut self,
+        _t: f64,
+        x: &[f64],
+        _u: &[f64],
+        w: &mut nalgebra::DMatrix<f64>,
+    ) -> Result<bool, String> {
+        let nd = self.n_dyn;
+        let frozen = self.f.qs.as_ref().map_or(&[][..], |q| q.coords());
+        self.mm
+            .elastic_jacobian(&mut self.f.ws, &x[..nd], frozen, w)
+            .map_err(|e| e.to_string())?;
+        for i in nd..w.nrows() {
+            w.row_mut(i).fill(0.0);
+            w.column_mut(i).fill(0.0);
+        }
+        Ok(true)
+    }
+
+    fn differenced_columns(&self) -> &[usize] {
+        &self.joint_columns
     }
 
     /// f and g once in dual numbers: the recursion, the Cholesky solve, the quasi-static

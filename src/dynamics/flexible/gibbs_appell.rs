@@ -190,6 +190,12 @@ pub struct Workspace<T: Scalar = f64> {
     pub(crate) r01: Matrix3<T>,
     pub(crate) inertia: DMatrix<T>,
     pub(crate) factor: DMatrix<T>,
+    /// Θ for which `factor` holds the Cholesky factor of I(Θ), when `factor_holds` (set by
+    /// `forward_dynamics`), so that a Jacobian estimate at the same Θ reuses it.
+    pub(crate) factored_theta: Vec<T>,
+    pub(crate) factor_holds: bool,
+    /// Columns of I(Θ)⁻¹ for one link's modal coordinates (the elastic Jacobian's scratch).
+    pub(crate) compliance_columns: DMatrix<T>,
     pub(crate) bias: DVector<T>,
     pub(crate) column: DVector<T>,
     pub(crate) unit: DVector<T>,
@@ -282,6 +288,12 @@ impl<T: KernelScalar> Kernel<T> {
             r01: Matrix3::identity(),
             inertia: DMatrix::zeros(nq, nq),
             factor: DMatrix::zeros(nq, nq),
+            factored_theta: vec![T::zero(); self.theta_len],
+            factor_holds: false,
+            compliance_columns: DMatrix::zeros(
+                nq,
+                self.links.iter().map(|l| l.m).max().unwrap_or(0),
+            ),
             bias: DVector::zeros(nq),
             column: DVector::zeros(nq),
             unit: DVector::zeros(nq),
@@ -619,6 +631,8 @@ impl<T: KernelScalar> Kernel<T> {
         self.build_inertia(ws);
         ws.factor.copy_from(&ws.inertia);
         let res = cholesky_solve_in_place(&mut ws.factor, &mut rhs);
+        ws.factor_holds = res.is_ok();
+        ws.factored_theta.copy_from_slice(theta);
         udot.copy_from_slice(rhs.as_slice());
         ws.rhs = rhs;
         res
@@ -630,6 +644,18 @@ pub(crate) fn cholesky_solve_in_place<T: KernelScalar>(
     a: &mut DMatrix<T>,
     b: &mut DVector<T>,
 ) -> Result<(), FlexError> {
+    cholesky_factor_in_place(a)?;
+    cholesky_solve_factored(a, b);
+    Ok(())
+}
+
+/// In-place Cholesky factorisation A = LLᵀ (L in the lower triangle). The loops run down
+/// the columns of the column-major storage (contiguous) and subtract in the textbook order,
+/// l_ij = (a_ij − Σ_{k<j} l_ik l_jk) / l_jj with k ascending, so that the factor does not
+/// depend on the loop order.
+pub(crate) fn cholesky_factor_in_place<T: KernelScalar>(
+    a: &mut DMatrix<T>,
+) -> Result<(), FlexError> {
     let n = a.nrows();
     let mut scale = T::zero();
     for i in 0..n {
@@ -638,10 +664,11 @@ pub(crate) fn cholesky_solve_in_place<T: KernelScalar>(
         }
     }
     let tol = scale * c::<T>(1e-14);
+    let m = a.as_mut_slice();
     for j in 0..n {
-        let mut d = a[(j, j)];
+        let mut d = m[j * n + j];
         for k in 0..j {
-            d -= a[(j, k)] * a[(j, k)];
+            d -= m[k * n + j] * m[k * n + j];
         }
         // Rejects non-positive and NaN pivots.
         if d.partial_cmp(&tol) != Some(Ordering::Greater) {
@@ -650,28 +677,53 @@ pub(crate) fn cholesky_solve_in_place<T: KernelScalar>(
             )));
         }
         let ljj = d.sqrt();
-        a[(j, j)] = ljj;
-        for i in (j + 1)..n {
-            let mut s = a[(i, j)];
-            for k in 0..j {
-                s -= a[(i, k)] * a[(j, k)];
+        let (left, right) = m.split_at_mut(j * n);
+        let col_j = &mut right[..n];
+        col_j[j] = ljj;
+        for k in 0..j {
+            let col_k = &left[k * n..(k + 1) * n];
+            let ljk = col_k[j];
+            for (x, lik) in col_j[j + 1..].iter_mut().zip(&col_k[j + 1..]) {
+                *x -= *lik * ljk;
             }
-            a[(i, j)] = s / ljj;
         }
-    }
-    for i in 0..n {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= a[(i, k)] * b[k];
+        for x in col_j[j + 1..].iter_mut() {
+            *x /= ljj;
         }
-        b[i] = s / a[(i, i)];
-    }
-    for i in (0..n).rev() {
-        let mut s = b[i];
-        for k in (i + 1)..n {
-            s -= a[(k, i)] * b[k];
-        }
-        b[i] = s / a[(i, i)];
     }
     Ok(())
+}
+
+/// Solves LLᵀ x = b (x in b) with L from [`cholesky_factor_in_place`]: forward by columns
+/// of L, back by rows of Lᵀ (columns of L again), both contiguous, in the textbook order of
+/// the sums.
+pub(crate) fn cholesky_solve_factored<T: KernelScalar>(a: &DMatrix<T>, b: &mut DVector<T>) {
+    cholesky_solve_factored_from(a, b.as_mut_slice(), 0);
+}
+
+/// [`cholesky_solve_factored`] for a `b` whose first `first` entries are zero (the forward
+/// pass starts there: L is lower triangular).
+pub(crate) fn cholesky_solve_factored_from<T: KernelScalar>(
+    a: &DMatrix<T>,
+    x: &mut [T],
+    first: usize,
+) {
+    let n = a.nrows();
+    let l = a.as_slice();
+    for k in first..n {
+        let col = &l[k * n..(k + 1) * n];
+        let y = x[k] / col[k];
+        x[k] = y;
+        for (xi, lik) in x[k + 1..].iter_mut().zip(&col[k + 1..]) {
+            *xi -= *lik * y;
+        }
+    }
+    for i in (0..n).rev() {
+        let col = &l[i * n..(i + 1) * n];
+        let mut s = x[i];
+        for (lki, xk) in col[i + 1..].iter().zip(&x[i + 1..]) {
+            s -= *lki * *xk;
+        }
+        x[i] = s / col[i];
+    }
 }

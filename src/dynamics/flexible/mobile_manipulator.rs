@@ -40,7 +40,9 @@
 #![allow(clippy::needless_range_loop)]
 
 pub use super::gibbs_appell::Workspace;
-use super::gibbs_appell::{Kernel, KernelLink, KernelScalar};
+use super::gibbs_appell::{
+    cholesky_factor_in_place, cholesky_solve_factored_from, Kernel, KernelLink, KernelScalar,
+};
 pub use super::link_modes::BendingBasis;
 pub use super::link_modes::ModeCounts;
 use super::link_modes::{link_modes_held, loaded_ends, LinkMode};
@@ -739,6 +741,127 @@ impl MobileManipulator {
         dx[l.pose + 2] = phid;
         dx[l.wheels] = (va + b * phid) / r;
         dx[l.wheels + 1] = (va - b * phid) / r;
+    }
+
+    /// The stiff part of ∂f/∂x (layout [`StateLayout`]) into the top-left `len × len` block
+    /// of `jac`: the kinematic rows exactly (Θ' = u_Θ, the platform pose and the wheel angles
+    /// of [`Self::position_rates`]), and in the acceleration rows the elastic and viscous
+    /// forces only, ∂u̇/∂δ = −I(Θ)⁻¹K and ∂u̇/∂δ̇ = −I(Θ)⁻¹D (∂V/∂Θ and ∂D/∂u of Korayem &
+    /// Shafei, eqs. 50–54: the strain energy and the Kelvin–Voigt dissipation are quadratic
+    /// in δ and δ̇): the terms the flexible links' fast modes come from. Left out: the change of I(Θ), the velocity terms and gravity
+    /// with the state, the slow rigid-body and coupling part. One factorisation of I(Θ) and
+    /// two solves per modal coordinate: the W of a W-method, instead of one evaluation per
+    /// state for a forward-difference Jacobian.
+    ///
+    /// `quasi_static` lists the modal coordinates (indices in Θ) of a [`QuasiStatic`]
+    /// treatment: their rates are zero whatever the state, so their rows and columns are,
+    /// and the others' accelerations come from the dynamic block of I(Θ) alone.
+    ///
+    /// [`QuasiStatic`]: super::QuasiStatic
+    pub fn elastic_jacobian(
+        &self,
+        ws: &mut Workspace,
+        x: &[f64],
+        quasi_static: &[usize],
+        jac: &mut DMatrix<f64>,
+    ) -> Result<(), FlexError> {
+        let l = self.layout;
+        check_len("x", x, l.len)?;
+        check_finite("x", x)?;
+        if jac.nrows() < l.len || jac.ncols() < l.len {
+            return Err(FlexError::Dimension(format!(
+                "jacobian is {}x{}, needs at least {n}x{n}",
+                jac.nrows(),
+                jac.ncols(),
+                n = l.len
+            )));
+        }
+        let k = &self.kernel;
+        let theta = &x[..l.theta];
+        // The last evaluation of the derivatives at this Θ (a W-method's first stage) left the
+        // factor of I(Θ): reused. With quasi-static coordinates the factor is of another matrix.
+        let reuse = quasi_static.is_empty() && ws.factor_holds && ws.factored_theta == theta;
+        if !reuse {
+            k.configure(ws, theta);
+            k.build_inertia(ws);
+            ws.factor.copy_from(&ws.inertia);
+            ws.factor_holds = false;
+        }
+        for &c in quasi_static {
+            if c >= l.theta {
+                return Err(FlexError::Dimension(format!(
+                    "quasi-static coordinate {c} is not in Θ (length {})",
+                    l.theta
+                )));
+            }
+            // Decoupled with a unit pivot: the solves below then see the dynamic block.
+            ws.factor.row_mut(c).fill(0.0);
+            ws.factor.column_mut(c).fill(0.0);
+            ws.factor[(c, c)] = 1.0;
+        }
+        if !reuse {
+            cholesky_factor_in_place(&mut ws.factor)?;
+            if quasi_static.is_empty() {
+                ws.factor_holds = true;
+                ws.factored_theta.copy_from_slice(theta);
+            }
+        }
+        for j in 0..l.len {
+            for i in 0..l.len {
+                jac[(i, j)] = 0.0;
+            }
+        }
+        for i in 0..l.theta {
+            jac[(i, l.velocities + i)] = 1.0;
+        }
+        // The rates of (x_A, y_A, φ, θ_R, θ_L) from (v_A, φ̇) and φ (`position_rates`).
+        let pf = &self.params.platform;
+        let (b, r) = (pf.half_track, pf.wheel_radius);
+        let (va_col, phid_col) = (l.velocities + l.theta, l.velocities + l.theta + 1);
+        let (va, phi) = (x[va_col], x[l.pose + 2]);
+        let (sin, cos) = phi.sin_cos();
+        jac[(l.pose, va_col)] = cos;
+        jac[(l.pose, l.pose + 2)] = -va * sin;
+        jac[(l.pose + 1, va_col)] = sin;
+        jac[(l.pose + 1, l.pose + 2)] = va * cos;
+        jac[(l.pose + 2, phid_col)] = 1.0;
+        jac[(l.wheels, va_col)] = 1.0 / r;
+        jac[(l.wheels, phid_col)] = b / r;
+        jac[(l.wheels + 1, va_col)] = 1.0 / r;
+        jac[(l.wheels + 1, phid_col)] = -b / r;
+        // Per link, the columns G = I⁻¹ e_{o+i} of its dynamic modal coordinates (one solve
+        // each), then ∂u̇/∂δ = −G K and ∂u̇/∂δ̇ = −G D on the link's block.
+        let mut g = std::mem::replace(&mut ws.compliance_columns, DMatrix::zeros(0, 0));
+        for li in &k.links {
+            let o = li.offset + 1;
+            let dynamic = |i: usize| !quasi_static.contains(&(o + i));
+            for i in (0..li.m).filter(|&i| dynamic(i)) {
+                let nq = g.nrows();
+                let x = &mut g.as_mut_slice()[i * nq..(i + 1) * nq];
+                x.fill(0.0);
+                x[o + i] = 1.0;
+                cholesky_solve_factored_from(&ws.factor, x, o + i);
+            }
+            for j in (0..li.m).filter(|&j| dynamic(j)) {
+                for (forces, col) in [(&li.stiffness, o + j), (&li.damping, l.velocities + o + j)] {
+                    for r in 0..l.quasi {
+                        let mut s = 0.0;
+                        for i in (0..li.m).filter(|&i| dynamic(i)) {
+                            s -= g[(r, i)] * forces[(i, j)];
+                        }
+                        jac[(l.velocities + r, col)] = s;
+                    }
+                }
+            }
+        }
+        ws.compliance_columns = g;
+        for &c in quasi_static {
+            jac[(c, l.velocities + c)] = 0.0;
+            for j in 0..l.len {
+                jac[(l.velocities + c, j)] = 0.0;
+            }
+        }
+        Ok(())
     }
 
     /// Kinetic energy T (J), directly from the link velocities (not from I(Θ)).
