@@ -152,6 +152,96 @@ fn the_fixed_cost_mode_evaluates_the_same_number_of_times_every_step() {
     }
 }
 
+/// ∂f/∂x by central differences of the f64 equations (step 1e-6 of the state's scale: a
+/// relative error near 1e-8 on these entries, far below the bounds it is compared with).
+fn central_jacobian(f: &mut Counted, x: &[f64]) -> nalgebra::DMatrix<f64> {
+    let n = x.len();
+    let mut j = nalgebra::DMatrix::zeros(n, n);
+    let (mut xp, mut fp, mut fm) = (x.to_vec(), vec![0.0; n], vec![0.0; n]);
+    for c in 0..n {
+        let d = 1e-6 * x[c].abs().max(1e-4);
+        xp[c] = x[c] + d;
+        f.eval(0.0, &xp, &mut fp).unwrap();
+        xp[c] = x[c] - d;
+        f.eval(0.0, &xp, &mut fm).unwrap();
+        xp[c] = x[c];
+        for r in 0..n {
+            j[(r, c)] = (fp[r] - fm[r]) / (2.0 * d);
+        }
+    }
+    j
+}
+
+/// What the fixed-cost mode's W must hold: the elastic estimate
+/// (`MobileManipulator::elastic_jacobian`) equals ∂f/∂x on every modal coordinate's column
+/// along the bench's motion, to the terms it leaves out (gravity's and the velocity terms'
+/// change with the deflection, O(g/L, q̇²) against K/I ≈ ω²): measured 5e-3 at most on every
+/// modal column but one, 1.4e-2 on the softest (a bending mode of the first link, whose ω² is
+/// the smallest), so the bound is 3e-2; the fast modes the step damps are the model's. The
+/// joint angles' columns, which it leaves out (the solver differences them), are where the
+/// two differ entirely.
+#[test]
+fn the_elastic_estimate_is_the_jacobian_on_the_modal_coordinates() {
+    let mut f = Counted::new(MobileManipulatorParams::mobile_flex3());
+    let mut x = f.start();
+    let l = f.mm.layout();
+    let n = x.len();
+    let mut dp = robofmu::cosim::solver::DormandPrince::new(n);
+    let opts = robofmu::cosim::solver::Options {
+        rel_tol: 1e-9,
+        abs_tol: 1e-12,
+        max_steps: 10_000_000,
+        max_step: 0.0,
+    };
+    let mut h = 0.0;
+    let mut w = nalgebra::DMatrix::zeros(n, n);
+    let joints = f.joints.clone();
+    let mut worst_modal: f64 = 0.0;
+    let mut least_joint: f64 = f64::INFINITY;
+    for sample in 0..6 {
+        let t = 0.05 * sample as f64;
+        if sample > 0 {
+            dp.integrate(&mut f, t - 0.05, t, &mut x, &mut h, &opts)
+                .unwrap();
+        }
+        let j = central_jacobian(&mut f, &x);
+        f.mm.elastic_jacobian(&mut f.ws, &x, &[], &mut w).unwrap();
+        // Acceleration rows, one column at a time.
+        let rows = l.velocities..l.len;
+        let column_error = |c: usize| -> f64 {
+            let (mut d, mut r) = (0.0f64, 0.0f64);
+            for i in rows.clone() {
+                d += (j[(i, c)] - w[(i, c)]).powi(2);
+                r += j[(i, c)].powi(2);
+            }
+            (d / r).sqrt()
+        };
+        for c in (0..l.theta).filter(|c| !joints.contains(c)) {
+            worst_modal = worst_modal.max(column_error(c));
+        }
+        for &c in &joints {
+            least_joint = least_joint.min(column_error(c));
+        }
+        // The kinematic rows are exact.
+        for i in 0..l.velocities {
+            for c in 0..n {
+                assert!(
+                    (j[(i, c)] - w[(i, c)]).abs() <= 1e-7 * (1.0 + j[(i, c)].abs()),
+                    "t = {t}: row {i}, column {c}: {} against {}",
+                    w[(i, c)],
+                    j[(i, c)]
+                );
+            }
+        }
+    }
+    eprintln!(
+        "elastic estimate: worst relative column error on the modal coordinates {worst_modal:.2e}, \
+         least on the joint angles {least_joint:.2e}"
+    );
+    assert!(worst_modal < 3e-2, "{worst_modal:e}");
+    assert!(least_joint > 0.5, "{least_joint:e}");
+}
+
 /// Outputs after every 1 ms step of a unit started as `benches/real_time.rs` starts it:
 /// (ee.p, q, energy balance E_kin + E_pot + E_dissipated − E_input).
 struct Record {

@@ -1,8 +1,10 @@
 //! Adaptive implicit integrator for stiff models (many flexible modes): the L-stable,
 //! stiffly accurate SDIRK method of order 4 with embedded order 3 of Hairer & Wanner
 //! (Solving ODEs II, §IV.6, Table 6.5, γ = 1/4), simplified Newton iterations on
-//! `I − γhJ` with a forward-difference Jacobian, and the error estimate filtered through
-//! `(I − γhJ)⁻¹` (ibid. §IV.8) so that stiff components do not force tiny steps.
+//! `I − γhJ` with a forward-difference Jacobian (or the equations' own estimate,
+//! [`Rhs::jacobian_estimate`]: simplified Newton converges with any J close enough to the
+//! stiff part), and the error estimate filtered through `(I − γhJ)⁻¹` (ibid. §IV.8) so that
+//! stiff components do not force tiny steps.
 //!
 //! Written here for the reasons `solver.rs` gives (no allocation per step, state owned by
 //! the FMU, the accept hook); the Jacobian and the LU factors are an [`IterationMatrix`].
@@ -241,7 +243,7 @@ impl Sdirk4 {
                 need_f0 = false;
             }
             if !have_jac {
-                if let Err(e) = self.m.jacobian(f, t, x, &self.f0, &mut st) {
+                if let Err(e) = self.m.linearise(f, t, x, &self.f0, &mut st) {
                     return Err(fail(t, format!("Jacobian failed at t = {t}: {e}")));
                 }
                 self.jac_current = true;

@@ -59,7 +59,7 @@ impl IterationMatrix {
 
     /// The columns of [`Rhs::differenced_columns`] by forward differences, into the
     /// equations' own estimate ([`Self::estimate`]).
-    pub(super) fn difference_columns<F: Rhs>(
+    fn difference_columns<F: Rhs>(
         &mut self,
         f: &mut F,
         t: f64,
@@ -104,14 +104,31 @@ impl IterationMatrix {
         Ok(())
     }
 
-    /// The equations' own estimate of J ([`Rhs::jacobian_estimate`]), if they give one.
-    /// Invalidates the factors either way.
-    pub(super) fn estimate<F: Rhs>(
+    /// J at (t, x) with `f0 = f(t, x)`: the equations' own estimate with its differenced
+    /// columns when they give one (returns true), else the whole forward-difference Jacobian.
+    pub(super) fn linearise<F: Rhs>(
         &mut self,
         f: &mut F,
         t: f64,
         x: &[f64],
+        f0: &[f64],
+        st: &mut Stats,
     ) -> Result<bool, String> {
+        let estimated = self
+            .estimate(f, t, x)
+            .map_err(|e| format!("Jacobian estimate failed: {e}"))?;
+        if estimated {
+            st.jacobian_estimates += 1;
+            self.difference_columns(f, t, x, f0, st)?;
+        } else {
+            self.jacobian(f, t, x, f0, st)?;
+        }
+        Ok(estimated)
+    }
+
+    /// The equations' own estimate of J ([`Rhs::jacobian_estimate`]), if they give one.
+    /// Invalidates the factors either way.
+    fn estimate<F: Rhs>(&mut self, f: &mut F, t: f64, x: &[f64]) -> Result<bool, String> {
         self.factored_for = 0.0;
         f.jacobian_estimate(t, x, &mut self.jac)
     }

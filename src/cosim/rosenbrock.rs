@@ -164,20 +164,13 @@ impl RosenbrockW {
         }
         let estimated = self
             .m
-            .estimate(f, t0, x)
-            .map_err(|e| format!("Jacobian estimate failed at t = {t0}: {e}"))?;
+            .linearise(f, t0, x, &self.f0, st)
+            .map_err(|e| format!("Jacobian failed at t = {t0}: {e}"))?;
         if estimated {
             // The model's W stands for the whole Jacobian of the autonomous system, t
             // included: its ∂f/∂t column is taken as 0 (the order holds for any W).
-            st.jacobian_estimates += 1;
             self.dfdt.iter_mut().for_each(|v| *v = 0.0);
-            self.m
-                .difference_columns(f, t0, x, &self.f0, st)
-                .map_err(|e| format!("Jacobian failed at t = {t0}: {e}"))?;
         } else {
-            self.m
-                .jacobian(f, t0, x, &self.f0, st)
-                .map_err(|e| format!("Jacobian failed at t = {t0}: {e}"))?;
             // ∂f/∂t (inputs extrapolated over the step), forward difference as for the columns.
             let dt = (f64::EPSILON * t0.abs().max(1e-5)).sqrt();
             st.evaluations += 1;

@@ -136,11 +136,11 @@ const METHODS: &[(&str, &str)] = &[
     ("rk4", "fixed-step classical Runge-Kutta 4 with step solver.fixed_step"),
     (
         "sdirk4",
-        "adaptive implicit L-stable SDIRK 4(3) with a numerical Jacobian, for stiff models (many flexible modes); same tolerances as dopri45",
+        "adaptive implicit L-stable SDIRK 4(3) with the model's Jacobian estimate where it has one (flexible links), else a numerical Jacobian, for stiff models (many flexible modes); same tolerances as dopri45",
     ),
     (
         "rosw",
-        "fixed-cost real time: L-stable Rosenbrock-W ROS34PW2 (order 3), numerical Jacobian once per fmi2DoStep, equal substeps of at most solver.fixed_step, no error control: the same number of evaluations in every step",
+        "fixed-cost real time: L-stable Rosenbrock-W ROS34PW2 (order 3 with any Jacobian estimate), one Jacobian per fmi2DoStep (the model's estimate where it has one, else numerical), equal substeps of at most solver.fixed_step, no error control: the same number of evaluations in every step",
     ),
 ];
 
