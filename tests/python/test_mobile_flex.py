@@ -414,6 +414,54 @@ def test_pid_loop_converges_in_the_communication_step():
     assert 2.4 < diff[2e-4] / diff[1e-4] < 3.6
 
 
+def _flex_system_libcosim(integers, reals, step=FLEX_STEP, stop=3.0):
+    """MobileFlex2_PID in libcosim with start values on top of the SSD's (Integer ones through
+    integer_initial_value: libcosim cannot set the Enumeration solver.method); robot.q[1, 2]
+    and robot.ee.p at every step."""
+    from control_systems import ssp_path
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+    ex = CosimExecution.from_ssp_file(ssp_path=os.path.abspath(ssp_path(FLEX_SYSTEM)),
+                                      step_size=int(round(step * 1e9)))
+    index = {si.name.decode(): si.index for si in ex.slave_infos()}
+
+    def ref(name):
+        comp, var = name.split(".", 1)
+        return index[comp], next(v.reference for v in ex.slave_variables(index[comp])
+                                 if v.name.decode() == var)
+
+    for name, value in integers.items():
+        ex.integer_initial_value(*ref(name), int(value))
+    for name, value in reals.items():
+        ex.real_initial_value(*ref(name), float(value))
+    names = ["robot.q[1]", "robot.q[2]", "robot.ee.p[1]", "robot.ee.p[2]", "robot.ee.p[3]"]
+    refs = [ref(n) for n in names]
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    n = int(round(stop / step))
+    out = np.empty((n, len(names)))
+    for k in range(n):
+        assert ex.step(), f"libcosim step {k} failed"
+        out[k] = [obs.last_real_values(sl, [vr])[0] for sl, vr in refs]
+    return out
+
+
+def test_fixed_cost_solver_follows_the_reference_in_the_pid_systems_motion():
+    """The fixed-cost rosw (one substep per 0.1 ms communication step, the model's elastic W)
+    in the PID system's motion over 3 s, against the robot at dopri45 rel 1e-10 in the same
+    co-simulation: within 1e-6 rad and 1e-6 m (measured 8.9e-8 rad, 3.4e-9 m). The open-loop
+    bench's torque steps excite a ringing that rosw damps (its 1e-5 m there); the PID loop's
+    smooth torques hardly do. rk4 at the same step is the second opinion (measured 4.2e-9 rad)."""
+    ref = _flex_system_libcosim({}, {"robot.solver.rel_tol": 1e-10, "robot.solver.abs_tol": 1e-13})
+    for label, integers, bound in (("rosw", {"robot.solver.method_index": 4}, 1e-6),
+                                   ("rk4", {"robot.solver.method_index": 2}, 1e-7)):
+        r = _flex_system_libcosim(integers, {"robot.solver.fixed_step": FLEX_STEP})
+        d = np.abs(r - ref).max(axis=0)
+        print(f"MobileFlex2_PID at 0.1 ms, robot {label}: q {d[:2].max():.2e} rad, "
+              f"ee.p {d[2:].max():.2e} m from dopri45 rel 1e-10")
+        assert d[:2].max() < bound and d[2:].max() < bound
+
+
 def test_pid_communication_step_is_inside_the_flexible_joint_stability_limit():
     """Why the system runs at 0.1 ms and not 1 ms: a flexible link's inertia seen by a torque
     step, 1 / (I^-1)_ii, is a small fraction of the rigid one (the bending mode takes the rest),
