@@ -42,43 +42,40 @@ impl IterationMatrix {
         self.perm.len()
     }
 
-    /// Forward-difference Jacobian at (t, x) with `f0 = f(t, x)`, one evaluation per column
-    /// (Hairer's increment sqrt(ε·max(1e-5, |x_j|)), as in RADAU5). Invalidates the factors.
-    pub(super) fn jacobian<F: Rhs>(
+    /// J at (t, x) with `f0 = f(t, x)`: the equations' own estimate
+    /// ([`Rhs::jacobian_estimate`]) with its [`Rhs::differenced_columns`] when they give one
+    /// (returns true), else the whole forward-difference Jacobian. Invalidates the factors.
+    pub(super) fn linearise<F: Rhs>(
         &mut self,
         f: &mut F,
         t: f64,
         x: &[f64],
         f0: &[f64],
         st: &mut Stats,
-    ) -> Result<(), String> {
+    ) -> Result<bool, String> {
+        self.factored_for = 0.0;
+        let estimated = f
+            .jacobian_estimate(t, x, &mut self.jac)
+            .map_err(|e| format!("Jacobian estimate failed: {e}"))?;
         self.columns.clear();
-        self.columns.extend(0..self.len());
-        self.difference(f, t, x, f0, st)
-    }
-
-    /// The columns of [`Rhs::differenced_columns`] by forward differences, into the
-    /// equations' own estimate ([`Self::estimate`]).
-    fn difference_columns<F: Rhs>(
-        &mut self,
-        f: &mut F,
-        t: f64,
-        x: &[f64],
-        f0: &[f64],
-        st: &mut Stats,
-    ) -> Result<(), String> {
-        self.columns.clear();
-        self.columns.extend_from_slice(f.differenced_columns());
-        if let Some(&j) = self.columns.iter().find(|&&j| j >= self.len()) {
-            return Err(format!(
-                "differenced column {j} is not a state (there are {})",
-                self.len()
-            ));
+        if estimated {
+            st.jacobian_estimates += 1;
+            self.columns.extend_from_slice(f.differenced_columns());
+            if let Some(&j) = self.columns.iter().find(|&&j| j >= self.len()) {
+                return Err(format!(
+                    "differenced column {j} is not a state (there are {})",
+                    self.len()
+                ));
+            }
+        } else {
+            self.columns.extend(0..self.len());
         }
-        self.difference(f, t, x, f0, st)
+        self.difference(f, t, x, f0, st)?;
+        Ok(estimated)
     }
 
-    /// Forward differences of the columns in `self.columns`.
+    /// Forward differences of the columns in `self.columns`, one evaluation each (Hairer's
+    /// increment sqrt(ε·max(1e-5, |x_j|)), as in RADAU5).
     fn difference<F: Rhs>(
         &mut self,
         f: &mut F,
@@ -88,7 +85,6 @@ impl IterationMatrix {
         st: &mut Stats,
     ) -> Result<(), String> {
         let n = self.len();
-        self.factored_for = 0.0;
         self.shifted.copy_from_slice(x);
         for c in 0..self.columns.len() {
             let j = self.columns[c];
@@ -102,35 +98,6 @@ impl IterationMatrix {
             self.shifted[j] = x[j];
         }
         Ok(())
-    }
-
-    /// J at (t, x) with `f0 = f(t, x)`: the equations' own estimate with its differenced
-    /// columns when they give one (returns true), else the whole forward-difference Jacobian.
-    pub(super) fn linearise<F: Rhs>(
-        &mut self,
-        f: &mut F,
-        t: f64,
-        x: &[f64],
-        f0: &[f64],
-        st: &mut Stats,
-    ) -> Result<bool, String> {
-        let estimated = self
-            .estimate(f, t, x)
-            .map_err(|e| format!("Jacobian estimate failed: {e}"))?;
-        if estimated {
-            st.jacobian_estimates += 1;
-            self.difference_columns(f, t, x, f0, st)?;
-        } else {
-            self.jacobian(f, t, x, f0, st)?;
-        }
-        Ok(estimated)
-    }
-
-    /// The equations' own estimate of J ([`Rhs::jacobian_estimate`]), if they give one.
-    /// Invalidates the factors either way.
-    fn estimate<F: Rhs>(&mut self, f: &mut F, t: f64, x: &[f64]) -> Result<bool, String> {
-        self.factored_for = 0.0;
-        f.jacobian_estimate(t, x, &mut self.jac)
     }
 
     /// Factors `I − c·J` in place (partial pivoting, column by column on the column-major

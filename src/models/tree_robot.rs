@@ -1558,6 +1558,17 @@ mod tests {
             .0
     }
 
+    /// The seed of column `c` of ∂(der(x), y)/∂(x, u): e_c over the states, then the inputs.
+    fn unit_seed(c: usize, sx: &mut [f64], su: &mut [f64]) {
+        sx.fill(0.0);
+        su.fill(0.0);
+        if c < sx.len() {
+            sx[c] = 1.0;
+        } else {
+            su[c - sx.len()] = 1.0;
+        }
+    }
+
     /// fmi2GetDirectionalDerivative's analytical path (Jacobian cached per point, J·s)
     /// against the forward-mode dual path of the same model (`jacobian: None`), every column
     /// of (x, u), at 1,000 random states per robot, with viscous and Coulomb friction,
@@ -1664,13 +1675,7 @@ mod tests {
                 let mut ja = vec![vec![0.0; nx + ny]; nx + nu];
                 let mut jd = ja.clone();
                 for c in 0..nx + nu {
-                    sx.fill(0.0);
-                    su.fill(0.0);
-                    if c < nx {
-                        sx[c] = 1.0;
-                    } else {
-                        su[c - nx] = 1.0;
-                    }
+                    unit_seed(c, &mut sx, &mut su);
                     ana.directional_derivative(0.0, &x, &u, &sx, &su, &mut dxa, &mut dya)
                         .unwrap();
                     dual.directional_derivative(0.0, &x, &u, &sx, &su, &mut dxd, &mut dyd)
@@ -1733,13 +1738,7 @@ mod tests {
                     let x: Vec<f64> = (0..nx).map(|i| ((k * 7 + i) as f64).sin()).collect();
                     u[0] = k as f64 * 0.01;
                     for c in 0..nx + nu {
-                        sx.fill(0.0);
-                        su.fill(0.0);
-                        if c < nx {
-                            sx[c] = 1.0;
-                        } else {
-                            su[c - nx] = 1.0;
-                        }
+                        unit_seed(c, &mut sx, &mut su);
                         m.directional_derivative(0.0, &x, &u, &sx, &su, &mut dx, &mut dy)
                             .unwrap();
                     }

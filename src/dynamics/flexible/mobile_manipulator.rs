@@ -776,6 +776,12 @@ impl MobileManipulator {
                 n = l.len
             )));
         }
+        if let Some(&c) = quasi_static.iter().find(|&&c| c >= l.theta) {
+            return Err(FlexError::Dimension(format!(
+                "quasi-static coordinate {c} is not in Θ (length {})",
+                l.theta
+            )));
+        }
         let k = &self.kernel;
         let theta = &x[..l.theta];
         // The last evaluation of the derivatives at this Θ (a W-method's first stage) left the
@@ -786,31 +792,19 @@ impl MobileManipulator {
             k.build_inertia(ws);
             ws.factor.copy_from(&ws.inertia);
             ws.factor_holds = false;
-        }
-        for &c in quasi_static {
-            if c >= l.theta {
-                return Err(FlexError::Dimension(format!(
-                    "quasi-static coordinate {c} is not in Θ (length {})",
-                    l.theta
-                )));
+            for &c in quasi_static {
+                // Decoupled with a unit pivot: the solves below then see the dynamic block.
+                ws.factor.row_mut(c).fill(0.0);
+                ws.factor.column_mut(c).fill(0.0);
+                ws.factor[(c, c)] = 1.0;
             }
-            // Decoupled with a unit pivot: the solves below then see the dynamic block.
-            ws.factor.row_mut(c).fill(0.0);
-            ws.factor.column_mut(c).fill(0.0);
-            ws.factor[(c, c)] = 1.0;
-        }
-        if !reuse {
             cholesky_factor_in_place(&mut ws.factor)?;
             if quasi_static.is_empty() {
                 ws.factor_holds = true;
                 ws.factored_theta.copy_from_slice(theta);
             }
         }
-        for j in 0..l.len {
-            for i in 0..l.len {
-                jac[(i, j)] = 0.0;
-            }
-        }
+        jac.view_mut((0, 0), (l.len, l.len)).fill(0.0);
         for i in 0..l.theta {
             jac[(i, l.velocities + i)] = 1.0;
         }
