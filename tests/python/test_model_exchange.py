@@ -3,7 +3,6 @@ CVODE (BDF, SUNDIALS) integrates each ME FMU and agrees with the same FMU's Co-S
 (its own Dormand-Prince inside fmi2DoStep); the FMI Compliance Checker runs each one as ME;
 the Gough-Stewart quaternion, a non-minimal ME state, stays within its documented drift bound.
 (fmpy validate and fmutool -check of the same modelDescription.xml run in test_rrr_arm.py.)"""
-import os
 import pathlib
 import subprocess
 
@@ -11,7 +10,8 @@ import fmpy
 import numpy as np
 import pytest
 
-from conftest import DIST, ROOT, fmu_path
+from conftest import DIST, fmu_path
+from control_systems import cosim_masters
 
 # Relative tolerance of both runs: CVODE's rtol (its atol is rtol times the nominal 1) and the
 # tolerance fmi2SetupExperiment hands the CS solver. Each run's global error is then of order
@@ -57,11 +57,11 @@ def all_fmus():
 
 
 def checkers():
-    """The FMI checkers beside the repository (CI lays shared/ next to the clone)."""
-    d = pathlib.Path(os.environ.get("ROBOFMU_FMI_CHECKERS",
-                                    ROOT.parent / "shared" / "tools" / "fmi-checkers"))
+    """The FMI checkers (cosim_masters.checkers_dir: beside the repository, as CI lays
+    shared/ next to the clone, or $ROBOFMU_CHECKERS)."""
+    d = pathlib.Path(cosim_masters.checkers_dir())
     if not (d / "fmuCheck.linux64").exists():
-        pytest.fail(f"{d}/fmuCheck.linux64 is missing (set ROBOFMU_FMI_CHECKERS)")
+        pytest.fail(f"{d}/fmuCheck.linux64 is missing (set ROBOFMU_CHECKERS)")
     return d
 
 

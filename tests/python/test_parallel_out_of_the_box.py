@@ -4,18 +4,17 @@ write - the FMI Compliance Checker, the FMI project's fmusim and fmpy - without 
 Error. GoughStewart's balance at home is unstable: it drifts off after ~6 s, and its stops
 (legs and passive joints) catch it, so it must end at rest on them; Quattro's is stable."""
 import csv
-import os
 import pathlib
 import subprocess
 
 import fmpy
 import pytest
 
-from conftest import ROOT, fmu_path
+from conftest import fmu_path
+from control_systems import cosim_masters
 
-# CI has shared/ beside the clone; ROBOFMU_FMI_CHECKERS points elsewhere (e.g. a worktree).
-CHECKERS = pathlib.Path(os.environ.get("ROBOFMU_FMI_CHECKERS",
-                                       ROOT.parent / "shared" / "tools" / "fmi-checkers"))
+# CI has shared/ beside the clone; ROBOFMU_CHECKERS points elsewhere (e.g. a worktree).
+CHECKERS = pathlib.Path(cosim_masters.checkers_dir())
 ROBOTS = ["GoughStewart", "Quattro"]
 STOP = 10.0
 
