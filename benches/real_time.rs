@@ -12,11 +12,20 @@
 //!
 //! The motion is a torque program fed open loop, the one of `benches/mobile_flex.rs`: from
 //! q0[2] = 0.3 rad, q̇0[1] = 0.5 rad/s, constant τ1 = 0.2, τ2 = 1.5 N·m, wheel torques
-//! 0.3 / 0.2 N·m (the other joints unactuated), default parameters.
+//! 0.3 / 0.2 N·m (the other joints unactuated), default parameters. Its torque steps from an
+//! arm out of equilibrium excite every mode.
+//!
+//! `MobileFlex2pid` is the PID system's motion instead: the shipped MobileFlex2_PID system
+//! (its design from `packaging/systems.rs`: QuinticTrajectory3 → PID3 → MobileFlex2, 3 s) closed
+//! in process at 1 ms, Gauss–Seidel (the controller reads the robot at t, its torque drives the
+//! robot over [t, t + 1 ms]: stable at 1 ms, where a Jacobi master needs 0.1 ms), the
+//! reference the same loop with the robot at dopri45 rel 1e-10. Only the robot's step is timed.
 //!
 //! Each step is timed twice: wall clock, and the CPU time of this thread
 //! (CLOCK_THREAD_CPUTIME_ID), which leaves out the time the scheduler gave to other processes
-//! on a shared machine, so that its worst case shows the solver's own variation.
+//! on a shared machine, so that its worst case shows the solver's own variation. The CPU clock
+//! is a system call: its window encloses the wall one and includes about one such call
+//! (0.5 µs on the 2-core machine), the wall window none.
 //!
 //! The `qs` cases set `model.quasi_static_axial_torsion`: their reference is the quasi-static
 //! model's own, and a line before their rows gives that reference's deviation from the
@@ -24,7 +33,12 @@
 //!
 //! `cargo bench --profile fmu-dev --bench real_time` (in process: the C ABI adds a few hundred
 //! ns per step, see `fmu_step`); `ROBOFMU_RT_CASE=MobileFlex3` runs one configuration
-//! (MobileFlex2, MobileFlex3, MobileFlex3qs, (4,2), (4,2)qs, (6,3), (6,3)qs). Asserts nothing about time.
+//! (MobileFlex2, MobileFlex2pid, MobileFlex3, MobileFlex3qs, (4,2), (4,2)qs, (6,3), (6,3)qs).
+//! Asserts nothing about time.
+
+#[path = "../packaging/systems.rs"]
+#[allow(dead_code)] // the bench uses the flexible systems' design, not the SSP writer
+mod systems;
 
 use robofmu::cosim::{StepOutcome, Unit};
 use robofmu::fmi2::catalog::FmuEntry;
@@ -85,12 +99,109 @@ struct Run {
     failure: Option<String>,
 }
 
-fn run(e: &FmuEntry, s: &Solver, quasi_static: bool, steps: usize) -> Run {
-    let vr = |n: &str| {
-        e.interface
-            .value_reference(n)
-            .unwrap_or_else(|| panic!("{n}")) as usize
-    };
+/// What drives the robot: the open-loop torque program, or a joint-PID system closed around
+/// it at the 1 ms step.
+#[derive(Clone, Copy)]
+enum Motion {
+    OpenLoop,
+    Pid(&'static systems::System),
+}
+
+/// The parameters of component `name` of `sys` (empty if there is none).
+fn parameters<'s>(sys: &'s systems::System, name: &str) -> &'s [(String, f64)] {
+    sys.components
+        .iter()
+        .find(|c| c.name == name)
+        .map_or(&[], |c| &c.parameters)
+}
+
+/// A unit of the catalog's `id`, set up with `parameters` and initialised.
+fn initialised(id: &str, parameters: &[(String, f64)]) -> (Box<dyn Unit>, &'static FmuEntry) {
+    let e = shipped(id);
+    let mut u = e.instantiate();
+    u.setup_experiment(None, 0.0, None);
+    for (name, v) in parameters {
+        u.set_real(vr_of(e, name), *v).unwrap();
+    }
+    u.exit_initialization().unwrap();
+    (u, e)
+}
+
+fn vr_of(e: &FmuEntry, n: &str) -> usize {
+    e.interface
+        .value_reference(n)
+        .unwrap_or_else(|| panic!("{}: no {n}", e.interface.model_identifier)) as usize
+}
+
+/// The trajectory and PID of a `Motion::Pid` system, stepped Gauss–Seidel with the robot:
+/// the controller reads the robot's outputs at t, its torque drives the robot over [t, t + h].
+struct PidLoop {
+    trajectory: (Box<dyn Unit>, &'static FmuEntry),
+    controller: (Box<dyn Unit>, &'static FmuEntry),
+    /// (trajectory or robot output, controller input) per connection into the controller.
+    into_controller: Vec<(bool, usize, usize)>,
+    /// (controller output, robot input).
+    into_robot: Vec<(usize, usize)>,
+}
+
+impl PidLoop {
+    fn new(sys: &systems::System, robot: &FmuEntry) -> Self {
+        let trajectory = initialised("QuinticTrajectory3", parameters(sys, "trajectory"));
+        let controller = initialised("PID3", parameters(sys, "controller"));
+        let mut into_controller = Vec::new();
+        let mut into_robot = Vec::new();
+        for (from, var, to, var2) in &sys.connections {
+            match (*from, *to) {
+                ("trajectory", "controller") => into_controller.push((
+                    true,
+                    vr_of(trajectory.1, var),
+                    vr_of(controller.1, var2),
+                )),
+                ("robot", "controller") => {
+                    into_controller.push((false, vr_of(robot, var), vr_of(controller.1, var2)))
+                }
+                ("controller", "robot") => {
+                    into_robot.push((vr_of(controller.1, var), vr_of(robot, var2)))
+                }
+                other => panic!("unexpected connection {other:?}"),
+            }
+        }
+        PidLoop {
+            trajectory,
+            controller,
+            into_controller,
+            into_robot,
+        }
+    }
+
+    /// The controller's torques at t into the robot's inputs.
+    fn close(&mut self, robot: &mut dyn Unit) {
+        for &(from_trajectory, out, inp) in &self.into_controller {
+            let v = if from_trajectory {
+                self.trajectory.0.get_real(out).unwrap()
+            } else {
+                robot.get_real(out).unwrap()
+            };
+            self.controller.0.set_real(inp, v).unwrap();
+        }
+        for &(out, inp) in &self.into_robot {
+            let tau = self.controller.0.get_real(out).unwrap();
+            robot.set_real(inp, tau).unwrap();
+        }
+    }
+
+    fn step(&mut self, t: f64) {
+        for u in [&mut self.trajectory.0, &mut self.controller.0] {
+            assert!(
+                matches!(u.do_step(t, H), StepOutcome::Ok),
+                "controller step"
+            );
+        }
+    }
+}
+
+fn run(e: &FmuEntry, s: &Solver, quasi_static: bool, motion: Motion, steps: usize) -> Run {
+    let vr = |n: &str| vr_of(e, n);
     let joints = (1..)
         .take_while(|i| e.interface.value_reference(&format!("q[{i}]")).is_some())
         .count();
@@ -99,24 +210,40 @@ fn run(e: &FmuEntry, s: &Solver, quasi_static: bool, steps: usize) -> Run {
     for (name, v) in [
         ("solver.abs_tol", s.abs_tol),
         ("solver.fixed_step", s.fixed_step),
-        ("qd0[1]", 0.5),
-        ("q0[2]", 0.3),
     ] {
         u.set_real(vr(name), v).unwrap();
+    }
+    match motion {
+        Motion::OpenLoop => {
+            for (name, v) in [("qd0[1]", 0.5), ("q0[2]", 0.3)] {
+                u.set_real(vr(name), v).unwrap();
+            }
+        }
+        Motion::Pid(sys) => {
+            for (name, v) in parameters(sys, "robot") {
+                u.set_real(vr(name), *v).unwrap();
+            }
+        }
     }
     u.set_integer(vr("solver.method"), s.method).unwrap();
     u.set_integer(vr("solver.max_steps"), 100_000_000).unwrap();
     u.set_boolean(vr("model.quasi_static_axial_torsion"), quasi_static)
         .unwrap();
     u.exit_initialization().unwrap();
-    for (name, v) in [
-        ("tau[1]", 0.2),
-        ("tau[2]", 1.5),
-        ("tauR", 0.3),
-        ("tauL", 0.2),
-    ] {
-        u.set_real(vr(name), v).unwrap();
-    }
+    let mut pid = match motion {
+        Motion::OpenLoop => {
+            for (name, v) in [
+                ("tau[1]", 0.2),
+                ("tau[2]", 1.5),
+                ("tauR", 0.3),
+                ("tauL", 0.2),
+            ] {
+                u.set_real(vr(name), v).unwrap();
+            }
+            None
+        }
+        Motion::Pid(sys) => Some(PidLoop::new(sys, e)),
+    };
     let ee_vr: Vec<usize> = (1..=3).map(|k| vr(&format!("ee.p[{k}]"))).collect();
     let q_vr: Vec<usize> = (1..=joints).map(|k| vr(&format!("q[{k}]"))).collect();
     let mut r = Run {
@@ -129,11 +256,20 @@ fn run(e: &FmuEntry, s: &Solver, quasi_static: bool, steps: usize) -> Run {
     };
     for k in 0..steps {
         let t = k as f64 * H;
-        let (start, cpu_start) = (Instant::now(), thread_cpu_seconds());
+        if let Some(p) = pid.as_mut() {
+            p.close(u.as_mut());
+        }
+        // Only the robot's step is timed. The thread's CPU clock is a system call (about
+        // 0.5 µs here, against 30 ns for the wall clock): it is read outside the wall window.
+        let cpu_start = thread_cpu_seconds();
+        let start = Instant::now();
         let outcome = u.do_step(t, H);
         let z = u.get_real(ee_vr[2]).unwrap();
-        r.cpu_seconds.push(thread_cpu_seconds() - cpu_start);
         r.seconds.push(start.elapsed().as_secs_f64());
+        r.cpu_seconds.push(thread_cpu_seconds() - cpu_start);
+        if let Some(p) = pid.as_mut() {
+            p.step(t);
+        }
         black_box(z);
         if let StepOutcome::Discard { reason, .. } = outcome {
             r.failure = Some(format!("Discard at t = {t}: {reason}"));
@@ -184,6 +320,7 @@ struct Case {
     entry: &'static FmuEntry,
     /// `model.quasi_static_axial_torsion` (the reference too: its own model).
     quasi_static: bool,
+    motion: Motion,
     reference_steps: usize,
     solvers: Vec<(Solver, usize)>,
 }
@@ -235,25 +372,54 @@ fn main() {
             (fixed("rosw h=2.5e-4", 4, 2.5e-4), long),
         ]
     };
-    let case = |label: &str, entry, quasi_static, reference_steps, solvers| Case {
+    // The PID system's motion (3 s at 1 ms, Gauss–Seidel): the solvers that can meet 1e-6.
+    let pid_solvers = || {
+        vec![
+            (adaptive("dopri45 1e-6", 1, 1e-6, 1e-9), 3000),
+            (adaptive("dopri45 1e-4", 1, 1e-4, 1e-7), 3000),
+            (adaptive("dopri45 1e-3", 1, 1e-3, 1e-6), 3000),
+            (adaptive("sdirk4 1e-6", 3, 1e-6, 1e-9), 3000),
+            (fixed("rk4 h=1e-4", 2, 1e-4), 3000),
+            (fixed("rosw h=1e-3", 4, 1e-3), 3000),
+            (fixed("rosw h=5e-4", 4, 5e-4), 3000),
+            (fixed("rosw h=2.5e-4", 4, 2.5e-4), 3000),
+            (fixed("rosw h=1e-4", 4, 1e-4), 3000),
+        ]
+    };
+    let mobile_flex2_pid: &'static systems::System = Box::leak(Box::new(
+        systems::mobile_flex_pid().expect("MobileFlex2_PID"),
+    ));
+    let case = |label: &str, entry, quasi_static, motion, reference_steps, solvers| Case {
         label: label.into(),
         entry,
         quasi_static,
+        motion,
         reference_steps,
         solvers,
     };
+    let open = Motion::OpenLoop;
     let cases = [
         case(
             "MobileFlex2",
             shipped("MobileFlex2"),
             false,
+            open,
             3000,
             every(10_000, 3000, 10_000),
+        ),
+        case(
+            "MobileFlex2pid",
+            shipped("MobileFlex2"),
+            false,
+            Motion::Pid(mobile_flex2_pid),
+            3000,
+            pid_solvers(),
         ),
         case(
             "MobileFlex3",
             shipped("MobileFlex3"),
             false,
+            open,
             1000,
             every(300, 50, 10_000),
         ),
@@ -261,13 +427,35 @@ fn main() {
             "MobileFlex3qs",
             shipped("MobileFlex3"),
             true,
+            open,
             1000,
             quasi(1000, 10_000),
         ),
-        case("(4,2)", generated(4, 2), false, 300, every(100, 20, 2000)),
-        case("(4,2)qs", generated(4, 2), true, 300, quasi(300, 2000)),
-        case("(6,3)", generated(6, 3), false, 100, every(50, 10, 500)),
-        case("(6,3)qs", generated(6, 3), true, 100, quasi(100, 500)),
+        case(
+            "(4,2)",
+            generated(4, 2),
+            false,
+            open,
+            300,
+            every(100, 20, 2000),
+        ),
+        case(
+            "(4,2)qs",
+            generated(4, 2),
+            true,
+            open,
+            300,
+            quasi(300, 2000),
+        ),
+        case(
+            "(6,3)",
+            generated(6, 3),
+            false,
+            open,
+            100,
+            every(50, 10, 500),
+        ),
+        case("(6,3)qs", generated(6, 3), true, open, 100, quasi(100, 500)),
     ];
     let only = std::env::var("ROBOFMU_RT_CASE").ok();
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
@@ -293,17 +481,18 @@ fn main() {
         .filter(|c| only.as_ref().is_none_or(|o| *o == c.label))
     {
         let tight = adaptive("ref", 1, 1e-10, 1e-13);
-        let reference = run(c.entry, &tight, c.quasi_static, c.reference_steps);
+        let reference = run(c.entry, &tight, c.quasi_static, c.motion, c.reference_steps);
         let check = run(
             c.entry,
             &adaptive("ref", 1, 1e-9, 1e-12),
             c.quasi_static,
+            c.motion,
             c.reference_steps,
         );
         let (ree, rq) = deviation(&check, &reference);
         if c.quasi_static {
             // The model error: the quasi-static model's reference against the dynamic one.
-            let dynamic = run(c.entry, &tight, false, c.reference_steps);
+            let dynamic = run(c.entry, &tight, false, c.motion, c.reference_steps);
             let (mee, mq) = deviation(&reference, &dynamic);
             println!(
                 "{:<12} quasi-static axial/torsion against the dynamic modes (both dopri45 rel 1e-10) over {} s: ee {mee:.2e} m, q {mq:.2e} rad",
@@ -319,7 +508,7 @@ fn main() {
             reference.failure.as_deref().map(|f| format!(" REFERENCE FAILED: {f}")).unwrap_or_default()
         );
         for (s, steps) in &c.solvers {
-            let r = run(c.entry, s, c.quasi_static, *steps);
+            let r = run(c.entry, s, c.quasi_static, c.motion, *steps);
             let (med, p999, worst) = percentiles(&r.seconds);
             let (cpu_med, _, cpu_worst) = percentiles(&r.cpu_seconds);
             let (ee, q) = deviation(&r, &reference);

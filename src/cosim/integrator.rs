@@ -91,6 +91,9 @@ impl Rhs for &mut (dyn Rhs + '_) {
     fn differenced_columns(&self) -> &[usize] {
         (**self).differenced_columns()
     }
+    fn rate_pairs(&self) -> &[(usize, usize)] {
+        (**self).rate_pairs()
+    }
 }
 
 impl Integrator for DormandPrince {

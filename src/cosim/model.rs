@@ -130,6 +130,12 @@ pub trait Model: Send + Sized + 'static {
         &[]
     }
 
+    /// States (i, j) with f_i = x_j exactly for every state and input (a position and its
+    /// rate): the implicit solvers eliminate x_i from their linear systems.
+    fn rate_pairs(&self) -> &[(usize, usize)] {
+        &[]
+    }
+
     /// Geometry for the FMU's `model.png`: polylines in the world frame at state `x`.
     fn sketch(&mut self, _x: &[f64]) -> Sketch {
         Sketch::default()

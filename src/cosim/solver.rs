@@ -108,6 +108,11 @@ pub trait Rhs {
     fn differenced_columns(&self) -> &[usize] {
         &[]
     }
+    /// Pairs (i, j) of states with f_i(t, x) = x_j exactly (a position and its rate), whatever
+    /// t and x: the implicit solvers eliminate x_i from their linear systems.
+    fn rate_pairs(&self) -> &[(usize, usize)] {
+        &[]
+    }
 }
 
 impl Options {

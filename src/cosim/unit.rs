@@ -518,6 +518,10 @@ impl<M: Model> Rhs for StepRhs<'_, M> {
         self.model.differenced_columns()
     }
 
+    fn rate_pairs(&self) -> &[(usize, usize)] {
+        self.model.rate_pairs()
+    }
+
     fn accept(&mut self, _t: f64, x: &mut [f64]) -> Result<bool, String> {
         self.model.accept_state(x)
     }

@@ -510,6 +510,8 @@ pub struct MobileFlex {
     /// The joint angles' columns of ∂f/∂x, which `rosw` takes by differences beside the
     /// elastic estimate ([`Model::differenced_columns`]).
     joint_columns: Vec<usize>,
+    /// [`MobileManipulator::rate_pairs`], for the implicit solvers ([`Model::rate_pairs`]).
+    rate_pairs: Vec<(usize, usize)>,
     f: Eval<f64>,
     dual: Eval<Dual64>,
 }
@@ -1362,6 +1364,7 @@ impl Model for MobileFlex {
             None
         };
         Ok(MobileFlex {
+            rate_pairs: mm.rate_pairs(qs.as_ref().map_or(&[][..], |q| q.coords())),
             dual: Eval::new(&mm, qs.as_ref().map(QuasiStatic::in_scalar)),
             f: Eval::new(&mm, qs),
             n_dyn: lay.len,
@@ -1422,6 +1425,10 @@ impl Model for MobileFlex {
 
     fn differenced_columns(&self) -> &[usize] {
         &self.joint_columns
+    }
+
+    fn rate_pairs(&self) -> &[(usize, usize)] {
+        &self.rate_pairs
     }
 
     /// f and g once in dual numbers: the recursion, the Cholesky solve, the quasi-static

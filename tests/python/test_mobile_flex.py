@@ -462,6 +462,57 @@ def test_fixed_cost_solver_follows_the_reference_in_the_pid_systems_motion():
         assert d[:2].max() < bound and d[2:].max() < bound
 
 
+def _flex_system_gauss_seidel(robot_integers, robot_reals, step=1e-3, stop=3.0):
+    """MobileFlex2_PID (the SSD's parameters) closed in the master at `step`, Gauss-Seidel: the
+    controller reads the trajectory and the robot at t and its torques drive the robot over
+    [t, t + step] (stable at 1 ms, where the Jacobi masters need 0.1 ms). robot.q[1, 2] and
+    robot.ee.p after every step."""
+    from control_systems import cosim_masters, ssp_path
+    p = cosim_masters.ssp_parameters(ssp_path(FLEX_SYSTEM))
+    trajectory = Slave("QuinticTrajectory3", "trajectory").init(p["trajectory"])
+    controller = Slave("PID3", "controller").init(p["controller"])
+    robot = Slave("MobileFlex2", "robot")
+    robot.fmu.setupExperiment(tolerance=robot_reals.get("solver.rel_tol", 1e-6), startTime=0.0)
+    robot.fmu.enterInitializationMode()
+    robot.set({**p["robot"], **robot_reals})
+    for name, v in robot_integers.items():
+        robot.fmu.setInteger([robot.vr[name]], [v])
+    robot.fmu.exitInitializationMode()
+    robot.t = 0.0
+    joints = ["q[1]", "q[2]", "qd[1]", "qd[2]"]
+    refs = ["q_ref[1]", "q_ref[2]", "qd_ref[1]", "qd_ref[2]"]
+    out = []
+    for _ in range(int(round(stop / step))):
+        controller.set(dict(zip(joints + refs, robot.get(joints) + trajectory.get(refs))))
+        robot.set(dict(zip(["tau[1]", "tau[2]"], controller.get(["tau[1]", "tau[2]"]))))
+        for s in (trajectory, controller, robot):
+            s.step(step)
+        out.append(robot.get(["q[1]", "q[2]", "ee.p[1]", "ee.p[2]", "ee.p[3]"]))
+    for s in (trajectory, controller, robot):
+        s.free()
+    return np.array(out)
+
+
+def test_pid_systems_motion_at_1_ms_within_1e_6_of_the_reference():
+    """The issue's accuracy goal at the 1 ms step: MobileFlex2_PID closed Gauss-Seidel at 1 ms
+    for 3 s, the robot's joint angles and end-effector position against the same loop with the
+    robot at dopri45 rel 1e-10. dopri45 at rel 1e-4 (117x real time in benches/real_time.rs:
+    MobileFlex2's fastest modes, its bending at 136-266 Hz, let it take about one step per
+    1 ms when the loop's smooth torques leave them barely excited) stays within 1e-6
+    (measured 8.1e-8 rad, 2.9e-8 m), and so does the fixed-cost rosw at 0.1 ms substeps (measured 1.5e-7 rad). rosw
+    at one 1 ms substep damps the bending modes (measured 7e-5 rad): within 2e-4."""
+    ref = _flex_system_gauss_seidel({}, {"solver.rel_tol": 1e-10, "solver.abs_tol": 1e-13})
+    assert np.abs(ref[-1, :2] - Q_REF).max() < 0.01
+    for label, integers, reals, bound in (
+            ("dopri45 rel 1e-4", {}, {"solver.rel_tol": 1e-4, "solver.abs_tol": 1e-7}, 1e-6),
+            ("rosw 0.1 ms", {"solver.method_index": 4}, {"solver.fixed_step": 1e-4}, 1e-6),
+            ("rosw 1 ms", {"solver.method_index": 4}, {"solver.fixed_step": 1e-3}, 2e-4)):
+        d = np.abs(_flex_system_gauss_seidel(integers, reals) - ref).max(axis=0)
+        print(f"MobileFlex2_PID at 1 ms (Gauss-Seidel), robot {label}: q {d[:2].max():.2e} rad, "
+              f"ee.p {d[2:].max():.2e} m from dopri45 rel 1e-10")
+        assert d[:2].max() < bound and d[2:].max() < bound, (label, d)
+
+
 def test_pid_communication_step_is_inside_the_flexible_joint_stability_limit():
     """Why the system runs at 0.1 ms and not 1 ms: a flexible link's inertia seen by a torque
     step, 1 / (I^-1)_ii, is a small fraction of the rigid one (the bending mode takes the rest),

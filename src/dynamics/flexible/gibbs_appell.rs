@@ -37,14 +37,38 @@ impl KernelScalar for f64 {
     fn from_f64(v: f64) -> Self {
         v
     }
+    /// The links' elastic tip rotations (eq. 65) are small angles, three per link in every
+    /// evaluation (the zero ones of modes a link does not have included), and libm's sincos
+    /// costs as much as a fifth of a MobileFlex2 evaluation (it saves and restores the
+    /// rounding mode): below 1/8 rad a Taylor polynomial is exact to rounding.
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
-        f64::sin_cos(self)
+        if self.abs() < 0.125 {
+            small_angle_sin_cos(self)
+        } else {
+            f64::sin_cos(self)
+        }
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
         f64::sqrt(self)
     }
+}
+
+/// sin x and cos x for |x| < 1/8 from their Taylor series to x⁹ and x¹⁰: the first terms left
+/// out, x¹¹/11! and x¹²/12!, are below 1.2·10⁻¹⁸ and 7.2·10⁻²⁰ there, under half an ulp.
+#[inline(always)]
+fn small_angle_sin_cos(x: f64) -> (f64, f64) {
+    let x2 = x * x;
+    let s = x
+        * (1.0
+            + x2 * (-1.0 / 6.0
+                + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0 + x2 * (1.0 / 362_880.0)))));
+    let c = 1.0
+        + x2 * (-0.5
+            + x2 * (1.0 / 24.0
+                + x2 * (-1.0 / 720.0 + x2 * (1.0 / 40_320.0 + x2 * (-1.0 / 3_628_800.0)))));
+    (s, c)
 }
 
 /// Forward-mode dual numbers: the recursion evaluated once on them gives its exact
@@ -725,5 +749,26 @@ pub(crate) fn cholesky_solve_factored_from<T: KernelScalar>(
             s -= *lki * *xk;
         }
         x[i] = s / col[i];
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::small_angle_sin_cos;
+
+    /// The polynomial agrees with libm to 2 ulp over the whole range it serves.
+    #[test]
+    fn small_angle_sin_cos_is_libm_to_rounding() {
+        let mut worst: f64 = 0.0;
+        for k in -100_000..=100_000 {
+            let x = 0.125 * (k as f64 / 100_000.0) * (1.0 - f64::EPSILON);
+            let (s, c) = small_angle_sin_cos(x);
+            let (s0, c0) = x.sin_cos();
+            worst = worst
+                .max((s - s0).abs() / (s0.abs().max(f64::MIN_POSITIVE) * f64::EPSILON))
+                .max((c - c0).abs() / (c0 * f64::EPSILON));
+        }
+        assert!(worst <= 2.0, "{worst} ulp");
+        assert_eq!(small_angle_sin_cos(0.0), (0.0, 1.0));
     }
 }

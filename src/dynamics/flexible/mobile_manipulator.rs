@@ -743,6 +743,18 @@ impl MobileManipulator {
         dx[l.wheels + 1] = (va - b * phid) / r;
     }
 
+    /// The states whose rate is another state exactly in [`Self::position_rates`]: (Θ_k, u_k)
+    /// (q̇_i and δ̇_ij are quasi-velocities, eq. 55) and (φ, φ̇), leaving out the coordinates
+    /// `quasi_static` lists (their rates are zero).
+    pub fn rate_pairs(&self, quasi_static: &[usize]) -> Vec<(usize, usize)> {
+        let l = self.layout;
+        (0..l.theta)
+            .filter(|k| !quasi_static.contains(k))
+            .map(|k| (k, l.velocities + k))
+            .chain([(l.pose + 2, l.velocities + l.theta + 1)])
+            .collect()
+    }
+
     /// The stiff part of ∂f/∂x (layout [`StateLayout`]) into the top-left `len × len` block
     /// of `jac`: the kinematic rows exactly (Θ' = u_Θ, the platform pose and the wheel angles
     /// of [`Self::position_rates`]), and in the acceleration rows the elastic and viscous
