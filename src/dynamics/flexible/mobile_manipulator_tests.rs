@@ -1121,3 +1121,51 @@ fn energy_balance_with_armature_and_joint_torques() {
     let armature_t = 0.5 * (0.05 * x[v].powi(2) + 0.02 * x[v + offsets[1]].powi(2));
     assert!(armature_t > 1e3 * (de - work).abs());
 }
+
+/// The rate pairs the implicit solvers eliminate hold exactly (bit for bit) at random states:
+/// Θ' = u_Θ and φ' = φ̇; with quasi-static axial and torsional modes, whose rates are zero,
+/// those coordinates are left out and every other pair still holds.
+#[test]
+fn rate_pairs_are_exact_rates_of_the_state() {
+    use super::link_modes::ModeKind;
+    let mut rng = Lcg(11);
+    for (name, model) in models_under_test() {
+        let l = model.layout();
+        let mut ws = model.workspace();
+        let mut qs = QuasiStatic::new(&model, &[ModeKind::Axial, ModeKind::Torsion]).unwrap();
+        for _ in 0..5 {
+            let (_, u, xi) = random_state(&model, &mut rng);
+            let x: Vec<f64> = xi.iter().chain(&u).copied().collect();
+            let tau: Vec<f64> = (0..l.links).map(|_| rng.next()).collect();
+            let mut dx = vec![0.0; l.len];
+            model
+                .derivatives(&mut ws, &x, &tau, 0.3, -0.2, &mut dx)
+                .unwrap();
+            let pairs = model.rate_pairs(&[]);
+            assert_eq!(pairs.len(), l.theta + 1, "{name}");
+            for &(i, j) in &pairs {
+                assert_eq!(dx[i].to_bits(), x[j].to_bits(), "{name}: pair ({i}, {j})");
+            }
+            if let Some(q) = qs.as_mut() {
+                // A gentler state: the quasi-static fixed point refuses the random one's rates.
+                let x: Vec<f64> = x.iter().map(|v| 0.1 * v).collect();
+                q.derivatives(&model, &mut ws, &x, &tau, 0.3, -0.2, &mut dx)
+                    .unwrap();
+                let frozen = q.coords().to_vec();
+                let pairs = model.rate_pairs(&frozen);
+                assert_eq!(pairs.len(), l.theta + 1 - frozen.len(), "{name}");
+                for &(i, j) in &pairs {
+                    assert!(!frozen.contains(&i));
+                    assert_eq!(
+                        dx[i].to_bits(),
+                        x[j].to_bits(),
+                        "{name} qs: pair ({i}, {j})"
+                    );
+                }
+                for &c in &frozen {
+                    assert_eq!(dx[c], 0.0, "{name}: quasi-static coordinate {c}");
+                }
+            }
+        }
+    }
+}
