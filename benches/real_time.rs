@@ -107,24 +107,24 @@ enum Motion {
     Pid(&'static systems::System),
 }
 
-/// The parameters of component `name` of `sys` (empty if there is none).
-fn parameters<'s>(sys: &'s systems::System, name: &str) -> &'s [(String, f64)] {
+/// Component `name` of `sys`.
+fn component<'s>(sys: &'s systems::System, name: &str) -> &'s systems::Component {
     sys.components
         .iter()
         .find(|c| c.name == name)
-        .map_or(&[], |c| &c.parameters)
+        .unwrap_or_else(|| panic!("{}: no component {name}", sys.name))
 }
 
-/// A unit of the catalog's `id`, set up with `parameters` and initialised.
-fn initialised(id: &str, parameters: &[(String, f64)]) -> (Box<dyn Unit>, &'static FmuEntry) {
-    let e = shipped(id);
+/// A unit of component `c`'s FMU, set up with its parameters and initialised.
+fn initialised(c: &systems::Component) -> Box<dyn Unit> {
+    let e = shipped(c.fmu);
     let mut u = e.instantiate();
     u.setup_experiment(None, 0.0, None);
-    for (name, v) in parameters {
+    for (name, v) in &c.parameters {
         u.set_real(vr_of(e, name), *v).unwrap();
     }
     u.exit_initialization().unwrap();
-    (u, e)
+    u
 }
 
 fn vr_of(e: &FmuEntry, n: &str) -> usize {
@@ -136,8 +136,8 @@ fn vr_of(e: &FmuEntry, n: &str) -> usize {
 /// The trajectory and PID of a `Motion::Pid` system, stepped Gauss–Seidel with the robot:
 /// the controller reads the robot's outputs at t, its torque drives the robot over [t, t + h].
 struct PidLoop {
-    trajectory: (Box<dyn Unit>, &'static FmuEntry),
-    controller: (Box<dyn Unit>, &'static FmuEntry),
+    trajectory: Box<dyn Unit>,
+    controller: Box<dyn Unit>,
     /// (trajectory or robot output, controller input) per connection into the controller.
     into_controller: Vec<(bool, usize, usize)>,
     /// (controller output, robot input).
@@ -146,29 +146,29 @@ struct PidLoop {
 
 impl PidLoop {
     fn new(sys: &systems::System, robot: &FmuEntry) -> Self {
-        let trajectory = initialised("QuinticTrajectory3", parameters(sys, "trajectory"));
-        let controller = initialised("PID3", parameters(sys, "controller"));
+        let (trajectory, controller) = (component(sys, "trajectory"), component(sys, "controller"));
+        let (trajectory_fmu, controller_fmu) = (shipped(trajectory.fmu), shipped(controller.fmu));
         let mut into_controller = Vec::new();
         let mut into_robot = Vec::new();
         for (from, var, to, var2) in &sys.connections {
             match (*from, *to) {
                 ("trajectory", "controller") => into_controller.push((
                     true,
-                    vr_of(trajectory.1, var),
-                    vr_of(controller.1, var2),
+                    vr_of(trajectory_fmu, var),
+                    vr_of(controller_fmu, var2),
                 )),
                 ("robot", "controller") => {
-                    into_controller.push((false, vr_of(robot, var), vr_of(controller.1, var2)))
+                    into_controller.push((false, vr_of(robot, var), vr_of(controller_fmu, var2)))
                 }
                 ("controller", "robot") => {
-                    into_robot.push((vr_of(controller.1, var), vr_of(robot, var2)))
+                    into_robot.push((vr_of(controller_fmu, var), vr_of(robot, var2)))
                 }
                 other => panic!("unexpected connection {other:?}"),
             }
         }
         PidLoop {
-            trajectory,
-            controller,
+            trajectory: initialised(trajectory),
+            controller: initialised(controller),
             into_controller,
             into_robot,
         }
@@ -178,20 +178,20 @@ impl PidLoop {
     fn close(&mut self, robot: &mut dyn Unit) {
         for &(from_trajectory, out, inp) in &self.into_controller {
             let v = if from_trajectory {
-                self.trajectory.0.get_real(out).unwrap()
+                self.trajectory.get_real(out).unwrap()
             } else {
                 robot.get_real(out).unwrap()
             };
-            self.controller.0.set_real(inp, v).unwrap();
+            self.controller.set_real(inp, v).unwrap();
         }
         for &(out, inp) in &self.into_robot {
-            let tau = self.controller.0.get_real(out).unwrap();
+            let tau = self.controller.get_real(out).unwrap();
             robot.set_real(inp, tau).unwrap();
         }
     }
 
     fn step(&mut self, t: f64) {
-        for u in [&mut self.trajectory.0, &mut self.controller.0] {
+        for u in [&mut self.trajectory, &mut self.controller] {
             assert!(
                 matches!(u.do_step(t, H), StepOutcome::Ok),
                 "controller step"
@@ -220,7 +220,7 @@ fn run(e: &FmuEntry, s: &Solver, quasi_static: bool, motion: Motion, steps: usiz
             }
         }
         Motion::Pid(sys) => {
-            for (name, v) in parameters(sys, "robot") {
+            for (name, v) in &component(sys, "robot").parameters {
                 u.set_real(vr(name), *v).unwrap();
             }
         }

@@ -32,6 +32,7 @@ pub const STEP: f64 = 1e-3;
 /// `solver.rel_tol`, which applies in the other masters.
 pub const OMS_RELATIVE_TOLERANCE: f64 = 1e-6;
 
+// Public for benches/real_time.rs, which closes MobileFlex2_PID in process from this design.
 pub struct Component {
     pub name: &'static str,
     pub fmu: &'static str,
@@ -296,62 +297,44 @@ pub fn mobile_flex_pid_gains() -> [robofmu::control::pid::PidGains; 2] {
         .map(|(j, w)| robofmu::control::pid::PidGains::triple_pole(j, w, 20.0))
 }
 
-/// Gravity torques of an undeformed flexible arm at q = 0, ∂V/∂q_i by central differences of
-/// the model's potential energy: the PIDs start from them (their bumpless `tau0`) instead of
-/// letting the arm drop while the integral builds up.
-pub fn mobile_flex_holding_torques(
-    params: robofmu::dynamics::flexible::MobileManipulatorParams,
-) -> Result<Vec<f64>, String> {
-    use robofmu::dynamics::flexible::MobileManipulator;
-    let arm = MobileManipulator::new(params).map_err(|e| e.to_string())?;
+/// Gravity torque of the undeformed MobileFlex2 arm at q = 0 (link 2 horizontal), ∂V/∂q_i
+/// by central differences of the model's potential energy: the PIDs start from it (their
+/// bumpless `tau0`) instead of letting the arm drop while the integral builds up.
+pub fn mobile_flex_holding_torques() -> Result<[f64; 2], String> {
+    use robofmu::dynamics::flexible::{MobileManipulator, MobileManipulatorParams};
+    let arm = MobileManipulator::new(MobileManipulatorParams::mobile_flex2())
+        .map_err(|e| e.to_string())?;
     let mut ws = arm.workspace();
     let mut theta = vec![0.0; arm.layout().theta];
+    let mut out = [0.0; 2];
     let d = 1e-6;
     // q_i is the first entry of link i's block of Θ.
-    arm.links()
-        .iter()
-        .map(|link| {
-            let slot = link.offset();
-            theta[slot] = d;
-            let up = arm.potential_energy(&mut ws, &theta);
-            theta[slot] = -d;
-            let down = arm.potential_energy(&mut ws, &theta);
-            theta[slot] = 0.0;
-            Ok((up.map_err(|e| e.to_string())? - down.map_err(|e| e.to_string())?) / (2.0 * d))
-        })
-        .collect()
+    for (torque, link) in out.iter_mut().zip(arm.links()) {
+        let slot = link.offset();
+        theta[slot] = d;
+        let up = arm
+            .potential_energy(&mut ws, &theta)
+            .map_err(|e| e.to_string())?;
+        theta[slot] = -d;
+        let down = arm
+            .potential_energy(&mut ws, &theta)
+            .map_err(|e| e.to_string())?;
+        theta[slot] = 0.0;
+        *torque = (up - down) / (2.0 * d);
+    }
+    Ok(out)
 }
 
-/// A flexible mobile manipulator under joint PID (QuinticTrajectory3 → PID3 → `robot`): every
-/// joint follows a quintic move to `q_end` in `MOVE_TIME`, the PIDs start from the holding
-/// torques, the wheels get `MOBILE_FLEX_WHEEL_TORQUE`. `params` are the robot's (for the holding
-/// torques), one gain set per joint.
-pub fn mobile_flex_pid_system(
-    name: &'static str,
-    description: &'static str,
-    robot: &'static str,
-    params: robofmu::dynamics::flexible::MobileManipulatorParams,
-    q_end: &[f64],
-    gains: &[robofmu::control::pid::PidGains],
-) -> Result<System, String> {
-    let n = q_end.len();
-    if gains.len() != n || params.links.len() != n || n > 3 {
-        return Err(format!(
-            "{name}: {} joints, {} gain sets, {} links (PID3 serves up to 3)",
-            n,
-            gains.len(),
-            params.links.len()
-        ));
-    }
-    let mut trajectory: Vec<(String, f64)> = q_end
+pub fn mobile_flex_pid() -> Result<System, String> {
+    let mut trajectory: Vec<(String, f64)> = MOBILE_FLEX_Q_END
         .iter()
         .enumerate()
         .map(|(i, q)| (format!("q_end[{}]", i + 1), *q))
         .collect();
     trajectory.push(("move_time".into(), MOVE_TIME));
-    let hold = mobile_flex_holding_torques(params)?;
+    let hold = mobile_flex_holding_torques()?;
     let mut controller = Vec::new();
-    for (i, g) in gains.iter().enumerate() {
+    for (i, g) in mobile_flex_pid_gains().iter().enumerate() {
         let j = i + 1;
         controller.extend([
             (format!("kp[{j}]"), g.kp),
@@ -362,22 +345,22 @@ pub fn mobile_flex_pid_system(
             (format!("tau0[{j}]"), hold[i]),
         ]);
     }
-    // PID3 and QuinticTrajectory3 serve the joints; a third channel left over stays unconnected.
-    let mut connections = joints(n, "trajectory", "q_ref", "controller", "q_ref");
-    connections.extend(joints(n, "trajectory", "qd_ref", "controller", "qd_ref"));
-    connections.extend(joints(n, "robot", "q", "controller", "q"));
-    connections.extend(joints(n, "robot", "qd", "controller", "qd"));
-    connections.extend(joints(n, "controller", "tau", "robot", "tau"));
+    // PID3 and QuinticTrajectory3 serve the two joints; their third channel stays unconnected.
+    let mut connections = joints(2, "trajectory", "q_ref", "controller", "q_ref");
+    connections.extend(joints(2, "trajectory", "qd_ref", "controller", "qd_ref"));
+    connections.extend(joints(2, "robot", "q", "controller", "q"));
+    connections.extend(joints(2, "robot", "qd", "controller", "qd"));
+    connections.extend(joints(2, "controller", "tau", "robot", "tau"));
     let mut observed: Vec<(&'static str, String)> = ["base.x", "base.y", "base.phi"]
         .iter()
         .map(|v| ("robot", v.to_string()))
         .collect();
     observed.extend((1..=3).map(|k| ("robot", format!("ee.p[{k}]"))));
     observed.extend((1..=3).map(|k| ("robot", format!("ee.p_rigid[{k}]"))));
-    observed.extend((1..=n).map(|k| ("robot", format!("link[{k}].bending_y.delta[1]"))));
+    observed.extend((1..=2).map(|k| ("robot", format!("link[{k}].bending_y.delta[1]"))));
     Ok(System {
-        name,
-        description,
+        name: "MobileFlex2_PID",
+        description: "Two viscoelastic links on a differential-drive base (Korayem & Shafei) under joint PID: joints 1 and 2 follow a quintic move to 0.5 and 0.4 rad in 1.5 s while constant wheel torques of 0.2 N.m drive the base",
         stop_time: MOBILE_FLEX_STOP_TIME,
         step: MOBILE_FLEX_STEP,
         components: vec![
@@ -393,7 +376,7 @@ pub fn mobile_flex_pid_system(
             },
             Component {
                 name: "robot",
-                fmu: robot,
+                fmu: "MobileFlex2",
                 parameters: vec![
                     ("tauR".into(), MOBILE_FLEX_WHEEL_TORQUE),
                     ("tauL".into(), MOBILE_FLEX_WHEEL_TORQUE),
@@ -403,18 +386,6 @@ pub fn mobile_flex_pid_system(
         connections,
         observed,
     })
-}
-
-/// The shipped MobileFlex2_PID system.
-pub fn mobile_flex_pid() -> Result<System, String> {
-    mobile_flex_pid_system(
-        "MobileFlex2_PID",
-        "Two viscoelastic links on a differential-drive base (Korayem & Shafei) under joint PID: joints 1 and 2 follow a quintic move to 0.5 and 0.4 rad in 1.5 s while constant wheel torques of 0.2 N.m drive the base",
-        "MobileFlex2",
-        robofmu::dynamics::flexible::MobileManipulatorParams::mobile_flex2(),
-        &MOBILE_FLEX_Q_END,
-        &mobile_flex_pid_gains(),
-    )
 }
 
 fn systems() -> Result<Vec<System>, String> {

@@ -93,39 +93,53 @@ impl IterationMatrix {
         Ok(estimated)
     }
 
-    /// Takes the equations' rate pairs: checks them, writes their rows of J exactly (e_j: the
-    /// matrix the factors stand for, which `jac_times` multiplies by) and keeps the other
-    /// states for the factors.
+    /// Takes the equations' rate pairs (checked and numbered when they change) and writes their
+    /// rows of J exactly (e_j: the matrix the factors stand for, which `jac_times` multiplies
+    /// by).
     fn eliminate(&mut self, pairs: &[(usize, usize)]) -> Result<(), String> {
+        if pairs != self.pairs.as_slice() {
+            if let Err(e) = self.number(pairs) {
+                // Refused: back to every state kept, so that nothing stale stays numbered.
+                self.number(&[]).expect("no pairs are always valid");
+                return Err(e);
+            }
+        }
+        for &(i, j) in &self.pairs {
+            for k in 0..self.perm.len() {
+                self.jac[(i, k)] = if k == j { 1.0 } else { 0.0 };
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks new rate pairs and numbers the states they leave (`kept`, `place`).
+    fn number(&mut self, pairs: &[(usize, usize)]) -> Result<(), String> {
+        // `place` marks the pairs' positions first, then numbers the states kept.
+        const POSITION: usize = usize::MAX;
         let n = self.len();
         self.pairs.clear();
-        self.place.iter_mut().for_each(|p| *p = 0);
+        self.place.fill(0);
         for &(i, j) in pairs {
-            if i >= n || j >= n || i == j || self.place[i] != 0 {
+            if i >= n || j >= n || i == j || self.place[i] == POSITION {
                 return Err(format!(
                     "rate pair ({i}, {j}) is not a distinct position and velocity of the {n} states"
                 ));
             }
-            self.place[i] = usize::MAX;
+            self.place[i] = POSITION;
         }
-        if let Some(&(i, j)) = pairs.iter().find(|&&(_, j)| self.place[j] == usize::MAX) {
+        if let Some(&(i, j)) = pairs.iter().find(|&&(_, j)| self.place[j] == POSITION) {
             return Err(format!(
                 "rate pair ({i}, {j}): state {j} is itself a position of a pair"
             ));
         }
         self.kept.clear();
         for k in 0..n {
-            if self.place[k] == 0 {
+            if self.place[k] != POSITION {
                 self.place[k] = self.kept.len();
                 self.kept.push(k);
             }
         }
-        for &(i, j) in pairs {
-            for k in 0..n {
-                self.jac[(i, k)] = if k == j { 1.0 } else { 0.0 };
-            }
-            self.pairs.push((i, j));
-        }
+        self.pairs.extend_from_slice(pairs);
         Ok(())
     }
 
@@ -371,6 +385,7 @@ mod tests {
         ] {
             let e = m.eliminate(&pairs).unwrap_err();
             assert!(e.contains(says), "{e}");
+            assert_eq!(m.kept, (0..10).collect::<Vec<_>>(), "after {pairs:?}");
         }
     }
 }

@@ -496,11 +496,12 @@ def _flex_system_gauss_seidel(robot_integers, robot_reals, step=1e-3, stop=3.0):
 def test_pid_systems_motion_at_1_ms_within_1e_6_of_the_reference():
     """The issue's accuracy goal at the 1 ms step: MobileFlex2_PID closed Gauss-Seidel at 1 ms
     for 3 s, the robot's joint angles and end-effector position against the same loop with the
-    robot at dopri45 rel 1e-10. dopri45 at rel 1e-4 (117x real time in benches/real_time.rs:
-    MobileFlex2's fastest modes, its bending at 136-266 Hz, let it take about one step per
-    1 ms when the loop's smooth torques leave them barely excited) stays within 1e-6
-    (measured 8.1e-8 rad, 2.9e-8 m), and so does the fixed-cost rosw at 0.1 ms substeps (measured 1.5e-7 rad). rosw
-    at one 1 ms substep damps the bending modes (measured 7e-5 rad): within 2e-4."""
+    robot at dopri45 rel 1e-10. dopri45 at rel 1e-4 (about 100x real time in
+    benches/real_time.rs, row MobileFlex2pid: MobileFlex2's fastest modes, its bending at
+    136-266 Hz, let it take about one step per 1 ms when the loop's smooth torques leave them
+    barely excited) stays within 1e-6 (measured 8.1e-8 rad, 2.9e-8 m), and so does the
+    fixed-cost rosw at 0.1 ms substeps (measured 1.5e-7 rad). rosw at one 1 ms substep damps
+    the bending modes (measured 7e-5 rad): within 2e-4."""
     ref = _flex_system_gauss_seidel({}, {"solver.rel_tol": 1e-10, "solver.abs_tol": 1e-13})
     assert np.abs(ref[-1, :2] - Q_REF).max() < 0.01
     for label, integers, reals, bound in (
