@@ -15,11 +15,14 @@
 //! 0.3 / 0.2 N·m (the other joints unactuated), default parameters. Its torque steps from an
 //! arm out of equilibrium excite every mode.
 //!
-//! `MobileFlex2pid` is the PID system's motion instead: the shipped MobileFlex2_PID system
-//! (its design from `packaging/systems.rs`: QuinticTrajectory3 → PID3 → MobileFlex2, 3 s) closed
-//! in process at 1 ms, Gauss–Seidel (the controller reads the robot at t, its torque drives the
-//! robot over [t, t + 1 ms]: stable at 1 ms, where a Jacobi master needs 0.1 ms), the
-//! reference the same loop with the robot at dopri45 rel 1e-10. Only the robot's step is timed.
+//! `MobileFlex2pid` and `MobileFlex3pid` are the PID systems' motion instead: the shipped
+//! MobileFlex2_PID and MobileFlex3_PID systems (their design from `packaging/systems.rs`:
+//! QuinticTrajectory3 → PID3 → robot, the arm starting at rest in its static deflection, 3 s)
+//! closed in process at 1 ms, Gauss–Seidel (the controller reads the robot at t, its torque
+//! drives the robot over [t, t + 1 ms]: stable at 1 ms, where a Jacobi master needs 0.1 ms
+//! for MobileFlex2), the reference the same loop with the robot at dopri45 rel 1e-10. Only
+//! the robot's step is timed. `MobileFlex3pidqs` is the same with the quasi-static axial and
+//! torsional modes.
 //!
 //! Each step is timed twice: wall clock, and the CPU time of this thread
 //! (CLOCK_THREAD_CPUTIME_ID), which leaves out the time the scheduler gave to other processes
@@ -33,7 +36,8 @@
 //!
 //! `cargo bench --profile fmu-dev --bench real_time` (in process: the C ABI adds a few hundred
 //! ns per step, see `fmu_step`); `ROBOFMU_RT_CASE=MobileFlex3` runs one configuration
-//! (MobileFlex2, MobileFlex2pid, MobileFlex3, MobileFlex3qs, (4,2), (4,2)qs, (6,3), (6,3)qs).
+//! (MobileFlex2, MobileFlex2pid, MobileFlex3, MobileFlex3pid, MobileFlex3pidqs, MobileFlex3qs,
+//! (4,2), (4,2)qs, (6,3), (6,3)qs).
 //! Asserts nothing about time.
 
 #[path = "../packaging/systems.rs"]
@@ -120,11 +124,19 @@ fn initialised(c: &systems::Component) -> Box<dyn Unit> {
     let e = shipped(c.fmu);
     let mut u = e.instantiate();
     u.setup_experiment(None, 0.0, None);
+    set_parameters(&mut *u, e, c);
+    u.exit_initialization().unwrap();
+    u
+}
+
+/// Component `c`'s parameters into `u`, a unit of `e`.
+fn set_parameters(u: &mut dyn Unit, e: &FmuEntry, c: &systems::Component) {
     for (name, v) in &c.parameters {
         u.set_real(vr_of(e, name), *v).unwrap();
     }
-    u.exit_initialization().unwrap();
-    u
+    for (name, v) in &c.booleans {
+        u.set_boolean(vr_of(e, name), *v).unwrap();
+    }
 }
 
 fn vr_of(e: &FmuEntry, n: &str) -> usize {
@@ -219,11 +231,7 @@ fn run(e: &FmuEntry, s: &Solver, quasi_static: bool, motion: Motion, steps: usiz
                 u.set_real(vr(name), v).unwrap();
             }
         }
-        Motion::Pid(sys) => {
-            for (name, v) in &component(sys, "robot").parameters {
-                u.set_real(vr(name), *v).unwrap();
-            }
-        }
+        Motion::Pid(sys) => set_parameters(&mut *u, e, component(sys, "robot")),
     }
     u.set_integer(vr("solver.method"), s.method).unwrap();
     u.set_integer(vr("solver.max_steps"), 100_000_000).unwrap();
@@ -386,9 +394,11 @@ fn main() {
             (fixed("rosw h=1e-4", 4, 1e-4), 3000),
         ]
     };
-    let mobile_flex2_pid: &'static systems::System = Box::leak(Box::new(
-        systems::mobile_flex_pid().expect("MobileFlex2_PID"),
-    ));
+    let pid_system = |arm: &systems::FlexArm| -> &'static systems::System {
+        Box::leak(Box::new(
+            systems::mobile_flex_pid(arm).expect("a flexible PID system"),
+        ))
+    };
     let case = |label: &str, entry, quasi_static, motion, reference_steps, solvers| Case {
         label: label.into(),
         entry,
@@ -411,7 +421,23 @@ fn main() {
             "MobileFlex2pid",
             shipped("MobileFlex2"),
             false,
-            Motion::Pid(mobile_flex2_pid),
+            Motion::Pid(pid_system(&systems::MOBILE_FLEX2)),
+            3000,
+            pid_solvers(),
+        ),
+        case(
+            "MobileFlex3pid",
+            shipped("MobileFlex3"),
+            false,
+            Motion::Pid(pid_system(&systems::MOBILE_FLEX3)),
+            3000,
+            pid_solvers(),
+        ),
+        case(
+            "MobileFlex3pidqs",
+            shipped("MobileFlex3"),
+            true,
+            Motion::Pid(pid_system(&systems::MOBILE_FLEX3)),
             3000,
             pid_solvers(),
         ),

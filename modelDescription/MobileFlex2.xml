@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MobileFlex2" guid="{d88b8be5-a961-5953-8041-3e98d87c1b01}" description="2 viscoelastic Timoshenko links (2 assumed modes) on a differential-drive mobile base (Korayem &amp; Shafei, Gibbs-Appell), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-25T00:00:45Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MobileFlex2" guid="{f6a5e37d-ceec-5040-98e9-b76236d6d944}" description="2 viscoelastic Timoshenko links (2 assumed modes) on a differential-drive mobile base (Korayem &amp; Shafei, Gibbs-Appell), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-25T04:31:44Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="MobileFlex2" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="MobileFlex2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -374,174 +374,177 @@
     <ScalarVariable name="model.quasi_static_axial_torsion" valueReference="96" description="axial and torsional modes quasi-static: their inertia and damping neglected, their stiffness kept (the deflection follows the load; their states stay 0, their delta outputs are the solved deflection, their deltad 0); off = the paper's model" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method_index" valueReference="97" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="model.start_at_static_deflection" valueReference="97" description="the modes start at their static deflection under gravity and the load of the initial rates (modal rates 0), so that a motion begins without the ringing of an undeformed start; off = undeformed, the paper's start" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method_index" valueReference="98" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[1]" valueReference="98" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[1]" valueReference="99" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[2]" valueReference="99" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[2]" valueReference="100" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[3]" valueReference="100" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[3]" valueReference="101" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[4]" valueReference="101" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[4]" valueReference="102" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.base.x" valueReference="102" description="x of A (world)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.base.x" valueReference="103" description="x of A (world)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.base.y" valueReference="103" description="y of A (world)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.base.y" valueReference="104" description="y of A (world)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.base.phi" valueReference="104" description="platform heading" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.base.phi" valueReference="105" description="platform heading" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.wheel.angle[1]" valueReference="105" description="right, left wheel angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.wheel.angle[1]" valueReference="106" description="right, left wheel angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.wheel.angle[2]" valueReference="106" description="right, left wheel angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.wheel.angle[2]" valueReference="107" description="right, left wheel angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[1]" valueReference="107" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[1]" valueReference="108" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[2]" valueReference="108" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[2]" valueReference="109" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[3]" valueReference="109" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[3]" valueReference="110" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[4]" valueReference="110" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[4]" valueReference="111" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[5]" valueReference="111" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[5]" valueReference="112" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[6]" valueReference="112" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[6]" valueReference="113" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.dissipated" valueReference="113" description="friction work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.dissipated" valueReference="114" description="friction work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.input" valueReference="114" description="actuator work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.input" valueReference="115" description="actuator work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[1])" valueReference="115" description="time derivative of state.theta[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="99"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.theta[2])" valueReference="116" description="time derivative of state.theta[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[1])" valueReference="116" description="time derivative of state.theta[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="100"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[3])" valueReference="117" description="time derivative of state.theta[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[2])" valueReference="117" description="time derivative of state.theta[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="101"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[4])" valueReference="118" description="time derivative of state.theta[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[3])" valueReference="118" description="time derivative of state.theta[3]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="102"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.base.x)" valueReference="119" description="time derivative of state.base.x" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="103"/>
+    <ScalarVariable name="der(state.theta[4])" valueReference="119" description="time derivative of state.theta[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="103"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.base.y)" valueReference="120" description="time derivative of state.base.y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.base.x)" valueReference="120" description="time derivative of state.base.x" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="104"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.base.phi)" valueReference="121" description="time derivative of state.base.phi" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="105"/>
+    <ScalarVariable name="der(state.base.y)" valueReference="121" description="time derivative of state.base.y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="105"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.wheel.angle[1])" valueReference="122" description="time derivative of state.wheel.angle[1]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.base.phi)" valueReference="122" description="time derivative of state.base.phi" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="106"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.wheel.angle[2])" valueReference="123" description="time derivative of state.wheel.angle[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.wheel.angle[1])" valueReference="123" description="time derivative of state.wheel.angle[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="107"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[1])" valueReference="124" description="time derivative of state.u[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="108"/>
+    <ScalarVariable name="der(state.wheel.angle[2])" valueReference="124" description="time derivative of state.wheel.angle[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="108"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[2])" valueReference="125" description="time derivative of state.u[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[1])" valueReference="125" description="time derivative of state.u[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="109"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[3])" valueReference="126" description="time derivative of state.u[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[2])" valueReference="126" description="time derivative of state.u[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="110"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[4])" valueReference="127" description="time derivative of state.u[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[3])" valueReference="127" description="time derivative of state.u[3]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="111"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[5])" valueReference="128" description="time derivative of state.u[5]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[4])" valueReference="128" description="time derivative of state.u[4]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="112"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[6])" valueReference="129" description="time derivative of state.u[6]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[5])" valueReference="129" description="time derivative of state.u[5]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="113"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.dissipated)" valueReference="130" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
-      <Real unit="W" derivative="114"/>
+    <ScalarVariable name="der(state.u[6])" valueReference="130" description="time derivative of state.u[6]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="114"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.input)" valueReference="131" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="131" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
       <Real unit="W" derivative="115"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.input)" valueReference="132" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="116"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="20" dependencies="100" dependenciesKind="dependent"/>
-      <Unknown index="21" dependencies="109" dependenciesKind="dependent"/>
-      <Unknown index="34" dependencies="102" dependenciesKind="dependent"/>
-      <Unknown index="35" dependencies="111" dependenciesKind="dependent"/>
-      <Unknown index="58" dependencies="99" dependenciesKind="dependent"/>
-      <Unknown index="59" dependencies="101" dependenciesKind="dependent"/>
-      <Unknown index="60" dependencies="108" dependenciesKind="dependent"/>
-      <Unknown index="61" dependencies="110" dependenciesKind="dependent"/>
-      <Unknown index="62" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="63" dependencies="104" dependenciesKind="dependent"/>
-      <Unknown index="64" dependencies="105" dependenciesKind="dependent"/>
-      <Unknown index="65" dependencies="112" dependenciesKind="dependent"/>
-      <Unknown index="66" dependencies="113" dependenciesKind="dependent"/>
-      <Unknown index="67" dependencies="106" dependenciesKind="dependent"/>
-      <Unknown index="68" dependencies="107" dependenciesKind="dependent"/>
-      <Unknown index="69" dependencies="112 113" dependenciesKind="dependent dependent"/>
-      <Unknown index="70" dependencies="112 113" dependenciesKind="dependent dependent"/>
-      <Unknown index="71" dependencies="99 100 101 102 103 105" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="72" dependencies="99 100 101 102 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="73" dependencies="101 102" dependenciesKind="dependent dependent"/>
-      <Unknown index="74" dependencies="99 100 101 102 105" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="75" dependencies="99 100 101 102 105" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="76" dependencies="99 100 101 102 105" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="77" dependencies="99 100 101 102 105" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="78" dependencies="99 100 101 102 105" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="79" dependencies="99 100 101 102 105" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="80" dependencies="99 100 105" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="81" dependencies="99 100 101 102 105" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="82" dependencies="99 100 101 102 105" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="83" dependencies="99 100 105" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="84" dependencies="101 102" dependenciesKind="dependent dependent"/>
-      <Unknown index="85" dependencies="101 102" dependenciesKind="dependent dependent"/>
+      <Unknown index="20" dependencies="101" dependenciesKind="dependent"/>
+      <Unknown index="21" dependencies="110" dependenciesKind="dependent"/>
+      <Unknown index="34" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="35" dependencies="112" dependenciesKind="dependent"/>
+      <Unknown index="58" dependencies="100" dependenciesKind="dependent"/>
+      <Unknown index="59" dependencies="102" dependenciesKind="dependent"/>
+      <Unknown index="60" dependencies="109" dependenciesKind="dependent"/>
+      <Unknown index="61" dependencies="111" dependenciesKind="dependent"/>
+      <Unknown index="62" dependencies="104" dependenciesKind="dependent"/>
+      <Unknown index="63" dependencies="105" dependenciesKind="dependent"/>
+      <Unknown index="64" dependencies="106" dependenciesKind="dependent"/>
+      <Unknown index="65" dependencies="113" dependenciesKind="dependent"/>
+      <Unknown index="66" dependencies="114" dependenciesKind="dependent"/>
+      <Unknown index="67" dependencies="107" dependenciesKind="dependent"/>
+      <Unknown index="68" dependencies="108" dependenciesKind="dependent"/>
+      <Unknown index="69" dependencies="113 114" dependenciesKind="dependent dependent"/>
+      <Unknown index="70" dependencies="113 114" dependenciesKind="dependent dependent"/>
+      <Unknown index="71" dependencies="100 101 102 103 104 106" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="100 101 102 103 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="102 103" dependenciesKind="dependent dependent"/>
+      <Unknown index="74" dependencies="100 101 102 103 106" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="100 101 102 103 106" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="100 101 102 103 106" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="100 101 102 103 106" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="100 101 102 103 106" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="100 101 102 103 106" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="100 101 106" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="81" dependencies="100 101 102 103 106" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="100 101 102 103 106" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="100 101 106" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="84" dependencies="102 103" dependenciesKind="dependent dependent"/>
+      <Unknown index="85" dependencies="102 103" dependenciesKind="dependent dependent"/>
       <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies="99 101 103 105" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="88" dependencies="99 101 104 105" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="89" dependencies="101" dependenciesKind="dependent"/>
-      <Unknown index="90" dependencies="99 100 101 102 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="91" dependencies="100 101 102" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="92" dependencies="114" dependenciesKind="dependent"/>
-      <Unknown index="93" dependencies="115" dependenciesKind="dependent"/>
-      <Unknown index="94" dependencies="54 55 56 57 108 110 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="100 102 104 106" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="100 102 105 106" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="102" dependenciesKind="dependent"/>
+      <Unknown index="90" dependencies="100 101 102 103 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="101 102 103" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="92" dependencies="115" dependenciesKind="dependent"/>
+      <Unknown index="93" dependencies="116" dependenciesKind="dependent"/>
+      <Unknown index="94" dependencies="54 55 56 57 109 111 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="116" dependencies="108" dependenciesKind="dependent"/>
       <Unknown index="117" dependencies="109" dependenciesKind="dependent"/>
       <Unknown index="118" dependencies="110" dependenciesKind="dependent"/>
       <Unknown index="119" dependencies="111" dependenciesKind="dependent"/>
-      <Unknown index="120" dependencies="105 112" dependenciesKind="dependent dependent"/>
-      <Unknown index="121" dependencies="105 112" dependenciesKind="dependent dependent"/>
-      <Unknown index="122" dependencies="113" dependenciesKind="dependent"/>
-      <Unknown index="123" dependencies="112 113" dependenciesKind="dependent dependent"/>
-      <Unknown index="124" dependencies="112 113" dependenciesKind="dependent dependent"/>
-      <Unknown index="125" dependencies="54 55 56 57 99 100 101 102 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="126" dependencies="54 55 56 57 99 100 101 102 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="127" dependencies="54 55 56 57 99 100 101 102 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="128" dependencies="54 55 56 57 99 100 101 102 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="129" dependencies="54 55 56 57 99 100 101 102 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="130" dependencies="54 55 56 57 99 100 101 102 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="131" dependencies="109 111" dependenciesKind="dependent dependent"/>
-      <Unknown index="132" dependencies="54 55 56 57 108 110 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="112" dependenciesKind="dependent"/>
+      <Unknown index="121" dependencies="106 113" dependenciesKind="dependent dependent"/>
+      <Unknown index="122" dependencies="106 113" dependenciesKind="dependent dependent"/>
+      <Unknown index="123" dependencies="114" dependenciesKind="dependent"/>
+      <Unknown index="124" dependencies="113 114" dependenciesKind="dependent dependent"/>
+      <Unknown index="125" dependencies="113 114" dependenciesKind="dependent dependent"/>
+      <Unknown index="126" dependencies="54 55 56 57 100 101 102 103 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="54 55 56 57 100 101 102 103 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="128" dependencies="54 55 56 57 100 101 102 103 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="54 55 56 57 100 101 102 103 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="54 55 56 57 100 101 102 103 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="54 55 56 57 100 101 102 103 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="110 112" dependenciesKind="dependent dependent"/>
+      <Unknown index="133" dependencies="54 55 56 57 109 111 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="19"/>
@@ -587,7 +590,6 @@
       <Unknown index="92"/>
       <Unknown index="93"/>
       <Unknown index="94"/>
-      <Unknown index="99"/>
       <Unknown index="100"/>
       <Unknown index="101"/>
       <Unknown index="102"/>
@@ -621,6 +623,7 @@
       <Unknown index="130"/>
       <Unknown index="131"/>
       <Unknown index="132"/>
+      <Unknown index="133"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

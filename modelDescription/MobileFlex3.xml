@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MobileFlex3" guid="{ed2d79b8-06f1-541d-87e4-d71b1872b87e}" description="3 viscoelastic Timoshenko links (18 assumed modes) on a differential-drive mobile base (Korayem &amp; Shafei, Gibbs-Appell), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-25T00:00:45Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MobileFlex3" guid="{4187d9ca-3704-5d16-a0f4-310be1d2650b}" description="3 viscoelastic Timoshenko links (18 assumed modes) on a differential-drive mobile base (Korayem &amp; Shafei, Gibbs-Appell), torque-driven" author="robofmu" version="0.1.0" license="MIT OR Apache-2.0" generationTool="robofmu 0.1.0" generationDateAndTime="2026-12-25T04:31:44Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="MobileFlex3" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="MobileFlex3" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -569,396 +569,398 @@
     <ScalarVariable name="model.quasi_static_axial_torsion" valueReference="161" description="axial and torsional modes quasi-static: their inertia and damping neglected, their stiffness kept (the deflection follows the load; their states stay 0, their delta outputs are the solved deflection, their deltad 0); off = the paper's model" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method_index" valueReference="162" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="model.start_at_static_deflection" valueReference="162" description="the modes start at their static deflection under gravity and the load of the initial rates (modal rates 0), so that a motion begins without the ringing of an undeformed start; off = undeformed, the paper's start" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method_index" valueReference="163" description="Integer twin of solver.method for masters without Enumeration support (libcosim): 0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a default solver.method; both set to different methods is an error at initialisation" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[1]" valueReference="163" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[1]" valueReference="164" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[2]" valueReference="164" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[2]" valueReference="165" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[3]" valueReference="165" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[3]" valueReference="166" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[4]" valueReference="166" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[4]" valueReference="167" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[5]" valueReference="167" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[5]" valueReference="168" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[6]" valueReference="168" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[6]" valueReference="169" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[7]" valueReference="169" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[7]" valueReference="170" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[8]" valueReference="170" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[8]" valueReference="171" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[9]" valueReference="171" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[9]" valueReference="172" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[10]" valueReference="172" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[10]" valueReference="173" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[11]" valueReference="173" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[11]" valueReference="174" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[12]" valueReference="174" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[12]" valueReference="175" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[13]" valueReference="175" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[13]" valueReference="176" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[14]" valueReference="176" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[14]" valueReference="177" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[15]" valueReference="177" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[15]" valueReference="178" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[16]" valueReference="178" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[16]" valueReference="179" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[17]" valueReference="179" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[17]" valueReference="180" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[18]" valueReference="180" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[18]" valueReference="181" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[19]" valueReference="181" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[19]" valueReference="182" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[20]" valueReference="182" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[20]" valueReference="183" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.theta[21]" valueReference="183" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta[21]" valueReference="184" description="joint angle or modal amplitude" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.base.x" valueReference="184" description="x of A (world)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.base.x" valueReference="185" description="x of A (world)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.base.y" valueReference="185" description="y of A (world)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.base.y" valueReference="186" description="y of A (world)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="state.base.phi" valueReference="186" description="platform heading" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.base.phi" valueReference="187" description="platform heading" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.wheel.angle[1]" valueReference="187" description="right, left wheel angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.wheel.angle[1]" valueReference="188" description="right, left wheel angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.wheel.angle[2]" valueReference="188" description="right, left wheel angle" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.wheel.angle[2]" valueReference="189" description="right, left wheel angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[1]" valueReference="189" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[1]" valueReference="190" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[2]" valueReference="190" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[2]" valueReference="191" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[3]" valueReference="191" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[3]" valueReference="192" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[4]" valueReference="192" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[4]" valueReference="193" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[5]" valueReference="193" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[5]" valueReference="194" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[6]" valueReference="194" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[6]" valueReference="195" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[7]" valueReference="195" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[7]" valueReference="196" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[8]" valueReference="196" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[8]" valueReference="197" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[9]" valueReference="197" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[9]" valueReference="198" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[10]" valueReference="198" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[10]" valueReference="199" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[11]" valueReference="199" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[11]" valueReference="200" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[12]" valueReference="200" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[12]" valueReference="201" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[13]" valueReference="201" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[13]" valueReference="202" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[14]" valueReference="202" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[14]" valueReference="203" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[15]" valueReference="203" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[15]" valueReference="204" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[16]" valueReference="204" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[16]" valueReference="205" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[17]" valueReference="205" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[17]" valueReference="206" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[18]" valueReference="206" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[18]" valueReference="207" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[19]" valueReference="207" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[19]" valueReference="208" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[20]" valueReference="208" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[20]" valueReference="209" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[21]" valueReference="209" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[21]" valueReference="210" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[22]" valueReference="210" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[22]" valueReference="211" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.u[23]" valueReference="211" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.u[23]" valueReference="212" description="quasi-velocity (Θ', v_A, φ')" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.dissipated" valueReference="212" description="friction work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.dissipated" valueReference="213" description="friction work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="state.energy.input" valueReference="213" description="actuator work" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.energy.input" valueReference="214" description="actuator work" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[1])" valueReference="214" description="time derivative of state.theta[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="164"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.theta[2])" valueReference="215" description="time derivative of state.theta[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[1])" valueReference="215" description="time derivative of state.theta[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="165"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[3])" valueReference="216" description="time derivative of state.theta[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[2])" valueReference="216" description="time derivative of state.theta[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="166"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[4])" valueReference="217" description="time derivative of state.theta[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[3])" valueReference="217" description="time derivative of state.theta[3]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="167"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[5])" valueReference="218" description="time derivative of state.theta[5]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[4])" valueReference="218" description="time derivative of state.theta[4]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="168"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[6])" valueReference="219" description="time derivative of state.theta[6]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[5])" valueReference="219" description="time derivative of state.theta[5]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="169"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[7])" valueReference="220" description="time derivative of state.theta[7]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[6])" valueReference="220" description="time derivative of state.theta[6]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="170"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[8])" valueReference="221" description="time derivative of state.theta[8]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[7])" valueReference="221" description="time derivative of state.theta[7]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="171"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[9])" valueReference="222" description="time derivative of state.theta[9]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[8])" valueReference="222" description="time derivative of state.theta[8]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="172"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[10])" valueReference="223" description="time derivative of state.theta[10]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[9])" valueReference="223" description="time derivative of state.theta[9]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="173"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[11])" valueReference="224" description="time derivative of state.theta[11]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[10])" valueReference="224" description="time derivative of state.theta[10]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="174"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[12])" valueReference="225" description="time derivative of state.theta[12]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[11])" valueReference="225" description="time derivative of state.theta[11]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="175"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[13])" valueReference="226" description="time derivative of state.theta[13]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[12])" valueReference="226" description="time derivative of state.theta[12]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="176"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[14])" valueReference="227" description="time derivative of state.theta[14]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[13])" valueReference="227" description="time derivative of state.theta[13]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="177"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[15])" valueReference="228" description="time derivative of state.theta[15]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[14])" valueReference="228" description="time derivative of state.theta[14]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="178"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[16])" valueReference="229" description="time derivative of state.theta[16]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[15])" valueReference="229" description="time derivative of state.theta[15]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="179"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[17])" valueReference="230" description="time derivative of state.theta[17]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[16])" valueReference="230" description="time derivative of state.theta[16]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="180"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[18])" valueReference="231" description="time derivative of state.theta[18]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[17])" valueReference="231" description="time derivative of state.theta[17]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="181"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[19])" valueReference="232" description="time derivative of state.theta[19]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[18])" valueReference="232" description="time derivative of state.theta[18]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="182"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[20])" valueReference="233" description="time derivative of state.theta[20]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[19])" valueReference="233" description="time derivative of state.theta[19]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="183"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.theta[21])" valueReference="234" description="time derivative of state.theta[21]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta[20])" valueReference="234" description="time derivative of state.theta[20]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="184"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.base.x)" valueReference="235" description="time derivative of state.base.x" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="185"/>
+    <ScalarVariable name="der(state.theta[21])" valueReference="235" description="time derivative of state.theta[21]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="185"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.base.y)" valueReference="236" description="time derivative of state.base.y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.base.x)" valueReference="236" description="time derivative of state.base.x" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="186"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.base.phi)" valueReference="237" description="time derivative of state.base.phi" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="187"/>
+    <ScalarVariable name="der(state.base.y)" valueReference="237" description="time derivative of state.base.y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="187"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.wheel.angle[1])" valueReference="238" description="time derivative of state.wheel.angle[1]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.base.phi)" valueReference="238" description="time derivative of state.base.phi" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="188"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.wheel.angle[2])" valueReference="239" description="time derivative of state.wheel.angle[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.wheel.angle[1])" valueReference="239" description="time derivative of state.wheel.angle[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="189"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[1])" valueReference="240" description="time derivative of state.u[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="190"/>
+    <ScalarVariable name="der(state.wheel.angle[2])" valueReference="240" description="time derivative of state.wheel.angle[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="190"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[2])" valueReference="241" description="time derivative of state.u[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[1])" valueReference="241" description="time derivative of state.u[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="191"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[3])" valueReference="242" description="time derivative of state.u[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[2])" valueReference="242" description="time derivative of state.u[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="192"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[4])" valueReference="243" description="time derivative of state.u[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[3])" valueReference="243" description="time derivative of state.u[3]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="193"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[5])" valueReference="244" description="time derivative of state.u[5]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[4])" valueReference="244" description="time derivative of state.u[4]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="194"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[6])" valueReference="245" description="time derivative of state.u[6]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[5])" valueReference="245" description="time derivative of state.u[5]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="195"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[7])" valueReference="246" description="time derivative of state.u[7]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[6])" valueReference="246" description="time derivative of state.u[6]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="196"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[8])" valueReference="247" description="time derivative of state.u[8]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[7])" valueReference="247" description="time derivative of state.u[7]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="197"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[9])" valueReference="248" description="time derivative of state.u[9]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[8])" valueReference="248" description="time derivative of state.u[8]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="198"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[10])" valueReference="249" description="time derivative of state.u[10]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[9])" valueReference="249" description="time derivative of state.u[9]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="199"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[11])" valueReference="250" description="time derivative of state.u[11]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[10])" valueReference="250" description="time derivative of state.u[10]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="200"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[12])" valueReference="251" description="time derivative of state.u[12]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[11])" valueReference="251" description="time derivative of state.u[11]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="201"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[13])" valueReference="252" description="time derivative of state.u[13]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[12])" valueReference="252" description="time derivative of state.u[12]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="202"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[14])" valueReference="253" description="time derivative of state.u[14]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[13])" valueReference="253" description="time derivative of state.u[13]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="203"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[15])" valueReference="254" description="time derivative of state.u[15]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[14])" valueReference="254" description="time derivative of state.u[14]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="204"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[16])" valueReference="255" description="time derivative of state.u[16]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[15])" valueReference="255" description="time derivative of state.u[15]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="205"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[17])" valueReference="256" description="time derivative of state.u[17]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[16])" valueReference="256" description="time derivative of state.u[16]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="206"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[18])" valueReference="257" description="time derivative of state.u[18]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[17])" valueReference="257" description="time derivative of state.u[17]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="207"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[19])" valueReference="258" description="time derivative of state.u[19]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[18])" valueReference="258" description="time derivative of state.u[18]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="208"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[20])" valueReference="259" description="time derivative of state.u[20]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[19])" valueReference="259" description="time derivative of state.u[19]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="209"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[21])" valueReference="260" description="time derivative of state.u[21]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[20])" valueReference="260" description="time derivative of state.u[20]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="210"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[22])" valueReference="261" description="time derivative of state.u[22]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[21])" valueReference="261" description="time derivative of state.u[21]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="211"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.u[23])" valueReference="262" description="time derivative of state.u[23]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.u[22])" valueReference="262" description="time derivative of state.u[22]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="212"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.dissipated)" valueReference="263" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
-      <Real unit="W" derivative="213"/>
+    <ScalarVariable name="der(state.u[23])" valueReference="263" description="time derivative of state.u[23]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="213"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.energy.input)" valueReference="264" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.energy.dissipated)" valueReference="264" description="time derivative of state.energy.dissipated" causality="local" variability="continuous" initial="calculated">
       <Real unit="W" derivative="214"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.energy.input)" valueReference="265" description="time derivative of state.energy.input" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="215"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="25" dependencies="165" dependenciesKind="dependent"/>
-      <Unknown index="26" dependencies="166" dependenciesKind="dependent"/>
-      <Unknown index="27" dependencies="191" dependenciesKind="dependent"/>
-      <Unknown index="28" dependencies="192" dependenciesKind="dependent"/>
-      <Unknown index="29" dependencies="167" dependenciesKind="dependent"/>
-      <Unknown index="30" dependencies="168" dependenciesKind="dependent"/>
-      <Unknown index="31" dependencies="193" dependenciesKind="dependent"/>
-      <Unknown index="32" dependencies="194" dependenciesKind="dependent"/>
-      <Unknown index="33" dependencies="115 116 117 118 119 164 165 166 167 168 169 171 172 173 174 175 178 179 180 181 182 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="34" dependencies="195" dependenciesKind="dependent"/>
-      <Unknown index="35" dependencies="115 116 117 118 119 164 165 166 167 168 170 171 172 173 174 175 178 179 180 181 182 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="36" dependencies="196" dependenciesKind="dependent"/>
-      <Unknown index="54" dependencies="172" dependenciesKind="dependent"/>
-      <Unknown index="55" dependencies="173" dependenciesKind="dependent"/>
-      <Unknown index="56" dependencies="198" dependenciesKind="dependent"/>
-      <Unknown index="57" dependencies="199" dependenciesKind="dependent"/>
-      <Unknown index="58" dependencies="174" dependenciesKind="dependent"/>
-      <Unknown index="59" dependencies="175" dependenciesKind="dependent"/>
-      <Unknown index="60" dependencies="200" dependenciesKind="dependent"/>
-      <Unknown index="61" dependencies="201" dependenciesKind="dependent"/>
-      <Unknown index="62" dependencies="115 116 117 118 119 164 165 166 167 168 171 172 173 174 175 176 178 179 180 181 182 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="63" dependencies="202" dependenciesKind="dependent"/>
-      <Unknown index="64" dependencies="115 116 117 118 119 164 165 166 167 168 171 172 173 174 175 177 178 179 180 181 182 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="65" dependencies="203" dependenciesKind="dependent"/>
-      <Unknown index="83" dependencies="179" dependenciesKind="dependent"/>
-      <Unknown index="84" dependencies="180" dependenciesKind="dependent"/>
-      <Unknown index="85" dependencies="205" dependenciesKind="dependent"/>
-      <Unknown index="86" dependencies="206" dependenciesKind="dependent"/>
-      <Unknown index="87" dependencies="181" dependenciesKind="dependent"/>
-      <Unknown index="88" dependencies="182" dependenciesKind="dependent"/>
-      <Unknown index="89" dependencies="207" dependenciesKind="dependent"/>
-      <Unknown index="90" dependencies="208" dependenciesKind="dependent"/>
-      <Unknown index="91" dependencies="115 116 117 118 119 164 165 166 167 168 171 172 173 174 175 178 179 180 181 182 183 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="92" dependencies="209" dependenciesKind="dependent"/>
-      <Unknown index="93" dependencies="115 116 117 118 119 164 165 166 167 168 171 172 173 174 175 178 179 180 181 182 184 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="94" dependencies="210" dependenciesKind="dependent"/>
-      <Unknown index="120" dependencies="164" dependenciesKind="dependent"/>
-      <Unknown index="121" dependencies="171" dependenciesKind="dependent"/>
-      <Unknown index="122" dependencies="178" dependenciesKind="dependent"/>
-      <Unknown index="123" dependencies="190" dependenciesKind="dependent"/>
-      <Unknown index="124" dependencies="197" dependenciesKind="dependent"/>
-      <Unknown index="125" dependencies="204" dependenciesKind="dependent"/>
-      <Unknown index="126" dependencies="185" dependenciesKind="dependent"/>
-      <Unknown index="127" dependencies="186" dependenciesKind="dependent"/>
-      <Unknown index="128" dependencies="187" dependenciesKind="dependent"/>
-      <Unknown index="129" dependencies="211" dependenciesKind="dependent"/>
-      <Unknown index="130" dependencies="212" dependenciesKind="dependent"/>
-      <Unknown index="131" dependencies="188" dependenciesKind="dependent"/>
-      <Unknown index="132" dependencies="189" dependenciesKind="dependent"/>
-      <Unknown index="133" dependencies="211 212" dependenciesKind="dependent dependent"/>
-      <Unknown index="134" dependencies="211 212" dependenciesKind="dependent dependent"/>
-      <Unknown index="135" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 185 187 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="136" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 186 187 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="137" dependencies="115 116 117 118 119 164 165 166 167 168 170 171 172 173 174 175 176 177 178 179 180 181 182 183 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="138" dependencies="115 116 117 118 119 164 165 166 167 168 170 171 172 173 174 175 177 178 179 180 181 182 184 187 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="139" dependencies="115 116 117 118 119 164 165 166 167 168 170 171 172 173 174 175 177 178 179 180 181 182 184 187 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="140" dependencies="115 116 117 118 119 164 165 166 167 168 170 171 172 173 174 175 177 178 179 180 181 182 184 187 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="141" dependencies="115 116 117 118 119 164 165 166 167 168 170 171 172 173 174 175 177 178 179 180 181 182 184 187 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="142" dependencies="115 116 117 118 119 164 165 166 167 168 170 171 172 173 174 175 177 178 179 180 181 182 187 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="143" dependencies="115 116 117 118 119 164 165 166 167 168 170 171 172 173 174 175 177 178 179 180 181 182 184 187 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="144" dependencies="115 116 117 118 119 164 165 166 167 168 170 171 172 173 174 175 177 178 179 180 181 182 184 187 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="145" dependencies="115 116 117 118 119 164 165 166 167 168 170 171 172 173 174 175 177 178 179 180 181 182 187 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="146" dependencies="115 116 117 118 119 164 165 166 167 168 170 171 172 173 174 175 177 178 179 180 181 182 184 187 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="147" dependencies="115 116 117 118 119 164 165 166 167 168 170 171 172 173 174 175 177 178 179 180 181 182 184 187 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="148" dependencies="115 116 117 118 119 164 165 166 167 168 170 171 172 173 174 175 177 178 179 180 181 182 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="149" dependencies="115 116 117 118 119 164 165 166 167 168 170 171 172 173 174 175 177 178 179 180 181 182 184 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="150" dependencies="115 116 117 118 119 164 165 166 167 168 170 171 172 173 174 175 177 178 179 180 181 182 184 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="151" dependencies="164 171 178 185 187" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="152" dependencies="164 171 178 186 187" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="153" dependencies="171 178" dependenciesKind="dependent dependent"/>
-      <Unknown index="154" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="155" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 197 198 199 200 201 204 205 206 207 208 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="156" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="157" dependencies="214" dependenciesKind="dependent"/>
-      <Unknown index="158" dependencies="115 116 117 118 119 190 197 204 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="25" dependencies="166" dependenciesKind="dependent"/>
+      <Unknown index="26" dependencies="167" dependenciesKind="dependent"/>
+      <Unknown index="27" dependencies="192" dependenciesKind="dependent"/>
+      <Unknown index="28" dependencies="193" dependenciesKind="dependent"/>
+      <Unknown index="29" dependencies="168" dependenciesKind="dependent"/>
+      <Unknown index="30" dependencies="169" dependenciesKind="dependent"/>
+      <Unknown index="31" dependencies="194" dependenciesKind="dependent"/>
+      <Unknown index="32" dependencies="195" dependenciesKind="dependent"/>
+      <Unknown index="33" dependencies="115 116 117 118 119 165 166 167 168 169 170 172 173 174 175 176 179 180 181 182 183 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="196" dependenciesKind="dependent"/>
+      <Unknown index="35" dependencies="115 116 117 118 119 165 166 167 168 169 171 172 173 174 175 176 179 180 181 182 183 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="36" dependencies="197" dependenciesKind="dependent"/>
+      <Unknown index="54" dependencies="173" dependenciesKind="dependent"/>
+      <Unknown index="55" dependencies="174" dependenciesKind="dependent"/>
+      <Unknown index="56" dependencies="199" dependenciesKind="dependent"/>
+      <Unknown index="57" dependencies="200" dependenciesKind="dependent"/>
+      <Unknown index="58" dependencies="175" dependenciesKind="dependent"/>
+      <Unknown index="59" dependencies="176" dependenciesKind="dependent"/>
+      <Unknown index="60" dependencies="201" dependenciesKind="dependent"/>
+      <Unknown index="61" dependencies="202" dependenciesKind="dependent"/>
+      <Unknown index="62" dependencies="115 116 117 118 119 165 166 167 168 169 172 173 174 175 176 177 179 180 181 182 183 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="203" dependenciesKind="dependent"/>
+      <Unknown index="64" dependencies="115 116 117 118 119 165 166 167 168 169 172 173 174 175 176 178 179 180 181 182 183 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="204" dependenciesKind="dependent"/>
+      <Unknown index="83" dependencies="180" dependenciesKind="dependent"/>
+      <Unknown index="84" dependencies="181" dependenciesKind="dependent"/>
+      <Unknown index="85" dependencies="206" dependenciesKind="dependent"/>
+      <Unknown index="86" dependencies="207" dependenciesKind="dependent"/>
+      <Unknown index="87" dependencies="182" dependenciesKind="dependent"/>
+      <Unknown index="88" dependencies="183" dependenciesKind="dependent"/>
+      <Unknown index="89" dependencies="208" dependenciesKind="dependent"/>
+      <Unknown index="90" dependencies="209" dependenciesKind="dependent"/>
+      <Unknown index="91" dependencies="115 116 117 118 119 165 166 167 168 169 172 173 174 175 176 179 180 181 182 183 184 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="92" dependencies="210" dependenciesKind="dependent"/>
+      <Unknown index="93" dependencies="115 116 117 118 119 165 166 167 168 169 172 173 174 175 176 179 180 181 182 183 185 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="211" dependenciesKind="dependent"/>
+      <Unknown index="120" dependencies="165" dependenciesKind="dependent"/>
+      <Unknown index="121" dependencies="172" dependenciesKind="dependent"/>
+      <Unknown index="122" dependencies="179" dependenciesKind="dependent"/>
+      <Unknown index="123" dependencies="191" dependenciesKind="dependent"/>
+      <Unknown index="124" dependencies="198" dependenciesKind="dependent"/>
+      <Unknown index="125" dependencies="205" dependenciesKind="dependent"/>
+      <Unknown index="126" dependencies="186" dependenciesKind="dependent"/>
+      <Unknown index="127" dependencies="187" dependenciesKind="dependent"/>
+      <Unknown index="128" dependencies="188" dependenciesKind="dependent"/>
+      <Unknown index="129" dependencies="212" dependenciesKind="dependent"/>
+      <Unknown index="130" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="131" dependencies="189" dependenciesKind="dependent"/>
+      <Unknown index="132" dependencies="190" dependenciesKind="dependent"/>
+      <Unknown index="133" dependencies="212 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="134" dependencies="212 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="135" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 186 188 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="136" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 187 188 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="137" dependencies="115 116 117 118 119 165 166 167 168 169 171 172 173 174 175 176 177 178 179 180 181 182 183 184 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="138" dependencies="115 116 117 118 119 165 166 167 168 169 171 172 173 174 175 176 178 179 180 181 182 183 185 188 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="139" dependencies="115 116 117 118 119 165 166 167 168 169 171 172 173 174 175 176 178 179 180 181 182 183 185 188 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="140" dependencies="115 116 117 118 119 165 166 167 168 169 171 172 173 174 175 176 178 179 180 181 182 183 185 188 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="141" dependencies="115 116 117 118 119 165 166 167 168 169 171 172 173 174 175 176 178 179 180 181 182 183 185 188 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="142" dependencies="115 116 117 118 119 165 166 167 168 169 171 172 173 174 175 176 178 179 180 181 182 183 188 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="143" dependencies="115 116 117 118 119 165 166 167 168 169 171 172 173 174 175 176 178 179 180 181 182 183 185 188 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="144" dependencies="115 116 117 118 119 165 166 167 168 169 171 172 173 174 175 176 178 179 180 181 182 183 185 188 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="145" dependencies="115 116 117 118 119 165 166 167 168 169 171 172 173 174 175 176 178 179 180 181 182 183 188 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="146" dependencies="115 116 117 118 119 165 166 167 168 169 171 172 173 174 175 176 178 179 180 181 182 183 185 188 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="147" dependencies="115 116 117 118 119 165 166 167 168 169 171 172 173 174 175 176 178 179 180 181 182 183 185 188 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="148" dependencies="115 116 117 118 119 165 166 167 168 169 171 172 173 174 175 176 178 179 180 181 182 183 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="149" dependencies="115 116 117 118 119 165 166 167 168 169 171 172 173 174 175 176 178 179 180 181 182 183 185 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="150" dependencies="115 116 117 118 119 165 166 167 168 169 171 172 173 174 175 176 178 179 180 181 182 183 185 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="151" dependencies="165 172 179 186 188" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="152" dependencies="165 172 179 187 188" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="153" dependencies="172 179" dependenciesKind="dependent dependent"/>
+      <Unknown index="154" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="155" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 198 199 200 201 202 205 206 207 208 209 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="156" dependencies="214" dependenciesKind="dependent"/>
+      <Unknown index="157" dependencies="215" dependenciesKind="dependent"/>
+      <Unknown index="158" dependencies="115 116 117 118 119 191 198 205 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="215" dependencies="190" dependenciesKind="dependent"/>
       <Unknown index="216" dependencies="191" dependenciesKind="dependent"/>
       <Unknown index="217" dependencies="192" dependenciesKind="dependent"/>
       <Unknown index="218" dependencies="193" dependenciesKind="dependent"/>
@@ -979,36 +981,37 @@
       <Unknown index="233" dependencies="208" dependenciesKind="dependent"/>
       <Unknown index="234" dependencies="209" dependenciesKind="dependent"/>
       <Unknown index="235" dependencies="210" dependenciesKind="dependent"/>
-      <Unknown index="236" dependencies="187 211" dependenciesKind="dependent dependent"/>
-      <Unknown index="237" dependencies="187 211" dependenciesKind="dependent dependent"/>
-      <Unknown index="238" dependencies="212" dependenciesKind="dependent"/>
-      <Unknown index="239" dependencies="211 212" dependenciesKind="dependent dependent"/>
-      <Unknown index="240" dependencies="211 212" dependenciesKind="dependent dependent"/>
-      <Unknown index="241" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="242" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="243" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="244" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="245" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="246" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="247" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="248" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="249" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="250" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="251" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="252" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="253" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="254" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="255" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="256" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="257" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="258" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="259" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="260" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="261" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="262" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="263" dependencies="115 116 117 118 119 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="264" dependencies="191 192 193 194 195 196 198 199 200 201 202 203 205 206 207 208 209 210" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="265" dependencies="115 116 117 118 119 190 197 204 211 212" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="236" dependencies="211" dependenciesKind="dependent"/>
+      <Unknown index="237" dependencies="188 212" dependenciesKind="dependent dependent"/>
+      <Unknown index="238" dependencies="188 212" dependenciesKind="dependent dependent"/>
+      <Unknown index="239" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="240" dependencies="212 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="241" dependencies="212 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="242" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="243" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="244" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="245" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="246" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="247" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="248" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="249" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="250" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="251" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="252" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="253" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="254" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="255" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="256" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="257" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="258" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="259" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="260" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="261" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="262" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="263" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="264" dependencies="115 116 117 118 119 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="265" dependencies="192 193 194 195 196 197 199 200 201 202 203 204 206 207 208 209 210 211" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="266" dependencies="115 116 117 118 119 191 198 205 212 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="19"/>
@@ -1104,7 +1107,6 @@
       <Unknown index="156"/>
       <Unknown index="157"/>
       <Unknown index="158"/>
-      <Unknown index="164"/>
       <Unknown index="165"/>
       <Unknown index="166"/>
       <Unknown index="167"/>
@@ -1206,6 +1208,7 @@
       <Unknown index="263"/>
       <Unknown index="264"/>
       <Unknown index="265"/>
+      <Unknown index="266"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -37,7 +37,8 @@ STEP = 1e-3
 
 
 def ssp_parameters(ssp):
-    """{component: {variable: value}} of the inline parameter bindings of the SSD."""
+    """{component: {variable: value}} of the inline parameter bindings of the SSD: a float for
+    ssv:Real, a bool for ssv:Boolean (xs:boolean, "true"/"1" or "false"/"0")."""
     from fmpy.ssp.ssd import read_ssd
 
     out = {}
@@ -46,7 +47,12 @@ def ssp_parameters(ssp):
         for b in c.parameterBindings:
             for ps in b.parameterValues:
                 for p in ps.parameters:
-                    values[p.name] = float(p.value)
+                    if p.type == "Boolean":
+                        if p.value not in ("true", "false", "1", "0"):
+                            raise ValueError(f"{c.name}.{p.name}: {p.value!r} is no xs:boolean")
+                        values[p.name] = p.value in ("true", "1")
+                    else:
+                        values[p.name] = float(p.value)
         out[c.name] = values
     return out
 
@@ -62,7 +68,10 @@ def run_fmpy(ssp, names, stop, step=STEP, overrides=None):
     pset = ParameterSet(name="initial")
     for comp, values in ssp_parameters(ssp).items():
         for var, value in values.items():
-            pset.parameters.append(Parameter(name=f"{comp}.{var}", type="Real", value=value))
+            # fmpy's set_value chooses the FMI call from the model description and sets a
+            # Boolean to `value != 0.0`: a Python bool or a float, never the SSD's text.
+            kind = "Boolean" if isinstance(value, bool) else "Real"
+            pset.parameters.append(Parameter(name=f"{comp}.{var}", type=kind, value=value))
     for name, value in (overrides or {}).items():
         pset.parameters.append(Parameter(name=name, type="Real", value=value))
     # fmpy runs `while time < stop_time` with t accumulated by +h: stop half a step early to

@@ -20,7 +20,7 @@ import cosim_masters  # noqa: E402
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
 from robofmu.view import view  # noqa: E402
 
-STEP = 1e-4  # packaging/systems.rs MOBILE_FLEX_STEP: why 0.1 ms, see there
+STEP = 1e-4  # packaging/systems.rs MOBILE_FLEX2.step: why 0.1 ms, see there
 
 
 def main():

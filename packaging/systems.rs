@@ -10,7 +10,9 @@
 //!   `GoughStewart_ComputedTorque.ssp`, `Quattro_ComputedTorque.ssp`: the same with exact
 //!   pose feedback (eq. 53). 1.5 s (1 s move, 0.5 s hold);
 //! - `MobileFlex2_PID.ssp`: QuinticTrajectory3 → PID3 → MobileFlex2 (joints 1, 2) with
-//!   constant wheel torques, at a 0.1 ms step (see [`MOBILE_FLEX_STEP`]). 3 s.
+//!   constant wheel torques, at a 0.1 ms step (see [`MOBILE_FLEX2`]). 3 s;
+//! - `MobileFlex3_PID.ssp`: the same with MobileFlex3 (joints 1–3, with motor armature) at
+//!   1 ms. Both start the arm at rest in its static deflection.
 //!
 //! The reference move is every joint 0 → 60° in 1.5 s from t = 0 (the motor-sizing move of
 //! `packaging/motor_sizing.py`), then 1 s of hold. Parameter values that differ from the FMU
@@ -37,6 +39,8 @@ pub struct Component {
     pub name: &'static str,
     pub fmu: &'static str,
     pub parameters: Vec<(String, f64)>,
+    /// Boolean parameters (`ssv:Boolean`).
+    pub booleans: Vec<(String, bool)>,
 }
 
 pub struct System {
@@ -78,6 +82,7 @@ fn trajectory(n: usize) -> Component {
             "QuinticTrajectory6"
         },
         parameters,
+        booleans: vec![],
     }
 }
 
@@ -109,11 +114,13 @@ fn closed_loop(
                 name: "controller",
                 fmu: controller,
                 parameters: vec![],
+                booleans: vec![],
             },
             Component {
                 name: "robot",
                 fmu: robot,
                 parameters: vec![],
+                booleans: vec![],
             },
         ],
         connections,
@@ -261,80 +268,141 @@ fn parallel_loop(
                     "QuinticTrajectory4"
                 },
                 parameters,
+                booleans: vec![],
             },
             Component {
                 name: "controller",
                 fmu: controller,
                 parameters: vec![],
+                booleans: vec![],
             },
             Component {
                 name: "robot",
                 fmu: robot,
                 parameters: vec![],
+                booleans: vec![],
             },
         ],
         connections,
     }
 }
 
-/// The flexible mobile manipulator (Korayem & Shafei) under joint PID: reference move of joints 1
-/// and 2 (rad) in `MOVE_TIME`, constant wheel torques (N·m), stop time (s).
-pub const MOBILE_FLEX_Q_END: [f64; 2] = [0.5, 0.4];
+/// The flexible mobile manipulators (Korayem & Shafei) under joint PID: constant wheel
+/// torques (N·m), stop time (s).
 pub const MOBILE_FLEX_WHEEL_TORQUE: f64 = 0.2;
 pub const MOBILE_FLEX_STOP_TIME: f64 = 3.0;
-/// 0.1 ms, not 1 ms: a flexible link's effective inertia at high frequency, 1/(I⁻¹)_ii, is
-/// 0.7 % (joint 1) and 1.6 % (joint 2) of the rigid one, so a rate gain kd designed on the
-/// rigid inertia gives kd·h/J_eff ≈ 1 at h = 1 ms: with the one step of delay of a Jacobi
-/// master that loop is at its sampled stability limit, and it diverges. At 0.1 ms the
-/// ratio is ≈ 0.1 (tests/python/test_mobile_flex.py measures J_eff through the FMU).
-pub const MOBILE_FLEX_STEP: f64 = 1e-4;
 
-/// Gains of the MobileFlex2 joint PIDs: three poles at −ω on the rigid joint inertias of the
-/// extended arm (J1 ≈ 0.48, J2 ≈ 0.085 kg·m²), torque limit 20 N·m. ω1 = 3 rad/s: the rate
-/// of link 1's bending shows in qd[1], and a stiffer joint-1 loop excites it.
-pub fn mobile_flex_pid_gains() -> [robofmu::control::pid::PidGains; 2] {
-    [(0.48, 3.0), (0.085, 5.0)]
-        .map(|(j, w)| robofmu::control::pid::PidGains::triple_pole(j, w, 20.0))
+/// One flexible arm's PID system: the arm, its joints' reference moves and loop design.
+pub struct FlexArm {
+    /// The robot FMU and its system's name and description.
+    pub fmu: &'static str,
+    pub system: &'static str,
+    pub description: &'static str,
+    /// The joints' angles at the end of the quintic move (rad), from 0 in `MOVE_TIME`.
+    pub q_end: &'static [f64],
+    /// Per joint, (J, ω): three poles at −ω on the rigid joint inertia J (kg·m²).
+    pub poles: &'static [(f64, f64)],
+    /// The motors' reflected rotor inertia `joint[i].armature` (kg·m²), the same on every
+    /// joint; 0: the paper's arm.
+    pub armature: f64,
+    /// Communication step of the system's default experiment (s).
+    pub step: f64,
+    /// The modal amplitudes the system records: each link's first mode in its plane of
+    /// bending under gravity.
+    pub bending: &'static [&'static str],
 }
 
-/// Gravity torque of the undeformed MobileFlex2 arm at q = 0 (link 2 horizontal), ∂V/∂q_i
-/// by central differences of the model's potential energy: the PIDs start from it (their
-/// bumpless `tau0`) instead of letting the arm drop while the integral builds up.
-pub fn mobile_flex_holding_torques() -> Result<[f64; 2], String> {
-    use robofmu::dynamics::flexible::{MobileManipulator, MobileManipulatorParams};
-    let arm = MobileManipulator::new(MobileManipulatorParams::mobile_flex2())
-        .map_err(|e| e.to_string())?;
-    let mut ws = arm.workspace();
-    let mut theta = vec![0.0; arm.layout().theta];
-    let mut out = [0.0; 2];
-    let d = 1e-6;
-    // q_i is the first entry of link i's block of Θ.
-    for (torque, link) in out.iter_mut().zip(arm.links()) {
-        let slot = link.offset();
-        theta[slot] = d;
-        let up = arm
-            .potential_energy(&mut ws, &theta)
-            .map_err(|e| e.to_string())?;
-        theta[slot] = -d;
-        let down = arm
-            .potential_energy(&mut ws, &theta)
-            .map_err(|e| e.to_string())?;
-        theta[slot] = 0.0;
-        *torque = (up - down) / (2.0 * d);
+/// MobileFlex2: three poles at −ω on the rigid joint inertias of the extended arm
+/// (J1 ≈ 0.48, J2 ≈ 0.085 kg·m²). ω1 = 3 rad/s: the rate of link 1's bending shows in
+/// qd[1], and a stiffer joint-1 loop excites it.
+pub const MOBILE_FLEX2: FlexArm = FlexArm {
+    fmu: "MobileFlex2",
+    system: "MobileFlex2_PID",
+    description: "Two viscoelastic links on a differential-drive base (Korayem & Shafei) under joint PID: from their static deflection, joints 1 and 2 follow a quintic move to 0.5 and 0.4 rad in 1.5 s while constant wheel torques of 0.2 N.m drive the base",
+    q_end: &[0.5, 0.4],
+    poles: &[(0.48, 3.0), (0.085, 5.0)],
+    armature: 0.0,
+    // 0.1 ms, not 1 ms: a flexible link's effective inertia at high frequency, 1/(I⁻¹)_ii, is
+    // 0.7 % (joint 1) and 1.6 % (joint 2) of the rigid one, so a rate gain kd designed on the
+    // rigid inertia gives kd·h/J_eff ≈ 1 at h = 1 ms: with the one step of delay of a Jacobi
+    // master that loop is at its sampled stability limit, and it diverges. At 0.1 ms the
+    // ratio is ≈ 0.1 (tests/python/test_mobile_flex.py measures J_eff through the FMU).
+    step: 1e-4,
+    bending: &["link[1].bending_y.delta[1]", "link[2].bending_y.delta[1]"],
+};
+
+/// MobileFlex3: joint 1 turns the arm about the vertical (J1 ≈ 1.40 kg·m² extended), joints
+/// 2 and 3 are MobileFlex2's two (the same links), with its poles; J includes the armature
+/// of 0.05 kg·m² per joint, a geared motor's reflected rotor inertia.
+pub const MOBILE_FLEX3: FlexArm = FlexArm {
+    fmu: "MobileFlex3",
+    system: "MobileFlex3_PID",
+    description: "Three viscoelastic links with bending, axial and torsional modes on a differential-drive base (Korayem & Shafei) under joint PID: from their static deflection, joints 1 to 3 follow a quintic move to 0.5, 0.5 and 0.4 rad in 1.5 s while constant wheel torques of 0.2 N.m drive the base",
+    q_end: &[0.5, 0.5, 0.4],
+    poles: &[(1.45, 3.0), (0.53, 3.0), (0.135, 5.0)],
+    armature: 0.05,
+    // 1 ms: the armature bounds the effective inertia a torque step meets from below (without
+    // it, 1/(I⁻¹)_ii is 1e-4 of the rigid one here: the torsion of link 1 and the axial and
+    // second bending modes), and kd·h/J_eff ≤ 0.26 at 1 ms (tests/python/test_mobile_flex.py).
+    step: 1e-3,
+    // Link 1 stands on the vertical joint 1 and bends about its z axis under the outer links.
+    bending: &[
+        "link[1].bending_z.delta[1]",
+        "link[2].bending_y.delta[1]",
+        "link[3].bending_y.delta[1]",
+    ],
+};
+
+/// The joint PIDs' gains of `arm`: torque limit 20 N·m.
+pub fn mobile_flex_pid_gains(arm: &FlexArm) -> Vec<robofmu::control::pid::PidGains> {
+    arm.poles
+        .iter()
+        .map(|&(j, w)| robofmu::control::pid::PidGains::triple_pole(j, w, 20.0))
+        .collect()
+}
+
+/// The joint torques that hold `arm` at rest at q = 0 in its static deflection (the start
+/// of its system, `model.start_at_static_deflection`): the joint rows of the inverse
+/// dynamics there. The PIDs start from them (their bumpless `tau0`) instead of letting the
+/// arm drop while the integral builds up.
+pub fn mobile_flex_holding_torques(arm: &FlexArm) -> Result<Vec<f64>, String> {
+    use robofmu::dynamics::flexible::{
+        static_deflection, MobileManipulator, MobileManipulatorParams,
+    };
+    let mut params = match arm.fmu {
+        "MobileFlex2" => MobileManipulatorParams::mobile_flex2(),
+        "MobileFlex3" => MobileManipulatorParams::mobile_flex3(),
+        other => return Err(format!("no flexible arm {other}")),
+    };
+    for link in &mut params.links {
+        link.armature = arm.armature;
     }
-    Ok(out)
+    let model = MobileManipulator::new(params).map_err(|e| e.to_string())?;
+    let lay = model.layout();
+    let mut ws = model.workspace();
+    let mut theta = vec![0.0; lay.theta];
+    let rest = vec![0.0; lay.quasi];
+    static_deflection::solve(&model, &mut ws, &mut theta, &rest).map_err(|e| e.to_string())?;
+    let mut load = vec![0.0; lay.quasi];
+    model
+        .inverse_dynamics(&mut ws, &theta, &rest, &rest, &mut load)
+        .map_err(|e| e.to_string())?;
+    // q_i is the first entry of link i's block.
+    Ok(model.links().iter().map(|l| load[l.offset()]).collect())
 }
 
-pub fn mobile_flex_pid() -> Result<System, String> {
-    let mut trajectory: Vec<(String, f64)> = MOBILE_FLEX_Q_END
+pub fn mobile_flex_pid(arm: &FlexArm) -> Result<System, String> {
+    let n = arm.q_end.len();
+    let mut trajectory: Vec<(String, f64)> = arm
+        .q_end
         .iter()
         .enumerate()
         .map(|(i, q)| (format!("q_end[{}]", i + 1), *q))
         .collect();
     trajectory.push(("move_time".into(), MOVE_TIME));
-    let hold = mobile_flex_holding_torques()?;
+    let hold = mobile_flex_holding_torques(arm)?;
     let mut controller = Vec::new();
-    for (i, g) in mobile_flex_pid_gains().iter().enumerate() {
+    for (i, g) in mobile_flex_pid_gains(arm).iter().enumerate() {
         let j = i + 1;
         controller.extend([
             (format!("kp[{j}]"), g.kp),
@@ -345,42 +413,53 @@ pub fn mobile_flex_pid() -> Result<System, String> {
             (format!("tau0[{j}]"), hold[i]),
         ]);
     }
-    // PID3 and QuinticTrajectory3 serve the two joints; their third channel stays unconnected.
-    let mut connections = joints(2, "trajectory", "q_ref", "controller", "q_ref");
-    connections.extend(joints(2, "trajectory", "qd_ref", "controller", "qd_ref"));
-    connections.extend(joints(2, "robot", "q", "controller", "q"));
-    connections.extend(joints(2, "robot", "qd", "controller", "qd"));
-    connections.extend(joints(2, "controller", "tau", "robot", "tau"));
+    // PID3 and QuinticTrajectory3 serve the joints; a third channel MobileFlex2 lacks stays
+    // unconnected.
+    let mut connections = joints(n, "trajectory", "q_ref", "controller", "q_ref");
+    connections.extend(joints(n, "trajectory", "qd_ref", "controller", "qd_ref"));
+    connections.extend(joints(n, "robot", "q", "controller", "q"));
+    connections.extend(joints(n, "robot", "qd", "controller", "qd"));
+    connections.extend(joints(n, "controller", "tau", "robot", "tau"));
     let mut observed: Vec<(&'static str, String)> = ["base.x", "base.y", "base.phi"]
         .iter()
         .map(|v| ("robot", v.to_string()))
         .collect();
     observed.extend((1..=3).map(|k| ("robot", format!("ee.p[{k}]"))));
     observed.extend((1..=3).map(|k| ("robot", format!("ee.p_rigid[{k}]"))));
-    observed.extend((1..=2).map(|k| ("robot", format!("link[{k}].bending_y.delta[1]"))));
+    observed.extend(arm.bending.iter().map(|v| ("robot", v.to_string())));
     Ok(System {
-        name: "MobileFlex2_PID",
-        description: "Two viscoelastic links on a differential-drive base (Korayem & Shafei) under joint PID: joints 1 and 2 follow a quintic move to 0.5 and 0.4 rad in 1.5 s while constant wheel torques of 0.2 N.m drive the base",
+        name: arm.system,
+        description: arm.description,
         stop_time: MOBILE_FLEX_STOP_TIME,
-        step: MOBILE_FLEX_STEP,
+        step: arm.step,
         components: vec![
             Component {
                 name: "trajectory",
                 fmu: "QuinticTrajectory3",
                 parameters: trajectory,
+                booleans: vec![],
             },
             Component {
                 name: "controller",
                 fmu: "PID3",
                 parameters: controller,
+                booleans: vec![],
             },
             Component {
                 name: "robot",
-                fmu: "MobileFlex2",
-                parameters: vec![
+                fmu: arm.fmu,
+                parameters: [
                     ("tauR".into(), MOBILE_FLEX_WHEEL_TORQUE),
                     ("tauL".into(), MOBILE_FLEX_WHEEL_TORQUE),
-                ],
+                ]
+                .into_iter()
+                .chain(
+                    (1..=n)
+                        .filter(|_| arm.armature != 0.0)
+                        .map(|i| (format!("joint[{i}].armature"), arm.armature)),
+                )
+                .collect(),
+                booleans: vec![("model.start_at_static_deflection".into(), true)],
             },
         ],
         connections,
@@ -390,7 +469,8 @@ pub fn mobile_flex_pid() -> Result<System, String> {
 
 fn systems() -> Result<Vec<System>, String> {
     Ok(vec![
-        mobile_flex_pid()?,
+        mobile_flex_pid(&MOBILE_FLEX2)?,
+        mobile_flex_pid(&MOBILE_FLEX3)?,
         parallel_loop(
             "GoughStewart",
             "SensorCTGoughStewart",
@@ -501,13 +581,21 @@ fn ssd(sys: &System, catalog: &[FmuEntry]) -> Result<String, String> {
             x.push_str(&format!("          <ssd:Connector name=\"{}\" kind=\"{kind}\"><ssc:Real/></ssd:Connector>\n", v.name));
         }
         x.push_str("        </ssd:Connectors>\n");
-        if !c.parameters.is_empty() {
+        if !c.parameters.is_empty() || !c.booleans.is_empty() {
             x.push_str("        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n              <ssv:ParameterSet version=\"1.0\" name=\"initial\">\n                <ssv:Parameters>\n");
-            for (p, value) in &c.parameters {
+            let values = c
+                .parameters
+                .iter()
+                .map(|(p, v)| (p, format!("Real value=\"{}\"", num(*v))));
+            let switches = c
+                .booleans
+                .iter()
+                .map(|(p, v)| (p, format!("Boolean value=\"{v}\"")));
+            for (p, value) in values.chain(switches) {
                 if iface.value_reference(p).is_none() {
                     return Err(format!("{}: {} has no parameter {p}", sys.name, c.fmu));
                 }
-                x.push_str(&format!("                  <ssv:Parameter name=\"{p}\"><ssv:Real value=\"{}\"/></ssv:Parameter>\n", num(*value)));
+                x.push_str(&format!("                  <ssv:Parameter name=\"{p}\"><ssv:{value}/></ssv:Parameter>\n"));
             }
             x.push_str("                </ssv:Parameters>\n              </ssv:ParameterSet>\n            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n");
         }

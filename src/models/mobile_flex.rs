@@ -17,6 +17,7 @@ use crate::cosim::{Model, Scene, Shape, Sketch};
 use crate::dynamics::flexible::link_modes::{BendingBasis, ModeKind};
 use crate::dynamics::flexible::mobile_manipulator::{check_finite, cst, FlexScalar};
 use crate::dynamics::flexible::section::SectionShape;
+use crate::dynamics::flexible::static_deflection;
 use crate::dynamics::flexible::{
     LinkParams, MobileManipulator, MobileManipulatorParams, ModeCounts, QuasiStatic, Workspace,
 };
@@ -481,6 +482,8 @@ pub struct FlexLayout {
     input_power: OutputRef,
     /// `model.quasi_static_axial_torsion`: the axial and torsional modes quasi-static.
     quasi_static: BoolParamRef,
+    /// `model.start_at_static_deflection`: the modes start at their static deflection.
+    start_deflected: BoolParamRef,
 }
 
 /// Section shapes of the `link[i].section` enumeration (values from 1).
@@ -1312,6 +1315,13 @@ impl Model for MobileFlex {
              delta outputs are the solved deflection, their deltad 0); off = the paper's model",
             false,
         );
+        let start_deflected = b.boolean_parameter(
+            "model.start_at_static_deflection",
+            "the modes start at their static deflection under gravity and the load of the \
+             initial rates (modal rates 0), so that a motion begins without the ringing of \
+             an undeformed start; off = undeformed, the paper's start",
+            false,
+        );
         FlexLayout {
             links,
             params,
@@ -1335,6 +1345,7 @@ impl Model for MobileFlex {
             input_work,
             input_power,
             quasi_static,
+            start_deflected,
         }
     }
 
@@ -1363,6 +1374,20 @@ impl Model for MobileFlex {
         } else {
             None
         };
+        if p.boolean(l.start_deflected) {
+            let (theta, u) = x0.split_at_mut(lay.velocities);
+            static_deflection::solve(
+                &mm,
+                &mut mm.workspace(),
+                &mut theta[..lay.theta],
+                &u[..lay.quasi],
+            )
+            .map_err(|e| format!("model.start_at_static_deflection: {e}"))?;
+            // The quasi-static coordinates' states stay 0 (solved at every evaluation).
+            for &c in qs.as_ref().map_or(&[][..], |q| q.coords()) {
+                x0[c] = 0.0;
+            }
+        }
         Ok(MobileFlex {
             rate_pairs: mm.rate_pairs(qs.as_ref().map_or(&[][..], |q| q.coords())),
             dual: Eval::new(&mm, qs.as_ref().map(QuasiStatic::in_scalar)),

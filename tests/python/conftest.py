@@ -56,7 +56,11 @@ class Slave:
         return self
 
     def set(self, values):
-        names = list(values)
+        """Real values, and Booleans given as Python bools."""
+        flags = [n for n in values if isinstance(values[n], bool)]
+        if flags:
+            self.fmu.setBoolean([self.vr[n] for n in flags], [values[n] for n in flags])
+        names = [n for n in values if n not in flags]
         self.fmu.setReal([self.vr[n] for n in names], [float(values[n]) for n in names])
 
     def get(self, names):

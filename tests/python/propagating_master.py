@@ -77,7 +77,10 @@ def run(ssp, names, stop, step):
                 fmu.setupExperiment(tolerance=tol, startTime=0.0)
                 fmu.enterInitializationMode()
                 for p, v in params.get(comp, {}).items():
-                    fmu.setReal([vr[p]], [v])
+                    if isinstance(v, bool):
+                        fmu.setBoolean([vr[p]], [v])
+                    else:
+                        fmu.setReal([vr[p]], [v])
             exchange()
             for fmu, _ in units.values():
                 fmu.exitInitializationMode()

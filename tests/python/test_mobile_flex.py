@@ -351,21 +351,26 @@ def _pid_parameters():
     return cosim_masters.ssp_parameters(ssp_path(FLEX_SYSTEM))["controller"]
 
 
-def _effective_joint_inertia():
-    """1 / (I^-1)_ii of joints 1 and 2 at rest, q = 0: the inertia a torque step meets in its
-    first instant, from the rate a 1 us step of 1 N.m adds (the gravity-only run subtracted)."""
+def _effective_joint_inertia(system=FLEX_SYSTEM):
+    """1 / (I^-1)_ii of the joints of `system`'s robot (its SSD parameters: the armature) at
+    rest, q = 0: the inertia a torque step meets in its first instant, from the rate a 1 us
+    step of 1 N.m adds (the gravity-only run subtracted)."""
+    from control_systems import cosim_masters, ssp_path
+    robot = {k: v for k, v in cosim_masters.ssp_parameters(ssp_path(system))["robot"].items()
+             if not isinstance(v, bool)}
+    n = 3 if system == "MobileFlex3_PID" else 2
     dt = 1e-6
 
     def rates(tau):
-        s = Slave("MobileFlex2").init(tolerance=1e-12)
-        s.set({"tau[1]": tau[0], "tau[2]": tau[1]})
+        s = Slave(system.split("_")[0]).init(robot, tolerance=1e-12)
+        s.set({f"tau[{i + 1}]": t for i, t in enumerate(tau)})
         s.step(dt)
-        r = np.array(s.get(["qd[1]", "qd[2]"]))
+        r = np.array(s.get([f"qd[{i}]" for i in range(1, n + 1)]))
         s.free()
         return r
 
-    free = rates((0.0, 0.0))
-    return np.array([dt / (rates((1.0, 0.0)) - free)[0], dt / (rates((0.0, 1.0)) - free)[1]])
+    free = rates([0.0] * n)
+    return np.array([dt / (rates(np.eye(n)[i]) - free)[i] for i in range(n)])
 
 
 def test_pid_joint_loop_with_constant_wheel_torque_in_three_masters():
@@ -462,56 +467,138 @@ def test_fixed_cost_solver_follows_the_reference_in_the_pid_systems_motion():
         assert d[:2].max() < bound and d[2:].max() < bound
 
 
-def _flex_system_gauss_seidel(robot_integers, robot_reals, step=1e-3, stop=3.0):
-    """MobileFlex2_PID (the SSD's parameters) closed in the master at `step`, Gauss-Seidel: the
-    controller reads the trajectory and the robot at t and its torques drive the robot over
-    [t, t + step] (stable at 1 ms, where the Jacobi masters need 0.1 ms). robot.q[1, 2] and
-    robot.ee.p after every step."""
+def _flex_system_gauss_seidel(robot_integers, robot_reals, step=1e-3, stop=3.0,
+                              system=FLEX_SYSTEM, robot_booleans=None):
+    """`system` (MobileFlex2_PID or MobileFlex3_PID, the SSD's parameters) closed in the master
+    at `step`, Gauss-Seidel: the controller reads the trajectory and the robot at t and its
+    torques drive the robot over [t, t + step] (stable at 1 ms, where the Jacobi masters need
+    0.1 ms for MobileFlex2). robot.q[1..n] and robot.ee.p after every step."""
     from control_systems import cosim_masters, ssp_path
-    p = cosim_masters.ssp_parameters(ssp_path(FLEX_SYSTEM))
+    p = cosim_masters.ssp_parameters(ssp_path(system))
+    n = 3 if system == "MobileFlex3_PID" else 2
     trajectory = Slave("QuinticTrajectory3", "trajectory").init(p["trajectory"])
     controller = Slave("PID3", "controller").init(p["controller"])
-    robot = Slave("MobileFlex2", "robot")
+    robot = Slave(system.split("_")[0], "robot")
     robot.fmu.setupExperiment(tolerance=robot_reals.get("solver.rel_tol", 1e-6), startTime=0.0)
     robot.fmu.enterInitializationMode()
-    robot.set({**p["robot"], **robot_reals})
+    robot.set({**p["robot"], **robot_reals, **(robot_booleans or {})})
     for name, v in robot_integers.items():
         robot.fmu.setInteger([robot.vr[name]], [v])
     robot.fmu.exitInitializationMode()
     robot.t = 0.0
-    joints = ["q[1]", "q[2]", "qd[1]", "qd[2]"]
-    refs = ["q_ref[1]", "q_ref[2]", "qd_ref[1]", "qd_ref[2]"]
+    q = [f"q[{i}]" for i in range(1, n + 1)]
+    joints = q + [f"qd[{i}]" for i in range(1, n + 1)]
+    refs = [f"{v}_ref[{i}]" for v in ("q", "qd") for i in range(1, n + 1)]
+    tau = [f"tau[{i}]" for i in range(1, n + 1)]
     out = []
     for _ in range(int(round(stop / step))):
         controller.set(dict(zip(joints + refs, robot.get(joints) + trajectory.get(refs))))
-        robot.set(dict(zip(["tau[1]", "tau[2]"], controller.get(["tau[1]", "tau[2]"]))))
+        robot.set(dict(zip(tau, controller.get(tau))))
         for s in (trajectory, controller, robot):
             s.step(step)
-        out.append(robot.get(["q[1]", "q[2]", "ee.p[1]", "ee.p[2]", "ee.p[3]"]))
+        out.append(robot.get(q + ["ee.p[1]", "ee.p[2]", "ee.p[3]"]))
     for s in (trajectory, controller, robot):
         s.free()
     return np.array(out)
 
 
+TIGHT = {"solver.rel_tol": 1e-10, "solver.abs_tol": 1e-13}
+ROSW = {"solver.method_index": 4}
+
+
 def test_pid_systems_motion_at_1_ms_within_1e_6_of_the_reference():
     """The issue's accuracy goal at the 1 ms step: MobileFlex2_PID closed Gauss-Seidel at 1 ms
     for 3 s, the robot's joint angles and end-effector position against the same loop with the
-    robot at dopri45 rel 1e-10. dopri45 at rel 1e-4 (about 100x real time in
-    benches/real_time.rs, row MobileFlex2pid: MobileFlex2's fastest modes, its bending at
-    136-266 Hz, let it take about one step per 1 ms when the loop's smooth torques leave them
-    barely excited) stays within 1e-6 (measured 8.1e-8 rad, 2.9e-8 m), and so does the
-    fixed-cost rosw at 0.1 ms substeps (measured 1.5e-7 rad). rosw at one 1 ms substep damps
-    the bending modes (measured 7e-5 rad): within 2e-4."""
-    ref = _flex_system_gauss_seidel({}, {"solver.rel_tol": 1e-10, "solver.abs_tol": 1e-13})
+    robot at dopri45 rel 1e-10. The arm starts at rest in its static deflection, so the
+    loop's smooth torques leave the bending modes (136-266 Hz) barely excited. dopri45 at rel
+    1e-4 and 1e-3 (about 90x real time in benches/real_time.rs, row MobileFlex2pid) stays
+    within 1e-6 (measured 2.5e-8 m, 5.5e-8 rad and 9e-8 m, 2.0e-7 rad), and so does the
+    fixed-cost rosw at 0.5 ms substeps (50x; measured 1.3e-7 m, 2.7e-7 rad). rosw at one 1 ms
+    substep (80x) measured 1.1e-6 m, 2.4e-6 rad: within 5e-6."""
+    ref = _flex_system_gauss_seidel({}, TIGHT)
     assert np.abs(ref[-1, :2] - Q_REF).max() < 0.01
     for label, integers, reals, bound in (
             ("dopri45 rel 1e-4", {}, {"solver.rel_tol": 1e-4, "solver.abs_tol": 1e-7}, 1e-6),
-            ("rosw 0.1 ms", {"solver.method_index": 4}, {"solver.fixed_step": 1e-4}, 1e-6),
-            ("rosw 1 ms", {"solver.method_index": 4}, {"solver.fixed_step": 1e-3}, 2e-4)):
+            ("dopri45 rel 1e-3", {}, {"solver.rel_tol": 1e-3, "solver.abs_tol": 1e-6}, 1e-6),
+            ("rosw 0.5 ms", ROSW, {"solver.fixed_step": 5e-4}, 1e-6),
+            ("rosw 1 ms", ROSW, {"solver.fixed_step": 1e-3}, 5e-6)):
         d = np.abs(_flex_system_gauss_seidel(integers, reals) - ref).max(axis=0)
         print(f"MobileFlex2_PID at 1 ms (Gauss-Seidel), robot {label}: q {d[:2].max():.2e} rad, "
               f"ee.p {d[2:].max():.2e} m from dopri45 rel 1e-10")
         assert d[:2].max() < bound and d[2:].max() < bound, (label, d)
+
+
+def test_mobile_flex3_pid_motion_at_1_ms_against_the_reference():
+    """MobileFlex3_PID closed Gauss-Seidel at 1 ms for 3 s (the system's own step), the robot
+    with the fixed-cost rosw at one 1 ms substep (about 13x real time in
+    benches/real_time.rs, row MobileFlex3pid) against the same loop at dopri45 rel 1e-10:
+    the joint angles within 1e-6 rad (measured 3.9e-7). The end effector is not: rosw follows
+    the axial and torsional modes (2.5-5.9 kHz) quasi-statically, at third order in the stiff
+    limit, and the torsion of link 1 turns the whole arm (measured 2.3e-5 m; within 1e-4).
+    With those modes quasi-static (model.quasi_static_axial_torsion, about 8x real time) rosw
+    at 1 ms is within 1e-6 of that model's own reference in both (measured 6.7e-8 m,
+    4.3e-8 rad); that model differs from the dynamic one by 2.7e-4 m, 3.5e-5 rad over this
+    motion (the option's model error, printed)."""
+    run = lambda integers, reals, booleans=None: _flex_system_gauss_seidel(  # noqa: E731
+        integers, reals, system="MobileFlex3_PID", robot_booleans=booleans)
+    ref = run({}, TIGHT)
+    assert np.abs(ref[-1, :3] - [0.5, 0.5, 0.4]).max() < 0.05
+    d = np.abs(run(ROSW, {"solver.fixed_step": 1e-3}) - ref).max(axis=0)
+    print(f"MobileFlex3_PID at 1 ms, robot rosw 1 ms: q {d[:3].max():.2e} rad, "
+          f"ee.p {d[3:].max():.2e} m from dopri45 rel 1e-10")
+    assert d[:3].max() < 1e-6 and d[3:].max() < 1e-4, d
+    qs = {"model.quasi_static_axial_torsion": True}
+    ref_qs = run({}, TIGHT, qs)
+    model_error = np.abs(ref_qs - ref).max(axis=0)
+    d = np.abs(run(ROSW, {"solver.fixed_step": 1e-3}, qs) - ref_qs).max(axis=0)
+    print(f"  quasi-static axial/torsion: rosw 1 ms q {d[:3].max():.2e} rad, ee.p "
+          f"{d[3:].max():.2e} m from its dopri45 rel 1e-10; that model against the dynamic one: "
+          f"q {model_error[:3].max():.2e} rad, ee.p {model_error[3:].max():.2e} m")
+    assert d[:3].max() < 1e-6 and d[3:].max() < 1e-6, d
+
+
+def test_static_deflection_start_holds_the_arm_at_rest():
+    """model.start_at_static_deflection with the systems' holding torques (their PIDs' tau0)
+    and no wheel torque: the arm stays at rest, its first bending amplitudes within 1e-8 of
+    the largest over 0.5 s at rel 1e-10, abs 1e-13 (measured 1e-10); started undeformed (the paper's
+    start) under the same torques they swing through their static value, to about twice it
+    (lightly damped)."""
+    from control_systems import cosim_masters, ssp_path
+    from fmpy.ssp.ssd import read_ssd
+    for system, n in (("MobileFlex2_PID", 2), ("MobileFlex3_PID", 3)):
+        p = cosim_masters.ssp_parameters(ssp_path(system))
+        robot = {k: v for k, v in p["robot"].items() if not isinstance(v, bool)}
+        tau = {f"tau[{i}]": p["controller"][f"tau0[{i}]"] for i in range(1, n + 1)}
+        # The modal amplitudes the system records (each link's first, in its plane of bending).
+        names = [c.name for e in read_ssd(ssp_path(system)).system.elements if e.name == "robot"
+                 for c in e.connectors if ".delta[" in c.name]
+        assert len(names) == n
+        runs = {}
+        for deflected in (True, False):
+            s = Slave(system.split("_")[0])
+            s.fmu.setupExperiment(tolerance=1e-10, startTime=0.0)
+            s.fmu.enterInitializationMode()
+            s.set({**robot, "tauR": 0.0, "tauL": 0.0, "solver.abs_tol": 1e-13, **tau,
+                   "model.start_at_static_deflection": deflected})
+            s.fmu.exitInitializationMode()
+            s.t = 0.0
+            out = [s.get(names)]
+            for _ in range(250):
+                s.step(2e-3)
+                out.append(s.get(names))
+            s.free()
+            runs[deflected] = np.array(out)
+        rest = runs[True][0]
+        drift = np.abs(runs[True] - rest).max(axis=0)
+        swing = np.abs(runs[False]).max(axis=0)
+        print(f"{system}: static bending {rest}, drift at rest {drift}, undeformed start swings to "
+              f"{swing / np.abs(rest)} of it")
+        # MobileFlex2's link 1 stands vertical and its one mode bends out of the plane of
+        # the load: no static deflection there.
+        loaded = np.abs(rest) > 1e-3 * np.abs(rest).max()
+        assert np.abs(rest).max() > 1e-5 and loaded.sum() >= n - 1
+        assert np.all(drift < 1e-8 * np.abs(rest).max())
+        assert np.all(swing[loaded] > 1.5 * np.abs(rest[loaded]))
 
 
 def test_pid_communication_step_is_inside_the_flexible_joint_stability_limit():
@@ -526,3 +613,43 @@ def test_pid_communication_step_is_inside_the_flexible_joint_stability_limit():
           f"kd h / J_eff: {kd * 1e-3 / j_eff} at 1 ms, {kd * FLEX_STEP / j_eff} at 0.1 ms")
     assert np.all(j_eff < 0.05 * rigid)
     assert np.all(kd * FLEX_STEP / j_eff < 0.15)
+
+
+def test_mobile_flex3_pid_step_of_1_ms_is_inside_the_stability_limit_through_the_armature():
+    """MobileFlex3_PID runs at 1 ms because its motors' armature (0.05 kg.m^2 per joint, a
+    geared motor's reflected rotor inertia) bounds the inertia a torque step meets from below:
+    kd h / J_eff stays below 0.3 at 1 ms (without it J_eff is 1e-4 of the rigid inertia, the
+    torsion of link 1 and the axial and second bending modes, and the loop diverges)."""
+    from control_systems import cosim_masters, ssp_path
+    p = cosim_masters.ssp_parameters(ssp_path("MobileFlex3_PID"))
+    j_eff = _effective_joint_inertia("MobileFlex3_PID")
+    kd = np.array([p["controller"][f"kd[{i}]"] for i in (1, 2, 3)])
+    armature = np.array([p["robot"][f"joint[{i}].armature"] for i in (1, 2, 3)])
+    print(f"MobileFlex3_PID: J_eff {j_eff} kg.m^2 (armature {armature}); kd h / J_eff at 1 ms "
+          f"{kd * 1e-3 / j_eff}")
+    assert np.all(j_eff > armature)
+    assert np.all(kd * 1e-3 / j_eff < 0.3)
+
+
+def test_every_master_applies_the_systems_boolean_binding():
+    """MobileFlex3_PID binds model.start_at_static_deflection = true (ssv:Boolean): libcosim,
+    ecos and OMSimulator start the arm in its static deflection, so that after the first 1 ms
+    step the recorded bending amplitudes are those of the deflected rest (the FMU initialised
+    alone with the flag) to 1e-4 (the first step's motion, measured 6e-6); fmpy.ssp too,
+    within 5 %: its connectors start at 0, so the first step misses the holding torques and
+    the arm sags (measured 2 %). Started undeformed, they would be 1 % of it after 1 ms."""
+    from control_systems import cosim_masters, ssp_path
+    ssp = ssp_path("MobileFlex3_PID")
+    p = cosim_masters.ssp_parameters(ssp)
+    assert p["robot"]["model.start_at_static_deflection"] is True
+    names = ["link[2].bending_y.delta[1]", "link[3].bending_y.delta[1]"]
+    s = Slave("MobileFlex3").init(p["robot"])
+    rest = np.array(s.get(names))
+    s.free()
+    for master, bound in (("libcosim", 1e-4), ("ecos", 1e-4), ("omsimulator", 1e-4), ("fmpy", 0.05)):
+        r = cosim_masters.run(master, ssp, [f"robot.{n}" for n in names], 0.002, step=1e-3)
+        first = np.array([r[f"robot.{n}"][0] for n in names])
+        d = np.abs(first / rest - 1.0).max()
+        print(f"{master}: bending after the first step {first} against the deflected rest {rest}: "
+              f"{d:.1e}")
+        assert d < bound, master

@@ -25,7 +25,7 @@ from fmpy.ssp.ssd import read_ssd
 import propagating_master
 from control_systems import SYSTEMS, cosim_masters, ssp_path
 
-SHIPPED = ["GoughStewart_ComputedTorque", "GoughStewart_SensorCT", "MobileFlex2_PID",
+SHIPPED = ["GoughStewart_ComputedTorque", "GoughStewart_SensorCT", "MobileFlex2_PID", "MobileFlex3_PID",
            "Quattro_ComputedTorque", "Quattro_SensorCT", "RRR_ComputedTorque", "RRR_PID",
            "Zoro1_ComputedTorque", "Zoro1_PID"]
 

@@ -31,6 +31,15 @@ _systems = {}
 counts = {}
 
 
+def _binding_value(component, p):
+    """An SSD parameter binding's value: a bool for ssv:Boolean (xs:boolean), else a float."""
+    if p.type == "Boolean":
+        if p.value not in ("true", "false", "1", "0"):
+            raise ValueError(f"{component}.{p.name}: {p.value!r} is no xs:boolean")
+        return p.value in ("true", "1")
+    return float(p.value)
+
+
 class _Component:
     """One FMU of a system: its binary loaded once, an instance per run."""
 
@@ -56,6 +65,8 @@ class _Component:
         for t, (vrs, vals) in by_type.items():
             if t == "Real":
                 self.slave.setReal(vrs, [float(v) for v in vals])
+            elif t == "Boolean":
+                self.slave.setBoolean(vrs, [bool(v) for v in vals])
             else:
                 self.slave.setInteger(vrs, [int(v) for v in vals])
 
@@ -80,7 +91,7 @@ class _System:
         with zipfile.ZipFile(archive) as z:
             for c in ssd.system.elements:
                 fmu = z.extract(c.source, self.dir)
-                params = {p.name: float(p.value) for b in c.parameterBindings
+                params = {p.name: _binding_value(c.name, p) for b in c.parameterBindings
                           for ps in b.parameterValues for p in ps.parameters}
                 self.components[c.name] = _Component(c.name, _unzip(fmu, fmu + ".d"), params)
         grouped = {}

@@ -1169,3 +1169,88 @@ fn rate_pairs_are_exact_rates_of_the_state() {
         }
     }
 }
+
+#[test]
+fn static_deflection_is_a_minimum_of_the_independent_potential() {
+    // The deflection solved from the inverse dynamics' modal rows (static_deflection) must be
+    // where the quadrature potential V(ξ) of the separate kinematics (gravity of every point
+    // and the strain energy of the mode fields, no mode integrals) is stationary in the modal
+    // coordinates, the joint angles held: there its gradient is below 1e-7 of what it is
+    // undeformed (the gravity load). Central differences of step 1e-2 of the deflection: V
+    // is quadratic in δ but for the geometry's slight change (exact to that order), and the
+    // rounding of V (a few J) over the step is 1e-9 of the load. A step of ±1e-3 of the
+    // deflection along any modal coordinate raises V (a minimum, not a saddle).
+    for (name, model) in models_under_test() {
+        let pts = link_points(&model);
+        let mut ws = model.workspace();
+        let lay = model.layout();
+        let mut theta = vec![0.0; lay.theta];
+        for (k, lm) in model.links().iter().enumerate() {
+            theta[lm.offset()] = [0.3, -0.4, 0.2][k];
+        }
+        let undeformed = theta.clone();
+        let passes =
+            static_deflection::solve(&model, &mut ws, &mut theta, &vec![0.0; lay.quasi]).unwrap();
+        let xi_of = |th: &[f64]| {
+            let mut xi = vec![0.0; n_xi(&model)];
+            xi[..lay.theta].copy_from_slice(th);
+            xi
+        };
+        let modal: Vec<usize> = (0..lay.theta)
+            .filter(|k| !model.links().iter().any(|lm| lm.offset() == *k))
+            .collect();
+        let size = modal.iter().map(|&k| theta[k].abs()).fold(0.0, f64::max);
+        let gradient = |th: &[f64]| -> Vec<f64> {
+            let d = 1e-2 * size;
+            modal
+                .iter()
+                .map(|&k| {
+                    let (mut up, mut down) = (xi_of(th), xi_of(th));
+                    up[k] += d;
+                    down[k] -= d;
+                    (oracle_potential(&model, &pts, &up) - oracle_potential(&model, &pts, &down))
+                        / (2.0 * d)
+                })
+                .collect()
+        };
+        let norm = |g: &[f64]| g.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        let (at_rest, undeformed_load) = (norm(&gradient(&theta)), norm(&gradient(&undeformed)));
+        println!(
+            "{name}: {passes} passes, largest deflection {size:.3e}; |dV/ddelta| {at_rest:.2e} \
+             there, {undeformed_load:.2e} undeformed"
+        );
+        assert!(size > 1e-5, "{name}: no deflection under gravity");
+        assert!(
+            at_rest < 1e-7 * undeformed_load,
+            "{name}: {at_rest:e} vs {undeformed_load:e}"
+        );
+        let v0 = oracle_potential(&model, &pts, &xi_of(&theta));
+        for &k in &modal {
+            for s in [-1.0, 1.0] {
+                let mut th = theta.clone();
+                th[k] += s * 1e-3 * size;
+                assert!(
+                    oracle_potential(&model, &pts, &xi_of(&th)) > v0,
+                    "{name}: V falls along coordinate {k}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn static_deflection_refuses_wrong_lengths_and_does_not_touch_the_joints() {
+    let model = MobileManipulator::new(MobileManipulatorParams::mobile_flex2()).unwrap();
+    let lay = model.layout();
+    let mut ws = model.workspace();
+    let mut short = vec![0.0; lay.theta - 1];
+    let err = static_deflection::solve(&model, &mut ws, &mut short, &vec![0.0; lay.quasi]);
+    assert!(matches!(err, Err(FlexError::Dimension(_))), "{err:?}");
+    let mut theta = vec![0.0; lay.theta];
+    theta[model.links()[1].offset()] = 0.7;
+    let before = theta.clone();
+    static_deflection::solve(&model, &mut ws, &mut theta, &vec![0.0; lay.quasi]).unwrap();
+    for lm in model.links() {
+        assert_eq!(theta[lm.offset()], before[lm.offset()]);
+    }
+}

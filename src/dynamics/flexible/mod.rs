@@ -16,6 +16,7 @@ pub mod quadrature;
 pub mod quasi_static;
 pub mod rod;
 pub mod section;
+pub mod static_deflection;
 pub mod timoshenko;
 
 #[cfg(test)]
