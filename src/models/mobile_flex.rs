@@ -1748,4 +1748,26 @@ mod tests {
             "{err}"
         );
     }
+
+    #[test]
+    fn a_static_deflection_the_links_cannot_carry_fails_initialisation_with_its_reason() {
+        // link[2] a thousand million times softer than aluminium: its weight would bend it far
+        // beyond its length, where the assumed modes mean nothing, and initialisation fails
+        // with the parameter and the link named; at the default E the same start initialises.
+        let e = mobile_flex_entry("MobileFlex2", FlexConfig::mobile_flex2());
+        let vr = |n: &str| e.interface.value_reference(n).unwrap() as usize;
+        let mut u = e.instantiate();
+        u.set_boolean(vr("model.start_at_static_deflection"), true)
+            .unwrap();
+        u.set_real(vr("link[2].E"), 70.0).unwrap();
+        let err = u.exit_initialization().unwrap_err();
+        assert!(
+            err.contains("model.start_at_static_deflection") && err.contains("link 2"),
+            "{err}"
+        );
+        let mut u = e.instantiate();
+        u.set_boolean(vr("model.start_at_static_deflection"), true)
+            .unwrap();
+        u.exit_initialization().unwrap();
+    }
 }

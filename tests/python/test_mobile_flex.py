@@ -532,9 +532,10 @@ def test_mobile_flex3_pid_motion_at_1_ms_against_the_reference():
     """MobileFlex3_PID closed Gauss-Seidel at 1 ms for 3 s (the system's own step), the robot
     with the fixed-cost rosw at one 1 ms substep (about 13x real time in
     benches/real_time.rs, row MobileFlex3pid) against the same loop at dopri45 rel 1e-10:
-    the joint angles within 1e-6 rad (measured 3.9e-7). The end effector is not: rosw follows
-    the axial and torsional modes (2.5-5.9 kHz) quasi-statically, at third order in the stiff
-    limit, and the torsion of link 1 turns the whole arm (measured 2.3e-5 m; within 1e-4).
+    the joint angles within 1e-6 rad (measured 3.9e-7). The end effector is not (measured
+    2.3e-5 m; within 1e-4): the platform's heading, which no stiffness holds, drifts by 1.3e-5
+    rad over the 3 s, and the arm's reach and the distance driven turn that into a lateral error;
+    the axial and torsional modes drive it.
     With those modes quasi-static (model.quasi_static_axial_torsion, about 8x real time) rosw
     at 1 ms is within 1e-6 of that model's own reference in both (measured 6.7e-8 m,
     4.3e-8 rad); that model differs from the dynamic one by 2.7e-4 m, 3.5e-5 rad over this

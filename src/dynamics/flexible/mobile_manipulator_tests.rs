@@ -1254,3 +1254,82 @@ fn static_deflection_refuses_wrong_lengths_and_does_not_touch_the_joints() {
         assert_eq!(theta[lm.offset()], before[lm.offset()]);
     }
 }
+
+#[test]
+fn static_deflection_of_the_horizontal_links_is_the_cantilevers_of_beam_theory() {
+    // At q = 0 the outer links stand horizontal, held at their joints: each is a cantilever
+    // under its own weight w = ρAg and the load its tip carries (the tip mass; on MobileFlex3's
+    // link 2 also link 3's weight F and moment M). Timoshenko's tip deflection
+    // F L³/(3EI) + M L²/(2EI) + w L⁴/(8EI) + F L/(κGA) + w L²/(2κGA) against the assumed
+    // modes' Σ δ_j |r_j(L)|, which a Ritz basis underestimates (too stiff). Measured: the same
+    // link and load -1.04 % with one bending mode (MobileFlex2, bound 2 %) and -0.31 % with
+    // two (MobileFlex3's link 3, bound 0.5 %); MobileFlex3's link 2 under link 3's moment
+    // -1.6 % with two (bound 2.5 %: every mode of the free end has zero curvature there, where
+    // the moment puts M/EI, so the basis converges slowly on it).
+    let cases: [(&str, MobileManipulatorParams, usize, f64); 3] = [
+        (
+            "MobileFlex2 link 2",
+            MobileManipulatorParams::mobile_flex2(),
+            1,
+            2e-2,
+        ),
+        (
+            "MobileFlex3 link 3",
+            MobileManipulatorParams::mobile_flex3(),
+            2,
+            5e-3,
+        ),
+        (
+            "MobileFlex3 link 2",
+            MobileManipulatorParams::mobile_flex3(),
+            1,
+            2.5e-2,
+        ),
+    ];
+    for (name, params, link, tol) in cases {
+        let model = MobileManipulator::new(params.clone()).unwrap();
+        let lay = model.layout();
+        let mut ws = model.workspace();
+        let mut theta = vec![0.0; lay.theta];
+        static_deflection::solve(&model, &mut ws, &mut theta, &vec![0.0; lay.quasi]).unwrap();
+        let lm = &model.links()[link];
+        let len = lm.length();
+        let mut tip = Vector3::zeros();
+        for (j, mode) in lm.modes().iter().enumerate() {
+            tip += theta[lm.offset() + 1 + j] * mode.sample(len).r;
+        }
+        let g = params.gravity;
+        let weight = |i: usize| {
+            let l = &model.links()[i];
+            params.links[i].density * l.section().area * g
+        };
+        let w = weight(link);
+        // Everything outboard: the links beyond (at their centres, horizontal) and the tip mass.
+        let mut force = params.tip_mass * g;
+        let mut moment = 0.0;
+        let mut reach = 0.0;
+        for i in link + 1..model.links().len() {
+            let l = model.links()[i].length();
+            force += weight(i) * l;
+            moment += weight(i) * l * (reach + l / 2.0);
+            reach += l;
+        }
+        moment += params.tip_mass * g * reach;
+        let sec = lm.section();
+        let (ei, kga) = (
+            params.links[link].youngs_modulus * sec.iz,
+            sec.shear_factor * lm.shear_modulus() * sec.area,
+        );
+        let beam = force * len.powi(3) / (3.0 * ei)
+            + moment * len * len / (2.0 * ei)
+            + w * len.powi(4) / (8.0 * ei)
+            + force * len / kga
+            + w * len * len / (2.0 * kga);
+        let rel = tip.norm() / beam - 1.0;
+        println!(
+            "{name}: assumed modes {:.5e} m, beam theory {beam:.5e} m ({rel:+.2e})",
+            tip.norm()
+        );
+        assert!(rel.abs() < tol, "{name}: {rel:e}");
+    }
+}

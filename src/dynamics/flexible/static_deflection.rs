@@ -22,9 +22,14 @@ const MAX_PASSES: usize = 50;
 /// (a few ulp of it: the iteration stops at rounding).
 const TOLERANCE: f64 = 1e-14;
 
+/// A tip displaced by more than this fraction of its link's length is outside the small
+/// deflections of the assumed modes (linear in δ): the start is refused, not made up.
+const SMALL: f64 = 0.1;
+
 /// The modal entries of `theta` (joint angles kept) set to the static deflection under
 /// gravity and the load of the rates `u` (their modal entries are taken as zero). Returns
-/// the number of passes.
+/// the number of passes; refuses a deflection that moves a link's tip by more than a tenth
+/// of its length.
 pub fn solve(
     mm: &MobileManipulator,
     ws: &mut Workspace,
@@ -72,11 +77,34 @@ pub fn solve(
             }
         }
         if correction <= TOLERANCE * size || correction == 0.0 {
-            return Ok(pass);
+            return within_small_deflections(mm, theta).map(|()| pass);
         }
     }
     Err(FlexError::ModeSolve(format!(
         "the static deflection did not converge in {MAX_PASSES} passes: the load is too large \
          for the links' stiffness (deflections beyond the assumed modes' small range)"
     )))
+}
+
+/// Every link's tip within [`SMALL`] of its length of its undeformed line.
+fn within_small_deflections(mm: &MobileManipulator, theta: &[f64]) -> Result<(), FlexError> {
+    for (i, lm) in mm.links().iter().enumerate() {
+        let tip: nalgebra::Vector3<f64> = lm
+            .modes()
+            .iter()
+            .enumerate()
+            .map(|(j, mode)| theta[lm.offset() + 1 + j] * mode.sample(lm.length()).r)
+            .sum();
+        if tip.norm() > SMALL * lm.length() {
+            return Err(FlexError::InvalidParameter(format!(
+                "the static deflection moves the tip of link {} by {:.3e} m, more than {SMALL} of \
+                 its length {} m: beyond the small deflections the assumed modes describe (a \
+                 link too soft or too long for its load)",
+                i + 1,
+                tip.norm(),
+                lm.length()
+            )));
+        }
+    }
+    Ok(())
 }
