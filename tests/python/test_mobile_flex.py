@@ -468,11 +468,12 @@ def test_fixed_cost_solver_follows_the_reference_in_the_pid_systems_motion():
 
 
 def _flex_system_gauss_seidel(robot_integers, robot_reals, step=1e-3, stop=3.0,
-                              system=FLEX_SYSTEM, robot_booleans=None):
+                              system=FLEX_SYSTEM, robot_booleans=None, extra=()):
     """`system` (MobileFlex2_PID or MobileFlex3_PID, the SSD's parameters) closed in the master
     at `step`, Gauss-Seidel: the controller reads the trajectory and the robot at t and its
     torques drive the robot over [t, t + step] (stable at 1 ms, where the Jacobi masters need
-    0.1 ms for MobileFlex2). robot.q[1..n] and robot.ee.p after every step."""
+    0.1 ms for MobileFlex2). robot.q[1..n], robot.ee.p and the robot outputs `extra` after every
+    step."""
     from control_systems import cosim_masters, ssp_path
     p = cosim_masters.ssp_parameters(ssp_path(system))
     n = 3 if system == "MobileFlex3_PID" else 2
@@ -496,7 +497,7 @@ def _flex_system_gauss_seidel(robot_integers, robot_reals, step=1e-3, stop=3.0,
         robot.set(dict(zip(tau, controller.get(tau))))
         for s in (trajectory, controller, robot):
             s.step(step)
-        out.append(robot.get(q + ["ee.p[1]", "ee.p[2]", "ee.p[3]"]))
+        out.append(robot.get(q + ["ee.p[1]", "ee.p[2]", "ee.p[3]"] + list(extra)))
     for s in (trajectory, controller, robot):
         s.free()
     return np.array(out)
@@ -534,28 +535,28 @@ def test_mobile_flex3_pid_motion_at_1_ms_against_the_reference():
     benches/real_time.rs, row MobileFlex3pid) against the same loop at dopri45 rel 1e-10:
     the joint angles within 1e-6 rad (measured 3.9e-7). The end effector is not (measured
     2.3e-5 m; within 1e-4): the platform's heading, which no stiffness holds, drifts by 1.3e-5
-    rad over the 3 s, and the arm's reach and the distance driven turn that into a lateral error;
-    the axial and torsional modes drive it.
+    rad over the 3 s (within 5e-5), and the arm's reach and the distance driven turn that into a
+    lateral error; the axial and torsional modes drive it.
     With those modes quasi-static (model.quasi_static_axial_torsion, about 8x real time) rosw
     at 1 ms is within 1e-6 of that model's own reference in both (measured 6.7e-8 m,
     4.3e-8 rad); that model differs from the dynamic one by 2.7e-4 m, 3.5e-5 rad over this
     motion (the option's model error, printed)."""
     run = lambda integers, reals, booleans=None: _flex_system_gauss_seidel(  # noqa: E731
-        integers, reals, system="MobileFlex3_PID", robot_booleans=booleans)
+        integers, reals, system="MobileFlex3_PID", robot_booleans=booleans, extra=["base.phi"])
     ref = run({}, TIGHT)
     assert np.abs(ref[-1, :3] - [0.5, 0.5, 0.4]).max() < 0.05
     d = np.abs(run(ROSW, {"solver.fixed_step": 1e-3}) - ref).max(axis=0)
     print(f"MobileFlex3_PID at 1 ms, robot rosw 1 ms: q {d[:3].max():.2e} rad, "
-          f"ee.p {d[3:].max():.2e} m from dopri45 rel 1e-10")
-    assert d[:3].max() < 1e-6 and d[3:].max() < 1e-4, d
+          f"ee.p {d[3:6].max():.2e} m, base.phi {d[6]:.2e} rad from dopri45 rel 1e-10")
+    assert d[:3].max() < 1e-6 and d[3:6].max() < 1e-4 and d[6] < 5e-5, d
     qs = {"model.quasi_static_axial_torsion": True}
     ref_qs = run({}, TIGHT, qs)
     model_error = np.abs(ref_qs - ref).max(axis=0)
     d = np.abs(run(ROSW, {"solver.fixed_step": 1e-3}, qs) - ref_qs).max(axis=0)
     print(f"  quasi-static axial/torsion: rosw 1 ms q {d[:3].max():.2e} rad, ee.p "
-          f"{d[3:].max():.2e} m from its dopri45 rel 1e-10; that model against the dynamic one: "
-          f"q {model_error[:3].max():.2e} rad, ee.p {model_error[3:].max():.2e} m")
-    assert d[:3].max() < 1e-6 and d[3:].max() < 1e-6, d
+          f"{d[3:6].max():.2e} m from its dopri45 rel 1e-10; that model against the dynamic one: "
+          f"q {model_error[:3].max():.2e} rad, ee.p {model_error[3:6].max():.2e} m")
+    assert d[:3].max() < 1e-6 and d[3:6].max() < 1e-6, d
 
 
 def test_static_deflection_start_holds_the_arm_at_rest():
