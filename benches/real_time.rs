@@ -399,6 +399,7 @@ fn main() {
             systems::mobile_flex_pid(arm).expect("a flexible PID system"),
         ))
     };
+    let mobile_flex3_pid = Motion::Pid(pid_system(&systems::MOBILE_FLEX3));
     let case = |label: &str, entry, quasi_static, motion, reference_steps, solvers| Case {
         label: label.into(),
         entry,
@@ -429,7 +430,7 @@ fn main() {
             "MobileFlex3pid",
             shipped("MobileFlex3"),
             false,
-            Motion::Pid(pid_system(&systems::MOBILE_FLEX3)),
+            mobile_flex3_pid,
             3000,
             pid_solvers(),
         ),
@@ -437,7 +438,7 @@ fn main() {
             "MobileFlex3pidqs",
             shipped("MobileFlex3"),
             true,
-            Motion::Pid(pid_system(&systems::MOBILE_FLEX3)),
+            mobile_flex3_pid,
             3000,
             pid_solvers(),
         ),

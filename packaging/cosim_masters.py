@@ -40,21 +40,9 @@ def ssp_parameters(ssp):
     """{component: {variable: value}} of the inline parameter bindings of the SSD: a float for
     ssv:Real, a bool for ssv:Boolean (xs:boolean, "true"/"1" or "false"/"0")."""
     from fmpy.ssp.ssd import read_ssd
+    from robofmu.ssp_bindings import component_bindings
 
-    out = {}
-    for c in read_ssd(ssp).system.elements:
-        values = {}
-        for b in c.parameterBindings:
-            for ps in b.parameterValues:
-                for p in ps.parameters:
-                    if p.type == "Boolean":
-                        if p.value not in ("true", "false", "1", "0"):
-                            raise ValueError(f"{c.name}.{p.name}: {p.value!r} is no xs:boolean")
-                        values[p.name] = p.value in ("true", "1")
-                    else:
-                        values[p.name] = float(p.value)
-        out[c.name] = values
-    return out
+    return {c.name: component_bindings(c) for c in read_ssd(ssp).system.elements}
 
 
 def _steps(stop, step):

@@ -294,8 +294,9 @@ pub const MOBILE_FLEX_STOP_TIME: f64 = 3.0;
 
 /// One flexible arm's PID system: the arm, its joints' reference moves and loop design.
 pub struct FlexArm {
-    /// The robot FMU and its system's name and description.
+    /// The robot FMU, the parameters it is built from, and its system's name and description.
     pub fmu: &'static str,
+    pub params: fn() -> robofmu::dynamics::flexible::MobileManipulatorParams,
     pub system: &'static str,
     pub description: &'static str,
     /// The joints' angles at the end of the quintic move (rad), from 0 in `MOVE_TIME`.
@@ -317,6 +318,7 @@ pub struct FlexArm {
 /// qd[1], and a stiffer joint-1 loop excites it.
 pub const MOBILE_FLEX2: FlexArm = FlexArm {
     fmu: "MobileFlex2",
+    params: robofmu::dynamics::flexible::MobileManipulatorParams::mobile_flex2,
     system: "MobileFlex2_PID",
     description: "Two viscoelastic links on a differential-drive base (Korayem & Shafei) under joint PID: from their static deflection, joints 1 and 2 follow a quintic move to 0.5 and 0.4 rad in 1.5 s while constant wheel torques of 0.2 N.m drive the base",
     q_end: &[0.5, 0.4],
@@ -336,14 +338,15 @@ pub const MOBILE_FLEX2: FlexArm = FlexArm {
 /// of 0.05 kg·m² per joint, a geared motor's reflected rotor inertia.
 pub const MOBILE_FLEX3: FlexArm = FlexArm {
     fmu: "MobileFlex3",
+    params: robofmu::dynamics::flexible::MobileManipulatorParams::mobile_flex3,
     system: "MobileFlex3_PID",
     description: "Three viscoelastic links with bending, axial and torsional modes on a differential-drive base (Korayem & Shafei) under joint PID: from their static deflection, joints 1 to 3 follow a quintic move to 0.5, 0.5 and 0.4 rad in 1.5 s while constant wheel torques of 0.2 N.m drive the base",
     q_end: &[0.5, 0.5, 0.4],
     poles: &[(1.45, 3.0), (0.53, 3.0), (0.135, 5.0)],
     armature: 0.05,
     // 1 ms: the armature bounds the effective inertia a torque step meets from below (without
-    // it, 1/(I⁻¹)_ii is 1e-4 of the rigid one here: the torsion of link 1 and the axial and
-    // second bending modes), and kd·h/J_eff ≤ 0.26 at 1 ms (tests/python/test_mobile_flex.py).
+    // it, 1/(I⁻¹)_ii is 1e-4 to 7e-4 of the rigid one here: the torsion of link 1 and the axial
+    // and second bending modes), and kd·h/J_eff ≤ 0.26 at 1 ms (tests/python/test_mobile_flex.py).
     step: 1e-3,
     // Link 1 stands on the vertical joint 1 and bends about its z axis under the outer links.
     bending: &[
@@ -366,14 +369,8 @@ pub fn mobile_flex_pid_gains(arm: &FlexArm) -> Vec<robofmu::control::pid::PidGai
 /// dynamics there. The PIDs start from them (their bumpless `tau0`) instead of letting the
 /// arm drop while the integral builds up.
 pub fn mobile_flex_holding_torques(arm: &FlexArm) -> Result<Vec<f64>, String> {
-    use robofmu::dynamics::flexible::{
-        static_deflection, MobileManipulator, MobileManipulatorParams,
-    };
-    let mut params = match arm.fmu {
-        "MobileFlex2" => MobileManipulatorParams::mobile_flex2(),
-        "MobileFlex3" => MobileManipulatorParams::mobile_flex3(),
-        other => return Err(format!("no flexible arm {other}")),
-    };
+    use robofmu::dynamics::flexible::{static_deflection, MobileManipulator};
+    let mut params = (arm.params)();
     for link in &mut params.links {
         link.armature = arm.armature;
     }

@@ -1374,6 +1374,7 @@ impl Model for MobileFlex {
         } else {
             None
         };
+        let frozen = qs.as_ref().map_or(&[][..], |q| q.coords());
         if p.boolean(l.start_deflected) {
             let (theta, u) = x0.split_at_mut(lay.velocities);
             static_deflection::solve(
@@ -1384,12 +1385,12 @@ impl Model for MobileFlex {
             )
             .map_err(|e| format!("model.start_at_static_deflection: {e}"))?;
             // The quasi-static coordinates' states stay 0 (solved at every evaluation).
-            for &c in qs.as_ref().map_or(&[][..], |q| q.coords()) {
+            for &c in frozen {
                 x0[c] = 0.0;
             }
         }
         Ok(MobileFlex {
-            rate_pairs: mm.rate_pairs(qs.as_ref().map_or(&[][..], |q| q.coords())),
+            rate_pairs: mm.rate_pairs(frozen),
             dual: Eval::new(&mm, qs.as_ref().map(QuasiStatic::in_scalar)),
             f: Eval::new(&mm, qs),
             n_dyn: lay.len,

@@ -351,18 +351,24 @@ def _pid_parameters():
     return cosim_masters.ssp_parameters(ssp_path(FLEX_SYSTEM))["controller"]
 
 
-def _effective_joint_inertia(system=FLEX_SYSTEM):
-    """1 / (I^-1)_ii of the joints of `system`'s robot (its SSD parameters: the armature) at
-    rest, q = 0: the inertia a torque step meets in its first instant, from the rate a 1 us
-    step of 1 N.m adds (the gravity-only run subtracted)."""
+def _flex_robot(system):
+    """(robot FMU, joint count) of the flexible PID system `system`."""
+    fmu = system.split("_")[0]
+    return fmu, {"MobileFlex2": 2, "MobileFlex3": 3}[fmu]
+
+
+def _effective_joint_inertia(system=FLEX_SYSTEM, armature=True):
+    """1 / (I^-1)_ii of the joints of `system`'s robot (its SSD parameters: the armature, or
+    none with `armature` false) at rest, q = 0: the inertia a torque step meets in its first
+    instant, from the rate a 1 us step of 1 N.m adds (the gravity-only run subtracted)."""
     from control_systems import cosim_masters, ssp_path
     robot = {k: v for k, v in cosim_masters.ssp_parameters(ssp_path(system))["robot"].items()
-             if not isinstance(v, bool)}
-    n = 3 if system == "MobileFlex3_PID" else 2
+             if not isinstance(v, bool) and (armature or not k.endswith(".armature"))}
+    fmu, n = _flex_robot(system)
     dt = 1e-6
 
     def rates(tau):
-        s = Slave(system.split("_")[0]).init(robot, tolerance=1e-12)
+        s = Slave(fmu).init(robot, tolerance=1e-12)
         s.set({f"tau[{i + 1}]": t for i, t in enumerate(tau)})
         s.step(dt)
         r = np.array(s.get([f"qd[{i}]" for i in range(1, n + 1)]))
@@ -476,10 +482,10 @@ def _flex_system_gauss_seidel(robot_integers, robot_reals, step=1e-3, stop=3.0,
     step."""
     from control_systems import cosim_masters, ssp_path
     p = cosim_masters.ssp_parameters(ssp_path(system))
-    n = 3 if system == "MobileFlex3_PID" else 2
+    fmu, n = _flex_robot(system)
     trajectory = Slave("QuinticTrajectory3", "trajectory").init(p["trajectory"])
     controller = Slave("PID3", "controller").init(p["controller"])
-    robot = Slave(system.split("_")[0], "robot")
+    robot = Slave(fmu, "robot")
     robot.fmu.setupExperiment(tolerance=robot_reals.get("solver.rel_tol", 1e-6), startTime=0.0)
     robot.fmu.enterInitializationMode()
     robot.set({**p["robot"], **robot_reals, **(robot_booleans or {})})
@@ -567,7 +573,8 @@ def test_static_deflection_start_holds_the_arm_at_rest():
     (lightly damped)."""
     from control_systems import cosim_masters, ssp_path
     from fmpy.ssp.ssd import read_ssd
-    for system, n in (("MobileFlex2_PID", 2), ("MobileFlex3_PID", 3)):
+    for system in ("MobileFlex2_PID", "MobileFlex3_PID"):
+        fmu, n = _flex_robot(system)
         p = cosim_masters.ssp_parameters(ssp_path(system))
         robot = {k: v for k, v in p["robot"].items() if not isinstance(v, bool)}
         tau = {f"tau[{i}]": p["controller"][f"tau0[{i}]"] for i in range(1, n + 1)}
@@ -577,7 +584,7 @@ def test_static_deflection_start_holds_the_arm_at_rest():
         assert len(names) == n
         runs = {}
         for deflected in (True, False):
-            s = Slave(system.split("_")[0])
+            s = Slave(fmu)
             s.fmu.setupExperiment(tolerance=1e-10, startTime=0.0)
             s.fmu.enterInitializationMode()
             s.set({**robot, "tauR": 0.0, "tauL": 0.0, "solver.abs_tol": 1e-13, **tau,
@@ -620,17 +627,25 @@ def test_pid_communication_step_is_inside_the_flexible_joint_stability_limit():
 def test_mobile_flex3_pid_step_of_1_ms_is_inside_the_stability_limit_through_the_armature():
     """MobileFlex3_PID runs at 1 ms because its motors' armature (0.05 kg.m^2 per joint, a
     geared motor's reflected rotor inertia) bounds the inertia a torque step meets from below:
-    kd h / J_eff stays below 0.3 at 1 ms (without it J_eff is 1e-4 of the rigid inertia, the
-    torsion of link 1 and the axial and second bending modes, and the loop diverges)."""
+    kd h / J_eff stays below 0.3 at 1 ms. Without it J_eff is below 1e-3 of the rigid joint
+    inertias (the torsion of link 1 and the axial and second bending modes carry the rest;
+    measured 1.4e-4 to 7e-4) and the same gains meet kd h / J_eff above 10 at 1 ms."""
     from control_systems import cosim_masters, ssp_path
     p = cosim_masters.ssp_parameters(ssp_path("MobileFlex3_PID"))
     j_eff = _effective_joint_inertia("MobileFlex3_PID")
+    bare = _effective_joint_inertia("MobileFlex3_PID", armature=False)
     kd = np.array([p["controller"][f"kd[{i}]"] for i in (1, 2, 3)])
     armature = np.array([p["robot"][f"joint[{i}].armature"] for i in (1, 2, 3)])
+    # The design's J (kd = 3 J w, w = 3 ki / kp) holds the armature: the rigid arm's is J - armature.
+    w = np.array([3.0 * p["controller"][f"ki[{i}]"] / p["controller"][f"kp[{i}]"] for i in (1, 2, 3)])
+    rigid = kd / (3.0 * w) - armature
     print(f"MobileFlex3_PID: J_eff {j_eff} kg.m^2 (armature {armature}); kd h / J_eff at 1 ms "
-          f"{kd * 1e-3 / j_eff}")
+          f"{kd * 1e-3 / j_eff}; without the armature J_eff {bare} = {bare / rigid} of the rigid "
+          f"{rigid}, kd h / J_eff {kd * 1e-3 / bare}")
     assert np.all(j_eff > armature)
     assert np.all(kd * 1e-3 / j_eff < 0.3)
+    assert np.all(bare < 1e-3 * rigid)
+    assert np.all(kd * 1e-3 / bare > 10)
 
 
 def test_every_master_applies_the_systems_boolean_binding():

@@ -23,21 +23,14 @@ from fmpy.fmi2 import (FMU2Slave, calloc, fmi2CallbackAllocateMemoryTYPE,
                        fmi2CallbackLoggerTYPE, free)
 from fmpy.logging import addLoggerProxy
 
+from robofmu.ssp_bindings import component_bindings
+
 STATUS = {2: "discard", 3: "error", 4: "fatal"}
 
 # Per worker process: archive digest -> _System (unzipped, binaries loaded).
 _systems = {}
 # Per worker process and study digest: archives unzipped and runs done (read by a test).
 counts = {}
-
-
-def _binding_value(component, p):
-    """An SSD parameter binding's value: a bool for ssv:Boolean (xs:boolean), else a float."""
-    if p.type == "Boolean":
-        if p.value not in ("true", "false", "1", "0"):
-            raise ValueError(f"{component}.{p.name}: {p.value!r} is no xs:boolean")
-        return p.value in ("true", "1")
-    return float(p.value)
 
 
 class _Component:
@@ -91,9 +84,8 @@ class _System:
         with zipfile.ZipFile(archive) as z:
             for c in ssd.system.elements:
                 fmu = z.extract(c.source, self.dir)
-                params = {p.name: _binding_value(c.name, p) for b in c.parameterBindings
-                          for ps in b.parameterValues for p in ps.parameters}
-                self.components[c.name] = _Component(c.name, _unzip(fmu, fmu + ".d"), params)
+                self.components[c.name] = _Component(c.name, _unzip(fmu, fmu + ".d"),
+                                                     component_bindings(c))
         grouped = {}
         for c in ssd.system.connections:
             grouped.setdefault((c.startElement, c.endElement), []).append((c.startConnector, c.endConnector))
