@@ -37,7 +37,8 @@
 //! `cargo bench --profile fmu-dev --bench real_time` (in process: the C ABI adds a few hundred
 //! ns per step, see `fmu_step`); `ROBOFMU_RT_CASE=MobileFlex3` runs one configuration
 //! (MobileFlex2, MobileFlex2pid, MobileFlex3, MobileFlex3pid, MobileFlex3pidqs, MobileFlex3qs,
-//! (4,2), (4,2)qs, (6,3), (6,3)qs).
+//! (4,2), (4,2)qs, (6,3), (6,3)qs), and `ROBOFMU_RT_SOLVER=rosw4` only the solvers whose
+//! label starts so (the reference is always run).
 //! Asserts nothing about time.
 
 #[path = "../packaging/systems.rs"]
@@ -286,15 +287,17 @@ fn run(e: &FmuEntry, s: &Solver, quasi_static: bool, motion: Motion, steps: usiz
         r.ee.push(std::array::from_fn(|i| u.get_real(ee_vr[i]).unwrap()));
         r.q.push(q_vr.iter().map(|&v| u.get_real(v).unwrap()).collect());
     }
-    if s.method == 4 {
-        let substeps = robofmu::cosim::rosenbrock::RosenbrockW::substeps(H, s.fixed_step);
-        r.evaluations = Some(
-            robofmu::cosim::rosenbrock::RosenbrockW::evaluations_per_call(
-                joints,
-                substeps as usize,
-            ),
-        );
-    }
+    // The fixed-cost methods' evaluations per step (counted in tests/real_time.rs): rosw
+    // differences the joint angles' columns, rosw4 one column of its lagged correction.
+    use robofmu::cosim::rosenbrock::RosenbrockW;
+    let substeps = RosenbrockW::substeps(H, s.fixed_step) as usize;
+    r.evaluations = match s.method {
+        4 => Some(RosenbrockW::new(1).evaluations_per_call(joints, substeps)),
+        5 => Some(
+            RosenbrockW::accurate(1).evaluations_per_call(RosenbrockW::LAGGED_PER_CALL, substeps),
+        ),
+        _ => None,
+    };
     r
 }
 
@@ -366,6 +369,8 @@ fn main() {
             (fixed("rosw h=1e-3", 4, 1e-3), long),
             (fixed("rosw h=2.5e-4", 4, 2.5e-4), long),
             (fixed("rosw h=1e-4", 4, 1e-4), long),
+            (fixed("rosw4 h=1e-3", 5, 1e-3), long),
+            (fixed("rosw4 h=5e-4", 5, 5e-4), long),
         ]
     };
     // With the axial and torsional modes quasi-static the fastest mode left is bending
@@ -378,6 +383,8 @@ fn main() {
             (fixed("rk4 h=1e-4", 2, 1e-4), long),
             (fixed("rosw h=1e-3", 4, 1e-3), long),
             (fixed("rosw h=2.5e-4", 4, 2.5e-4), long),
+            (fixed("rosw4 h=1e-3", 5, 1e-3), long),
+            (fixed("rosw4 h=5e-4", 5, 5e-4), long),
         ]
     };
     // The PID system's motion (3 s at 1 ms, Gauss–Seidel): the solvers that can meet 1e-6.
@@ -392,6 +399,8 @@ fn main() {
             (fixed("rosw h=5e-4", 4, 5e-4), 3000),
             (fixed("rosw h=2.5e-4", 4, 2.5e-4), 3000),
             (fixed("rosw h=1e-4", 4, 1e-4), 3000),
+            (fixed("rosw4 h=1e-3", 5, 1e-3), 3000),
+            (fixed("rosw4 h=5e-4", 5, 5e-4), 3000),
         ]
     };
     let pid_system = |arm: &systems::FlexArm| -> &'static systems::System {
@@ -485,6 +494,7 @@ fn main() {
         case("(6,3)qs", generated(6, 3), true, open, 100, quasi(100, 500)),
     ];
     let only = std::env::var("ROBOFMU_RT_CASE").ok();
+    let solver_only = std::env::var("ROBOFMU_RT_SOLVER").ok();
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
     println!("load average at start: {}", load.trim());
     println!(
@@ -534,7 +544,11 @@ fn main() {
             c.reference_steps as f64 * H,
             reference.failure.as_deref().map(|f| format!(" REFERENCE FAILED: {f}")).unwrap_or_default()
         );
-        for (s, steps) in &c.solvers {
+        for (s, steps) in c.solvers.iter().filter(|(s, _)| {
+            solver_only
+                .as_ref()
+                .is_none_or(|o| s.name.starts_with(o.as_str()))
+        }) {
             let r = run(c.entry, s, c.quasi_static, c.motion, *steps);
             let (med, p999, worst) = percentiles(&r.seconds);
             let (cpu_med, _, cpu_worst) = percentiles(&r.cpu_seconds);

@@ -218,8 +218,10 @@ fn a_state_restored_in_a_new_process_continues_bit_for_bit() {
     }
 }
 
-/// The fixed-cost solver (solver.method = 4, rosw) keeps no memory between steps beyond the
-/// state: the flexible mobile manipulators continue bit for bit with it too.
+/// The fixed-cost solvers on the flexible mobile manipulators continue bit for bit too:
+/// rosw (solver.method = 4) keeps no memory between steps beyond the state, rosw4 (5) its
+/// lagged Jacobian correction, which the FMU state carries (60 steps in, the correction holds
+/// most of its columns).
 #[test]
 fn a_state_restored_in_a_new_process_continues_bit_for_bit_with_rosw() {
     let fmi = Fmi::load();
@@ -229,7 +231,9 @@ fn a_state_restored_in_a_new_process_continues_bit_for_bit_with_rosw() {
             .iter()
             .find(|e| e.interface.model_identifier == id)
             .unwrap();
-        restored_in_a_new_process(&api, e, &[("solver.method", 4)]);
+        for method in [4, 5] {
+            restored_in_a_new_process(&api, e, &[("solver.method", method)]);
+        }
     }
 }
 
@@ -250,7 +254,10 @@ fn restored_in_a_new_process(
         "robofmu-state-{}-{}-{}.bin",
         std::process::id(),
         s.id(),
-        ints.len()
+        ints.iter()
+            .map(|(n, v)| format!("{n}={v}"))
+            .collect::<Vec<_>>()
+            .join(",")
     ));
     std::fs::write(&file, &bytes).unwrap();
     let out = Command::new(&exe)

@@ -74,7 +74,7 @@ struct Stats {
     steps_ok: u64,
     steps_discarded: u64,
     /// Accepted steps by the solver.method the instance had (index = method).
-    steps_ok_by_method: [u64; 5],
+    steps_ok_by_method: [u64; 6],
     instantiations: u64,
     deserialized_ok: u64,
     corrupt_refused: u64,
@@ -1062,9 +1062,9 @@ fn random_call_sequences_never_crash_and_every_failure_is_logged() {
     // The sequences must reach the interesting places, or the oracle proves little.
     assert!(f.stats.steps_ok > calls / 100, "{:?}", f.stats);
     assert!(f.stats.steps_discarded > 0, "{:?}", f.stats);
-    // Every solver the FMUs declare (dopri45, rk4, sdirk4, rosw) takes accepted steps.
+    // Every solver the FMUs declare (dopri45, rk4, sdirk4, rosw, rosw4) takes accepted steps.
     let methods = solver_methods(&robofmu::catalog()[0]);
-    assert_eq!(methods, [1, 2, 3, 4]);
+    assert_eq!(methods, [1, 2, 3, 4, 5]);
     for m in methods {
         assert!(
             f.stats.steps_ok_by_method[m as usize] > 0,

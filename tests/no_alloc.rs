@@ -102,8 +102,8 @@ fn do_step_allocates_nothing_after_the_first_step() {
         let fixed = iface.value_reference("solver.fixed_step");
         let choices = common::solver_choices(e);
         if method.is_some() {
-            let all: Vec<_> = [1, 2, 3, 4].map(Some).into();
-            assert_eq!(choices, all, "{id}: dopri45, rk4, sdirk4, rosw");
+            let all: Vec<_> = [1, 2, 3, 4, 5].map(Some).into();
+            assert_eq!(choices, all, "{id}: dopri45, rk4, sdirk4, rosw, rosw4");
         }
         for choice in choices {
             // An FMU without states has no solver: its one run is named "none".

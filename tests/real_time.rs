@@ -28,12 +28,19 @@ struct Counted {
     estimates: usize,
     /// The joint angles' columns, differenced beside the estimate (as the FMU does).
     joints: Vec<usize>,
+    /// The other columns of rosw4's lagged correction (as the FMU has them).
+    corrected: Vec<usize>,
 }
 
 impl Counted {
     fn new(p: MobileManipulatorParams) -> Self {
         let mm = MobileManipulator::new(p).unwrap();
-        let mm_joints = mm.links().iter().map(|l| l.offset()).collect();
+        let mm_joints: Vec<usize> = mm.links().iter().map(|l| l.offset()).collect();
+        let l = mm.layout();
+        let corrected = (0..l.theta)
+            .filter(|c| !mm_joints.contains(c))
+            .chain(l.velocities..l.velocities + l.quasi)
+            .collect();
         let ws = mm.workspace();
         let mut tau = vec![0.0; mm.links().len()];
         tau[0] = 0.2;
@@ -48,6 +55,7 @@ impl Counted {
             elastic: false,
             estimates: 0,
             joints: mm_joints,
+            corrected,
         }
     }
     fn elastic(p: MobileManipulatorParams) -> Self {
@@ -111,11 +119,27 @@ impl Rhs for Counted {
             &[]
         }
     }
+
+    fn corrected_columns(&self) -> &[usize] {
+        if self.elastic {
+            &self.corrected
+        } else {
+            &[]
+        }
+    }
 }
 
 #[test]
 fn the_fixed_cost_mode_evaluates_the_same_number_of_times_every_step() {
-    for (elastic, substeps) in [(false, 1), (false, 10), (true, 1), (true, 10)] {
+    for (accurate, elastic, substeps) in [
+        (false, false, 1),
+        (false, false, 10),
+        (false, true, 1),
+        (false, true, 10),
+        (true, false, 1),
+        (true, true, 1),
+        (true, true, 2),
+    ] {
         let p = MobileManipulatorParams::mobile_flex3();
         let mut f = if elastic {
             Counted::elastic(p)
@@ -124,12 +148,20 @@ fn the_fixed_cost_mode_evaluates_the_same_number_of_times_every_step() {
         };
         let mut x = f.start();
         let n = x.len();
-        let mut s = RosenbrockW::new(n);
+        let mut s = if accurate {
+            RosenbrockW::accurate(n)
+        } else {
+            RosenbrockW::new(n)
+        };
         // One evaluation at the start, then with the forward-difference Jacobian one per state
-        // and one for ∂f/∂t, with the model's W one per joint angle; four per substep less
-        // the first stage of the first.
-        let differenced = if elastic { f.joints.len() } else { n + 1 };
-        let expected = RosenbrockW::evaluations_per_call(differenced, substeps);
+        // and one for ∂f/∂t; with the model's W one per joint angle (rosw) or one column of
+        // the lagged correction (rosw4); four per substep less the first stage of the first.
+        let differenced = match (elastic, accurate) {
+            (false, _) => n + 1,
+            (true, false) => f.joints.len(),
+            (true, true) => RosenbrockW::LAGGED_PER_CALL,
+        };
+        let expected = s.evaluations_per_call(differenced, substeps);
         assert_eq!(expected, differenced + 4 * substeps);
         for k in 0..300 {
             let t = k as f64 * 1e-3;
@@ -137,7 +169,8 @@ fn the_fixed_cost_mode_evaluates_the_same_number_of_times_every_step() {
             let st = s
                 .integrate(&mut f, t, t + 1e-3, &mut x, 1e-3 / substeps as f64, 100)
                 .unwrap();
-            let label = format!("step {k}, {substeps} substeps, elastic W {elastic}");
+            let label =
+                format!("step {k}, {substeps} substeps, elastic W {elastic}, rosw4 {accurate}");
             assert_eq!(f.calls - before, expected, "{label}");
             assert_eq!(st.evaluations, expected, "{label}");
             assert_eq!(
@@ -365,28 +398,49 @@ const CASES: [(&str, f64, usize, f64, f64); 2] = [
 /// 1e-10).
 const ENERGY_BOUND: f64 = 3e-4;
 
+const ROSW4: i64 = 5;
+/// rosw4 (ROS34PW3 with the lagged Jacobian correction) on the same motion at 0.5 ms
+/// substeps: the measured errors (1.3e-5 m, 3.5e-4 rad; 2.6e-5 m, 5.7e-4 rad) with a margin
+/// of 3. This motion's torque steps from an arm out of equilibrium set every mode ringing,
+/// and the error is that ringing, which the reference resolves and neither fixed-cost method
+/// does (A-stable, |R(∞)| = 0.63, rosw4 damps the kHz modes over a few steps); in the PID
+/// systems' smooth motion rosw4 at 0.5 ms is within 3e-7 m (`benches/real_time.rs`,
+/// `tests/python/test_mobile_flex.py`).
+const CASES_ROSW4: [(&str, f64, usize, f64, f64); 2] = [
+    ("MobileFlex2", 5e-4, 3000, 4e-5, 1.1e-3),
+    ("MobileFlex3", 5e-4, 300, 8e-5, 1.7e-3),
+];
+
 #[test]
 fn rosw_follows_the_reference_and_closes_the_energy_balance() {
-    for (id, h, steps, ee_bound, q_bound) in CASES {
+    for (method, (id, h, steps, ee_bound, q_bound)) in CASES
+        .into_iter()
+        .map(|c| (ROSW, c))
+        .chain(CASES_ROSW4.into_iter().map(|c| (ROSW4, c)))
+    {
+        let label = if method == ROSW { "rosw" } else { "rosw4" };
         let e = shipped(id);
         let reference = record(e, &[], &[("solver.abs_tol", 1e-13)], steps);
         let run = record(
             e,
-            &[("solver.method", ROSW)],
+            &[("solver.method", method)],
             &[("solver.fixed_step", h)],
             steps,
         );
         let (ee, q) = deviation(&run, &reference);
         let (drift, drift_ref) = (balance_drift(&run), balance_drift(&reference));
         eprintln!(
-            "{id} rosw h = {h:e}, {steps} ms: ee {ee:.2e} m, q {q:.2e} rad; energy balance drift \
+            "{id} {label} h = {h:e}, {steps} ms: ee {ee:.2e} m, q {q:.2e} rad; energy balance drift \
              {drift:.2e} J (reference {drift_ref:.2e} J, peak kinetic {:.2e} J)",
             run.kinetic_peak
         );
-        assert!(ee < ee_bound && q < q_bound, "{id}: ee {ee:e}, q {q:e}");
+        assert!(
+            ee < ee_bound && q < q_bound,
+            "{id} {label}: ee {ee:e}, q {q:e}"
+        );
         assert!(
             drift < ENERGY_BOUND * run.kinetic_peak,
-            "{id}: drift {drift:e}"
+            "{id} {label}: drift {drift:e}"
         );
     }
 }
@@ -432,7 +486,7 @@ fn the_integer_twin_selects_the_same_solver_and_refuses_a_disagreement() {
         "{err}"
     );
     // Out of range: refused when set.
-    assert!(u.set_integer(vr("solver.method_index"), 5).is_err());
+    assert!(u.set_integer(vr("solver.method_index"), 6).is_err());
     assert!(u.set_integer(vr("solver.method_index"), -1).is_err());
 }
 
@@ -513,7 +567,7 @@ fn quasi_static_fixed_cost_mode_evaluates_the_same_number_of_times_every_step() 
     let mut x = f.start();
     let n = x.len();
     let mut s = RosenbrockW::new(n);
-    let expected = RosenbrockW::evaluations_per_call(n + 1, 1);
+    let expected = s.evaluations_per_call(n + 1, 1);
     let mut passes = Vec::new();
     for k in 0..1000 {
         let t = k as f64 * 1e-3;

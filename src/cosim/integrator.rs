@@ -14,6 +14,7 @@ pub enum Method {
     RungeKutta4 = 2,
     Sdirk4 = 3,
     RosenbrockW = 4,
+    RosenbrockW4 = 5,
 }
 
 impl Method {
@@ -24,6 +25,7 @@ impl Method {
             Method::RungeKutta4,
             Method::Sdirk4,
             Method::RosenbrockW,
+            Method::RosenbrockW4,
         ]
         .into_iter()
         .find(|m| *m as i64 == v)
@@ -36,6 +38,7 @@ impl Method {
             Method::RungeKutta4 => Box::new(RungeKutta4::new(n)),
             Method::Sdirk4 => Box::new(Sdirk4::new(n)),
             Method::RosenbrockW => Box::new(RosenbrockW::new(n)),
+            Method::RosenbrockW4 => Box::new(RosenbrockW::accurate(n)),
         }
     }
 }
@@ -70,6 +73,24 @@ pub trait Integrator: Send {
         let _ = n;
         false
     }
+
+    /// What the solver carries from one step to the next besides the state and the
+    /// step-size estimate, for the FMU state (`rosw4`'s Jacobian correction); empty for most.
+    fn memory(&self) -> Vec<f64> {
+        Vec::new()
+    }
+
+    /// Takes back [`Self::memory`] (from an FMU state of the same model and method).
+    fn restore(&mut self, memory: &[f64]) -> Result<(), String> {
+        if memory.is_empty() {
+            Ok(())
+        } else {
+            Err(format!(
+                "the FMU state holds {} numbers of solver memory; this solver keeps none",
+                memory.len()
+            ))
+        }
+    }
 }
 
 /// The equations behind a trait object, for the solvers' generic loops.
@@ -90,6 +111,9 @@ impl Rhs for &mut (dyn Rhs + '_) {
     }
     fn differenced_columns(&self) -> &[usize] {
         (**self).differenced_columns()
+    }
+    fn corrected_columns(&self) -> &[usize] {
+        (**self).corrected_columns()
     }
     fn rate_pairs(&self) -> &[(usize, usize)] {
         (**self).rate_pairs()
@@ -155,7 +179,17 @@ impl Integrator for RungeKutta4 {
 
 impl Integrator for RosenbrockW {
     fn method(&self) -> Method {
-        Method::RosenbrockW
+        if self.is_lagged() {
+            Method::RosenbrockW4
+        } else {
+            Method::RosenbrockW
+        }
+    }
+    fn memory(&self) -> Vec<f64> {
+        RosenbrockW::memory(self)
+    }
+    fn restore(&mut self, memory: &[f64]) -> Result<(), String> {
+        RosenbrockW::restore(self, memory)
     }
     fn integrate(
         &mut self,

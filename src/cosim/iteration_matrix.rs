@@ -14,6 +14,7 @@
 // The kernels index several arrays with one loop variable.
 #![allow(clippy::needless_range_loop)]
 
+use super::lagged_correction::LaggedCorrection;
 use super::solver::{Rhs, Stats};
 use nalgebra::DMatrix;
 
@@ -36,6 +37,9 @@ pub(super) struct IterationMatrix {
     kept: Vec<usize>,
     place: Vec<usize>,
     reduced: Vec<f64>,
+    /// With an estimate: W = estimate + a lagged forward-difference correction (else the
+    /// estimate with its differenced columns fresh).
+    pub(super) lagged: Option<LaggedCorrection>,
 }
 
 impl IterationMatrix {
@@ -53,6 +57,7 @@ impl IterationMatrix {
             kept: (0..n).collect(),
             place: (0..n).collect(),
             reduced: vec![0.0; n],
+            lagged: None,
         }
     }
 
@@ -61,8 +66,9 @@ impl IterationMatrix {
     }
 
     /// J at (t, x) with `f0 = f(t, x)`: the equations' own estimate
-    /// ([`Rhs::jacobian_estimate`]) with its [`Rhs::differenced_columns`] when they give one
-    /// (returns true), else the whole forward-difference Jacobian. Invalidates the factors.
+    /// ([`Rhs::jacobian_estimate`]) when they give one (returns true), with its
+    /// [`Rhs::differenced_columns`] fresh or, with a [`LaggedCorrection`], plus that
+    /// correction; else the whole forward-difference Jacobian. Invalidates the factors.
     pub(super) fn linearise<F: Rhs>(
         &mut self,
         f: &mut F,
@@ -76,7 +82,9 @@ impl IterationMatrix {
             .jacobian_estimate(t, x, &mut self.jac)
             .map_err(|e| format!("Jacobian estimate failed: {e}"))?;
         self.columns.clear();
-        if estimated {
+        if estimated && self.lagged.is_some() {
+            st.jacobian_estimates += 1;
+        } else if estimated {
             st.jacobian_estimates += 1;
             self.columns.extend_from_slice(f.differenced_columns());
             if let Some(&j) = self.columns.iter().find(|&&j| j >= self.len()) {
@@ -89,6 +97,9 @@ impl IterationMatrix {
             self.columns.extend(0..self.len());
         }
         self.difference(f, t, x, f0, st)?;
+        if let (true, Some(c)) = (estimated, self.lagged.as_mut()) {
+            c.apply(f, t, x, f0, &mut self.jac, st)?;
+        }
         self.eliminate(f.rate_pairs())?;
         Ok(estimated)
     }

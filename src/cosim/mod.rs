@@ -6,6 +6,7 @@ pub mod implicit;
 pub mod integrator;
 pub mod interface;
 mod iteration_matrix;
+mod lagged_correction;
 pub mod model;
 pub mod param_table;
 pub mod rosenbrock;

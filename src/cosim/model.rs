@@ -130,6 +130,12 @@ pub trait Model: Send + Sized + 'static {
         &[]
     }
 
+    /// Columns where W is the estimate plus a lagged forward-difference correction
+    /// ([`crate::cosim::solver::Rhs::corrected_columns`]).
+    fn corrected_columns(&self) -> &[usize] {
+        &[]
+    }
+
     /// States (i, j) with f_i = x_j exactly for every state and input (a position and its
     /// rate): the implicit solvers eliminate x_i from their linear systems.
     fn rate_pairs(&self) -> &[(usize, usize)] {

@@ -1,7 +1,14 @@
-//! Fixed-cost linearly implicit integrator for real time: the Rosenbrock-W method ROS34PW2
-//! of Rang & Angermann, "New Rosenbrock W-methods of order 3 for partial differential
-//! algebraic equations of index 1" (BIT Numerical Mathematics 45, 2005): four stages, order 3
-//! for any approximation W of the Jacobian, L-stable (γ = 0.4358665215), stiffly accurate.
+//! Fixed-cost linearly implicit integrators for real time, two Rosenbrock-W methods of Rang &
+//! Angermann, "New Rosenbrock W-methods of order 3 for partial differential algebraic
+//! equations of index 1" (BIT Numerical Mathematics 45, 2005), four stages each:
+//! - `rosw` ([`RosenbrockW::new`]): ROS34PW2, order 3 for any approximation W of the
+//!   Jacobian, L-stable (γ = 0.4358665215), stiffly accurate;
+//! - `rosw4` ([`RosenbrockW::accurate`]): ROS34PW3, order 4 with the exact Jacobian and 3 with
+//!   any W, A-stable with |R(∞)| = 0.63, and W nearly the Jacobian at the cost of one
+//!   evaluation per call: the equations' estimate plus a [`LaggedCorrection`]. On the
+//!   flexible mobile manipulator's PID motion rosw's error at 1 ms is its W's (its estimate
+//!   leaves out the coupling terms), and rosw4 at 0.5 ms substeps is 17 times more accurate
+//!   than rosw at the same cost (`benches/real_time.rs`).
 //!
 //! Why this method: the axial and torsional modes of a flexible link ring at kHz and are
 //! barely damped, so an explicit method is held at its stability limit and an error-controlled
@@ -20,44 +27,113 @@
 //! Jacobian's last column, which a W-method may also take at the start of the step):
 //! `(I − γhJ) k_i = h f(t + α_i h, x + Σ_{j<i} α_ij k_j) + hJ Σ_{j<i} γ_ij k_j + γ_i h² ∂f/∂t`,
 //! `x_1 = x + Σ b_i k_i`. There is no error estimate: accuracy is the caller's choice of
-//! substep, measured in `benches/mobile_flex.rs`.
+//! substep, measured in `benches/real_time.rs`.
 // The kernels index several arrays with one loop variable.
 #![allow(clippy::needless_range_loop)]
 
 use super::iteration_matrix::IterationMatrix;
+use super::lagged_correction::LaggedCorrection;
 use super::solver::{Failure, Rhs, Stats};
 
-const STAGES: usize = 4;
-const GAMMA: f64 = 4.358_665_215_084_59e-1;
-/// α_ij (strictly lower).
-const ALPHA: [[f64; 3]; STAGES] = [
-    [0.0, 0.0, 0.0],
-    [8.717_330_430_169_18e-1, 0.0, 0.0],
-    [8.445_706_001_536_942e-1, -1.129_906_423_648_418e-1, 0.0],
-    [0.0, 0.0, 1.0],
-];
-/// γ_ij (strictly lower; the diagonal is γ).
-const GAMMA_LOWER: [[f64; 3]; STAGES] = [
-    [0.0, 0.0, 0.0],
-    [-8.717_330_430_169_18e-1, 0.0, 0.0],
-    [-9.033_805_701_304_408e-1, 5.418_067_238_809_533e-2, 0.0],
-    [
+/// Most stages of a tableau here.
+const MAX_STAGES: usize = 6;
+
+/// A Rosenbrock(-W) method in the form of HW II §IV.7 (eq. 7.4): α_ij and γ_ij strictly
+/// lower, the diagonal γ, the weights b.
+pub struct Tableau {
+    pub name: &'static str,
+    stages: usize,
+    gamma: f64,
+    alpha: [[f64; MAX_STAGES]; MAX_STAGES],
+    gamma_lower: [[f64; MAX_STAGES]; MAX_STAGES],
+    b: [f64; MAX_STAGES],
+}
+
+const fn row<const K: usize>(v: [f64; K]) -> [f64; MAX_STAGES] {
+    let mut r = [0.0; MAX_STAGES];
+    let mut i = 0;
+    while i < K {
+        r[i] = v[i];
+        i += 1;
+    }
+    r
+}
+
+const Z: [f64; MAX_STAGES] = [0.0; MAX_STAGES];
+
+/// ROS34PW2 (Rang & Angermann 2005): order 3 for any W.
+pub const ROS34PW2: Tableau = Tableau {
+    name: "ros34pw2",
+    stages: 4,
+    gamma: 4.358_665_215_084_59e-1,
+    alpha: [
+        Z,
+        row([8.717_330_430_169_18e-1]),
+        row([8.445_706_001_536_942e-1, -1.129_906_423_648_418e-1]),
+        row([0.0, 0.0, 1.0]),
+        Z,
+        Z,
+    ],
+    gamma_lower: [
+        Z,
+        row([-8.717_330_430_169_18e-1]),
+        row([-9.033_805_701_304_408e-1, 5.418_067_238_809_533e-2]),
+        row([
+            2.421_238_070_609_535e-1,
+            -1.223_250_583_904_515,
+            5.452_602_553_351_021e-1,
+        ]),
+        Z,
+        Z,
+    ],
+    b: row([
         2.421_238_070_609_535e-1,
         -1.223_250_583_904_515,
-        5.452_602_553_351_021e-1,
+        1.545_260_255_335_102,
+        4.358_665_215_084_59e-1,
+    ]),
+};
+
+/// ROS34PW3 (Rang & Angermann 2005): order 4 with the exact Jacobian and 3 for any W,
+/// A-stable with |R(∞)| = 0.63 (coefficients as in OrdinaryDiffEq.jl's ROS34PW3 tableau,
+/// transformed to the α, γ of eq. 7.4).
+pub const ROS34PW3: Tableau = Tableau {
+    name: "ros34pw3",
+    stages: 4,
+    gamma: 1.0685790213016289,
+    alpha: [
+        Z,
+        row([2.5155456020628817]),
+        row([0.5077728010314411, 0.75]),
+        row([
+            0.13959081404277213,
+            -0.33111001065419327,
+            0.8204055971271417,
+        ]),
+        Z,
+        Z,
     ],
-];
-const B: [f64; STAGES] = [
-    2.421_238_070_609_535e-1,
-    -1.223_250_583_904_515,
-    1.545_260_255_335_102,
-    4.358_665_215_084_59e-1,
-];
+    gamma_lower: [
+        Z,
+        row([-2.5155456020628817]),
+        row([-0.8799133921710651, -0.960141877661907]),
+        row([-0.41731389379448786, 0.410910470358577, -1.3558873204765274]),
+        Z,
+        Z,
+    ],
+    b: row([
+        0.22047681286931797,
+        0.002782827833118562,
+        0.007184478763513913,
+        0.76955588053405,
+    ]),
+};
 
 /// Workspace of the fixed-cost Rosenbrock-W integrator (allocated once).
 pub struct RosenbrockW {
     m: IterationMatrix,
-    k: [Vec<f64>; STAGES],
+    t: &'static Tableau,
+    k: [Vec<f64>; MAX_STAGES],
     f0: Vec<f64>,
     dfdt: Vec<f64>,
     stage_x: Vec<f64>,
@@ -68,10 +144,24 @@ pub struct RosenbrockW {
 }
 
 impl RosenbrockW {
+    /// `rosw`: ROS34PW2, W the equations' estimate with its differenced columns fresh.
     pub fn new(n: usize) -> Self {
+        Self::with(n, &ROS34PW2, false)
+    }
+
+    /// `rosw4`: ROS34PW3, W the equations' estimate plus a [`LaggedCorrection`] (one
+    /// differenced column per call): with W near the Jacobian, the fourth order.
+    pub fn accurate(n: usize) -> Self {
+        Self::with(n, &ROS34PW3, true)
+    }
+
+    fn with(n: usize, t: &'static Tableau, lagged: bool) -> Self {
         let v = || vec![0.0; n];
+        let mut m = IterationMatrix::new(n);
+        m.lagged = lagged.then(|| LaggedCorrection::new(n));
         RosenbrockW {
-            m: IterationMatrix::new(n),
+            t,
+            m,
             k: std::array::from_fn(|_| v()),
             f0: v(),
             dfdt: v(),
@@ -100,8 +190,33 @@ impl RosenbrockW {
     /// takes `differenced` forward differences: n + 1 for the whole Jacobian of n states
     /// (∂f/∂t the last column), or the [`Rhs::differenced_columns`] of an equations'
     /// estimate (then one [`Rhs::jacobian_estimate`] per call besides).
-    pub fn evaluations_per_call(differenced: usize, substeps: usize) -> usize {
-        1 + differenced + STAGES * substeps - 1
+    pub fn evaluations_per_call(&self, differenced: usize, substeps: usize) -> usize {
+        1 + differenced + self.t.stages * substeps - 1
+    }
+
+    /// Whether W carries a [`LaggedCorrection`] (`rosw4`): then equations with an estimate
+    /// difference [`LaggedCorrection::PER_CALL`] columns per call, not their differenced
+    /// columns.
+    pub fn is_lagged(&self) -> bool {
+        self.m.lagged.is_some()
+    }
+
+    /// Columns differenced per call for equations with an estimate.
+    pub const LAGGED_PER_CALL: usize = LaggedCorrection::PER_CALL;
+
+    /// What the solver carries from one call to the next (the lagged correction), for the
+    /// FMU state; empty for `rosw`.
+    pub fn memory(&self) -> Vec<f64> {
+        self.m.lagged.as_ref().map_or_else(Vec::new, |c| c.memory())
+    }
+
+    /// Takes back [`Self::memory`].
+    pub fn restore(&mut self, memory: &[f64]) -> Result<(), String> {
+        match self.m.lagged.as_mut() {
+            Some(c) => c.restore(memory),
+            None if memory.is_empty() => Ok(()),
+            None => Err("rosw keeps no memory between steps; the FMU state holds some".into()),
+        }
     }
 
     /// Integrates from `t0` to `t1` in equal substeps no larger than `h_max`. On failure `x`
@@ -180,7 +295,7 @@ impl RosenbrockW {
                 self.dfdt[i] = (self.dfdt[i] - self.f0[i]) / dt;
             }
         }
-        self.m.factor(GAMMA * h).map_err(|()| {
+        self.m.factor(self.t.gamma * h).map_err(|()| {
             format!(
                 "singular matrix I - gamma h J at h = {h:e}, t = {t0}: the Jacobian is not finite"
             )
@@ -198,21 +313,22 @@ impl RosenbrockW {
         st: &mut Stats,
     ) -> Result<(), String> {
         let n = x.len();
-        for s in 0..STAGES {
+        let tb = self.t;
+        for s in 0..tb.stages {
             let mut alpha_s = 0.0;
-            let mut gamma_s = GAMMA;
+            let mut gamma_s = tb.gamma;
             for i in 0..n {
                 let (mut dx, mut c) = (0.0, 0.0);
                 for j in 0..s {
-                    dx += ALPHA[s][j] * self.k[j][i];
-                    c += GAMMA_LOWER[s][j] * self.k[j][i];
+                    dx += tb.alpha[s][j] * self.k[j][i];
+                    c += tb.gamma_lower[s][j] * self.k[j][i];
                 }
                 self.stage_x[i] = x[i] + dx;
                 self.coupling[i] = c;
             }
             for j in 0..s {
-                alpha_s += ALPHA[s][j];
-                gamma_s += GAMMA_LOWER[s][j];
+                alpha_s += tb.alpha[s][j];
+                gamma_s += tb.gamma_lower[s][j];
             }
             if s == 0 && first {
                 self.stage_f.copy_from_slice(&self.f0);
@@ -230,8 +346,8 @@ impl RosenbrockW {
         }
         for i in 0..n {
             let mut acc = 0.0;
-            for s in 0..STAGES {
-                acc += B[s] * self.k[s][i];
+            for s in 0..tb.stages {
+                acc += tb.b[s] * self.k[s][i];
             }
             self.x_new[i] = x[i] + acc;
         }
@@ -268,7 +384,16 @@ mod tests {
 
     /// Runs `t1 / h` calls of one substep each (a fresh Jacobian per call).
     fn run<F: Rhs>(f: &mut F, x0: &[f64], t1: f64, h: f64) -> (Vec<f64>, Vec<usize>) {
-        let mut s = RosenbrockW::new(x0.len());
+        run_with(RosenbrockW::new(x0.len()), f, x0, t1, h)
+    }
+
+    fn run_with<F: Rhs>(
+        mut s: RosenbrockW,
+        f: &mut F,
+        x0: &[f64],
+        t1: f64,
+        h: f64,
+    ) -> (Vec<f64>, Vec<usize>) {
         let mut x = x0.to_vec();
         let n = (t1 / h).round() as usize;
         let mut evals = Vec::new();
@@ -280,35 +405,64 @@ mod tests {
         (x, evals)
     }
 
-    #[test]
-    fn ros34pw2_converges_at_third_order() {
+    /// Observed orders on the oscillator from substeps 0.04, 0.02 and 0.01 (a fresh
+    /// forward-difference Jacobian every call: W = J to 1e-8).
+    fn oscillator_orders(name: &str, new: fn(usize) -> RosenbrockW) -> (f64, f64) {
         let err = |h: f64| {
-            let (x, _) = run(&mut Oscillator(1.0), &[1.0, 0.0], 2.0, h);
+            let (x, _) = run_with(new(2), &mut Oscillator(1.0), &[1.0, 0.0], 2.0, h);
             (x[0] - 2f64.cos()).abs() + (x[1] + 2f64.sin()).abs()
         };
         let (e1, e2, e3) = (err(0.04), err(0.02), err(0.01));
         let (p1, p2) = ((e1 / e2).log2(), (e2 / e3).log2());
-        eprintln!(
-            "ROS34PW2 oscillator errors {e1:e} {e2:e} {e3:e}, observed orders {p1:.3} {p2:.3}"
-        );
+        eprintln!("{name} oscillator errors {e1:e} {e2:e} {e3:e}, observed orders {p1:.3} {p2:.3}");
+        (p1, p2)
+    }
+
+    #[test]
+    fn ros34pw2_converges_at_third_order() {
+        let (p1, p2) = oscillator_orders("ROS34PW2", RosenbrockW::new);
         assert!((p2 - 3.0).abs() < 0.2, "observed order {p2}");
         assert!((p1 - 3.0).abs() < 0.3, "observed order {p1}");
     }
 
     #[test]
-    fn ros34pw2_keeps_its_order_with_the_jacobian_of_the_step_start() {
-        // Ten substeps per call reuse the Jacobian of the call's start (a W-method's W):
-        // order 3 must hold on a problem whose Jacobian varies (Van der Pol, μ = 1).
-        struct Vdp;
-        impl Rhs for Vdp {
-            fn eval(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), String> {
-                dx[0] = x[1];
-                dx[1] = (1.0 - x[0] * x[0]) * x[1] - x[0];
-                Ok(())
-            }
+    fn ros34pw3_converges_at_fourth_order_with_the_jacobian() {
+        let (p1, p2) = oscillator_orders("ROS34PW3", RosenbrockW::accurate);
+        assert!((p2 - 4.0).abs() < 0.25, "observed order {p2}");
+        assert!((p1 - 4.0).abs() < 0.35, "observed order {p1}");
+    }
+
+    #[test]
+    fn ros34pw3_damps_an_unresolved_undamped_mode() {
+        // ω h = 37: A-stable, |R(∞)| = 0.63, so the amplitude decays over the steps.
+        let w = 3.7e4;
+        let (x, _) = run_with(
+            RosenbrockW::accurate(2),
+            &mut Oscillator(w),
+            &[1.0, 0.0],
+            0.05,
+            1e-3,
+        );
+        let amp = (x[0] * x[0] + (x[1] / w).powi(2)).sqrt();
+        eprintln!("ROS34PW3 ω h = 37: amplitude after 50 steps {amp:e}");
+        assert!(amp < 1e-3, "amplitude {amp}");
+    }
+
+    /// Van der Pol, μ = 1: a Jacobian that varies along the solution.
+    struct Vdp;
+    impl Rhs for Vdp {
+        fn eval(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), String> {
+            dx[0] = x[1];
+            dx[1] = (1.0 - x[0] * x[0]) * x[1] - x[0];
+            Ok(())
         }
+    }
+
+    /// Order of the error over [0, 1] with 10 substeps per call on the Jacobian of the call's
+    /// start (a W-method's W), from 10 and 20 calls.
+    fn order_with_a_stale_jacobian(new: fn(usize) -> RosenbrockW) -> f64 {
         let solve = |calls: usize, substeps: usize| {
-            let mut s = RosenbrockW::new(2);
+            let mut s = new(2);
             let mut x = [2.0, 0.0];
             let big = 1.0 / calls as f64;
             for i in 0..calls {
@@ -325,8 +479,22 @@ mod tests {
             (x[0] - r[0]).abs() + (x[1] - r[1]).abs()
         };
         let (e1, e2) = (e(10), e(20));
-        let p = (e1 / e2).log2();
-        eprintln!("ROS34PW2 Van der Pol, stale Jacobian: errors {e1:e} {e2:e}, order {p:.3}");
+        eprintln!("Van der Pol, stale Jacobian: errors {e1:e} {e2:e}");
+        (e1 / e2).log2()
+    }
+
+    #[test]
+    fn ros34pw3_keeps_third_order_with_the_jacobian_of_the_step_start() {
+        let p = order_with_a_stale_jacobian(RosenbrockW::accurate);
+        eprintln!("ROS34PW3 Van der Pol, stale Jacobian: order {p:.3}");
+        assert!(p > 2.65, "observed order {p}");
+    }
+
+    #[test]
+    fn ros34pw2_keeps_its_order_with_the_jacobian_of_the_step_start() {
+        // Order 3 must hold on a problem whose Jacobian varies.
+        let p = order_with_a_stale_jacobian(RosenbrockW::new);
+        eprintln!("ROS34PW2 Van der Pol, stale Jacobian: order {p:.3}");
         assert!((p - 3.0).abs() < 0.35, "observed order {p}");
     }
 
@@ -352,8 +520,9 @@ mod tests {
 
     #[test]
     fn every_call_costs_the_same_evaluations() {
-        for substeps in [1, 3] {
-            let mut s = RosenbrockW::new(2);
+        let methods: [fn(usize) -> RosenbrockW; 2] = [RosenbrockW::new, RosenbrockW::accurate];
+        for (new, substeps) in methods.into_iter().flat_map(|m| [(m, 1), (m, 3)]) {
+            let mut s = new(2);
             let mut x = [1.0, 0.0];
             for i in 0..100 {
                 let t = i as f64 * 1e-3;
@@ -367,10 +536,7 @@ mod tests {
                         10,
                     )
                     .unwrap();
-                assert_eq!(
-                    st.evaluations,
-                    RosenbrockW::evaluations_per_call(2 + 1, substeps)
-                );
+                assert_eq!(st.evaluations, s.evaluations_per_call(2 + 1, substeps));
                 assert_eq!((st.accepted, st.rejected), (substeps, 0));
             }
         }

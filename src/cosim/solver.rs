@@ -108,6 +108,13 @@ pub trait Rhs {
     fn differenced_columns(&self) -> &[usize] {
         &[]
     }
+    /// Columns where `rosw4`'s W is the estimate plus a lagged forward-difference correction
+    /// (the columns the estimate leaves out or holds in part), differenced one per call in turn
+    /// with [`Self::differenced_columns`], which come every other call
+    /// (`cosim/lagged_correction.rs`).
+    fn corrected_columns(&self) -> &[usize] {
+        &[]
+    }
     /// Pairs (i, j) of states with f_i(t, x) = x_j exactly (a position and its rate), whatever
     /// t and x: the implicit solvers eliminate x_i from their linear systems.
     fn rate_pairs(&self) -> &[(usize, usize)] {

@@ -36,6 +36,8 @@ pub struct UnitState {
     pub input_der2: Vec<f64>,
     pub x: Vec<f64>,
     pub h_estimate: f64,
+    /// What the solver carries between steps besides `x` and `h_estimate` (`rosw4`).
+    pub solver_memory: Vec<f64>,
     pub last_successful_time: f64,
 }
 
@@ -142,6 +144,10 @@ const METHODS: &[(&str, &str)] = &[
         "rosw",
         "fixed-cost real time: L-stable Rosenbrock-W ROS34PW2 (order 3 with any Jacobian estimate), one Jacobian per fmi2DoStep (the model's estimate where it has one, else numerical), equal substeps of at most solver.fixed_step, no error control: the same number of evaluations in every step",
     ),
+    (
+        "rosw4",
+        "fixed-cost real time, more accurate: Rosenbrock-W ROS34PW3 (order 4 with the exact Jacobian, 3 with any; A-stable, |R(inf)| = 0.63), the model's Jacobian estimate plus a correction differenced one column per fmi2DoStep and kept (else a numerical Jacobian), equal substeps of at most solver.fixed_step: the same number of evaluations in every step",
+    ),
 ];
 
 impl<M: Model> Described<M> {
@@ -214,12 +220,13 @@ fn declare_solver(b: &mut InterfaceBuilder) -> impl FnOnce(&mut InterfaceBuilder
         Some(1),
         None,
     );
-    move |b: &mut InterfaceBuilder| SolverParams {
+    move |b: &mut InterfaceBuilder| {
+        SolverParams {
         method,
         method_index: b.integer_parameter(
             "solver.method_index",
             "Integer twin of solver.method for masters without Enumeration support (libcosim): \
-             0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw. Non-zero wins over a \
+             0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw, 5 rosw4. Non-zero wins over a \
              default solver.method; both set to different methods is an error at initialisation",
             0,
             Some(0),
@@ -230,6 +237,7 @@ fn declare_solver(b: &mut InterfaceBuilder) -> impl FnOnce(&mut InterfaceBuilder
         fixed_step,
         max_step,
         max_steps,
+    }
     }
 }
 
@@ -368,7 +376,7 @@ impl<M: Model> Driven<M> {
         };
         let method = Method::from_index(chosen).ok_or_else(|| {
             format!(
-                "solver.method = {chosen} is not one of 1 (dopri45), 2 (rk4), 3 (sdirk4), 4 (rosw)"
+                "solver.method = {chosen} is not one of 1 (dopri45), 2 (rk4), 3 (sdirk4), 4 (rosw), 5 (rosw4)"
             )
         })?;
         let rel = self.tolerance.unwrap_or(self.values.real[p.rel_tol.0]);
@@ -516,6 +524,10 @@ impl<M: Model> Rhs for StepRhs<'_, M> {
 
     fn differenced_columns(&self) -> &[usize] {
         self.model.differenced_columns()
+    }
+
+    fn corrected_columns(&self) -> &[usize] {
+        self.model.corrected_columns()
     }
 
     fn rate_pairs(&self) -> &[(usize, usize)] {
@@ -778,6 +790,10 @@ impl<M: Model> Unit for Driven<M> {
             input_der2: self.der2.clone(),
             x: self.x.clone(),
             h_estimate: self.h_estimate,
+            solver_memory: self
+                .integrator
+                .as_ref()
+                .map_or_else(Vec::new, |s| s.memory()),
             last_successful_time: self.last_successful_time,
         }
     }
@@ -828,7 +844,13 @@ impl<M: Model> Unit for Driven<M> {
                 ));
             }
             next.x.copy_from_slice(&s.x);
+            if let Some(i) = next.integrator.as_mut() {
+                i.restore(&s.solver_memory)
+                    .map_err(|e| format!("the FMU state does not fit the solver: {e}"))?;
+            }
             next.initialized = true;
+        } else if !s.solver_memory.is_empty() {
+            return Err("the FMU state holds solver memory but no initialised model".into());
         }
         next.time = s.time;
         next.start_time = s.start_time;

@@ -38,7 +38,7 @@ impl SavedState {
 }
 
 const MAGIC: &[u8; 8] = b"ROBOFMU\0";
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 pub fn encode(s: &SavedState) -> Vec<u8> {
     let payload = postcard::to_stdvec(&s.unit).unwrap_or_default();

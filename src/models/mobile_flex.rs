@@ -513,6 +513,7 @@ pub struct MobileFlex {
     /// The joint angles' columns of ∂f/∂x, which `rosw` takes by differences beside the
     /// elastic estimate ([`Model::differenced_columns`]).
     joint_columns: Vec<usize>,
+    corrected_columns: Vec<usize>,
     /// [`MobileManipulator::rate_pairs`], for the implicit solvers ([`Model::rate_pairs`]).
     rate_pairs: Vec<(usize, usize)>,
     f: Eval<f64>,
@@ -1389,12 +1390,25 @@ impl Model for MobileFlex {
                 x0[c] = 0.0;
             }
         }
+        // For rosw4's lagged correction: every column the estimate leaves out or holds in
+        // part, but the joint angles' (differenced) and what is quasi-static (no rate, not a
+        // state of the dynamics).
+        let corrected_columns = (0..lay.theta)
+            .filter(|c| !mm.links().iter().any(|lm| lm.offset() == *c))
+            .filter(|c| !frozen.contains(c))
+            .chain(
+                (0..lay.quasi)
+                    .filter(|c| !frozen.contains(c))
+                    .map(|c| lay.velocities + c),
+            )
+            .collect();
         Ok(MobileFlex {
             rate_pairs: mm.rate_pairs(frozen),
             dual: Eval::new(&mm, qs.as_ref().map(QuasiStatic::in_scalar)),
             f: Eval::new(&mm, qs),
             n_dyn: lay.len,
             joint_columns: mm.links().iter().map(|lm| lm.offset()).collect(),
+            corrected_columns,
             mm,
             l,
             x0,
@@ -1451,6 +1465,10 @@ impl Model for MobileFlex {
 
     fn differenced_columns(&self) -> &[usize] {
         &self.joint_columns
+    }
+
+    fn corrected_columns(&self) -> &[usize] {
+        &self.corrected_columns
     }
 
     fn rate_pairs(&self) -> &[(usize, usize)] {

@@ -511,6 +511,7 @@ def _flex_system_gauss_seidel(robot_integers, robot_reals, step=1e-3, stop=3.0,
 
 TIGHT = {"solver.rel_tol": 1e-10, "solver.abs_tol": 1e-13}
 ROSW = {"solver.method_index": 4}
+ROSW4 = {"solver.method_index": 5}
 
 
 def test_pid_systems_motion_at_1_ms_within_1e_6_of_the_reference():
@@ -521,14 +522,16 @@ def test_pid_systems_motion_at_1_ms_within_1e_6_of_the_reference():
     1e-4 and 1e-3 (about 90x real time in benches/real_time.rs, row MobileFlex2pid) stays
     within 1e-6 (measured 2.5e-8 m, 5.5e-8 rad and 9e-8 m, 2.0e-7 rad), and so does the
     fixed-cost rosw at 0.5 ms substeps (50x; measured 1.3e-7 m, 2.7e-7 rad). rosw at one 1 ms
-    substep (80x) measured 1.1e-6 m, 2.4e-6 rad: within 5e-6."""
+    substep (80x) measured 1.1e-6 m, 2.4e-6 rad: within 5e-6. rosw4 at 0.5 ms (75x) measured
+    2.6e-7 m, 3.9e-7 rad."""
     ref = _flex_system_gauss_seidel({}, TIGHT)
     assert np.abs(ref[-1, :2] - Q_REF).max() < 0.01
     for label, integers, reals, bound in (
             ("dopri45 rel 1e-4", {}, {"solver.rel_tol": 1e-4, "solver.abs_tol": 1e-7}, 1e-6),
             ("dopri45 rel 1e-3", {}, {"solver.rel_tol": 1e-3, "solver.abs_tol": 1e-6}, 1e-6),
             ("rosw 0.5 ms", ROSW, {"solver.fixed_step": 5e-4}, 1e-6),
-            ("rosw 1 ms", ROSW, {"solver.fixed_step": 1e-3}, 5e-6)):
+            ("rosw 1 ms", ROSW, {"solver.fixed_step": 1e-3}, 5e-6),
+            ("rosw4 0.5 ms", ROSW4, {"solver.fixed_step": 5e-4}, 1e-6)):
         d = np.abs(_flex_system_gauss_seidel(integers, reals) - ref).max(axis=0)
         print(f"MobileFlex2_PID at 1 ms (Gauss-Seidel), robot {label}: q {d[:2].max():.2e} rad, "
               f"ee.p {d[2:].max():.2e} m from dopri45 rel 1e-10")
@@ -536,23 +539,31 @@ def test_pid_systems_motion_at_1_ms_within_1e_6_of_the_reference():
 
 
 def test_mobile_flex3_pid_motion_at_1_ms_against_the_reference():
-    """MobileFlex3_PID closed Gauss-Seidel at 1 ms for 3 s (the system's own step), the robot
-    with the fixed-cost rosw at one 1 ms substep (about 13x real time in
-    benches/real_time.rs, row MobileFlex3pid) against the same loop at dopri45 rel 1e-10:
-    the joint angles within 1e-6 rad (measured 3.9e-7). The end effector is not (measured
-    2.3e-5 m; within 1e-4): the platform's heading, which no stiffness holds, drifts by 1.3e-5
-    rad over the 3 s (within 5e-5), and the arm's reach and the distance driven turn that into a
-    lateral error; the axial and torsional modes drive it.
-    With those modes quasi-static (model.quasi_static_axial_torsion, about 8x real time) rosw
-    at 1 ms is within 1e-6 of that model's own reference in both (measured 6.7e-8 m,
-    4.3e-8 rad); that model differs from the dynamic one by 2.7e-4 m, 3.5e-5 rad over this
-    motion (the option's model error, printed)."""
+    """MobileFlex3_PID closed Gauss-Seidel at 1 ms for 3 s (the system's own step) against the
+    same loop with the robot at dopri45 rel 1e-10.
+    The fixed-cost rosw4 (ROS34PW3 with the lagged Jacobian correction) at 0.5 ms substeps,
+    about 11x real time in benches/real_time.rs (row MobileFlex3pid), meets the issue's goal:
+    the end effector within 1e-6 m and the joint angles within 1e-6 rad (measured 2.7e-7 m,
+    9.2e-9 rad).
+    rosw (ROS34PW2) at one 1 ms substep (about 13x) holds the joints (measured 3.9e-7 rad) but
+    not the end effector (measured 2.3e-5 m; within 1e-4): the platform's heading, which no
+    stiffness holds, drifts by 1.3e-5 rad over the 3 s (within 5e-5), and the arm's reach and
+    the distance driven turn that into a lateral error. Its W, the elastic estimate with the
+    joint angles' columns, is what costs it: with the whole Jacobian differenced it is 5.3e-6 m.
+    With the axial and torsional modes quasi-static (model.quasi_static_axial_torsion, about
+    5x real time) rosw at 1 ms is within 1e-6 of that model's own reference in both (measured
+    6.7e-8 m, 4.3e-8 rad); that model differs from the dynamic one by 2.7e-4 m, 3.5e-5 rad over
+    this motion (the option's model error, printed)."""
     run = lambda integers, reals, booleans=None: _flex_system_gauss_seidel(  # noqa: E731
         integers, reals, system="MobileFlex3_PID", robot_booleans=booleans, extra=["base.phi"])
     ref = run({}, TIGHT)
     assert np.abs(ref[-1, :3] - [0.5, 0.5, 0.4]).max() < 0.05
+    d = np.abs(run(ROSW4, {"solver.fixed_step": 5e-4}) - ref).max(axis=0)
+    print(f"MobileFlex3_PID at 1 ms, robot rosw4 0.5 ms: q {d[:3].max():.2e} rad, "
+          f"ee.p {d[3:6].max():.2e} m, base.phi {d[6]:.2e} rad from dopri45 rel 1e-10")
+    assert d[:3].max() < 1e-6 and d[3:6].max() < 1e-6, d
     d = np.abs(run(ROSW, {"solver.fixed_step": 1e-3}) - ref).max(axis=0)
-    print(f"MobileFlex3_PID at 1 ms, robot rosw 1 ms: q {d[:3].max():.2e} rad, "
+    print(f"  robot rosw 1 ms: q {d[:3].max():.2e} rad, "
           f"ee.p {d[3:6].max():.2e} m, base.phi {d[6]:.2e} rad from dopri45 rel 1e-10")
     assert d[:3].max() < 1e-6 and d[3:6].max() < 1e-4 and d[6] < 5e-5, d
     qs = {"model.quasi_static_axial_torsion": True}

@@ -226,6 +226,8 @@ pub struct Workspace<T: Scalar = f64> {
     pub(crate) rhs: DVector<T>,
     /// Generalised input forces (filled by the caller of `forward_dynamics`).
     pub(crate) input: DVector<T>,
+    /// 1 / L_kk of `factor` (the elastic Jacobian's scratch).
+    pub(crate) reciprocal_pivots: Vec<T>,
 }
 
 impl<T: KernelScalar> Workspace<T> {
@@ -323,6 +325,7 @@ impl<T: KernelScalar> Kernel<T> {
             unit: DVector::zeros(nq),
             rhs: DVector::zeros(nq),
             input: DVector::zeros(nq),
+            reciprocal_pivots: vec![T::zero(); nq],
         }
     }
 
@@ -732,11 +735,31 @@ pub(crate) fn cholesky_solve_factored_from<T: KernelScalar>(
     x: &mut [T],
     first: usize,
 ) {
-    let n = a.nrows();
     let l = a.as_slice();
+    let n = a.nrows();
+    substitute(l, x, first, |v, k| v / l[k * n + k]);
+}
+
+/// [`cholesky_solve_factored_from`] with the reciprocals of L's pivots given: multiplications
+/// where it divides (the elastic Jacobian's many solves with one factor; its W is an estimate,
+/// so the last bits it changes do not matter).
+pub(crate) fn cholesky_solve_reciprocal_from(
+    factor: &[f64],
+    reciprocal_pivots: &[f64],
+    x: &mut [f64],
+    first: usize,
+) {
+    substitute(factor, x, first, |v, k| v * reciprocal_pivots[k]);
+}
+
+/// Forward substitution with L (column-major, n × n for an x of length n) from row `first`,
+/// then back substitution with Lᵀ; `pivot(v, k)` is v / L_kk.
+#[inline(always)]
+fn substitute<T: KernelScalar>(l: &[T], x: &mut [T], first: usize, pivot: impl Fn(T, usize) -> T) {
+    let n = x.len();
     for k in first..n {
         let col = &l[k * n..(k + 1) * n];
-        let y = x[k] / col[k];
+        let y = pivot(x[k], k);
         x[k] = y;
         for (xi, lik) in x[k + 1..].iter_mut().zip(&col[k + 1..]) {
             *xi -= *lik * y;
@@ -748,7 +771,7 @@ pub(crate) fn cholesky_solve_factored_from<T: KernelScalar>(
         for (lki, xk) in col[i + 1..].iter().zip(&x[i + 1..]) {
             s -= *lki * *xk;
         }
-        x[i] = s / col[i];
+        x[i] = pivot(s, i);
     }
 }
 

@@ -41,7 +41,7 @@
 
 pub use super::gibbs_appell::Workspace;
 use super::gibbs_appell::{
-    cholesky_factor_in_place, cholesky_solve_factored_from, Kernel, KernelLink, KernelScalar,
+    cholesky_factor_in_place, cholesky_solve_reciprocal_from, Kernel, KernelLink, KernelScalar,
 };
 pub use super::link_modes::BendingBasis;
 pub use super::link_modes::ModeCounts;
@@ -836,26 +836,38 @@ impl MobileManipulator {
         jac[(l.wheels + 1, va_col)] = 1.0 / r;
         jac[(l.wheels + 1, phid_col)] = -b / r;
         // Per link, the columns G = I⁻¹ e_{o+i} of its dynamic modal coordinates (one solve
-        // each), then ∂u̇/∂δ = −G K and ∂u̇/∂δ̇ = −G D on the link's block.
+        // each, from the factor's reciprocal pivots), then ∂u̇/∂δ = −G K and ∂u̇/∂δ̇ = −G D on
+        // the link's block, column by contiguous column.
         let mut g = std::mem::replace(&mut ws.compliance_columns, DMatrix::zeros(0, 0));
+        let nq = g.nrows();
+        let factor = ws.factor.as_slice();
+        let pivots = &mut ws.reciprocal_pivots;
+        for (k, p) in pivots.iter_mut().enumerate() {
+            *p = 1.0 / factor[k * nq + k];
+        }
+        let rows = jac.nrows();
         for li in &k.links {
             let o = li.offset + 1;
             let dynamic = |i: usize| !quasi_static.contains(&(o + i));
             for i in (0..li.m).filter(|&i| dynamic(i)) {
-                let nq = g.nrows();
                 let x = &mut g.as_mut_slice()[i * nq..(i + 1) * nq];
                 x.fill(0.0);
                 x[o + i] = 1.0;
-                cholesky_solve_factored_from(&ws.factor, x, o + i);
+                cholesky_solve_reciprocal_from(factor, pivots, x, o + i);
             }
             for j in (0..li.m).filter(|&j| dynamic(j)) {
                 for (forces, col) in [(&li.stiffness, o + j), (&li.damping, l.velocities + o + j)] {
-                    for r in 0..l.quasi {
-                        let mut s = 0.0;
-                        for i in (0..li.m).filter(|&i| dynamic(i)) {
-                            s -= g[(r, i)] * forces[(i, j)];
+                    let start = col * rows + l.velocities;
+                    let out = &mut jac.as_mut_slice()[start..start + l.quasi];
+                    out.fill(0.0);
+                    for i in (0..li.m).filter(|&i| dynamic(i)) {
+                        let c = forces[(i, j)];
+                        if c != 0.0 {
+                            let gi = &g.as_slice()[i * nq..i * nq + l.quasi];
+                            for (y, gv) in out.iter_mut().zip(gi) {
+                                *y -= gv * c;
+                            }
                         }
-                        jac[(l.velocities + r, col)] = s;
                     }
                 }
             }
