@@ -35,13 +35,12 @@ use super::iteration_matrix::IterationMatrix;
 use super::lagged_correction::LaggedCorrection;
 use super::solver::{Failure, Rhs, Stats};
 
-/// Most stages of a tableau here.
-const MAX_STAGES: usize = 6;
+/// Stages of the tableaus here.
+const MAX_STAGES: usize = 4;
 
 /// A Rosenbrock(-W) method in the form of HW II §IV.7 (eq. 7.4): α_ij and γ_ij strictly
 /// lower, the diagonal γ, the weights b.
 pub struct Tableau {
-    pub name: &'static str,
     stages: usize,
     gamma: f64,
     alpha: [[f64; MAX_STAGES]; MAX_STAGES],
@@ -63,7 +62,6 @@ const Z: [f64; MAX_STAGES] = [0.0; MAX_STAGES];
 
 /// ROS34PW2 (Rang & Angermann 2005): order 3 for any W.
 pub const ROS34PW2: Tableau = Tableau {
-    name: "ros34pw2",
     stages: 4,
     gamma: 4.358_665_215_084_59e-1,
     alpha: [
@@ -71,8 +69,6 @@ pub const ROS34PW2: Tableau = Tableau {
         row([8.717_330_430_169_18e-1]),
         row([8.445_706_001_536_942e-1, -1.129_906_423_648_418e-1]),
         row([0.0, 0.0, 1.0]),
-        Z,
-        Z,
     ],
     gamma_lower: [
         Z,
@@ -83,8 +79,6 @@ pub const ROS34PW2: Tableau = Tableau {
             -1.223_250_583_904_515,
             5.452_602_553_351_021e-1,
         ]),
-        Z,
-        Z,
     ],
     b: row([
         2.421_238_070_609_535e-1,
@@ -98,7 +92,6 @@ pub const ROS34PW2: Tableau = Tableau {
 /// A-stable with |R(∞)| = 0.63 (coefficients as in OrdinaryDiffEq.jl's ROS34PW3 tableau,
 /// transformed to the α, γ of eq. 7.4).
 pub const ROS34PW3: Tableau = Tableau {
-    name: "ros34pw3",
     stages: 4,
     gamma: 1.0685790213016289,
     alpha: [
@@ -110,16 +103,12 @@ pub const ROS34PW3: Tableau = Tableau {
             -0.33111001065419327,
             0.8204055971271417,
         ]),
-        Z,
-        Z,
     ],
     gamma_lower: [
         Z,
         row([-2.5155456020628817]),
         row([-0.8799133921710651, -0.960141877661907]),
         row([-0.41731389379448786, 0.410910470358577, -1.3558873204765274]),
-        Z,
-        Z,
     ],
     b: row([
         0.22047681286931797,
