@@ -42,6 +42,32 @@ pub(super) struct IterationMatrix {
     pub(super) lagged: Option<LaggedCorrection>,
 }
 
+/// Column j of ∂f/∂x at (t, x) by a forward difference, one evaluation, into `out`, with
+/// `f0` = f(t, x) and Hairer's increment sqrt(ε·max(1e-5, |x_j|)), as in RADAU5. `shifted`
+/// holds x on entry and again on return.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn difference_column<F: Rhs>(
+    f: &mut F,
+    t: f64,
+    x: &[f64],
+    f0: &[f64],
+    j: usize,
+    shifted: &mut [f64],
+    out: &mut [f64],
+    st: &mut Stats,
+) -> Result<(), String> {
+    let d = (f64::EPSILON * x[j].abs().max(1e-5)).sqrt();
+    shifted[j] = x[j] + d;
+    st.evaluations += 1;
+    let evaluated = f.eval(t, shifted, out);
+    shifted[j] = x[j];
+    evaluated?;
+    for (o, f0) in out.iter_mut().zip(f0) {
+        *o = (*o - f0) / d;
+    }
+    Ok(())
+}
+
 impl IterationMatrix {
     pub(super) fn new(n: usize) -> Self {
         IterationMatrix {
@@ -82,11 +108,12 @@ impl IterationMatrix {
             .jacobian_estimate(t, x, &mut self.jac)
             .map_err(|e| format!("Jacobian estimate failed: {e}"))?;
         self.columns.clear();
-        if estimated && self.lagged.is_some() {
+        if estimated {
             st.jacobian_estimates += 1;
-        } else if estimated {
-            st.jacobian_estimates += 1;
-            self.columns.extend_from_slice(f.differenced_columns());
+            // With a lagged correction the differenced columns are in its schedule instead.
+            if self.lagged.is_none() {
+                self.columns.extend_from_slice(f.differenced_columns());
+            }
             if let Some(&j) = self.columns.iter().find(|&&j| j >= self.len()) {
                 return Err(format!(
                     "differenced column {j} is not a state (there are {})",
@@ -154,8 +181,8 @@ impl IterationMatrix {
         Ok(())
     }
 
-    /// Forward differences of the columns in `self.columns`, one evaluation each (Hairer's
-    /// increment sqrt(ε·max(1e-5, |x_j|)), as in RADAU5).
+    /// Forward differences of the columns in `self.columns`, one evaluation each
+    /// ([`difference_column`]).
     fn difference<F: Rhs>(
         &mut self,
         f: &mut F,
@@ -168,14 +195,10 @@ impl IterationMatrix {
         self.shifted.copy_from_slice(x);
         for c in 0..self.columns.len() {
             let j = self.columns[c];
-            let d = (f64::EPSILON * x[j].abs().max(1e-5)).sqrt();
-            self.shifted[j] = x[j] + d;
-            st.evaluations += 1;
-            f.eval(t, &self.shifted, &mut self.column)?;
+            difference_column(f, t, x, f0, j, &mut self.shifted, &mut self.column, st)?;
             for i in 0..n {
-                self.jac[(i, j)] = (self.column[i] - f0[i]) / d;
+                self.jac[(i, j)] = self.column[i];
             }
-            self.shifted[j] = x[j];
         }
         Ok(())
     }

@@ -20,6 +20,7 @@
 // The kernels index several arrays with one loop variable.
 #![allow(clippy::needless_range_loop)]
 
+use super::iteration_matrix::difference_column;
 use super::solver::{Rhs, Stats};
 use nalgebra::DMatrix;
 
@@ -73,14 +74,10 @@ impl LaggedCorrection {
         let n = x.len();
         let j = self.schedule[self.cursor];
         self.cursor = (self.cursor + 1) % self.schedule.len();
-        // Hairer's increment sqrt(ε·max(1e-5, |x_j|)), as the whole-Jacobian differences.
-        let d = (f64::EPSILON * x[j].abs().max(1e-5)).sqrt();
         self.shifted.copy_from_slice(x);
-        self.shifted[j] = x[j] + d;
-        st.evaluations += 1;
-        f.eval(t, &self.shifted, &mut self.column)?;
+        difference_column(f, t, x, f0, j, &mut self.shifted, &mut self.column, st)?;
         for i in 0..n {
-            self.correction[(i, j)] = (self.column[i] - f0[i]) / d - jac[(i, j)];
+            self.correction[(i, j)] = self.column[i] - jac[(i, j)];
         }
         for j in 0..n {
             if self.in_schedule[j] {

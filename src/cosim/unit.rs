@@ -220,14 +220,14 @@ fn declare_solver(b: &mut InterfaceBuilder) -> impl FnOnce(&mut InterfaceBuilder
         Some(1),
         None,
     );
-    move |b: &mut InterfaceBuilder| {
-        SolverParams {
+    move |b: &mut InterfaceBuilder| SolverParams {
         method,
         method_index: b.integer_parameter(
             "solver.method_index",
             "Integer twin of solver.method for masters without Enumeration support (libcosim): \
-             0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw, 5 rosw4. Non-zero wins over a \
-             default solver.method; both set to different methods is an error at initialisation",
+             0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw, 5 rosw4. Non-zero wins \
+             over a default solver.method; both set to different methods is an error at \
+             initialisation",
             0,
             Some(0),
             Some(METHODS.len() as i64),
@@ -237,7 +237,6 @@ fn declare_solver(b: &mut InterfaceBuilder) -> impl FnOnce(&mut InterfaceBuilder
         fixed_step,
         max_step,
         max_steps,
-    }
     }
 }
 

@@ -1393,8 +1393,9 @@ impl Model for MobileFlex {
         // For rosw4's lagged correction: every column the estimate leaves out or holds in
         // part, but the joint angles' (differenced) and what is quasi-static (no rate, not a
         // state of the dynamics).
+        let joint_columns: Vec<usize> = mm.links().iter().map(|lm| lm.offset()).collect();
         let corrected_columns = (0..lay.theta)
-            .filter(|c| !mm.links().iter().any(|lm| lm.offset() == *c))
+            .filter(|c| !joint_columns.contains(c))
             .filter(|c| !frozen.contains(c))
             .chain(
                 (0..lay.quasi)
@@ -1407,7 +1408,7 @@ impl Model for MobileFlex {
             dual: Eval::new(&mm, qs.as_ref().map(QuasiStatic::in_scalar)),
             f: Eval::new(&mm, qs),
             n_dyn: lay.len,
-            joint_columns: mm.links().iter().map(|lm| lm.offset()).collect(),
+            joint_columns,
             corrected_columns,
             mm,
             l,
