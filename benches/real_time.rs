@@ -10,10 +10,9 @@
 //! cost up to 0.1 s per step) or the run, whichever is shorter. The reference's own uncertainty (against rel 1e-9, abs 1e-12) is printed
 //! with it.
 //!
-//! The motion is a torque program fed open loop, the one of `benches/mobile_flex.rs`: from
-//! q0[2] = 0.3 rad, q̇0[1] = 0.5 rad/s, constant τ1 = 0.2, τ2 = 1.5 N·m, wheel torques
-//! 0.3 / 0.2 N·m (the other joints unactuated), default parameters. Its torque steps from an
-//! arm out of equilibrium excite every mode.
+//! The motion is the open-loop torque program of `tests/common/flex_open_loop.rs` (the one of
+//! `benches/mobile_flex.rs`), at default parameters: its torque steps on an arm out of
+//! equilibrium excite every mode.
 //!
 //! `MobileFlex2pid` and `MobileFlex3pid` are the PID systems' motion instead: the shipped
 //! MobileFlex2_PID and MobileFlex3_PID systems (their design from `packaging/systems.rs`:
@@ -26,9 +25,16 @@
 //!
 //! Each step is timed twice: wall clock, and the CPU time of this thread
 //! (CLOCK_THREAD_CPUTIME_ID), which leaves out the time the scheduler gave to other processes
-//! on a shared machine, so that its worst case shows the solver's own variation. The CPU clock
-//! is a system call: its window encloses the wall one and includes about one such call
-//! (0.5 µs on the 2-core machine), the wall window none.
+//! on a shared machine (`cpu worst`). The CPU clock is a system call: its window encloses the
+//! wall one and includes about one such call (0.5 µs on the 2-core machine), the wall window
+//! none.
+//!
+//! The fixed-cost rows (rosw, rosw4) run in `PASSES` identical passes, and `own med` and
+//! `own worst` are the median and worst over the steps of each step's least wall time over
+//! the passes: the step's own cost, which the machine's slow spells (on the shared virtual
+//! machine, everything up to about 1.5× slower for hundreds of µs to seconds, in the CPU clock
+//! too) are unlikely to reach in every pass. The other columns are the first pass's. Their
+//! PID rows are timed over 10,000 steps, the arm holding its target after the motion's 3 s.
 //!
 //! The `qs` cases set `model.quasi_static_axial_torsion`: their reference is the quasi-static
 //! model's own, and a line before their rows gives that reference's deviation from the
@@ -41,6 +47,8 @@
 //! label starts so (the reference is always run).
 //! Asserts nothing about time.
 
+#[path = "../tests/common/flex_open_loop.rs"]
+mod flex_open_loop;
 #[path = "../packaging/systems.rs"]
 #[allow(dead_code)] // the bench uses the flexible systems' design, not the SSP writer
 mod systems;
@@ -98,6 +106,9 @@ fn thread_cpu_seconds() -> f64 {
 struct Run {
     seconds: Vec<f64>,
     cpu_seconds: Vec<f64>,
+    /// Per step, the least wall time of `PASSES` identical passes (fixed-cost rows; else
+    /// empty): the step's own cost, without the machine's slow spells.
+    own_seconds: Vec<f64>,
     ee: Vec<[f64; 3]>,
     q: Vec<Vec<f64>>,
     evaluations: Option<usize>,
@@ -213,7 +224,35 @@ impl PidLoop {
     }
 }
 
+/// Identical passes of a fixed-cost row (below).
+const PASSES: usize = 7;
+
+/// `run_pass`; for the fixed-cost methods `PASSES` times, each step's least time kept in
+/// `own_seconds`. The passes are the same computation (checked: the same outputs to the bit),
+/// seconds apart, so a slow spell of the machine (see the top of the file) is unlikely to hit
+/// the same step in every pass: the worst of the least times is the worst of the steps' own
+/// costs.
 fn run(e: &FmuEntry, s: &Solver, quasi_static: bool, motion: Motion, steps: usize) -> Run {
+    let mut r = run_pass(e, s, quasi_static, motion, steps);
+    if r.evaluations.is_some() {
+        r.own_seconds = r.seconds.clone();
+        for _ in 1..PASSES {
+            let again = run_pass(e, s, quasi_static, motion, steps);
+            assert!(
+                again.ee == r.ee && again.q == r.q,
+                "{}: the passes differ",
+                s.name
+            );
+            for (own, t) in r.own_seconds.iter_mut().zip(&again.seconds) {
+                *own = own.min(*t);
+            }
+        }
+    }
+    r
+}
+
+/// One run of `steps` communication steps, each timed on its own.
+fn run_pass(e: &FmuEntry, s: &Solver, quasi_static: bool, motion: Motion, steps: usize) -> Run {
     let vr = |n: &str| vr_of(e, n);
     let joints = (1..)
         .take_while(|i| e.interface.value_reference(&format!("q[{i}]")).is_some())
@@ -228,7 +267,7 @@ fn run(e: &FmuEntry, s: &Solver, quasi_static: bool, motion: Motion, steps: usiz
     }
     match motion {
         Motion::OpenLoop => {
-            for (name, v) in [("qd0[1]", 0.5), ("q0[2]", 0.3)] {
+            for (name, v) in flex_open_loop::START {
                 u.set_real(vr(name), v).unwrap();
             }
         }
@@ -241,12 +280,7 @@ fn run(e: &FmuEntry, s: &Solver, quasi_static: bool, motion: Motion, steps: usiz
     u.exit_initialization().unwrap();
     let mut pid = match motion {
         Motion::OpenLoop => {
-            for (name, v) in [
-                ("tau[1]", 0.2),
-                ("tau[2]", 1.5),
-                ("tauR", 0.3),
-                ("tauL", 0.2),
-            ] {
+            for (name, v) in flex_open_loop::TORQUES {
                 u.set_real(vr(name), v).unwrap();
             }
             None
@@ -258,6 +292,7 @@ fn run(e: &FmuEntry, s: &Solver, quasi_static: bool, motion: Motion, steps: usiz
     let mut r = Run {
         seconds: Vec::with_capacity(steps),
         cpu_seconds: Vec::with_capacity(steps),
+        own_seconds: Vec::new(),
         ee: Vec::with_capacity(steps),
         q: Vec::with_capacity(steps),
         evaluations: None,
@@ -388,6 +423,8 @@ fn main() {
         ]
     };
     // The PID system's motion (3 s at 1 ms, Gauss–Seidel): the solvers that can meet 1e-6.
+    // The fixed-cost rows are timed over 10,000 steps (the arm holding its target after 3 s);
+    // their accuracy is over the reference's 3 s.
     let pid_solvers = || {
         vec![
             (adaptive("dopri45 1e-6", 1, 1e-6, 1e-9), 3000),
@@ -395,12 +432,12 @@ fn main() {
             (adaptive("dopri45 1e-3", 1, 1e-3, 1e-6), 3000),
             (adaptive("sdirk4 1e-6", 3, 1e-6, 1e-9), 3000),
             (fixed("rk4 h=1e-4", 2, 1e-4), 3000),
-            (fixed("rosw h=1e-3", 4, 1e-3), 3000),
-            (fixed("rosw h=5e-4", 4, 5e-4), 3000),
-            (fixed("rosw h=2.5e-4", 4, 2.5e-4), 3000),
-            (fixed("rosw h=1e-4", 4, 1e-4), 3000),
-            (fixed("rosw4 h=1e-3", 5, 1e-3), 3000),
-            (fixed("rosw4 h=5e-4", 5, 5e-4), 3000),
+            (fixed("rosw h=1e-3", 4, 1e-3), 10_000),
+            (fixed("rosw h=5e-4", 4, 5e-4), 10_000),
+            (fixed("rosw h=2.5e-4", 4, 2.5e-4), 10_000),
+            (fixed("rosw h=1e-4", 4, 1e-4), 10_000),
+            (fixed("rosw4 h=1e-3", 5, 1e-3), 10_000),
+            (fixed("rosw4 h=5e-4", 5, 5e-4), 10_000),
         ]
     };
     let pid_system = |arm: &systems::FlexArm| -> &'static systems::System {
@@ -498,15 +535,16 @@ fn main() {
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
     println!("load average at start: {}", load.trim());
     println!(
-        "{:<12} {:<14} {:>6} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9} {:>6} {:>11} {:>11} {:>7}",
+        "{:<12} {:<14} {:>6} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9} {:>6} {:>11} {:>11} {:>7}",
         "config",
         "solver",
         "steps",
         "median µs",
         "p99.9 µs",
         "worst µs",
-        "cpu med µs",
         "cpu worst",
+        "own med",
+        "own worst",
         "RTF",
         "evals",
         "ee err m",
@@ -551,19 +589,26 @@ fn main() {
         }) {
             let r = run(c.entry, s, c.quasi_static, c.motion, *steps);
             let (med, p999, worst) = percentiles(&r.seconds);
-            let (cpu_med, _, cpu_worst) = percentiles(&r.cpu_seconds);
+            let (_, _, cpu_worst) = percentiles(&r.cpu_seconds);
+            let own = if r.own_seconds.is_empty() {
+                ["-".to_string(), "-".to_string()]
+            } else {
+                let (own_med, _, own_worst) = percentiles(&r.own_seconds);
+                [own_med, own_worst].map(|t| format!("{:.1}", t * 1e6))
+            };
             let (ee, q) = deviation(&r, &reference);
             let over = r.ee.len().min(reference.ee.len()) as f64 * H;
             println!(
-                "{:<12} {:<14} {:>6} {:>11.1} {:>11.1} {:>11.1} {:>11.1} {:>11.1} {:>9.2} {:>6} {:>11.2e} {:>11.2e} {:>7.3}{}",
+                "{:<12} {:<14} {:>6} {:>11.1} {:>11.1} {:>11.1} {:>11.1} {:>11} {:>11} {:>9.2} {:>6} {:>11.2e} {:>11.2e} {:>7.3}{}",
                 c.label,
                 s.name,
                 r.seconds.len(),
                 med * 1e6,
                 p999 * 1e6,
                 worst * 1e6,
-                cpu_med * 1e6,
                 cpu_worst * 1e6,
+                own[0],
+                own[1],
                 H / med,
                 r.evaluations.map_or("-".into(), |n| n.to_string()),
                 ee,

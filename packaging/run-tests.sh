@@ -24,4 +24,7 @@ ROBOFMU_LIB="$PWD/target/release/librobofmu.so" $memcheck target/fmu-dev/example
 ROBOFMU_LIB="$PWD/target/release/librobofmu.so" ROBOFMU_FUZZ_CALLS=20000 \
   CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER="$memcheck" \
   cargo test --profile fmu-dev --test fuzz_abi random_call_sequences
+# Fixed cost in instructions, not seconds: every one of 1,000 open-loop MobileFlex3 steps of
+# rosw and rosw4 executes within 1 % of the median step's instructions (valgrind callgrind).
+MAX_SPREAD=1.01 bash packaging/callgrind-step-cost.sh 1000
 .venv/bin/python -m pytest -q tests/python

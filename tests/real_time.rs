@@ -5,6 +5,9 @@
 //! `solver.method_index` that masters without Enumeration support (libcosim) set.
 //! `cargo test --profile fmu-dev --test real_time` (about 1 min).
 
+#[path = "common/flex_open_loop.rs"]
+mod flex_open_loop;
+
 use robofmu::cosim::rosenbrock::RosenbrockW;
 use robofmu::cosim::solver::Rhs;
 use robofmu::cosim::{StepOutcome, Unit};
@@ -306,7 +309,7 @@ fn started(
     let vr = |n: &str| e.interface.value_reference(n).unwrap() as usize;
     let mut u: Box<dyn Unit> = e.instantiate();
     u.setup_experiment(Some(1e-10), 0.0, None);
-    for &(n, v) in reals.iter().chain(&[("qd0[1]", 0.5), ("q0[2]", 0.3)]) {
+    for &(n, v) in reals.iter().chain(&flex_open_loop::START) {
         u.set_real(vr(n), v).unwrap();
     }
     for &(n, v) in ints {
@@ -314,12 +317,7 @@ fn started(
     }
     u.set_boolean(vr(QUASI_STATIC), quasi_static).unwrap();
     u.exit_initialization().unwrap();
-    for (n, v) in [
-        ("tau[1]", 0.2),
-        ("tau[2]", 1.5),
-        ("tauR", 0.3),
-        ("tauL", 0.2),
-    ] {
+    for (n, v) in flex_open_loop::TORQUES {
         u.set_real(vr(n), v).unwrap();
     }
     u

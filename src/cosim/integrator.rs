@@ -82,14 +82,7 @@ pub trait Integrator: Send {
 
     /// Takes back [`Self::memory`] (from an FMU state of the same model and method).
     fn restore(&mut self, memory: &[f64]) -> Result<(), String> {
-        if memory.is_empty() {
-            Ok(())
-        } else {
-            Err(format!(
-                "the FMU state holds {} numbers of solver memory; this solver keeps none",
-                memory.len()
-            ))
-        }
+        super::solver::restore_no_memory(memory)
     }
 }
 

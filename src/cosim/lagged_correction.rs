@@ -149,8 +149,10 @@ impl LaggedCorrection {
                 1 + n * n
             ));
         }
+        // The schedule is built at the next call; it is at most 2n long (`often` before each
+        // of the ≤ n `rest` columns).
         let cursor = memory[0];
-        if !(cursor >= 0.0 && cursor.fract() == 0.0 && cursor <= (4 * n) as f64)
+        if !(cursor >= 0.0 && cursor.fract() == 0.0 && cursor < (2 * n) as f64)
             || memory[1..].iter().any(|v| !v.is_finite())
         {
             return Err("the solver memory is corrupt (cursor or correction)".into());
@@ -269,8 +271,12 @@ mod tests {
         let e = c.restore(&[0.0; 5]).unwrap_err();
         assert!(e.contains("17"), "{e}");
         let mut m = vec![0.0; 17];
-        m[0] = 0.5;
-        assert!(c.restore(&m).unwrap_err().contains("corrupt"));
+        for cursor in [0.5, -1.0, 8.0] {
+            m[0] = cursor;
+            assert!(c.restore(&m).unwrap_err().contains("corrupt"), "{cursor}");
+        }
+        m[0] = 7.0;
+        c.restore(&m).unwrap();
         m[0] = 1.0;
         m[3] = f64::NAN;
         assert!(c.restore(&m).unwrap_err().contains("corrupt"));

@@ -203,8 +203,7 @@ impl RosenbrockW {
     pub fn restore(&mut self, memory: &[f64]) -> Result<(), String> {
         match self.m.lagged.as_mut() {
             Some(c) => c.restore(memory),
-            None if memory.is_empty() => Ok(()),
-            None => Err("rosw keeps no memory between steps; the FMU state holds some".into()),
+            None => super::solver::restore_no_memory(memory),
         }
     }
 

@@ -30,6 +30,18 @@ pub struct Failure {
     pub reason: String,
 }
 
+/// The restore of a solver that keeps no memory between steps: only an empty one is its own.
+pub(crate) fn restore_no_memory(memory: &[f64]) -> Result<(), String> {
+    if memory.is_empty() {
+        Ok(())
+    } else {
+        Err(format!(
+            "the FMU state holds {} numbers of solver memory; this solver keeps none",
+            memory.len()
+        ))
+    }
+}
+
 /// Counters of one integration (for benchmarks and diagnostics).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Stats {
