@@ -298,27 +298,37 @@ def test_a_killed_worker_loses_no_run(tmp_path, reference):
     assert without_wall_time(table).equals(without_wall_time(ref))
 
 
-def test_ctrl_c_then_resume_gives_every_row_once(tmp_path, reference):
+def test_ctrl_c_then_resume_gives_every_row_once(tmp_path, client2):
     """Ctrl-C (SIGINT to the process group, as a terminal sends it) during a 1-worker study:
     exit 130, whole part files only; a rerun without --resume is refused; --resume runs the
     remaining runs only and the result equals the uninterrupted study."""
-    st, ref, _ = reference
-    # Enough runs that the study is still going when its first part file is flushed (after
-    # FLUSH_SECONDS; a run takes some 30 ms here, 24 runs could all finish before it).
-    runs = 300
-    path = monte_carlo(tmp_path, runs)
+    # Runs of 3 s (some 0.3 s each here): the first part file is flushed after FLUSH_SECONDS,
+    # a few runs in, and the study then goes on for about 10 s.
+    runs = 40
+    path = monte_carlo(tmp_path, runs, stop=3.0)
     out = tmp_path / "out"
     parts = out / "mc.parts"
-    proc = subprocess.Popen([PY, "-m", "robofmu.study", path, "--workers", "1", "--out", str(out), "--quiet"],
-                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            start_new_session=True)
-    deadline = time.monotonic() + 120
+    start = time.monotonic()
+    # The study starts as a terminal's foreground job does, SIGINT not ignored. Tests started
+    # in the background of a non-interactive shell inherit SIGINT ignored, and so would the
+    # study (a handler is reset at exec, an ignored signal stays ignored), and Python then
+    # leaves it ignored, as a background job should.
+    old = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        proc = subprocess.Popen([PY, "-m", "robofmu.study", path, "--workers", "1", "--out", str(out),
+                                 "--quiet"], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                text=True, start_new_session=True)
+    finally:
+        signal.signal(signal.SIGINT, old)
+    deadline = start + 120
     while not (parts.is_dir() and list(parts.glob("part-*.parquet"))) and time.monotonic() < deadline:
         assert proc.poll() is None, proc.communicate()
         time.sleep(0.05)
+    seen = time.monotonic() - start
     os.killpg(proc.pid, signal.SIGINT)
-    _, err = proc.communicate(timeout=60)
-    assert proc.returncode == 130, err
+    output, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, (f"exit {proc.returncode}, {time.monotonic() - start:.1f} s after "
+                                    f"the start; first part file seen at {seen:.1f} s", output, err)
     assert "continue with --resume" in err
     assert not (out / "mc.parquet").exists()
     done = pq.read_table(parts).column("run").to_pylist()
@@ -330,10 +340,11 @@ def test_ctrl_c_then_resume_gives_every_row_once(tmp_path, reference):
     table = pq.read_table(out / "mc.parquet")
     assert not parts.exists()
     assert table.column("run").to_pylist() == list(range(runs))
-    rows = without_wall_time(table)
-    # The first 12 runs are the reference study's (same seed, values from the index).
-    assert rows.slice(0, 12).equals(without_wall_time(ref))
-    print(f"interrupted after {len(done)} of {runs} runs, resumed to {runs}")
+    # The same study uninterrupted (same seed: values from the run index).
+    whole = cluster.execute(spec.load(path), str(tmp_path / "whole"), client=client2, progress=False)
+    assert without_wall_time(table).equals(without_wall_time(whole))
+    print(f"interrupted after {len(done)} of {runs} runs (part file seen at {seen:.1f} s), "
+          f"resumed to {runs}")
 
 
 BAD = {
