@@ -172,6 +172,16 @@ impl<M: Model> Described<M> {
 
 /// Declares the solver's parameters but its Integer twin, which `solver.method_index` adds
 /// after the model's variables (returned: call it then).
+/// The methods as "1 dopri45, 2 rk4, …" through `item(index, name)`, for texts that list them.
+fn method_list(item: fn(usize, &str) -> String) -> String {
+    METHODS
+        .iter()
+        .enumerate()
+        .map(|(i, (name, _))| item(i + 1, name))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 fn declare_solver(b: &mut InterfaceBuilder) -> impl FnOnce(&mut InterfaceBuilder) -> SolverParams {
     let method = b.enumeration_parameter(
         "solver.method",
@@ -224,10 +234,12 @@ fn declare_solver(b: &mut InterfaceBuilder) -> impl FnOnce(&mut InterfaceBuilder
         method,
         method_index: b.integer_parameter(
             "solver.method_index",
-            "Integer twin of solver.method for masters without Enumeration support (libcosim): \
-             0 = use solver.method; 1 dopri45, 2 rk4, 3 sdirk4, 4 rosw, 5 rosw4. Non-zero wins \
-             over a default solver.method; both set to different methods is an error at \
-             initialisation",
+            &format!(
+                "Integer twin of solver.method for masters without Enumeration support \
+                 (libcosim): 0 = use solver.method; {}. Non-zero wins over a default \
+                 solver.method; both set to different methods is an error at initialisation",
+                method_list(|i, name| format!("{i} {name}"))
+            ),
             0,
             Some(0),
             Some(METHODS.len() as i64),
@@ -375,7 +387,8 @@ impl<M: Model> Driven<M> {
         };
         let method = Method::from_index(chosen).ok_or_else(|| {
             format!(
-                "solver.method = {chosen} is not one of 1 (dopri45), 2 (rk4), 3 (sdirk4), 4 (rosw), 5 (rosw4)"
+                "solver.method = {chosen} is not one of {}",
+                method_list(|i, name| format!("{i} ({name})"))
             )
         })?;
         let rel = self.tolerance.unwrap_or(self.values.real[p.rel_tol.0]);

@@ -513,6 +513,8 @@ pub struct MobileFlex {
     /// The joint angles' columns of ∂f/∂x, which `rosw` takes by differences beside the
     /// elastic estimate ([`Model::differenced_columns`]).
     joint_columns: Vec<usize>,
+    /// The other columns where the estimate falls short, for rosw4's lagged correction
+    /// ([`Model::corrected_columns`]).
     corrected_columns: Vec<usize>,
     /// [`MobileManipulator::rate_pairs`], for the implicit solvers ([`Model::rate_pairs`]).
     rate_pairs: Vec<(usize, usize)>,
